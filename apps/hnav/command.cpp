@@ -1,0 +1,37 @@
+#include "command.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace hnav::cli {
+
+CLI::App* CommandRegistry::addVerb(CLI::App& parent, const std::string& name, const std::string& description,
+                                   const std::string& example, std::function<int()> action) {
+  CLI::App* verb = parent.add_subcommand(name, description);
+  verb->footer("Example:\n  " + example);
+  verbs_.push_back({verb, std::move(action)});
+  return verb;
+}
+
+void CommandRegistry::addCommonOptions(CLI::App* verb, CommonOptions& options, bool out, bool seed) {
+  if (out) verb->add_option("--out", options.out, "Output directory (created if missing)");
+  if (seed) verb->add_option("--seed", options.seed, "Seed of every random choice (same seed, same result)");
+  verb->add_flag("--json", options.json, "Print the result as one JSON object on stdout");
+  verb->add_flag("--quiet", options.quiet, "No progress bar and no human summary");
+}
+
+int CommandRegistry::runParsed() const {
+  for (const Verb& verb : verbs_) {
+    if (verb.app->parsed()) return verb.action();
+  }
+  return -1;
+}
+
+std::unique_ptr<Progress> makeProgress(const CommonOptions& options) {
+  if (options.quiet || options.json || !isTerminal(stderr)) return std::make_unique<SilentProgress>();
+  return std::make_unique<TerminalProgressBar>(stderr);
+}
+
+void printJson(const nlohmann::json& document) { std::cout << document.dump() << std::endl; }
+
+}  // namespace hnav::cli

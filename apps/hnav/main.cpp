@@ -1,0 +1,41 @@
+// hnav: one command-line tool for the five systems of "Robot Navigation in Human Environments".
+// Exit codes: 0 success, 1 bad input (one line "hnav: error: <file>: <what>"), 2 usage error, 3 internal error.
+
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "command.hpp"
+#include "hnav/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hnav — robot navigation in human environments (route directions, guided exploration, RGB-D "
+               "SLAM, humanoid coverage, next-best-view planning)",
+               "hnav"};
+  app.set_version_flag("--version", std::string("hnav ") + HNAV_VERSION);
+  app.require_subcommand(1);
+  app.footer("Run 'hnav <system> --help' for a system's verbs, 'hnav <system> <verb> --help' for a verb.");
+
+  hnav::cli::CommandRegistry registry;
+  hnav::cli::registerMapCommands(app, registry);
+  hnav::cli::registerTspCommands(app, registry);
+  hnav::cli::registerDemoCommand(app, registry);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help/version (code 0) or the usage error
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    const int code = registry.runParsed();
+    return code < 0 ? 2 : code;
+  } catch (const hnav::InputError& e) {
+    std::cerr << "hnav: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "hnav: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,10 @@
+# Google Benchmark programs, one per module: bench_<module> from bench/<module>_*.cpp.
+# Results and the commands that made them live in docs/benchmarks.md.
+foreach(module core tsp)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}_*.cpp)
+  if(bench_sources)
+    add_executable(bench_${module} ${bench_sources})
+    target_link_libraries(bench_${module} PRIVATE hnav::${module} benchmark::benchmark hnav_options)
+    set_target_properties(bench_${module} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  endif()
+endforeach()

@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// `hnav demo`: a small instance of every system that exists, written as one self-contained HTML page
+/// (DIR/index.html) with pictures and numbers, plus the raw outputs beside it. Runs on data hnav makes itself;
+/// real data under $HNAV_DATA_DIR is shown too when present.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hnav/core/html_report.hpp"
+#include "hnav/core/progress.hpp"
+
+namespace hnav::demo {
+
+/// Options of runDemo().
+struct DemoOptions {
+  std::filesystem::path out = "demo-out";  ///< output directory (created if missing)
+  std::uint64_t seed = 1;                  ///< seed of every random choice
+  bool use_data_dir = true;                ///< also show real data from $HNAV_DATA_DIR when present
+};
+
+/// What runDemo() did.
+struct DemoSummary {
+  std::filesystem::path index;                ///< the HTML page
+  std::vector<std::string> sections;          ///< section ids, in page order
+  nlohmann::json numbers;                     ///< key numbers per section
+  double seconds = 0.0;                       ///< wall-clock time
+
+  nlohmann::json toJson() const;
+};
+
+/// Runs every section and writes DIR/index.html (atomically). Throws InputError when out is not a directory.
+DemoSummary runDemo(const DemoOptions& options, Progress* progress = nullptr);
+
+/// The core section: a generated floor plan with inflation, clearance, a shortest path and path statistics,
+/// and the Intel map when present. Writes side files under options.out / "core"; returns its key numbers.
+nlohmann::json addCoreSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+
+}  // namespace hnav::demo

@@ -1,0 +1,124 @@
+#include "hnav/core/distance_transform.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace hnav {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Scratch space for the 1D transform: parabola apexes and the boundaries between them.
+struct Envelope {
+  std::vector<int> apex;        // v in the paper: sites whose parabolas form the lower envelope
+  std::vector<double> bound;    // z: parabola k is lowest on [bound[k], bound[k+1])
+  std::vector<double> result;
+};
+
+/// 1D squared-distance transform of a sampled function f (length n): d(q) = min_p (q − p)² + f(p). Sites with
+/// f = +inf are skipped, so a function that is +inf everywhere stays +inf. Writes d into f.
+void transform1d(double* f, int n, Envelope& env) {
+  env.apex.resize(static_cast<std::size_t>(n));
+  env.bound.resize(static_cast<std::size_t>(n) + 1);
+  env.result.resize(static_cast<std::size_t>(n));
+  int* v = env.apex.data();
+  double* z = env.bound.data();
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    const double fq = f[q];
+    if (fq == kInf) continue;
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -kInf;
+      z[1] = kInf;
+      continue;
+    }
+    const double dq = static_cast<double>(q);
+    double s = 0.0;
+    for (;;) {
+      const int p = v[k];
+      const double dp = static_cast<double>(p);
+      // Where the parabolas from p and q intersect. Everything is an integer below 2^53, so s is exact to well
+      // within the 1/(2n) that separates it from the nearest integer it is not equal to.
+      s = ((fq + dq * dq) - (f[p] + dp * dp)) / (2.0 * (dq - dp));
+      if (s > z[k]) break;
+      --k;  // parabola k is nowhere lowest any more; z[0] = -inf stops this at k = 0
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  if (k < 0) return;  // no finite site: stays +inf
+  double* d = env.result.data();
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[j + 1] < static_cast<double>(q)) ++j;
+    const double offset = static_cast<double>(q - v[j]);
+    d[q] = offset * offset + f[v[j]];
+  }
+  std::copy(d, d + n, f);
+}
+
+}  // namespace
+
+Grid2D<double> squaredEuclideanDistanceTransform(const GridMask& obstacles) {
+  const int width = obstacles.width();
+  const int height = obstacles.height();
+  Grid2D<double> squared(width, height, kInf);
+
+  // Rows: on a binary function the 1D transform is the squared offset to the nearest obstacle in the row,
+  // found by one sweep in each direction.
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* in = &obstacles(0, y);
+    double* out = &squared(0, y);
+    int last = -1;  // column of the last obstacle seen, -1 for none
+    for (int x = 0; x < width; ++x) {
+      if (in[x] != 0) last = x;
+      if (last >= 0) out[x] = static_cast<double>(x - last) * static_cast<double>(x - last);
+    }
+    last = -1;
+    for (int x = width - 1; x >= 0; --x) {
+      if (in[x] != 0) last = x;
+      if (last >= 0) {
+        const double d = static_cast<double>(last - x) * static_cast<double>(last - x);
+        if (d < out[x]) out[x] = d;
+      }
+    }
+  }
+
+  // Columns: lower envelope of the parabolas rooted at the row results.
+  std::vector<double> column(static_cast<std::size_t>(height));
+  Envelope env;
+  for (int x = 0; x < width; ++x) {
+    for (int y = 0; y < height; ++y) column[static_cast<std::size_t>(y)] = squared(x, y);
+    transform1d(column.data(), height, env);
+    for (int y = 0; y < height; ++y) squared(x, y) = column[static_cast<std::size_t>(y)];
+  }
+  return squared;
+}
+
+Grid2D<float> euclideanDistanceTransform(const GridMask& obstacles) {
+  const Grid2D<double> squared = squaredEuclideanDistanceTransform(obstacles);
+  Grid2D<float> distance(squared.width(), squared.height());
+  for (std::size_t i = 0; i < squared.size(); ++i) distance[i] = static_cast<float>(std::sqrt(squared[i]));
+  return distance;
+}
+
+GridMask inflateObstacles(const GridMask& obstacles, double radius_cells) {
+  if (!(radius_cells >= 0.0)) {
+    throw std::invalid_argument("inflateObstacles: radius must be a non-negative number of cells");
+  }
+  const Grid2D<double> squared = squaredEuclideanDistanceTransform(obstacles);
+  GridMask inflated(squared.width(), squared.height(), 0);
+  for (std::size_t i = 0; i < squared.size(); ++i) {
+    inflated[i] = std::sqrt(squared[i]) <= radius_cells ? 1 : 0;
+  }
+  return inflated;
+}
+
+}  // namespace hnav

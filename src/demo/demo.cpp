@@ -1,0 +1,35 @@
+#include "hnav/demo/demo.hpp"
+
+#include "hnav/core/io.hpp"
+
+namespace hnav::demo {
+
+nlohmann::json DemoSummary::toJson() const {
+  return {{"index", index.string()}, {"sections", sections}, {"numbers", numbers}, {"seconds", seconds}};
+}
+
+DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
+  Stopwatch watch;
+  ensureDirectory(options.out);
+  SilentProgress silent;
+  Progress* p = progress != nullptr ? progress : &silent;
+  HtmlReport report("hnav demo",
+                    "A small run of every hnav system on data hnav generates itself (seed " +
+                        std::to_string(options.seed) +
+                        "), with real public data where it was found. Every number on this page was computed "
+                        "in this run.");
+  DemoSummary summary;
+  {
+    ScopedProgress core(p, 0.0, 1.0);
+    summary.numbers["core"] = addCoreSection(report, options, &core);
+    summary.sections.push_back("core");
+  }
+  summary.index = options.out / "index.html";
+  report.save(summary.index);
+  p->update(1.0, "done");
+  p->finish();
+  summary.seconds = watch.wallSeconds();
+  return summary;
+}
+
+}  // namespace hnav::demo

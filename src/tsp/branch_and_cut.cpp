@@ -1,0 +1,633 @@
+#include "tsp/branch_and_cut.hpp"
+
+#include <ClpSimplex.hpp>
+#include <CoinTypes.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <queue>
+#include <set>
+
+#include "hnav/tsp/min_cut.hpp"
+
+namespace hnav::tsp::detail {
+namespace {
+
+constexpr double kZeroTol = 1e-9;   // support graph threshold
+constexpr double kIntTol = 1e-6;    // x within this of 0/1 counts as integral
+constexpr double kViolation = 1e-6; // minimum violation of an added cut
+
+/// One node set of a cut row; the row's left-hand side is the sum over its sets of x(δ(S)).
+struct CutSet {
+  std::vector<int> nodes;
+  std::vector<char> in;
+};
+
+/// A row Σ_S x(δ(S)) ≥ rhs: a subtour cut (one set, rhs 2) or a blossom (handle and teeth, rhs 3k+1).
+struct CutRow {
+  std::vector<CutSet> sets;
+  double rhs = 2.0;
+  int age = 0;
+};
+
+/// A branch-and-bound node: its bound and the column fixings on the way from the root.
+struct Node {
+  double bound = -std::numeric_limits<double>::infinity();
+  int depth = 0;
+  std::vector<std::pair<int, char>> fixes;  // (column, value)
+};
+
+struct NodeOrder {
+  bool operator()(const Node& a, const Node& b) const {
+    if (a.bound != b.bound) return a.bound > b.bound;
+    return a.depth < b.depth;
+  }
+};
+
+class BranchAndCut {
+ public:
+  BranchAndCut(const CoreGraph& g, const std::vector<int>& tour, const BranchCutParams& params)
+      : g_(g), n_(g.n), params_(params), best_tour_(tour), ub_(g.tourCost(tour)) {
+    col_of_.assign(static_cast<std::size_t>(n_) * n_, -1);
+    eliminated_.assign(static_cast<std::size_t>(n_) * n_, 0);
+    w_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
+    lp_.setLogLevel(0);
+    lp_.resize(n_, 0);
+    for (int v = 0; v < n_; ++v) lp_.setRowBounds(v, 2.0, 2.0);
+    lp_.setDualTolerance(1e-9);
+    lp_.setPrimalTolerance(1e-9);
+  }
+
+  BranchCutOutcome run();
+
+ private:
+  enum class NodeResult { kPruned, kBranched, kTimeUp, kFailed };
+
+  std::size_t idx(int u, int v) const { return static_cast<std::size_t>(u) * n_ + v; }
+  bool timeUp() const { return std::chrono::steady_clock::now() > params_.deadline; }
+  double effective(double bound) const { return g_.integral ? std::ceil(bound - 1e-7) : bound; }
+  bool prunable(double bound) const {
+    if (g_.integral) return effective(bound) >= ub_ - 1e-9;
+    return bound >= ub_ - 0.5e-9 * std::max(1.0, std::abs(ub_));
+  }
+  static double coefficient(const CutRow& row, int u, int v) {
+    double a = 0.0;
+    for (const auto& s : row.sets) a += s.in[u] != s.in[v] ? 1.0 : 0.0;
+    return a;
+  }
+  CutSet makeSet(std::vector<int> nodes) const;
+  void addColumns(const std::vector<std::pair<int, int>>& edges);
+  void addRows(std::vector<CutRow> rows);
+  void purgeRows();
+  bool applyBounds(const Node& node);
+  bool solveLp();
+  long double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
+  std::vector<CutRow> separate(const double* x);
+  void blossoms(const double* x, std::vector<CutRow>& out) const;
+  bool expandColumns();
+  void fixByReducedCost();
+  NodeResult processNode(Node& node, std::vector<Node>& children);
+  void report(double lower);
+
+  const CoreGraph& g_;
+  int n_;
+  BranchCutParams params_;
+  ClpSimplex lp_;
+  std::vector<std::pair<int, int>> col_edge_;
+  std::vector<int> col_of_;
+  std::vector<double> glb_, gub_;
+  std::vector<char> eliminated_;
+  std::vector<CutRow> rows_;
+  std::vector<double> w_;
+  int expansion_ = 0;
+  std::vector<int> best_tour_;
+  double ub_;
+  // root data for reduced-cost fixing when the upper bound improves
+  bool have_root_ = false;
+  double root_bound_ = 0.0;
+  std::vector<double> root_rc_;
+  long nodes_ = 0;
+  long cuts_ = 0;
+  long eliminated_count_ = 0;
+  bool failed_ = false;
+};
+
+CutSet BranchAndCut::makeSet(std::vector<int> nodes) const {
+  std::sort(nodes.begin(), nodes.end());
+  if (2 * static_cast<int>(nodes.size()) > n_) {  // keep the smaller side: δ(S) = δ(V \ S)
+    std::vector<char> in(n_, 0);
+    for (int v : nodes) in[v] = 1;
+    nodes.clear();
+    for (int v = 0; v < n_; ++v)
+      if (in[v] == 0) nodes.push_back(v);
+  }
+  CutSet s;
+  s.in.assign(n_, 0);
+  for (int v : nodes) s.in[v] = 1;
+  s.nodes = std::move(nodes);
+  return s;
+}
+
+void BranchAndCut::addColumns(const std::vector<std::pair<int, int>>& edges) {
+  std::vector<double> lower, upper, obj, elements;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> rows;
+  for (auto [a, b] : edges) {
+    const int u = std::min(a, b);
+    const int v = std::max(a, b);
+    if (col_of_[idx(u, v)] >= 0 || !g_.allowed(u, v)) continue;
+    const int col = static_cast<int>(col_edge_.size());
+    col_of_[idx(u, v)] = col;
+    col_of_[idx(v, u)] = col;
+    col_edge_.emplace_back(u, v);
+    const bool forced = g_.isForced(u, v);
+    const bool gone = eliminated_[idx(u, v)] != 0;
+    glb_.push_back(forced ? 1.0 : 0.0);
+    gub_.push_back(gone ? 0.0 : 1.0);
+    lower.push_back(glb_.back());
+    upper.push_back(gub_.back());
+    obj.push_back(g_.c(u, v));
+    rows.push_back(u);
+    elements.push_back(1.0);
+    rows.push_back(v);
+    elements.push_back(1.0);
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      const double a_r = coefficient(rows_[r], u, v);
+      if (a_r != 0.0) {
+        rows.push_back(n_ + static_cast<int>(r));
+        elements.push_back(a_r);
+      }
+    }
+    starts.push_back(static_cast<CoinBigIndex>(rows.size()));
+  }
+  if (lower.empty()) return;
+  lp_.addColumns(static_cast<int>(lower.size()), lower.data(), upper.data(), obj.data(), starts.data(), rows.data(),
+                 elements.data());
+}
+
+void BranchAndCut::addRows(std::vector<CutRow> new_rows) {
+  std::vector<double> lower, upper, elements;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> cols;
+  const int ncols = static_cast<int>(col_edge_.size());
+  for (auto& row : new_rows) {
+    for (int j = 0; j < ncols; ++j) {
+      const double a = coefficient(row, col_edge_[j].first, col_edge_[j].second);
+      if (a != 0.0) {
+        cols.push_back(j);
+        elements.push_back(a);
+      }
+    }
+    starts.push_back(static_cast<CoinBigIndex>(cols.size()));
+    lower.push_back(row.rhs);
+    upper.push_back(COIN_DBL_MAX);
+    rows_.push_back(std::move(row));
+  }
+  cuts_ += static_cast<long>(new_rows.size());
+  lp_.addRows(static_cast<int>(lower.size()), lower.data(), upper.data(), starts.data(), cols.data(),
+              elements.data());
+}
+
+void BranchAndCut::purgeRows() {
+  const double* y = lp_.dualRowSolution();
+  const double* act = lp_.primalRowSolution();
+  std::vector<int> drop;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const int row = n_ + static_cast<int>(r);
+    if (std::abs(y[row]) < 1e-12 && act[row] > rows_[r].rhs + 1e-6) {
+      ++rows_[r].age;
+    } else {
+      rows_[r].age = 0;
+    }
+    if (rows_[r].age > 10) drop.push_back(row);
+  }
+  if (static_cast<int>(drop.size()) < std::max(20, n_ / 4)) return;
+  lp_.deleteRows(static_cast<int>(drop.size()), drop.data());
+  std::vector<CutRow> kept;
+  std::size_t d = 0;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    if (d < drop.size() && drop[d] == n_ + static_cast<int>(r)) {
+      ++d;
+    } else {
+      kept.push_back(std::move(rows_[r]));
+    }
+  }
+  rows_ = std::move(kept);
+}
+
+bool BranchAndCut::applyBounds(const Node& node) {
+  const int ncols = static_cast<int>(col_edge_.size());
+  std::vector<double> lo = glb_;
+  std::vector<double> up = gub_;
+  bool feasible = true;
+  for (auto [col, value] : node.fixes) {
+    if (value < lo[col] || value > up[col]) feasible = false;
+    lo[col] = value;
+    up[col] = value;
+  }
+  for (int j = 0; j < ncols; ++j) lp_.setColumnBounds(j, lo[j], std::max(lo[j], up[j]));
+  return feasible;
+}
+
+bool BranchAndCut::solveLp() {
+  lp_.dual();
+  if (!lp_.isProvenOptimal() && !lp_.isProvenPrimalInfeasible()) {
+    lp_.primal();
+  }
+  return lp_.isProvenOptimal();
+}
+
+long double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc) {
+  const double* y = lp_.dualRowSolution();
+  const double* lo = lp_.columnLower();
+  const double* up = lp_.columnUpper();
+  std::vector<double> pi(n_, 0.0);
+  long double bound = 0.0L;
+  for (int v = 0; v < n_; ++v) bound += 2.0L * y[v];
+  std::vector<std::pair<const CutSet*, double>> active;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const double yr = std::max(0.0, y[n_ + r]);
+    if (yr <= 0.0) continue;
+    bound += static_cast<long double>(rows_[r].rhs) * yr;
+    for (const auto& s : rows_[r].sets) {
+      active.emplace_back(&s, yr);
+      for (std::size_t a = 0; a < s.nodes.size(); ++a) {
+        const int u = s.nodes[a];
+        pi[u] += yr;
+        for (std::size_t b = a + 1; b < s.nodes.size(); ++b) w_[idx(u, s.nodes[b])] += yr;
+      }
+    }
+  }
+  if (rc != nullptr) rc->assign(static_cast<std::size_t>(n_) * n_, 0.0);
+  for (int u = 0; u < n_; ++u) {
+    for (int v = u + 1; v < n_; ++v) {
+      if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0) continue;
+      const double r = g_.c(u, v) - y[u] - y[v] - pi[u] - pi[v] + 2.0 * w_[idx(u, v)];
+      const int col = col_of_[idx(u, v)];
+      const double l = col >= 0 ? lo[col] : 0.0;
+      const double h = col >= 0 ? up[col] : 1.0;
+      bound += r < 0.0 ? static_cast<long double>(r) * h : static_cast<long double>(r) * l;
+      if (col < 0 && r < -1e-9 && negatives != nullptr) negatives->emplace_back(r, idx(u, v));
+      if (rc != nullptr) (*rc)[idx(u, v)] = r;
+    }
+  }
+  for (const auto& [s, yr] : active) {
+    for (std::size_t a = 0; a < s->nodes.size(); ++a)
+      for (std::size_t b = a + 1; b < s->nodes.size(); ++b) w_[idx(s->nodes[a], s->nodes[b])] = 0.0;
+  }
+  return bound;
+}
+
+void BranchAndCut::blossoms(const double* x, std::vector<CutRow>& out) const {
+  const int ncols = static_cast<int>(col_edge_.size());
+  std::vector<int> parent(n_);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  std::vector<char> has_frac(n_, 0);
+  for (int j = 0; j < ncols; ++j) {
+    if (x[j] > kIntTol && x[j] < 1.0 - kIntTol) {
+      auto [u, v] = col_edge_[j];
+      has_frac[u] = has_frac[v] = 1;
+      parent[find(u)] = find(v);
+    }
+  }
+  std::vector<std::vector<int>> comps(n_);
+  for (int v = 0; v < n_; ++v)
+    if (has_frac[v] != 0) comps[find(v)].push_back(v);
+  for (int root = 0; root < n_; ++root) {
+    const auto& handle = comps[root];
+    if (handle.size() < 3 || 2 * handle.size() > static_cast<std::size_t>(n_)) continue;
+    std::vector<char> in(n_, 0);
+    for (int v : handle) in[v] = 1;
+    std::vector<std::pair<int, int>> teeth;
+    double handle_cut = 0.0;
+    for (int j = 0; j < ncols; ++j) {
+      auto [u, v] = col_edge_[j];
+      if (in[u] == in[v] || x[j] <= kZeroTol) continue;
+      handle_cut += x[j];
+      if (x[j] >= 1.0 - kIntTol) teeth.emplace_back(u, v);
+    }
+    const int k = static_cast<int>(teeth.size());
+    if (k < 3 || k % 2 == 0) continue;
+    std::vector<char> used(n_, 0);
+    bool disjoint = true;
+    for (auto [u, v] : teeth) {
+      if (used[u] != 0 || used[v] != 0) disjoint = false;
+      used[u] = used[v] = 1;
+    }
+    if (!disjoint) continue;
+    // x(δ(T)) for a tooth {u, v} is x(δ(u)) + x(δ(v)) - 2 x_uv = 4 - 2 x_uv.
+    double lhs = handle_cut;
+    for (auto [u, v] : teeth) lhs += 4.0 - 2.0 * x[col_of_[idx(u, v)]];
+    const double rhs = 3.0 * k + 1.0;
+    if (lhs > rhs - kViolation) continue;
+    CutRow row;
+    row.rhs = rhs;
+    row.sets.push_back(makeSet(handle));
+    for (auto [u, v] : teeth) row.sets.push_back(makeSet({u, v}));
+    out.push_back(std::move(row));
+  }
+}
+
+std::vector<CutRow> BranchAndCut::separate(const double* x) {
+  std::vector<CutRow> out;
+  const int ncols = static_cast<int>(col_edge_.size());
+  std::vector<WeightedEdge> support;
+  for (int j = 0; j < ncols; ++j)
+    if (x[j] > kZeroTol) support.push_back({col_edge_[j].first, col_edge_[j].second, x[j]});
+  const auto comps = connectedComponents(n_, support, kZeroTol);
+  if (comps.size() > 1) {
+    for (const auto& c : comps) {
+      CutRow row;
+      row.sets.push_back(makeSet(c));
+      out.push_back(std::move(row));
+    }
+    return out;
+  }
+  // Shrink 1-edges (safe for subtour separation: some minimum violated cut never splits them).
+  std::vector<int> parent(n_);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& e : support)
+    if (e.weight >= 1.0 - kZeroTol) parent[find(e.u)] = find(e.v);
+  std::vector<int> super(n_, -1);
+  std::vector<std::vector<int>> members;
+  for (int v = 0; v < n_; ++v) {
+    const int r = find(v);
+    if (super[r] < 0) {
+      super[r] = static_cast<int>(members.size());
+      members.emplace_back();
+    }
+    super[v] = super[r];
+    members[super[v]].push_back(v);
+  }
+  const int m = static_cast<int>(members.size());
+  if (m >= 3) {
+    std::vector<WeightedEdge> shrunk;
+    for (const auto& e : support) {
+      const int a = super[e.u];
+      const int b = super[e.v];
+      if (a != b) shrunk.push_back({a, b, e.weight});
+    }
+    std::vector<Cut> phase;
+    stoerWagner(m, shrunk, 2.0 - kViolation, &phase);
+    std::set<std::vector<int>> seen;
+    for (const auto& c : phase) {
+      std::vector<int> nodes;
+      for (int s : c.side) nodes.insert(nodes.end(), members[s].begin(), members[s].end());
+      CutSet set = makeSet(std::move(nodes));
+      if (set.nodes.size() < 2 || !seen.insert(set.nodes).second) continue;
+      CutRow row;
+      row.sets.push_back(std::move(set));
+      out.push_back(std::move(row));
+    }
+  }
+  if (params_.blossoms) blossoms(x, out);
+  return out;
+}
+
+bool BranchAndCut::expandColumns() {
+  if (expansion_ >= 2) return false;
+  ++expansion_;
+  std::vector<std::pair<int, int>> edges;
+  if (expansion_ == 1) {
+    std::vector<int> cand;
+    for (int u = 0; u < n_; ++u) {
+      cand.clear();
+      for (int v = 0; v < n_; ++v)
+        if (g_.allowed(u, v) && eliminated_[idx(u, v)] == 0) cand.push_back(v);
+      const int k = std::min<int>(25, static_cast<int>(cand.size()));
+      std::partial_sort(cand.begin(), cand.begin() + k, cand.end(),
+                        [&](int a, int b) { return g_.c(u, a) < g_.c(u, b); });
+      for (int i = 0; i < k; ++i) edges.emplace_back(u, cand[i]);
+    }
+  } else {
+    for (int u = 0; u < n_; ++u)
+      for (int v = u + 1; v < n_; ++v)
+        if (g_.allowed(u, v) && eliminated_[idx(u, v)] == 0) edges.emplace_back(u, v);
+  }
+  addColumns(edges);
+  return true;
+}
+
+void BranchAndCut::fixByReducedCost() {
+  if (!have_root_) return;
+  for (int u = 0; u < n_; ++u) {
+    for (int v = u + 1; v < n_; ++v) {
+      if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0 || g_.isForced(u, v)) continue;
+      const double r = root_rc_[idx(u, v)];
+      const int col = col_of_[idx(u, v)];
+      if (r > 0.0 && prunable(root_bound_ + r)) {
+        eliminated_[idx(u, v)] = 1;
+        ++eliminated_count_;
+        if (col >= 0) gub_[col] = 0.0;
+      } else if (r < 0.0 && col >= 0 && prunable(root_bound_ - r)) {
+        glb_[col] = 1.0;
+      }
+    }
+  }
+}
+
+BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>& children) {
+  ++nodes_;
+  if (!applyBounds(node)) {
+    node.bound = std::numeric_limits<double>::infinity();
+    return NodeResult::kPruned;
+  }
+  double last_bound = -std::numeric_limits<double>::infinity();
+  int stalled = 0;
+  for (int round = 0;; ++round) {
+    if (timeUp()) return NodeResult::kTimeUp;
+    if (!solveLp()) {
+      if (lp_.isProvenPrimalInfeasible()) {
+        if (expandColumns()) {
+          if (!applyBounds(node)) return NodeResult::kPruned;
+          continue;
+        }
+        node.bound = std::numeric_limits<double>::infinity();
+        return NodeResult::kPruned;
+      }
+      failed_ = true;
+      return NodeResult::kFailed;
+    }
+    std::vector<std::pair<double, std::size_t>> negatives;
+    const bool at_root = node.depth == 0;
+    const double bound = static_cast<double>(dualBound(&negatives, nullptr));
+    node.bound = std::max(node.bound, bound);
+    if (prunable(node.bound)) return NodeResult::kPruned;
+    if (!negatives.empty()) {
+      std::sort(negatives.begin(), negatives.end());
+      const std::size_t take = std::min<std::size_t>(negatives.size(), static_cast<std::size_t>(std::max(50, n_)));
+      std::vector<std::pair<int, int>> edges;
+      for (std::size_t i = 0; i < take; ++i) {
+        edges.emplace_back(static_cast<int>(negatives[i].second / n_), static_cast<int>(negatives[i].second % n_));
+      }
+      addColumns(edges);
+      if (!applyBounds(node)) return NodeResult::kPruned;
+      continue;
+    }
+    const double* x = lp_.primalColumnSolution();
+    const int ncols = static_cast<int>(col_edge_.size());
+    int branch_col = -1;
+    double branch_score = -1.0;
+    for (int j = 0; j < ncols; ++j) {
+      const double f = std::min(x[j], 1.0 - x[j]);
+      if (f <= kIntTol) continue;
+      const double score = f + 1e-9 * g_.c(col_edge_[j].first, col_edge_[j].second);
+      if (score > branch_score) {
+        branch_score = score;
+        branch_col = j;
+      }
+    }
+    const double z = lp_.objectiveValue();
+    if (z > last_bound + 1e-6 * std::max(1.0, std::abs(z))) {
+      stalled = 0;
+    } else {
+      ++stalled;
+    }
+    last_bound = std::max(last_bound, z);
+    const bool tailing = branch_col >= 0 && stalled >= (at_root ? 20 : 6);
+    std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x);
+    if (!cuts.empty()) {
+      const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));
+      if (cuts.size() > cap) cuts.resize(cap);
+      purgeRows();
+      addRows(std::move(cuts));
+      continue;
+    }
+    if (at_root && !have_root_) {
+      root_bound_ = node.bound;
+      dualBound(nullptr, &root_rc_);
+      have_root_ = true;
+      fixByReducedCost();
+      report(effective(node.bound));
+    }
+    if (branch_col < 0) {
+      // Integral, connected, degree 2: a tour.
+      std::vector<std::vector<int>> adj(n_);
+      for (int j = 0; j < ncols; ++j) {
+        if (x[j] > 0.5) {
+          adj[col_edge_[j].first].push_back(col_edge_[j].second);
+          adj[col_edge_[j].second].push_back(col_edge_[j].first);
+        }
+      }
+      std::vector<int> tour{0};
+      int prev = -1;
+      int cur = 0;
+      bool ok = true;
+      for (int k = 1; k < n_ && ok; ++k) {
+        if (adj[cur].size() != 2) {
+          ok = false;
+          break;
+        }
+        const int nxt = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
+        prev = cur;
+        cur = nxt;
+        tour.push_back(cur);
+      }
+      if (ok) {
+        const double cost = g_.tourCost(tour);
+        if (cost < ub_) {
+          ub_ = cost;
+          best_tour_ = tour;
+          fixByReducedCost();
+        }
+        node.bound = std::max(node.bound, std::min(z, cost));
+        return NodeResult::kPruned;
+      }
+      failed_ = true;
+      return NodeResult::kFailed;
+    }
+    for (int value = 1; value >= 0; --value) {
+      Node child;
+      child.bound = node.bound;
+      child.depth = node.depth + 1;
+      child.fixes = node.fixes;
+      child.fixes.emplace_back(branch_col, static_cast<char>(value));
+      children.push_back(std::move(child));
+    }
+    return NodeResult::kBranched;
+  }
+}
+
+void BranchAndCut::report(double lower) {
+  if (params_.progress == nullptr) return;
+  const double gap = ub_ > 0 ? std::max(0.0, (ub_ - lower) / ub_) : 0.0;
+  params_.progress->update(1.0 - std::min(1.0, gap), "branch-and-cut");
+}
+
+BranchCutOutcome BranchAndCut::run() {
+  // Sparse start: forced edges, k nearest per node, the starting tour.
+  std::vector<std::pair<int, int>> edges = g_.forced;
+  const int k = n_ <= 40 ? n_ : params_.initial_neighbours;
+  std::vector<int> cand;
+  for (int u = 0; u < n_; ++u) {
+    cand.clear();
+    for (int v = 0; v < n_; ++v)
+      if (g_.allowed(u, v)) cand.push_back(v);
+    const int kk = std::min<int>(k, static_cast<int>(cand.size()));
+    std::partial_sort(cand.begin(), cand.begin() + kk, cand.end(),
+                      [&](int a, int b) { return g_.c(u, a) < g_.c(u, b); });
+    for (int i = 0; i < kk; ++i) edges.emplace_back(u, cand[i]);
+  }
+  for (std::size_t i = 0; i < best_tour_.size(); ++i)
+    edges.emplace_back(best_tour_[i], best_tour_[(i + 1) % best_tour_.size()]);
+  addColumns(edges);
+
+  std::priority_queue<Node, std::vector<Node>, NodeOrder> open;
+  open.push(Node{});
+  double closed_min = std::numeric_limits<double>::infinity();
+  bool stopped = false;
+  while (!open.empty()) {
+    Node node = open.top();
+    open.pop();
+    if (prunable(node.bound)) {
+      closed_min = std::min(closed_min, effective(node.bound));
+      continue;
+    }
+    std::vector<Node> children;
+    const NodeResult result = processNode(node, children);
+    if (result == NodeResult::kPruned) {
+      closed_min = std::min(closed_min, effective(node.bound));
+    } else if (result == NodeResult::kBranched) {
+      for (auto& c : children) open.push(std::move(c));
+    } else {
+      open.push(std::move(node));
+      stopped = true;
+      break;
+    }
+    if (nodes_ % 16 == 0) report(std::min(closed_min, open.empty() ? ub_ : effective(open.top().bound)));
+  }
+  BranchCutOutcome out;
+  double lower = std::min(closed_min, ub_);
+  if (!open.empty()) lower = std::min(lower, effective(open.top().bound));
+  out.tour = best_tour_;
+  out.cost = ub_;
+  out.lower_bound = std::max(lower, -std::numeric_limits<double>::max());
+  out.root_bound = have_root_ ? effective(root_bound_) : out.lower_bound;
+  out.optimal = !stopped && open.empty();
+  out.time_limit = stopped && !failed_;
+  out.lp_failure = failed_;
+  out.nodes = nodes_;
+  out.cuts = cuts_;
+  out.columns = static_cast<long>(col_edge_.size());
+  out.eliminated = eliminated_count_;
+  return out;
+}
+
+}  // namespace
+
+BranchCutOutcome branchAndCut(const CoreGraph& graph, const std::vector<int>& start_tour,
+                              const BranchCutParams& params) {
+  BranchAndCut solver(graph, start_tour, params);
+  return solver.run();
+}
+
+}  // namespace hnav::tsp::detail

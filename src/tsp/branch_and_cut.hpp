@@ -1,0 +1,39 @@
+#pragma once
+// Internal: exact branch-and-cut on the subtour-elimination LP of a core graph, solved with COIN-OR CLP.
+
+#include <chrono>
+#include <vector>
+
+#include "hnav/core/progress.hpp"
+#include "tsp/core_graph.hpp"
+
+namespace hnav::tsp::detail {
+
+/// Settings of the exact search.
+struct BranchCutParams {
+  std::chrono::steady_clock::time_point deadline;  ///< wall-clock end of the search
+  int initial_neighbours = 8;                       ///< k of the k-nearest edges the sparse LP starts from
+  bool blossoms = true;                             ///< add fast-blossom comb cuts
+  Progress* progress = nullptr;                     ///< reports 1 - gap
+};
+
+/// What the search proved.
+struct BranchCutOutcome {
+  std::vector<int> tour;     ///< best core tour (the given one if nothing better was found)
+  double cost = 0.0;         ///< its cost
+  double lower_bound = 0.0;  ///< valid lower bound on every core tour (rounded up for integral costs)
+  double root_bound = 0.0;   ///< bound of the root LP after cutting and pricing
+  bool optimal = false;      ///< the search finished: cost is optimal within 1e-9 relative
+  bool time_limit = false;   ///< stopped by the deadline
+  bool lp_failure = false;   ///< CLP failed numerically (the bound stays valid)
+  long nodes = 0;            ///< branch-and-bound nodes processed
+  long cuts = 0;             ///< cuts added
+  long columns = 0;          ///< edges in the LP at the end
+  long eliminated = 0;       ///< edges removed by reduced-cost fixing
+};
+
+/// Proves the given feasible tour optimal or finds a better one (until the deadline).
+BranchCutOutcome branchAndCut(const CoreGraph& graph, const std::vector<int>& start_tour,
+                              const BranchCutParams& params);
+
+}  // namespace hnav::tsp::detail

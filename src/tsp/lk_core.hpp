@@ -1,0 +1,35 @@
+#pragma once
+// Internal: Lin–Kernighan style local search on a core graph (forbidden edges are never added, forced edges
+// never removed), shared by the public heuristic and the exact solver's upper bound.
+
+#include <cstdint>
+#include <vector>
+
+#include "tsp/core_graph.hpp"
+
+namespace hnav::tsp::detail {
+
+/// Knobs of the core local search.
+struct LkParams {
+  int neighbours = 10;          ///< candidate list length (k nearest by cost)
+  int max_depth = 50;           ///< longest chain of flips in one LK move
+  long max_kicks = -1;          ///< segment double-bridge kicks after the first local optimum; -1 = 10 n
+  double time_limit_s = 1.0;    ///< wall-clock limit of the whole search
+  std::uint64_t seed = 1;       ///< seed of the kicks
+};
+
+/// The best tour found.
+struct LkOutcome {
+  std::vector<int> tour;  ///< cyclic order of core nodes
+  double cost = 0.0;
+  long kicks = 0;         ///< kicks tried
+  long improvements = 0;  ///< kicks that gave a better tour
+};
+
+/// k nearest allowed neighbours of every node, nearest first.
+std::vector<std::vector<int>> nearestNeighbours(const CoreGraph& graph, int k);
+
+/// Improves a feasible starting tour (forced edges used, no forbidden edge) by LK moves, or-opt and kicks.
+LkOutcome improveTour(const CoreGraph& graph, std::vector<int> start, const LkParams& params);
+
+}  // namespace hnav::tsp::detail

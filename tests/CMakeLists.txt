@@ -1,0 +1,9 @@
+# Helpers shared by all test suites (temporary directories, data-file lookup with skip messages).
+add_library(hnav_test_support INTERFACE)
+target_include_directories(hnav_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(hnav_test_support INTERFACE HNAV_CLI_PATH="$<TARGET_FILE:hnav>")
+
+hnav_test_suite(NAME core DEPS hnav::core)
+hnav_test_suite(NAME cli DEPS hnav::core)
+add_dependencies(test_cli hnav)
+hnav_test_suite(NAME tsp DEPS hnav::tsp)

@@ -1,0 +1,115 @@
+// The command-line contract: exit codes 0 (success) / 1 (bad input, one line naming the file) / 2 (usage),
+// --json output that parses, --help at every level with an example, --out created when missing.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "test_support.hpp"
+
+namespace hnav {
+namespace {
+
+using hnav::testing::CliResult;
+using hnav::testing::runCli;
+using hnav::testing::TempDir;
+
+int countLines(const std::string& s) {
+  int n = 0;
+  for (const char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, VersionAndHelp) {
+  TempDir dir;
+  const CliResult version = runCli("--version", dir.path());
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("hnav "), std::string::npos);
+  const CliResult help = runCli("--help", dir.path());
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("map"), std::string::npos);
+  EXPECT_NE(help.out.find("demo"), std::string::npos);
+  const CliResult verb_help = runCli("map info --help", dir.path());
+  EXPECT_EQ(verb_help.exit_code, 0);
+  EXPECT_NE(verb_help.out.find("Example:"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  TempDir dir;
+  EXPECT_EQ(runCli("", dir.path()).exit_code, 2);
+  EXPECT_EQ(runCli("--no-such-flag", dir.path()).exit_code, 2);
+  EXPECT_EQ(runCli("map", dir.path()).exit_code, 2);
+  EXPECT_EQ(runCli("map info", dir.path()).exit_code, 2);  // missing FILE
+  EXPECT_EQ(runCli("map info x.yaml --bogus", dir.path()).exit_code, 2);
+  EXPECT_EQ(runCli("map generate --seed notanumber", dir.path()).exit_code, 2);
+}
+
+TEST(Cli, BadInputExitsOneWithOneLineNamingTheFile) {
+  TempDir dir;
+  const CliResult missing = runCli("map info '" + (dir / "absent.yaml").string() + "'", dir.path());
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(countLines(missing.err), 1) << missing.err;
+  EXPECT_EQ(missing.err.rfind("hnav: error: ", 0), 0u) << missing.err;
+  EXPECT_NE(missing.err.find("absent.yaml: file not found"), std::string::npos) << missing.err;
+
+  std::ofstream(dir / "bad.yaml") << "image: m.pgm\nresolution: -1\norigin: [0,0,0]\nnegate: 0\n"
+                                     "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const CliResult bad = runCli("map info '" + (dir / "bad.yaml").string() + "' --json", dir.path());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_TRUE(bad.out.empty());
+  EXPECT_NE(bad.err.find("bad.yaml:2: key 'resolution' must be positive"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, GenerateInfoAndPathWithJson) {
+  TempDir dir;
+  const CliResult gen =
+      runCli("map generate --seed 3 --width 16 --height 12 --out '" + (dir / "gen").string() + "' --json", dir.path());
+  ASSERT_EQ(gen.exit_code, 0) << gen.err;
+  const auto g = nlohmann::json::parse(gen.out);
+  ASSERT_TRUE(g.contains("map"));
+  EXPECT_GT(g["rooms"].get<int>(), 1);
+  const std::string yaml = g["map"].get<std::string>();
+
+  const CliResult info = runCli("map info '" + yaml + "' --json", dir.path());
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto i = nlohmann::json::parse(info.out);
+  EXPECT_EQ(i["width"].get<int>(), g["width"].get<int>());
+  EXPECT_GT(i["free"].get<long>(), 0);
+
+  // Same seed, same map.
+  const CliResult again =
+      runCli("map generate --seed 3 --width 16 --height 12 --out '" + (dir / "gen2").string() + "' --json", dir.path());
+  ASSERT_EQ(again.exit_code, 0);
+  EXPECT_EQ(testing::slurp(dir / "gen" / "floorplan.pgm"), testing::slurp(dir / "gen2" / "floorplan.pgm"));
+
+  const auto& rooms = g["room_anchors"];
+  ASSERT_GE(rooms.size(), 2u);
+  const std::string from = std::to_string(rooms[0][0].get<double>()) + "," + std::to_string(rooms[0][1].get<double>());
+  const std::string to = std::to_string(rooms[1][0].get<double>()) + "," + std::to_string(rooms[1][1].get<double>());
+  const CliResult path = runCli("map path '" + yaml + "' --from " + from + " --to " + to + " --json --out '" +
+                                    (dir / "path").string() + "'",
+                                dir.path());
+  ASSERT_EQ(path.exit_code, 0) << path.err;
+  const auto p = nlohmann::json::parse(path.out);
+  EXPECT_GE(p["length_m"].get<double>(), p["straight_line_m"].get<double>() - 1e-9);
+  EXPECT_TRUE(std::filesystem::exists(dir / "path" / "path.png"));
+
+  // A goal outside the map is bad input, not a crash.
+  const CliResult outside = runCli("map path '" + yaml + "' --from " + from + " --to 1000,1000", dir.path());
+  EXPECT_EQ(outside.exit_code, 1);
+  EXPECT_NE(outside.err.find("--to"), std::string::npos) << outside.err;
+}
+
+TEST(Cli, OutMustNotBeAFile) {
+  TempDir dir;
+  std::ofstream(dir / "file") << "x";
+  const CliResult r = runCli("map generate --out '" + (dir / "file").string() + "'", dir.path());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace hnav
