@@ -4,7 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -110,26 +112,30 @@ void BM_GridAStarFreeFunction(benchmark::State& state) {
 }
 BENCHMARK(BM_GridAStarFreeFunction)->Unit(benchmark::kMillisecond);
 
-/// Obstacles as a mask (1 = obstacle): the complement of the benchmark grid, with `fraction` obstacles.
-GridMask randomObstacles(int width, int height, double fraction) {
-  GridMask mask = randomTraversable(width, height, fraction, 2);
+/// Obstacles (1 = obstacle) on a 900 × 850 grid shrunk by `divisor`, `percent` % of the cells: at 20 % and
+/// divisor 1 they are exactly the blocked cells of the grid-search scenario (same seed).
+GridMask randomObstacles(int divisor, int percent) {
+  GridMask mask = randomTraversable(kWidth / divisor, kHeight / divisor, percent / 100.0, 1);
   for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = mask[i] != 0 ? 0 : 1;
   return mask;
 }
 
-/// Felzenszwalb–Huttenlocher EDT; argument 0 is the side scale (1 = 900 × 850, 10 = 90 × 85).
+/// Felzenszwalb–Huttenlocher EDT. Arguments: divisor of the side (1 = 900 × 850, 10 = 90 × 85), obstacle %.
 void BM_EdtFelzenszwalb(benchmark::State& state) {
-  const int divisor = static_cast<int>(state.range(0));
-  const GridMask obstacles = randomObstacles(kWidth / divisor, kHeight / divisor, 0.02);
+  const GridMask obstacles = randomObstacles(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(euclideanDistanceTransform(obstacles));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(obstacles.size()));
 }
-BENCHMARK(BM_EdtFelzenszwalb)->Arg(1)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EdtFelzenszwalb)
+    ->Args({1, 20})
+    ->Args({1, 2})
+    ->Args({10, 20})
+    ->Args({10, 2})
+    ->Unit(benchmark::kMillisecond);
 
 /// Naive baseline: every cell against every obstacle cell, O(cells · obstacles), on the 90 × 85 grid only.
 void BM_EdtNaive(benchmark::State& state) {
-  const int divisor = static_cast<int>(state.range(0));
-  const GridMask obstacles = randomObstacles(kWidth / divisor, kHeight / divisor, 0.02);
+  const GridMask obstacles = randomObstacles(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   std::vector<Cell> sites;
   for (int y = 0; y < obstacles.height(); ++y) {
     for (int x = 0; x < obstacles.width(); ++x) {
@@ -149,7 +155,7 @@ void BM_EdtNaive(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(obstacles.size()));
 }
-BENCHMARK(BM_EdtNaive)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EdtNaive)->Args({10, 20})->Args({10, 2})->Unit(benchmark::kMillisecond);
 
 /// A random sparse directed graph: n nodes, about `degree` out-edges each, weights in [0, 10) or, with
 /// `negative`, shifted by node potentials so some are negative but no cycle is.

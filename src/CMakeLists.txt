@@ -5,4 +5,4 @@ hnav_module(NAME core
 target_compile_definitions(hnav_core PRIVATE HNAV_VERSION="${PROJECT_VERSION}" HNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hnav_module(NAME tsp DEPS hnav::core PRIVATE_DEPS PkgConfig::CLP)
 # The demo page composes every system; nothing depends on it but the CLI.
-hnav_module(NAME demo DEPS hnav::core)
+hnav_module(NAME demo DEPS hnav::core hnav::tsp)

@@ -71,34 +71,32 @@ Grid2D<double> squaredEuclideanDistanceTransform(const GridMask& obstacles) {
   const int height = obstacles.height();
   Grid2D<double> squared(width, height, kInf);
 
-  // Rows: on a binary function the 1D transform is the squared offset to the nearest obstacle in the row,
-  // found by one sweep in each direction.
+  // Columns: on a binary function the 1D transform is the squared offset to the nearest obstacle in the column,
+  // found by one sweep up and one down. All columns are swept together, row by row, so memory is read in order.
+  std::vector<int> nearest(static_cast<std::size_t>(width), -1);  // row of the last obstacle seen per column
   for (int y = 0; y < height; ++y) {
     const std::uint8_t* in = &obstacles(0, y);
     double* out = &squared(0, y);
-    int last = -1;  // column of the last obstacle seen, -1 for none
     for (int x = 0; x < width; ++x) {
-      if (in[x] != 0) last = x;
-      if (last >= 0) out[x] = static_cast<double>(x - last) * static_cast<double>(x - last);
+      int& last = nearest[static_cast<std::size_t>(x)];
+      if (in[x] != 0) last = y;
+      if (last >= 0) out[x] = static_cast<double>(y - last) * static_cast<double>(y - last);
     }
-    last = -1;
-    for (int x = width - 1; x >= 0; --x) {
-      if (in[x] != 0) last = x;
-      if (last >= 0) {
-        const double d = static_cast<double>(last - x) * static_cast<double>(last - x);
-        if (d < out[x]) out[x] = d;
-      }
+  }
+  std::fill(nearest.begin(), nearest.end(), -1);
+  for (int y = height - 1; y >= 0; --y) {
+    const std::uint8_t* in = &obstacles(0, y);
+    double* out = &squared(0, y);
+    for (int x = 0; x < width; ++x) {
+      int& last = nearest[static_cast<std::size_t>(x)];
+      if (in[x] != 0) last = y;
+      if (last >= 0) out[x] = std::min(out[x], static_cast<double>(last - y) * static_cast<double>(last - y));
     }
   }
 
-  // Columns: lower envelope of the parabolas rooted at the row results.
-  std::vector<double> column(static_cast<std::size_t>(height));
+  // Rows: lower envelope of the parabolas rooted at the column results, in place.
   Envelope env;
-  for (int x = 0; x < width; ++x) {
-    for (int y = 0; y < height; ++y) column[static_cast<std::size_t>(y)] = squared(x, y);
-    transform1d(column.data(), height, env);
-    for (int y = 0; y < height; ++y) squared(x, y) = column[static_cast<std::size_t>(y)];
-  }
+  for (int y = 0; y < height; ++y) transform1d(&squared(0, y), width, env);
   return squared;
 }
 

@@ -1,10 +1,13 @@
 #include "hnav/core/grid_search.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace hnav {
 namespace {
@@ -13,23 +16,23 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string cellText(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
 
-/// Calls visit(q, cost) for every legal move out of padded index p: orthogonal neighbours that are open, and
-/// diagonal ones whose two orthogonal neighbours in between are open too. The blocked border of the padded
-/// array keeps every q in range for any open p.
+/// Calls visit(q, cost, dx, dy) for every legal move out of padded index p to q = p + dx + dy · stride:
+/// orthogonal neighbours that are open, and diagonal ones whose two orthogonal neighbours in between are open
+/// too. The blocked border of the padded array keeps every q in range for any open p.
 template <typename Visit>
 inline void forEachMove(const std::uint8_t* open, std::int64_t p, std::int64_t stride, Visit&& visit) {
   const bool east = open[p + 1] != 0;
   const bool west = open[p - 1] != 0;
   const bool north = open[p + stride] != 0;
   const bool south = open[p - stride] != 0;
-  if (east) visit(p + 1, kOrthogonalStepCells);
-  if (west) visit(p - 1, kOrthogonalStepCells);
-  if (north) visit(p + stride, kOrthogonalStepCells);
-  if (south) visit(p - stride, kOrthogonalStepCells);
-  if (east && north && open[p + stride + 1] != 0) visit(p + stride + 1, kDiagonalStepCells);
-  if (west && north && open[p + stride - 1] != 0) visit(p + stride - 1, kDiagonalStepCells);
-  if (east && south && open[p - stride + 1] != 0) visit(p - stride + 1, kDiagonalStepCells);
-  if (west && south && open[p - stride - 1] != 0) visit(p - stride - 1, kDiagonalStepCells);
+  if (east) visit(p + 1, kOrthogonalStepCells, 1, 0);
+  if (west) visit(p - 1, kOrthogonalStepCells, -1, 0);
+  if (north) visit(p + stride, kOrthogonalStepCells, 0, 1);
+  if (south) visit(p - stride, kOrthogonalStepCells, 0, -1);
+  if (east && north && open[p + stride + 1] != 0) visit(p + stride + 1, kDiagonalStepCells, 1, 1);
+  if (west && north && open[p + stride - 1] != 0) visit(p + stride - 1, kDiagonalStepCells, -1, 1);
+  if (east && south && open[p - stride + 1] != 0) visit(p - stride + 1, kDiagonalStepCells, 1, -1);
+  if (west && south && open[p - stride - 1] != 0) visit(p - stride - 1, kDiagonalStepCells, -1, -1);
 }
 
 double octile(std::int64_t dx, std::int64_t dy) noexcept {
@@ -39,6 +42,57 @@ double octile(std::int64_t dx, std::int64_t dy) noexcept {
 }
 
 }  // namespace
+
+namespace detail {
+
+/// A monotone priority queue (radix heap) for Dijkstra and A* with a consistent heuristic: keys are non-negative
+/// doubles compared through their IEEE bit patterns (which order like the values). A key below the last one
+/// popped (only rounding can make one) is raised to it. Entries with equal keys come out last in, first out,
+/// which makes A* go deep among equal f. Push O(1), pop amortised O(64).
+class RadixHeap {
+ public:
+  void clear() {
+    for (auto& bucket : buckets_) bucket.clear();
+    last_ = 0;
+    size_ = 0;
+  }
+  bool empty() const noexcept { return size_ == 0; }
+  void push(double key, std::uint32_t at) {
+    const auto bits = std::max(std::bit_cast<std::uint64_t>(key), last_);
+    buckets_[bucketOf(bits)].push_back({bits, at});
+    ++size_;
+  }
+  /// Removes an entry with the smallest key; returns (key, at).
+  std::pair<double, std::uint32_t> pop() {
+    if (buckets_[0].empty()) {
+      std::size_t i = 1;
+      while (buckets_[i].empty()) ++i;
+      std::uint64_t smallest = buckets_[i].front().bits;
+      for (const Entry& e : buckets_[i]) smallest = std::min(smallest, e.bits);
+      last_ = smallest;
+      for (const Entry& e : buckets_[i]) buckets_[bucketOf(e.bits)].push_back(e);
+      buckets_[i].clear();
+    }
+    const Entry e = buckets_[0].back();
+    buckets_[0].pop_back();
+    --size_;
+    return {std::bit_cast<double>(e.bits), e.at};
+  }
+
+ private:
+  struct Entry {
+    std::uint64_t bits;
+    std::uint32_t at;
+  };
+  std::size_t bucketOf(std::uint64_t bits) const noexcept {
+    return bits == last_ ? 0 : static_cast<std::size_t>(64 - std::countl_zero(bits ^ last_));
+  }
+  std::array<std::vector<Entry>, 65> buckets_;
+  std::uint64_t last_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace detail
 
 double octileDistance(Cell a, Cell b) noexcept {
   return octile(static_cast<std::int64_t>(a.x) - b.x, static_cast<std::int64_t>(a.y) - b.y);
@@ -53,6 +107,7 @@ GridSearcher::GridSearcher(const GridMask& traversable)
     throw std::invalid_argument("GridSearcher: grid of " + std::to_string(width_) + " x " +
                                 std::to_string(height_) + " cells is too large");
   }
+  queue_ = std::make_unique<detail::RadixHeap>();
   open_.assign(static_cast<std::size_t>(padded), 0);
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
@@ -60,6 +115,10 @@ GridSearcher::GridSearcher(const GridMask& traversable)
     }
   }
 }
+
+GridSearcher::~GridSearcher() = default;
+GridSearcher::GridSearcher(GridSearcher&&) noexcept = default;
+GridSearcher& GridSearcher::operator=(GridSearcher&&) noexcept = default;
 
 std::uint32_t GridSearcher::paddedIndex(Cell c) const noexcept {
   return static_cast<std::uint32_t>((std::int64_t{c.y} + 1) * stride_ + c.x + 1);
@@ -81,60 +140,44 @@ void GridSearcher::checkInside(Cell c, const char* what) const {
 }
 
 void GridSearcher::nextGeneration() {
-  if (stamp_.size() != open_.size()) {
-    g_.assign(open_.size(), kInf);
-    parent_.assign(open_.size(), 0);
-    stamp_.assign(open_.size(), 0);
-    closed_.assign(open_.size(), 0);
+  if (nodes_.size() != open_.size()) {
+    nodes_.assign(open_.size(), NodeState{kInf, 0, 0});
     generation_ = 0;
   }
-  if (++generation_ == 0) {  // wrapped: forget every old stamp
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
+  if (++generation_ >= (std::uint32_t{1} << 31)) {  // 2·generation would wrap: forget every old mark
+    for (NodeState& n : nodes_) n.mark = 0;
     generation_ = 1;
   }
 }
-
-namespace {
-struct HeapGreater {
-  template <typename Entry>
-  bool operator()(const Entry& a, const Entry& b) const noexcept {
-    return a.key > b.key || (a.key == b.key && a.tie > b.tie);
-  }
-};
-}  // namespace
 
 Grid2D<double> GridSearcher::dijkstra(std::span<const Cell> sources, Grid2D<int>* nearest_source) {
   for (const Cell& c : sources) checkInside(c, "gridDijkstra");
   const bool want_labels = nearest_source != nullptr;
   std::vector<double> dist(open_.size(), kInf);
   std::vector<std::int32_t> label(want_labels ? open_.size() : 0, -1);
-  heap_.clear();
-  const HeapGreater greater;
+  detail::RadixHeap& heap = *queue_;
+  heap.clear();
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const std::uint32_t p = paddedIndex(sources[i]);
     if (open_[p] == 0 || dist[p] == 0.0) continue;  // blocked, or a duplicate of an earlier source
     dist[p] = 0.0;
     if (want_labels) label[p] = static_cast<std::int32_t>(i);
-    heap_.push_back({0.0, 0.0F, p});
+    heap.push(0.0, p);
   }
-  std::make_heap(heap_.begin(), heap_.end(), greater);
   const std::uint8_t* open = open_.data();
   std::size_t expansions = 0;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), greater);
-    const HeapEntry top = heap_.back();
-    heap_.pop_back();
-    if (top.key > dist[top.at]) continue;  // stale
+  while (!heap.empty()) {
+    const auto [key, at] = heap.pop();
+    if (key > dist[at]) continue;  // stale
     ++expansions;
-    const std::int32_t from_label = want_labels ? label[top.at] : -1;
-    forEachMove(open, top.at, stride_, [&](std::int64_t q, double cost) {
-      const double candidate = top.key + cost;
-      if (candidate < dist[static_cast<std::size_t>(q)]) {
-        dist[static_cast<std::size_t>(q)] = candidate;
-        if (want_labels) label[static_cast<std::size_t>(q)] = from_label;
-        heap_.push_back({candidate, 0.0F, static_cast<std::uint32_t>(q)});
-        std::push_heap(heap_.begin(), heap_.end(), greater);
+    const std::int32_t from_label = want_labels ? label[at] : -1;
+    forEachMove(open, at, stride_, [&](std::int64_t q, double cost, int, int) {
+      const double candidate = key + cost;
+      const auto uq = static_cast<std::size_t>(q);
+      if (candidate < dist[uq]) {
+        dist[uq] = candidate;
+        if (want_labels) label[uq] = from_label;
+        heap.push(candidate, static_cast<std::uint32_t>(q));
       }
     });
   }
@@ -159,47 +202,40 @@ std::optional<GridPath> GridSearcher::aStar(Cell start, Cell goal) {
   const std::uint32_t pg = paddedIndex(goal);
   if (open_[ps] == 0 || open_[pg] == 0) return std::nullopt;
   nextGeneration();
-  const std::uint32_t gen = generation_;
+  const std::uint32_t seen = 2 * generation_;
+  const std::uint32_t closed = seen + 1;
   const std::int64_t gx = pg % stride_;
   const std::int64_t gy = pg / stride_;
-  auto heuristic = [&](std::int64_t p) { return octile(p % stride_ - gx, p / stride_ - gy); };
 
-  heap_.clear();
-  const HeapGreater greater;
+  detail::RadixHeap& heap = *queue_;
+  heap.clear();
   const std::uint8_t* open = open_.data();
-  double* g = g_.data();
-  std::uint32_t* stamp = stamp_.data();
-  std::uint32_t* closed = closed_.data();
-  std::uint32_t* parent = parent_.data();
-  g[ps] = 0.0;
-  stamp[ps] = gen;
-  parent[ps] = ps;
-  const double h0 = heuristic(ps);
-  heap_.push_back({h0, static_cast<float>(h0), ps});
+  NodeState* nodes = nodes_.data();
+  nodes[ps] = NodeState{0.0, ps, seen};
+  const double h0 = octile(ps % stride_ - gx, ps / stride_ - gy);
+  heap.push(h0, ps);
   std::size_t expansions = 0;
   bool found = false;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), greater);
-    const std::uint32_t p = heap_.back().at;
-    heap_.pop_back();
-    if (closed[p] == gen) continue;  // stale: already expanded with its best cost
-    closed[p] = gen;
+  while (!heap.empty()) {
+    const std::uint32_t p = heap.pop().second;
+    if (nodes[p].mark == closed) continue;  // stale: already expanded with its best cost
+    nodes[p].mark = closed;
     ++expansions;
     if (p == pg) {
       found = true;
       break;
     }
-    const double gp = g[p];
-    forEachMove(open, p, stride_, [&](std::int64_t q, double cost) {
-      if (closed[q] == gen) return;
+    const double gp = nodes[p].g;
+    const std::int64_t to_goal_x = p % stride_ - gx;  // offset of p from the goal, once per expansion
+    const std::int64_t to_goal_y = p / stride_ - gy;
+    forEachMove(open, p, stride_, [&](std::int64_t q, double cost, int dx, int dy) {
+      NodeState& n = nodes[q];
+      if (n.mark == closed) return;
       const double candidate = gp + cost;
-      if (stamp[q] != gen || candidate < g[q]) {
-        stamp[q] = gen;
-        g[q] = candidate;
-        parent[q] = p;
-        const double h = heuristic(q);
-        heap_.push_back({candidate + h, static_cast<float>(h), static_cast<std::uint32_t>(q)});
-        std::push_heap(heap_.begin(), heap_.end(), greater);
+      if (n.mark != seen || candidate < n.g) {
+        n = NodeState{candidate, p, seen};
+        const double h = octile(to_goal_x + dx, to_goal_y + dy);
+        heap.push(candidate + h, static_cast<std::uint32_t>(q));
       }
     });
   }
@@ -207,8 +243,8 @@ std::optional<GridPath> GridSearcher::aStar(Cell start, Cell goal) {
   if (!found) return std::nullopt;
 
   GridPath path;
-  path.length_cells = g[pg];
-  for (std::uint32_t p = pg;; p = parent[p]) {
+  path.length_cells = nodes[pg].g;
+  for (std::uint32_t p = pg;; p = nodes[p].parent) {
     path.cells.push_back(cellOfPadded(p));
     if (p == ps) break;
   }

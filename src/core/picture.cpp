@@ -12,6 +12,10 @@
 #include "hnav/core/io.hpp"
 #include "hnav/core/occupancy_grid.hpp"
 
+// Cairo's toy text API keeps fontconfig patterns in process-wide caches that are never freed, so LeakSanitizer
+// reports them at the exit of every program that draws text. In sanitizer builds, suppress exactly those
+// (allocations inside libfontconfig). Weak, so a program's own suppression list takes precedence; plot_render.cpp
+// carries the same definition for programs that draw only plots.
 namespace hnav {
 namespace {
 
@@ -116,6 +120,7 @@ struct MapPicture::Impl {
   template <typename ColorOf>
   void paintCellLayer(ColorOf colorOf, double alpha = 1.0) {
     const int w = cells.width(), h = cells.height();
+    if (w == 0 || h == 0) return;
     SurfacePtr layer(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
     if (cairo_surface_status(layer.get()) != CAIRO_STATUS_SUCCESS) {
       throw std::runtime_error("MapPicture: cannot allocate a layer");
@@ -196,10 +201,8 @@ MapPicture::MapPicture(const OccupancyGrid& grid, double pixels_per_cell) {
   cairo_t* c = impl_->cr.get();
   setColor(c, colors::kUnknownGrey);
   cairo_paint(c);
-  if (!impl_->cells.empty()) {
-    const auto& cells = impl_->cells;
-    impl_->paintCellLayer([&cells](std::size_t i) { return cellColor(cells[i]); });
-  }
+  const auto& cells = impl_->cells;
+  impl_->paintCellLayer([&cells](std::size_t i) { return cellColor(cells[i]); });
 }
 
 MapPicture MapPicture::blank(const Eigen::AlignedBox2d& bounds, int size_px, int margin_px, const Color& background) {

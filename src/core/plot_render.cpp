@@ -11,6 +11,10 @@
 #include "hnav/core/io.hpp"
 #include "hnav/core/plot.hpp"
 
+// Cairo's toy text API keeps fontconfig patterns in process-wide caches that are never freed, so LeakSanitizer
+// reports them at the exit of every program that draws text. In sanitizer builds, suppress exactly those
+// (allocations inside libfontconfig). Weak, so a program's own suppression list takes precedence; picture.cpp
+// carries the same definition.
 namespace hnav {
 namespace {
 
@@ -152,7 +156,8 @@ class PlotRenderer {
     font(cr_, kTickSize);
     double label_w = 0.0;
     for (const double t : y_ticks_) label_w = std::max(label_w, textWidth(cr_, yTickLabel(t)));
-    const double left = 10.0 + (p_.y_label_.empty() ? 0.0 : kLabelSize + 10.0) + label_w + 8.0;
+    y_tick_label_w_ = label_w;
+    double left = 10.0 + (p_.y_label_.empty() ? 0.0 : kLabelSize + 10.0) + label_w + 8.0;
     const double right = p_.width_px_ - 18.0 - extra_right;
     // Categorical labels that do not fit their slot are drawn slanted, which needs more room below.
     rotate_categories_ = false;
@@ -163,6 +168,10 @@ class PlotRenderer {
       if (widest > slot * 0.95) {
         rotate_categories_ = true;
         bottom += std::min(widest * 0.6, p_.height_px_ * 0.3);
+        // The first label slants left of its tick: widen the left margin so it is not cut off.
+        const double half_slots = 2.0 * static_cast<double>(p_.categories_.size());
+        const double need = textWidth(cr_, p_.categories_.front()) * std::cos(0.6) + 6.0;
+        left = std::clamp((need - right / half_slots) / (1.0 - 1.0 / half_slots), left, p_.width_px_ * 0.4);
       }
     }
     area_ = Box{left, top, std::max(left + 10.0, right), std::max(top + 10.0, p_.height_px_ - bottom)};
@@ -393,7 +402,7 @@ class PlotRenderer {
     if (!p_.y_label_.empty()) {
       font(cr_, kLabelSize);
       cairo_save(cr_);
-      cairo_translate(cr_, 10.0 + kLabelSize / 2.0, (area_.y0 + area_.y1) / 2.0);
+      cairo_translate(cr_, area_.x0 - 8.0 - y_tick_label_w_ - 10.0 - kLabelSize / 2.0, (area_.y0 + area_.y1) / 2.0);
       cairo_rotate(cr_, -3.14159265358979323846 / 2.0);
       text(cr_, p_.y_label_, 0.0, 0.0, 0.5);
       cairo_restore(cr_);
@@ -449,7 +458,7 @@ class PlotRenderer {
   AxisRange xr_, yr_;
   Box area_{};
   std::vector<double> x_ticks_, y_ticks_;
-  double x_step_ = 1.0, y_step_ = 1.0;
+  double x_step_ = 1.0, y_step_ = 1.0, y_tick_label_w_ = 0.0;
   bool rotate_categories_ = false;
   std::vector<LegendRow> legend_;
   double legend_w_ = 0.0, legend_h_ = 0.0;

@@ -20,9 +20,14 @@ DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
                         "in this run.");
   DemoSummary summary;
   {
-    ScopedProgress core(p, 0.0, 1.0);
+    ScopedProgress core(p, 0.0, 0.5);
     summary.numbers["core"] = addCoreSection(report, options, &core);
     summary.sections.push_back("core");
+  }
+  {
+    ScopedProgress tsp(p, 0.5, 1.0);
+    summary.numbers["tsp"] = addTspSection(report, options, &tsp);
+    summary.sections.push_back("tsp");
   }
   summary.index = options.out / "index.html";
   report.save(summary.index);

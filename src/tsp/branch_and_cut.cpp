@@ -4,6 +4,8 @@
 #include <CoinTypes.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <numeric>
 #include <queue>
@@ -49,6 +51,8 @@ class BranchAndCut {
  public:
   BranchAndCut(const CoreGraph& g, const std::vector<int>& tour, const BranchCutParams& params)
       : g_(g), n_(g.n), params_(params), best_tour_(tour), ub_(g.tourCost(tour)) {
+    if (const char* sc = std::getenv("HNAV_TSP_SB")) params_.strong_candidates = std::atoi(sc);
+    if (const char* si = std::getenv("HNAV_TSP_SBI")) params_.strong_iterations = std::atoi(si);
     col_of_.assign(static_cast<std::size_t>(n_) * n_, -1);
     eliminated_.assign(static_cast<std::size_t>(n_) * n_, 0);
     w_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
@@ -88,6 +92,7 @@ class BranchAndCut {
   bool expandColumns();
   void fixByReducedCost();
   NodeResult processNode(Node& node, std::vector<Node>& children);
+  int strongBranch(const double* x, int fallback, double z);
   void report(double lower);
 
   const CoreGraph& g_;
@@ -280,56 +285,86 @@ long double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>*
 }
 
 void BranchAndCut::blossoms(const double* x, std::vector<CutRow>& out) const {
+  // Handles are components of the edges with eps < x < 1 - eps (several eps); teeth are disjoint crossing edges,
+  // heaviest first. For degree-2 solutions the blossom x(δ(H)) + Σ x(δ(T_i)) ≥ 3k + 1 is violated by
+  // 1 + Σ (2 x_i - 1) - (x(δ(H)) - Σ x_i)... computed below as 1 + 2 Σ x_i - k - x(δ(H)).
   const int ncols = static_cast<int>(col_edge_.size());
+  std::set<std::vector<int>> seen;
   std::vector<int> parent(n_);
-  std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int a) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  std::vector<char> has_frac(n_, 0);
-  for (int j = 0; j < ncols; ++j) {
-    if (x[j] > kIntTol && x[j] < 1.0 - kIntTol) {
-      auto [u, v] = col_edge_[j];
-      has_frac[u] = has_frac[v] = 1;
-      parent[find(u)] = find(v);
-    }
-  }
-  std::vector<std::vector<int>> comps(n_);
-  for (int v = 0; v < n_; ++v)
-    if (has_frac[v] != 0) comps[find(v)].push_back(v);
-  for (int root = 0; root < n_; ++root) {
-    const auto& handle = comps[root];
-    if (handle.size() < 3 || 2 * handle.size() > static_cast<std::size_t>(n_)) continue;
-    std::vector<char> in(n_, 0);
-    for (int v : handle) in[v] = 1;
-    std::vector<std::pair<int, int>> teeth;
-    double handle_cut = 0.0;
+  for (const double eps : {kIntTol, 0.1, 0.25}) {
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<char> touched(n_, 0);
     for (int j = 0; j < ncols; ++j) {
-      auto [u, v] = col_edge_[j];
-      if (in[u] == in[v] || x[j] <= kZeroTol) continue;
-      handle_cut += x[j];
-      if (x[j] >= 1.0 - kIntTol) teeth.emplace_back(u, v);
+      if (x[j] > eps && x[j] < 1.0 - eps) {
+        auto [u, v] = col_edge_[j];
+        touched[u] = touched[v] = 1;
+        parent[find(u)] = find(v);
+      }
     }
-    const int k = static_cast<int>(teeth.size());
-    if (k < 3 || k % 2 == 0) continue;
-    std::vector<char> used(n_, 0);
-    bool disjoint = true;
-    for (auto [u, v] : teeth) {
-      if (used[u] != 0 || used[v] != 0) disjoint = false;
-      used[u] = used[v] = 1;
+    std::vector<std::vector<int>> comps(n_);
+    for (int v = 0; v < n_; ++v)
+      if (touched[v] != 0) comps[find(v)].push_back(v);
+    for (const auto& handle : comps) {
+      if (handle.size() < 3 || static_cast<int>(handle.size()) > n_ - 3 || !seen.insert(handle).second) continue;
+      std::vector<char> in(n_, 0);
+      for (int v : handle) in[v] = 1;
+      std::vector<std::pair<double, int>> crossing;
+      double handle_cut = 0.0;
+      for (int j = 0; j < ncols; ++j) {
+        auto [u, v] = col_edge_[j];
+        if (in[u] == in[v] || x[j] <= kZeroTol) continue;
+        handle_cut += x[j];
+        crossing.emplace_back(-x[j], j);
+      }
+      std::sort(crossing.begin(), crossing.end());
+      std::vector<char> used(n_, 0);
+      std::vector<int> teeth;
+      std::vector<int> spare;  // next disjoint lighter edge, to fix an even count
+      for (auto [negx, j] : crossing) {
+        auto [u, v] = col_edge_[j];
+        if (used[u] != 0 || used[v] != 0) continue;
+        if (-negx > 0.5) {
+          teeth.push_back(j);
+          used[u] = used[v] = 1;
+        } else if (spare.empty()) {
+          spare.push_back(j);
+        }
+      }
+      auto violation = [&](const std::vector<int>& t) {
+        double sum = 0.0;
+        for (int j : t) sum += x[j];
+        return 1.0 + 2.0 * sum - static_cast<double>(t.size()) - handle_cut;
+      };
+      std::vector<int> best;
+      double best_violation = kViolation;
+      if (teeth.size() % 2 == 1 && teeth.size() >= 3 && violation(teeth) > best_violation) {
+        best = teeth;
+        best_violation = violation(teeth);
+      } else if (teeth.size() % 2 == 0) {
+        if (teeth.size() >= 4) {
+          std::vector<int> fewer(teeth.begin(), teeth.end() - 1);
+          if (violation(fewer) > best_violation) {
+            best = fewer;
+            best_violation = violation(fewer);
+          }
+        }
+        if (!spare.empty() && teeth.size() >= 2) {
+          std::vector<int> more = teeth;
+          more.push_back(spare[0]);
+          if (violation(more) > best_violation) best = more;
+        }
+      }
+      if (best.empty()) continue;
+      CutRow row;
+      row.rhs = 3.0 * static_cast<double>(best.size()) + 1.0;
+      row.sets.push_back(makeSet(handle));
+      for (int j : best) row.sets.push_back(makeSet({col_edge_[j].first, col_edge_[j].second}));
+      out.push_back(std::move(row));
     }
-    if (!disjoint) continue;
-    // x(δ(T)) for a tooth {u, v} is x(δ(u)) + x(δ(v)) - 2 x_uv = 4 - 2 x_uv.
-    double lhs = handle_cut;
-    for (auto [u, v] : teeth) lhs += 4.0 - 2.0 * x[col_of_[idx(u, v)]];
-    const double rhs = 3.0 * k + 1.0;
-    if (lhs > rhs - kViolation) continue;
-    CutRow row;
-    row.rhs = rhs;
-    row.sets.push_back(makeSet(handle));
-    for (auto [u, v] : teeth) row.sets.push_back(makeSet({u, v}));
-    out.push_back(std::move(row));
   }
 }
 
@@ -495,6 +530,10 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
     last_bound = std::max(last_bound, z);
     const bool tailing = branch_col >= 0 && stalled >= (at_root ? 20 : 6);
     std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x);
+    if (at_root && std::getenv("HNAV_TSP_DEBUG") != nullptr) {
+      std::fprintf(stderr, "root round %d z=%.3f L=%.3f cols=%d rows=%zu cuts=%zu stalled=%d\n", round, z, node.bound,
+                   ncols, rows_.size(), cuts.size(), stalled);
+    }
     if (!cuts.empty()) {
       const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));
       if (cuts.size() > cap) cuts.resize(cap);
@@ -545,6 +584,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
       failed_ = true;
       return NodeResult::kFailed;
     }
+    branch_col = strongBranch(x, branch_col, z);
     for (int value = 1; value >= 0; --value) {
       Node child;
       child.bound = node.bound;
@@ -555,6 +595,46 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
     }
     return NodeResult::kBranched;
   }
+}
+
+int BranchAndCut::strongBranch(const double* x_in, int fallback, double z) {
+  const int ncols = static_cast<int>(col_edge_.size());
+  std::vector<std::pair<double, int>> cand;
+  for (int j = 0; j < ncols; ++j) {
+    const double f = std::min(x_in[j], 1.0 - x_in[j]);
+    if (f > kIntTol) cand.emplace_back(-(f + 1e-9 * g_.c(col_edge_[j].first, col_edge_[j].second)), j);
+  }
+  const std::size_t k = std::min<std::size_t>(cand.size(), static_cast<std::size_t>(params_.strong_candidates));
+  if (k < 2) return fallback;
+  std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(k), cand.end());
+  const int nstatus = ncols + lp_.getNumRows();
+  const std::vector<unsigned char> saved(lp_.statusArray(), lp_.statusArray() + nstatus);
+  const int saved_iterations = lp_.maximumIterations();
+  lp_.setMaximumIterations(params_.strong_iterations);
+  const double eps = 1e-6 * std::max(1.0, std::abs(z));
+  int best = fallback;
+  double best_score = -1.0;
+  for (std::size_t i = 0; i < k && !timeUp(); ++i) {
+    const int col = cand[i].second;
+    const double lo = lp_.columnLower()[col];
+    const double up = lp_.columnUpper()[col];
+    double gain[2];
+    for (int v = 0; v < 2; ++v) {
+      lp_.setColumnBounds(col, v, v);
+      lp_.dual();
+      gain[v] = lp_.isProvenPrimalInfeasible() ? 1e30 : std::max(eps, lp_.objectiveValue() - z);
+      lp_.setColumnBounds(col, lo, up);
+      lp_.copyinStatus(saved.data());
+    }
+    const double score = std::min(gain[0], gain[1]) * 1e3 + std::max(gain[0], gain[1]) * 1e-3 +
+                         std::min(gain[0], 1e15) * std::min(gain[1], 1e15) * 1e-9;
+    if (score > best_score) {
+      best_score = score;
+      best = col;
+    }
+  }
+  lp_.setMaximumIterations(saved_iterations);
+  return best;
 }
 
 void BranchAndCut::report(double lower) {

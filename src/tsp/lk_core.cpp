@@ -34,7 +34,9 @@ class LkEngine {
     neigh_ = nearestNeighbours(g, params.neighbours);
     cost_ = g.tourCost(tour_);
     in_queue_.assign(n_, 0);
-    deadline_ = std::chrono::steady_clock::now() + std::chrono::duration<double>(params.time_limit_s);
+    deadline_ = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(params.time_limit_s));
   }
 
   LkOutcome run();

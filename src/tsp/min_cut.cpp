@@ -36,7 +36,8 @@ Cut stoerWagner(int n, const std::vector<WeightedEdge>& edges, double threshold,
       for (int v : alive) {
         if (added[v] == 0 && (pick < 0 || key[v] > key[pick])) pick = v;
       }
-      added[pick] = 1;
+      if (pick < 0) break;
+      added[static_cast<std::size_t>(pick)] = 1;
       prev = last;
       last = pick;
       for (int v : alive) {

@@ -191,8 +191,8 @@ TEST(GraphDijkstra, MultiSourceLabelsTheNearestSource) {
     const ShortestPaths sp = dijkstra(graph, sources);
     for (int v = 0; v < n; ++v) {
       double nearest = kInf;
-      for (int s : sources) nearest = std::min(nearest, reference[static_cast<std::size_t>(s)][static_cast<std::size_t>(v)]);
       const auto uv = static_cast<std::size_t>(v);
+      for (int s : sources) nearest = std::min(nearest, reference[static_cast<std::size_t>(s)][uv]);
       if (nearest == kInf) {
         EXPECT_FALSE(sp.reachable(v));
         EXPECT_EQ(sp.source[uv], -1);

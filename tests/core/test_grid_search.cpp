@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "hnav/core/graph.hpp"
@@ -222,6 +223,10 @@ TEST(GridSearch, AStarAroundAWall) {
   // would cut the wall's corner), then 10 + 9√2 down to (20,0).
   EXPECT_NEAR(path->length_cells, 2.0 * (10.0 + 9.0 * std::sqrt(2.0)) + 2.0, kTol);
   EXPECT_GT(searcher.lastExpansions(), 0U);
+  GridSearcher moved(std::move(searcher));  // buffers travel with a move
+  const auto again = moved.aStar(Cell{20, 0}, Cell{0, 0});
+  ASSERT_TRUE(again.has_value());
+  EXPECT_NEAR(again->length_cells, path->length_cells, kTol);
 }
 
 TEST(GridSearch, DescendingTheFieldGivesShortestPathsToTheNearestSource) {

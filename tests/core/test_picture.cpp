@@ -121,6 +121,15 @@ TEST(PictureMap, RejectsBadScale) {
   EXPECT_THROW(MapPicture(makeGrid(5000, 5000, 0), 8.0), std::invalid_argument);  // 40000 px sides
 }
 
+TEST(PictureMap, EmptyGridGivesOneGreyPixel) {
+  MapPicture picture(makeGrid(0, 0, OccupancyGrid::kFree));
+  picture.drawMask(GridMask(0, 0), colors::kGreen);
+  const Image8 image = decode(picture.encodePng());
+  ASSERT_EQ(image.width, 1);
+  ASSERT_EQ(image.height, 1);
+  EXPECT_TRUE(near(rgb(image, 0, 0), kGreyRgb, 0));
+}
+
 TEST(PictureMap, WorldToPixelFollowsCellToWorld) {
   for (const double yaw : {0.0, 0.3}) {
     const OccupancyGrid grid = makeGrid(20, 10, OccupancyGrid::kFree, 0.05, Pose2{-3.0, 4.0, yaw});

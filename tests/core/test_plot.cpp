@@ -25,10 +25,10 @@ int countColour(const Image8& image, const Color& c, int tolerance = 10) {
   int n = 0;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      n += std::abs(image.at(x, y, 0) - c.r * 255) <= tolerance && std::abs(image.at(x, y, 1) - c.g * 255) <= tolerance &&
-                   std::abs(image.at(x, y, 2) - c.b * 255) <= tolerance
-               ? 1
-               : 0;
+      const bool close = std::abs(image.at(x, y, 0) - c.r * 255) <= tolerance &&
+                         std::abs(image.at(x, y, 1) - c.g * 255) <= tolerance &&
+                         std::abs(image.at(x, y, 2) - c.b * 255) <= tolerance;
+      n += close ? 1 : 0;
     }
   }
   return n;
@@ -71,7 +71,8 @@ TEST(PlotTicks, NiceTicksUseOneTwoFiveSteps) {
 
 TEST(PlotTicks, LogTicksAndLabels) {
   EXPECT_EQ(logTicks(1.0, 1e6, 8), (std::vector<double>{1, 10, 100, 1e3, 1e4, 1e5, 1e6}));
-  EXPECT_EQ(logTicks(1e-9, 1e9, 5).size(), 4U);  // every 5th decade of 19
+  const auto sparse = logTicks(1e-9, 1e9, 5);  // 19 decades: every 4th
+  EXPECT_EQ(sparse, (std::vector<double>{1e-9, 1e-5, 1e-1, 1e3, 1e7}));
   const auto sub = logTicks(1.0, 50.0);
   ASSERT_EQ(sub.size(), 6U);
   EXPECT_NEAR(sub[1], 2.0, 1e-12);

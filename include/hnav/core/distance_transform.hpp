@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Exact Euclidean distance transform of a binary grid (Felzenszwalb & Huttenlocher, "Distance Transforms of
-/// Sampled Functions", 2012): a 1D pass along every row, then the lower envelope of parabolas along every column.
+/// Sampled Functions", 2012): a 1D pass along every column, then the lower envelope of parabolas along every row.
 /// O(width · height). Distances are in cells, between cell centres; multiply by the resolution for metres.
 
 #include "hnav/core/grid.hpp"

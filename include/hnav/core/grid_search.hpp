@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <span>
@@ -15,6 +16,10 @@
 #include "hnav/core/grid.hpp"
 
 namespace hnav {
+
+namespace detail {
+class RadixHeap;  // the monotone priority queue of the grid searches (grid_search.cpp)
+}  // namespace detail
 
 /// Cost of an orthogonal grid move, in cells.
 inline constexpr double kOrthogonalStepCells = 1.0;
@@ -32,11 +37,15 @@ struct GridPath {
 double octileDistance(Cell a, Cell b) noexcept;
 
 /// Searches on one traversability mask, reusing its buffers between calls (no allocation per A* query after the
-/// first). Use one per thread; the free functions below build a temporary one.
+/// first). Move-only (a moved-from searcher may only be assigned to or destroyed); use one per thread. The free
+/// functions below build a temporary one.
 class GridSearcher {
  public:
   /// Copies `traversable` (1 = traversable). Throws std::invalid_argument for grids over 2^31 cells.
   explicit GridSearcher(const GridMask& traversable);
+  ~GridSearcher();
+  GridSearcher(GridSearcher&&) noexcept;
+  GridSearcher& operator=(GridSearcher&&) noexcept;
 
   int width() const noexcept { return width_; }
   int height() const noexcept { return height_; }
@@ -57,11 +66,6 @@ class GridSearcher {
   std::size_t lastExpansions() const noexcept { return last_expansions_; }
 
  private:
-  struct HeapEntry {
-    double key;        // distance (Dijkstra) or f = g + h (A*)
-    float tie;         // A*: h, smaller first among equal keys; Dijkstra: 0
-    std::uint32_t at;  // padded index
-  };
   std::uint32_t paddedIndex(Cell c) const noexcept;
   Cell cellOfPadded(std::uint32_t p) const noexcept;
   void checkInside(Cell c, const char* what) const;
@@ -71,12 +75,16 @@ class GridSearcher {
   int height_ = 0;
   std::int64_t stride_ = 2;             // padded row length: width + 2
   std::vector<std::uint8_t> open_;      // traversability with a one-cell blocked border
-  std::vector<double> g_;               // A*: cost so far, valid where stamp_ == generation_
-  std::vector<std::uint32_t> parent_;   // A*: padded index of the previous cell
-  std::vector<std::uint32_t> stamp_;    // A*: generation in which g_/parent_ were set
-  std::vector<std::uint32_t> closed_;   // A*: generation in which the cell was expanded
+  /// A*'s per-cell state, one cache line access per neighbour. `mark` is 2·generation when g/parent were set
+  /// in the current search, 2·generation + 1 once the cell is expanded; anything older is unseen.
+  struct NodeState {
+    double g;
+    std::uint32_t parent;  // padded index of the previous cell
+    std::uint32_t mark;
+  };
+  std::vector<NodeState> nodes_;
   std::uint32_t generation_ = 0;
-  std::vector<HeapEntry> heap_;
+  std::unique_ptr<detail::RadixHeap> queue_;
   std::size_t last_expansions_ = 0;
 };
 

@@ -42,13 +42,15 @@ struct LegendEntry {
 };
 
 /// A raster picture of a map (or of a blank world box) with overlays, encoded to PNG. Image row 0 is the top of
-/// the world (highest map row). Drawing calls paint in call order, later ones on top. Move-only.
+/// the world (highest map row). Drawing calls paint in call order, later ones on top. Move-only (a moved-from
+/// picture may only be destroyed or assigned to).
 class MapPicture {
  public:
   /// Renders `grid` at `pixels_per_cell` (> 0; fractional values up- or downscale, e.g. 0.25 for a large map,
   /// 8 for a tiny one). Image size: ceil(width · ppc) × ceil(height · ppc) pixels, at least 1 × 1.
   /// Cells: free white, occupied black, unknown grey, graded values (1..99) in between.
-  /// Throws std::invalid_argument for a non-positive or non-finite scale or an image over 2^28 pixels.
+  /// Throws std::invalid_argument for a non-positive or non-finite scale, or an image over 32767 pixels a side or
+  /// 2^28 pixels in all.
   explicit MapPicture(const OccupancyGrid& grid, double pixels_per_cell = 1.0);
 
   /// A picture of the world box `bounds` without a map, on `background`: the longer side of the box spans
@@ -66,6 +68,7 @@ class MapPicture {
   MapPicture(const MapPicture&) = delete;
   MapPicture& operator=(const MapPicture&) = delete;
 
+  /// Image size in pixels.
   int widthPx() const noexcept;
   int heightPx() const noexcept;
   /// Pixels per metre (world unit) of the picture.

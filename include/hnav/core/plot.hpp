@@ -43,6 +43,7 @@ class Plot {
   /// An empty plot of width × height pixels (SVG user units).
   explicit Plot(std::string title = {}, int width_px = 720, int height_px = 440);
 
+  /// Title above the axes and axis labels below / left of them (empty: none).
   void setTitle(std::string title) { title_ = std::move(title); }
   void setXLabel(std::string label) { x_label_ = std::move(label); }
   void setYLabel(std::string label) { y_label_ = std::move(label); }
@@ -71,6 +72,7 @@ class Plot {
   /// The x and y intervals the axes will show (fitted to the data with a small margin, or as set).
   AxisRange xRange() const;
   AxisRange yRange() const;
+  /// Picture size in pixels.
   int widthPx() const noexcept { return width_px_; }
   int heightPx() const noexcept { return height_px_; }
 

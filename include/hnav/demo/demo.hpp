@@ -40,4 +40,8 @@ DemoSummary runDemo(const DemoOptions& options, Progress* progress = nullptr);
 /// and the Intel map when present. Writes side files under options.out / "core"; returns its key numbers.
 nlohmann::json addCoreSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
 
+/// The tsp section: certified optimal tours through a generated building's rooms (real-valued path-length
+/// costs), of random points, and of TSPLIB a280 when present. Writes side files under options.out / "tsp".
+nlohmann::json addTspSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+
 }  // namespace hnav::demo

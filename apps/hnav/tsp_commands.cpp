@@ -1,0 +1,134 @@
+// `hnav tsp solve` and `hnav tsp bench`: flags map one-to-one onto hnav::tsp options; the library does the work.
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "command.hpp"
+#include "hnav/core/error.hpp"
+#include "hnav/core/io.hpp"
+#include "hnav/tsp/benchmark.hpp"
+#include "hnav/tsp/solver.hpp"
+#include "hnav/tsp/tour_picture.hpp"
+#include "hnav/tsp/tsplib.hpp"
+
+namespace hnav::cli {
+namespace {
+
+struct SolveArgs {
+  std::string file;
+  bool exact = false;
+  bool heuristic = false;
+  double time_limit_s = 600.0;
+  int start = 0;
+  bool open = false;
+  std::optional<int> end;
+  CommonOptions common;
+};
+
+int runSolve(const SolveArgs& a) {
+  tsp::TspProblem problem = tsp::readTsplib(a.file);
+  if (problem.name() == a.file) problem.setName(std::filesystem::path(a.file).stem().string());
+  if (a.open) {
+    problem.setOpenPath(a.start);
+  } else if (a.end) {
+    problem.setFixedEnds(a.start, *a.end);
+  } else {
+    problem.setClosedTour(a.start);
+  }
+  tsp::TspSolverOptions options;
+  options.method = a.exact ? tsp::SolveMethod::kExact
+                   : a.heuristic ? tsp::SolveMethod::kHeuristic
+                                 : tsp::SolveMethod::kAuto;
+  options.time_limit_s = a.time_limit_s;
+  options.seed = a.common.seed;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("--time-limit", why);
+  auto progress = makeProgress(a.common);
+  const tsp::TspSummary summary = tsp::TspSolver::solve(problem, options, progress.get());
+  if (!a.common.out.empty()) {
+    const std::filesystem::path dir(a.common.out);
+    ensureDirectory(dir);
+    tsp::writeTour(dir / (summary.name + ".tour"), summary.name, summary.tour, summary.length);
+    writeJsonAtomic(dir / (summary.name + ".json"), summary.toJson());
+    if (!problem.coordinates().empty()) tsp::writeTourPicture(problem, summary.tour, dir / (summary.name + ".png"));
+  }
+  if (a.common.json) {
+    printJson(summary.toJson());
+  } else if (!a.common.quiet) {
+    std::cout << summary.briefReport() << "\n";
+  }
+  return 0;
+}
+
+struct BenchArgs {
+  std::string dir;
+  std::string optima;
+  double time_limit_s = 600.0;
+  int max_cities = 1000000;
+  CommonOptions common;
+};
+
+int runBench(const BenchArgs& a) {
+  tsp::BenchmarkOptions options;
+  options.optima = a.optima;
+  options.solver.time_limit_s = a.time_limit_s;
+  options.solver.seed = a.common.seed;
+  options.lk.seed = a.common.seed;
+  options.max_cities = a.max_cities;
+  auto progress = makeProgress(a.common);
+  const auto rows = tsp::runTsplibBenchmark(a.dir, options, progress.get());
+  const std::string table = tsp::benchmarkToMarkdown(rows);
+  if (!a.common.out.empty()) {
+    const std::filesystem::path dir(a.common.out);
+    ensureDirectory(dir);
+    writeJsonAtomic(dir / "tsp_bench.json", tsp::benchmarkToJson(rows));
+    writeFileAtomic(dir / "tsp_bench.md", table);
+  }
+  if (a.common.json) {
+    printJson(tsp::benchmarkToJson(rows));
+  } else if (!a.common.quiet) {
+    std::cout << table;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerTspCommands(CLI::App& app, CommandRegistry& registry) {
+  auto* tsp = app.add_subcommand("tsp", "Exact (branch-and-cut) and Lin-Kernighan TSP solving of TSPLIB instances");
+  tsp->require_subcommand(1);
+
+  auto solve = std::make_shared<SolveArgs>();
+  CLI::App* s = registry.addVerb(*tsp, "solve", "Solve one TSPLIB instance (.tsp/.atsp), proving optimality",
+                                 "hnav tsp solve ../shared/data/tsplib/kroA100.tsp --json --out out/kroA100",
+                                 [solve] { return runSolve(*solve); });
+  s->add_option("FILE", solve->file, "TSPLIB instance")->required();
+  auto* exact = s->add_flag("--exact", solve->exact, "Branch-and-cut to a proof of optimality");
+  auto* heuristic = s->add_flag("--heuristic", solve->heuristic, "Lin-Kernighan only (no proof)");
+  exact->excludes(heuristic);
+  s->add_option("--time-limit", solve->time_limit_s, "Wall-clock limit in seconds (best tour, bound and gap after)")
+      ->check(CLI::PositiveNumber);
+  s->add_option("--start", solve->start, "Start city (0-based)")->check(CLI::NonNegativeNumber);
+  auto* open = s->add_flag("--open", solve->open, "Open path from the start city to any end");
+  auto* end = s->add_option("--end", solve->end, "Path from the start city to this end city (0-based)")
+                  ->check(CLI::NonNegativeNumber);
+  open->excludes(end);
+  CommandRegistry::addCommonOptions(s, solve->common);
+
+  auto bench = std::make_shared<BenchArgs>();
+  CLI::App* b = registry.addVerb(*tsp, "bench",
+                                 "Solve every instance of a directory; table of optimum, our length, proof, times, "
+                                 "LK gap, and Concorde's reference times",
+                                 "hnav tsp bench ../shared/data/tsplib --optima ../shared/data/tsplib/optima.txt",
+                                 [bench] { return runBench(*bench); });
+  b->add_option("DIR", bench->dir, "Directory of TSPLIB instances")->required();
+  b->add_option("--optima", bench->optima, "File of 'name optimum' lines (default DIR/optima.txt)");
+  b->add_option("--time-limit", bench->time_limit_s, "Per-instance wall-clock limit in seconds")
+      ->check(CLI::PositiveNumber);
+  b->add_option("--max-cities", bench->max_cities, "Skip larger instances")->check(CLI::PositiveNumber);
+  CommandRegistry::addCommonOptions(b, bench->common);
+}
+
+}  // namespace hnav::cli

@@ -1,0 +1,83 @@
+// Google Benchmark programs for hnav::tsp: exact certification of TSPLIB instances (compare CPU time with
+// Concorde's, quoted in issue 3) and Lin–Kernighan on a280 and on 1,000 random uniform points.
+// Run: build/bin/bench_tsp --benchmark_filter=Exact   (needs $HNAV_DATA_DIR/tsplib)
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "hnav/core/io.hpp"
+#include "hnav/tsp/lin_kernighan.hpp"
+#include "hnav/tsp/solver.hpp"
+#include "hnav/tsp/tsplib.hpp"
+
+namespace {
+
+using namespace hnav::tsp;
+
+void exactTsplib(benchmark::State& state, const char* file) {
+  const auto path = hnav::findDataFile(std::string("tsplib/") + file);
+  if (!path) {
+    state.SkipWithError("skipped: TSPLIB file not found");
+    return;
+  }
+  const TspProblem problem = readTsplib(*path);
+  TspSolverOptions options;
+  options.method = SolveMethod::kExact;
+  options.time_limit_s = 120;
+  TspSummary summary;
+  for (auto _ : state) {
+    summary = TspSolver::solve(problem, options);
+    benchmark::DoNotOptimize(summary.length);
+  }
+  state.counters["length"] = summary.length;
+  state.counters["proved"] = summary.optimal ? 1 : 0;
+  state.counters["nodes"] = static_cast<double>(summary.nodes);
+}
+
+void linKernighanTsplib(benchmark::State& state, const char* file, double optimum) {
+  const auto path = hnav::findDataFile(std::string("tsplib/") + file);
+  if (!path) {
+    state.SkipWithError("skipped: TSPLIB file not found");
+    return;
+  }
+  const TspProblem problem = readTsplib(*path);
+  LinKernighanOptions options;
+  options.time_limit_s = 0.1;
+  LinKernighanResult result;
+  for (auto _ : state) {
+    result = linKernighan(problem, options);
+    benchmark::DoNotOptimize(result.length);
+  }
+  state.counters["gap_percent"] = 100.0 * (result.length - optimum) / optimum;
+}
+
+void linKernighanRandom(benchmark::State& state) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::Vector2d> points(static_cast<std::size_t>(state.range(0)));
+  for (auto& p : points) p = Eigen::Vector2d(u(rng), u(rng));
+  const TspProblem problem = TspProblem::fromPoints(points, "uniform");
+  LinKernighanOptions options;
+  options.time_limit_s = 1.0;
+  LinKernighanResult result;
+  for (auto _ : state) {
+    result = linKernighan(problem, options);
+    benchmark::DoNotOptimize(result.length);
+  }
+  state.counters["length"] = result.length;
+  state.counters["kicks"] = static_cast<double>(result.kicks);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(exactTsplib, kroA100, "kroA100.tsp")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(exactTsplib, ch130, "ch130.tsp")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(exactTsplib, a280, "a280.tsp")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(exactTsplib, pr76, "pr76.tsp")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+BENCHMARK_CAPTURE(exactTsplib, ry48p, "ry48p.atsp")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(exactTsplib, p43, "p43.atsp")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(linKernighanTsplib, a280, "a280.tsp", 2579.0)->Unit(benchmark::kMillisecond);
+BENCHMARK(linKernighanRandom)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+BENCHMARK_MAIN();

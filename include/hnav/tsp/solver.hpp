@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// One entry point for exact and heuristic TSP solving (ch. 3.3 exact tours, ch. 5.6 Lin–Kernighan):
+/// `TspSolver::solve(problem, options) -> TspSummary`. The exact method is branch-and-cut on the
+/// subtour-elimination LP (COIN-OR CLP) with exact min-cut separation, blossom cuts, sparse pricing over the
+/// complete graph and reduced-cost fixing against the LK upper bound; `optimal` is true only when proved.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hnav/core/progress.hpp"
+#include "hnav/tsp/problem.hpp"
+
+namespace hnav::tsp {
+
+/// Which algorithm solve() runs.
+enum class SolveMethod {
+  kExact,      ///< branch-and-cut to a proof of optimality (or the time limit)
+  kHeuristic,  ///< Lin–Kernighan only; the bound is the trivial one
+  kAuto,       ///< exact up to Options::auto_exact_max_cities, heuristic beyond
+};
+
+/// Why solve() stopped.
+enum class Termination {
+  kOptimal,     ///< the tour is proved optimal (within 1e-9 relative)
+  kTimeLimit,   ///< the time limit hit: best tour, bound and gap are reported
+  kHeuristic,   ///< heuristic method: no proof was attempted
+  kLpFailure,   ///< the LP solver failed numerically; the bound is still valid
+};
+
+/// "optimal", "time_limit", "heuristic", "lp_failure".
+std::string toString(Termination termination);
+/// "exact", "heuristic", "auto".
+std::string toString(SolveMethod method);
+
+/// Every knob of TspSolver::solve, with its default.
+struct TspSolverOptions {
+  SolveMethod method = SolveMethod::kAuto;  ///< exact | heuristic | auto
+  double time_limit_s = 600.0;              ///< wall-clock limit of the whole solve, seconds (> 0)
+  std::uint64_t seed = 1;                   ///< seed of the heuristic's kicks (same seed, same result)
+  int threads = 1;                          ///< worker threads (≥ 1); the current search is sequential
+  double lk_time_limit_s = -1.0;            ///< LK time; -1 = automatic (0.05 s + 1 ms per city, ≤ 20 % of limit)
+  long lk_kicks = -1;                       ///< LK kicks; -1 = 10 n
+  int auto_exact_max_cities = 1000;         ///< kAuto runs the exact method up to this many cities
+  bool blossom_cuts = true;                 ///< separate fast-blossom combs besides subtour cuts
+
+  /// True when every field is in range; otherwise false with the reason in *error.
+  bool IsValid(std::string* error) const;
+};
+
+/// What solve() did and found.
+struct TspSummary {
+  std::string name;                 ///< problem name
+  int n = 0;                        ///< cities
+  std::string kind;                 ///< "closed", "open" or "fixed-ends"
+  std::vector<int> tour;            ///< visiting order (0-based), starting at the start city
+  double length = 0.0;              ///< route length of tour
+  double lower_bound = 0.0;         ///< proved lower bound on every route of the problem
+  double gap = 0.0;                 ///< (length - lower_bound) / length, 0 when optimal
+  bool optimal = false;             ///< true only when lower_bound proves length optimal
+  long nodes = 0;                   ///< branch-and-bound nodes processed
+  long cuts = 0;                    ///< cuts added to the LP
+  double seconds = 0.0;             ///< wall-clock seconds
+  double cpu_seconds = 0.0;         ///< process CPU seconds
+  double lk_length = 0.0;           ///< length of the Lin–Kernighan tour (the first upper bound)
+  double lk_seconds = 0.0;          ///< wall-clock seconds of Lin–Kernighan
+  double root_bound = 0.0;          ///< bound of the root LP (exact method)
+  std::string method;               ///< method actually run: "exact" or "heuristic"
+  Termination termination = Termination::kHeuristic;
+
+  /// The CLI's JSON: name, n, length, lower_bound, optimal, gap, tour, seconds, nodes, cuts, and the rest.
+  nlohmann::json toJson() const;
+  /// Two lines for people: length, bound, gap, proof, time.
+  std::string briefReport() const;
+};
+
+/// Solves TSP instances exactly or heuristically behind one call.
+class TspSolver {
+ public:
+  using Options = TspSolverOptions;
+  using Summary = TspSummary;
+  /// Solves `problem`. Throws InputError when options are invalid.
+  static TspSummary solve(const TspProblem& problem, const TspSolverOptions& options = {},
+                          Progress* progress = nullptr);
+};
+
+}  // namespace hnav::tsp

@@ -1,0 +1,175 @@
+#include "hnav/tsp/solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "hnav/core/error.hpp"
+#include "hnav/tsp/held_karp.hpp"
+#include "tsp/branch_and_cut.hpp"
+#include "tsp/core_graph.hpp"
+#include "tsp/lk_core.hpp"
+
+namespace hnav::tsp {
+
+std::string toString(Termination termination) {
+  switch (termination) {
+    case Termination::kOptimal: return "optimal";
+    case Termination::kTimeLimit: return "time_limit";
+    case Termination::kHeuristic: return "heuristic";
+    case Termination::kLpFailure: return "lp_failure";
+  }
+  return "unknown";
+}
+
+std::string toString(SolveMethod method) {
+  switch (method) {
+    case SolveMethod::kExact: return "exact";
+    case SolveMethod::kHeuristic: return "heuristic";
+    case SolveMethod::kAuto: return "auto";
+  }
+  return "unknown";
+}
+
+bool TspSolverOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (!(time_limit_s > 0.0) || !std::isfinite(time_limit_s)) return fail("time_limit_s must be positive");
+  if (threads < 1) return fail("threads must be at least 1");
+  if (lk_time_limit_s != -1.0 && !(lk_time_limit_s > 0.0)) return fail("lk_time_limit_s must be positive or -1");
+  if (lk_kicks < -1) return fail("lk_kicks must be non-negative or -1");
+  if (auto_exact_max_cities < 1) return fail("auto_exact_max_cities must be at least 1");
+  return true;
+}
+
+nlohmann::json TspSummary::toJson() const {
+  nlohmann::json j;
+  j["name"] = name;
+  j["n"] = n;
+  j["kind"] = kind;
+  j["length"] = length;
+  j["lower_bound"] = lower_bound;
+  j["optimal"] = optimal;
+  j["gap"] = gap;
+  j["tour"] = tour;
+  j["seconds"] = seconds;
+  j["cpu_seconds"] = cpu_seconds;
+  j["nodes"] = nodes;
+  j["cuts"] = cuts;
+  j["lk_length"] = lk_length;
+  j["lk_seconds"] = lk_seconds;
+  j["root_bound"] = root_bound;
+  j["method"] = method;
+  j["termination"] = toString(termination);
+  return j;
+}
+
+std::string TspSummary::briefReport() const {
+  std::ostringstream out;
+  out.precision(10);
+  out << name << " (" << n << " cities, " << kind << "): length " << length << ", lower bound " << lower_bound
+      << ", gap " << gap * 100.0 << " %, " << (optimal ? "proved optimal" : "not proved optimal") << "\n";
+  out << "  " << method << ": " << toString(termination) << ", " << nodes << " nodes, " << cuts << " cuts, ";
+  out.precision(3);
+  out << seconds << " s; Lin-Kernighan ";
+  out.precision(10);
+  out << lk_length;
+  out.precision(3);
+  out << " in " << lk_seconds << " s";
+  return out.str();
+}
+
+namespace {
+
+/// The trivial bound of a heuristic run: every city is left by its cheapest edge (0 for paths' last city).
+double trivialBound(const TspProblem& p) {
+  if (p.size() == 1) return 0.0;
+  double total = 0.0;
+  double largest = 0.0;
+  for (int i = 0; i < p.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < p.size(); ++j)
+      if (i != j) best = std::min(best, p.cost(i, j));
+    total += best;
+    largest = std::max(largest, best);
+  }
+  return p.kind() == TourKind::kClosed ? total : total - largest;
+}
+
+}  // namespace
+
+TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& options, Progress* progress) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("TspSolverOptions", why);
+  Stopwatch watch;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                             std::chrono::duration<double>(options.time_limit_s));
+  const int n = problem.size();
+  TspSummary s;
+  s.name = problem.name();
+  s.n = n;
+  s.kind = toString(problem.kind());
+  const bool exact = options.method == SolveMethod::kExact ||
+                     (options.method == SolveMethod::kAuto && n <= options.auto_exact_max_cities);
+  s.method = exact ? "exact" : "heuristic";
+  auto finish = [&]() {
+    s.length = problem.routeLength(s.tour);
+    s.gap = s.length > 0.0 ? std::max(0.0, (s.length - s.lower_bound) / s.length) : 0.0;
+    if (s.optimal) s.gap = std::max(0.0, s.gap);
+    s.seconds = watch.wallSeconds();
+    s.cpu_seconds = watch.cpuSeconds();
+    if (progress != nullptr) progress->finish();
+    return s;
+  };
+  if (n <= 3) {  // every route is enumerated
+    const HeldKarpResult hk = heldKarp(problem);
+    s.tour = hk.route;
+    s.lower_bound = hk.length;
+    s.lk_length = hk.length;
+    s.optimal = true;
+    s.termination = Termination::kOptimal;
+    return finish();
+  }
+  const detail::Reduction reduction(problem);
+  const detail::CoreGraph& graph = reduction.graph();
+  detail::LkParams lk;
+  lk.seed = options.seed;
+  lk.max_kicks = options.lk_kicks;
+  lk.time_limit_s = options.lk_time_limit_s > 0.0
+                        ? options.lk_time_limit_s
+                        : std::min(0.05 + 0.001 * graph.n, exact ? 0.2 * options.time_limit_s : options.time_limit_s);
+  if (exact && options.lk_kicks < 0) lk.max_kicks = 2L * graph.n;
+  if (progress != nullptr) progress->update(0.0, "lin-kernighan");
+  Stopwatch lk_watch;
+  const detail::LkOutcome heuristic =
+      detail::improveTour(graph, reduction.toCore(detail::nearestNeighbourRoute(problem)), lk);
+  s.lk_seconds = lk_watch.wallSeconds();
+  s.tour = reduction.fromCore(heuristic.tour);
+  s.lk_length = problem.routeLength(s.tour);
+  if (!exact) {
+    s.lower_bound = std::min(trivialBound(problem), s.lk_length);
+    s.termination = Termination::kHeuristic;
+    return finish();
+  }
+  detail::BranchCutParams bc;
+  bc.deadline = deadline;
+  bc.blossoms = options.blossom_cuts;
+  bc.progress = progress;
+  const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
+  s.tour = reduction.fromCore(outcome.tour);
+  s.nodes = outcome.nodes;
+  s.cuts = outcome.cuts;
+  s.root_bound = outcome.root_bound;
+  s.optimal = outcome.optimal;
+  const double length = problem.routeLength(s.tour);
+  s.lower_bound = outcome.optimal ? std::min(length, outcome.lower_bound) : std::min(length, outcome.lower_bound);
+  s.termination = outcome.optimal      ? Termination::kOptimal
+                  : outcome.lp_failure ? Termination::kLpFailure
+                                       : Termination::kTimeLimit;
+  return finish();
+}
+
+}  // namespace hnav::tsp

@@ -1,0 +1,183 @@
+// TSPLIB reader: distance functions, every explicit format, and rejection of malformed files with file and line.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "hnav/core/error.hpp"
+#include "hnav/tsp/tsplib.hpp"
+#include "test_support.hpp"
+
+namespace hnav::tsp {
+namespace {
+
+std::string header(const std::string& format, int n = 3) {
+  return "NAME: t\nTYPE: TSP\nDIMENSION: " + std::to_string(n) + "\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: " +
+         format + "\nEDGE_WEIGHT_SECTION\n";
+}
+
+// The 3-city matrix d(0,1)=1, d(0,2)=2, d(1,2)=3 in every explicit format.
+void expectTriangle(const TspProblem& p) {
+  ASSERT_EQ(p.size(), 3);
+  EXPECT_TRUE(p.symmetric());
+  EXPECT_EQ(p.cost(0, 1), 1);
+  EXPECT_EQ(p.cost(0, 2), 2);
+  EXPECT_EQ(p.cost(1, 2), 3);
+  EXPECT_EQ(p.cost(2, 1), 3);
+}
+
+TEST(Tsplib, ExplicitFormats) {
+  expectTriangle(parseTsplib(header("FULL_MATRIX") + "0 1 2\n1 0 3\n2 3 0\nEOF\n", "full"));
+  expectTriangle(parseTsplib(header("UPPER_ROW") + "1 2\n3\n", "upper_row"));
+  expectTriangle(parseTsplib(header("LOWER_ROW") + "1\n2 3\n", "lower_row"));
+  expectTriangle(parseTsplib(header("UPPER_DIAG_ROW") + "0 1 2 0 3 0\n", "upper_diag_row"));
+  expectTriangle(parseTsplib(header("LOWER_DIAG_ROW") + "0\n1 0\n2 3 0\n", "lower_diag_row"));
+  // Column-wise formats: UPPER_COL lists column j's entries above the diagonal: (0,1); (0,2) (1,2).
+  expectTriangle(parseTsplib(header("UPPER_COL") + "1 2 3\n", "upper_col"));
+  expectTriangle(parseTsplib(header("LOWER_COL") + "1 2 3\n", "lower_col"));
+  expectTriangle(parseTsplib(header("UPPER_DIAG_COL") + "0 1 0 2 3 0\n", "upper_diag_col"));
+  expectTriangle(parseTsplib(header("LOWER_DIAG_COL") + "0 1 2 0 3 0\n", "lower_diag_col"));
+}
+
+TEST(Tsplib, AsymmetricFullMatrix) {
+  const TspProblem p = parseTsplib(
+      "NAME: a\nTYPE: ATSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\n"
+      "EDGE_WEIGHT_SECTION\n9999 1 2\n5 9999 3\n4 6 9999\n",
+      "a");
+  EXPECT_FALSE(p.symmetric());
+  EXPECT_EQ(p.cost(1, 0), 5);
+  EXPECT_EQ(p.cost(0, 0), 0);  // diagonal ignored
+}
+
+TEST(Tsplib, DistanceFunctions) {
+  EXPECT_EQ(tsplibDistance("EUC_2D", 0, 0, 3, 4), 5);
+  EXPECT_EQ(tsplibDistance("EUC_2D", 0, 0, 1, 1), 1);     // nint(1.414)
+  EXPECT_EQ(tsplibDistance("CEIL_2D", 0, 0, 1, 1), 2);    // ceil(1.414)
+  EXPECT_EQ(tsplibDistance("MAN_2D", 0, 0, 1.2, 2.4), 4); // nint(3.6)
+  EXPECT_EQ(tsplibDistance("MAX_2D", 0, 0, 1.2, 2.6), 3);
+  // ATT: r = sqrt(100/10) = 3.162..., nint 3 < r so 4.
+  EXPECT_EQ(tsplibDistance("ATT", 0, 0, 6, 8), 4);
+  EXPECT_THROW(tsplibDistance("EUC_3D", 0, 0, 1, 1), InputError);
+}
+
+TEST(Tsplib, GeoMatchesKnownOptimum) {
+  HNAV_REQUIRE_DATA(path, "tsplib/ulysses16.tsp");
+  const TspProblem p = readTsplib(path);
+  EXPECT_EQ(p.size(), 16);
+  // The published optimal tour of ulysses16 (TSPLIB ulysses16.opt.tour) has length 6859.
+  const std::vector<int> opt{0, 13, 12, 11, 6, 5, 14, 4, 10, 8, 9, 15, 2, 1, 3, 7};
+  EXPECT_EQ(p.routeLength(opt), 6859);
+}
+
+TEST(Tsplib, ReadsEveryInstance) {
+  HNAV_REQUIRE_DATA(dir, "tsplib/optima.txt");
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.parent_path())) {
+    const auto ext = entry.path().extension();
+    if (ext != ".tsp" && ext != ".atsp") continue;
+    const TspProblem p = readTsplib(entry.path());
+    EXPECT_GT(p.size(), 0) << entry.path();
+    EXPECT_EQ(p.symmetric(), ext == ".tsp") << entry.path();
+    ++count;
+  }
+  EXPECT_GT(count, 0);
+}
+
+TEST(Tsplib, TourRoundTrip) {
+  testing::TempDir dir;
+  const std::vector<int> route{0, 2, 1, 3};
+  writeTour(dir / "t.tour", "t", route, 12.5);
+  EXPECT_EQ(readTour(dir / "t.tour"), route);
+}
+
+struct Malformed {
+  const char* label;
+  const char* text;
+  int line;  // expected line of the error
+};
+
+class TsplibMalformed : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(TsplibMalformed, ThrowsInputErrorWithFileAndLine) {
+  const Malformed& m = GetParam();
+  testing::TempDir dir;
+  const auto path = dir / (std::string(m.label) + ".tsp");
+  {
+    std::ofstream out(path);
+    out << m.text;
+  }
+  try {
+    readTsplib(path);
+    FAIL() << m.label << ": no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), path.string()) << m.label;
+    EXPECT_EQ(e.line(), m.line) << m.label << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
+  }
+}
+
+constexpr const char* kCoords = "NODE_COORD_SECTION\n1 0 0\n2 3 4\n3 6 8\nEOF\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, TsplibMalformed,
+    ::testing::Values(
+        Malformed{"no_dimension", "NAME: x\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n", 4},
+        Malformed{"negative_dimension", "NAME: x\nTYPE: TSP\nDIMENSION: -5\n", 3},
+        Malformed{"absurd_dimension", "NAME: x\nTYPE: TSP\nDIMENSION: 99999999999\nEDGE_WEIGHT_TYPE: EUC_2D\n", 3},
+        Malformed{"fractional_dimension", "NAME: x\nDIMENSION: 2.5\n", 2},
+        Malformed{"unknown_weight_type", "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: FOO_2D\n", 4},
+        Malformed{"unknown_format",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: DIAGONAL\n", 5},
+        Malformed{"unknown_type", "NAME: x\nTYPE: CVRP\n", 2},
+        Malformed{"unknown_keyword", "NAME: x\nCOLOUR: blue\n", 2},
+        Malformed{"too_few_coords",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"
+                  "3 2 2\nEOF\n",
+                  9},
+        Malformed{"too_many_coords",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"
+                  "3 2 2\nEOF\n",
+                  8},
+        Malformed{"bad_coordinate",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 y\n",
+                  7},
+        Malformed{"coord_index_range",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n7 1 1\n",
+                  7},
+        Malformed{"duplicate_node",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n1 1 1\n",
+                  7},
+        Malformed{"missing_coords_section", "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nEOF\n", 5},
+        Malformed{"too_few_weights",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+                  "EDGE_WEIGHT_SECTION\n1 2\nEOF\n",
+                  8},
+        Malformed{"too_many_weights",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+                  "EDGE_WEIGHT_SECTION\n1 2\n3 4\n",
+                  8},
+        Malformed{"non_numeric_weight",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+                  "EDGE_WEIGHT_SECTION\n1 2\n3x\n",
+                  8},
+        Malformed{"asymmetric_tsp",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\n"
+                  "EDGE_WEIGHT_SECTION\n0 1\n2 0\n",
+                  6},
+        Malformed{"negative_weight",
+                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+                  "EDGE_WEIGHT_SECTION\n-4\n",
+                  6},
+        Malformed{"section_before_dimension", "NAME: x\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n", 4},
+        Malformed{"tour_file", "NAME: x\nTYPE: TOUR\n", 2},
+        Malformed{"garbage_line", "NAME: x\n12 13\n", 2}),
+    [](const ::testing::TestParamInfo<Malformed>& param_info) { return std::string(param_info.param.label); });
+
+TEST(Tsplib, EmptyFileIsAnError) {
+  EXPECT_THROW(parseTsplib("", "empty"), InputError);
+  EXPECT_THROW(parseTsplib(std::string("NAME: x\n") + kCoords, "no_header"), InputError);
+}
+
+}  // namespace
+}  // namespace hnav::tsp
