@@ -200,6 +200,3 @@ BENCHMARK(BM_AllPairsByRepeatedDijkstra)->Arg(100)->Arg(400)->Unit(benchmark::kM
 }  // namespace
 }  // namespace hnav
 
-// bench/CMakeLists.txt links benchmark::benchmark, not benchmark_main, so bench_core's main() lives here; move
-// it if the build switches to benchmark::benchmark_main or another bench/core_*.cpp defines one.
-BENCHMARK_MAIN();

@@ -80,4 +80,3 @@ BENCHMARK_CAPTURE(exactTsplib, p43, "p43.atsp")->Unit(benchmark::kMillisecond)->
 BENCHMARK_CAPTURE(linKernighanTsplib, a280, "a280.tsp", 2579.0)->Unit(benchmark::kMillisecond);
 BENCHMARK(linKernighanRandom)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-BENCHMARK_MAIN();

@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// A heap entry with lazy deletion: `key` is the distance (or f = g + h) when pushed; stale entries are skipped.
+/// A Dijkstra heap entry with lazy deletion: `key` is the distance when pushed; stale entries are skipped.
 struct QueueEntry {
   double key;
   int node;

@@ -95,10 +95,7 @@ PairStatistics samplePairs(const OccupancyGrid& map, const MapPathPlanner& plann
 
 nlohmann::json floorPlanPart(ReportSection& section, const DemoOptions& options, Progress* progress) {
   const std::filesystem::path dir = options.out / "core";
-  FloorPlanOptions plan_options;
-  plan_options.width_m = 30.0;
-  plan_options.height_m = 20.0;
-  plan_options.seed = options.seed;
+  const FloorPlanOptions plan_options = demoFloorPlanOptions(options.seed);
   progress->update(0.0, "core: floor plan");
   const FloorPlan plan = generateFloorPlan(plan_options);
   saveMap(plan.map, dir / "floorplan.yaml");

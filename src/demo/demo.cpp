@@ -8,6 +8,15 @@ nlohmann::json DemoSummary::toJson() const {
   return {{"index", index.string()}, {"sections", sections}, {"numbers", numbers}, {"seconds", seconds}};
 }
 
+FloorPlanOptions demoFloorPlanOptions(std::uint64_t seed) {
+  FloorPlanOptions options;
+  options.width_m = 30.0;
+  options.height_m = 20.0;
+  options.margin_m = 1.2;  // room for the scale bar outside the building
+  options.seed = seed;
+  return options;
+}
+
 DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
   Stopwatch watch;
   ensureDirectory(options.out);

@@ -48,10 +48,7 @@ std::vector<Eigen::Vector2d> routePoints(const std::vector<Eigen::Vector2d>& poi
 }
 
 nlohmann::json roomsPart(ReportSection& section, const DemoOptions& options, Progress* progress) {
-  FloorPlanOptions plan_options;
-  plan_options.width_m = 30.0;
-  plan_options.height_m = 20.0;
-  plan_options.seed = options.seed;
+  const FloorPlanOptions plan_options = demoFloorPlanOptions(options.seed);
   const FloorPlan plan = generateFloorPlan(plan_options);
   const MapPathPlanner planner(plan.map, MapPathOptions{});
   progress->update(0.05, "tsp: room distances");

@@ -40,11 +40,41 @@ struct Node {
   std::vector<std::pair<int, char>> fixes;  // (column, value)
 };
 
-struct NodeOrder {
-  bool operator()(const Node& a, const Node& b) const {
+/// Open nodes: best bound first, except that the search dives into one child of the node just branched on (its LP
+/// re-solves from a nearly optimal basis) until that dive is pruned.
+class OpenNodes {
+ public:
+  void push(Node node) {
+    nodes_.push_back(std::move(node));
+    std::push_heap(nodes_.begin(), nodes_.end(), worse);
+  }
+  void dive(Node node) { dive_.push_back(std::move(node)); }
+  Node pop() {
+    if (!dive_.empty()) {
+      Node node = std::move(dive_.back());
+      dive_.pop_back();
+      return node;
+    }
+    std::pop_heap(nodes_.begin(), nodes_.end(), worse);
+    Node node = std::move(nodes_.back());
+    nodes_.pop_back();
+    return node;
+  }
+  bool empty() const { return nodes_.empty() && dive_.empty(); }
+  double minBound() const {
+    double b = std::numeric_limits<double>::infinity();
+    for (const auto& n : nodes_) b = std::min(b, n.bound);
+    for (const auto& n : dive_) b = std::min(b, n.bound);
+    return b;
+  }
+
+ private:
+  static bool worse(const Node& a, const Node& b) {
     if (a.bound != b.bound) return a.bound > b.bound;
     return a.depth < b.depth;
   }
+  std::vector<Node> nodes_;
+  std::vector<Node> dive_;
 };
 
 class BranchAndCut {
@@ -53,6 +83,7 @@ class BranchAndCut {
       : g_(g), n_(g.n), params_(params), best_tour_(tour), ub_(g.tourCost(tour)) {
     if (const char* sc = std::getenv("HNAV_TSP_SB")) params_.strong_candidates = std::atoi(sc);
     if (const char* si = std::getenv("HNAV_TSP_SBI")) params_.strong_iterations = std::atoi(si);
+    if (const char* bd = std::getenv("HNAV_TSP_BD")) params_.exact_blossom_max_depth = std::atoi(bd);
     col_of_.assign(static_cast<std::size_t>(n_) * n_, -1);
     eliminated_.assign(static_cast<std::size_t>(n_) * n_, 0);
     w_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
@@ -61,6 +92,7 @@ class BranchAndCut {
     for (int v = 0; v < n_; ++v) lp_.setRowBounds(v, 2.0, 2.0);
     lp_.setDualTolerance(1e-9);
     lp_.setPrimalTolerance(1e-9);
+    lp_.scaling(0);  // 0/1/2 coefficients: nothing to scale, and rescaling every solve is costly
   }
 
   BranchCutOutcome run();
@@ -87,8 +119,9 @@ class BranchAndCut {
   bool applyBounds(const Node& node);
   bool solveLp();
   long double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
-  std::vector<CutRow> separate(const double* x);
+  std::vector<CutRow> separate(const double* x, int depth);
   void blossoms(const double* x, std::vector<CutRow>& out) const;
+  void exactBlossoms(const double* x, std::vector<CutRow>& out) const;
   bool expandColumns();
   void fixByReducedCost();
   NodeResult processNode(Node& node, std::vector<Node>& children);
@@ -112,7 +145,12 @@ class BranchAndCut {
   bool have_root_ = false;
   double root_bound_ = 0.0;
   std::vector<double> root_rc_;
+  int start_finish_ = std::getenv("HNAV_TSP_SF") ? std::atoi(std::getenv("HNAV_TSP_SF")) : 0;
+  int branch_rule_ = std::getenv("HNAV_TSP_BR") ? std::atoi(std::getenv("HNAV_TSP_BR")) : 0;
   long nodes_ = 0;
+  long lp_solves_ = 0;
+  long pricing_rounds_ = 0;
+  long cut_rounds_ = 0;
   long cuts_ = 0;
   long eliminated_count_ = 0;
   bool failed_ = false;
@@ -236,7 +274,8 @@ bool BranchAndCut::applyBounds(const Node& node) {
 }
 
 bool BranchAndCut::solveLp() {
-  lp_.dual();
+  ++lp_solves_;
+  lp_.dual(0, start_finish_);
   if (!lp_.isProvenOptimal() && !lp_.isProvenPrimalInfeasible()) {
     lp_.primal();
   }
@@ -368,7 +407,78 @@ void BranchAndCut::blossoms(const double* x, std::vector<CutRow>& out) const {
   }
 }
 
-std::vector<CutRow> BranchAndCut::separate(const double* x) {
+void BranchAndCut::exactBlossoms(const double* x, std::vector<CutRow>& out) const {
+  // Padberg–Rao: split every support edge e = uv by a node w_e (u–w_e weighs x_e, w_e–v weighs 1 - x_e), label
+  // w_e and v odd (mod 2); a minimum odd cut below 1 in this graph is a most violated blossom, and a Gomory–Hu tree
+  // holds one among its fundamental cuts.
+  std::vector<int> support;
+  const int ncols = static_cast<int>(col_edge_.size());
+  for (int j = 0; j < ncols; ++j)
+    if (x[j] > kZeroTol) support.push_back(j);
+  const int m = static_cast<int>(support.size());
+  const int big = n_ + m;
+  std::vector<WeightedEdge> edges;
+  edges.reserve(2 * static_cast<std::size_t>(m));
+  std::vector<char> odd(big, 0);
+  for (int k = 0; k < m; ++k) {
+    const auto [u, v] = col_edge_[support[k]];
+    const double xe = std::min(1.0, x[support[k]]);
+    edges.push_back({u, n_ + k, xe});
+    edges.push_back({n_ + k, v, 1.0 - xe});
+    odd[n_ + k] ^= 1;
+    odd[v] ^= 1;
+  }
+  const CutTree tree = gomoryHuTree(big, edges);
+  std::vector<std::vector<int>> children(big);
+  for (int v = 1; v < big; ++v) children[tree.parent[v]].push_back(v);
+  std::vector<int> order{0};
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (int c : children[order[i]]) order.push_back(c);
+  std::vector<int> parity(big, 0);
+  for (int i = big - 1; i >= 0; --i) {
+    const int v = order[i];
+    parity[v] ^= odd[v];
+    if (v != 0) parity[tree.parent[v]] ^= parity[v];
+  }
+  std::set<std::vector<int>> seen;
+  std::vector<char> side(big);
+  for (int v = 1; v < big; ++v) {
+    if (parity[v] == 0 || tree.value[v] >= 1.0 - kViolation) continue;
+    std::fill(side.begin(), side.end(), 0);
+    std::vector<int> stack{v};
+    while (!stack.empty()) {
+      const int a = stack.back();
+      stack.pop_back();
+      side[a] = 1;
+      for (int c : children[a]) stack.push_back(c);
+    }
+    std::vector<int> handle;
+    for (int a = 0; a < n_; ++a)
+      if (side[a] != 0) handle.push_back(a);
+    if (handle.size() < 2 || static_cast<int>(handle.size()) > n_ - 2 || !seen.insert(handle).second) continue;
+    std::vector<int> teeth;
+    double handle_cut = 0.0;
+    for (int k = 0; k < m; ++k) {
+      const auto [a, b] = col_edge_[support[k]];
+      if (side[a] == side[b]) continue;
+      handle_cut += x[support[k]];
+      if (side[n_ + k] == side[a]) teeth.push_back(support[k]);
+    }
+    const int nt = static_cast<int>(teeth.size());
+    if (nt % 2 == 0) continue;
+    double lhs = handle_cut;
+    for (int j : teeth) lhs += 4.0 - 2.0 * x[j];
+    const double rhs = 3.0 * nt + 1.0;
+    if (lhs > rhs - kViolation) continue;
+    CutRow row;
+    row.rhs = rhs;
+    row.sets.push_back(makeSet(handle));
+    for (int j : teeth) row.sets.push_back(makeSet({col_edge_[j].first, col_edge_[j].second}));
+    out.push_back(std::move(row));
+  }
+}
+
+std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
   std::vector<CutRow> out;
   const int ncols = static_cast<int>(col_edge_.size());
   std::vector<WeightedEdge> support;
@@ -424,7 +534,12 @@ std::vector<CutRow> BranchAndCut::separate(const double* x) {
       out.push_back(std::move(row));
     }
   }
-  if (params_.blossoms) blossoms(x, out);
+  if (params_.blossoms) {
+    if (out.empty() && n_ <= params_.exact_blossom_max_nodes && depth <= params_.exact_blossom_max_depth) {
+      exactBlossoms(x, out);
+    }
+    blossoms(x, out);
+  }
   return out;
 }
 
@@ -504,6 +619,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
       for (std::size_t i = 0; i < take; ++i) {
         edges.emplace_back(static_cast<int>(negatives[i].second / n_), static_cast<int>(negatives[i].second % n_));
       }
+      ++pricing_rounds_;
       addColumns(edges);
       if (!applyBounds(node)) return NodeResult::kPruned;
       continue;
@@ -515,7 +631,11 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
     for (int j = 0; j < ncols; ++j) {
       const double f = std::min(x[j], 1.0 - x[j]);
       if (f <= kIntTol) continue;
-      const double score = f + 1e-9 * g_.c(col_edge_[j].first, col_edge_[j].second);
+      const double cost = g_.c(col_edge_[j].first, col_edge_[j].second);
+      const double score = branch_rule_ == 0   ? f + 1e-9 * cost
+                           : branch_rule_ == 1 ? f * (1.0 + cost)
+                           : branch_rule_ == 2 ? (f > 0.25 ? 1.0 + cost : f)
+                                               : x[j] + 1e-9 * cost;
       if (score > branch_score) {
         branch_score = score;
         branch_col = j;
@@ -529,7 +649,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
     }
     last_bound = std::max(last_bound, z);
     const bool tailing = branch_col >= 0 && stalled >= (at_root ? 20 : 6);
-    std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x);
+    std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x, node.depth);
     if (at_root && std::getenv("HNAV_TSP_DEBUG") != nullptr) {
       std::fprintf(stderr, "root round %d z=%.3f L=%.3f cols=%d rows=%zu cuts=%zu stalled=%d\n", round, z, node.bound,
                    ncols, rows_.size(), cuts.size(), stalled);
@@ -538,6 +658,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
       const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));
       if (cuts.size() > cap) cuts.resize(cap);
       purgeRows();
+      ++cut_rounds_;
       addRows(std::move(cuts));
       continue;
     }
@@ -585,7 +706,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
       return NodeResult::kFailed;
     }
     branch_col = strongBranch(x, branch_col, z);
-    for (int value = 1; value >= 0; --value) {
+    for (int value = 0; value <= 1; ++value) {  // the x = 1 child is processed first
       Node child;
       child.bound = node.bound;
       child.depth = node.depth + 1;
@@ -661,13 +782,12 @@ BranchCutOutcome BranchAndCut::run() {
     edges.emplace_back(best_tour_[i], best_tour_[(i + 1) % best_tour_.size()]);
   addColumns(edges);
 
-  std::priority_queue<Node, std::vector<Node>, NodeOrder> open;
+  OpenNodes open;
   open.push(Node{});
   double closed_min = std::numeric_limits<double>::infinity();
   bool stopped = false;
   while (!open.empty()) {
-    Node node = open.top();
-    open.pop();
+    Node node = open.pop();
     if (prunable(node.bound)) {
       closed_min = std::min(closed_min, effective(node.bound));
       continue;
@@ -677,17 +797,24 @@ BranchCutOutcome BranchAndCut::run() {
     if (result == NodeResult::kPruned) {
       closed_min = std::min(closed_min, effective(node.bound));
     } else if (result == NodeResult::kBranched) {
-      for (auto& c : children) open.push(std::move(c));
+      // Depth first (children[1], x = 1, next): every LP re-solves from its parent's basis, and with the LK tour
+      // as the upper bound the order barely changes how many nodes must be processed.
+      open.dive(std::move(children[0]));
+      open.dive(std::move(children[1]));
     } else {
       open.push(std::move(node));
       stopped = true;
       break;
     }
-    if (nodes_ % 16 == 0) report(std::min(closed_min, open.empty() ? ub_ : effective(open.top().bound)));
+    if (nodes_ % 16 == 0) report(std::min(closed_min, open.empty() ? ub_ : effective(open.minBound())));
+  }
+  if (std::getenv("HNAV_TSP_DEBUG") != nullptr) {
+    std::fprintf(stderr, "nodes %ld lp solves %ld pricing rounds %ld cut rounds %ld rows %zu cols %zu eliminated %ld\n",
+                 nodes_, lp_solves_, pricing_rounds_, cut_rounds_, rows_.size(), col_edge_.size(), eliminated_count_);
   }
   BranchCutOutcome out;
   double lower = std::min(closed_min, ub_);
-  if (!open.empty()) lower = std::min(lower, effective(open.top().bound));
+  if (!open.empty()) lower = std::min(lower, effective(open.minBound()));
   out.tour = best_tour_;
   out.cost = ub_;
   out.lower_bound = std::max(lower, -std::numeric_limits<double>::max());

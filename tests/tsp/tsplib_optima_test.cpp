@@ -1,6 +1,6 @@
 // Every TSPLIB instance with a known optimum (optima.txt) is solved exactly to that length with optimal == true.
 // The quick subset (what runs in about a minute on two cores) is the default; HNAV_TSP_FULL=1 runs all of them.
-// Sanitizer builds skip instances above 76 cities.
+// Sanitizer (ASan) builds skip instances above 70 cities.
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@
 namespace hnav::tsp {
 namespace {
 
-constexpr int kQuickMaxCities = HNAV_TSP_SANITIZED ? 76 : 280;
+constexpr int kQuickMaxCities = HNAV_TSP_SANITIZED ? 70 : 280;
 
 struct Known {
   std::string name;

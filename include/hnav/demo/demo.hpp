@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hnav/core/floor_plan.hpp"
 #include "hnav/core/html_report.hpp"
 #include "hnav/core/progress.hpp"
 
@@ -32,6 +33,9 @@ struct DemoSummary {
 
   nlohmann::json toJson() const;
 };
+
+/// The floor plan every section of the demo shares (30 m × 20 m office floor, wide margin for legends).
+FloorPlanOptions demoFloorPlanOptions(std::uint64_t seed);
 
 /// Runs every section and writes DIR/index.html (atomically). Throws InputError when out is not a directory.
 DemoSummary runDemo(const DemoOptions& options, Progress* progress = nullptr);

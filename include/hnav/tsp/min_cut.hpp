@@ -30,3 +30,17 @@ std::vector<std::vector<int>> connectedComponents(int n, const std::vector<Weigh
                                                   double min_weight = 0.0);
 
 }  // namespace hnav::tsp
+
+namespace hnav::tsp {
+
+/// A Gomory–Hu cut tree rooted at node 0: for every node i ≥ 1, the minimum i–parent[i] cut has weight value[i],
+/// and removing tree edge (i, parent[i]) leaves the subtree of i as one side of such a cut.
+struct CutTree {
+  std::vector<int> parent;   ///< parent[0] = 0
+  std::vector<double> value; ///< value[0] = 0
+};
+
+/// Gusfield's algorithm: n - 1 maximum flows (Dinic) on the undirected graph; n ≥ 1.
+CutTree gomoryHuTree(int n, const std::vector<WeightedEdge>& edges);
+
+}  // namespace hnav::tsp
