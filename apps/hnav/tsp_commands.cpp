@@ -29,7 +29,7 @@ struct SolveArgs {
 
 int runSolve(const SolveArgs& a) {
   tsp::TspProblem problem = tsp::readTsplib(a.file);
-  if (problem.name() == a.file) problem.setName(std::filesystem::path(a.file).stem().string());
+  problem.setName(std::filesystem::path(a.file).stem().string());  // output files are named after the input
   if (a.open) {
     problem.setOpenPath(a.start);
   } else if (a.end) {

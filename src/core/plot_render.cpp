@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "hnav/core/html_report.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/plot.hpp"
 
@@ -45,20 +46,6 @@ void text(cairo_t* cr, const std::string& s, double x, double y, double align) {
 cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
-}
-
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
 }
 
 struct Box {
@@ -496,7 +483,7 @@ std::string Plot::encodeSvg() const {
     std::string desc = "x: " + x_label_ + "; y: " + y_label_;
     for (const auto& s : bars_) desc += "; bars: " + s.name;
     for (const auto& s : lines_) desc += "; line: " + s.name;
-    bytes.insert(end + 1, "\n<title>" + xmlEscape(title_) + "</title>\n<desc>" + xmlEscape(desc) + "</desc>");
+    bytes.insert(end + 1, "\n<title>" + escapeHtml(title_) + "</title>\n<desc>" + escapeHtml(desc) + "</desc>");
   }
   return bytes;
 }

@@ -13,18 +13,11 @@
 #include "hnav/core/map_path.hpp"
 #include "hnav/core/picture.hpp"
 #include "hnav/core/plot.hpp"
+#include "demo/format.hpp"
 #include "hnav/demo/demo.hpp"
 
 namespace hnav::demo {
 namespace {
-
-std::string fixed(double value, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << value;
-  return s.str();
-}
 
 /// Cells that are free for the robot but not free of the inflated obstacles: the inflation band.
 GridMask inflationBand(const OccupancyGrid& map, const MapPathPlanner& planner) {

@@ -10,20 +10,13 @@
 #include "hnav/core/io.hpp"
 #include "hnav/core/map_path.hpp"
 #include "hnav/core/picture.hpp"
+#include "demo/format.hpp"
 #include "hnav/demo/demo.hpp"
 #include "hnav/tsp/solver.hpp"
 #include "hnav/tsp/tsplib.hpp"
 
 namespace hnav::demo {
 namespace {
-
-std::string fixed(double value, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << value;
-  return s.str();
-}
 
 std::vector<std::pair<std::string, std::string>> summaryMetrics(const tsp::TspSummary& s) {
   return {{"cities", std::to_string(s.n)},

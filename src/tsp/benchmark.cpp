@@ -52,7 +52,7 @@ std::vector<BenchmarkRow> runTsplibBenchmark(const std::filesystem::path& dir, c
     const auto ext = entry.path().extension();
     if (ext != ".tsp" && ext != ".atsp") continue;
     TspProblem p = readTsplib(entry.path());
-    if (p.name().empty() || p.name() == entry.path().string()) p.setName(entry.path().stem().string());
+    p.setName(entry.path().stem().string());  // optima files are keyed by file name (NAME may say "x.tsp")
     if (p.size() <= options.max_cities) problems.emplace_back(p.size(), std::move(p));
   }
   std::sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) {

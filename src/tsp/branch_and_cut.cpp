@@ -4,11 +4,8 @@
 #include <CoinTypes.hpp>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <numeric>
-#include <queue>
 #include <set>
 
 #include "hnav/tsp/min_cut.hpp"
@@ -81,9 +78,6 @@ class BranchAndCut {
  public:
   BranchAndCut(const CoreGraph& g, const std::vector<int>& tour, const BranchCutParams& params)
       : g_(g), n_(g.n), params_(params), best_tour_(tour), ub_(g.tourCost(tour)) {
-    if (const char* sc = std::getenv("HNAV_TSP_SB")) params_.strong_candidates = std::atoi(sc);
-    if (const char* si = std::getenv("HNAV_TSP_SBI")) params_.strong_iterations = std::atoi(si);
-    if (const char* bd = std::getenv("HNAV_TSP_BD")) params_.exact_blossom_max_depth = std::atoi(bd);
     col_of_.assign(static_cast<std::size_t>(n_) * n_, -1);
     eliminated_.assign(static_cast<std::size_t>(n_) * n_, 0);
     w_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
@@ -145,8 +139,6 @@ class BranchAndCut {
   bool have_root_ = false;
   double root_bound_ = 0.0;
   std::vector<double> root_rc_;
-  int start_finish_ = std::getenv("HNAV_TSP_SF") ? std::atoi(std::getenv("HNAV_TSP_SF")) : 0;
-  int branch_rule_ = std::getenv("HNAV_TSP_BR") ? std::atoi(std::getenv("HNAV_TSP_BR")) : 0;
   long nodes_ = 0;
   long lp_solves_ = 0;
   long pricing_rounds_ = 0;
@@ -275,7 +267,7 @@ bool BranchAndCut::applyBounds(const Node& node) {
 
 bool BranchAndCut::solveLp() {
   ++lp_solves_;
-  lp_.dual(0, start_finish_);
+  lp_.dual(0, 1);
   if (!lp_.isProvenOptimal() && !lp_.isProvenPrimalInfeasible()) {
     lp_.primal();
   }
@@ -631,11 +623,8 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
     for (int j = 0; j < ncols; ++j) {
       const double f = std::min(x[j], 1.0 - x[j]);
       if (f <= kIntTol) continue;
-      const double cost = g_.c(col_edge_[j].first, col_edge_[j].second);
-      const double score = branch_rule_ == 0   ? f + 1e-9 * cost
-                           : branch_rule_ == 1 ? f * (1.0 + cost)
-                           : branch_rule_ == 2 ? (f > 0.25 ? 1.0 + cost : f)
-                                               : x[j] + 1e-9 * cost;
+      // Most fractional edge; ties go to the dearer edge.
+      const double score = f + 1e-9 * g_.c(col_edge_[j].first, col_edge_[j].second);
       if (score > branch_score) {
         branch_score = score;
         branch_col = j;
@@ -650,10 +639,6 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
     last_bound = std::max(last_bound, z);
     const bool tailing = branch_col >= 0 && stalled >= (at_root ? 20 : 6);
     std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x, node.depth);
-    if (at_root && std::getenv("HNAV_TSP_DEBUG") != nullptr) {
-      std::fprintf(stderr, "root round %d z=%.3f L=%.3f cols=%d rows=%zu cuts=%zu stalled=%d\n", round, z, node.bound,
-                   ncols, rows_.size(), cuts.size(), stalled);
-    }
     if (!cuts.empty()) {
       const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));
       if (cuts.size() > cap) cuts.resize(cap);
@@ -807,10 +792,6 @@ BranchCutOutcome BranchAndCut::run() {
       break;
     }
     if (nodes_ % 16 == 0) report(std::min(closed_min, open.empty() ? ub_ : effective(open.minBound())));
-  }
-  if (std::getenv("HNAV_TSP_DEBUG") != nullptr) {
-    std::fprintf(stderr, "nodes %ld lp solves %ld pricing rounds %ld cut rounds %ld rows %zu cols %zu eliminated %ld\n",
-                 nodes_, lp_solves_, pricing_rounds_, cut_rounds_, rows_.size(), col_edge_.size(), eliminated_count_);
   }
   BranchCutOutcome out;
   double lower = std::min(closed_min, ub_);

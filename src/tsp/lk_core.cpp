@@ -30,13 +30,15 @@ class LkEngine {
  public:
   LkEngine(const CoreGraph& g, std::vector<int> start, const LkParams& params)
       : g_(g), n_(g.n), tour_(std::move(start)), pos_(n_), params_(params), rng_(params.seed) {
+    deadline_ = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(params.time_limit_s));
     for (int i = 0; i < n_; ++i) pos_[tour_[i]] = i;
     neigh_ = nearestNeighbours(g, params.neighbours);
     cost_ = g.tourCost(tour_);
     in_queue_.assign(n_, 0);
-    deadline_ = std::chrono::steady_clock::now() +
-                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                    std::chrono::duration<double>(params.time_limit_s));
+    // Asymmetric problems (2n-node form: every other edge forced) move cities as in/out pairs: longer segments.
+    if (2 * static_cast<int>(g.forced.size()) >= n_) max_segment_ = 6;
   }
 
   LkOutcome run();
@@ -102,6 +104,7 @@ class LkEngine {
   std::mt19937_64 rng_;
   std::vector<std::vector<int>> neigh_;
   double cost_ = 0.0;
+  int max_segment_ = 3;
   std::deque<int> queue_;
   std::vector<char> in_queue_;
   std::chrono::steady_clock::time_point deadline_;
@@ -188,7 +191,7 @@ bool LkEngine::lkFrom(int t1) {
 
 bool LkEngine::orOptFrom(int s1) {
   if (n_ < 8) return false;
-  for (int len = 1; len <= 3; ++len) {
+  for (int len = 1; len <= max_segment_; ++len) {
     int s2 = s1;
     for (int k = 1; k < len; ++k) s2 = next(s2);
     const int p = prev(s1);
@@ -246,7 +249,7 @@ bool LkEngine::kick() {
   const int max_len = std::max(1, std::min(50, (n_ - 2) / 3));
   std::uniform_int_distribution<int> pos_dist(0, n_ - 1);
   std::uniform_int_distribution<int> len_dist(1, max_len);
-  for (int attempt = 0; attempt < 20; ++attempt) {
+  for (int attempt = 0; attempt < 50; ++attempt) {
     const int i = pos_dist(rng_);
     const int l1 = len_dist(rng_);
     const int l2 = len_dist(rng_);
@@ -285,7 +288,7 @@ LkOutcome LkEngine::run() {
   double saved_cost = cost_;
   if (n_ >= 8) {
     for (long k = 0; k < max_kicks && !timeUp(); ++k) {
-      if (!kick()) break;
+      if (!kick()) continue;  // no kick with free edges at this spot; try elsewhere
       ++out.kicks;
       localSearch();
       if (cost_ < saved_cost - eps()) {

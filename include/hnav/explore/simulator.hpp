@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// The 2D exploration simulator shared by every strategy: a round robot with a known pose (SLAM is not
+/// simulated) drives at constant speed on the ground-truth map, scans with a 360° laser into a log-odds map and
+/// decides at 1 Hz of simulated time. Planning runs on the robot's own map, inflated by the robot radius, with
+/// unknown cells traversable only for reaching frontiers (as the ROS navigation stack plans towards frontiers).
+/// Exploration ends only when no reachable, non-blacklisted frontier is left; the summary reports the observed
+/// fraction of the free space reachable from the start and marks runs below the threshold as failures.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "hnav/core/occupancy_grid.hpp"
+#include "hnav/core/progress.hpp"
+#include "hnav/explore/laser.hpp"
+#include "hnav/explore/strategy.hpp"
+
+namespace hnav::explore {
+
+/// Every knob of the simulator, with its default.
+struct SimulatorOptions {
+  LaserOptions laser;                      ///< 360 beams, 8 m
+  double robot_radius_m = 0.2;             ///< obstacles are inflated by this radius
+  double speed_mps = 0.5;                  ///< constant driving speed, metres per second
+  double decision_period_s = 1.0;          ///< the robot re-decides at this period (1 Hz)
+  double scan_rate_hz = 4.0;               ///< laser scans per second while driving
+  double min_frontier_size_m = 0.25;       ///< frontiers with fewer cells than this length are ignored
+  bool return_to_start = true;             ///< drive back to the start after exploring (counted in the distance)
+  double max_time_s = 20000.0;             ///< simulated-time guard; reaching it is a failure
+  double min_explored_fraction = 0.99;     ///< a run that observes less of the reachable free space fails
+
+  /// True when every field is in range; otherwise false with the reason in *error.
+  bool isValid(std::string* error) const;
+};
+
+/// One sample of the exploration progress (Fig. 3.8).
+struct ProgressSample {
+  double travelled_m = 0.0;
+  double explored_m2 = 0.0;  ///< observed area of the reachable free space
+};
+
+/// What one exploration run did.
+struct SimulationSummary {
+  std::string strategy;
+  double travelled_m = 0.0;          ///< length of the executed path, return included
+  double explored_fraction = 0.0;    ///< observed share of the target free space (reachable, skip areas excluded)
+  double reachable_area_m2 = 0.0;    ///< area of the target free space
+  int decisions = 0;
+  int blacklisted = 0;               ///< frontier cells blacklisted after the robot reached them without result
+  int bumper_stops = 0;              ///< steps refused because the ground truth was closer than the robot radius
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  std::string termination;           ///< "no_frontiers" (success path) or "time_limit"
+  bool success = false;              ///< termination by no frontiers and explored_fraction ≥ threshold
+  std::vector<Eigen::Vector2d> trajectory;  ///< executed positions (metres), start first
+  std::vector<ProgressSample> progress;
+  OccupancyGrid final_map;           ///< the robot's map at the end
+  nlohmann::json strategy_details;   ///< ExplorationStrategy::toJson()
+
+  /// The result.json document (trajectory and map left out; progress included).
+  nlohmann::json toJson() const;
+};
+
+/// Free cells (not within robot_radius of a wall) reachable from `start` in the ground truth.
+GridMask reachableFreeSpace(const OccupancyGrid& truth, Cell start, double robot_radius_m);
+
+/// Runs one exploration of the ground-truth `truth` (only free cells are free) from `start` (metres) with
+/// `strategy`. Throws InputError when the options are invalid or the start is not in the inflated free space.
+SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::Vector2d& start,
+                                      ExplorationStrategy& strategy, const SimulatorOptions& options,
+                                      Progress* progress = nullptr);
+
+}  // namespace hnav::explore

@@ -1,0 +1,128 @@
+#pragma once
+/// @file
+/// Exploration strategies behind one small interface (OMPL style): the simulator detects frontiers, measures
+/// path distances and executes motion; a strategy only assigns frontiers to graph nodes (if it uses a graph) and
+/// picks the next frontier. GreedyFrontier is the ROS exploration stack's nearest-frontier baseline (eq. 3.1
+/// without information gain); TourGuided is the TSP-guided strategy of ch. 3.3.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "hnav/explore/frontier.hpp"
+#include "hnav/explore/laser.hpp"
+#include "hnav/explore/topo_metric_graph.hpp"
+#include "hnav/explore/tour.hpp"
+
+namespace hnav::explore {
+
+/// What a strategy sees at each decision.
+struct DecisionInput {
+  const LogOddsMap& map;                  ///< the robot's current map
+  Eigen::Vector2d robot;                  ///< metres
+  Cell robot_cell;
+  double heading_rad = 0.0;               ///< direction of the last motion
+  double time_s = 0.0;                    ///< simulated time since the start
+  const std::vector<Frontier>* frontiers = nullptr;  ///< set for choose(): reachable, non-blacklisted frontiers
+};
+
+/// One exploration strategy; the simulator calls begin() once after the first scan, then per decision
+/// prepare(), cellLabels() (to split frontiers by node) and choose().
+class ExplorationStrategy {
+ public:
+  virtual ~ExplorationStrategy() = default;
+  /// "greedy" or "tsp".
+  virtual std::string name() const = 0;
+  /// Called once after the first scan at the start pose.
+  virtual void begin(const DecisionInput& input) = 0;
+  /// Called at each decision before frontiers are detected (updates assignments, re-plans).
+  virtual void prepare(const DecisionInput& input) = 0;
+  /// Per map cell, the graph node it is assigned to; an empty grid when the strategy uses no graph.
+  virtual const Grid2D<int>& cellLabels() const = 0;
+  /// True when frontiers of this node must be left alone (skip-nodes: blacklisted).
+  virtual bool excludedNode(int node) const = 0;
+  /// Index into *input.frontiers of the frontier to explore next, or -1 when none is acceptable.
+  virtual int choose(const DecisionInput& input) = 0;
+  /// Strategy-specific results for the summary (tour, re-plans …).
+  virtual nlohmann::json toJson() const = 0;
+};
+
+/// Nearest frontier by path length (α1 · distance + α2 · orientation − α3 · gain; α4 unused).
+class GreedyFrontier final : public ExplorationStrategy {
+ public:
+  explicit GreedyFrontier(const FrontierCostWeights& weights = {}) : weights_(weights) {}
+  std::string name() const override { return "greedy"; }
+  void begin(const DecisionInput&) override {}
+  void prepare(const DecisionInput&) override {}
+  const Grid2D<int>& cellLabels() const override { return labels_; }
+  bool excludedNode(int) const override { return false; }
+  int choose(const DecisionInput& input) override;
+  nlohmann::json toJson() const override { return nlohmann::json::object(); }
+
+ private:
+  FrontierCostWeights weights_;
+  Grid2D<int> labels_;
+};
+
+/// Options of the TSP-guided strategy.
+struct TourGuidedOptions {
+  FrontierCostWeights weights;             ///< eq. 3.1 weights and α4
+  TourOptions tour;                        ///< closed or open tour, TSP solver options
+  double assignment_resolution_m = 0.15;   ///< coarse grid of the frontier assignment (ch. 3.4.4)
+  double assignment_period_s = 1.0;        ///< the assignment is recomputed at this period (1 Hz)
+  bool replan = true;                      ///< re-plan when a graph edge turns out blocked (ch. 3.3.5)
+  double blocked_check_period_s = 5.0;     ///< how often edges are checked against the map
+  double blocked_detour_factor = 2.0;      ///< edge blocked when the map path > factor · length + slack
+  double blocked_detour_slack_m = 1.0;
+  double visit_radius_m = 1.0;             ///< a node counts as visited when the robot came this close
+};
+
+/// The TSP-guided exploration of ch. 3.3: frontiers assigned to nodes, cost + α4 · d to the node's last visit.
+class TourGuided final : public ExplorationStrategy {
+ public:
+  TourGuided(TopoMetricGraph graph, const TourGuidedOptions& options);
+  std::string name() const override { return "tsp"; }
+  void begin(const DecisionInput& input) override;
+  void prepare(const DecisionInput& input) override;
+  const Grid2D<int>& cellLabels() const override { return labels_; }
+  bool excludedNode(int node) const override;
+  int choose(const DecisionInput& input) override;
+  nlohmann::json toJson() const override;
+
+  /// The tour being followed (after re-planning: the latest one).
+  const ExplorationTour& tour() const noexcept { return tour_; }
+  /// The first tour, planned at the start.
+  const ExplorationTour& initialTour() const noexcept { return initial_tour_; }
+  /// The (corrected) graph.
+  const TopoMetricGraph& graph() const noexcept { return graph_; }
+  /// Edges removed as blocked (node index pairs), in the order found.
+  const std::vector<std::pair<int, int>>& blockedEdges() const noexcept { return blocked_; }
+  /// Total TSP time (initial solve and re-plans), seconds.
+  double tspSeconds() const noexcept { return tsp_seconds_; }
+  int startNode() const noexcept { return start_node_; }
+
+ private:
+  void updateAssignment(const DecisionInput& input);
+  bool checkBlockedEdges(const DecisionInput& input);
+  void replan(const DecisionInput& input);
+  void setTour(ExplorationTour tour, const AllPairsShortestPaths& paths);
+
+  TopoMetricGraph graph_;
+  TourGuidedOptions options_;
+  std::unique_ptr<FrontierAssigner> assigner_;
+  Grid2D<int> labels_;
+  ExplorationTour tour_, initial_tour_;
+  std::vector<double> tour_distance_;  // eq. 3.3 d per node (-1: not on the tour)
+  std::vector<bool> visited_;
+  std::vector<std::pair<int, int>> blocked_;
+  std::vector<int> frontier_count_;   // frontiers per node at the last decision
+  int start_node_ = -1;
+  int replans_ = 0;
+  double tsp_seconds_ = 0.0;
+  double last_assignment_s_ = -1e300, last_check_s_ = 0.0;
+};
+
+}  // namespace hnav::explore

@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// The global exploration strategy of ch. 3.3.2–3.3.5: an exact TSP over the clique completion of the user's
+/// graph (closed tour, or an open path with zero-cost return edges), expanded back into a walk on the graph, the
+/// distance d along it to each node's last visit (eq. 3.2–3.3), and re-planning from the current node over the
+/// remaining nodes (steps 3–6, variants 4a and 4b).
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hnav/explore/topo_metric_graph.hpp"
+#include "hnav/tsp/solver.hpp"
+
+namespace hnav::explore {
+
+/// Options of planTour() and replanTour().
+struct TourOptions {
+  bool return_to_start = true;       ///< closed tour (ch. 3.3.2) or open path ending anywhere (--no-return)
+  tsp::TspSolverOptions tsp;         ///< exact solver by default (auto = exact up to 1000 cities)
+  /// Cost (metres) used between nodes that the graph cannot connect (a blocked edge split it): their Euclidean
+  /// distance plus this penalty, so the TSP stays finite and such pairs are used last.
+  double disconnected_penalty_m = 1e4;
+};
+
+/// A planned exploration tour.
+struct ExplorationTour {
+  std::vector<int> order;   ///< TSP visiting order: node indices, starting at the start node (each once)
+  std::vector<int> walk;    ///< the expanded walk on the graph (ch. 3.3.2 T): node indices, revisits included
+  bool closed = true;       ///< whether the walk returns to its first node
+  double length_m = 0.0;    ///< length of the walk
+  double tsp_seconds = 0.0; ///< wall-clock time of the TSP solve
+  bool optimal = false;     ///< the TSP solver proved the order optimal
+
+  /// Eq. 3.2–3.3: per node index, the distance along the walk from its start to the walk's last pass through
+  /// the node; -1 for nodes the walk never visits.
+  std::vector<double> lastVisitDistances(const AllPairsShortestPaths& paths, int num_nodes) const;
+  /// JSON: order, walk, closed, length_m, tsp_seconds, optimal.
+  nlohmann::json toJson() const;
+};
+
+/// Plans the tour over `nodes` (node indices; the start is added when missing) starting at node index `start`,
+/// on the clique completion `paths` of `graph`. Closed when options.return_to_start, else an open path
+/// (ch. 3.3.2: zero-cost edges back to the start). Throws std::invalid_argument for an unknown start node.
+ExplorationTour planTour(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, int start,
+                         std::vector<int> nodes, const TourOptions& options);
+
+/// Plans the tour over all explore-nodes of `graph` from node index `start` (clique completion by Johnson).
+ExplorationTour planTour(const TopoMetricGraph& graph, int start, const TourOptions& options);
+
+/// Re-planning of ch. 3.3.5 after the graph was corrected (step 1, done by the caller): completes `graph` to a
+/// clique (2), keeps the `remaining` nodes plus the current node `current` (3), and from `current` plans a path
+/// that ends at `original_start` when options.return_to_start (4a: fixed ends) or anywhere (4b: open path),
+/// solves it (5) and expands it on the corrected graph (6).
+ExplorationTour replanTour(const TopoMetricGraph& graph, int current, int original_start,
+                           const std::vector<int>& remaining, const TourOptions& options);
+
+}  // namespace hnav::explore

@@ -1,0 +1,130 @@
+#include "hnav/explore/tour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "hnav/core/progress.hpp"
+
+namespace hnav::explore {
+namespace {
+
+// Cost between two graph nodes in the completed clique (finite even when a blocked edge split the graph).
+double cliqueCost(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, int a, int b,
+                  const TourOptions& options) {
+  if (paths.reachable(a, b)) return paths.distance(a, b);
+  return (graph.nodes()[a].position - graph.nodes()[b].position).norm() + options.disconnected_penalty_m;
+}
+
+// Walk on the graph through `order` (ch. 3.3.2: clique edges replaced by their shortest paths).
+std::vector<int> expandOrder(const AllPairsShortestPaths& paths, const std::vector<int>& order, bool closed) {
+  std::vector<int> walk;
+  if (order.empty()) return walk;
+  walk.push_back(order.front());
+  const std::size_t legs = closed ? order.size() : order.size() - 1;
+  for (std::size_t i = 0; i < legs; ++i) {
+    const int a = order[i], b = order[(i + 1) % order.size()];
+    if (a == b) continue;
+    const std::vector<int> leg = paths.path(a, b);
+    if (leg.empty()) {
+      walk.push_back(b);  // disconnected in the graph: jump (the robot plans on the map anyway)
+    } else {
+      walk.insert(walk.end(), leg.begin() + 1, leg.end());
+    }
+  }
+  return walk;
+}
+
+ExplorationTour solveOver(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths,
+                          const std::vector<int>& cities, int end_city, const TourOptions& options) {
+  // cities[0] is the start. end_city: index into cities of a fixed end, or -1.
+  const int n = static_cast<int>(cities.size());
+  ExplorationTour tour;
+  tour.closed = options.return_to_start && end_city < 0;
+  if (n == 1) {
+    tour.order = cities;
+    tour.walk = cities;
+    tour.optimal = true;
+    return tour;
+  }
+  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (i != j) costs[static_cast<std::size_t>(i) * n + j] = cliqueCost(graph, paths, cities[i], cities[j], options);
+    }
+  }
+  tsp::TspProblem problem = tsp::TspProblem::fromMatrix(n, std::move(costs), "exploration");
+  if (end_city > 0) problem.setFixedEnds(0, end_city);
+  else if (options.return_to_start) problem.setClosedTour(0);
+  else problem.setOpenPath(0);
+  const Stopwatch watch;
+  const tsp::TspSummary summary = tsp::TspSolver::solve(problem, options.tsp);
+  tour.tsp_seconds = watch.wallSeconds();
+  tour.optimal = summary.optimal;
+  for (const int c : summary.tour) tour.order.push_back(cities[c]);
+  tour.walk = expandOrder(paths, tour.order, tour.closed);
+  for (std::size_t i = 1; i < tour.walk.size(); ++i) {
+    tour.length_m += cliqueCost(graph, paths, tour.walk[i - 1], tour.walk[i], options);
+  }
+  return tour;
+}
+
+std::vector<int> withStartFirst(int start, std::vector<int> nodes) {
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  std::erase(nodes, start);
+  nodes.insert(nodes.begin(), start);
+  return nodes;
+}
+
+}  // namespace
+
+std::vector<double> ExplorationTour::lastVisitDistances(const AllPairsShortestPaths& paths, int num_nodes) const {
+  std::vector<double> d(static_cast<std::size_t>(num_nodes), -1.0);
+  double along = 0.0;
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    if (i > 0) {
+      const double leg = paths.distance(walk[i - 1], walk[i]);
+      along += std::isfinite(leg) ? leg : 0.0;
+    }
+    d[walk[i]] = along;
+  }
+  return d;
+}
+
+nlohmann::json ExplorationTour::toJson() const {
+  return {{"order", order},       {"walk", walk},           {"closed", closed},
+          {"length_m", length_m}, {"tsp_seconds", tsp_seconds}, {"optimal", optimal}};
+}
+
+ExplorationTour planTour(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, int start,
+                         std::vector<int> nodes, const TourOptions& options) {
+  if (start < 0 || start >= graph.numNodes()) throw std::invalid_argument("planTour: unknown start node");
+  return solveOver(graph, paths, withStartFirst(start, std::move(nodes)), -1, options);
+}
+
+ExplorationTour planTour(const TopoMetricGraph& graph, int start, const TourOptions& options) {
+  return planTour(graph, graph.completeToClique(), start, graph.exploreNodes(), options);
+}
+
+ExplorationTour replanTour(const TopoMetricGraph& graph, int current, int original_start,
+                           const std::vector<int>& remaining, const TourOptions& options) {
+  if (current < 0 || current >= graph.numNodes() || original_start < 0 || original_start >= graph.numNodes()) {
+    throw std::invalid_argument("replanTour: unknown node");
+  }
+  const AllPairsShortestPaths paths = graph.completeToClique();
+  std::vector<int> cities = withStartFirst(current, remaining);
+  if (!options.return_to_start || original_start == current) {
+    // 4b (or back at the start already): an open path from the current node, or a closed tour.
+    return solveOver(graph, paths, cities, -1, options);
+  }
+  // 4a: the path must end at the original start: fixed ends current → original_start.
+  std::erase(cities, original_start);
+  cities.push_back(original_start);
+  ExplorationTour tour = solveOver(graph, paths, cities, static_cast<int>(cities.size()) - 1, options);
+  tour.closed = false;
+  return tour;
+}
+
+}  // namespace hnav::explore
