@@ -28,7 +28,8 @@ void exactTsplib(benchmark::State& state, const char* file) {
   TspSummary summary;
   for (auto _ : state) {
     summary = TspSolver::solve(problem, options);
-    benchmark::DoNotOptimize(summary.length);
+    benchmark::DoNotOptimize(summary.tour.data());
+    benchmark::ClobberMemory();
   }
   state.counters["length"] = summary.length;
   state.counters["proved"] = summary.optimal ? 1 : 0;
@@ -47,7 +48,8 @@ void linKernighanTsplib(benchmark::State& state, const char* file, double optimu
   LinKernighanResult result;
   for (auto _ : state) {
     result = linKernighan(problem, options);
-    benchmark::DoNotOptimize(result.length);
+    benchmark::DoNotOptimize(result.route.data());
+    benchmark::ClobberMemory();
   }
   state.counters["gap_percent"] = 100.0 * (result.length - optimum) / optimum;
 }
@@ -63,7 +65,8 @@ void linKernighanRandom(benchmark::State& state) {
   LinKernighanResult result;
   for (auto _ : state) {
     result = linKernighan(problem, options);
-    benchmark::DoNotOptimize(result.length);
+    benchmark::DoNotOptimize(result.route.data());
+    benchmark::ClobberMemory();
   }
   state.counters["length"] = result.length;
   state.counters["kicks"] = static_cast<double>(result.kicks);

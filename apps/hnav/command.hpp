@@ -51,6 +51,7 @@ void printJson(const nlohmann::json& document);
 /// Each system's verbs (one file per system under apps/hnav/).
 void registerMapCommands(CLI::App& app, CommandRegistry& registry);
 void registerTspCommands(CLI::App& app, CommandRegistry& registry);
+void registerExploreCommands(CLI::App& app, CommandRegistry& registry);
 void registerDemoCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace hnav::cli

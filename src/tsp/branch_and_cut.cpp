@@ -8,27 +8,10 @@
 #include <numeric>
 #include <set>
 
-#include "hnav/tsp/min_cut.hpp"
+#include "tsp/cuts.hpp"
 
 namespace hnav::tsp::detail {
 namespace {
-
-constexpr double kZeroTol = 1e-9;   // support graph threshold
-constexpr double kIntTol = 1e-6;    // x within this of 0/1 counts as integral
-constexpr double kViolation = 1e-6; // minimum violation of an added cut
-
-/// One node set of a cut row; the row's left-hand side is the sum over its sets of x(δ(S)).
-struct CutSet {
-  std::vector<int> nodes;
-  std::vector<char> in;
-};
-
-/// A row Σ_S x(δ(S)) ≥ rhs: a subtour cut (one set, rhs 2) or a blossom (handle and teeth, rhs 3k+1).
-struct CutRow {
-  std::vector<CutSet> sets;
-  double rhs = 2.0;
-  int age = 0;
-};
 
 /// A branch-and-bound node: its bound and the column fixings on the way from the root.
 struct Node {
@@ -101,12 +84,6 @@ class BranchAndCut {
     if (g_.integral) return effective(bound) >= ub_ - 1e-9;
     return bound >= ub_ - 0.5e-9 * std::max(1.0, std::abs(ub_));
   }
-  static double coefficient(const CutRow& row, int u, int v) {
-    double a = 0.0;
-    for (const auto& s : row.sets) a += s.in[u] != s.in[v] ? 1.0 : 0.0;
-    return a;
-  }
-  CutSet makeSet(std::vector<int> nodes) const;
   void addColumns(const std::vector<std::pair<int, int>>& edges);
   void addRows(std::vector<CutRow> rows);
   void purgeRows();
@@ -114,8 +91,6 @@ class BranchAndCut {
   bool solveLp();
   long double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
   std::vector<CutRow> separate(const double* x, int depth);
-  void blossoms(const double* x, std::vector<CutRow>& out) const;
-  void exactBlossoms(const double* x, std::vector<CutRow>& out) const;
   bool expandColumns();
   void fixByReducedCost();
   NodeResult processNode(Node& node, std::vector<Node>& children);
@@ -147,22 +122,6 @@ class BranchAndCut {
   long eliminated_count_ = 0;
   bool failed_ = false;
 };
-
-CutSet BranchAndCut::makeSet(std::vector<int> nodes) const {
-  std::sort(nodes.begin(), nodes.end());
-  if (2 * static_cast<int>(nodes.size()) > n_) {  // keep the smaller side: δ(S) = δ(V \ S)
-    std::vector<char> in(n_, 0);
-    for (int v : nodes) in[v] = 1;
-    nodes.clear();
-    for (int v = 0; v < n_; ++v)
-      if (in[v] == 0) nodes.push_back(v);
-  }
-  CutSet s;
-  s.in.assign(n_, 0);
-  for (int v : nodes) s.in[v] = 1;
-  s.nodes = std::move(nodes);
-  return s;
-}
 
 void BranchAndCut::addColumns(const std::vector<std::pair<int, int>>& edges) {
   std::vector<double> lower, upper, obj, elements;
@@ -267,7 +226,7 @@ bool BranchAndCut::applyBounds(const Node& node) {
 
 bool BranchAndCut::solveLp() {
   ++lp_solves_;
-  lp_.dual(0, 1);
+  lp_.dual();
   if (!lp_.isProvenOptimal() && !lp_.isProvenPrimalInfeasible()) {
     lp_.primal();
   }
@@ -315,222 +274,14 @@ long double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>*
   return bound;
 }
 
-void BranchAndCut::blossoms(const double* x, std::vector<CutRow>& out) const {
-  // Handles are components of the edges with eps < x < 1 - eps (several eps); teeth are disjoint crossing edges,
-  // heaviest first. For degree-2 solutions the blossom x(δ(H)) + Σ x(δ(T_i)) ≥ 3k + 1 is violated by
-  // 1 + Σ (2 x_i - 1) - (x(δ(H)) - Σ x_i)... computed below as 1 + 2 Σ x_i - k - x(δ(H)).
-  const int ncols = static_cast<int>(col_edge_.size());
-  std::set<std::vector<int>> seen;
-  std::vector<int> parent(n_);
-  auto find = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  for (const double eps : {kIntTol, 0.1, 0.25}) {
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<char> touched(n_, 0);
-    for (int j = 0; j < ncols; ++j) {
-      if (x[j] > eps && x[j] < 1.0 - eps) {
-        auto [u, v] = col_edge_[j];
-        touched[u] = touched[v] = 1;
-        parent[find(u)] = find(v);
-      }
-    }
-    std::vector<std::vector<int>> comps(n_);
-    for (int v = 0; v < n_; ++v)
-      if (touched[v] != 0) comps[find(v)].push_back(v);
-    for (const auto& handle : comps) {
-      if (handle.size() < 3 || static_cast<int>(handle.size()) > n_ - 3 || !seen.insert(handle).second) continue;
-      std::vector<char> in(n_, 0);
-      for (int v : handle) in[v] = 1;
-      std::vector<std::pair<double, int>> crossing;
-      double handle_cut = 0.0;
-      for (int j = 0; j < ncols; ++j) {
-        auto [u, v] = col_edge_[j];
-        if (in[u] == in[v] || x[j] <= kZeroTol) continue;
-        handle_cut += x[j];
-        crossing.emplace_back(-x[j], j);
-      }
-      std::sort(crossing.begin(), crossing.end());
-      std::vector<char> used(n_, 0);
-      std::vector<int> teeth;
-      std::vector<int> spare;  // next disjoint lighter edge, to fix an even count
-      for (auto [negx, j] : crossing) {
-        auto [u, v] = col_edge_[j];
-        if (used[u] != 0 || used[v] != 0) continue;
-        if (-negx > 0.5) {
-          teeth.push_back(j);
-          used[u] = used[v] = 1;
-        } else if (spare.empty()) {
-          spare.push_back(j);
-        }
-      }
-      auto violation = [&](const std::vector<int>& t) {
-        double sum = 0.0;
-        for (int j : t) sum += x[j];
-        return 1.0 + 2.0 * sum - static_cast<double>(t.size()) - handle_cut;
-      };
-      std::vector<int> best;
-      double best_violation = kViolation;
-      if (teeth.size() % 2 == 1 && teeth.size() >= 3 && violation(teeth) > best_violation) {
-        best = teeth;
-        best_violation = violation(teeth);
-      } else if (teeth.size() % 2 == 0) {
-        if (teeth.size() >= 4) {
-          std::vector<int> fewer(teeth.begin(), teeth.end() - 1);
-          if (violation(fewer) > best_violation) {
-            best = fewer;
-            best_violation = violation(fewer);
-          }
-        }
-        if (!spare.empty() && teeth.size() >= 2) {
-          std::vector<int> more = teeth;
-          more.push_back(spare[0]);
-          if (violation(more) > best_violation) best = more;
-        }
-      }
-      if (best.empty()) continue;
-      CutRow row;
-      row.rhs = 3.0 * static_cast<double>(best.size()) + 1.0;
-      row.sets.push_back(makeSet(handle));
-      for (int j : best) row.sets.push_back(makeSet({col_edge_[j].first, col_edge_[j].second}));
-      out.push_back(std::move(row));
-    }
-  }
-}
-
-void BranchAndCut::exactBlossoms(const double* x, std::vector<CutRow>& out) const {
-  // Padberg–Rao: split every support edge e = uv by a node w_e (u–w_e weighs x_e, w_e–v weighs 1 - x_e), label
-  // w_e and v odd (mod 2); a minimum odd cut below 1 in this graph is a most violated blossom, and a Gomory–Hu tree
-  // holds one among its fundamental cuts.
-  std::vector<int> support;
-  const int ncols = static_cast<int>(col_edge_.size());
-  for (int j = 0; j < ncols; ++j)
-    if (x[j] > kZeroTol) support.push_back(j);
-  const int m = static_cast<int>(support.size());
-  const int big = n_ + m;
-  std::vector<WeightedEdge> edges;
-  edges.reserve(2 * static_cast<std::size_t>(m));
-  std::vector<char> odd(big, 0);
-  for (int k = 0; k < m; ++k) {
-    const auto [u, v] = col_edge_[support[k]];
-    const double xe = std::min(1.0, x[support[k]]);
-    edges.push_back({u, n_ + k, xe});
-    edges.push_back({n_ + k, v, 1.0 - xe});
-    odd[n_ + k] ^= 1;
-    odd[v] ^= 1;
-  }
-  const CutTree tree = gomoryHuTree(big, edges);
-  std::vector<std::vector<int>> children(big);
-  for (int v = 1; v < big; ++v) children[tree.parent[v]].push_back(v);
-  std::vector<int> order{0};
-  for (std::size_t i = 0; i < order.size(); ++i)
-    for (int c : children[order[i]]) order.push_back(c);
-  std::vector<int> parity(big, 0);
-  for (int i = big - 1; i >= 0; --i) {
-    const int v = order[i];
-    parity[v] ^= odd[v];
-    if (v != 0) parity[tree.parent[v]] ^= parity[v];
-  }
-  std::set<std::vector<int>> seen;
-  std::vector<char> side(big);
-  for (int v = 1; v < big; ++v) {
-    if (parity[v] == 0 || tree.value[v] >= 1.0 - kViolation) continue;
-    std::fill(side.begin(), side.end(), 0);
-    std::vector<int> stack{v};
-    while (!stack.empty()) {
-      const int a = stack.back();
-      stack.pop_back();
-      side[a] = 1;
-      for (int c : children[a]) stack.push_back(c);
-    }
-    std::vector<int> handle;
-    for (int a = 0; a < n_; ++a)
-      if (side[a] != 0) handle.push_back(a);
-    if (handle.size() < 2 || static_cast<int>(handle.size()) > n_ - 2 || !seen.insert(handle).second) continue;
-    std::vector<int> teeth;
-    double handle_cut = 0.0;
-    for (int k = 0; k < m; ++k) {
-      const auto [a, b] = col_edge_[support[k]];
-      if (side[a] == side[b]) continue;
-      handle_cut += x[support[k]];
-      if (side[n_ + k] == side[a]) teeth.push_back(support[k]);
-    }
-    const int nt = static_cast<int>(teeth.size());
-    if (nt % 2 == 0) continue;
-    double lhs = handle_cut;
-    for (int j : teeth) lhs += 4.0 - 2.0 * x[j];
-    const double rhs = 3.0 * nt + 1.0;
-    if (lhs > rhs - kViolation) continue;
-    CutRow row;
-    row.rhs = rhs;
-    row.sets.push_back(makeSet(handle));
-    for (int j : teeth) row.sets.push_back(makeSet({col_edge_[j].first, col_edge_[j].second}));
-    out.push_back(std::move(row));
-  }
-}
-
 std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
-  std::vector<CutRow> out;
-  const int ncols = static_cast<int>(col_edge_.size());
-  std::vector<WeightedEdge> support;
-  for (int j = 0; j < ncols; ++j)
-    if (x[j] > kZeroTol) support.push_back({col_edge_[j].first, col_edge_[j].second, x[j]});
-  const auto comps = connectedComponents(n_, support, kZeroTol);
-  if (comps.size() > 1) {
-    for (const auto& c : comps) {
-      CutRow row;
-      row.sets.push_back(makeSet(c));
-      out.push_back(std::move(row));
-    }
-    return out;
-  }
-  // Shrink 1-edges (safe for subtour separation: some minimum violated cut never splits them).
-  std::vector<int> parent(n_);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  for (const auto& e : support)
-    if (e.weight >= 1.0 - kZeroTol) parent[find(e.u)] = find(e.v);
-  std::vector<int> super(n_, -1);
-  std::vector<std::vector<int>> members;
-  for (int v = 0; v < n_; ++v) {
-    const int r = find(v);
-    if (super[r] < 0) {
-      super[r] = static_cast<int>(members.size());
-      members.emplace_back();
-    }
-    super[v] = super[r];
-    members[super[v]].push_back(v);
-  }
-  const int m = static_cast<int>(members.size());
-  if (m >= 3) {
-    std::vector<WeightedEdge> shrunk;
-    for (const auto& e : support) {
-      const int a = super[e.u];
-      const int b = super[e.v];
-      if (a != b) shrunk.push_back({a, b, e.weight});
-    }
-    std::vector<Cut> phase;
-    stoerWagner(m, shrunk, 2.0 - kViolation, &phase);
-    std::set<std::vector<int>> seen;
-    for (const auto& c : phase) {
-      std::vector<int> nodes;
-      for (int s : c.side) nodes.insert(nodes.end(), members[s].begin(), members[s].end());
-      CutSet set = makeSet(std::move(nodes));
-      if (set.nodes.size() < 2 || !seen.insert(set.nodes).second) continue;
-      CutRow row;
-      row.sets.push_back(std::move(set));
-      out.push_back(std::move(row));
-    }
-  }
+  std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
   if (params_.blossoms) {
     if (out.empty() && n_ <= params_.exact_blossom_max_nodes && depth <= params_.exact_blossom_max_depth) {
-      exactBlossoms(x, out);
+      separateCombsShrunk(n_, col_edge_, x, out);
+      separateBlossomsExact(n_, col_edge_, x, out);
     }
-    blossoms(x, out);
+    separateBlossomsHeuristic(n_, col_edge_, x, out);
   }
   return out;
 }
@@ -690,7 +441,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
       failed_ = true;
       return NodeResult::kFailed;
     }
-    branch_col = strongBranch(x, branch_col, z);
+    if (node.depth <= params_.strong_max_depth) branch_col = strongBranch(x, branch_col, z);
     for (int value = 0; value <= 1; ++value) {  // the x = 1 child is processed first
       Node child;
       child.bound = node.bound;

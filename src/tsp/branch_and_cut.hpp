@@ -14,9 +14,10 @@ struct BranchCutParams {
   std::chrono::steady_clock::time_point deadline;  ///< wall-clock end of the search
   int initial_neighbours = 8;                       ///< k of the k-nearest edges the sparse LP starts from
   bool blossoms = true;                             ///< add fast-blossom comb cuts
-  int exact_blossom_max_nodes = 400;                ///< Padberg–Rao blossom separation up to this many nodes
+  int exact_blossom_max_nodes = 400;                ///< Padberg–Rao blossoms and path-tooth combs up to this n
   int exact_blossom_max_depth = 0;                  ///< ... and at branch-and-bound depths up to this
   int strong_candidates = 0;                        ///< fractional edges tried by strong branching (0 = off)
+  int strong_max_depth = 8;                         ///< strong branching only down to this depth
   int strong_iterations = 100;                      ///< dual simplex iterations per strong-branching child
   Progress* progress = nullptr;                     ///< reports 1 - gap
 };

@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "hnav/core/error.hpp"
 #include "hnav/tsp/held_karp.hpp"
@@ -99,6 +104,17 @@ double trivialBound(const TspProblem& p) {
   return p.kind() == TourKind::kClosed ? total : total - largest;
 }
 
+void tuneAllocatorOnce() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+    mallopt(M_TOP_PAD, 16 * 1024 * 1024);
+    mallopt(M_MMAP_THRESHOLD, 64 * 1024 * 1024);
+  });
+#endif
+}
+
 }  // namespace
 
 TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& options, Progress* progress) {
@@ -154,6 +170,7 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     s.termination = Termination::kHeuristic;
     return finish();
   }
+  if (options.tune_allocator) tuneAllocatorOnce();
   detail::BranchCutParams bc;
   bc.deadline = deadline;
   bc.blossoms = options.blossom_cuts;
@@ -165,7 +182,7 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
   s.root_bound = outcome.root_bound;
   s.optimal = outcome.optimal;
   const double length = problem.routeLength(s.tour);
-  s.lower_bound = outcome.optimal ? std::min(length, outcome.lower_bound) : std::min(length, outcome.lower_bound);
+  s.lower_bound = std::min(length, outcome.lower_bound);
   s.termination = outcome.optimal      ? Termination::kOptimal
                   : outcome.lp_failure ? Termination::kLpFailure
                                        : Termination::kTimeLimit;

@@ -113,3 +113,51 @@ TEST(Cli, OutMustNotBeAFile) {
 
 }  // namespace
 }  // namespace hnav
+
+namespace hnav {
+namespace {
+
+TEST(CliTsp, SolvesAWrittenInstanceWithJsonAndFiles) {
+  TempDir dir;
+  // A 6-city instance on a 2 x 3 grid of unit spacing: the optimal tour is the perimeter, length 6.
+  std::ofstream(dir / "grid6.tsp") << "NAME: grid6\nTYPE: TSP\nDIMENSION: 6\nEDGE_WEIGHT_TYPE: EUC_2D\n"
+                                      "NODE_COORD_SECTION\n1 0 0\n2 10 0\n3 20 0\n4 20 10\n5 10 10\n6 0 10\nEOF\n";
+  const CliResult r = runCli("tsp solve '" + (dir / "grid6.tsp").string() + "' --exact --json --out '" +
+                                 (dir / "out").string() + "'",
+                             dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"name", "n", "length", "lower_bound", "optimal", "gap", "tour", "seconds", "nodes", "cuts"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["n"].get<int>(), 6);
+  EXPECT_DOUBLE_EQ(j["length"].get<double>(), 60.0);
+  EXPECT_TRUE(j["optimal"].is_boolean());
+  EXPECT_TRUE(j["optimal"].get<bool>());
+  EXPECT_EQ(j["tour"][0].get<int>(), 0);
+  EXPECT_EQ(j["tour"].size(), 6u);
+  bool tour_file = false, png = false;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "out")) {
+    tour_file |= entry.path().extension() == ".tour";
+    png |= entry.path().extension() == ".png";
+  }
+  EXPECT_TRUE(tour_file);
+  EXPECT_TRUE(png);
+}
+
+TEST(CliTsp, MalformedInstanceExitsOneNamingFileAndLine) {
+  TempDir dir;
+  std::ofstream(dir / "bad.tsp") << "NAME: bad\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\n"
+                                    "NODE_COORD_SECTION\n1 0 0\n2 x 0\n3 1 1\nEOF\n";
+  const CliResult r = runCli("tsp solve '" + (dir / "bad.tsp").string() + "'", dir.path());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(countLines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("bad.tsp:7"), std::string::npos) << r.err;
+  const CliResult start = runCli("tsp solve '" + (dir / "bad.tsp").string() + "' --start 99", dir.path());
+  EXPECT_EQ(start.exit_code, 1);
+  EXPECT_EQ(runCli("tsp solve x.tsp --open --end 2", dir.path()).exit_code, 2);
+  EXPECT_EQ(runCli("tsp solve x.tsp --exact --heuristic", dir.path()).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace hnav

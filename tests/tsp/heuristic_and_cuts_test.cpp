@@ -37,11 +37,12 @@ TEST(LinKernighan, NearOptimalOnA280) {
   HNAV_REQUIRE_DATA(path, "tsplib/a280.tsp");
   const TspProblem p = readTsplib(path);
   LinKernighanOptions o;
-  o.time_limit_s = 0.1;
+  o.time_limit_s = 20;  // bounded by kicks, so slow (sanitizer) builds give the same tour; bench_tsp times it
+  o.max_kicks = 10L * p.size();
   const auto r = linKernighan(p, o);
   std::string why;
   EXPECT_TRUE(p.isValidRoute(r.route, &why)) << why;
-  EXPECT_LE(r.length, 2579 * 1.01);  // issue target 0.5 %; 1 % here for slow sanitizer builds
+  EXPECT_LE(r.length, 2579 * 1.005);  // issue 3: within 0.5 % of optimal
 }
 
 TEST(LinKernighan, MatchesHeldKarpOnSmallInstances) {

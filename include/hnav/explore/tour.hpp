@@ -17,7 +17,13 @@ namespace hnav::explore {
 /// Options of planTour() and replanTour().
 struct TourOptions {
   bool return_to_start = true;       ///< closed tour (ch. 3.3.2) or open path ending anywhere (--no-return)
-  tsp::TspSolverOptions tsp;         ///< exact solver by default (auto = exact up to 1000 cities)
+  /// Exact solver (auto = exact up to 1000 cities) with a time limit: on the shortest-path metrics of sparse
+  /// graphs the proof can take long; the best tour found is used then and ExplorationTour::optimal is false.
+  tsp::TspSolverOptions tsp = [] {
+    tsp::TspSolverOptions o;
+    o.time_limit_s = 5.0;
+    return o;
+  }();
   /// Cost (metres) used between nodes that the graph cannot connect (a blocked edge split it): their Euclidean
   /// distance plus this penalty, so the TSP stays finite and such pairs are used last.
   double disconnected_penalty_m = 1e4;

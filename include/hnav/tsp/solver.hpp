@@ -45,7 +45,10 @@ struct TspSolverOptions {
   double lk_time_limit_s = -1.0;            ///< LK time; -1 = automatic (0.05 s + 1 ms per city, ≤ 20 % of limit)
   long lk_kicks = -1;                       ///< LK kicks; -1 = 10 n
   int auto_exact_max_cities = 1000;         ///< kAuto runs the exact method up to this many cities
-  bool blossom_cuts = true;                 ///< separate fast-blossom combs besides subtour cuts
+  bool blossom_cuts = true;                 ///< separate blossom combs (Padberg–Rao at the root, heuristics)
+  /// glibc only: raise the malloc trim/mmap thresholds once per process so the LP solver's per-solve work areas
+  /// are reused instead of returned to the kernel (about 1.5× faster exact solves; costs only retained memory).
+  bool tune_allocator = true;
 
   /// True when every field is in range; otherwise false with the reason in *error.
   bool IsValid(std::string* error) const;

@@ -1,0 +1,376 @@
+// `hnav explore …`: exploration guided by a user's topo-metric graph (ch. 3) against the greedy baseline.
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "hnav/core/error.hpp"
+#include "hnav/core/io.hpp"
+#include "hnav/core/occupancy_grid.hpp"
+#include "hnav/core/picture.hpp"
+#include "hnav/core/plot.hpp"
+#include "hnav/explore/benchmark.hpp"
+#include "hnav/explore/graph_draft.hpp"
+#include "hnav/explore/simulator.hpp"
+#include "hnav/explore/strategy.hpp"
+#include "hnav/explore/topo_metric_graph.hpp"
+
+namespace hnav::cli {
+namespace {
+
+using namespace hnav::explore;
+
+// Flags shared by run and bench, mapped one-to-one onto the library's Options.
+struct ExploreFlags {
+  std::string map, graph;
+  bool no_return = false;
+  bool no_replan = false;
+  SimulatorOptions simulator;
+  TourGuidedOptions tour_guided;
+};
+
+void addExploreFlags(CLI::App* v, ExploreFlags& f) {
+  v->add_option("--map", f.map, "Ground-truth map (map_server YAML); only free pixels are free")->required();
+  v->add_option("--graph", f.graph, "The user's topo-metric graph (YAML, docs/formats.md)")->required();
+  v->add_flag("--no-return", f.no_return, "Do not return to the start (open tour, ch. 3.3.2)");
+  v->add_flag("--no-replan", f.no_replan, "Do not re-plan when a graph edge is blocked (ch. 3.3.5)");
+  v->add_option("--robot-radius", f.simulator.robot_radius_m, "Robot radius, metres")->capture_default_str();
+  v->add_option("--beams", f.simulator.laser.beams, "Laser beams over 360°")->capture_default_str();
+  v->add_option("--max-range", f.simulator.laser.max_range_m, "Laser range, metres")->capture_default_str();
+  v->add_option("--speed", f.simulator.speed_mps, "Driving speed, metres per second")->capture_default_str();
+  v->add_option("--min-frontier", f.simulator.min_frontier_size_m, "Smallest frontier, metres")->capture_default_str();
+  v->add_option("--alpha1", f.tour_guided.weights.alpha1, "Eq. 3.1: weight of the path distance")->capture_default_str();
+  v->add_option("--alpha2", f.tour_guided.weights.alpha2, "Eq. 3.1: weight of the orientation")->capture_default_str();
+  v->add_option("--alpha3", f.tour_guided.weights.alpha3, "Eq. 3.1: weight of the information gain")->capture_default_str();
+  v->add_option("--alpha4", f.tour_guided.weights.alpha4, "Weight of the tour distance d (eq. 3.3)")->capture_default_str();
+  v->add_option("--tsp-time-limit", f.tour_guided.tour.tsp.time_limit_s,
+                "Seconds the exact TSP may take per solve (then the best tour is used)")->capture_default_str();
+  v->add_option("--assignment-resolution", f.tour_guided.assignment_resolution_m,
+                "Coarse grid of the frontier assignment, metres")->capture_default_str();
+}
+
+void finishFlags(ExploreFlags& f) {
+  f.simulator.return_to_start = !f.no_return;
+  f.tour_guided.tour.return_to_start = !f.no_return;
+  f.tour_guided.replan = !f.no_replan;
+  std::string error;
+  if (!f.simulator.isValid(&error)) throw InputError("options", error);
+}
+
+FrontierCostWeights greedyWeights(const ExploreFlags& f) {
+  FrontierCostWeights w = f.tour_guided.weights;
+  w.alpha4 = 0.0;
+  return w;
+}
+
+double pictureScale(const OccupancyGrid& map) { return std::clamp(1200.0 / std::max(map.width(), map.height()), 0.5, 8.0); }
+
+// The final map with trajectory, graph and tour walk.
+void drawRun(const SimulationSummary& run, const TopoMetricGraph& graph, const std::vector<int>& walk,
+             const std::filesystem::path& png) {
+  MapPicture picture(run.final_map, pictureScale(run.final_map));
+  const std::vector<Eigen::Vector2d> positions = graph.positions();
+  const auto edges = graph.edgePairs();
+  std::vector<Eigen::Vector2d> tour;
+  for (const int v : walk) tour.push_back(positions[v]);
+  if (tour.size() > 1) picture.drawPath(tour, paletteColor(2).withAlpha(0.45), 7.0);
+  picture.drawGraph(positions, edges, paletteColor(0), colors::kBlack.withAlpha(0.35), 4.0, 1.0);
+  picture.drawPath(run.trajectory, paletteColor(1), 2.0);
+  if (!run.trajectory.empty()) {
+    const std::vector<Eigen::Vector2d> ends = {run.trajectory.front(), run.trajectory.back()};
+    picture.drawPoints(ends, paletteColor(3), 5.0, colors::kBlack);
+  }
+  const std::vector<LegendEntry> legend = {{"graph", paletteColor(0), LegendEntry::Kind::kPoint},
+                                           {"TSP tour", paletteColor(2), LegendEntry::Kind::kLine},
+                                           {"trajectory (" + std::to_string(static_cast<int>(std::lround(run.travelled_m))) + " m)",
+                                            paletteColor(1), LegendEntry::Kind::kLine}};
+  picture.drawLegend(legend);
+  picture.drawScaleBar();
+  picture.savePng(png);
+}
+
+struct RunArgs {
+  CommonOptions common;
+  ExploreFlags flags;
+  std::vector<double> start;
+  std::string strategy = "tsp";
+};
+
+int runRun(RunArgs& a) {
+  finishFlags(a.flags);
+  const OccupancyGrid map = loadMap(a.flags.map);
+  const TopoMetricGraph graph = loadTopoMetricGraph(a.flags.graph, &map);
+  const Eigen::Vector2d start(a.start.at(0), a.start.at(1));
+  a.flags.tour_guided.tour.tsp.seed = a.common.seed;
+  std::unique_ptr<ExplorationStrategy> strategy;
+  TourGuided* guided = nullptr;
+  if (a.strategy == "tsp") {
+    auto g = std::make_unique<TourGuided>(graph, a.flags.tour_guided);
+    guided = g.get();
+    strategy = std::move(g);
+  } else {
+    strategy = std::make_unique<GreedyFrontier>(greedyWeights(a.flags));
+  }
+  auto progress = makeProgress(a.common);
+  const SimulationSummary run = simulateExploration(map, start, *strategy, a.flags.simulator, progress.get());
+  nlohmann::json result = run.toJson();
+  result["map"] = a.flags.map;
+  result["graph"] = a.flags.graph;
+  result["start"] = {start.x(), start.y()};
+  result["tsp_seconds"] = guided != nullptr ? guided->tspSeconds() : 0.0;
+  if (!a.common.out.empty()) {
+    ensureDirectory(a.common.out);
+    const std::filesystem::path dir(a.common.out);
+    drawRun(run, guided != nullptr ? guided->graph() : graph,
+            guided != nullptr ? guided->initialTour().walk : std::vector<int>{}, dir / "final.png");
+    result["picture"] = (dir / "final.png").string();
+    writeJsonAtomic(dir / "result.json", result);
+  }
+  if (a.common.json) {
+    result.erase("progress_m_m2");
+    printJson(result);
+  } else if (!a.common.quiet) {
+    std::cout << run.strategy << ": travelled " << run.travelled_m << " m, explored "
+              << 100.0 * run.explored_fraction << " % of the reachable free space, " << run.decisions
+              << " decisions, " << run.termination << (run.success ? "" : " — FAILED (below the threshold)")
+              << "\n";
+  }
+  return run.success ? 0 : 4;
+}
+
+struct BenchArgs {
+  CommonOptions common;
+  ExploreFlags flags;
+  int starts = 10;
+  std::vector<double> noise;
+};
+
+// Fig. 3.6: mean and 95 % CI of the travelled distance, greedy = 100 %.
+void drawFig36(const BenchmarkSummary& s, const std::filesystem::path& dir) {
+  Plot plot("Travelled distance (greedy = 100 %)");
+  plot.setYLabel("travelled distance [%]");
+  const std::vector<double> greedy = {100.0}, tsp = {s.tsp_relative_mean}, tsp_err = {s.tsp_relative_ci95};
+  plot.addBars({"map"}, "greedy", greedy);
+  plot.addBars({"map"}, "TSP-guided", tsp, tsp_err);
+  plot.setYRange(0.0, 130.0);
+  plot.saveSvg(dir / "fig3_6.svg");
+  plot.savePng(dir / "fig3_6.png");
+}
+
+// Fig. 3.8: explored area against travelled distance for the first start.
+void drawFig38(const BenchmarkRun& run, const std::filesystem::path& dir) {
+  Plot plot("Exploration progress (first start)");
+  plot.setXLabel("travelled distance [m]");
+  plot.setYLabel("explored area [m²]");
+  for (const SimulationSummary* s : {&run.greedy, &run.tsp}) {
+    std::vector<double> xs, ys;
+    for (const ProgressSample& p : s->progress) xs.push_back(p.travelled_m), ys.push_back(p.explored_m2);
+    plot.addLine(s->strategy == "tsp" ? "TSP-guided" : "greedy", xs, ys, {}, std::nullopt, Marker::kNone);
+  }
+  plot.saveSvg(dir / "fig3_8.svg");
+  plot.savePng(dir / "fig3_8.png");
+}
+
+int runBench(BenchArgs& a) {
+  finishFlags(a.flags);
+  const OccupancyGrid map = loadMap(a.flags.map);
+  const TopoMetricGraph graph = loadTopoMetricGraph(a.flags.graph, &map);
+  BenchmarkOptions options;
+  options.starts = a.starts;
+  options.seed = a.common.seed;
+  options.simulator = a.flags.simulator;
+  options.tour_guided = a.flags.tour_guided;
+  options.greedy_weights = greedyWeights(a.flags);
+  for (const double s : a.noise) {
+    if (!(s >= 0) || !std::isfinite(s)) throw InputError("--noise", "sigmas must be finite and ≥ 0");
+  }
+  auto progress = makeProgress(a.common);
+  const BenchmarkSummary main = runBenchmark(map, graph, options, progress.get());
+  nlohmann::json result = main.toJson();
+  result["map"] = a.flags.map;
+  result["graph"] = a.flags.graph;
+  result["return_to_start"] = !a.flags.no_return;
+  nlohmann::json noise = nlohmann::json::array();
+  std::vector<double> sigmas, relative, ci;
+  for (const double sigma : a.noise) {
+    options.node_noise_sigma_m = sigma;
+    const BenchmarkSummary s = runBenchmark(map, graph, options, progress.get());
+    noise.push_back({{"sigma_m", sigma}, {"gain_percent", s.gain_percent}, {"p_value", s.test.p_value},
+                     {"mean_difference_m", s.test.mean_difference}, {"tsp_relative_percent", s.tsp_relative_mean},
+                     {"tsp_relative_ci95_percent", s.tsp_relative_ci95},
+                     {"explored_fraction_min", s.explored_fraction_min}, {"failures", s.failures}});
+    sigmas.push_back(sigma), relative.push_back(s.tsp_relative_mean), ci.push_back(s.tsp_relative_ci95);
+  }
+  if (!a.noise.empty()) result["noise"] = noise;
+  if (!a.common.out.empty()) {
+    ensureDirectory(a.common.out);
+    const std::filesystem::path dir(a.common.out);
+    drawFig36(main, dir);
+    drawFig38(main.runs.front(), dir);
+    if (!sigmas.empty()) {  // Fig. 3.7
+      Plot plot("Robustness to noise on the node positions (greedy = 100 %)");
+      plot.setXLabel("σ [m]");
+      plot.setYLabel("TSP-guided travelled distance [%]");
+      const std::vector<double> hundred(sigmas.size(), 100.0);
+      plot.addLine("greedy", sigmas, hundred, {}, std::nullopt, Marker::kNone);
+      plot.addLine("TSP-guided", sigmas, relative, ci);
+      plot.saveSvg(dir / "fig3_7.svg");
+      plot.savePng(dir / "fig3_7.png");
+    }
+    writeJsonAtomic(dir / "bench.json", result);
+  }
+  if (a.common.json) {
+    printJson(result);
+  } else if (!a.common.quiet) {
+    std::cout << main.runs.size() << " starts: greedy " << main.mean_greedy_m << " m, TSP-guided " << main.mean_tsp_m
+              << " m, gain " << main.gain_percent << " %, p = " << main.test.p_value << ", explored ≥ "
+              << 100.0 * main.explored_fraction_min << " %" << (main.failures > 0 ? " — FAILURES" : "") << "\n";
+  }
+  return main.failures == 0 ? 0 : 4;
+}
+
+struct GenerateArgs {
+  CommonOptions common;
+  int index = 1;
+  double resolution = 0.05;
+};
+
+int runGenerate(const GenerateArgs& a) {
+  if (a.common.out.empty()) throw InputError("--out", "an output directory is required");
+  ensureDirectory(a.common.out);
+  const ArtificialMap m = makeArtificialMap(a.index, a.common.seed, a.resolution);
+  const std::filesystem::path dir(a.common.out);
+  const auto yaml = saveMap(m.plan.map, dir / (m.name + ".yaml"));
+  saveTopoMetricGraph(m.graph, dir / (m.name + ".graph.yaml"));
+  MapPicture picture(m.plan.map, pictureScale(m.plan.map));
+  const auto positions = m.graph.positions();
+  const auto edges = m.graph.edgePairs();
+  picture.drawGraph(positions, edges, paletteColor(0), paletteColor(0).withAlpha(0.6), 4.0, 1.5);
+  picture.drawScaleBar();
+  picture.savePng(dir / (m.name + ".png"));
+  const nlohmann::json result = {{"map", yaml.string()},
+                                 {"graph", (dir / (m.name + ".graph.yaml")).string()},
+                                 {"picture", (dir / (m.name + ".png")).string()},
+                                 {"rooms", m.plan.rooms.size()},
+                                 {"doors", m.plan.doors.size()},
+                                 {"nodes", m.graph.numNodes()}};
+  if (a.common.json) printJson(result);
+  else if (!a.common.quiet) std::cout << "wrote " << yaml.string() << " and its graph (" << m.graph.numNodes() << " nodes)\n";
+  return 0;
+}
+
+struct GraphArgs {
+  CommonOptions common;
+  std::string map, check, draft;
+  double grid_m = 0.0;
+  GraphDraftOptions options;
+};
+
+// Draws a graph over its map for a person to review: nodes (explore blue, skip red) with their ids, edges,
+// optionally a coordinate grid to read positions off.
+int runGraphCheck(const GraphArgs& a) {
+  if (a.common.out.empty()) throw InputError("--out", "an output directory is required");
+  if (!(a.grid_m >= 0) || !std::isfinite(a.grid_m)) throw InputError("--grid", "must be a finite spacing ≥ 0");
+  if (a.check.empty() == a.draft.empty()) throw InputError("explore graph", "give exactly one of --draft and --check");
+  const OccupancyGrid map = loadMap(a.map);
+  ensureDirectory(a.common.out);
+  TopoMetricGraph graph;
+  if (!a.draft.empty()) {
+    graph = draftGraph(map, a.options);
+    saveTopoMetricGraph(graph, std::filesystem::path(a.common.out) / a.draft);
+  } else {
+    graph = loadTopoMetricGraph(a.check, &map);
+  }
+  MapPicture picture(map, std::max(1.0, pictureScale(map)));
+  if (a.grid_m > 0) {
+    const auto& o = map.metadata().origin;
+    const double w = map.width() * map.resolution(), h = map.height() * map.resolution();
+    for (double x = std::ceil(o.x / a.grid_m) * a.grid_m; x <= o.x + w; x += a.grid_m) {
+      const std::vector<Eigen::Vector2d> line = {{x, o.y}, {x, o.y + h}};
+      picture.drawPath(line, colors::kGrey.withAlpha(0.35), 1.0);
+      picture.drawLabel({x, o.y + 0.2}, formatTick(x, a.grid_m), colors::kDarkGrey, 10.0);
+    }
+    for (double y = std::ceil(o.y / a.grid_m) * a.grid_m; y <= o.y + h; y += a.grid_m) {
+      const std::vector<Eigen::Vector2d> line = {{o.x, y}, {o.x + w, y}};
+      picture.drawPath(line, colors::kGrey.withAlpha(0.35), 1.0);
+      picture.drawLabel({o.x + 0.2, y}, formatTick(y, a.grid_m), colors::kDarkGrey, 10.0);
+    }
+  }
+  const auto positions = graph.positions();
+  const auto edges = graph.edgePairs();
+  picture.drawGraph(positions, edges, paletteColor(0), paletteColor(0).withAlpha(0.7), 4.0, 1.5);
+  std::vector<Eigen::Vector2d> skipped;
+  for (const GraphNode& n : graph.nodes()) {
+    if (n.label == NodeLabel::kSkip) skipped.push_back(n.position);
+    picture.drawLabel(n.position, std::to_string(n.id), colors::kBlack, 11.0);
+  }
+  picture.drawPoints(skipped, paletteColor(3), 4.0, colors::kBlack);
+  const std::vector<LegendEntry> legend = {{"explore node", paletteColor(0), LegendEntry::Kind::kPoint},
+                                           {"skip node", paletteColor(3), LegendEntry::Kind::kPoint}};
+  picture.drawLegend(legend);
+  picture.drawScaleBar();
+  const auto png = std::filesystem::path(a.common.out) / "graph.png";
+  picture.savePng(png);
+  const nlohmann::json result = {{"graph", a.check.empty() ? (std::filesystem::path(a.common.out) / a.draft).string() : a.check},
+                                 {"nodes", graph.numNodes()},
+                                 {"explore_nodes", graph.exploreNodes().size()},
+                                 {"edges", graph.edges().size()},
+                                 {"picture", png.string()}};
+  if (a.common.json) printJson(result);
+  else if (!a.common.quiet) std::cout << "wrote " << png.string() << " (" << graph.numNodes() << " nodes)\n";
+  return 0;
+}
+
+}  // namespace
+
+void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
+  CLI::App* explore = app.add_subcommand("explore", "Exploration guided by a user's topo-metric graph (ch. 3)");
+  explore->require_subcommand(1);
+
+  auto run = std::make_shared<RunArgs>();
+  CLI::App* v = registry.addVerb(
+      *explore, "run", "Explore a map in simulation with the TSP-guided or the greedy strategy (exit 4: < 99 %)",
+      "hnav explore run --map maps/map1.yaml --graph maps/map1.graph.yaml --start 2,2 --strategy tsp --out out/run",
+      [run] { return runRun(*run); });
+  addExploreFlags(v, run->flags);
+  v->add_option("--start", run->start, "Start x,y in metres (map frame)")->required()->delimiter(',')->expected(2);
+  v->add_option("--strategy", run->strategy, "tsp | greedy")
+      ->check(CLI::IsMember({"tsp", "greedy"}))
+      ->capture_default_str();
+  CommandRegistry::addCommonOptions(v, run->common);
+
+  auto bench = std::make_shared<BenchArgs>();
+  v = registry.addVerb(*explore, "bench",
+                       "Both strategies from N seeded starts: Table 3.1 statistics and Fig. 3.6/3.7/3.8 (exit 4: failures)",
+                       "hnav explore bench --map maps/map1.yaml --graph maps/map1.graph.yaml --starts 10 --out out/bench",
+                       [bench] { return runBench(*bench); });
+  addExploreFlags(v, bench->flags);
+  v->add_option("--starts", bench->starts, "Seeded random start positions")->check(CLI::PositiveNumber)->capture_default_str();
+  v->add_option("--noise", bench->noise, "Gaussian noise sigmas (metres) on node positions, e.g. 0,0.5,1,2")
+      ->delimiter(',');
+  CommandRegistry::addCommonOptions(v, bench->common);
+
+  auto graph = std::make_shared<GraphArgs>();
+  v = registry.addVerb(*explore, "graph", "Draft a graph from a map (--draft) or draw one over its map for review (--check)",
+                       "hnav explore graph --map maps/intel.yaml --check data/graphs/intel.graph.yaml --grid 2 --out out/g",
+                       [graph] { return runGraphCheck(*graph); });
+  v->add_option("--map", graph->map, "map_server YAML file")->required();
+  v->add_option("--check", graph->check, "Graph YAML to draw over the map");
+  v->add_option("--draft", graph->draft, "Draft a graph into --out/NAME (e.g. intel.graph.yaml)");
+  v->add_option("--spacing", graph->options.spacing_m, "Draft: least distance between nodes, metres")->capture_default_str();
+  v->add_option("--coverage", graph->options.coverage_m, "Draft: most path distance from any free cell to a node")
+      ->capture_default_str();
+  v->add_option("--grid", graph->grid_m, "Coordinate grid spacing in metres (0: none)")->capture_default_str();
+  CommandRegistry::addCommonOptions(v, graph->common, true, false);
+
+  auto gen = std::make_shared<GenerateArgs>();
+  v = registry.addVerb(*explore, "generate", "Write artificial map 1–4 of Fig. 3.4 (seeded) with its graph",
+                       "hnav explore generate --index 2 --seed 1 --out maps", [gen] { return runGenerate(*gen); });
+  v->add_option("--index", gen->index, "Which map: 1 tree, 2 loops, 3 large rooms, 4 long building")
+      ->check(CLI::Range(1, 4))->capture_default_str();
+  v->add_option("--resolution", gen->resolution, "Metres per cell")->check(CLI::PositiveNumber)->capture_default_str();
+  CommandRegistry::addCommonOptions(v, gen->common);
+}
+
+}  // namespace hnav::cli

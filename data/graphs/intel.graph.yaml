@@ -1,0 +1,156 @@
+# Intel research lab ($HNAV_DATA_DIR/maps/intel.yaml, 0.05 m, origin 0,0): 67 nodes, 82 edges.
+# Drafted with: hnav explore graph --map maps/intel.yaml --draft intel.graph.yaml --spacing 2.6 --coverage 3.2
+# then checked by overlay (hnav explore graph --check … --grid 2): nodes sit in rooms and corridors, edges
+# join regions that touch. Not hand-placed: doors have no dedicated nodes yet.
+# topo-metric graph (docs/formats.md): positions and lengths in metres, map frame
+nodes:
+  - {id: 0, x: 10.675, y: 26.125, label: explore}
+  - {id: 1, x: 29.875, y: 25.025, label: explore}
+  - {id: 2, x: 16.075, y: 8.925, label: explore}
+  - {id: 3, x: 23.025, y: 30.125, label: explore}
+  - {id: 4, x: 34.325, y: 18.825, label: explore}
+  - {id: 5, x: 15.875, y: 24.025, label: explore}
+  - {id: 6, x: 13.925, y: 30.825, label: explore}
+  - {id: 7, x: 28.825, y: 30.325, label: explore}
+  - {id: 8, x: 13.575, y: 6.725, label: explore}
+  - {id: 9, x: 35.825, y: 13.075, label: explore}
+  - {id: 10, x: 32.475, y: 13.225, label: explore}
+  - {id: 11, x: 14.675, y: 27.775, label: explore}
+  - {id: 12, x: 20.475, y: 31.475, label: explore}
+  - {id: 13, x: 8.075, y: 29.425, label: explore}
+  - {id: 14, x: 29.625, y: 12.375, label: explore}
+  - {id: 15, x: 11.175, y: 21.375, label: explore}
+  - {id: 16, x: 27.025, y: 28.375, label: explore}
+  - {id: 17, x: 31.525, y: 10.275, label: explore}
+  - {id: 18, x: 26.175, y: 11.375, label: explore}
+  - {id: 19, x: 17.275, y: 28.625, label: explore}
+  - {id: 20, x: 33.225, y: 25.725, label: explore}
+  - {id: 21, x: 25.275, y: 26.075, label: explore}
+  - {id: 22, x: 14.425, y: 11.725, label: explore}
+  - {id: 23, x: 32.075, y: 15.825, label: explore}
+  - {id: 24, x: 26.425, y: 31.325, label: explore}
+  - {id: 25, x: 13.675, y: 22.175, label: explore}
+  - {id: 26, x: 30.625, y: 21.625, label: explore}
+  - {id: 27, x: 31.575, y: 18.425, label: explore}
+  - {id: 28, x: 26.075, y: 8.625, label: explore}
+  - {id: 29, x: 17.725, y: 6.175, label: explore}
+  - {id: 30, x: 18.575, y: 11.275, label: explore}
+  - {id: 31, x: 11.975, y: 13.625, label: explore}
+  - {id: 32, x: 23.525, y: 9.275, label: explore}
+  - {id: 33, x: 11.225, y: 9.875, label: explore}
+  - {id: 34, x: 16.575, y: 13.225, label: explore}
+  - {id: 35, x: 7.725, y: 24.125, label: explore}
+  - {id: 36, x: 9.125, y: 18.575, label: explore}
+  - {id: 37, x: 27.025, y: 23.125, label: explore}
+  - {id: 38, x: 21.125, y: 10.425, label: explore}
+  - {id: 39, x: 19.875, y: 28.925, label: explore}
+  - {id: 40, x: 16.725, y: 31.175, label: explore}
+  - {id: 41, x: 11.875, y: 18.825, label: explore}
+  - {id: 42, x: 19.475, y: 8.125, label: explore}
+  - {id: 43, x: 14.825, y: 16.125, label: explore}
+  - {id: 44, x: 29.825, y: 32.725, label: explore}
+  - {id: 45, x: 22.575, y: 27.275, label: explore}
+  - {id: 46, x: 32.775, y: 23.125, label: explore}
+  - {id: 47, x: 10.775, y: 16.175, label: explore}
+  - {id: 48, x: 22.175, y: 7.025, label: explore}
+  - {id: 49, x: 18.425, y: 33.175, label: explore}
+  - {id: 50, x: 16.575, y: 20.225, label: explore}
+  - {id: 51, x: 38.225, y: 11.975, label: explore}
+  - {id: 52, x: 21.075, y: 34.675, label: explore}
+  - {id: 53, x: 9.775, y: 31.425, label: explore}
+  - {id: 54, x: 35.375, y: 22.975, label: explore}
+  - {id: 55, x: 27.325, y: 33.775, label: explore}
+  - {id: 56, x: 6.825, y: 26.575, label: explore}
+  - {id: 57, x: 10.375, y: 10.775, label: explore}
+  - {id: 58, x: 13.025, y: 15.225, label: explore}
+  - {id: 59, x: 10.625, y: 31.175, label: explore}
+  - {id: 60, x: 15.375, y: 20.225, label: explore}
+  - {id: 61, x: 16.075, y: 16.875, label: explore}
+  - {id: 62, x: 12.825, y: 25.475, label: explore}
+  - {id: 63, x: 11.725, y: 6.725, label: explore}
+  - {id: 64, x: 5.425, y: 30.225, label: explore}
+  - {id: 65, x: 25.075, y: 34.025, label: explore}
+  - {id: 66, x: 16.775, y: 21.575, label: explore}
+edges:
+  - {a: 0, b: 11, length: 4.326950427}
+  - {a: 0, b: 13, length: 4.201190308}
+  - {a: 0, b: 15, length: 4.776243294}
+  - {a: 0, b: 35, length: 3.564056677}
+  - {a: 1, b: 16, length: 4.398295124}
+  - {a: 1, b: 20, length: 3.422352992}
+  - {a: 1, b: 21, length: 4.718315377}
+  - {a: 1, b: 26, length: 3.481738072}
+  - {a: 1, b: 37, length: 3.425273712}
+  - {a: 1, b: 46, length: 3.466987165}
+  - {a: 2, b: 8, length: 3.330165161}
+  - {a: 2, b: 22, length: 3.25}
+  - {a: 2, b: 29, length: 3.207023542}
+  - {a: 2, b: 30, length: 3.431107693}
+  - {a: 2, b: 42, length: 3.492849839}
+  - {a: 3, b: 12, length: 2.885307609}
+  - {a: 3, b: 16, length: 4.366062299}
+  - {a: 3, b: 24, length: 3.605551275}
+  - {a: 3, b: 39, length: 3.370830758}
+  - {a: 3, b: 45, length: 2.885307609}
+  - {a: 4, b: 27, length: 2.778938646}
+  - {a: 5, b: 11, length: 3.937321425}
+  - {a: 5, b: 25, length: 2.87445647}
+  - {a: 5, b: 60, length: 3.832753579}
+  - {a: 5, b: 62, length: 3.377128958}
+  - {a: 5, b: 66, length: 2.610076627}
+  - {a: 6, b: 11, length: 3.140859755}
+  - {a: 6, b: 40, length: 2.821790212}
+  - {a: 6, b: 59, length: 3.318508701}
+  - {a: 7, b: 16, length: 2.653770902}
+  - {a: 7, b: 24, length: 2.6}
+  - {a: 7, b: 44, length: 2.6}
+  - {a: 8, b: 63, length: 1.85}
+  - {a: 9, b: 10, length: 3.353356527}
+  - {a: 9, b: 51, length: 2.640075756}
+  - {a: 10, b: 14, length: 2.974054472}
+  - {a: 10, b: 17, length: 3.099193443}
+  - {a: 10, b: 23, length: 2.630589288}
+  - {a: 11, b: 19, length: 2.735415873}
+  - {a: 12, b: 39, length: 2.619637379}
+  - {a: 12, b: 40, length: 3.761980861}
+  - {a: 12, b: 49, length: 2.663174797}
+  - {a: 12, b: 52, length: 3.255764119}
+  - {a: 13, b: 53, length: 2.62488095}
+  - {a: 13, b: 64, length: 2.768122107}
+  - {a: 14, b: 17, length: 2.831960452}
+  - {a: 14, b: 18, length: 3.592005011}
+  - {a: 15, b: 35, length: 4.411915684}
+  - {a: 15, b: 41, length: 2.644333564}
+  - {a: 16, b: 21, length: 2.890069203}
+  - {a: 16, b: 24, length: 3.010398645}
+  - {a: 18, b: 28, length: 2.751817581}
+  - {a: 18, b: 32, length: 3.381198013}
+  - {a: 19, b: 39, length: 2.617250466}
+  - {a: 20, b: 46, length: 2.63865496}
+  - {a: 20, b: 54, length: 3.490701935}
+  - {a: 21, b: 37, length: 3.430014577}
+  - {a: 22, b: 30, length: 4.174326293}
+  - {a: 22, b: 31, length: 3.1004032}
+  - {a: 22, b: 33, length: 3.696281916}
+  - {a: 22, b: 58, length: 3.769615365}
+  - {a: 23, b: 27, length: 2.647640459}
+  - {a: 24, b: 55, length: 2.610076627}
+  - {a: 24, b: 65, length: 3.01869177}
+  - {a: 25, b: 60, length: 2.586986664}
+  - {a: 26, b: 27, length: 3.338038346}
+  - {a: 30, b: 34, length: 2.793295545}
+  - {a: 31, b: 57, length: 3.268409399}
+  - {a: 32, b: 38, length: 2.661296676}
+  - {a: 32, b: 42, length: 4.210106887}
+  - {a: 32, b: 48, length: 2.623928353}
+  - {a: 34, b: 61, length: 3.684087404}
+  - {a: 35, b: 56, length: 2.610076627}
+  - {a: 36, b: 41, length: 2.761340254}
+  - {a: 38, b: 42, length: 2.830635971}
+  - {a: 41, b: 47, length: 2.869233347}
+  - {a: 41, b: 58, length: 3.779219496}
+  - {a: 42, b: 48, length: 2.915475947}
+  - {a: 43, b: 60, length: 4.136725758}
+  - {a: 46, b: 54, length: 2.604323329}
+  - {a: 49, b: 52, length: 3.045077996}
+  - {a: 50, b: 60, length: 1.2}

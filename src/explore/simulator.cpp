@@ -1,0 +1,282 @@
+#include "hnav/explore/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "hnav/core/distance_transform.hpp"
+#include "hnav/core/error.hpp"
+#include "hnav/core/grid_search.hpp"
+
+namespace hnav::explore {
+
+bool SimulatorOptions::isValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (laser.beams < 1) return fail("laser.beams must be at least 1");
+  if (!(laser.max_range_m > 0) || !std::isfinite(laser.max_range_m)) return fail("laser.max_range_m must be > 0");
+  if (!(robot_radius_m >= 0) || !std::isfinite(robot_radius_m)) return fail("robot_radius_m must be ≥ 0");
+  if (!(speed_mps > 0) || !std::isfinite(speed_mps)) return fail("speed_mps must be > 0");
+  if (!(decision_period_s > 0) || !std::isfinite(decision_period_s)) return fail("decision_period_s must be > 0");
+  if (!(scan_rate_hz > 0) || !std::isfinite(scan_rate_hz)) return fail("scan_rate_hz must be > 0");
+  if (!(min_frontier_size_m >= 0) || !std::isfinite(min_frontier_size_m)) return fail("min_frontier_size_m must be ≥ 0");
+  if (!(max_time_s > 0)) return fail("max_time_s must be > 0");
+  if (!(min_explored_fraction >= 0 && min_explored_fraction <= 1)) return fail("min_explored_fraction must be in [0, 1]");
+  return true;
+}
+
+nlohmann::json SimulationSummary::toJson() const {
+  nlohmann::json samples = nlohmann::json::array();
+  for (const ProgressSample& s : progress) samples.push_back({s.travelled_m, s.explored_m2});
+  return {{"strategy", strategy},
+          {"travelled_m", travelled_m},
+          {"explored_fraction", explored_fraction},
+          {"reachable_area_m2", reachable_area_m2},
+          {"decisions", decisions},
+          {"blacklisted", blacklisted},
+          {"bumper_stops", bumper_stops},
+          {"simulated_s", simulated_s},
+          {"wall_s", wall_s},
+          {"termination", termination},
+          {"success", success},
+          {"tsp", strategy_details},
+          {"progress_m_m2", samples}};
+}
+
+GridMask reachableFreeSpace(const OccupancyGrid& truth, Cell start, double robot_radius_m) {
+  const GridMask inflated = inflateObstacles(truth.obstacleMask(), robot_radius_m / truth.resolution());
+  GridMask open(truth.width(), truth.height(), 0);
+  for (std::size_t i = 0; i < open.size(); ++i) open[i] = inflated[i] ? 0 : 1;
+  const Cell sources[1] = {start};
+  const Grid2D<double> field = gridDijkstra(open, sources);
+  GridMask out(truth.width(), truth.height(), 0);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::isfinite(field[i]) ? 1 : 0;
+  return out;
+}
+
+namespace {
+
+// Ground truth, the robot's map and its inflated planning mask, kept up to date scan by scan.
+class World {
+ public:
+  World(const OccupancyGrid& truth, const SimulatorOptions& options)
+      : truth_(truth), options_(options), walls_(truth.obstacleMask()),
+        truth_inflated_(inflateObstacles(walls_, options.robot_radius_m / truth.resolution())), map_(truth),
+        planning_(truth.width(), truth.height(), 1) {
+    const double r = options.robot_radius_m / truth.resolution();
+    const int ri = static_cast<int>(std::floor(r));
+    for (int dy = -ri; dy <= ri; ++dy) {
+      for (int dx = -ri; dx <= ri; ++dx) {
+        if (dx * dx + dy * dy <= r * r + 1e-9) disc_.push_back({dx, dy});
+      }
+    }
+  }
+
+  void scan(const Eigen::Vector2d& position) {
+    new_occupied_.clear();
+    map_.integrateScan(walls_, position, options_.laser, &new_occupied_);
+    for (const Cell& c : new_occupied_) {
+      for (const Cell& d : disc_) {
+        const Cell q{c.x + d.x, c.y + d.y};
+        if (planning_.inBounds(q)) planning_[q] = 0;
+      }
+    }
+  }
+
+  const OccupancyGrid& truth() const { return truth_; }
+  const LogOddsMap& map() const { return map_; }
+  const GridMask& planning() const { return planning_; }
+  bool truthInflated(Cell c) const { return truth_inflated_[c] != 0; }
+  void forbid(Cell c) { planning_[c] = 0; }
+
+ private:
+  const OccupancyGrid& truth_;
+  const SimulatorOptions& options_;
+  GridMask walls_, truth_inflated_;
+  LogOddsMap map_;
+  GridMask planning_;  // 1 = the robot may plan through (not within its radius of a known wall)
+  std::vector<Cell> disc_, new_occupied_;
+};
+
+// The robot: pose, odometry of the executed path, scans while driving.
+class Robot {
+ public:
+  Robot(World& world, Cell start, const SimulatorOptions& options, SimulationSummary& summary)
+      : world_(world), options_(options), summary_(summary), cell_(start) {
+    summary_.trajectory.push_back(position());
+    world_.scan(position());
+  }
+
+  Cell cell() const { return cell_; }
+  Eigen::Vector2d position() const { return world_.truth().cellToWorld(cell_); }
+  double heading() const { return heading_; }
+
+  /// Drives along `path` (from the robot's cell) for at most budget_m metres; returns the metres driven.
+  /// Stops early before a cell the current map blocks, or that the ground truth forbids (a bumper stop).
+  double drive(const std::vector<Cell>& path, double budget_m) {
+    const double res = world_.truth().resolution();
+    const double scan_spacing_m = options_.speed_mps / options_.scan_rate_hz;
+    double driven = 0.0;
+    for (std::size_t i = 1; i < path.size() && driven < budget_m; ++i) {
+      const Cell next = path[i];
+      if (!world_.planning()[next]) break;
+      if (world_.truthInflated(next)) {
+        world_.forbid(next);
+        ++summary_.bumper_stops;
+        break;
+      }
+      const int dx = next.x - cell_.x, dy = next.y - cell_.y;
+      const double step = (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0) * res;
+      heading_ = std::atan2(dy, dx);
+      cell_ = next;
+      driven += step;
+      since_scan_ += step;
+      summary_.trajectory.push_back(position());
+      if (since_scan_ >= scan_spacing_m) {
+        world_.scan(position());
+        since_scan_ = 0.0;
+      }
+    }
+    if (since_scan_ > 0.0) {
+      world_.scan(position());
+      since_scan_ = 0.0;
+    }
+    summary_.travelled_m += driven;
+    return driven;
+  }
+
+ private:
+  World& world_;
+  const SimulatorOptions& options_;
+  SimulationSummary& summary_;
+  Cell cell_;
+  double heading_ = 0.0;
+  double since_scan_ = 0.0;
+};
+
+// Shortest path on the planning mask from the robot to `goal` (robot first), from the robot's distance field.
+std::vector<Cell> pathFromField(const GridMask& planning, const Grid2D<double>& field, Cell goal) {
+  const auto down = descendDistanceField(planning, field, goal);
+  if (!down) return {};
+  std::vector<Cell> path(down->cells.rbegin(), down->cells.rend());
+  return path;
+}
+
+// Observed share of `target` cells (count of known ones, total).
+std::pair<std::size_t, std::size_t> observedCells(const GridMask& target, const LogOddsMap& map) {
+  std::size_t known = 0, total = 0;
+  for (std::size_t i = 0; i < target.size(); ++i) {
+    if (!target[i]) continue;
+    ++total;
+    if (!map.isUnknown(target.cellOf(i))) ++known;
+  }
+  return {known, total};
+}
+
+}  // namespace
+
+SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::Vector2d& start,
+                                      ExplorationStrategy& strategy, const SimulatorOptions& options,
+                                      Progress* progress) {
+  std::string error;
+  if (!options.isValid(&error)) throw InputError("simulator options", error);
+  const auto start_cell = truth.worldToCell(start);
+  std::ostringstream where;
+  where << "start (" << start.x() << ", " << start.y() << ")";
+  if (!start_cell) throw InputError("--start", where.str() + " lies outside the map");
+  GridMask target = reachableFreeSpace(truth, *start_cell, options.robot_radius_m);
+  if (!target[*start_cell]) {
+    throw InputError("--start", where.str() + " is not free space at least the robot radius away from walls");
+  }
+  const Stopwatch watch;
+  SimulationSummary summary;
+  summary.strategy = strategy.name();
+  World world(truth, options);
+  Robot robot(world, *start_cell, options, summary);
+  const double res = truth.resolution();
+  const int min_cells = std::max(1, static_cast<int>(std::ceil(options.min_frontier_size_m / res - 1e-9)));
+  GridMask blacklist(truth.width(), truth.height(), 0);
+  auto input = [&](double t) {
+    return DecisionInput{world.map(), robot.position(), robot.cell(), robot.heading(), t, nullptr};
+  };
+  strategy.begin(input(0.0));
+  double time_s = 0.0;
+  std::size_t target_cells = 0;
+  for (const auto v : target.data()) target_cells += v;
+  while (true) {
+    if (time_s > options.max_time_s) {
+      summary.termination = "time_limit";
+      break;
+    }
+    DecisionInput in = input(time_s);
+    strategy.prepare(in);
+    std::vector<Frontier> candidates = detectFrontiers(world.map(), strategy.cellLabels(), min_cells);
+    const Cell sources[1] = {robot.cell()};
+    const Grid2D<double> field = gridDijkstra(world.planning(), sources);
+    std::vector<Frontier> frontiers;
+    for (Frontier& f : candidates) {
+      if (strategy.excludedNode(f.node)) continue;  // skip-node frontiers are blacklisted
+      double best = std::numeric_limits<double>::infinity();
+      for (const Cell& c : f.cells) {
+        if (!blacklist[c] && field[c] < best) best = field[c], f.goal = c;
+      }
+      if (!std::isfinite(best)) continue;  // unreachable: blacklisted for this decision
+      f.distance_m = best * res;
+      frontiers.push_back(std::move(f));
+    }
+    ++summary.decisions;
+    summary.progress.push_back({summary.travelled_m,
+                                static_cast<double>(observedCells(target, world.map()).first) * res * res});
+    in.frontiers = &frontiers;
+    const int choice = strategy.choose(in);
+    if (choice < 0) {
+      summary.termination = "no_frontiers";
+      break;
+    }
+    const Cell goal = frontiers[choice].goal;
+    const std::vector<Cell> path = pathFromField(world.planning(), field, goal);
+    if (path.size() <= 1) {  // standing on a frontier cell that scanning did not resolve
+      blacklist[goal] = 1;
+      ++summary.blacklisted;
+      continue;
+    }
+    const double driven = robot.drive(path, options.speed_mps * options.decision_period_s);
+    time_s += driven > 0.0 ? driven / options.speed_mps : 0.1 * options.decision_period_s;
+    if (progress != nullptr && target_cells > 0) {
+      progress->update(static_cast<double>(observedCells(target, world.map()).first) / target_cells, "exploring");
+    }
+  }
+  if (options.return_to_start && summary.termination == "no_frontiers") {
+    for (int attempt = 0; attempt < 100 && !(robot.cell() == *start_cell); ++attempt) {
+      const Cell sources[1] = {robot.cell()};
+      const Grid2D<double> field = gridDijkstra(world.planning(), sources);
+      const std::vector<Cell> path = pathFromField(world.planning(), field, *start_cell);
+      if (path.empty()) break;
+      time_s += robot.drive(path, std::numeric_limits<double>::infinity()) / options.speed_mps;
+    }
+  }
+  // The target excludes the areas of skip-nodes (their frontiers were left open on purpose).
+  const Grid2D<int>& labels = strategy.cellLabels();
+  if (!labels.empty()) {
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      if (target[i] && strategy.excludedNode(labels[i])) target[i] = 0;
+    }
+  }
+  const auto [known, total] = observedCells(target, world.map());
+  summary.explored_fraction = total > 0 ? static_cast<double>(known) / static_cast<double>(total) : 1.0;
+  summary.reachable_area_m2 = static_cast<double>(total) * res * res;
+  summary.progress.push_back({summary.travelled_m, static_cast<double>(known) * res * res});
+  summary.simulated_s = time_s;
+  summary.success = summary.termination == "no_frontiers" && summary.explored_fraction >= options.min_explored_fraction;
+  summary.final_map = world.map().toOccupancyGrid();
+  summary.strategy_details = strategy.toJson();
+  summary.wall_s = watch.wallSeconds();
+  if (progress != nullptr) progress->finish();
+  return summary;
+}
+
+}  // namespace hnav::explore

@@ -1,0 +1,200 @@
+// The exploration simulator end to end on generated floor plans: both strategies explore everything, the tour
+// guides the order, skip-nodes stay unexplored, re-planning after a blocked edge, determinism.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hnav/core/error.hpp"
+#include "hnav/core/floor_plan.hpp"
+#include "hnav/core/graph.hpp"
+#include "hnav/explore/simulator.hpp"
+#include "hnav/explore/strategy.hpp"
+
+namespace hnav::explore {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kPlanWidth = 14.0, kPlanHeight = 10.0;
+#else
+constexpr double kPlanWidth = 20.0, kPlanHeight = 14.0;
+#endif
+
+FloorPlan testPlan(std::uint64_t seed) {
+  FloorPlanOptions o;
+  o.width_m = kPlanWidth;
+  o.height_m = kPlanHeight;
+  o.resolution = 0.1;
+  o.seed = seed;
+  return generateFloorPlan(o);
+}
+
+SimulatorOptions fastOptions() {
+  SimulatorOptions o;
+  o.speed_mps = 1.0;
+  o.laser.beams = 180;
+  return o;
+}
+
+TEST(Simulator, BothStrategiesExploreEverything) {
+  for (const std::uint64_t seed : {1u, 2u}) {
+    const FloorPlan plan = testPlan(seed);
+    const Eigen::Vector2d start = plan.rooms.front().anchor();
+    GreedyFrontier greedy;
+    const SimulationSummary g = simulateExploration(plan.map, start, greedy, fastOptions());
+    TourGuided tsp(graphFromFloorPlan(plan), {});
+    const SimulationSummary t = simulateExploration(plan.map, start, tsp, fastOptions());
+    EXPECT_TRUE(g.success) << g.toJson().dump();
+    EXPECT_TRUE(t.success) << t.toJson().dump();
+    EXPECT_GE(g.explored_fraction, 0.99);
+    EXPECT_GE(t.explored_fraction, 0.99);
+    EXPECT_EQ(g.bumper_stops, 0);
+    EXPECT_EQ(t.bumper_stops, 0);
+    std::printf("seed %d: greedy %.1f m (%.4f, %d decisions, %.2f s), tsp %.1f m (%.4f, %d decisions, %.2f s)\n",
+                static_cast<int>(seed), g.travelled_m, g.explored_fraction, g.decisions, g.wall_s, t.travelled_m,
+                t.explored_fraction, t.decisions, t.wall_s);
+  }
+}
+
+// The room with one door that is farthest from room 0 (a leaf of the room graph), or -1.
+int leafRoom(const FloorPlan& plan) {
+  int best = -1;
+  double far = -1.0;
+  for (const FloorPlanRoom& r : plan.rooms) {
+    int doors = 0;
+    for (const FloorPlanDoor& d : plan.doors) doors += (d.room_a == r.id || d.room_b == r.id) ? 1 : 0;
+    const double dist = (r.center() - plan.rooms.front().center()).norm();
+    if (doors == 1 && r.id != plan.rooms.front().id && dist > far) far = dist, best = r.id;
+  }
+  return best;
+}
+
+// Known share of a room's interior cells in a map.
+double knownShare(const OccupancyGrid& map, const FloorPlanRoom& room) {
+  int known = 0, total = 0;
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (!room.bounds.contains(map.cellToWorld({x, y}))) continue;
+      ++total;
+      known += map.isUnknown({x, y}) ? 0 : 1;
+    }
+  }
+  return total > 0 ? static_cast<double>(known) / total : 0.0;
+}
+
+TEST(Simulator, SkipNodeFrontiersStayUnexplored) {
+  const FloorPlan plan = testPlan(3);
+  const int leaf = leafRoom(plan);
+  ASSERT_GE(leaf, 0);
+  TopoMetricGraph graph;
+  const TopoMetricGraph full = graphFromFloorPlan(plan);
+  // The room and the node in its door are skipped (the door node's region reaches into the room).
+  int leaf_door = -1;
+  for (std::size_t k = 0; k < plan.doors.size(); ++k) {
+    if (plan.doors[k].room_a == leaf || plan.doors[k].room_b == leaf) leaf_door = static_cast<int>(plan.rooms.size() + k);
+  }
+  for (GraphNode n : full.nodes()) {
+    if (n.id == leaf || n.id == leaf_door) n.label = NodeLabel::kSkip;
+    graph.addNode(n);
+  }
+  for (const GraphEdge& e : full.edges()) graph.addEdge(e.a, e.b, e.length_m);
+  TourGuided tsp(graph, {});
+  const SimulationSummary run = simulateExploration(plan.map, plan.rooms.front().anchor(), tsp, fastOptions());
+  EXPECT_TRUE(run.success) << run.toJson().dump();
+  const FloorPlanRoom& room = plan.rooms[leaf];
+  std::printf("skip room %d: %.3f known\n", leaf, knownShare(run.final_map, room));
+  EXPECT_LT(knownShare(run.final_map, room), 0.9);
+  // Without the skip label the same room is explored completely.
+  TourGuided all(full, {});
+  const SimulationSummary everything = simulateExploration(plan.map, plan.rooms.front().anchor(), all, fastOptions());
+  EXPECT_GT(knownShare(everything.final_map, room), 0.97);
+  EXPECT_LT(run.travelled_m, everything.travelled_m);
+}
+
+TEST(Simulator, OpenTourEndsAwayClosedTourReturns) {
+  const FloorPlan plan = testPlan(4);
+  const Eigen::Vector2d start = plan.rooms.front().anchor();
+  SimulatorOptions closed_options = fastOptions();
+  TourGuided closed(graphFromFloorPlan(plan), {});
+  const SimulationSummary c = simulateExploration(plan.map, start, closed, closed_options);
+  SimulatorOptions open_options = fastOptions();
+  open_options.return_to_start = false;
+  TourGuidedOptions open_tour;
+  open_tour.tour.return_to_start = false;
+  TourGuided open(graphFromFloorPlan(plan), open_tour);
+  const SimulationSummary o = simulateExploration(plan.map, start, open, open_options);
+  ASSERT_TRUE(c.success);
+  ASSERT_TRUE(o.success);
+  EXPECT_LT((c.trajectory.back() - start).norm(), 0.1);
+  EXPECT_GT((o.trajectory.back() - start).norm(), 1.0);
+  EXPECT_LT(o.travelled_m, c.travelled_m);
+  EXPECT_TRUE(closed.initialTour().closed);
+  EXPECT_FALSE(open.initialTour().closed);
+}
+
+// Walls up the opening of `door` in the ground truth.
+void blockDoor(OccupancyGrid& map, const FloorPlanDoor& door) {
+  const double res = map.resolution();
+  const auto occupied = [&](double dx, double dy) {
+    const auto c = map.worldToCell(door.position + Eigen::Vector2d(dx, dy));
+    return c && map.isOccupied(*c);
+  };
+  const bool wall_along_x = occupied(0.7, 0.0) && occupied(-0.7, 0.0);
+  for (double a = -0.6; a <= 0.6; a += res / 2) {
+    for (double b = -0.1; b <= 0.1; b += res / 2) {
+      const Eigen::Vector2d offset = wall_along_x ? Eigen::Vector2d(a, b) : Eigen::Vector2d(b, a);
+      if (const auto c = map.worldToCell(door.position + offset)) map.cells()[*c] = OccupancyGrid::kOccupied;
+    }
+  }
+}
+
+TEST(Simulator, ReplanningAfterABlockedEdgeStillExploresEverything) {
+  FloorPlanOptions o;
+  o.width_m = kPlanWidth;
+  o.height_m = kPlanHeight;
+  o.resolution = 0.1;
+  o.extra_door_probability = 1.0;
+  o.seed = 5;
+  FloorPlan plan = generateFloorPlan(o);
+  // Block a door whose rooms stay connected through the others.
+  int blocked = -1;
+  for (std::size_t k = 0; k < plan.doors.size() && blocked < 0; ++k) {
+    Graph rooms(static_cast<int>(plan.rooms.size()));
+    for (std::size_t j = 0; j < plan.doors.size(); ++j) {
+      if (j != k) rooms.addUndirectedEdge(plan.doors[j].room_a, plan.doors[j].room_b, 1.0);
+    }
+    if (countComponents(rooms) == 1) blocked = static_cast<int>(k);
+  }
+  ASSERT_GE(blocked, 0);
+  const TopoMetricGraph graph = graphFromFloorPlan(plan);  // the user's graph still shows the door
+  blockDoor(plan.map, plan.doors[blocked]);
+  TourGuided tsp(graph, {});
+  const SimulationSummary run = simulateExploration(plan.map, plan.rooms.front().anchor(), tsp, fastOptions());
+  EXPECT_TRUE(run.success) << run.toJson().dump();
+  EXPECT_GE(run.explored_fraction, 0.99);
+  EXPECT_GE(run.strategy_details["replans"].get<int>(), 1);
+  const int door_node = static_cast<int>(plan.rooms.size()) + blocked;
+  bool found = false;
+  for (const auto& [a, b] : tsp.blockedEdges()) found |= (a == door_node || b == door_node);
+  EXPECT_TRUE(found);
+}
+
+TEST(Simulator, DeterministicAndValidatesStart) {
+  const FloorPlan plan = testPlan(6);
+  const Eigen::Vector2d start = plan.rooms.back().anchor();
+  TourGuided a(graphFromFloorPlan(plan), {}), b(graphFromFloorPlan(plan), {});
+  const SimulationSummary ra = simulateExploration(plan.map, start, a, fastOptions());
+  const SimulationSummary rb = simulateExploration(plan.map, start, b, fastOptions());
+  EXPECT_EQ(ra.travelled_m, rb.travelled_m);
+  EXPECT_EQ(ra.trajectory.size(), rb.trajectory.size());
+  EXPECT_EQ(ra.decisions, rb.decisions);
+  GreedyFrontier greedy;
+  EXPECT_THROW(simulateExploration(plan.map, {-100.0, 0.0}, greedy, fastOptions()), InputError);
+  EXPECT_THROW(simulateExploration(plan.map, plan.map.cellToWorld({0, 0}), greedy, fastOptions()), InputError);
+  SimulatorOptions bad = fastOptions();
+  bad.speed_mps = 0.0;
+  EXPECT_THROW(simulateExploration(plan.map, start, greedy, bad), InputError);
+}
+
+}  // namespace
+}  // namespace hnav::explore
