@@ -25,6 +25,7 @@ void exactTsplib(benchmark::State& state, const char* file) {
   TspSolverOptions options;
   options.method = SolveMethod::kExact;
   options.time_limit_s = 120;
+  options.tune_allocator = true;  // the benchmark owns its process, like the CLI: time what `hnav tsp` runs
   TspSummary summary;
   for (auto _ : state) {
     summary = TspSolver::solve(problem, options);

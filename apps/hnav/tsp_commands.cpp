@@ -43,6 +43,7 @@ int runSolve(const SolveArgs& a) {
                                  : tsp::SolveMethod::kAuto;
   options.time_limit_s = a.time_limit_s;
   options.seed = a.common.seed;
+  options.tune_allocator = true;  // the CLI owns its process, so it may change glibc's malloc settings
   std::string why;
   if (!options.IsValid(&why)) throw InputError("--time-limit", why);
   auto progress = makeProgress(a.common);
@@ -75,6 +76,7 @@ int runBench(const BenchArgs& a) {
   options.optima = a.optima;
   options.solver.time_limit_s = a.time_limit_s;
   options.solver.seed = a.common.seed;
+  options.solver.tune_allocator = true;  // the CLI owns its process, so it may change glibc's malloc settings
   options.lk.seed = a.common.seed;
   options.max_cities = a.max_cities;
   auto progress = makeProgress(a.common);

@@ -123,13 +123,41 @@ void FrontierAssigner::update(const GridMask& coarse_traversable) {
   if (coarse_traversable.width() != coarse_w_ || coarse_traversable.height() != coarse_h_) {
     throw std::invalid_argument("FrontierAssigner: coarse mask size");
   }
-  // Move each node onto the nearest open coarse cell (breadth-first), so a node drawn on a wall still counts.
+  // Open regions of the coarse grid and their sizes (4-connected). A node must start in a large one: a node
+  // drawn on a wall, or inside a piece of furniture whose unseen interior is still unknown (and so open), would
+  // otherwise claim nothing.
+  Grid2D<int> component(coarse_w_, coarse_h_, -1);
+  std::vector<std::size_t> component_size;
+  std::vector<Cell> stack;
+  for (std::size_t i = 0; i < component.size(); ++i) {
+    if (!coarse_traversable[i] || component[i] >= 0) continue;
+    const int id = static_cast<int>(component_size.size());
+    component_size.push_back(0);
+    component[i] = id;
+    stack.assign(1, component.cellOf(i));
+    while (!stack.empty()) {
+      const Cell c = stack.back();
+      stack.pop_back();
+      ++component_size[id];
+      for (const Cell& n : {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}}) {
+        if (component.inBounds(n) && coarse_traversable[n] && component[n] < 0) {
+          component[n] = id;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  std::size_t largest = 0;
+  for (const std::size_t size : component_size) largest = std::max(largest, size);
+  const std::size_t enough = std::min<std::size_t>(largest, kMinNodeRegionCells);
+  auto acceptable = [&](Cell c) { return component[c] >= 0 && component_size[component[c]] >= enough; };
+  // Move each node breadth-first onto the nearest acceptable cell.
   std::vector<Cell> sources;
   for (const Eigen::Vector2d& p : nodes_) {
     const Eigen::Vector2d c = (p - origin_) / coarse_resolution_;
     Cell start{std::clamp(static_cast<int>(std::floor(c.x())), 0, coarse_w_ - 1),
                std::clamp(static_cast<int>(std::floor(c.y())), 0, coarse_h_ - 1)};
-    if (!coarse_traversable[start]) {
+    if (!acceptable(start) && largest > 0) {
       GridMask seen(coarse_w_, coarse_h_, 0);
       std::deque<Cell> queue{start};
       seen[start] = 1;
@@ -139,7 +167,7 @@ void FrontierAssigner::update(const GridMask& coarse_traversable) {
         queue.pop_front();
         for (const Cell& nb : {Cell{q.x + 1, q.y}, Cell{q.x - 1, q.y}, Cell{q.x, q.y + 1}, Cell{q.x, q.y - 1}}) {
           if (!seen.inBounds(nb) || seen[nb]) continue;
-          if (coarse_traversable[nb]) {
+          if (acceptable(nb)) {
             start = nb;
             found = true;
             break;

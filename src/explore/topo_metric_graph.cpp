@@ -1,6 +1,8 @@
 #include "hnav/explore/topo_metric_graph.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -202,19 +204,30 @@ void saveTopoMetricGraph(const TopoMetricGraph& graph, const std::filesystem::pa
   writeFileAtomic(path, out.str());
 }
 
-TopoMetricGraph graphFromFloorPlan(const FloorPlan& plan) {
+TopoMetricGraph graphFromFloorPlan(const FloorPlan& plan, bool door_nodes) {
   TopoMetricGraph graph;
   for (const FloorPlanRoom& room : plan.rooms) {
     graph.addNode({room.id, room.center(), NodeLabel::kExplore, room.name});
   }
   int next_id = 0;
   for (const FloorPlanRoom& room : plan.rooms) next_id = std::max(next_id, room.id + 1);
+  std::map<std::pair<int, int>, double> room_edges;  // shortest way through any door between two rooms
   for (const FloorPlanDoor& door : plan.doors) {
-    const int d = graph.addNode({next_id, door.position, NodeLabel::kExplore, "door " + std::to_string(next_id)});
-    ++next_id;
-    graph.addEdge(graph.indexOfId(door.room_a), d);
-    graph.addEdge(d, graph.indexOfId(door.room_b));
+    const int a = graph.indexOfId(door.room_a), b = graph.indexOfId(door.room_b);
+    if (door_nodes) {
+      const int d = graph.addNode({next_id, door.position, NodeLabel::kExplore, "door " + std::to_string(next_id)});
+      ++next_id;
+      graph.addEdge(a, d);
+      graph.addEdge(d, b);
+      continue;
+    }
+    const double length = (graph.nodes()[a].position - door.position).norm() +
+                          (door.position - graph.nodes()[b].position).norm();
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    const auto it = room_edges.find(key);
+    if (it == room_edges.end() || length < it->second) room_edges[key] = length;
   }
+  for (const auto& [key, length] : room_edges) graph.addEdge(key.first, key.second, length);
   return graph;
 }
 

@@ -9,53 +9,10 @@
 #include <set>
 
 #include "tsp/cuts.hpp"
+#include "tsp/open_nodes.hpp"
 
 namespace hnav::tsp::detail {
 namespace {
-
-/// A branch-and-bound node: its bound and the column fixings on the way from the root.
-struct Node {
-  double bound = -std::numeric_limits<double>::infinity();
-  int depth = 0;
-  std::vector<std::pair<int, char>> fixes;  // (column, value)
-};
-
-/// Open nodes: best bound first, except that the search dives into one child of the node just branched on (its LP
-/// re-solves from a nearly optimal basis) until that dive is pruned.
-class OpenNodes {
- public:
-  void push(Node node) {
-    nodes_.push_back(std::move(node));
-    std::push_heap(nodes_.begin(), nodes_.end(), worse);
-  }
-  void dive(Node node) { dive_.push_back(std::move(node)); }
-  Node pop() {
-    if (!dive_.empty()) {
-      Node node = std::move(dive_.back());
-      dive_.pop_back();
-      return node;
-    }
-    std::pop_heap(nodes_.begin(), nodes_.end(), worse);
-    Node node = std::move(nodes_.back());
-    nodes_.pop_back();
-    return node;
-  }
-  bool empty() const { return nodes_.empty() && dive_.empty(); }
-  double minBound() const {
-    double b = std::numeric_limits<double>::infinity();
-    for (const auto& n : nodes_) b = std::min(b, n.bound);
-    for (const auto& n : dive_) b = std::min(b, n.bound);
-    return b;
-  }
-
- private:
-  static bool worse(const Node& a, const Node& b) {
-    if (a.bound != b.bound) return a.bound > b.bound;
-    return a.depth < b.depth;
-  }
-  std::vector<Node> nodes_;
-  std::vector<Node> dive_;
-};
 
 class BranchAndCut {
  public:
@@ -87,13 +44,13 @@ class BranchAndCut {
   void addColumns(const std::vector<std::pair<int, int>>& edges);
   void addRows(std::vector<CutRow> rows);
   void purgeRows();
-  bool applyBounds(const Node& node);
+  bool applyBounds(const SearchNode& node);
   bool solveLp();
   long double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
   std::vector<CutRow> separate(const double* x, int depth);
   bool expandColumns();
   void fixByReducedCost();
-  NodeResult processNode(Node& node, std::vector<Node>& children);
+  NodeResult processNode(SearchNode& node, std::vector<SearchNode>& children);
   int strongBranch(const double* x, int fallback, double z);
   void report(double lower);
 
@@ -210,7 +167,7 @@ void BranchAndCut::purgeRows() {
   rows_ = std::move(kept);
 }
 
-bool BranchAndCut::applyBounds(const Node& node) {
+bool BranchAndCut::applyBounds(const SearchNode& node) {
   const int ncols = static_cast<int>(col_edge_.size());
   std::vector<double> lo = glb_;
   std::vector<double> up = gub_;
@@ -328,7 +285,7 @@ void BranchAndCut::fixByReducedCost() {
   }
 }
 
-BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>& children) {
+BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector<SearchNode>& children) {
   ++nodes_;
   if (!applyBounds(node)) {
     node.bound = std::numeric_limits<double>::infinity();
@@ -443,7 +400,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(Node& node, std::vector<Node>
     }
     if (node.depth <= params_.strong_max_depth) branch_col = strongBranch(x, branch_col, z);
     for (int value = 0; value <= 1; ++value) {  // the x = 1 child is processed first
-      Node child;
+      SearchNode child;
       child.bound = node.bound;
       child.depth = node.depth + 1;
       child.fixes = node.fixes;
@@ -519,16 +476,16 @@ BranchCutOutcome BranchAndCut::run() {
   addColumns(edges);
 
   OpenNodes open;
-  open.push(Node{});
+  open.push(SearchNode{});
   double closed_min = std::numeric_limits<double>::infinity();
   bool stopped = false;
   while (!open.empty()) {
-    Node node = open.pop();
+    SearchNode node = open.pop();
     if (prunable(node.bound)) {
       closed_min = std::min(closed_min, effective(node.bound));
       continue;
     }
-    std::vector<Node> children;
+    std::vector<SearchNode> children;
     const NodeResult result = processNode(node, children);
     if (result == NodeResult::kPruned) {
       closed_min = std::min(closed_min, effective(node.bound));

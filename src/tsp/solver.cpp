@@ -175,6 +175,13 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
   bc.deadline = deadline;
   bc.blossoms = options.blossom_cuts;
   bc.progress = progress;
+  if (graph.forced.empty()) {
+    // Strong branching pays on plain symmetric instances (pr76: 1,831 -> about 350 nodes, 2x faster) but not on
+    // the 2n-node ATSP transformation, whose forced edges make short dual solves poor guides (p43: 117 -> 327).
+    bc.strong_candidates = 5;
+    bc.strong_iterations = 15;
+    bc.strong_max_depth = 30;
+  }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);
   s.nodes = outcome.nodes;

@@ -59,12 +59,16 @@ TEST(Benchmark, ArtificialMapsAndStarts) {
 TEST(Benchmark, SmallRunReportsStatistics) {
   const ArtificialMap m = makeArtificialMap(1, 2, 0.1);
   BenchmarkOptions o;
+#if defined(__SANITIZE_ADDRESS__)
+  o.starts = 1;  // one start is enough to exercise the code under the sanitizers
+#else
   o.starts = 2;
+#endif
   o.simulator.speed_mps = 1.0;
   o.simulator.laser.beams = 180;
   o.simulator.return_to_start = false;
   const BenchmarkSummary s = runBenchmark(m.plan.map, m.graph, o);
-  ASSERT_EQ(s.runs.size(), 2u);
+  ASSERT_EQ(s.runs.size(), static_cast<std::size_t>(o.starts));
   EXPECT_EQ(s.failures, 0);
   EXPECT_GE(s.explored_fraction_min, 0.99);
   EXPECT_NEAR(s.gain_percent, 100.0 * (s.mean_greedy_m - s.mean_tsp_m) / s.mean_greedy_m, 1e-9);

@@ -194,12 +194,14 @@ TEST(Tour, FloorPlanGraphIsConnected) {
   FloorPlanOptions fo;
   fo.resolution = 0.1;
   const FloorPlan plan = generateFloorPlan(fo);
+  EXPECT_EQ(graphFromFloorPlan(plan, true).numNodes(), static_cast<int>(plan.rooms.size() + plan.doors.size()));
   const TopoMetricGraph g = graphFromFloorPlan(plan);
-  EXPECT_EQ(g.numNodes(), static_cast<int>(plan.rooms.size() + plan.doors.size()));
+  EXPECT_EQ(g.numNodes(), static_cast<int>(plan.rooms.size()));
   EXPECT_TRUE(g.exploreNodesConnected());
-  TourOptions o;
-  o.return_to_start = false;  // the closed tour of this tree-like metric takes the exact solver seconds
-  const ExplorationTour t = planTour(g, 0, o);
+  for (const GraphEdge& e : g.edges()) {  // through a door: at least the straight line between the rooms
+    EXPECT_GE(e.length_m, (g.nodes()[e.a].position - g.nodes()[e.b].position).norm() - 1e-9);
+  }
+  const ExplorationTour t = planTour(g, 0, TourOptions{});
   const std::set<int> seen(t.walk.begin(), t.walk.end());
   EXPECT_EQ(static_cast<int>(seen.size()), g.numNodes());
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "hnav/core/error.hpp"
@@ -20,10 +21,10 @@ constexpr double kPlanWidth = 14.0, kPlanHeight = 10.0;
 constexpr double kPlanWidth = 20.0, kPlanHeight = 14.0;
 #endif
 
-FloorPlan testPlan(std::uint64_t seed) {
+FloorPlan testPlan(std::uint64_t seed, double width_m = kPlanWidth, double height_m = kPlanHeight) {
   FloorPlanOptions o;
-  o.width_m = kPlanWidth;
-  o.height_m = kPlanHeight;
+  o.width_m = width_m;
+  o.height_m = height_m;
   o.resolution = 0.1;
   o.seed = seed;
   return generateFloorPlan(o);
@@ -83,18 +84,13 @@ double knownShare(const OccupancyGrid& map, const FloorPlanRoom& room) {
 }
 
 TEST(Simulator, SkipNodeFrontiersStayUnexplored) {
-  const FloorPlan plan = testPlan(3);
+  const FloorPlan plan = testPlan(3, 20.0, 14.0);  // this plan has a leaf room away from the start
   const int leaf = leafRoom(plan);
   ASSERT_GE(leaf, 0);
   TopoMetricGraph graph;
   const TopoMetricGraph full = graphFromFloorPlan(plan);
-  // The room and the node in its door are skipped (the door node's region reaches into the room).
-  int leaf_door = -1;
-  for (std::size_t k = 0; k < plan.doors.size(); ++k) {
-    if (plan.doors[k].room_a == leaf || plan.doors[k].room_b == leaf) leaf_door = static_cast<int>(plan.rooms.size() + k);
-  }
   for (GraphNode n : full.nodes()) {
-    if (n.id == leaf || n.id == leaf_door) n.label = NodeLabel::kSkip;
+    if (n.id == leaf) n.label = NodeLabel::kSkip;
     graph.addNode(n);
   }
   for (const GraphEdge& e : full.edges()) graph.addEdge(e.a, e.b, e.length_m);
@@ -156,9 +152,14 @@ TEST(Simulator, ReplanningAfterABlockedEdgeStillExploresEverything) {
   o.extra_door_probability = 1.0;
   o.seed = 5;
   FloorPlan plan = generateFloorPlan(o);
-  // Block a door whose rooms stay connected through the others.
+  // Block the only door between two rooms that stay connected through the others.
   int blocked = -1;
   for (std::size_t k = 0; k < plan.doors.size() && blocked < 0; ++k) {
+    int parallel = 0;
+    for (const FloorPlanDoor& d : plan.doors) {
+      parallel += (std::minmax(d.room_a, d.room_b) == std::minmax(plan.doors[k].room_a, plan.doors[k].room_b)) ? 1 : 0;
+    }
+    if (parallel > 1) continue;
     Graph rooms(static_cast<int>(plan.rooms.size()));
     for (std::size_t j = 0; j < plan.doors.size(); ++j) {
       if (j != k) rooms.addUndirectedEdge(plan.doors[j].room_a, plan.doors[j].room_b, 1.0);
@@ -166,9 +167,12 @@ TEST(Simulator, ReplanningAfterABlockedEdgeStillExploresEverything) {
     if (countComponents(rooms) == 1) blocked = static_cast<int>(k);
   }
   ASSERT_GE(blocked, 0);
-  const TopoMetricGraph graph = graphFromFloorPlan(plan);  // the user's graph still shows the door
+  // The user's graph still shows the door; with a node in each door the blocked passage is one short edge.
+  const TopoMetricGraph graph = graphFromFloorPlan(plan, true);
   blockDoor(plan.map, plan.doors[blocked]);
-  TourGuided tsp(graph, {});
+  TourGuidedOptions options;
+  options.tour.tsp.time_limit_s = 1.0;  // door nodes make the exact proof slow; the best tour is enough here
+  TourGuided tsp(graph, options);
   const SimulationSummary run = simulateExploration(plan.map, plan.rooms.front().anchor(), tsp, fastOptions());
   EXPECT_TRUE(run.success) << run.toJson().dump();
   EXPECT_GE(run.explored_fraction, 0.99);

@@ -97,82 +97,97 @@ struct Malformed {
   int line;  // expected line of the error
 };
 
-class TsplibMalformed : public ::testing::TestWithParam<Malformed> {};
+// One test per malformed file, registered by name (TsplibMalformed.ThrowsInputErrorWithFileAndLine/<label>)
+// rather than with TEST_P: gtest lists every value-parameterised test with a "# GetParam() = ..." comment, which
+// CMake's gtest_discover_tests keeps in the ctest name whenever the test has a custom (non-numeric) name.
+class TsplibMalformed : public ::testing::Test {
+ public:
+  explicit TsplibMalformed(const Malformed& m) : m_(m) {}
 
-TEST_P(TsplibMalformed, ThrowsInputErrorWithFileAndLine) {
-  const Malformed& m = GetParam();
-  testing::TempDir dir;
-  const auto path = dir / (std::string(m.label) + ".tsp");
-  {
-    std::ofstream out(path);
-    out << m.text;
+  void TestBody() override {
+    testing::TempDir dir;
+    const auto path = dir / (std::string(m_.label) + ".tsp");
+    {
+      std::ofstream out(path);
+      out << m_.text;
+    }
+    try {
+      readTsplib(path);
+      FAIL() << m_.label << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.source(), path.string()) << m_.label;
+      EXPECT_EQ(e.line(), m_.line) << m_.label << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
+    }
   }
-  try {
-    readTsplib(path);
-    FAIL() << m.label << ": no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.source(), path.string()) << m.label;
-    EXPECT_EQ(e.line(), m.line) << m.label << ": " << e.what();
-    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
-  }
-}
+
+ private:
+  Malformed m_;
+};
 
 constexpr const char* kCoords = "NODE_COORD_SECTION\n1 0 0\n2 3 4\n3 6 8\nEOF\n";
 
-INSTANTIATE_TEST_SUITE_P(
-    Files, TsplibMalformed,
-    ::testing::Values(
-        Malformed{"no_dimension", "NAME: x\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n", 4},
-        Malformed{"negative_dimension", "NAME: x\nTYPE: TSP\nDIMENSION: -5\n", 3},
-        Malformed{"absurd_dimension", "NAME: x\nTYPE: TSP\nDIMENSION: 99999999999\nEDGE_WEIGHT_TYPE: EUC_2D\n", 3},
-        Malformed{"fractional_dimension", "NAME: x\nDIMENSION: 2.5\n", 2},
-        Malformed{"unknown_weight_type", "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: FOO_2D\n", 4},
-        Malformed{"unknown_format",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: DIAGONAL\n", 5},
-        Malformed{"unknown_type", "NAME: x\nTYPE: CVRP\n", 2},
-        Malformed{"unknown_keyword", "NAME: x\nCOLOUR: blue\n", 2},
-        Malformed{"too_few_coords",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"
-                  "3 2 2\nEOF\n",
-                  9},
-        Malformed{"too_many_coords",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"
-                  "3 2 2\nEOF\n",
-                  8},
-        Malformed{"bad_coordinate",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 y\n",
-                  7},
-        Malformed{"coord_index_range",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n7 1 1\n",
-                  7},
-        Malformed{"duplicate_node",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n1 1 1\n",
-                  7},
-        Malformed{"missing_coords_section", "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nEOF\n", 5},
-        Malformed{"too_few_weights",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
-                  "EDGE_WEIGHT_SECTION\n1 2\nEOF\n",
-                  8},
-        Malformed{"too_many_weights",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
-                  "EDGE_WEIGHT_SECTION\n1 2\n3 4\n",
-                  8},
-        Malformed{"non_numeric_weight",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
-                  "EDGE_WEIGHT_SECTION\n1 2\n3x\n",
-                  8},
-        Malformed{"asymmetric_tsp",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\n"
-                  "EDGE_WEIGHT_SECTION\n0 1\n2 0\n",
-                  6},
-        Malformed{"negative_weight",
-                  "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
-                  "EDGE_WEIGHT_SECTION\n-4\n",
-                  6},
-        Malformed{"section_before_dimension", "NAME: x\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n", 4},
-        Malformed{"tour_file", "NAME: x\nTYPE: TOUR\n", 2},
-        Malformed{"garbage_line", "NAME: x\n12 13\n", 2}),
-    [](const ::testing::TestParamInfo<Malformed>& param_info) { return std::string(param_info.param.label); });
+const Malformed kMalformedFiles[] = {
+  Malformed{"no_dimension", "NAME: x\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n", 4},
+  Malformed{"negative_dimension", "NAME: x\nTYPE: TSP\nDIMENSION: -5\n", 3},
+  Malformed{"absurd_dimension", "NAME: x\nTYPE: TSP\nDIMENSION: 99999999999\nEDGE_WEIGHT_TYPE: EUC_2D\n", 3},
+  Malformed{"fractional_dimension", "NAME: x\nDIMENSION: 2.5\n", 2},
+  Malformed{"unknown_weight_type", "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: FOO_2D\n", 4},
+  Malformed{"unknown_format",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: DIAGONAL\n", 5},
+  Malformed{"unknown_type", "NAME: x\nTYPE: CVRP\n", 2},
+  Malformed{"unknown_keyword", "NAME: x\nCOLOUR: blue\n", 2},
+  Malformed{"too_few_coords",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 4\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"
+            "3 2 2\nEOF\n",
+            9},
+  Malformed{"too_many_coords",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n"
+            "3 2 2\nEOF\n",
+            8},
+  Malformed{"bad_coordinate",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 y\n",
+            7},
+  Malformed{"coord_index_range",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n7 1 1\n",
+            7},
+  Malformed{"duplicate_node",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n1 1 1\n",
+            7},
+  Malformed{"missing_coords_section", "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nEOF\n", 5},
+  Malformed{"too_few_weights",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+            "EDGE_WEIGHT_SECTION\n1 2\nEOF\n",
+            8},
+  Malformed{"too_many_weights",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+            "EDGE_WEIGHT_SECTION\n1 2\n3 4\n",
+            8},
+  Malformed{"non_numeric_weight",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+            "EDGE_WEIGHT_SECTION\n1 2\n3x\n",
+            8},
+  Malformed{"asymmetric_tsp",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\n"
+            "EDGE_WEIGHT_SECTION\n0 1\n2 0\n",
+            6},
+  Malformed{"negative_weight",
+            "NAME: x\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: UPPER_ROW\n"
+            "EDGE_WEIGHT_SECTION\n-4\n",
+            6},
+  Malformed{"section_before_dimension", "NAME: x\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n", 4},
+  Malformed{"tour_file", "NAME: x\nTYPE: TOUR\n", 2},
+  Malformed{"garbage_line", "NAME: x\n12 13\n", 2},
+};
+
+[[maybe_unused]] const bool kMalformedRegistered = [] {
+  for (const Malformed& m : kMalformedFiles) {
+    const std::string name = std::string("ThrowsInputErrorWithFileAndLine/") + m.label;
+    ::testing::RegisterTest("TsplibMalformed", name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
+                            [m]() -> TsplibMalformed* { return new TsplibMalformed(m); });
+  }
+  return true;
+}();
 
 TEST(Tsplib, EmptyFileIsAnError) {
   EXPECT_THROW(parseTsplib("", "empty"), InputError);

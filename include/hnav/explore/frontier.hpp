@@ -56,11 +56,12 @@ class FrontierAssigner {
 
   /// Recomputes the assignment on the current map: a coarse cell is blocked when any of its fine cells is known
   /// occupied (unknown space is traversable: in unexplored areas only the graph guides the assignment). Nodes
-  /// on blocked coarse cells start from the nearest open coarse cell.
+  /// on blocked or enclosed coarse cells start from the nearest cell of a large open region.
   void update(const LogOddsMap& map);
   /// The coarse traversability of `map`: 0 where a coarse cell holds a known-occupied fine cell.
   GridMask coarseTraversable(const LogOddsMap& map) const;
-  /// The same on an explicit coarse traversability mask (for tests).
+  /// The same on an explicit coarse traversability mask (for tests). Nodes start from the nearest cell of an
+  /// open region of at least kMinNodeRegionCells coarse cells (or of the largest region when none is that big).
   void update(const GridMask& coarse_traversable);
 
   /// Node index of a fine cell (-1 when no node reaches it).
@@ -79,6 +80,9 @@ class FrontierAssigner {
   int coarseHeight() const noexcept { return coarse_h_; }
   /// The coarse cell of each node (after an update: moved to an open cell when needed).
   const std::vector<Cell>& nodeCells() const noexcept { return node_cells_; }
+
+  /// Open coarse regions smaller than this (about 4.5 m² at 0.15 m) cannot hold a node's start.
+  static constexpr std::size_t kMinNodeRegionCells = 200;
 
  private:
   int fine_w_, fine_h_, coarse_w_, coarse_h_, factor_;

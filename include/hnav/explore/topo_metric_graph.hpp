@@ -85,8 +85,9 @@ TopoMetricGraph loadTopoMetricGraph(const std::filesystem::path& path, const Occ
 /// Writes a graph in the same YAML format (atomically), with explicit edge lengths.
 void saveTopoMetricGraph(const TopoMetricGraph& graph, const std::filesystem::path& path);
 
-/// The graph a person would sketch for a generated floor plan: one explore-node per room (at its centre) and
-/// one in each door opening, each door node joined to its two rooms.
-TopoMetricGraph graphFromFloorPlan(const FloorPlan& plan);
+/// The graph a person would sketch for a generated floor plan: one explore-node per room (at its centre), and an
+/// edge between rooms that share a door, as long as the way through the (shortest) door. With `door_nodes`, a
+/// node in each door opening instead, joined to its two rooms.
+TopoMetricGraph graphFromFloorPlan(const FloorPlan& plan, bool door_nodes = false);
 
 }  // namespace hnav::explore

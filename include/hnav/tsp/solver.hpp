@@ -48,7 +48,8 @@ struct TspSolverOptions {
   bool blossom_cuts = true;                 ///< separate blossom combs (Padberg–Rao at the root, heuristics)
   /// glibc only: raise the malloc trim/mmap thresholds once per process so the LP solver's per-solve work areas
   /// are reused instead of returned to the kernel (about 1.5× faster exact solves; costs only retained memory).
-  bool tune_allocator = true;
+  /// Off by default: mallopt is process-wide, so only the owner of the process (e.g. the hnav CLI) may opt in.
+  bool tune_allocator = false;
 
   /// True when every field is in range; otherwise false with the reason in *error.
   bool IsValid(std::string* error) const;
