@@ -6,4 +6,4 @@ target_compile_definitions(hnav_core PRIVATE HNAV_VERSION="${PROJECT_VERSION}" H
 hnav_module(NAME tsp DEPS hnav::core PRIVATE_DEPS PkgConfig::CLP)
 hnav_module(NAME explore DEPS hnav::core hnav::tsp)
 # The demo page composes every system; nothing depends on it but the CLI.
-hnav_module(NAME demo DEPS hnav::core hnav::tsp)
+hnav_module(NAME demo DEPS hnav::core hnav::tsp hnav::explore)

@@ -1,5 +1,6 @@
 // hnav: one command-line tool for the five systems of "Robot Navigation in Human Environments".
-// Exit codes: 0 success, 1 bad input (one line "hnav: error: <file>: <what>"), 2 usage error, 3 internal error.
+// Exit codes: 0 success, 1 bad input (one line "hnav: error: <file>: <what>"), 2 usage error, 3 internal error,
+// 4 an experiment ran but failed its success criterion (e.g. exploration below 99 %).
 
 #include <exception>
 #include <iostream>

@@ -29,14 +29,19 @@ DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
                         "in this run.");
   DemoSummary summary;
   {
-    ScopedProgress core(p, 0.0, 0.5);
+    ScopedProgress core(p, 0.0, 0.3);
     summary.numbers["core"] = addCoreSection(report, options, &core);
     summary.sections.push_back("core");
   }
   {
-    ScopedProgress tsp(p, 0.5, 1.0);
+    ScopedProgress tsp(p, 0.3, 0.5);
     summary.numbers["tsp"] = addTspSection(report, options, &tsp);
     summary.sections.push_back("tsp");
+  }
+  {
+    ScopedProgress explore(p, 0.5, 1.0);
+    summary.numbers["explore"] = addExploreSection(report, options, &explore);
+    summary.sections.push_back("explore");
   }
   summary.index = options.out / "index.html";
   report.save(summary.index);

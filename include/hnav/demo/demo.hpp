@@ -34,6 +34,10 @@ struct DemoSummary {
   nlohmann::json toJson() const;
 };
 
+/// The explore section: greedy vs TSP-guided exploration of a generated building from a few seeded starts.
+/// Writes side files under options.out / "explore".
+nlohmann::json addExploreSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+
 /// The floor plan every section of the demo shares (30 m × 20 m office floor, wide margin for legends).
 FloorPlanOptions demoFloorPlanOptions(std::uint64_t seed);
 
