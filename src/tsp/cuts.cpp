@@ -8,6 +8,33 @@
 #include "hnav/tsp/min_cut.hpp"
 
 namespace hnav::tsp::detail {
+namespace {
+
+/// Contracts the given edges (union–find): per node its super-node, and each super-node's members in node order.
+std::pair<std::vector<int>, std::vector<std::vector<int>>> shrinkEdges(int n,
+                                                                      const std::vector<std::pair<int, int>>& edges) {
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& [u, v] : edges) parent[find(u)] = find(v);
+  std::vector<int> super(n, -1);
+  std::vector<std::vector<int>> members;
+  for (int v = 0; v < n; ++v) {
+    const int r = find(v);
+    if (super[r] < 0) {
+      super[r] = static_cast<int>(members.size());
+      members.emplace_back();
+    }
+    super[v] = super[r];
+    members[super[v]].push_back(v);
+  }
+  return {std::move(super), std::move(members)};
+}
+
+}  // namespace
 
 CutSet makeCutSet(int n, std::vector<int> nodes) {
   std::sort(nodes.begin(), nodes.end());
@@ -41,25 +68,10 @@ std::vector<CutRow> separateSubtourCuts(int n, const std::vector<std::pair<int, 
     return out;
   }
   // Shrink 1-edges (safe for subtour separation: some minimum violated cut never splits them).
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
+  std::vector<std::pair<int, int>> one_edges;
   for (const auto& e : support)
-    if (e.weight >= 1.0 - kZeroTol) parent[find(e.u)] = find(e.v);
-  std::vector<int> super(n, -1);
-  std::vector<std::vector<int>> members;
-  for (int v = 0; v < n; ++v) {
-    const int r = find(v);
-    if (super[r] < 0) {
-      super[r] = static_cast<int>(members.size());
-      members.emplace_back();
-    }
-    super[v] = super[r];
-    members[super[v]].push_back(v);
-  }
+    if (e.weight >= 1.0 - kZeroTol) one_edges.emplace_back(e.u, e.v);
+  const auto [super, members] = shrinkEdges(n, one_edges);
   const int m = static_cast<int>(members.size());
   if (m >= 3) {
     std::vector<WeightedEdge> shrunk;
@@ -161,25 +173,10 @@ void separateCombsShrunk(int n, const std::vector<std::pair<int, int>>& edges, c
   // Shrink paths of 1-edges (each such path has x(δ(P)) = 2, like a node), find blossoms there, and expand them:
   // teeth become paths (combs), valid whenever the teeth stay pairwise disjoint.
   const int ncols = static_cast<int>(edges.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
+  std::vector<std::pair<int, int>> one_edges;
   for (int j = 0; j < ncols; ++j)
-    if (x[j] >= 1.0 - kZeroTol) parent[find(edges[j].first)] = find(edges[j].second);
-  std::vector<int> super(n, -1);
-  std::vector<std::vector<int>> members;
-  for (int v = 0; v < n; ++v) {
-    const int r = find(v);
-    if (super[r] < 0) {
-      super[r] = static_cast<int>(members.size());
-      members.emplace_back();
-    }
-    super[v] = super[r];
-    members[super[v]].push_back(v);
-  }
+    if (x[j] >= 1.0 - kZeroTol) one_edges.push_back(edges[j]);
+  const auto [super, members] = shrinkEdges(n, one_edges);
   const int m = static_cast<int>(members.size());
   if (m < 6) return;
   std::map<std::pair<int, int>, double> merged;
