@@ -45,7 +45,7 @@ int runSolve(const SolveArgs& a) {
   options.seed = a.common.seed;
   options.tune_allocator = true;  // the CLI owns its process, so it may change glibc's malloc settings
   std::string why;
-  if (!options.IsValid(&why)) throw InputError("--time-limit", why);
+  if (!options.isValid(&why)) throw InputError("--time-limit", why);
   auto progress = makeProgress(a.common);
   const tsp::TspSummary summary = tsp::TspSolver::solve(problem, options, progress.get());
   if (!a.common.out.empty()) {

@@ -37,7 +37,7 @@ std::string toString(SolveMethod method) {
   return "unknown";
 }
 
-bool TspSolverOptions::IsValid(std::string* error) const {
+bool TspSolverOptions::isValid(std::string* error) const {
   auto fail = [&](const std::string& why) {
     if (error != nullptr) *error = why;
     return false;
@@ -119,7 +119,7 @@ void tuneAllocatorOnce() {
 
 TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& options, Progress* progress) {
   std::string why;
-  if (!options.IsValid(&why)) throw InputError("TspSolverOptions", why);
+  if (!options.isValid(&why)) throw InputError("TspSolverOptions", why);
   Stopwatch watch;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                              std::chrono::duration<double>(options.time_limit_s));

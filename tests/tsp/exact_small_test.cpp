@@ -100,7 +100,7 @@ TEST(ExactSmall, InvalidInputs) {
   TspSolverOptions o;
   o.time_limit_s = -1;
   std::string why;
-  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_FALSE(o.isValid(&why));
   EXPECT_FALSE(why.empty());
   EXPECT_THROW(TspSolver::solve(p, o), InputError);
   EXPECT_THROW(heldKarp(TspProblem::fromMatrix(17, std::vector<double>(17 * 17, 1.0))), InputError);

@@ -52,7 +52,7 @@ struct TspSolverOptions {
   bool tune_allocator = false;
 
   /// True when every field is in range; otherwise false with the reason in *error.
-  bool IsValid(std::string* error) const;
+  bool isValid(std::string* error) const;
 };
 
 /// What solve() did and found.
