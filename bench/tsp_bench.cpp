@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
 
 #include "hnav/core/io.hpp"
@@ -15,13 +16,20 @@ namespace {
 
 using namespace hnav::tsp;
 
-void exactTsplib(benchmark::State& state, const char* file) {
+/// Reads $HNAV_DATA_DIR/tsplib/<file>, or marks the benchmark skipped when it is absent.
+std::optional<TspProblem> loadInstance(benchmark::State& state, const char* file) {
   const auto path = hnav::findDataFile(std::string("tsplib/") + file);
   if (!path) {
     state.SkipWithError("skipped: TSPLIB file not found");
-    return;
+    return std::nullopt;
   }
-  const TspProblem problem = readTsplib(*path);
+  return readTsplib(*path);
+}
+
+void exactTsplib(benchmark::State& state, const char* file) {
+  const auto loaded = loadInstance(state, file);
+  if (!loaded) return;
+  const TspProblem& problem = *loaded;
   TspSolverOptions options;
   options.method = SolveMethod::kExact;
   options.time_limit_s = 120;
@@ -38,12 +46,9 @@ void exactTsplib(benchmark::State& state, const char* file) {
 }
 
 void linKernighanTsplib(benchmark::State& state, const char* file, double optimum) {
-  const auto path = hnav::findDataFile(std::string("tsplib/") + file);
-  if (!path) {
-    state.SkipWithError("skipped: TSPLIB file not found");
-    return;
-  }
-  const TspProblem problem = readTsplib(*path);
+  const auto loaded = loadInstance(state, file);
+  if (!loaded) return;
+  const TspProblem& problem = *loaded;
   LinKernighanOptions options;
   options.time_limit_s = 0.1;
   LinKernighanResult result;

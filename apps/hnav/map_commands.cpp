@@ -65,9 +65,7 @@ int runRender(RenderArgs& a) {
   const OccupancyGrid grid = loadMap(a.file);
   const MapPathPlanner planner(grid, a.path);
   MapPicture map(grid, a.scale);
-  GridMask inflated = planner.configurationSpace();
-  for (std::size_t i = 0; i < inflated.size(); ++i) inflated[i] = (!inflated[i] && grid.isFree(grid.cells().cellOf(i)));
-  map.drawMask(inflated, Color{0.9, 0.3, 0.2, 0.45});
+  map.drawMask(planner.inflationBand(), Color{0.9, 0.3, 0.2, 0.45});
   map.drawScaleBar();
   const std::vector<LegendEntry> legend = {{"inflated by robot radius", Color{0.9, 0.3, 0.2, 0.45}}};
   map.drawLegend(legend);

@@ -37,6 +37,12 @@ MapPathPlanner::MapPathPlanner(const OccupancyGrid& map, const MapPathOptions& o
   }
 }
 
+GridMask MapPathPlanner::inflationBand() const {
+  GridMask band(free_.width(), free_.height(), 0);
+  for (std::size_t i = 0; i < band.size(); ++i) band[i] = !free_[i] && map_.isFree(map_.cells().cellOf(i));
+  return band;
+}
+
 Cell MapPathPlanner::endCell(const Eigen::Vector2d& world, const std::string& name) const {
   std::ostringstream where;
   where << "(" << world.x() << ", " << world.y() << ")";

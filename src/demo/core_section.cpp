@@ -19,13 +19,6 @@
 namespace hnav::demo {
 namespace {
 
-/// Cells that are free for the robot but not free of the inflated obstacles: the inflation band.
-GridMask inflationBand(const OccupancyGrid& map, const MapPathPlanner& planner) {
-  GridMask band = planner.configurationSpace();
-  for (std::size_t i = 0; i < band.size(); ++i) band[i] = !band[i] && map.isFree(map.cells().cellOf(i));
-  return band;
-}
-
 float maxFinite(const Grid2D<float>& field) {
   float m = 0.0f;
   for (const float v : field.data()) if (std::isfinite(v)) m = std::max(m, v);
@@ -107,7 +100,7 @@ nlohmann::json floorPlanPart(ReportSection& section, const DemoOptions& options,
 
   progress->update(0.2, "core: pictures");
   MapPicture picture(plan.map, 1.6);
-  picture.drawMask(inflationBand(plan.map, planner), Color{0.9, 0.35, 0.2, 0.45});
+  picture.drawMask(planner.inflationBand(), Color{0.9, 0.35, 0.2, 0.45});
   std::vector<Eigen::Vector2d> nodes;
   std::vector<std::pair<int, int>> edges;
   for (const auto& room : plan.rooms) nodes.push_back(room.center());
@@ -215,7 +208,7 @@ nlohmann::json intelPart(ReportSection& section, const DemoOptions& options, Pro
   }
   nlohmann::json numbers = {{"intel_free_cells", map.counts().free}};
   MapPicture picture(map, 1.0);
-  picture.drawMask(inflationBand(map, planner), Color{0.9, 0.35, 0.2, 0.45});
+  picture.drawMask(planner.inflationBand(), Color{0.9, 0.35, 0.2, 0.45});
   if (start) {
     const Grid2D<double> field = gridDijkstra(space, std::vector<Cell>{*start});
     Cell far = *start;

@@ -45,6 +45,9 @@ class MapPathPlanner {
 
   /// 1 where the robot's centre may be (free and at least the radius from every obstacle).
   const GridMask& configurationSpace() const noexcept { return free_; }
+  /// 1 where the map is free but the robot's centre may not be (within the radius of an obstacle): the band the
+  /// inflation adds, for pictures.
+  GridMask inflationBand() const;
   /// Distance (metres) from each cell to the nearest obstacle.
   const Grid2D<float>& clearance() const noexcept { return clearance_m_; }
 
