@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -186,13 +187,17 @@ void BM_DecisionCycle(benchmark::State& state) {
   LogOddsMap& map = s.map;
   const GridMask blacklist(map.width(), map.height(), 0);
   const int min_cells = 5;
+  // The simulator's default preference for frontiers reached through observed space (3 of a coarse cell's 9
+  // fine cells may be unknown), so the cycle includes its flood fill.
+  const int observed_max_unknown =
+      static_cast<int>(std::floor(SimulatorOptions{}.observed_max_unknown_share * s.planner->factor() * s.planner->factor() + 1e-9));
   for (auto _ : state) {
     map.integrateScan(s.walls, s.robot, {});
     s.time_s += 1.0;
     DecisionInput in = s.input();
     s.strategy->prepare(in);
-    const std::vector<Frontier> frontiers =
-        reachableFrontiers(map, *s.strategy, *s.planner, in.robot_cell, blacklist, min_cells);
+    const std::vector<Frontier> frontiers = reachableFrontiers(map, *s.strategy, *s.planner, in.robot_cell,
+                                                               blacklist, min_cells, observed_max_unknown);
     in.frontiers = &frontiers;
     benchmark::DoNotOptimize(s.strategy->choose(in));
   }

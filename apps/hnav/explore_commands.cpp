@@ -41,6 +41,11 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f) {
   v->add_option("--max-range", f.simulator.laser.max_range_m, "Laser range, metres")->capture_default_str();
   v->add_option("--speed", f.simulator.speed_mps, "Driving speed, metres per second")->capture_default_str();
   v->add_option("--min-frontier", f.simulator.min_frontier_size_m, "Smallest frontier, metres")->capture_default_str();
+  v->add_option("--progress-timeout", f.simulator.progress_timeout_s,
+                "Set a frontier aside after this many seconds without getting closer (0: never)")->capture_default_str();
+  v->add_option("--observed-unknown-share", f.simulator.observed_max_unknown_share,
+                "Frontiers reached through observed space first: most unknown share of a 0.15 m cell (< 0: off)")
+      ->capture_default_str();
   v->add_option("--alpha1", f.tour_guided.weights.alpha1, "Eq. 3.1: weight of the path distance")->capture_default_str();
   v->add_option("--alpha2", f.tour_guided.weights.alpha2, "Eq. 3.1: weight of the orientation")->capture_default_str();
   v->add_option("--alpha3", f.tour_guided.weights.alpha3, "Eq. 3.1: weight of the information gain")->capture_default_str();

@@ -1,156 +1,130 @@
-# Intel research lab ($HNAV_DATA_DIR/maps/intel.yaml, 0.05 m, origin 0,0): 67 nodes, 82 edges.
-# Drafted with: hnav explore graph --map maps/intel.yaml --draft intel.graph.yaml --spacing 2.6 --coverage 3.2
-# then checked by overlay (hnav explore graph --check … --grid 2): nodes sit in rooms and corridors, edges
-# join regions that touch. Not hand-placed: doors have no dedicated nodes yet.
-# topo-metric graph (docs/formats.md): positions and lengths in metres, map frame
+# Intel research lab ($HNAV_DATA_DIR/maps/intel.yaml, 0.05 m, origin 0,0): 60 nodes, 64 edges.
+# Placed by hand to the thesis's standard (3.4.2): one node per room, in front of doors, at corridor
+# junctions and along long corridors; checked by overlay (hnav explore graph --check ... --grid 1).
+# Edge lengths are left out (Euclidean default): a user sketches the topology without knowing the map.
 nodes:
-  - {id: 0, x: 10.675, y: 26.125, label: explore}
-  - {id: 1, x: 29.875, y: 25.025, label: explore}
-  - {id: 2, x: 16.075, y: 8.925, label: explore}
-  - {id: 3, x: 23.025, y: 30.125, label: explore}
-  - {id: 4, x: 34.325, y: 18.825, label: explore}
-  - {id: 5, x: 15.875, y: 24.025, label: explore}
-  - {id: 6, x: 13.925, y: 30.825, label: explore}
-  - {id: 7, x: 28.825, y: 30.325, label: explore}
-  - {id: 8, x: 13.575, y: 6.725, label: explore}
-  - {id: 9, x: 35.825, y: 13.075, label: explore}
-  - {id: 10, x: 32.475, y: 13.225, label: explore}
-  - {id: 11, x: 14.675, y: 27.775, label: explore}
-  - {id: 12, x: 20.475, y: 31.475, label: explore}
-  - {id: 13, x: 8.075, y: 29.425, label: explore}
-  - {id: 14, x: 29.625, y: 12.375, label: explore}
-  - {id: 15, x: 11.175, y: 21.375, label: explore}
-  - {id: 16, x: 27.025, y: 28.375, label: explore}
-  - {id: 17, x: 31.525, y: 10.275, label: explore}
-  - {id: 18, x: 26.175, y: 11.375, label: explore}
-  - {id: 19, x: 17.275, y: 28.625, label: explore}
-  - {id: 20, x: 33.225, y: 25.725, label: explore}
-  - {id: 21, x: 25.275, y: 26.075, label: explore}
-  - {id: 22, x: 14.425, y: 11.725, label: explore}
-  - {id: 23, x: 32.075, y: 15.825, label: explore}
-  - {id: 24, x: 26.425, y: 31.325, label: explore}
-  - {id: 25, x: 13.675, y: 22.175, label: explore}
-  - {id: 26, x: 30.625, y: 21.625, label: explore}
-  - {id: 27, x: 31.575, y: 18.425, label: explore}
-  - {id: 28, x: 26.075, y: 8.625, label: explore}
-  - {id: 29, x: 17.725, y: 6.175, label: explore}
-  - {id: 30, x: 18.575, y: 11.275, label: explore}
-  - {id: 31, x: 11.975, y: 13.625, label: explore}
-  - {id: 32, x: 23.525, y: 9.275, label: explore}
-  - {id: 33, x: 11.225, y: 9.875, label: explore}
-  - {id: 34, x: 16.575, y: 13.225, label: explore}
-  - {id: 35, x: 7.725, y: 24.125, label: explore}
-  - {id: 36, x: 9.125, y: 18.575, label: explore}
-  - {id: 37, x: 27.025, y: 23.125, label: explore}
-  - {id: 38, x: 21.125, y: 10.425, label: explore}
-  - {id: 39, x: 19.875, y: 28.925, label: explore}
-  - {id: 40, x: 16.725, y: 31.175, label: explore}
-  - {id: 41, x: 11.875, y: 18.825, label: explore}
-  - {id: 42, x: 19.475, y: 8.125, label: explore}
-  - {id: 43, x: 14.825, y: 16.125, label: explore}
-  - {id: 44, x: 29.825, y: 32.725, label: explore}
-  - {id: 45, x: 22.575, y: 27.275, label: explore}
-  - {id: 46, x: 32.775, y: 23.125, label: explore}
-  - {id: 47, x: 10.775, y: 16.175, label: explore}
-  - {id: 48, x: 22.175, y: 7.025, label: explore}
-  - {id: 49, x: 18.425, y: 33.175, label: explore}
-  - {id: 50, x: 16.575, y: 20.225, label: explore}
-  - {id: 51, x: 38.225, y: 11.975, label: explore}
-  - {id: 52, x: 21.075, y: 34.675, label: explore}
-  - {id: 53, x: 9.775, y: 31.425, label: explore}
-  - {id: 54, x: 35.375, y: 22.975, label: explore}
-  - {id: 55, x: 27.325, y: 33.775, label: explore}
-  - {id: 56, x: 6.825, y: 26.575, label: explore}
-  - {id: 57, x: 10.375, y: 10.775, label: explore}
-  - {id: 58, x: 13.025, y: 15.225, label: explore}
-  - {id: 59, x: 10.625, y: 31.175, label: explore}
-  - {id: 60, x: 15.375, y: 20.225, label: explore}
-  - {id: 61, x: 16.075, y: 16.875, label: explore}
-  - {id: 62, x: 12.825, y: 25.475, label: explore}
-  - {id: 63, x: 11.725, y: 6.725, label: explore}
-  - {id: 64, x: 5.425, y: 30.225, label: explore}
-  - {id: 65, x: 25.075, y: 34.025, label: explore}
-  - {id: 66, x: 16.775, y: 21.575, label: explore}
+  - {id: 0, x: 14.8, y: 11.2, label: explore, name: sw-junction}
+  - {id: 1, x: 18.5, y: 10.6, label: explore, name: bottom-corridor-west}
+  - {id: 2, x: 23.0, y: 11.2, label: explore, name: bottom-corridor-middle}
+  - {id: 3, x: 27.0, y: 12.0, label: explore, name: bottom-corridor-east}
+  - {id: 4, x: 31.3, y: 12.9, label: explore, name: se-junction}
+  - {id: 5, x: 32.0, y: 15.5, label: explore, name: east-corridor-south}
+  - {id: 6, x: 31.4, y: 18.5, label: explore, name: east-corridor-middle}
+  - {id: 7, x: 30.7, y: 21.5, label: explore, name: east-corridor-north}
+  - {id: 8, x: 30.0, y: 25.5, label: explore, name: ne-junction}
+  - {id: 9, x: 26.5, y: 26.5, label: explore, name: north-courtyard-hall}
+  - {id: 10, x: 24.0, y: 29.3, label: explore, name: north-hall}
+  - {id: 11, x: 19.5, y: 28.9, label: explore, name: top-corridor-east}
+  - {id: 12, x: 16.5, y: 28.3, label: explore, name: top-corridor-west}
+  - {id: 13, x: 11.0, y: 26.8, label: explore, name: nw-hall}
+  - {id: 14, x: 11.3, y: 22.5, label: explore, name: west-corridor-north}
+  - {id: 15, x: 11.0, y: 18.5, label: explore, name: west-corridor-middle}
+  - {id: 16, x: 10.8, y: 15.8, label: explore, name: west-alcove}
+  - {id: 17, x: 14.8, y: 23.8, label: explore, name: middle-corridor-north}
+  - {id: 18, x: 15.6, y: 20.0, label: explore, name: middle-corridor-upper}
+  - {id: 19, x: 15.8, y: 16.0, label: explore, name: middle-corridor-lower}
+  - {id: 20, x: 16.5, y: 13.3, label: explore, name: middle-corridor-south}
+  - {id: 21, x: 11.4, y: 12.6, label: explore, name: sw-office}
+  - {id: 22, x: 12.5, y: 6.5, label: explore, name: sw-room}
+  - {id: 23, x: 15.5, y: 8.6, label: explore, name: sw-room-door}
+  - {id: 24, x: 11.8, y: 10.0, label: explore, name: west-passage}
+  - {id: 25, x: 21.5, y: 7.8, label: explore, name: south-room}
+  - {id: 26, x: 23.9, y: 10.2, label: explore, name: south-room-door}
+  - {id: 27, x: 17.3, y: 7.0, label: explore, name: south-west-closet}
+  - {id: 28, x: 26.8, y: 9.0, label: explore, name: south-east-room}
+  - {id: 29, x: 31.5, y: 9.8, label: explore, name: se-room}
+  - {id: 30, x: 36.5, y: 12.0, label: explore, name: east-end-room}
+  - {id: 31, x: 34.3, y: 12.9, label: explore, name: east-end-room-door}
+  - {id: 32, x: 34.175, y: 14.825, label: explore, name: east-room-south}
+  - {id: 33, x: 34.5, y: 18.8, label: explore, name: east-room-middle}
+  - {id: 34, x: 33.825, y: 22.675, label: explore, name: east-room-north}
+  - {id: 35, x: 31.0, y: 30.5, label: explore, name: ne-room}
+  - {id: 37, x: 26.5, y: 33.0, label: explore, name: north-east-upper-room}
+  - {id: 38, x: 19.0, y: 31.3, label: explore, name: north-office}
+  - {id: 39, x: 19.0, y: 33.3, label: explore, name: north-office-back}
+  - {id: 40, x: 15.5, y: 31.5, label: explore, name: nw-room-east}
+  - {id: 41, x: 14.6, y: 29.4, label: explore, name: nw-rooms-door}
+  - {id: 42, x: 12.5, y: 31.0, label: explore, name: nw-room-middle}
+  - {id: 43, x: 7.8, y: 30.0, label: explore, name: nw-room-west}
+  - {id: 44, x: 7.0, y: 24.5, label: explore, name: west-end-room}
+  - {id: 46, x: 9.0, y: 20.3, label: explore, name: west-room-upper}
+  - {id: 47, x: 9.6, y: 18.3, label: explore, name: west-room-middle}
+  - {id: 49, x: 14.3, y: 25.8, label: explore, name: nw-hall-alcove}
+  - {id: 50, x: 26.0, y: 23.2, label: explore, name: courtyard-north-room}
+  - {id: 51, x: 13.0, y: 12.1, label: explore, name: sw-office-door}
+  - {id: 52, x: 32.5, y: 18.6, label: explore, name: east-room-middle-door}
+  - {id: 53, x: 31.2, y: 11.2, label: explore, name: se-room-door}
+  - {id: 54, x: 20.5, y: 30.4, label: explore, name: north-office-door}
+  - {id: 56, x: 10.2, y: 18.6, label: explore, name: west-room-middle-door}
+  - {id: 59, x: 33.5, y: 24.2, label: explore, name: east-room-north-door}
+  - {id: 61, x: 13.2, y: 15.2, label: explore, name: west-corridor-south}
+  - {id: 62, x: 13.5, y: 21.5, label: explore, name: middle-room}
+  - {id: 63, x: 26.825, y: 10.425, label: explore, name: south-east-room-door}
+  - {id: 64, x: 8.0, y: 24.5, label: explore, name: west-end-room-door}
+  - {id: 66, x: 27.8, y: 29.8, label: explore, name: ne-room-door}
+  - {id: 67, x: 8.5, y: 28.7, label: explore, name: nw-room-west-door}
 edges:
-  - {a: 0, b: 11, length: 4.326950427}
-  - {a: 0, b: 13, length: 4.201190308}
-  - {a: 0, b: 15, length: 4.776243294}
-  - {a: 0, b: 35, length: 3.564056677}
-  - {a: 1, b: 16, length: 4.398295124}
-  - {a: 1, b: 20, length: 3.422352992}
-  - {a: 1, b: 21, length: 4.718315377}
-  - {a: 1, b: 26, length: 3.481738072}
-  - {a: 1, b: 37, length: 3.425273712}
-  - {a: 1, b: 46, length: 3.466987165}
-  - {a: 2, b: 8, length: 3.330165161}
-  - {a: 2, b: 22, length: 3.25}
-  - {a: 2, b: 29, length: 3.207023542}
-  - {a: 2, b: 30, length: 3.431107693}
-  - {a: 2, b: 42, length: 3.492849839}
-  - {a: 3, b: 12, length: 2.885307609}
-  - {a: 3, b: 16, length: 4.366062299}
-  - {a: 3, b: 24, length: 3.605551275}
-  - {a: 3, b: 39, length: 3.370830758}
-  - {a: 3, b: 45, length: 2.885307609}
-  - {a: 4, b: 27, length: 2.778938646}
-  - {a: 5, b: 11, length: 3.937321425}
-  - {a: 5, b: 25, length: 2.87445647}
-  - {a: 5, b: 60, length: 3.832753579}
-  - {a: 5, b: 62, length: 3.377128958}
-  - {a: 5, b: 66, length: 2.610076627}
-  - {a: 6, b: 11, length: 3.140859755}
-  - {a: 6, b: 40, length: 2.821790212}
-  - {a: 6, b: 59, length: 3.318508701}
-  - {a: 7, b: 16, length: 2.653770902}
-  - {a: 7, b: 24, length: 2.6}
-  - {a: 7, b: 44, length: 2.6}
-  - {a: 8, b: 63, length: 1.85}
-  - {a: 9, b: 10, length: 3.353356527}
-  - {a: 9, b: 51, length: 2.640075756}
-  - {a: 10, b: 14, length: 2.974054472}
-  - {a: 10, b: 17, length: 3.099193443}
-  - {a: 10, b: 23, length: 2.630589288}
-  - {a: 11, b: 19, length: 2.735415873}
-  - {a: 12, b: 39, length: 2.619637379}
-  - {a: 12, b: 40, length: 3.761980861}
-  - {a: 12, b: 49, length: 2.663174797}
-  - {a: 12, b: 52, length: 3.255764119}
-  - {a: 13, b: 53, length: 2.62488095}
-  - {a: 13, b: 64, length: 2.768122107}
-  - {a: 14, b: 17, length: 2.831960452}
-  - {a: 14, b: 18, length: 3.592005011}
-  - {a: 15, b: 35, length: 4.411915684}
-  - {a: 15, b: 41, length: 2.644333564}
-  - {a: 16, b: 21, length: 2.890069203}
-  - {a: 16, b: 24, length: 3.010398645}
-  - {a: 18, b: 28, length: 2.751817581}
-  - {a: 18, b: 32, length: 3.381198013}
-  - {a: 19, b: 39, length: 2.617250466}
-  - {a: 20, b: 46, length: 2.63865496}
-  - {a: 20, b: 54, length: 3.490701935}
-  - {a: 21, b: 37, length: 3.430014577}
-  - {a: 22, b: 30, length: 4.174326293}
-  - {a: 22, b: 31, length: 3.1004032}
-  - {a: 22, b: 33, length: 3.696281916}
-  - {a: 22, b: 58, length: 3.769615365}
-  - {a: 23, b: 27, length: 2.647640459}
-  - {a: 24, b: 55, length: 2.610076627}
-  - {a: 24, b: 65, length: 3.01869177}
-  - {a: 25, b: 60, length: 2.586986664}
-  - {a: 26, b: 27, length: 3.338038346}
-  - {a: 30, b: 34, length: 2.793295545}
-  - {a: 31, b: 57, length: 3.268409399}
-  - {a: 32, b: 38, length: 2.661296676}
-  - {a: 32, b: 42, length: 4.210106887}
-  - {a: 32, b: 48, length: 2.623928353}
-  - {a: 34, b: 61, length: 3.684087404}
-  - {a: 35, b: 56, length: 2.610076627}
-  - {a: 36, b: 41, length: 2.761340254}
-  - {a: 38, b: 42, length: 2.830635971}
-  - {a: 41, b: 47, length: 2.869233347}
-  - {a: 41, b: 58, length: 3.779219496}
-  - {a: 42, b: 48, length: 2.915475947}
-  - {a: 43, b: 60, length: 4.136725758}
-  - {a: 46, b: 54, length: 2.604323329}
-  - {a: 49, b: 52, length: 3.045077996}
-  - {a: 50, b: 60, length: 1.2}
+  - {a: 0, b: 51}
+  - {a: 51, b: 21}
+  - {a: 0, b: 24}
+  - {a: 0, b: 23}
+  - {a: 23, b: 22}
+  - {a: 23, b: 27}
+  - {a: 0, b: 20}
+  - {a: 1, b: 20}
+  - {a: 0, b: 1}
+  - {a: 0, b: 61}
+  - {a: 61, b: 15}
+  - {a: 15, b: 16}
+  - {a: 2, b: 26}
+  - {a: 26, b: 25}
+  - {a: 1, b: 2}
+  - {a: 2, b: 3}
+  - {a: 3, b: 63}
+  - {a: 63, b: 28}
+  - {a: 3, b: 4}
+  - {a: 4, b: 53}
+  - {a: 53, b: 29}
+  - {a: 4, b: 31}
+  - {a: 31, b: 30}
+  - {a: 31, b: 32}
+  - {a: 4, b: 5}
+  - {a: 5, b: 6}
+  - {a: 6, b: 52}
+  - {a: 52, b: 33}
+  - {a: 6, b: 7}
+  - {a: 7, b: 8}
+  - {a: 8, b: 59}
+  - {a: 59, b: 34}
+  - {a: 8, b: 9}
+  - {a: 9, b: 50}
+  - {a: 9, b: 10}
+  - {a: 10, b: 66}
+  - {a: 66, b: 35}
+  - {a: 37, b: 35}
+  - {a: 10, b: 54}
+  - {a: 54, b: 38}
+  - {a: 38, b: 39}
+  - {a: 10, b: 11}
+  - {a: 11, b: 12}
+  - {a: 12, b: 41}
+  - {a: 41, b: 40}
+  - {a: 41, b: 42}
+  - {a: 42, b: 40}
+  - {a: 43, b: 67}
+  - {a: 67, b: 13}
+  - {a: 44, b: 64}
+  - {a: 64, b: 14}
+  - {a: 12, b: 13}
+  - {a: 13, b: 49}
+  - {a: 49, b: 17}
+  - {a: 17, b: 12}
+  - {a: 13, b: 14}
+  - {a: 14, b: 15}
+  - {a: 15, b: 56}
+  - {a: 56, b: 47}
+  - {a: 47, b: 46}
+  - {a: 17, b: 18}
+  - {a: 18, b: 19}
+  - {a: 19, b: 20}
+  - {a: 17, b: 62}

@@ -28,6 +28,10 @@ bool SimulatorOptions::isValid(std::string* error) const {
   if (!(field_resolution_m > 0) || !std::isfinite(field_resolution_m)) return fail("field_resolution_m must be > 0");
   if (!(max_time_s > 0)) return fail("max_time_s must be > 0");
   if (!(min_explored_fraction >= 0 && min_explored_fraction <= 1)) return fail("min_explored_fraction must be in [0, 1]");
+  if (std::isnan(observed_max_unknown_share) || observed_max_unknown_share > 1) {
+    return fail("observed_max_unknown_share must be ≤ 1 (< 0: off)");
+  }
+  if (!(progress_timeout_s >= 0) || !std::isfinite(progress_timeout_s)) return fail("progress_timeout_s must be ≥ 0");
   return true;
 }
 
@@ -40,6 +44,7 @@ nlohmann::json SimulationSummary::toJson() const {
           {"reachable_area_m2", reachable_area_m2},
           {"decisions", decisions},
           {"blacklisted", blacklisted},
+          {"set_aside", set_aside},
           {"bumper_stops", bumper_stops},
           {"simulated_s", simulated_s},
           {"wall_s", wall_s},
@@ -185,21 +190,38 @@ std::size_t knownOf(const std::vector<std::uint32_t>& cells, const LogOddsMap& m
 
 std::vector<Frontier> reachableFrontiers(const LogOddsMap& map, const ExplorationStrategy& strategy,
                                          RobotPlanner& planner, Cell robot, const GridMask& blacklist,
-                                         int min_cells) {
+                                         int min_cells, int observed_max_unknown) {
   std::vector<Frontier> candidates = detectFrontiers(map, strategy.assigner(), min_cells);
   planner.computeField(robot);
-  std::vector<Frontier> frontiers;
+  const bool prefer_observed = observed_max_unknown >= 0;
+  if (prefer_observed) {
+    planner.computeObservedReach(robot, observed_max_unknown, [&](Cell c) { return map.isUnknown(c); });
+  }
+  std::vector<Frontier> frontiers, observed;
   for (Frontier& f : candidates) {
     if (strategy.excludedNode(f.node)) continue;  // skip-node frontiers are blacklisted
-    double best = std::numeric_limits<double>::infinity();
+    // The goal is the frontier's nearest cell; with the preference, its nearest cell reached through observed
+    // space when it has one (the other part of a long frontier may lie behind a wall).
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double best = kInf, best_observed = kInf;
+    Cell goal_observed;
     for (const Cell& c : f.cells) {
+      if (blacklist[c]) continue;
       const double d = planner.distance(c);
-      if (!blacklist[c] && d < best) best = d, f.goal = c;
+      if (d < best) best = d, f.goal = c;
+      if (prefer_observed && d < best_observed && planner.observedReachable(c)) best_observed = d, goal_observed = c;
     }
     if (!std::isfinite(best)) continue;  // unreachable: blacklisted for this decision
-    f.distance_m = best;
-    frontiers.push_back(std::move(f));
+    if (std::isfinite(best_observed)) {
+      f.goal = goal_observed;
+      f.distance_m = best_observed;
+      observed.push_back(std::move(f));
+    } else {
+      f.distance_m = best;
+      frontiers.push_back(std::move(f));
+    }
   }
+  if (!observed.empty()) return observed;
   return frontiers;
 }
 
@@ -224,6 +246,16 @@ SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::V
   const double res = truth.resolution();
   const int min_cells = std::max(1, static_cast<int>(std::ceil(options.min_frontier_size_m / res - 1e-9)));
   GridMask blacklist(truth.width(), truth.height(), 0);
+  const int coarse_cells = world.planner().factor() * world.planner().factor();
+  const int observed_max_unknown =
+      options.observed_max_unknown_share < 0
+          ? -1
+          : static_cast<int>(std::floor(options.observed_max_unknown_share * coarse_cells + 1e-9));
+  GridMask set_aside(truth.width(), truth.height(), 0);  // blacklisted or timed out (progress_timeout_s)
+  bool timeouts_on = options.progress_timeout_s > 0;
+  bool chasing = false;  // the frontier being driven to (by centroid), its closest distance so far and since when
+  Eigen::Vector2d chase_target(0.0, 0.0);
+  double chase_best_m = std::numeric_limits<double>::infinity(), chase_since_s = 0.0;
   auto input = [&](double t) {
     return DecisionInput{world.map(), robot.position(), robot.cell(), robot.heading(), t, nullptr};
   };
@@ -242,8 +274,16 @@ SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::V
     DecisionInput in = input(time_s);
     strategy.prepare(in);
     RobotPlanner& planner = world.planner();
-    std::vector<Frontier> frontiers =
-        reachableFrontiers(world.map(), strategy, planner, robot.cell(), blacklist, min_cells);
+    std::vector<Frontier> frontiers = reachableFrontiers(world.map(), strategy, planner, robot.cell(),
+                                                         timeouts_on ? set_aside : blacklist, min_cells,
+                                                         observed_max_unknown);
+    if (frontiers.empty() && timeouts_on && summary.set_aside > 0) {
+      // Nothing else is left: the frontiers set aside by the progress timeout get their second chance, now
+      // without a timeout, so exploration ends only when no reachable frontier is left at all.
+      timeouts_on = false;
+      frontiers = reachableFrontiers(world.map(), strategy, planner, robot.cell(), blacklist, min_cells,
+                                     observed_max_unknown);
+    }
     ++summary.decisions;
     summary.progress.push_back({summary.travelled_m,
                                 static_cast<double>(knownOf(target_list, world.map())) * res * res});
@@ -258,15 +298,33 @@ SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::V
       break;
     }
     const Cell goal = frontiers[choice].goal;
+    if (timeouts_on) {
+      // The frontier's cells shift as it is observed: a chosen frontier whose centroid lies within this
+      // distance of the last one continues the same chase.
+      constexpr double kSameTargetM = 5.0;
+      const Eigen::Vector2d aim = frontiers[choice].centroid;
+      const bool same = chasing && (aim - chase_target).norm() <= kSameTargetM;
+      if (!same || frontiers[choice].distance_m < chase_best_m - 1e-9) {  // a new target, or progress
+        chasing = true;
+        chase_target = aim;
+        chase_best_m = frontiers[choice].distance_m;
+        chase_since_s = time_s;
+      } else if (time_s - chase_since_s > options.progress_timeout_s) {
+        for (const Cell& c : frontiers[choice].cells) set_aside[c] = 1;
+        ++summary.set_aside;
+        chasing = false;
+        continue;
+      }
+    }
     const auto found = planner.path(robot.cell(), goal);
     if (!found) {  // reachable on the coarse grid only (walls thinner than a coarse cell): drop the frontier
-      for (const Cell& c : frontiers[choice].cells) blacklist[c] = 1;
+      for (const Cell& c : frontiers[choice].cells) blacklist[c] = set_aside[c] = 1;
       summary.blacklisted += static_cast<int>(frontiers[choice].cells.size());
       continue;
     }
     const std::vector<Cell>& path = found->cells;
     if (path.size() <= 1) {  // standing on a frontier cell that scanning did not resolve
-      blacklist[goal] = 1;
+      blacklist[goal] = set_aside[goal] = 1;
       ++summary.blacklisted;
       continue;
     }

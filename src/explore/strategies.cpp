@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "hnav/core/grid_search.hpp"
 
@@ -98,9 +99,13 @@ void TourGuided::replan(const DecisionInput& input) {
   // Step 3: keep explore-nodes not yet visited or still holding frontiers; v_r is the robot's current node.
   int current = assigner_->nodeOf(input.robot_cell);
   if (current < 0) current = start_node_;
+  // A node the robot never came near but whose own position it has already observed, with no frontier left,
+  // is as done as a visited one: keeping it would route the new tour through explored space for nothing.
   std::vector<int> remaining;
   for (const int v : graph_.exploreNodes()) {
-    if (!visited_[v] || frontier_count_[v] > 0) remaining.push_back(v);
+    const std::optional<Cell> cell = input.map.geometry().worldToCell(graph_.nodes()[v].position);
+    const bool seen = cell && !input.map.isUnknown(*cell);
+    if ((!visited_[v] && !seen) || frontier_count_[v] > 0) remaining.push_back(v);
   }
   ExplorationTour tour = replanTour(graph_, current, start_node_, remaining, options_.tour);
   setTour(std::move(tour), graph_.completeToClique());

@@ -64,8 +64,11 @@ ExplorationTour solveOver(const TopoMetricGraph& graph, const AllPairsShortestPa
   tour.optimal = summary.optimal;
   for (const int c : summary.tour) tour.order.push_back(cities[c]);
   tour.walk = expandOrder(paths, tour.order, tour.closed);
+  // The length the robot would drive: a jump between parts the blocked edges disconnected counts with its
+  // straight-line distance, not with the penalty that only steers the TSP.
   for (std::size_t i = 1; i < tour.walk.size(); ++i) {
     tour.length_m += cliqueCost(graph, paths, tour.walk[i - 1], tour.walk[i], options);
+    if (!paths.reachable(tour.walk[i - 1], tour.walk[i])) tour.length_m -= options.disconnected_penalty_m;
   }
   return tour;
 }

@@ -190,6 +190,25 @@ TEST(Tour, ReplanningVariants) {
   EXPECT_NEAR(open.length_m, 12 + 3 + 4, 1e-9);
 }
 
+TEST(Tour, JumpAcrossADisconnectedGraphCountsItsStraightLine) {
+  TopoMetricGraph g = corridor();
+  ASSERT_EQ(g.removeEdge(1, 2), 1);  // {0, 1, 4} and {2, 3, 5} no longer meet in the graph
+  TourOptions o;
+  o.return_to_start = false;
+  const ExplorationTour t = replanTour(g, 4, 0, {2, 3, 5}, o);
+  // 4 → 1 (3 m) → jump to the nearest of the far part by straight line, then its cheapest walk; the penalty
+  // only orders the TSP: the reported length is what the robot would drive, far below the 1e4 m penalty.
+  EXPECT_EQ(t.walk.front(), 4);
+  EXPECT_LT(t.length_m, 100.0);
+  double expected = 0.0;
+  const AllPairsShortestPaths paths = g.completeToClique();
+  for (std::size_t i = 1; i < t.walk.size(); ++i) {
+    const int a = t.walk[i - 1], b = t.walk[i];
+    expected += paths.reachable(a, b) ? paths.distance(a, b) : (g.nodes()[a].position - g.nodes()[b].position).norm();
+  }
+  EXPECT_NEAR(t.length_m, expected, 1e-9);
+}
+
 TEST(Tour, FloorPlanGraphIsConnected) {
   FloorPlanOptions fo;
   fo.resolution = 0.1;

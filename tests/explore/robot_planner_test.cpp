@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 
@@ -58,6 +59,45 @@ TEST(RobotPlanner, CoarseDistancesStayWithinOneCoarseCellOfTheFineOnes) {
     }
   }
   EXPECT_GT(compared, 2000);
+}
+
+TEST(RobotPlanner, ObservedReachNeedsObservedCells) {
+  // 30 × 12 fine cells, coarse 3 × 3. Everything left of x = 12 is observed; right of it only a one-cell
+  // streak along y = 6 (a laser ray into otherwise unknown space), and an observed room at x ≥ 21.
+  const int w = 30, h = 12;
+  Grid2D<std::uint8_t> unknown(w, h, 1);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (x < 12 || x >= 21 || y == 6) unknown(x, y) = 0;
+    }
+  }
+  RobotPlanner planner(w, h, 0.05, 3);
+  auto is_unknown = [&](Cell c) { return unknown(c.x, c.y) != 0; };
+  planner.computeObservedReach({1, 1}, 3, is_unknown);
+  EXPECT_TRUE(planner.observedReachable({5, 5}));
+  EXPECT_TRUE(planner.observedReachable({12, 4}));   // next to the reached part, joined by open cells
+  EXPECT_FALSE(planner.observedReachable({16, 6}));  // the streak: every coarse cell of it is 2/3 unknown
+  EXPECT_FALSE(planner.observedReachable({25, 6}));  // the room behind it is seen, but not reached
+  // Allowing six unknown cells of nine lets the fill run along the streak into the room.
+  planner.computeObservedReach({1, 1}, 6, is_unknown);
+  EXPECT_TRUE(planner.observedReachable({25, 6}));
+  // A wall (blocked fine cells) across x = 9..11 with a one-cell gap on the streak row: the fill passes it as the coarse
+  // distance field does; once the gap closes, nothing beyond is reached, and no fine cell next to the wall
+  // counts from across it.
+  for (int y = 0; y < h; ++y) {
+    for (int x = 9; x <= 11; ++x) {
+      if (y != 6) planner.block({x, y});
+    }
+  }
+  planner.computeObservedReach({1, 1}, 6, is_unknown);
+  EXPECT_TRUE(planner.observedReachable({25, 6}));
+  for (int x = 9; x <= 11; ++x) planner.block({x, 6});
+  planner.computeObservedReach({1, 1}, 6, is_unknown);
+  planner.computeField({1, 1});
+  EXPECT_EQ(planner.distance({25, 6}), kInf);
+  EXPECT_FALSE(planner.observedReachable({25, 6}));
+  EXPECT_FALSE(planner.observedReachable({12, 4}));
+  EXPECT_TRUE(planner.observedReachable({7, 4}));
 }
 
 TEST(RobotPlanner, ACoarseCellClosesOnlyWhenAllItsFineCellsAreBlocked) {

@@ -202,3 +202,63 @@ TEST(Simulator, DeterministicAndValidatesStart) {
 
 }  // namespace
 }  // namespace hnav::explore
+
+namespace hnav::explore {
+namespace {
+
+TEST(Simulator, FrontiersReachedThroughObservedSpaceComeFirst) {
+  // Rooms A (x 5..44) and B (x 50..94) of a 100 × 120 cell map, split by a wall (x 45..49) that ends at y = 100,
+  // where they meet. Scans from a point in A (the robot) and one in B, both with a 1.5 m range, leave the meeting
+  // area unknown: B's frontiers are reachable only across unknown space, A's through observed space.
+  MapMetadata md;
+  md.resolution = 0.05;
+  OccupancyGrid truth(100, 120, md, OccupancyGrid::kOccupied);
+  for (int y = 5; y < 115; ++y) {
+    for (int x = 5; x < 95; ++x) {
+      if (x < 45 || x > 49 || y >= 100) truth.cells()(x, y) = OccupancyGrid::kFree;
+    }
+  }
+  const GridMask walls = truth.obstacleMask();
+  LogOddsMap map(truth);
+  const Cell robot{20, 30};
+  LaserOptions laser;
+  laser.max_range_m = 1.5;
+  std::vector<Cell> occupied;
+  map.integrateScan(walls, truth.cellToWorld(robot), laser, &occupied);
+  map.integrateScan(walls, truth.cellToWorld({70, 30}), laser, &occupied);
+  RobotPlanner planner(truth.width(), truth.height(), md.resolution, 3);
+  for (const Cell& c : occupied) planner.block(c);
+  const GreedyFrontier greedy;
+  const GridMask blacklist(truth.width(), truth.height(), 0);
+  auto inB = [](const Frontier& f) { return f.goal.x >= 50; };
+  const std::vector<Frontier> all = reachableFrontiers(map, greedy, planner, robot, blacklist, 1, -1);
+  ASSERT_TRUE(std::any_of(all.begin(), all.end(), inB));  // without the preference both rooms compete
+  ASSERT_FALSE(std::all_of(all.begin(), all.end(), inB));
+  const std::vector<Frontier> observed = reachableFrontiers(map, greedy, planner, robot, blacklist, 1, 3);
+  ASSERT_FALSE(observed.empty());
+  EXPECT_FALSE(std::any_of(observed.begin(), observed.end(), inB));
+  // Once A has no frontier left (blacklisted here), B's are offered again: no run stops early.
+  GridMask done(truth.width(), truth.height(), 0);
+  for (const Frontier& f : observed) {
+    for (const Cell& c : f.cells) done[c] = 1;
+  }
+  const std::vector<Frontier> rest = reachableFrontiers(map, greedy, planner, robot, done, 1, 3);
+  ASSERT_FALSE(rest.empty());
+  EXPECT_TRUE(std::all_of(rest.begin(), rest.end(), inB));
+}
+
+TEST(Simulator, ProgressTimeoutAndObservedShareAreValidated) {
+  SimulatorOptions o;
+  std::string why;
+  EXPECT_TRUE(o.isValid(&why));
+  o.progress_timeout_s = -1.0;
+  EXPECT_FALSE(o.isValid(&why));
+  o.progress_timeout_s = 0.0;  // off
+  o.observed_max_unknown_share = 1.5;
+  EXPECT_FALSE(o.isValid(&why));
+  o.observed_max_unknown_share = -1.0;  // off
+  EXPECT_TRUE(o.isValid(&why));
+}
+
+}  // namespace
+}  // namespace hnav::explore

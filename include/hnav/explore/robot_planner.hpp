@@ -5,8 +5,12 @@
 /// coarse copy at the assignment resolution (0.15 m, ch. 3.4.4) on which the distance field to every frontier
 /// is computed once per decision, nine times fewer cells than the fine grid. A coarse cell is open while any of
 /// its fine cells is open, so the coarse grid never closes a passage the fine grid keeps; the path to the chosen
-/// goal is then planned exactly by A* on the fine mask.
+/// goal is then planned exactly by A* on the fine mask. Besides, a flood fill marks the coarse cells the robot
+/// reaches through space it has actually observed, so that frontiers reachable only across unknown space (seen
+/// through gaps, or along single laser streaks) can be put last.
 
+#include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -34,6 +38,15 @@ class RobotPlanner {
   /// The exact shortest path (fine cells, robot first) from `from` to `goal` on the fine mask, or nullopt.
   std::optional<GridPath> path(Cell from, Cell goal);
 
+  /// Flood fill (4-connected) from the robot's coarse cell over open coarse cells with at most `max_unknown` of
+  /// their fine cells unknown by `is_unknown(fine cell)`: the part of the map reached through observed space.
+  template <class IsUnknown>
+  void computeObservedReach(Cell robot, int max_unknown, IsUnknown is_unknown);
+  /// True when the fine cell's coarse cell was reached by the last computeObservedReach(), or one of its 8
+  /// neighbours was and a straight run of open fine cells joins the two (a frontier cell borders unknown space,
+  /// so its own coarse cell may not qualify; the run keeps the test from reaching across a thin wall).
+  bool observedReachable(Cell fine) const noexcept;
+
   int factor() const noexcept { return factor_; }
   /// Fine cells the last computeField() expanded on the coarse grid, for benchmarks.
   std::size_t lastFieldExpansions() const noexcept { return coarse_.lastExpansions(); }
@@ -45,6 +58,42 @@ class RobotPlanner {
   int factor_;
   GridSearcher fine_, coarse_;
   Grid2D<std::uint16_t> open_fine_;  // per coarse cell, how many of its fine cells are open
+  Grid2D<std::uint32_t> reach_stamp_;  // coarse cells reached by the observed flood fill number reach_round_
+  std::uint32_t reach_round_ = 0;
+  std::vector<Cell> reach_queue_;
 };
+
+template <class IsUnknown>
+void RobotPlanner::computeObservedReach(Cell robot, int max_unknown, IsUnknown is_unknown) {
+  ++reach_round_;
+  const int cw = reach_stamp_.width(), ch = reach_stamp_.height();
+  const int fw = fine_.width(), fh = fine_.height();
+  auto qualifies = [&](Cell c) {
+    if (!coarse_.traversable(c)) return false;
+    const int x0 = c.x * factor_, x1 = std::min(fw, x0 + factor_), y0 = c.y * factor_, y1 = std::min(fh, y0 + factor_);
+    int unknown = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        if (is_unknown(Cell{x, y}) && ++unknown > max_unknown) return false;
+      }
+    }
+    return true;
+  };
+  reach_queue_.clear();
+  const Cell start = coarseOf(robot);
+  reach_stamp_(start.x, start.y) = reach_round_;  // the robot's own cell, whatever it holds
+  reach_queue_.push_back(start);
+  for (std::size_t head = 0; head < reach_queue_.size(); ++head) {
+    const Cell c = reach_queue_[head];
+    constexpr int kSteps[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};  // 4-connected: no leak through corners
+    for (const auto& step : kSteps) {
+      const Cell n{c.x + step[0], c.y + step[1]};
+      if (n.x < 0 || n.y < 0 || n.x >= cw || n.y >= ch) continue;
+      if (reach_stamp_(n.x, n.y) == reach_round_ || !qualifies(n)) continue;
+      reach_stamp_(n.x, n.y) = reach_round_;
+      reach_queue_.push_back(n);
+    }
+  }
+}
 
 }  // namespace hnav::explore

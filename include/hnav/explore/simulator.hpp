@@ -33,6 +33,16 @@ struct SimulatorOptions {
   bool return_to_start = true;             ///< drive back to the start after exploring (counted in the distance)
   double max_time_s = 20000.0;             ///< simulated-time guard; reaching it is a failure
   double min_explored_fraction = 0.99;     ///< a run that observes less of the reachable free space fails
+  /// Frontiers the robot reaches through observed space come first (as explore_lite's frontier search grows
+  /// through free cells only); those reachable only across unknown space — seen through gaps, or single laser
+  /// streaks into closed areas — are chosen from only when no other is left, so runs still never stop early.
+  /// A coarse cell counts as observed while at most this share of its cells is unknown; < 0 turns the
+  /// preference off (every reachable frontier competes, as the ROS stack's planner allows).
+  double observed_max_unknown_share = 1.0 / 3.0;
+  /// explore_lite's progress timeout: a frontier the robot has driven towards for this long (simulated
+  /// seconds) without getting closer than before is set aside, and only tried again once no other frontier is
+  /// left (then without a timeout, so a run still never stops early). 0 turns it off.
+  double progress_timeout_s = 30.0;
 
   /// True when every field is in range; otherwise false with the reason in *error.
   bool isValid(std::string* error) const;
@@ -52,6 +62,7 @@ struct SimulationSummary {
   double reachable_area_m2 = 0.0;    ///< area of the target free space
   int decisions = 0;
   int blacklisted = 0;               ///< frontier cells blacklisted after the robot reached them without result
+  int set_aside = 0;                 ///< frontiers set aside by the progress timeout (tried again at the end)
   int bumper_stops = 0;              ///< steps refused because the ground truth was closer than the robot radius
   double simulated_s = 0.0;
   double wall_s = 0.0;
@@ -90,10 +101,12 @@ GridMask reachableFreeSpace(const OccupancyGrid& truth, Cell start, double robot
 /// The frontiers a strategy may choose from, one decision's worth of work after the map update: detection (split
 /// by the strategy's node assignment), skip-node exclusion, the robot's distance field on `planner`, and for each
 /// frontier its nearest non-blacklisted cell as goal with the path distance (metres). Unreachable frontiers are
-/// dropped for this decision.
+/// dropped for this decision. With `observed_max_unknown` ≥ 0 (fine cells per coarse cell, see
+/// SimulatorOptions::observed_max_unknown_share), only frontiers reachable through observed space are returned
+/// while there is any.
 std::vector<Frontier> reachableFrontiers(const LogOddsMap& map, const ExplorationStrategy& strategy,
                                          RobotPlanner& planner, Cell robot, const GridMask& blacklist,
-                                         int min_cells);
+                                         int min_cells, int observed_max_unknown = -1);
 
 /// Runs one exploration of the ground-truth `truth` (only free cells are free) from `start` (metres) with
 /// `strategy`. Throws InputError when the options are invalid or the start is not in the inflated free space.
