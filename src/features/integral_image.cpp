@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "features/haar_orientation.hpp"
 #include "features/lab.hpp"
 
 namespace hnav::features {
@@ -38,20 +39,68 @@ LabTables::LabTables() {
   }
 }
 
-IntegralImage::IntegralImage(const cv::Mat& values)
-    : width_(values.cols), height_(values.rows), channels_(values.channels()) {
-  if (values.depth() != CV_32S || channels_ < 1 || channels_ > 4) {
+const LabFixedTables& labFixedTables() {
+  static const LabFixedTables tables;
+  return tables;
+}
+
+LabFixedTables::LabFixedTables() {
+  // sRGB → XYZ (D65) with X and Z divided by the white point, as in LabTables::convert.
+  const double m[3][3] = {{0.412453 / 0.950456, 0.357580 / 0.950456, 0.180423 / 0.950456},
+                          {0.212671, 0.715160, 0.072169},
+                          {0.019334 / 1.088754, 0.119193 / 1.088754, 0.950227 / 1.088754}};
+  for (int i = 0; i < 256; ++i) {
+    const double v = i / 255.0;
+    const double lin = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    auto q = [&](int row, int column) { return static_cast<std::int32_t>(std::lround(m[row][column] * lin * kOne)); };
+    from_r[static_cast<std::size_t>(i)] = Xyz{q(0, 0), q(1, 0), q(2, 0), 0};
+    from_g[static_cast<std::size_t>(i)] = Xyz{q(0, 1), q(1, 1), q(2, 1), 0};
+    from_b[static_cast<std::size_t>(i)] = Xyz{q(0, 2), q(1, 2), q(2, 2), 0};
+  }
+  for (int i = 0; i <= kSteps; ++i) {
+    const double t = static_cast<double>(i) / kSteps;
+    const double ft = t > LabTables::kEpsilon ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0;
+    f[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(std::lround(ft * kOne));
+  }
+}
+
+void IntegralImage::assign(const cv::Mat& values) {
+  if (values.depth() != CV_32S || values.channels() < 1 || values.channels() > 4) {
     throw std::invalid_argument("IntegralImage: expected CV_32S with 1 to 4 channels");
   }
+  width_ = values.cols, height_ = values.rows, channels_ = values.channels();
   // Eq. 4.2: S(x, y) = v + S(x−1, y) + S(x, y−1) − S(x−1, y−1), with S = 0 on the first row and column; here as
   // the row above plus a running row sum.
-  s_.assign(static_cast<std::size_t>(height_ + 1) * static_cast<std::size_t>(width_ + 1) * static_cast<std::size_t>(channels_), 0u);
+  const std::size_t stride = static_cast<std::size_t>(width_ + 1) * static_cast<std::size_t>(channels_);
+  s_.resize(static_cast<std::size_t>(height_ + 1) * stride);
+  std::fill_n(s_.begin(), stride, 0u);  // S = 0 on the first row; the first column is set per row below
+  if (channels_ == 4) {
+    // Four channels at once in one 128-bit lane group (GCC/Clang vector extension).
+    using Lanes = std::uint32_t __attribute__((vector_size(16)));
+    for (int y = 0; y < height_; ++y) {
+      const std::int32_t* src = values.ptr<std::int32_t>(y);
+      const std::uint32_t* above = s_.data() + index(0, y);
+      std::uint32_t* dst = s_.data() + index(0, y + 1);
+      std::fill_n(dst, 4, 0u);
+      Lanes row{0u, 0u, 0u, 0u};
+      for (int x = 0; x < width_; ++x) {
+        Lanes v, a;
+        __builtin_memcpy(&v, src + 4 * x, sizeof v);
+        __builtin_memcpy(&a, above + 4 * (x + 1), sizeof a);
+        row += v;
+        a += row;
+        __builtin_memcpy(dst + 4 * (x + 1), &a, sizeof a);
+      }
+    }
+    return;
+  }
   std::array<std::uint32_t, 4> row{};
   for (int y = 0; y < height_; ++y) {
     row.fill(0u);
     const std::int32_t* src = values.ptr<std::int32_t>(y);
     const std::uint32_t* above = s_.data() + index(0, y);
     std::uint32_t* dst = s_.data() + index(0, y + 1);
+    std::fill_n(dst, channels_, 0u);
     for (int x = 0; x < width_; ++x) {
       const std::size_t k = static_cast<std::size_t>(x + 1) * channels_;
       for (int c = 0; c < channels_; ++c) {
@@ -76,43 +125,8 @@ bool HaarOrientationOptions::isValid(std::string* why) const {
 
 double haarOrientation(const IntegralImage& integral, int c, double x, double y, double radius_px,
                        const HaarOrientationOptions& options) {
-  constexpr int kBins = 72;  // 5° bins
-  const double s = std::max(radius_px / options.steps, 0.5);
-  const int half = std::max(1, static_cast<int>(std::lround(options.wavelet * s / 2.0)));
-  const int sector_bins = std::clamp(static_cast<int>(std::lround(options.sector / (2.0 * M_PI) * kBins)), 1, kBins);
-  const int n = options.steps;
-  const double inv_two_sigma2 = 1.0 / (2.0 * options.sigma * options.sigma);
-  std::array<double, kBins> bx{}, by{};
-  for (int j = -n; j <= n; ++j) {
-    const int py = static_cast<int>(std::lround(y + j * s));
-    for (int i = -n; i <= n; ++i) {
-      if (i * i + j * j > n * n) continue;
-      const int px = static_cast<int>(std::lround(x + i * s));
-      const auto left = static_cast<double>(integral.rectSum(px - half, py - half, px, py + half, c));
-      const auto right = static_cast<double>(integral.rectSum(px, py - half, px + half, py + half, c));
-      const auto top = static_cast<double>(integral.rectSum(px - half, py - half, px + half, py, c));
-      const auto bottom = static_cast<double>(integral.rectSum(px - half, py, px + half, py + half, c));
-      const double w = std::exp(-(i * i + j * j) * inv_two_sigma2);
-      const double dx = w * (right - left), dy = w * (bottom - top);
-      if (dx == 0.0 && dy == 0.0) continue;
-      double a = std::atan2(dy, dx);
-      if (a < 0) a += 2.0 * M_PI;
-      const int bin = std::min(kBins - 1, static_cast<int>(a * (kBins / (2.0 * M_PI))));
-      bx[bin] += dx;
-      by[bin] += dy;
-    }
-  }
-  double sx = 0, sy = 0;
-  for (int k = 0; k < sector_bins; ++k) sx += bx[k], sy += by[k];
-  double best = -1.0, best_x = 0.0, best_y = 0.0;
-  for (int start = 0; start < kBins; ++start) {
-    const double norm = sx * sx + sy * sy;
-    if (norm > best) best = norm, best_x = sx, best_y = sy;
-    const int out = start, in = (start + sector_bins) % kBins;
-    sx += bx[in] - bx[out];
-    sy += by[in] - by[out];
-  }
-  return best > 0.0 ? std::atan2(best_y, best_x) : 0.0;
+  const auto corner = [&integral, c](int cx, int cy, int, int) { return integral.corner(cx, cy, c); };
+  return detail::haarOrientationWith(corner, integral.width(), integral.height(), x, y, radius_px, options);
 }
 
 std::vector<PointPair> gaussianPattern(int pairs, double patch_px, double sigma_px, double min_separation_px,

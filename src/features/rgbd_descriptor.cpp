@@ -5,10 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "features/haar_orientation.hpp"
 #include "features/lab.hpp"
+#include "hnav/features/tiled_integral_image.hpp"
 
 namespace hnav::features {
 namespace {
+
+constexpr int kTile = TiledIntegralImage::kTile;
 
 // Thread CPU time in seconds (the step timings of Table 4.4 stay meaningful on a shared machine).
 double threadSeconds() {
@@ -17,6 +21,67 @@ double threadSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// The descriptor's integer channels of n pixels: depth in mm, 100·L*, 100·(a* + 128), 100·(b* + 128).
+void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out) {
+  const LabFixedTables& t = labFixedTables();
+  for (int x = 0; x < n; ++x) {
+    const float mm = std::min(depth_m[x] * 1000.0f, 65535.0f);
+    out[4 * x] = mm > 0.0f ? static_cast<std::int32_t>(mm + 0.5f) : 0;
+    t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], out + 4 * x + 1);
+  }
+}
+
+// The channels of the tile with origin (x0, y0), kTile × kTile pixels, 0 outside the image.
+void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
+  const int n = std::min(kTile, frame.width() - x0);
+  for (int r = 0; r < kTile; ++r) {
+    std::int32_t* row = out + static_cast<std::size_t>(r) * kTile * 4u;
+    if (y0 + r >= frame.height()) {
+      std::fill_n(row, kTile * 4, 0);
+      continue;
+    }
+    convertPixels(frame.bgr.ptr<std::uint8_t>(y0 + r) + 3 * x0, frame.depth_m.ptr<float>(y0 + r) + x0, n, row);
+    std::fill(row + 4 * n, row + 4 * kTile, 0);
+  }
+}
+
+// The four channel sums of the (2·half + 1)² window at (x, y), clipped to the image.
+Lanes4 windowSums(const IntegralImage& s, int x, int y, int half) {
+  const int x0 = std::clamp(x - half, 0, s.width()), x1 = std::clamp(x + half + 1, 0, s.width());
+  const int y0 = std::clamp(y - half, 0, s.height()), y1 = std::clamp(y + half + 1, 0, s.height());
+  Lanes4 a, b, d, e;
+  __builtin_memcpy(&a, s.corners(x0, y0), sizeof a);
+  __builtin_memcpy(&b, s.corners(x1, y0), sizeof b);
+  __builtin_memcpy(&d, s.corners(x0, y1), sizeof d);
+  __builtin_memcpy(&e, s.corners(x1, y1), sizeof e);
+  return e - b - d + a;  // 0 when the clipped window is empty
+}
+Lanes4 windowSums(const TiledIntegralImage& s, int x, int y, int half) { return s.windowSums(x, y, half); }
+
+// Corner readers of channel 1 (L*) for the orientation.
+struct WholeL {
+  const IntegralImage& s;
+  std::uint32_t operator()(int x, int y, int, int) const { return s.corner(x, y, 1); }
+};
+struct TiledL {
+  const TiledIntegralImage& s;
+  std::uint32_t operator()(int x, int y, int, int py) const { return s.at(x, y, py)[1]; }
+};
+WholeL lReader(const IntegralImage& s) { return {s}; }
+TiledL lReader(const TiledIntegralImage& s) { return {s}; }
+
+// Scratch memory of one thread, kept between compute() calls so each frame does not page in fresh buffers.
+struct Workspace {
+  std::vector<std::uint8_t> marked;
+  std::vector<std::int32_t> tile_values;
+  TiledIntegralImage tiled;
+  cv::Mat values;
+  IntegralImage whole;
+};
+Workspace& workspace() {
+  static thread_local Workspace w;
+  return w;
+}
 
 }  // namespace
 
@@ -37,12 +102,14 @@ bool RgbdDescriptorOptions::isValid(std::string* why) const {
   if (!(keypoint_reference_size > 0) || !std::isfinite(keypoint_reference_size)) {
     return fail("keypoint_reference_size must be positive");
   }
+  if (!(max_tiled_fraction >= 0.0 && max_tiled_fraction <= 2.0)) return fail("max_tiled_fraction must be in [0, 2]");
   return true;
 }
 
 nlohmann::json RgbdDescriptorTimings::toJson() const {
   return {{"lab_s", lab_s}, {"integral_s", integral_s}, {"orientation_s", orientation_s}, {"tests_s", tests_s},
-          {"descriptors", descriptors}};
+          {"descriptors", descriptors}, {"tiled_calls", tiled_calls}, {"whole_image_calls", whole_image_calls},
+          {"marked_tile_fraction", marked_tile_fraction}};
 }
 
 RgbdDescriptor::RgbdDescriptor(RgbdDescriptorOptions options) : options_(options) {
@@ -51,24 +118,16 @@ RgbdDescriptor::RgbdDescriptor(RgbdDescriptorOptions options) : options_(options
   const double patch = options_.max_patch_px;
   pattern_ = gaussianPattern(64, patch, options_.pattern_sigma * patch, options_.min_pair_separation * patch,
                              options_.seed);
+  for (const PointPair& p : pattern_) {
+    pattern_radius_ = std::max({pattern_radius_, std::hypot(static_cast<double>(p.x1), static_cast<double>(p.y1)),
+                                std::hypot(static_cast<double>(p.x2), static_cast<double>(p.y2))});
+  }
 }
 
 cv::Mat RgbdDescriptor::channels(const RgbdFrame& frame) {
-  const LabTables& t = labTables();
   cv::Mat out(frame.bgr.size(), CV_32SC4);
   for (int y = 0; y < frame.bgr.rows; ++y) {
-    const auto* in = frame.bgr.ptr<std::uint8_t>(y);
-    const auto* depth = frame.depth_m.ptr<float>(y);
-    auto* dst = out.ptr<std::int32_t>(y);
-    for (int x = 0; x < frame.bgr.cols; ++x) {
-      float lab[3];
-      t.convert(in[3 * x], in[3 * x + 1], in[3 * x + 2], lab);
-      const float mm = std::min(depth[x] * 1000.0f, 65535.0f);
-      dst[4 * x] = mm > 0.0f ? static_cast<std::int32_t>(mm + 0.5f) : 0;
-      dst[4 * x + 1] = static_cast<std::int32_t>(lab[0] * 100.0f + 0.5f);
-      dst[4 * x + 2] = static_cast<std::int32_t>((lab[1] + 128.0f) * 100.0f + 0.5f);
-      dst[4 * x + 3] = static_cast<std::int32_t>((lab[2] + 128.0f) * 100.0f + 0.5f);
-    }
+    convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.bgr.cols, out.ptr<std::int32_t>(y));
   }
   return out;
 }
@@ -81,69 +140,153 @@ cv::Mat RgbdDescriptor::compute(const RgbdFrame& frame, std::vector<cv::KeyPoint
   return computeTimed(frame, keypoints, nullptr);
 }
 
+int RgbdDescriptor::windowHalf(double level) const {
+  return std::max(0, detail::roundToInt(options_.window_px / 2 * level));
+}
+
+RgbdDescriptor::Footprint RgbdDescriptor::footprint(float x, float y, double patch_px, double level) const {
+  // Orientation: samples at round(x + i·s), |i| ≤ steps, each the centre of a square of side 2·half.
+  const double s = std::max(options_.orientation_radius * patch_px / options_.orientation.steps, 0.5);
+  const int h = std::max(1, detail::roundToInt(options_.orientation.wavelet * s / 2.0));
+  const double reach = options_.orientation.steps * s;
+  Footprint f{detail::roundToInt(x - reach) - h, detail::roundToInt(y - reach) - h,
+              detail::roundToInt(x + reach) + h, detail::roundToInt(y + reach) + h};
+  // Tests: window centres within the pattern's radius (scaled, any rotation, rounded) of the keypoint's pixel.
+  const int cx = detail::roundToInt(x), cy = detail::roundToInt(y);
+  const int t = static_cast<int>(std::ceil(pattern_radius_ * patch_px / options_.max_patch_px)) + 1 + windowHalf(level);
+  f.x0 = std::min(f.x0, cx - t), f.y0 = std::min(f.y0, cy - t);
+  f.x1 = std::max(f.x1, cx + t + 1), f.y1 = std::max(f.y1, cy + t + 1);
+  return f;
+}
+
+template <class Integral>
+void RgbdDescriptor::describe(const Integral& integral, const cv::KeyPoint& k, double side, double level,
+                              double angle, std::uint8_t* row) const {
+  const double scale = side / options_.max_patch_px;
+  const double c = std::cos(angle) * scale, s = std::sin(angle) * scale;
+  const int cx = detail::roundToInt(k.pt.x), cy = detail::roundToInt(k.pt.y);
+  const int half = windowHalf(level);
+  for (int j = 0; j < 64; ++j) {
+    const PointPair& p = pattern_[static_cast<std::size_t>(j)];
+    const Lanes4 w1 = windowSums(integral, cx + detail::roundToInt(c * p.x1 - s * p.y1),
+                                 cy + detail::roundToInt(s * p.x1 + c * p.y1), half);
+    const Lanes4 w2 = windowSums(integral, cx + detail::roundToInt(c * p.x2 - s * p.y2),
+                                 cy + detail::roundToInt(s * p.x2 + c * p.y2), half);
+    // Fig. 4.2: bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit = 1 when window 1's sum is smaller.
+    const auto smaller = w1 < w2;
+    const std::uint8_t bit = static_cast<std::uint8_t>(1u << (j % 8));
+    for (int ch = 0; ch < 4; ++ch) {
+      if (smaller[ch] != 0) row[ch * 8 + j / 8] |= bit;
+    }
+  }
+}
+
+template <class Integral>
+double RgbdDescriptor::describeAll(const Integral& integral, std::vector<cv::KeyPoint>& keypoints,
+                                   std::vector<Planned>& plan, cv::Mat& descriptors) const {
+  const auto reader = lReader(integral);
+  for (Planned& p : plan) {
+    const cv::KeyPoint& k = keypoints[p.index];
+    p.angle = detail::haarOrientationWith(reader, integral.width(), integral.height(), k.pt.x, k.pt.y,
+                                          options_.orientation_radius * p.side, options_.orientation);
+  }
+  const double t = threadSeconds();
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    describe(integral, keypoints[plan[i].index], plan[i].side, plan[i].level, plan[i].angle,
+             descriptors.ptr<std::uint8_t>(static_cast<int>(i)));
+  }
+  return t;
+}
+
 cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::KeyPoint>& keypoints,
                                      RgbdDescriptorTimings* timings) const {
-  const auto t0 = threadSeconds();
+  const double t0 = threadSeconds();
   if (keypoints.empty()) {
     keypoints.clear();
     return cv::Mat(0, 32, CV_8U);
   }
-  const cv::Mat values = channels(frame);
-  const auto t1 = threadSeconds();
-  const IntegralImage integral(values);
-  const auto t2 = threadSeconds();
-
-  std::vector<cv::KeyPoint> kept;
-  std::vector<double> patch, angle, levels;
-  kept.reserve(keypoints.size());
-  for (const cv::KeyPoint& k : keypoints) {
+  Workspace& w = workspace();
+  // The keypoints with a depth reading nearby, their patch sides and scales, and the tiles they touch.
+  std::vector<Planned> plan;
+  plan.reserve(keypoints.size());
+  const int tiles_x = TiledIntegralImage::tilesAcross(frame.width());
+  const int tiles_y = TiledIntegralImage::tilesDown(frame.height());
+  w.marked.assign(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), 0);
+  int marked = 0;
+  for (std::size_t i = 0; i < keypoints.size(); ++i) {
+    const cv::KeyPoint& k = keypoints[i];
+    if (!(std::abs(k.pt.x) < 1e6f && std::abs(k.pt.y) < 1e6f)) continue;
+    const int cx = detail::roundToInt(k.pt.x), cy = detail::roundToInt(k.pt.y);
+    if (cx < 0 || cy < 0 || cx >= frame.width() || cy >= frame.height()) continue;
     const float z = keypointDepth(frame.depth_m, k.pt.x, k.pt.y, options_.depth_search_radius);
     if (!(z > 0.0f)) continue;
     const double level = options_.keypoint_scale && k.size > 0 ? k.size / options_.keypoint_reference_size : 1.0;
     const double side = depthScaledPatch(z, options_.min_patch_px, options_.max_patch_px) * level;
-    const int cx = static_cast<int>(std::lround(k.pt.x)), cy = static_cast<int>(std::lround(k.pt.y));
-    if (cx < 0 || cy < 0 || cx >= frame.width() || cy >= frame.height()) continue;
-    kept.push_back(k);
-    patch.push_back(side);
-    levels.push_back(level);
-    angle.push_back(orientation(integral, k.pt.x, k.pt.y, side));
-  }
-  const auto t3 = threadSeconds();
-
-  cv::Mat descriptors = cv::Mat::zeros(static_cast<int>(kept.size()), 32, CV_8U);
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    const double scale = patch[i] / options_.max_patch_px;
-    const double c = std::cos(angle[i]) * scale, s = std::sin(angle[i]) * scale;
-    const int cx = static_cast<int>(std::lround(kept[i].pt.x)), cy = static_cast<int>(std::lround(kept[i].pt.y));
-    const int half = std::max(0, static_cast<int>(std::lround(options_.window_px / 2 * levels[i])));
-    std::uint8_t* row = descriptors.ptr<std::uint8_t>(static_cast<int>(i));
-    for (int j = 0; j < 64; ++j) {
-      const PointPair& p = pattern_[static_cast<std::size_t>(j)];
-      const int x1 = cx + static_cast<int>(std::lround(c * p.x1 - s * p.y1));
-      const int y1 = cy + static_cast<int>(std::lround(s * p.x1 + c * p.y1));
-      const int x2 = cx + static_cast<int>(std::lround(c * p.x2 - s * p.y2));
-      const int y2 = cy + static_cast<int>(std::lround(s * p.x2 + c * p.y2));
-      std::uint32_t w1[4], w2[4];
-      integral.windowSums(x1, y1, half, w1);
-      integral.windowSums(x2, y2, half, w2);
-      // Fig. 4.2: bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit = 1 when window 1's sum is smaller.
-      const std::uint8_t bit = static_cast<std::uint8_t>(1u << (j % 8));
-      for (int ch = 0; ch < 4; ++ch) {
-        if (w1[ch] < w2[ch]) row[ch * 8 + j / 8] |= bit;
+    plan.push_back({i, side, level});
+    const Footprint f = footprint(k.pt.x, k.pt.y, side, level);
+    const int tx0 = std::max(0, f.x0) / kTile, ty0 = std::max(0, f.y0) / kTile;
+    const int tx1 = (std::min(frame.width(), f.x1) - 1) / kTile, ty1 = (std::min(frame.height(), f.y1) - 1) / kTile;
+    for (int ty = ty0; ty <= ty1; ++ty) {
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        std::uint8_t& m = w.marked[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)];
+        marked += m == 0 ? 1 : 0;
+        m = 1;
       }
     }
-    kept[i].angle = static_cast<float>(angle[i] * 180.0 / M_PI);
-    if (kept[i].angle < 0) kept[i].angle += 360.0f;
-    kept[i].size = static_cast<float>(patch[i]);
   }
-  const auto t4 = threadSeconds();
+  const bool tiled = marked < options_.max_tiled_fraction * tiles_x * tiles_y;
+  cv::Mat descriptors = cv::Mat::zeros(static_cast<int>(plan.size()), 32, CV_8U);
+  double t1 = 0.0, t2 = 0.0, t3 = 0.0;
+  if (tiled) {
+    // L*a*b* and depth in mm on the marked tiles only, then the integral images of those tiles.
+    const std::size_t per_tile = static_cast<std::size_t>(kTile) * kTile * 4u;
+    if (w.tile_values.size() < per_tile * static_cast<std::size_t>(marked)) {
+      w.tile_values.resize(per_tile * static_cast<std::size_t>(marked));
+    }
+    std::size_t next = 0;
+    for (int ty = 0; ty < tiles_y; ++ty) {
+      for (int tx = 0; tx < tiles_x; ++tx) {
+        if (w.marked[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)] == 0) continue;
+        convertTile(frame, tx * kTile, ty * kTile, w.tile_values.data() + per_tile * next++);
+      }
+    }
+    t1 = threadSeconds();
+    next = 0;
+    w.tiled.build(frame.width(), frame.height(), w.marked,
+                  [&](int, int) { return w.tile_values.data() + per_tile * next++; });
+    t2 = threadSeconds();
+    t3 = describeAll(w.tiled, keypoints, plan, descriptors);
+  } else {
+    w.values.create(frame.bgr.size(), CV_32SC4);
+    for (int y = 0; y < frame.height(); ++y) {
+      convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.width(),
+                    w.values.ptr<std::int32_t>(y));
+    }
+    t1 = threadSeconds();
+    w.whole.assign(w.values);
+    t2 = threadSeconds();
+    t3 = describeAll(w.whole, keypoints, plan, descriptors);
+  }
+  std::vector<cv::KeyPoint> kept;
+  kept.reserve(plan.size());
+  for (const Planned& p : plan) {
+    cv::KeyPoint k = keypoints[p.index];
+    k.angle = static_cast<float>(p.angle * 180.0 / M_PI);
+    if (k.angle < 0) k.angle += 360.0f;
+    k.size = static_cast<float>(p.side);
+    kept.push_back(k);
+  }
+  const double t4 = threadSeconds();
   keypoints = std::move(kept);
   if (timings != nullptr) {
+    // The keypoint planning (depth lookup, footprints) counts with the colour conversion.
     timings->lab_s += (t1 - t0);
     timings->integral_s += (t2 - t1);
     timings->orientation_s += (t3 - t2);
     timings->tests_s += (t4 - t3);
     timings->descriptors += descriptors.rows;
+    (tiled ? timings->tiled_calls : timings->whole_image_calls) += 1;
+    timings->marked_tile_fraction = static_cast<double>(marked) / (static_cast<double>(tiles_x) * tiles_y);
   }
   return descriptors;
 }

@@ -25,7 +25,9 @@ class IntegralImage {
  public:
   IntegralImage() = default;
   /// Integral images of the channels of `values` (CV_32SC1..CV_32SC4, values ≥ 0).
-  explicit IntegralImage(const cv::Mat& values);
+  explicit IntegralImage(const cv::Mat& values) { assign(values); }
+  /// Recomputes for `values` (as the constructor), reusing the memory.
+  void assign(const cv::Mat& values);
 
   int width() const noexcept { return width_; }
   int height() const noexcept { return height_; }
@@ -45,6 +47,10 @@ class IntegralImage {
     const std::size_t a = index(x0, y0), b = index(x1, y0), d = index(x0, y1), e = index(x1, y1);
     for (int c = 0; c < channels_; ++c) out[c] = s_[e + c] - s_[b + c] - s_[d + c] + s_[a + c];
   }
+  /// S(x, y) of channel c, the sum over [0, x) × [0, y), for 0 ≤ x ≤ width, 0 ≤ y ≤ height.
+  std::uint32_t corner(int x, int y, int c) const { return s_[index(x, y) + static_cast<std::size_t>(c)]; }
+  /// The first channel's S(x, y) and the next three's, as corner() (needs 4 channels).
+  const std::uint32_t* corners(int x, int y) const { return s_.data() + index(x, y); }
 
  private:
   void clampX(int& x) const { x = x < 0 ? 0 : (x > width_ ? width_ : x); }

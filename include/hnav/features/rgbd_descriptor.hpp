@@ -35,6 +35,11 @@ struct RgbdDescriptorOptions {
   double keypoint_reference_size = 31.0;  ///< keypoint size at pyramid level 0 (ORB: 31)
   /// When the keypoint pixel has no depth: the median reading within this many pixels (half the largest patch).
   int depth_search_radius = 24;
+  /// The per-image work (L*a*b*, depth in mm, integral images) is done only on the 16 × 16 tiles that the
+  /// keypoints' footprints (orientation samples and rotated test windows) touch while those are fewer than this
+  /// fraction of the image's tiles, else on the whole image, which is then cheaper (no per-tile overhead).
+  /// Both give the same sums, so the same descriptors. 0: always the whole image; > 1: always tiles.
+  double max_tiled_fraction = 0.8;
   std::uint64_t seed = 20170601;   ///< seed of the pattern
 
   bool isValid(std::string* why) const;
@@ -47,6 +52,9 @@ struct RgbdDescriptorTimings {
   double orientation_s = 0.0;  ///< canonical orientation (Haar wavelets)
   double tests_s = 0.0;        ///< depth, intensity and colour tests
   int descriptors = 0;         ///< descriptors made
+  int tiled_calls = 0;         ///< calls that worked on the footprints' tiles only
+  int whole_image_calls = 0;   ///< calls that worked on the whole image
+  double marked_tile_fraction = 0.0;  ///< of the last call: tiles touched by footprints / all tiles
 
   nlohmann::json toJson() const;
 };
@@ -77,8 +85,31 @@ class RgbdDescriptor final : public Descriptor {
   double orientation(const IntegralImage& integral, double x, double y, double patch_px) const;
 
  private:
+  // Pixel box [x0, x1) × [y0, y1) that a keypoint's orientation and tests read.
+  struct Footprint {
+    int x0, y0, x1, y1;
+  };
+  // One keypoint to describe.
+  struct Planned {
+    std::size_t index;   // in the caller's keypoints
+    double side;         // patch side, pixels
+    double level;        // keypoint scale (1 without keypoint_scale)
+    double angle = 0.0;  // canonical orientation, radians
+  };
+  Footprint footprint(float x, float y, double patch_px, double level) const;
+  int windowHalf(double level) const;
+  // The 256 bits of one keypoint into row (zeroed), from either kind of integral image.
+  template <class Integral>
+  void describe(const Integral& integral, const cv::KeyPoint& k, double side, double level, double angle,
+                std::uint8_t* row) const;
+  // Orientation of every planned keypoint, then their tests; returns the thread time between the two.
+  template <class Integral>
+  double describeAll(const Integral& integral, std::vector<cv::KeyPoint>& keypoints, std::vector<Planned>& plan,
+                     cv::Mat& descriptors) const;
+
   RgbdDescriptorOptions options_;
   std::vector<PointPair> pattern_;
+  double pattern_radius_ = 0.0;  // largest distance of a pattern point from the centre, canonical pixels
 };
 
 }  // namespace hnav::features
