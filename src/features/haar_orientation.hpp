@@ -11,15 +11,20 @@
 
 namespace hnav::features::detail {
 
-/// Rounds half away from zero, like std::lround, without the library call (|v| < 2^31).
-inline int roundToInt(double v) { return static_cast<int>(v >= 0.0 ? v + 0.5 : v - 0.5); }
+/// Rounds half away from zero, like std::lround, without the library call or a branch (|v| < 2^31).
+inline int roundToInt(double v) { return static_cast<int>(v + std::copysign(0.5, v)); }
+
+/// The difference of two rectangle sums each below 2^32 (computed modulo 2^32 from corner values).
+inline std::int64_t haarDifference(std::uint32_t plus, std::uint32_t minus) {
+  return static_cast<std::int64_t>(plus) - static_cast<std::int64_t>(minus);
+}
 
 /// Haar responses (right − left, bottom − top) of the 2h × 2h square centred on pixel corner (px, py), from 8
 /// corner values; the square is clipped to the image like IntegralImage::rectSum. `corner(x, y, qx, qy)` returns
 /// S(x, y) and may read it from the tile of pixel (qx, qy), a pixel of the clipped square next to the corner.
 template <class Corner>
-inline bool haarResponse(const Corner& corner, int width, int height, int px, int py, int h, std::int32_t* dx,
-                         std::int32_t* dy) {
+inline bool haarResponse(const Corner& corner, int width, int height, int px, int py, int h, std::int64_t* dx,
+                         std::int64_t* dy) {
   const int x0 = std::clamp(px - h, 0, width), xm = std::clamp(px, 0, width), x2 = std::clamp(px + h, 0, width);
   const int y0 = std::clamp(py - h, 0, height), ym = std::clamp(py, 0, height), y2 = std::clamp(py + h, 0, height);
   if (x0 == x2 || y0 == y2) return false;
@@ -27,10 +32,10 @@ inline bool haarResponse(const Corner& corner, int width, int height, int px, in
   const std::uint32_t s00 = corner(x0, y0, x0, y0), sm0 = corner(xm, y0, qxm, y0), s20 = corner(x2, y0, qx2, y0);
   const std::uint32_t s0m = corner(x0, ym, x0, qym), s2m = corner(x2, ym, qx2, qym);
   const std::uint32_t s02 = corner(x0, y2, x0, qy2), sm2 = corner(xm, y2, qxm, qy2), s22 = corner(x2, y2, qx2, qy2);
-  // right − left = S22 − 2 Sm2 + S02 − S20 + 2 Sm0 − S00; bottom − top = S22 − S02 − 2 S2m + 2 S0m + S20 − S00
-  // (modulo 2^32, exact for sums below 2^31).
-  *dx = static_cast<std::int32_t>(s22 - 2u * sm2 + s02 - s20 + 2u * sm0 - s00);
-  *dy = static_cast<std::int32_t>(s22 - s02 - 2u * s2m + 2u * s0m + s20 - s00);
+  // right = S22 − Sm2 − S20 + Sm0, left = Sm2 − S02 − Sm0 + S00, bottom = S22 − S02 − S2m + S0m,
+  // top = S2m − S0m − S20 + S00 (each modulo 2^32, exact below 2^32).
+  *dx = haarDifference(s22 - sm2 - s20 + sm0, sm2 - s02 - sm0 + s00);
+  *dy = haarDifference(s22 - s02 - s2m + s0m, s2m - s0m - s20 + s00);
   return true;
 }
 
@@ -46,7 +51,7 @@ double haarOrientationWith(const Corner& corner, int width, int height, double x
   const int n = options.steps;
   // Gaussian weight exp(−(i² + j²) / 2σ²) = e[|i|] · e[|j|].
   std::array<double, 33> e{};
-  const double inv_two_sigma2 = 1.0 / (2.0 * options.sigma * options.sigma);
+  const double inv_two_sigma2 = options.sigma > 0 ? 1.0 / (2.0 * options.sigma * options.sigma) : 0.0;
   for (int k = 0; k <= n; ++k) e[static_cast<std::size_t>(k)] = std::exp(-k * k * inv_two_sigma2);
   const bool full_circle = sector_bins == kBins;
   double sum_x = 0.0, sum_y = 0.0;
@@ -56,10 +61,10 @@ double haarOrientationWith(const Corner& corner, int width, int height, double x
     for (int i = -n; i <= n; ++i) {
       if (i * i + j * j > n * n) continue;
       const int px = roundToInt(x + i * s);
-      std::int32_t rx = 0, ry = 0;
+      std::int64_t rx = 0, ry = 0;
       if (!haarResponse(corner, width, height, px, py, half, &rx, &ry) || (rx == 0 && ry == 0)) continue;
       const double w = e[static_cast<std::size_t>(std::abs(i))] * e[static_cast<std::size_t>(std::abs(j))];
-      const double dx = w * rx, dy = w * ry;
+      const double dx = w * static_cast<double>(rx), dy = w * static_cast<double>(ry);
       if (full_circle) {
         sum_x += dx, sum_y += dy;
         continue;

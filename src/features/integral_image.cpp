@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
@@ -52,15 +53,21 @@ LabFixedTables::LabFixedTables() {
   for (int i = 0; i < 256; ++i) {
     const double v = i / 255.0;
     const double lin = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-    auto q = [&](int row, int column) { return static_cast<std::int32_t>(std::lround(m[row][column] * lin * kOne)); };
-    from_r[static_cast<std::size_t>(i)] = Xyz{q(0, 0), q(1, 0), q(2, 0), 0};
-    from_g[static_cast<std::size_t>(i)] = Xyz{q(0, 1), q(1, 1), q(2, 1), 0};
-    from_b[static_cast<std::size_t>(i)] = Xyz{q(0, 2), q(1, 2), q(2, 2), 0};
+    auto pack = [&](int column, std::uint64_t rounding) {
+      std::uint64_t word = 0;
+      for (int row = 0; row < 3; ++row) {
+        word = (word << 21) | (static_cast<std::uint64_t>(std::lround(m[row][column] * lin * kOne)) + rounding);
+      }
+      return word;
+    };
+    from_r[static_cast<std::size_t>(i)] = pack(0, 0);
+    from_g[static_cast<std::size_t>(i)] = pack(1, 0);
+    from_b[static_cast<std::size_t>(i)] = pack(2, 8);
   }
-  for (int i = 0; i <= kSteps; ++i) {
+  for (std::size_t i = 0; i < f.size(); ++i) {
     const double t = static_cast<double>(i) / kSteps;
     const double ft = t > LabTables::kEpsilon ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0;
-    f[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(std::lround(ft * kOne));
+    f[i] = static_cast<std::int32_t>(std::lround(ft * kOne));
   }
 }
 
@@ -118,7 +125,7 @@ bool HaarOrientationOptions::isValid(std::string* why) const {
   };
   if (steps < 1 || steps > 32) return fail("orientation steps must be 1..32");
   if (!(wavelet > 0 && wavelet <= 16)) return fail("orientation wavelet must be in (0, 16] sample steps");
-  if (!(sigma > 0 && sigma <= 64)) return fail("orientation sigma must be in (0, 64] sample steps");
+  if (!(sigma >= 0 && sigma <= 64)) return fail("orientation sigma must be 0 (flat) or in (0, 64] sample steps");
   if (!(sector > 0 && sector <= 2.0 * M_PI)) return fail("orientation sector must be in (0, 2π]");
   return true;
 }
@@ -165,17 +172,28 @@ float keypointDepth(const cv::Mat& depth_m, double x, double y, int radius) {
   if (cx < 0 || cy < 0 || cx >= depth_m.cols || cy >= depth_m.rows) return 0.0f;
   const float centre = depth_m.at<float>(cy, cx);
   if (centre > 0.0f) return centre;
-  std::vector<float> readings;
-  for (int v = std::max(0, cy - radius); v <= std::min(depth_m.rows - 1, cy + radius); ++v) {
+  // Kept per thread: a keypoint on a depth edge scans up to (2·radius + 1)² pixels, for every frame. Readings
+  // are positive floats, which order like their bit patterns, so they are collected as those without a branch.
+  static thread_local std::vector<std::uint32_t> readings;
+  const int u0 = std::max(0, cx - radius), u1 = std::min(depth_m.cols - 1, cx + radius);
+  const int v0 = std::max(0, cy - radius), v1 = std::min(depth_m.rows - 1, cy + radius);
+  readings.resize(static_cast<std::size_t>(u1 - u0 + 1) * static_cast<std::size_t>(v1 - v0 + 1));
+  std::size_t n = 0;
+  for (int v = v0; v <= v1; ++v) {
     const auto* row = depth_m.ptr<float>(v);
-    for (int u = std::max(0, cx - radius); u <= std::min(depth_m.cols - 1, cx + radius); ++u) {
-      if (row[u] > 0.0f) readings.push_back(row[u]);
+    for (int u = u0; u <= u1; ++u) {
+      std::uint32_t bits = 0;
+      std::memcpy(&bits, &row[u], sizeof bits);
+      readings[n] = bits;
+      n += row[u] > 0.0f ? 1u : 0u;
     }
   }
-  if (readings.empty()) return 0.0f;
-  auto mid = readings.begin() + static_cast<std::ptrdiff_t>(readings.size() / 2);
-  std::nth_element(readings.begin(), mid, readings.end());
-  return *mid;
+  if (n == 0) return 0.0f;
+  const auto mid = readings.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(readings.begin(), mid, readings.begin() + static_cast<std::ptrdiff_t>(n));
+  float median = 0.0f;
+  std::memcpy(&median, &*mid, sizeof median);
+  return median;
 }
 
 }  // namespace hnav::features

@@ -39,31 +39,34 @@ struct LabTables {
 /// The shared tables (built once).
 const LabTables& labTables();
 
-/// The same conversion in fixed point, to the integer channels of our descriptor: 100·L*, 100·(a* + 128),
-/// 100·(b* + 128), rounded. Per input channel a table of its (X/Xn, Y, Z/Zn) contribution in Q20, summed, rounded
-/// to Q16 and looked up in a table of f(t) (Q20). No float in the pixel loop; within 0.1 of the exact CIE L*, 0.06
-/// of a*, b* (tests/features/test_descriptor.cpp) — finer than OpenCV's 8-bit conversion's steps of 1.
+/// The same conversion in fixed point, to the integer channels of our descriptor: f(Y) − 16/116, f(X) − f(Y) +
+/// 128/500 and f(Y) − f(Z) + 128/200 in Q20, i.e. L*, a* + 128 and b* + 128 in units of 116, 500 and 200 · 2^-20
+/// (the tests compare sums of one channel, so only the sign of a scale matters). Per input channel a table of
+/// its (X/Xn, Y, Z/Zn) contribution in Q20, the three packed in one 64-bit word (21 bits each, so the three words
+/// add without carries); the sums, rounded to Q16, index a table of f(t) in Q20. No float or multiply in the
+/// pixel loop; within 0.013 of the exact CIE L*, 0.065 of a*, 0.03 of b* over all 2^24 colours
+/// (tests/features/test_descriptor.cpp) — OpenCV's 8-bit conversion has steps of 1.
 struct LabFixedTables {
   static constexpr int kOne = 1 << 20;    // 1.0 in Q20
   static constexpr int kSteps = 1 << 16;  // f table steps over [0, 1]
-  using Xyz = std::int32_t __attribute__((vector_size(16)));  // X/Xn, Y, Z/Zn, 0 in Q20
-  std::array<Xyz, 256> from_b{}, from_g{}, from_r{};
-  std::array<std::int32_t, kSteps + 1> f{};  // f(i / kSteps) in Q20
+  static constexpr std::int32_t kL0 = 144631;     // 16/116 in Q20
+  static constexpr std::int32_t kA0 = 268435;     // 128/500 in Q20
+  static constexpr std::int32_t kB0 = 671089;     // 128/200 in Q20
+  std::array<std::uint64_t, 256> from_b{}, from_g{}, from_r{};  // X/Xn << 42 | Y << 21 | Z/Zn, Q20
+  std::array<std::int32_t, kSteps + 16> f{};  // f(i / kSteps) in Q20 (a little past 1 for rounding)
 
   LabFixedTables();
 
-  /// f(t) in Q20 for t in Q20.
-  std::int32_t fq(std::int32_t t) const {
-    return f[static_cast<std::size_t>(std::clamp((t + 8) >> 4, 0, kSteps))];
-  }
-  /// 100·L*, 100·(a* + 128), 100·(b* + 128) of one BGR pixel into out[0..2].
+  /// L*·2^20/116, (a* + 128)·2^20/500, (b* + 128)·2^20/200 of one BGR pixel into out[0..2].
   void convert(std::uint8_t b8, std::uint8_t g8, std::uint8_t r8, std::int32_t* out) const {
-    const Xyz t = from_b[b8] + from_g[g8] + from_r[r8];
-    const std::int64_t fx = fq(t[0]), fy = fq(t[1]), fz = fq(t[2]);
-    // 100·(116 f − 16) = f·725/2^16 − 1600 (f in Q20); 100·500 (fx − fy) = (fx − fy)·3125/2^16; 100·200 → 1250.
-    out[0] = static_cast<std::int32_t>(((fy * 725 + (1 << 15)) >> 16) - 1600);
-    out[1] = static_cast<std::int32_t>(12800 + (((fx - fy) * 3125 + (1 << 15)) >> 16));
-    out[2] = static_cast<std::int32_t>(12800 + (((fy - fz) * 1250 + (1 << 15)) >> 16));
+    // from_b carries the +8 that rounds each Q20 field to Q16.
+    const std::uint64_t t = from_b[b8] + from_g[g8] + from_r[r8];
+    const std::int32_t fx = f[static_cast<std::size_t>(t >> 46)];
+    const std::int32_t fy = f[static_cast<std::size_t>((t >> 25) & 0x1FFFFu)];
+    const std::int32_t fz = f[static_cast<std::size_t>((t >> 4) & 0x1FFFFu)];
+    out[0] = fy - kL0;
+    out[1] = fx - fy + kA0;
+    out[2] = fy - fz + kB0;
   }
 };
 

@@ -3,10 +3,14 @@
 #include <ctime>
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <stdexcept>
+#if defined(__x86_64__) || defined(__i386__)
+#include <x86intrin.h>
+#endif
 
 #include "features/haar_orientation.hpp"
-#include "features/lab.hpp"
+#include "features/rgbd_kernels.hpp"
 #include "hnav/features/tiled_integral_image.hpp"
 
 namespace hnav::features {
@@ -21,54 +25,14 @@ double threadSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// The descriptor's integer channels of n pixels: depth in mm, 100·L*, 100·(a* + 128), 100·(b* + 128).
-void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out) {
-  const LabFixedTables& t = labFixedTables();
-  for (int x = 0; x < n; ++x) {
-    const float mm = std::min(depth_m[x] * 1000.0f, 65535.0f);
-    out[4 * x] = mm > 0.0f ? static_cast<std::int32_t>(mm + 0.5f) : 0;
-    t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], out + 4 * x + 1);
-  }
+// Processor ticks, to split the fused per-tile work into its two steps for Table 4.4.
+std::uint64_t ticks() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __rdtsc();
+#else
+  return static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+#endif
 }
-
-// The channels of the tile with origin (x0, y0), kTile × kTile pixels, 0 outside the image.
-void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
-  const int n = std::min(kTile, frame.width() - x0);
-  for (int r = 0; r < kTile; ++r) {
-    std::int32_t* row = out + static_cast<std::size_t>(r) * kTile * 4u;
-    if (y0 + r >= frame.height()) {
-      std::fill_n(row, kTile * 4, 0);
-      continue;
-    }
-    convertPixels(frame.bgr.ptr<std::uint8_t>(y0 + r) + 3 * x0, frame.depth_m.ptr<float>(y0 + r) + x0, n, row);
-    std::fill(row + 4 * n, row + 4 * kTile, 0);
-  }
-}
-
-// The four channel sums of the (2·half + 1)² window at (x, y), clipped to the image.
-Lanes4 windowSums(const IntegralImage& s, int x, int y, int half) {
-  const int x0 = std::clamp(x - half, 0, s.width()), x1 = std::clamp(x + half + 1, 0, s.width());
-  const int y0 = std::clamp(y - half, 0, s.height()), y1 = std::clamp(y + half + 1, 0, s.height());
-  Lanes4 a, b, d, e;
-  __builtin_memcpy(&a, s.corners(x0, y0), sizeof a);
-  __builtin_memcpy(&b, s.corners(x1, y0), sizeof b);
-  __builtin_memcpy(&d, s.corners(x0, y1), sizeof d);
-  __builtin_memcpy(&e, s.corners(x1, y1), sizeof e);
-  return e - b - d + a;  // 0 when the clipped window is empty
-}
-Lanes4 windowSums(const TiledIntegralImage& s, int x, int y, int half) { return s.windowSums(x, y, half); }
-
-// Corner readers of channel 1 (L*) for the orientation.
-struct WholeL {
-  const IntegralImage& s;
-  std::uint32_t operator()(int x, int y, int, int) const { return s.corner(x, y, 1); }
-};
-struct TiledL {
-  const TiledIntegralImage& s;
-  std::uint32_t operator()(int x, int y, int, int py) const { return s.at(x, y, py)[1]; }
-};
-WholeL lReader(const IntegralImage& s) { return {s}; }
-TiledL lReader(const TiledIntegralImage& s) { return {s}; }
 
 // Scratch memory of one thread, kept between compute() calls so each frame does not page in fresh buffers.
 struct Workspace {
@@ -127,7 +91,8 @@ RgbdDescriptor::RgbdDescriptor(RgbdDescriptorOptions options) : options_(options
 cv::Mat RgbdDescriptor::channels(const RgbdFrame& frame) {
   cv::Mat out(frame.bgr.size(), CV_32SC4);
   for (int y = 0; y < frame.bgr.rows; ++y) {
-    convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.bgr.cols, out.ptr<std::int32_t>(y));
+    detail::convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.bgr.cols,
+                          out.ptr<std::int32_t>(y));
   }
   return out;
 }
@@ -151,51 +116,13 @@ RgbdDescriptor::Footprint RgbdDescriptor::footprint(float x, float y, double pat
   const double reach = options_.orientation.steps * s;
   Footprint f{detail::roundToInt(x - reach) - h, detail::roundToInt(y - reach) - h,
               detail::roundToInt(x + reach) + h, detail::roundToInt(y + reach) + h};
-  // Tests: window centres within the pattern's radius (scaled, any rotation, rounded) of the keypoint's pixel.
+  // Tests: window centres within the pattern's radius (scaled, any rotation) of the keypoint, rounded (+1) or,
+  // subpixel, the windows around the exact centre up to one pixel further (+2).
   const int cx = detail::roundToInt(x), cy = detail::roundToInt(y);
-  const int t = static_cast<int>(std::ceil(pattern_radius_ * patch_px / options_.max_patch_px)) + 1 + windowHalf(level);
+  const int t = static_cast<int>(std::ceil(pattern_radius_ * patch_px / options_.max_patch_px)) + 2 + windowHalf(level);
   f.x0 = std::min(f.x0, cx - t), f.y0 = std::min(f.y0, cy - t);
   f.x1 = std::max(f.x1, cx + t + 1), f.y1 = std::max(f.y1, cy + t + 1);
   return f;
-}
-
-template <class Integral>
-void RgbdDescriptor::describe(const Integral& integral, const cv::KeyPoint& k, double side, double level,
-                              double angle, std::uint8_t* row) const {
-  const double scale = side / options_.max_patch_px;
-  const double c = std::cos(angle) * scale, s = std::sin(angle) * scale;
-  const int cx = detail::roundToInt(k.pt.x), cy = detail::roundToInt(k.pt.y);
-  const int half = windowHalf(level);
-  for (int j = 0; j < 64; ++j) {
-    const PointPair& p = pattern_[static_cast<std::size_t>(j)];
-    const Lanes4 w1 = windowSums(integral, cx + detail::roundToInt(c * p.x1 - s * p.y1),
-                                 cy + detail::roundToInt(s * p.x1 + c * p.y1), half);
-    const Lanes4 w2 = windowSums(integral, cx + detail::roundToInt(c * p.x2 - s * p.y2),
-                                 cy + detail::roundToInt(s * p.x2 + c * p.y2), half);
-    // Fig. 4.2: bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit = 1 when window 1's sum is smaller.
-    const auto smaller = w1 < w2;
-    const std::uint8_t bit = static_cast<std::uint8_t>(1u << (j % 8));
-    for (int ch = 0; ch < 4; ++ch) {
-      if (smaller[ch] != 0) row[ch * 8 + j / 8] |= bit;
-    }
-  }
-}
-
-template <class Integral>
-double RgbdDescriptor::describeAll(const Integral& integral, std::vector<cv::KeyPoint>& keypoints,
-                                   std::vector<Planned>& plan, cv::Mat& descriptors) const {
-  const auto reader = lReader(integral);
-  for (Planned& p : plan) {
-    const cv::KeyPoint& k = keypoints[p.index];
-    p.angle = detail::haarOrientationWith(reader, integral.width(), integral.height(), k.pt.x, k.pt.y,
-                                          options_.orientation_radius * p.side, options_.orientation);
-  }
-  const double t = threadSeconds();
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    describe(integral, keypoints[plan[i].index], plan[i].side, plan[i].level, plan[i].angle,
-             descriptors.ptr<std::uint8_t>(static_cast<int>(i)));
-  }
-  return t;
 }
 
 cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::KeyPoint>& keypoints,
@@ -220,10 +147,13 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     if (cx < 0 || cy < 0 || cx >= frame.width() || cy >= frame.height()) continue;
     const float z = keypointDepth(frame.depth_m, k.pt.x, k.pt.y, options_.depth_search_radius);
     if (!(z > 0.0f)) continue;
-    const double level = options_.keypoint_scale && k.size > 0 ? k.size / options_.keypoint_reference_size : 1.0;
+    // Clamped so that window and orientation sums stay below 2^31 (ORB's 8 levels reach 1.2^7 ≈ 3.6).
+    const double level = options_.keypoint_scale && k.size > 0
+                             ? std::clamp(k.size / options_.keypoint_reference_size, 0.25, 4.0)
+                             : 1.0;
     const double side = depthScaledPatch(z, options_.min_patch_px, options_.max_patch_px) * level;
-    plan.push_back({i, side, level});
     const Footprint f = footprint(k.pt.x, k.pt.y, side, level);
+    plan.push_back({i, side, level, 0.0, f.x0 >= 0 && f.y0 >= 0 && f.x1 <= frame.width() && f.y1 <= frame.height()});
     const int tx0 = std::max(0, f.x0) / kTile, ty0 = std::max(0, f.y0) / kTile;
     const int tx1 = (std::min(frame.width(), f.x1) - 1) / kTile, ty1 = (std::min(frame.height(), f.y1) - 1) / kTile;
     for (int ty = ty0; ty <= ty1; ++ty) {
@@ -235,37 +165,48 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     }
   }
   const bool tiled = marked < options_.max_tiled_fraction * tiles_x * tiles_y;
+  const double tp = threadSeconds();
   cv::Mat descriptors = cv::Mat::zeros(static_cast<int>(plan.size()), 32, CV_8U);
-  double t1 = 0.0, t2 = 0.0, t3 = 0.0;
+  double t1 = 0.0, t2 = 0.0;
+  detail::CornerGrid grid;
   if (tiled) {
-    // L*a*b* and depth in mm on the marked tiles only, then the integral images of those tiles.
-    const std::size_t per_tile = static_cast<std::size_t>(kTile) * kTile * 4u;
-    if (w.tile_values.size() < per_tile * static_cast<std::size_t>(marked)) {
-      w.tile_values.resize(per_tile * static_cast<std::size_t>(marked));
-    }
-    std::size_t next = 0;
-    for (int ty = 0; ty < tiles_y; ++ty) {
-      for (int tx = 0; tx < tiles_x; ++tx) {
-        if (w.marked[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)] == 0) continue;
-        convertTile(frame, tx * kTile, ty * kTile, w.tile_values.data() + per_tile * next++);
-      }
-    }
-    t1 = threadSeconds();
-    next = 0;
-    w.tiled.build(frame.width(), frame.height(), w.marked,
-                  [&](int, int) { return w.tile_values.data() + per_tile * next++; });
+    // L*a*b* and depth in mm on the marked tiles only, each tile integrated right after its conversion (while it
+    // is in the cache); the ticks of the two parts split the time between the two steps of Table 4.4.
+    w.tile_values.resize(static_cast<std::size_t>(kTile) * kTile * 4u);
+    std::uint64_t convert_ticks = 0;
+    const std::uint64_t start = ticks();
+    w.tiled.build(frame.width(), frame.height(), w.marked, [&](int x0, int y0) {
+      const std::uint64_t before = ticks();
+      detail::convertTile(frame, x0, y0, w.tile_values.data());
+      convert_ticks += ticks() - before;
+      return w.tile_values.data();
+    });
+    const double all_ticks = static_cast<double>(std::max<std::uint64_t>(1, ticks() - start));
     t2 = threadSeconds();
-    t3 = describeAll(w.tiled, keypoints, plan, descriptors);
+    t1 = tp + (t2 - tp) * std::min(1.0, static_cast<double>(convert_ticks) / all_ticks);
+    grid = detail::CornerGrid::of(w.tiled);
   } else {
     w.values.create(frame.bgr.size(), CV_32SC4);
     for (int y = 0; y < frame.height(); ++y) {
-      convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.width(),
-                    w.values.ptr<std::int32_t>(y));
+      detail::convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.width(),
+                            w.values.ptr<std::int32_t>(y));
     }
     t1 = threadSeconds();
     w.whole.assign(w.values);
     t2 = threadSeconds();
-    t3 = describeAll(w.whole, keypoints, plan, descriptors);
+    grid = detail::CornerGrid::of(w.whole);
+  }
+  for (Planned& p : plan) {
+    const cv::KeyPoint& k = keypoints[p.index];
+    p.angle = detail::gridOrientation(grid, k.pt.x, k.pt.y, options_.orientation_radius * p.side, options_.orientation);
+  }
+  const double t3 = threadSeconds();
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const Planned& p = plan[i];
+    const double scale = p.side / options_.max_patch_px;
+    detail::gridTests(grid, pattern_, keypoints[p.index].pt.x, keypoints[p.index].pt.y, std::cos(p.angle) * scale,
+                      std::sin(p.angle) * scale, windowHalf(p.level), options_.subpixel_windows, p.inside,
+                      descriptors.ptr<std::uint8_t>(static_cast<int>(i)));
   }
   std::vector<cv::KeyPoint> kept;
   kept.reserve(plan.size());
@@ -279,7 +220,8 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
   const double t4 = threadSeconds();
   keypoints = std::move(kept);
   if (timings != nullptr) {
-    // The keypoint planning (depth lookup, footprints) counts with the colour conversion.
+    // The keypoint planning (depth lookup, footprints) counts with the colour conversion; on tiles the fused
+    // conversion and integration are split by their processor ticks.
     timings->lab_s += (t1 - t0);
     timings->integral_s += (t2 - t1);
     timings->orientation_s += (t3 - t2);

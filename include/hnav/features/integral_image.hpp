@@ -69,7 +69,7 @@ class IntegralImage {
 struct HaarOrientationOptions {
   int steps = 6;              ///< samples from the centre to the radius
   double wavelet = 4.0;       ///< wavelet side, in sample steps
-  double sigma = 2.0;         ///< Gaussian weight σ, in sample steps
+  double sigma = 2.0;         ///< Gaussian weight σ, in sample steps; 0 = flat weights (all 1)
   double sector = M_PI / 3;   ///< width of the sliding sector, radians
 
   bool isValid(std::string* why) const;

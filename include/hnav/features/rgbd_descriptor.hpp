@@ -24,13 +24,15 @@ struct RgbdDescriptorOptions {
   double max_patch_px = 48.0;      ///< patch side at 2 m and closer (4.3: 48×48)
   double pattern_sigma = 0.2;      ///< σ of the Gaussian pattern as a fraction of the patch side (BRIEF: 1/5)
   double min_pair_separation = 0.1;  ///< least distance between a pair's points, fraction of the patch side
-  double orientation_radius = 0.6;   ///< radius of the Haar orientation window, fraction of the patch side
-  /// Sampling of the Haar responses: 8 steps to the radius, wavelets of 6 steps, (nearly) flat weights and the
-  /// full circle as the sector — tuned on the TUM frames: median error 1.4° under rotate:30 against 6.4° with
-  /// SURF's 6 / 4 / 2 / π/3 (docs/benchmarks.md).
-  HaarOrientationOptions orientation{8, 6.0, 60.0, 2.0 * M_PI};
+  double orientation_radius = 0.55;  ///< radius of the Haar orientation window, fraction of the patch side
+  /// Sampling of the Haar responses: 12 steps to the radius, wavelets of 8 steps, flat weights and the full
+  /// circle as the sector (so the angle is that of the sum of all responses) — tuned on the TUM frames and the
+  /// 100 fr1_rpy frames (docs/benchmarks.md): median error 1.3–1.5° under rotate:30, against 6.4° with SURF's
+  /// 6 / 4 / 2 / π/3.
+  HaarOrientationOptions orientation{12, 8.0, 0.0, 2.0 * M_PI};
   /// Also scale patch and windows by the keypoint's detector scale (size / keypoint_reference_size, i.e.
-  /// 1.2^level for ORB keypoints), so keypoints found at one place on several pyramid levels differ.
+  /// 1.2^level for ORB keypoints, clamped to [1/4, 4]), so keypoints found at one place on several pyramid
+  /// levels differ.
   bool keypoint_scale = true;
   double keypoint_reference_size = 31.0;  ///< keypoint size at pyramid level 0 (ORB: 31)
   /// When the keypoint pixel has no depth: the median reading within this many pixels (half the largest patch).
@@ -39,7 +41,11 @@ struct RgbdDescriptorOptions {
   /// keypoints' footprints (orientation samples and rotated test windows) touch while those are fewer than this
   /// fraction of the image's tiles, else on the whole image, which is then cheaper (no per-tile overhead).
   /// Both give the same sums, so the same descriptors. 0: always the whole image; > 1: always tiles.
-  double max_tiled_fraction = 0.8;
+  double max_tiled_fraction = 0.9;
+  /// Window sums at the exact rotated and scaled pattern points (bilinear between the four integer-centred
+  /// windows around each) instead of at points rounded to the pixel grid: rotate:30 recall at precision ≥ 0.95
+  /// 0.57 → 0.66 on the TUM frames, 0.55 → 0.59 on fr1_rpy (docs/benchmarks.md).
+  bool subpixel_windows = true;
   std::uint64_t seed = 20170601;   ///< seed of the pattern
 
   bool isValid(std::string* why) const;
@@ -78,8 +84,9 @@ class RgbdDescriptor final : public Descriptor {
   const std::vector<PointPair>& pattern() const noexcept { return pattern_; }
   const RgbdDescriptorOptions& options() const noexcept { return options_; }
 
-  /// The integer channels the tests compare, CV_32SC4: depth in millimetres (0 = no reading), L*·100,
-  /// (a* + 128)·100, (b* + 128)·100.
+  /// The integer channels the tests compare, CV_32SC4: depth in millimetres (0 = no reading), L*·2^20/116,
+  /// (a* + 128)·2^20/500, (b* + 128)·2^20/200 (fixed point of the CIE f(t) differences; only sums of one channel
+  /// are compared, so the scales do not matter).
   static cv::Mat channels(const RgbdFrame& frame);
   /// The canonical orientation (radians) of a keypoint at (x, y) with the given patch side.
   double orientation(const IntegralImage& integral, double x, double y, double patch_px) const;
@@ -95,17 +102,10 @@ class RgbdDescriptor final : public Descriptor {
     double side;         // patch side, pixels
     double level;        // keypoint scale (1 without keypoint_scale)
     double angle = 0.0;  // canonical orientation, radians
+    bool inside = false; // the footprint lies inside the image
   };
   Footprint footprint(float x, float y, double patch_px, double level) const;
   int windowHalf(double level) const;
-  // The 256 bits of one keypoint into row (zeroed), from either kind of integral image.
-  template <class Integral>
-  void describe(const Integral& integral, const cv::KeyPoint& k, double side, double level, double angle,
-                std::uint8_t* row) const;
-  // Orientation of every planned keypoint, then their tests; returns the thread time between the two.
-  template <class Integral>
-  double describeAll(const Integral& integral, std::vector<cv::KeyPoint>& keypoints, std::vector<Planned>& plan,
-                     cv::Mat& descriptors) const;
 
   RgbdDescriptorOptions options_;
   std::vector<PointPair> pattern_;

@@ -1,0 +1,219 @@
+#include "features/rgbd_kernels.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "features/haar_orientation.hpp"
+#include "features/lab.hpp"
+
+namespace hnav::features::detail {
+namespace {
+
+using Ints4 = std::int32_t __attribute__((vector_size(16)));
+using Floats4 = float __attribute__((vector_size(16)));
+
+Lanes4 load(const std::uint32_t* p) {
+  Lanes4 v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// The four channel sums over [x0, x1) × [y0, y1), clipped to the image (0 when that is empty).
+Lanes4 windowSum(const CornerGrid& g, int x0, int y0, int x1, int y1) {
+  x0 = std::clamp(x0, 0, g.width), x1 = std::clamp(x1, 0, g.width);
+  y0 = std::clamp(y0, 0, g.height), y1 = std::clamp(y1, 0, g.height);
+  if (x1 <= x0 || y1 <= y0) return Lanes4{0u, 0u, 0u, 0u};
+  const std::uint32_t* top = g.row(y0, y0);
+  const std::uint32_t* bottom = g.row(y1, y1 - 1);
+  return load(bottom + 4 * x1) - load(bottom + 4 * x0) - load(top + 4 * x1) + load(top + 4 * x0);
+}
+
+// Largest integer ≤ v (|v| < 2^31), without the library call.
+int floorToInt(double v) {
+  const int t = static_cast<int>(v);
+  return t - (v < t ? 1 : 0);
+}
+
+// The sums are below 2^31, so signed lanes hold them.
+Ints4 toInts(Lanes4 v) { return __builtin_convertvector(v, Ints4); }
+Floats4 toFloats(Lanes4 v) { return __builtin_convertvector(toInts(v), Floats4); }
+
+}  // namespace
+
+CornerGrid CornerGrid::of(const IntegralImage& s) {
+  CornerGrid g;
+  g.base = s.corners(0, 0);
+  g.stride = static_cast<std::size_t>(s.width() + 1) * 4u;
+  g.band_shift = 30;
+  g.width = s.width(), g.height = s.height();
+  return g;
+}
+
+CornerGrid CornerGrid::of(const TiledIntegralImage& s) {
+  CornerGrid g;
+  g.base = s.rowOf(0, 0);
+  g.stride = static_cast<std::size_t>(s.rowOf(1, 0) - s.rowOf(0, 0));
+  g.band_shift = 4;
+  static_assert(TiledIntegralImage::kTile == 16, "band_shift is log2 of the tile side");
+  g.width = s.width(), g.height = s.height();
+  return g;
+}
+
+void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out) {
+  for (int x = 0; x < n; ++x) {
+    // Millimetres, rounded, at most 65535; 0 (no reading) stays 0. Branch-free, so it vectorises.
+    const float d = depth_m[x] > 0.0f ? depth_m[x] : 0.0f;
+    out[4 * x] = static_cast<std::int32_t>(std::min(d * 1000.0f, 65535.0f) + 0.5f);
+  }
+  const LabFixedTables& t = labFixedTables();
+  for (int x = 0; x < n; ++x) t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], out + 4 * x + 1);
+}
+
+void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
+  constexpr int kT = TiledIntegralImage::kTile;
+  const int n = std::min(kT, frame.width() - x0);
+  for (int r = 0; r < kT; ++r) {
+    std::int32_t* row = out + static_cast<std::size_t>(r) * kT * 4u;
+    if (y0 + r >= frame.height()) {
+      std::fill_n(row, kT * 4, 0);
+      continue;
+    }
+    convertPixels(frame.bgr.ptr<std::uint8_t>(y0 + r) + 3 * x0, frame.depth_m.ptr<float>(y0 + r) + x0, n, row);
+    std::fill(row + 4 * n, row + 4 * kT, 0);
+  }
+}
+
+double gridOrientation(const CornerGrid& grid, double x, double y, double radius_px,
+                       const HaarOrientationOptions& options) {
+  constexpr int kBins = 72;
+  if (std::clamp(roundToInt(options.sector / (2.0 * M_PI) * kBins), 1, kBins) != kBins) {
+    const auto corner = [&grid](int cx, int cy, int, int py) { return grid.row(cy, py)[4 * cx + 1]; };
+    return haarOrientationWith(corner, grid.width, grid.height, x, y, radius_px, options);
+  }
+  const double s = std::max(radius_px / options.steps, 0.5);
+  const int h = std::max(1, roundToInt(options.wavelet * s / 2.0));
+  const int n = options.steps;
+  std::array<double, 33> e{};
+  const bool flat = !(options.sigma > 0);
+  const double inv_two_sigma2 = flat ? 0.0 : 1.0 / (2.0 * options.sigma * options.sigma);
+  for (int k = 0; k <= n; ++k) e[static_cast<std::size_t>(k)] = std::exp(-k * k * inv_two_sigma2);
+  // Per sample column: the clipped x of the square's left edge, centre and right edge (entry offsets of L*).
+  std::array<int, 65> c0{}, cm{}, c2{};
+  std::array<bool, 65> column_ok{};
+  for (int i = -n; i <= n; ++i) {
+    const int px = roundToInt(x + i * s), k = i + n;
+    const int x0 = std::clamp(px - h, 0, grid.width), xm = std::clamp(px, 0, grid.width);
+    const int x2 = std::clamp(px + h, 0, grid.width);
+    column_ok[static_cast<std::size_t>(k)] = x0 != x2;
+    c0[static_cast<std::size_t>(k)] = 4 * x0 + 1, cm[static_cast<std::size_t>(k)] = 4 * xm + 1;
+    c2[static_cast<std::size_t>(k)] = 4 * x2 + 1;
+  }
+  double sum_x = 0.0, sum_y = 0.0;
+  // Flat weights: the four half-square sums accumulate exactly in 64 bits (each below 2^32).
+  std::uint64_t right = 0, left = 0, bottom = 0, top = 0;
+  for (int j = -n; j <= n; ++j) {
+    const int py = roundToInt(y + j * s);
+    const int y0 = std::clamp(py - h, 0, grid.height), ym = std::clamp(py, 0, grid.height);
+    const int y2 = std::clamp(py + h, 0, grid.height);
+    if (y0 == y2) continue;
+    const std::uint32_t* r0 = grid.row(y0, y0);
+    const std::uint32_t* rm = grid.row(ym, std::min(ym, y2 - 1));
+    const std::uint32_t* r2 = grid.row(y2, y2 - 1);
+    const int reach = static_cast<int>(std::sqrt(static_cast<double>(n * n - j * j)) + 1e-9);  // i² + j² ≤ n²
+    if (flat) {
+      for (int i = -reach; i <= reach; ++i) {
+        const auto k = static_cast<std::size_t>(i + n);
+        if (!column_ok[k]) continue;
+        const std::uint32_t a0 = r0[c0[k]], am = r0[cm[k]], a2 = r0[c2[k]];
+        const std::uint32_t b0 = rm[c0[k]], b2 = rm[c2[k]];
+        const std::uint32_t d0 = r2[c0[k]], dm = r2[cm[k]], d2 = r2[c2[k]];
+        right += d2 - dm - a2 + am, left += dm - d0 - am + a0;
+        bottom += d2 - d0 - b2 + b0, top += b2 - b0 - a2 + a0;
+      }
+      continue;
+    }
+    const double ej = e[static_cast<std::size_t>(std::abs(j))];
+    for (int i = -reach; i <= reach; ++i) {
+      const auto k = static_cast<std::size_t>(i + n);
+      if (!column_ok[k]) continue;
+      const std::uint32_t s00 = r0[c0[k]], sm0 = r0[cm[k]], s20 = r0[c2[k]];
+      const std::uint32_t s0m = rm[c0[k]], s2m = rm[c2[k]];
+      const std::uint32_t s02 = r2[c0[k]], sm2 = r2[cm[k]], s22 = r2[c2[k]];
+      // As haarResponse(): right − left and bottom − top from the 8 corners (a zero response adds nothing).
+      const std::int64_t rx = haarDifference(s22 - sm2 - s20 + sm0, sm2 - s02 - sm0 + s00);
+      const std::int64_t ry = haarDifference(s22 - s02 - s2m + s0m, s2m - s0m - s20 + s00);
+      const double w = e[static_cast<std::size_t>(std::abs(i))] * ej;
+      sum_x += w * static_cast<double>(rx), sum_y += w * static_cast<double>(ry);
+    }
+  }
+  if (flat) {
+    sum_x = static_cast<double>(static_cast<std::int64_t>(right - left));
+    sum_y = static_cast<double>(static_cast<std::int64_t>(bottom - top));
+  }
+  return sum_x != 0.0 || sum_y != 0.0 ? std::atan2(sum_y, sum_x) : 0.0;
+}
+
+void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, double x, double y, double c,
+               double s, int half, bool subpixel, bool inside, std::uint8_t* row) {
+  std::uint64_t bits[4] = {0, 0, 0, 0};
+  const std::size_t pairs = std::min<std::size_t>(pattern.size(), 64);
+  // Bit j of each channel: 1 when window 1's sum is smaller (the comparison gives lanes of −1 there).
+  auto compare = [&](const auto& sums) {
+    for (std::size_t j = 0; j < pairs; ++j) {
+      const PointPair& p = pattern[j];
+      const auto smaller = sums(p.x1, p.y1) < sums(p.x2, p.y2);
+      for (int ch = 0; ch < 4; ++ch) bits[ch] |= static_cast<std::uint64_t>(smaller[ch] & 1) << j;
+    }
+  };
+  if (!subpixel) {
+    // Integer sums of the windows at the rounded rotated points around the rounded keypoint.
+    const int cx = roundToInt(x), cy = roundToInt(y);
+    auto sums = [&](float px, float py) {
+      const int wx = cx + roundToInt(c * px - s * py), wy = cy + roundToInt(s * px + c * py);
+      return toInts(windowSum(grid, wx - half, wy - half, wx + half + 1, wy + half + 1));
+    };
+    compare(sums);
+  } else if (!inside) {
+    // The sum of the window centred at the exact point: the four integer-centred windows around it, blended
+    // bilinearly (the same as the area-weighted sum over the fractionally placed window).
+    auto sums = [&](float px, float py) {
+      const double ux = x + c * px - s * py, vy = y + s * px + c * py;
+      const int ix = floorToInt(ux), iy = floorToInt(vy);
+      const auto fx = static_cast<float>(ux - ix), fy = static_cast<float>(vy - iy);
+      const int x0 = ix - half, x1 = ix + half + 1, y0 = iy - half, y1 = iy + half + 1;
+      const Floats4 a = toFloats(windowSum(grid, x0, y0, x1, y1));
+      const Floats4 b = toFloats(windowSum(grid, x0 + 1, y0, x1 + 1, y1));
+      const Floats4 d = toFloats(windowSum(grid, x0, y0 + 1, x1, y1 + 1));
+      const Floats4 e = toFloats(windowSum(grid, x0 + 1, y0 + 1, x1 + 1, y1 + 1));
+      const Floats4 top = a + (b - a) * fx, bottom = d + (e - d) * fx;
+      return top + (bottom - top) * fy;
+    };
+    compare(sums);
+  } else {
+    // As above for windows that all lie inside the image: no clipping, the 16 corners read directly.
+    auto sums = [&](float px, float py) {
+      const double ux = x + c * px - s * py, vy = y + s * px + c * py;
+      const int ix = floorToInt(ux), iy = floorToInt(vy);
+      const auto fx = static_cast<float>(ux - ix), fy = static_cast<float>(vy - iy);
+      const int xa = 4 * (ix - half), xb = 4 * (ix + half + 1), ya = iy - half, yb = iy + half + 1;
+      const std::uint32_t* ra = grid.row(ya, ya);
+      const std::uint32_t* ra1 = grid.row(ya + 1, ya + 1);
+      const std::uint32_t* rb = grid.row(yb, yb - 1);
+      const std::uint32_t* rb1 = grid.row(yb + 1, yb);
+      const Floats4 a = toFloats(load(rb + xb) - load(rb + xa) - load(ra + xb) + load(ra + xa));
+      const Floats4 b = toFloats(load(rb + xb + 4) - load(rb + xa + 4) - load(ra + xb + 4) + load(ra + xa + 4));
+      const Floats4 d = toFloats(load(rb1 + xb) - load(rb1 + xa) - load(ra1 + xb) + load(ra1 + xa));
+      const Floats4 e = toFloats(load(rb1 + xb + 4) - load(rb1 + xa + 4) - load(ra1 + xb + 4) + load(ra1 + xa + 4));
+      const Floats4 top = a + (b - a) * fx, bottom = d + (e - d) * fx;
+      return top + (bottom - top) * fy;
+    };
+    compare(sums);
+  }
+  // Fig. 4.2: bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit j of a field is bit j % 8 of byte j / 8.
+  for (int ch = 0; ch < 4; ++ch) {
+    for (int b = 0; b < 8; ++b) row[ch * 8 + b] = static_cast<std::uint8_t>(bits[ch] >> (8 * b));
+  }
+}
+
+}  // namespace hnav::features::detail
