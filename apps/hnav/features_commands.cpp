@@ -163,7 +163,9 @@ int runBench(BenchArgs& a) {
   } else if (!a.common.quiet) {
     for (const DescriptorTiming& t : summary.timings) {
       std::cout << "  " << t.name << ": " << t.median_ms_per_100 << " ms per 100 descriptors (median of "
-                << t.runs_ms.size() << " runs, one thread)\n";
+                << t.runs_ms.size() << " runs, one thread)";
+      if (t.keypoints_all > 0) std::cout << "; " << t.median_ms_per_100_all << " per 100 when describing " << t.keypoints_all;
+      std::cout << "\n";
     }
   }
   return 0;
@@ -193,7 +195,12 @@ void registerFeaturesCommands(CLI::App& app, CommandRegistry& registry) {
   addFrameFlags(v, bench->frames);
   v->add_option("--keypoints", bench->options.keypoints, "Keypoints described per run")->capture_default_str();
   v->add_option("--repeats", bench->options.repeats, "Timed runs (median reported)")->capture_default_str();
-  v->add_option("--warmup", bench->options.warmup, "Untimed runs first")->capture_default_str();
+  v->add_option("--warmup", bench->options.warmup, "Untimed runs before each block of timed runs")->capture_default_str();
+  v->add_option("--runs-per-round", bench->options.runs_per_round,
+                "Timed runs of one descriptor in a row; rounds over all descriptors repeat until --repeats")
+      ->capture_default_str();
+  v->add_flag("!--no-all-keypoints", bench->options.all_keypoints,
+              "Skip the second timing on all detected keypoints (per-image work amortised)");
   CommandRegistry::addCommonOptions(v, bench->common, true, false);
 }
 

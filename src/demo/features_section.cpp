@@ -98,6 +98,7 @@ nlohmann::json addFeaturesSection(HtmlReport& report, const DemoOptions& options
   DescriptorBenchOptions bench;
   bench.repeats = 5;
   bench.warmup = 1;
+  bench.all_keypoints = false;  // the demo shows the 100-keypoint times only
   const DescriptorBenchSummary times = benchmarkDescriptors(timing_frame, all, bench);
   writeJsonAtomic(dir / "bench.json", times.toJson());
   double orb_ms = 0.0;

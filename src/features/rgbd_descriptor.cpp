@@ -198,7 +198,9 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
   }
   for (Planned& p : plan) {
     const cv::KeyPoint& k = keypoints[p.index];
-    p.angle = detail::gridOrientation(grid, k.pt.x, k.pt.y, options_.orientation_radius * p.side, options_.orientation);
+    // L* channel values are below 2^20 (lab.hpp).
+    p.angle = detail::gridOrientation(grid, k.pt.x, k.pt.y, options_.orientation_radius * p.side, options_.orientation,
+                                      1u << 20);
   }
   const double t3 = threadSeconds();
   for (std::size_t i = 0; i < plan.size(); ++i) {

@@ -72,6 +72,21 @@ void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::in
 
 void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
   constexpr int kT = TiledIntegralImage::kTile;
+  if (x0 + kT <= frame.width() && y0 + kT <= frame.height()) {
+    // A tile inside the image: one loop over its pixels (as convertPixels, about a fifth faster).
+    const LabFixedTables& t = labFixedTables();
+    for (int r = 0; r < kT; ++r) {
+      const std::uint8_t* bgr = frame.bgr.ptr<std::uint8_t>(y0 + r) + 3 * x0;
+      const float* depth = frame.depth_m.ptr<float>(y0 + r) + x0;
+      std::int32_t* row = out + static_cast<std::size_t>(r) * kT * 4u;
+      for (int x = 0; x < kT; ++x) {
+        const float d = depth[x] > 0.0f ? depth[x] : 0.0f;
+        row[4 * x] = static_cast<std::int32_t>(std::min(d * 1000.0f, 65535.0f) + 0.5f);
+        t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], row + 4 * x + 1);
+      }
+    }
+    return;
+  }
   const int n = std::min(kT, frame.width() - x0);
   for (int r = 0; r < kT; ++r) {
     std::int32_t* row = out + static_cast<std::size_t>(r) * kT * 4u;
@@ -85,7 +100,7 @@ void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
 }
 
 double gridOrientation(const CornerGrid& grid, double x, double y, double radius_px,
-                       const HaarOrientationOptions& options) {
+                       const HaarOrientationOptions& options, std::uint32_t max_value) {
   constexpr int kBins = 72;
   if (std::clamp(roundToInt(options.sector / (2.0 * M_PI) * kBins), 1, kBins) != kBins) {
     const auto corner = [&grid](int cx, int cy, int, int py) { return grid.row(cy, py)[4 * cx + 1]; };
@@ -110,8 +125,11 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
     c2[static_cast<std::size_t>(k)] = 4 * x2 + 1;
   }
   double sum_x = 0.0, sum_y = 0.0;
-  // Flat weights: the four half-square sums accumulate exactly in 64 bits (each below 2^32).
+  // Flat weights: the four half-square sums accumulate exactly in 64 bits (each below 2^32); when a half square
+  // (h × 2h pixels of values ≤ max_value) sums below 2^31, its responses do too and accumulate directly.
   std::uint64_t right = 0, left = 0, bottom = 0, top = 0;
+  std::int64_t fast_x = 0, fast_y = 0;
+  const bool small = 2.0 * h * h * static_cast<double>(max_value) < 2147483648.0;
   for (int j = -n; j <= n; ++j) {
     const int py = roundToInt(y + j * s);
     const int y0 = std::clamp(py - h, 0, grid.height), ym = std::clamp(py, 0, grid.height);
@@ -128,8 +146,14 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
         const std::uint32_t a0 = r0[c0[k]], am = r0[cm[k]], a2 = r0[c2[k]];
         const std::uint32_t b0 = rm[c0[k]], b2 = rm[c2[k]];
         const std::uint32_t d0 = r2[c0[k]], dm = r2[cm[k]], d2 = r2[c2[k]];
-        right += d2 - dm - a2 + am, left += dm - d0 - am + a0;
-        bottom += d2 - d0 - b2 + b0, top += b2 - b0 - a2 + a0;
+        if (small) {
+          // Each half-square sum is below 2^31, so each response fits 32 bits: two sums instead of four.
+          fast_x += static_cast<std::int32_t>(d2 - 2u * dm + d0 - a2 + 2u * am - a0);
+          fast_y += static_cast<std::int32_t>(d2 - d0 - 2u * (b2 - b0) + a2 - a0);
+        } else {
+          right += d2 - dm - a2 + am, left += dm - d0 - am + a0;
+          bottom += d2 - d0 - b2 + b0, top += b2 - b0 - a2 + a0;
+        }
       }
       continue;
     }
@@ -148,8 +172,8 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
     }
   }
   if (flat) {
-    sum_x = static_cast<double>(static_cast<std::int64_t>(right - left));
-    sum_y = static_cast<double>(static_cast<std::int64_t>(bottom - top));
+    sum_x = static_cast<double>(static_cast<std::int64_t>(right - left) + fast_x);
+    sum_y = static_cast<double>(static_cast<std::int64_t>(bottom - top) + fast_y);
   }
   return sum_x != 0.0 || sum_y != 0.0 ? std::atan2(sum_y, sum_x) : 0.0;
 }

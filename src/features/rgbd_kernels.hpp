@@ -36,8 +36,9 @@ void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out);
 
 /// haarOrientation() on channel 1 (L*) of the grid, with the same samples and sums in the same order (so the
 /// same result), the sample coordinates clipped once per row and column instead of once per response.
+/// `max_value`: a bound on the channel's values (for the choice of 32-bit sums).
 double gridOrientation(const CornerGrid& grid, double x, double y, double radius_px,
-                       const HaarOrientationOptions& options);
+                       const HaarOrientationOptions& options, std::uint32_t max_value = 0xFFFFFFFFu);
 
 /// Sets the 256 bits (Fig. 4.2) of a keypoint at (x, y) into `row` (32 zeroed bytes): pair j compares the sums
 /// of the (2·half + 1)² windows at (x, y) + R·p1 and (x, y) + R·p2, R = [c −s; s c]. `subpixel`: the window

@@ -79,6 +79,10 @@ TEST_F(FeaturesCli, BenchWritesTimesPer100Descriptors) {
   EXPECT_GT(j["descriptors"][0]["median_ms_per_100"].get<double>(), 0.0);
   EXPECT_EQ(j["descriptors"][0]["runs_ms"].size(), 3u);
   EXPECT_TRUE(j["ours_breakdown_ms_per_descriptor"].contains("orientation"));
+  // The second timing, on every keypoint both describe (more than the 20).
+  EXPECT_GT(j["descriptors"][0]["keypoints_all"].get<int>(), 20);
+  EXPECT_GT(j["descriptors"][0]["median_ms_per_100_all"].get<double>(), 0.0);
+  EXPECT_TRUE(j["ours_breakdown_all_ms_per_descriptor"].contains("tests"));
 }
 
 TEST_F(FeaturesCli, MalformedInputsExitOneWithOneLine) {

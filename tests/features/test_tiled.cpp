@@ -107,7 +107,9 @@ std::vector<cv::KeyPoint> randomKeypoints(const RgbdFrame& frame, int count, std
   for (int i = 0; i < count; ++i) {
     const float x = static_cast<float>((rng() % 100000) * 1e-5 * (frame.width() + 20) - 10);
     const float y = static_cast<float>((rng() % 100000) * 1e-5 * (frame.height() + 20) - 10);
-    cv::KeyPoint k(x, y, 31.0f * static_cast<float>(std::pow(1.2, static_cast<double>(rng() % 8))));
+    // Scale 1.2^0 … 1.2^7, and 4 (the largest; wide enough for the 64-bit orientation sums) now and then.
+    const int level = static_cast<int>(rng() % 9);
+    cv::KeyPoint k(x, y, 31.0f * (level == 8 ? 4.0f : static_cast<float>(std::pow(1.2, level))));
     k.class_id = i;
     out.push_back(k);
   }
