@@ -48,7 +48,7 @@ struct DescriptorBenchSummary {
   /// Our descriptor's steps (Table 4.4), median over the runs, milliseconds per descriptor; empty if "ours" was
   /// not benchmarked.
   nlohmann::json ours_breakdown_ms;
-  nlohmann::json ours_breakdown_all_ms;  ///< the same on all keypoints (with "tiled" and "marked_tile_fraction")
+  nlohmann::json ours_breakdown_all_ms = nlohmann::json::object();  ///< the same on all keypoints (with "tiled" and "marked_tile_fraction")
   std::string hamming_kernel;       ///< CPU kernel used for Hamming distances
   double match_500_ms = 0.0;        ///< brute-force 2-NN + backward 1-NN of 500 × 500 random 256-bit rows
 
