@@ -8,6 +8,8 @@
 #include <cmath>
 #include <random>
 
+#include <opencv2/imgproc.hpp>
+
 #include "hnav/features/keypoints.hpp"
 #include "hnav/features/rgbd_descriptor.hpp"
 #include "hnav/features/synthetic.hpp"
@@ -79,7 +81,10 @@ TEST(Lab, FixedPointChannelsFollowTheCieFormulas) {
   CameraIntrinsics camera{500, 500, 0, 0, 5000, 0, 0};
   const RgbdFrame frame = makeRgbdFrame(bgr, cv::Mat(bgr.size(), CV_32F, cv::Scalar(1.25)), camera, "colours");
   const cv::Mat channels = RgbdDescriptor::channels(frame);
-  double worst[3] = {0, 0, 0};
+  cv::Mat unit, opencv;
+  bgr.convertTo(unit, CV_32F, 1.0 / 255.0);
+  cv::cvtColor(unit, opencv, cv::COLOR_BGR2Lab);
+  double worst[3] = {0, 0, 0}, worst_opencv = 0;
   for (int y = 0; y < bgr.rows; ++y) {
     for (int x = 0; x < bgr.cols; ++x) {
       const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
@@ -92,12 +97,16 @@ TEST(Lab, FixedPointChannelsFollowTheCieFormulas) {
       const auto* v = channels.ptr<std::int32_t>(y) + 4 * x;
       ASSERT_EQ(v[0], 1250);  // depth in mm
       const double ours[3] = {v[1] * 116.0 / (1 << 20), v[2] * 500.0 / (1 << 20) - 128.0, v[3] * 200.0 / (1 << 20) - 128.0};
-      for (int c = 0; c < 3; ++c) worst[c] = std::max(worst[c], std::abs(ours[c] - lab[c]));
+      for (int c = 0; c < 3; ++c) {
+        worst[c] = std::max(worst[c], std::abs(ours[c] - lab[c]));
+        worst_opencv = std::max(worst_opencv, std::abs(ours[c] - static_cast<double>(opencv.at<cv::Vec3f>(y, x)[c])));
+      }
     }
   }
   EXPECT_LT(worst[0], 0.015);  // L*
   EXPECT_LT(worst[1], 0.07);   // a*
   EXPECT_LT(worst[2], 0.035);  // b*
+  EXPECT_LT(worst_opencv, 0.6);  // OpenCV 4.6 interpolates its float conversion in a 3D table (errors ≈ 0.4)
 }
 
 // Keypoints anywhere (borders included), at ORB's pyramid sizes, each with a descriptor row and an angle.
