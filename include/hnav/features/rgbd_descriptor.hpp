@@ -2,9 +2,9 @@
 /// @file
 /// Our binary RGB-D descriptor (ch. 4.3, Fig. 4.2): 256 bits in four fields of 64 — depth D, intensity L*, and
 /// the colour components a*, b* of CIE L*a*b*. Each bit compares the sums over two 9×9 windows (integral images,
-/// eq. 4.2–4.4) of one channel at a pair of points drawn once from a seeded Gaussian pattern; the pattern is
-/// scaled with the keypoint's depth (patch 48 px at ≤ 2 m down to 9 px at 8 m) and rotated to the dominant
-/// orientation of the Haar wavelet responses of L*.
+/// eq. 4.2–4.4, interpolated at subpixel centres) of one channel at a pair of points drawn once from a seeded
+/// Gaussian pattern; the pattern is scaled with the keypoint's depth (patch 48 px at ≤ 2 m down to 9 px at 8 m)
+/// and rotated to the dominant orientation of the Haar wavelet responses of L*.
 
 #include <cstdint>
 #include <string>
@@ -53,7 +53,7 @@ struct RgbdDescriptorOptions {
 
 /// Time spent in each step of one compute() call (Table 4.4), seconds of thread CPU time.
 struct RgbdDescriptorTimings {
-  double lab_s = 0.0;          ///< colour space conversion
+  double lab_s = 0.0;          ///< keypoint depths and footprints, L*a*b* conversion and depth in mm
   double integral_s = 0.0;     ///< integral images of D, L*, a*, b*
   double orientation_s = 0.0;  ///< canonical orientation (Haar wavelets)
   double tests_s = 0.0;        ///< depth, intensity and colour tests
