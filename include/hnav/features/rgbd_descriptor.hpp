@@ -2,9 +2,9 @@
 /// @file
 /// Our binary RGB-D descriptor (ch. 4.3, Fig. 4.2): 256 bits in four fields of 64 — depth D, intensity L*, and
 /// the colour components a*, b* of CIE L*a*b*. Each bit compares the sums over two 9×9 windows (integral images,
-/// eq. 4.2–4.4) of one channel at a pair of points drawn once from a seeded Gaussian pattern; the pattern is
-/// scaled with the keypoint's depth (patch 48 px at ≤ 2 m down to 9 px at 8 m) and rotated to the dominant
-/// orientation of the Haar wavelet responses of L*.
+/// eq. 4.2–4.4, interpolated at subpixel centres) of one channel at a pair of points drawn once from a seeded
+/// Gaussian pattern; the pattern is scaled with the keypoint's depth (patch 48 px at ≤ 2 m down to 9 px at 8 m)
+/// and rotated to the dominant orientation of the Haar wavelet responses of L*.
 
 #include <cstdint>
 #include <string>
@@ -24,17 +24,28 @@ struct RgbdDescriptorOptions {
   double max_patch_px = 48.0;      ///< patch side at 2 m and closer (4.3: 48×48)
   double pattern_sigma = 0.2;      ///< σ of the Gaussian pattern as a fraction of the patch side (BRIEF: 1/5)
   double min_pair_separation = 0.1;  ///< least distance between a pair's points, fraction of the patch side
-  double orientation_radius = 0.6;   ///< radius of the Haar orientation window, fraction of the patch side
-  /// Sampling of the Haar responses: 8 steps to the radius, wavelets of 6 steps, (nearly) flat weights and the
-  /// full circle as the sector — tuned on the TUM frames: median error 1.4° under rotate:30 against 6.4° with
-  /// SURF's 6 / 4 / 2 / π/3 (docs/benchmarks.md).
-  HaarOrientationOptions orientation{8, 6.0, 60.0, 2.0 * M_PI};
+  double orientation_radius = 0.55;  ///< radius of the Haar orientation window, fraction of the patch side
+  /// Sampling of the Haar responses: 12 steps to the radius, wavelets of 8 steps, flat weights and the full
+  /// circle as the sector (so the angle is that of the sum of all responses) — tuned on the TUM frames and the
+  /// 100 fr1_rpy frames (docs/benchmarks.md): median error 1.3–1.5° under rotate:30, against 6.4° with SURF's
+  /// 6 / 4 / 2 / π/3.
+  HaarOrientationOptions orientation{12, 8.0, 0.0, 2.0 * M_PI};
   /// Also scale patch and windows by the keypoint's detector scale (size / keypoint_reference_size, i.e.
-  /// 1.2^level for ORB keypoints), so keypoints found at one place on several pyramid levels differ.
+  /// 1.2^level for ORB keypoints, clamped to [1/4, 4]), so keypoints found at one place on several pyramid
+  /// levels differ.
   bool keypoint_scale = true;
   double keypoint_reference_size = 31.0;  ///< keypoint size at pyramid level 0 (ORB: 31)
   /// When the keypoint pixel has no depth: the median reading within this many pixels (half the largest patch).
   int depth_search_radius = 24;
+  /// The per-image work (L*a*b*, depth in mm, integral images) is done only on the 16 × 16 tiles that the
+  /// keypoints' footprints (orientation samples and rotated test windows) touch while those are fewer than this
+  /// fraction of the image's tiles, else on the whole image, which is then cheaper (no per-tile overhead).
+  /// Both give the same sums, so the same descriptors. 0: always the whole image; > 1: always tiles.
+  double max_tiled_fraction = 0.9;
+  /// Window sums at the exact rotated and scaled pattern points (bilinear between the four integer-centred
+  /// windows around each) instead of at points rounded to the pixel grid: rotate:30 recall at precision ≥ 0.95
+  /// 0.57 → 0.66 on the TUM frames, 0.55 → 0.59 on fr1_rpy (docs/benchmarks.md).
+  bool subpixel_windows = true;
   std::uint64_t seed = 20170601;   ///< seed of the pattern
 
   bool isValid(std::string* why) const;
@@ -42,11 +53,14 @@ struct RgbdDescriptorOptions {
 
 /// Time spent in each step of one compute() call (Table 4.4), seconds of thread CPU time.
 struct RgbdDescriptorTimings {
-  double lab_s = 0.0;          ///< colour space conversion
+  double lab_s = 0.0;          ///< keypoint depths and footprints, L*a*b* conversion and depth in mm
   double integral_s = 0.0;     ///< integral images of D, L*, a*, b*
   double orientation_s = 0.0;  ///< canonical orientation (Haar wavelets)
   double tests_s = 0.0;        ///< depth, intensity and colour tests
   int descriptors = 0;         ///< descriptors made
+  int tiled_calls = 0;         ///< calls that worked on the footprints' tiles only
+  int whole_image_calls = 0;   ///< calls that worked on the whole image
+  double marked_tile_fraction = 0.0;  ///< of the last call: tiles touched by footprints / all tiles
 
   nlohmann::json toJson() const;
 };
@@ -70,15 +84,32 @@ class RgbdDescriptor final : public Descriptor {
   const std::vector<PointPair>& pattern() const noexcept { return pattern_; }
   const RgbdDescriptorOptions& options() const noexcept { return options_; }
 
-  /// The integer channels the tests compare, CV_32SC4: depth in millimetres (0 = no reading), L*·100,
-  /// (a* + 128)·100, (b* + 128)·100.
+  /// The integer channels the tests compare, CV_32SC4: depth in millimetres (0 = no reading), L*·2^20/116,
+  /// (a* + 128)·2^20/500, (b* + 128)·2^20/200 (fixed point of the CIE f(t) differences; only sums of one channel
+  /// are compared, so the scales do not matter).
   static cv::Mat channels(const RgbdFrame& frame);
   /// The canonical orientation (radians) of a keypoint at (x, y) with the given patch side.
   double orientation(const IntegralImage& integral, double x, double y, double patch_px) const;
 
  private:
+  // Pixel box [x0, x1) × [y0, y1) that a keypoint's orientation and tests read.
+  struct Footprint {
+    int x0, y0, x1, y1;
+  };
+  // One keypoint to describe.
+  struct Planned {
+    std::size_t index;   // in the caller's keypoints
+    double side;         // patch side, pixels
+    double level;        // keypoint scale (1 without keypoint_scale)
+    double angle = 0.0;  // canonical orientation, radians
+    bool inside = false; // the footprint lies inside the image
+  };
+  Footprint footprint(float x, float y, double patch_px, double level) const;
+  int windowHalf(double level) const;
+
   RgbdDescriptorOptions options_;
   std::vector<PointPair> pattern_;
+  double pattern_radius_ = 0.0;  // largest distance of a pattern point from the centre, canonical pixels
 };
 
 }  // namespace hnav::features
