@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
+#include "hnav/directions/annotate.hpp"
 #include "hnav/directions/benchmark.hpp"
 #include "hnav/directions/corpus.hpp"
 #include "hnav/directions/describe.hpp"
@@ -218,6 +219,72 @@ int runEval(const EvalArgs& a) {
   return 0;
 }
 
+struct AnnotateArgs {
+  std::string corpus, out, pictures, text;
+  RouteFlags route;
+  AnnotateOptions options;
+  bool explain = false;
+  CommonOptions common;
+};
+
+void printGrounding(const std::string& text, const InstructionMdp& mdp, const Grounding& g, const TextAnalysis* analysis) {
+  if (analysis != nullptr) {
+    for (const Mention& m : analysis->mentions) {
+      std::printf("    mention '%s' %s\n", text.substr(m.begin, m.end - m.begin).c_str(), m.toJson().dump().c_str());
+    }
+  }
+  for (std::size_t k = 0; k < g.instructions.size(); ++k) {
+    const GroundedInstruction& gi = g.instructions[k];
+    std::printf("  %zu. [%.2f] %s\n", k + 1, gi.confidence, gi.snippet.empty() ? "(no text)" : gi.snippet.c_str());
+    if (analysis != nullptr) std::printf("      -> %s\n", mdp.actions()[gi.action].instruction.toJson().dump().c_str());
+  }
+}
+
+int runAnnotate(AnnotateArgs a) {
+  if (!a.text.empty()) {
+    if (a.route.map.empty() || a.route.from.empty() || a.route.to.empty()) {
+      throw InputError("--text", "needs --map, --from and --to");
+    }
+    const auto map = loadMap(a.route.map, a.common.quiet);
+    const InstructionMdp mdp = InstructionMdp::build(*map, routeFrom(*map, a.route));
+    const Grounding g = groundText(*map, mdp, a.text, a.options.grounding);
+    const TextAnalysis analysis = analyseText(*map, mdp, a.text);
+    if (a.common.json) {
+      nlohmann::json j = g.toJson(mdp);
+      j["mentions"] = nlohmann::json::array();
+      for (const Mention& m : analysis.mentions) j["mentions"].push_back(m.toJson());
+      printJson(j);
+    } else {
+      std::printf("confidence %.2f, %zu instructions\n", g.confidence, g.instructions.size());
+      printGrounding(a.text, mdp, g, a.explain ? &analysis : nullptr);
+    }
+    return 0;
+  }
+  if (a.corpus.empty() || a.out.empty()) throw InputError("annotate", "needs --corpus and --out (or --text with a route)");
+  a.options.picture_dir = a.pictures;
+  const Corpus raw = Corpus::load(a.corpus);
+  auto progress = makeProgress(a.common);
+  AnnotateSummary summary;
+  const Corpus grounded = annotateCorpus(raw, a.options, &summary, progress.get());
+  grounded.save(a.out);
+  if (a.common.json) {
+    printJson(summary.toJson());
+    return 0;
+  }
+  if (!a.common.quiet) {
+    for (std::size_t k = 0; k < grounded.entries.size(); ++k) {
+      const CorpusEntry& e = grounded.entries[k];
+      const double c = e.grounding.value("confidence", 0.0);
+      std::printf("%-12s %-10s confidence %.2f, %zu instructions%s\n", e.id.empty() ? std::to_string(k).c_str() : e.id.c_str(),
+                  e.style.c_str(), c, e.actions.size(), c < a.options.warn_below ? "  <- check" : "");
+    }
+    std::printf("%d descriptions of %d routes: mean confidence %.2f, min %.2f, %d below %.2f (%.1f s) -> %s\n",
+                summary.descriptions, summary.routes, summary.mean_confidence, summary.min_confidence,
+                summary.low_confidence, a.options.warn_below, summary.seconds, a.out.c_str());
+  }
+  return 0;
+}
+
 struct BenchArgs {
   std::string map;
   DirectionsBenchOptions options;
@@ -319,6 +386,22 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--model", eval->model, "Model JSON")->required();
   v->add_option("--corpus", eval->corpus, "Corpus JSON")->required();
   CommandRegistry::addCommonOptions(v, eval->common, false, false);
+
+  auto annotate = std::make_shared<AnnotateArgs>();
+  v = registry.addVerb(*dir, "annotate", "Ground raw descriptions in their routes' MDPs (closest valid trajectory)",
+                       "hnav directions annotate --corpus data/corpus/raw.json --out grounded.json --pictures out/check",
+                       [annotate] { return runAnnotate(*annotate); });
+  v->add_option("--corpus", annotate->corpus, "Raw corpus JSON (descriptions with map, from, to, text)");
+  v->add_option("--out", annotate->out, "Grounded corpus JSON to write");
+  v->add_option("--pictures", annotate->pictures, "Directory for one PNG + SVG per description to check");
+  v->add_option("--warn-below", annotate->options.warn_below, "Flag descriptions below this confidence")->capture_default_str();
+  v->add_option("--max-group", annotate->options.grounding.max_group, "Most clauses per instruction")->capture_default_str();
+  v->add_option("--text", annotate->text, "Ground one text on the route of --map/--from/--to instead");
+  v->add_option("--map", annotate->route.map, "With --text: OSM extract");
+  v->add_option("--from", annotate->route.from, "With --text: start LAT,LON");
+  v->add_option("--to", annotate->route.to, "With --text: goal LAT,LON");
+  v->add_flag("--explain", annotate->explain, "With --text: list the mentions found and the grounded instructions");
+  CommandRegistry::addCommonOptions(v, annotate->common, false, false);
 
   auto bench = std::make_shared<BenchArgs>();
   v = registry.addVerb(*dir, "bench", "Reward recovery (learning curve) and style adaptation (exit 4: ratio > 1.05)",

@@ -1,6 +1,7 @@
 #include "hnav/directions/corpus.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
@@ -41,6 +42,11 @@ nlohmann::json Corpus::toJson() const {
     item["text"] = e.text;
     item["origin"] = e.origin;
     item["actions"] = e.actions;
+    for (const auto& [key, value] : {std::pair{"id", &e.id}, std::pair{"route_id", &e.route_id},
+                                     std::pair{"style", &e.style}, std::pair{"split", &e.split}}) {
+      if (!value->empty()) item[key] = *value;
+    }
+    if (!e.grounding.is_null()) item["grounding"] = e.grounding;
     items.push_back(item);
   }
   return {{"format", "hnav-directions-corpus"}, {"version", 1}, {"descriptions", items}};
@@ -60,14 +66,34 @@ Corpus Corpus::load(const std::filesystem::path& path) {
     e.route = RouteRequest::fromJson(item, where);
     if (item.contains("text") && item["text"].is_string()) e.text = item["text"];
     if (item.contains("origin") && item["origin"].is_string()) e.origin = item["origin"];
-    if (!item.contains("actions") || !item["actions"].is_array()) throw InputError(where, "needs an 'actions' array");
-    for (const auto& a : item["actions"]) e.actions.push_back(a);
+    for (const auto& [key, value] : {std::pair{"id", &e.id}, std::pair{"route_id", &e.route_id},
+                                     std::pair{"style", &e.style}, std::pair{"split", &e.split}}) {
+      if (item.contains(key) && item[key].is_string()) *value = item[key].get<std::string>();
+    }
+    if (item.contains("grounding")) e.grounding = item["grounding"];
+    if (item.contains("actions")) {
+      if (!item["actions"].is_array()) throw InputError(where, "'actions' must be an array");
+      for (const auto& a : item["actions"]) e.actions.push_back(a);
+    } else if (e.text.empty()) {
+      throw InputError(where, "needs a 'text' or an 'actions' array");
+    }
     corpus.entries.push_back(std::move(e));
   }
   return corpus;
 }
 
 void Corpus::save(const std::filesystem::path& path) const { writeJsonAtomic(path, toJson()); }
+
+Corpus Corpus::subset(const std::string& name) const {
+  if (name.empty()) return *this;
+  Corpus out;
+  const bool by_style = name.starts_with("style:");
+  const std::string want = by_style ? name.substr(6) : name;
+  for (const CorpusEntry& e : entries) {
+    if ((by_style ? e.style : e.split) == want) out.entries.push_back(e);
+  }
+  return out;
+}
 
 std::vector<RouteRequest> loadRoutes(const std::filesystem::path& path) {
   const nlohmann::json json = readJsonFile(path);
@@ -118,6 +144,9 @@ GroundedCorpus groundCorpus(const Corpus& corpus, const std::string& source, con
   GroundedCorpus g;
   for (std::size_t k = 0; k < corpus.entries.size(); ++k) {
     const CorpusEntry& e = corpus.entries[k];
+    if (e.actions.empty()) {
+      throw InputError(source, "description " + std::to_string(k) + " has no grounded actions (run 'annotate')");
+    }
     Demonstration d;
     d.mdp = g.addRoute(e.route, options);
     for (std::size_t i = 0; i < e.actions.size(); ++i) {

@@ -81,7 +81,7 @@ constexpr Template kTemplates[] = {
   // Crossing streets and categories.
   {"cross_street", "{Turn} at {S}."}, {"cross_street", "When you reach {S}, {turn}."},
   {"cross_street", "Go on until {S} and {turn} there."}, {"cross_street", "At the crossing with {S}, {turn}."},
-  {"cross_street", "{Turn} when you get to {S}."}, {"cross_street", "Walk on to {S}, then {turn}."},
+  {"cross_street", "{Turn} when you get to {S}."}, {"cross_street", "Walk on as far as {S}, then {turn}."},
   {"cross_street_straight", "Go straight across {S}."}, {"cross_street_straight", "Keep straight on when you reach {S}."},
   {"cross_street_straight", "Cross {S} and keep going."}, {"cross_street_straight", "At {S}, go straight on."},
   {"cross_street_straight", "Carry straight on over {S}."}, {"cross_street_straight", "Walk on and cross {S}."},
@@ -92,7 +92,8 @@ constexpr Template kTemplates[] = {
   {"cross_category_straight", "Keep straight on over the {C}."}, {"cross_category_straight", "At the {C}, go straight on."},
   {"cross_category_straight", "Carry straight on across the {C}."}, {"cross_category_straight", "When you reach the {C}, go straight across."},
   // "n times" chunking.
-  {"times", "{Turn} {n} times."}, {"times", "Make {n} {side} turns in a row."}, {"times", "{Turn}, and then {side} again."},
+  {"times", "{Turn} {n} times."}, {"times", "Make {n} {side} turns in a row."}, {"times_two", "{Turn}, and then {side} again."},
+  {"times_two", "{Turn} twice."}, {"times_two", "Turn {side} two times in a row."},
   {"times", "Take {n} turns to the {side}, one after the other."}, {"times", "{Turn} at each of the next {n} intersections."},
   {"times", "Turn {side} {n} times in succession."},
   // Destinations (intermediate goals).
@@ -226,21 +227,29 @@ class Renderer {
       }
     }
     std::string key;
+    // A cardinal frame is said even where the route goes on straight ("At the church, head south.").
+    const bool straight_said = straight && in.turn_frame != TurnFrame::kCardinal;
     switch (in.anchor) {
       case Anchor::kNext: key = straight && in.turn_frame == TurnFrame::kEgocentric ? "next_straight" : "next"; break;
       case Anchor::kCounter: key = straight && in.turn_frame == TurnFrame::kEgocentric ? "counter_straight" : "counter"; break;
       case Anchor::kSideCounter: key = in.counter == 1 ? "side_counter_first" : "side_counter"; break;
-      case Anchor::kLandmark: key = to_goal ? "goal_landmark" : straight ? "landmark_straight" : "landmark"; break;
-      case Anchor::kMetric: key = to_goal ? "goal_metric" : straight ? "metric_straight" : "metric"; break;
-      case Anchor::kCrossStreet: key = straight ? "cross_street_straight" : "cross_street"; break;
-      case Anchor::kCrossCategory: key = straight ? "cross_category_straight" : "cross_category"; break;
+      case Anchor::kLandmark: key = to_goal ? "goal_landmark" : straight_said ? "landmark_straight" : "landmark"; break;
+      case Anchor::kMetric: key = to_goal ? "goal_metric" : straight_said ? "metric_straight" : "metric"; break;
+      case Anchor::kCrossStreet: key = straight_said ? "cross_street_straight" : "cross_street"; break;
+      case Anchor::kCrossCategory: key = straight_said ? "cross_category_straight" : "cross_category"; break;
       case Anchor::kGoal: key = "goal"; break;
-      case Anchor::kTimes: key = "times"; break;
+      case Anchor::kTimes: key = in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times"; break;
       case Anchor::kDestination: key = to_goal ? "destination_goal" : "destination"; break;
     }
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
     std::string core = capitalize(fill(pick(key, used), in, turn));
-    if (straight && !to_goal && (in.name_out || in.category_out) &&
+    // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
+    if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
+      core.pop_back();
+      core += in.name_out && in.out_street >= 0 ? ", into " + map_.streets()[in.out_street].name + "."
+                                                : ", into the " + std::string(streetCategoryPhrase(in.out_category)) + ".";
+    }
+    if (straight_said && !to_goal && (in.name_out || in.category_out) &&
         (key == "next_straight" || key == "counter_straight" || key.ends_with("_straight"))) {
       core.pop_back();  // drop the full stop: ", staying on …"
       core += in.name_out && in.out_street >= 0 ? ", onto " + map_.streets()[in.out_street].name + "."

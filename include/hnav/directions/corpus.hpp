@@ -29,8 +29,13 @@ struct RouteRequest {
 struct CorpusEntry {
   RouteRequest route;
   std::string text;                      ///< the description as written (or generated)
-  std::vector<nlohmann::json> actions;   ///< Instruction::toJson() of each instruction, start to goal
+  std::vector<nlohmann::json> actions;   ///< Instruction::toJson() of each instruction, start to goal (empty: raw)
   std::string origin = "sampled";        ///< "human", "sampled", …
+  std::string id;                        ///< optional: the description's name ("mc01-a")
+  std::string route_id;                  ///< optional: which route of the corpus ("mc01")
+  std::string style;                     ///< optional: "landmark", "street", "terse", "chatty" …
+  std::string split;                     ///< optional: "train" / "test" (a fixed split by route)
+  nlohmann::json grounding;              ///< optional: what annotate found (confidence, snippets), null if none
 };
 
 /// A corpus file.
@@ -40,6 +45,8 @@ struct Corpus {
   /// Throws InputError(path, …) for a malformed file.
   static Corpus load(const std::filesystem::path& path);
   void save(const std::filesystem::path& path) const;
+  /// The entries whose split (or, for a name starting with "style:", whose style) is `name`; all for "".
+  Corpus subset(const std::string& name) const;
 };
 
 /// Reads {"routes": [{"map", "from": [lat, lon], "to": [lat, lon]}, …]}.
