@@ -15,3 +15,4 @@ hnav_test_suite(NAME scene DEPS hnav::scene NO_LEAK_CHECK)
 # the render tests build primitive shapes with the module's own helper
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)
 hnav_test_suite(NAME directions DEPS hnav::directions)
+target_compile_definitions(test_directions PRIVATE HNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,6 +12,7 @@
 #include "hnav/directions/annotate.hpp"
 #include "hnav/directions/benchmark.hpp"
 #include "hnav/directions/corpus.hpp"
+#include "hnav/directions/corpus_eval.hpp"
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/route_picture.hpp"
 #include "hnav/directions/street_grid.hpp"
@@ -73,7 +74,8 @@ int runRoute(const RouteArgs& a) {
   if (!a.common.out.empty()) {
     ensureDirectory(a.common.out);
     writeJsonAtomic(std::filesystem::path(a.common.out) / "route.geojson", route.toGeoJson(*map, near));
-    saveRoutePicture(*map, route, std::filesystem::path(a.common.out) / "route.png");
+    const std::filesystem::path out(a.common.out);
+    saveRoutePictures(*map, route, {}, out / "route.png", out / "route.svg");
   }
   if (a.common.json) {
     printJson(result);
@@ -101,7 +103,9 @@ int runDescribe(const DescribeArgs& a) {
       describeRoute(*map, mdp, model, sample ? DescribeMode::kSample : DescribeMode::kMostLikely, a.common.seed);
   if (!a.common.out.empty()) {
     ensureDirectory(a.common.out);
-    saveRoutePicture(*map, route, std::filesystem::path(a.common.out) / "description.png", &d);
+    const std::filesystem::path out(a.common.out);
+    saveRoutePictures(*map, route, numberedInstructions(d), out / "description.png", out / "description.svg", 1000,
+                      model.name);
     writeJsonAtomic(std::filesystem::path(a.common.out) / "description.json", d.toJson(mdp));
   }
   if (a.common.json) {
@@ -113,18 +117,26 @@ int runDescribe(const DescribeArgs& a) {
 }
 
 struct LearnArgs {
-  std::string corpus, out;
+  std::string corpus, out, split;
+  std::vector<std::string> force_pairs;
   int max_pairs = 24;
   MaxEntIrl::Options irl;
   CommonOptions common;
 };
 
 int runLearn(const LearnArgs& a) {
-  const Corpus corpus = Corpus::load(a.corpus);
+  const Corpus corpus = Corpus::load(a.corpus).subset(a.split);
+  if (corpus.entries.empty()) throw InputError("--split", "no descriptions in '" + a.split + "'");
   const GroundedCorpus g = groundCorpus(corpus, a.corpus);
   DirectionsModel model;
   model.name = std::filesystem::path(a.out).stem().string();
   model.space = FeatureSpace::select(g.mdps, g.demonstrations, a.max_pairs);
+  for (const std::string& p : a.force_pairs) {
+    const auto pair = parseFeatureContext(p, "--force-pairs");
+    if (std::find(model.space.pairs.begin(), model.space.pairs.end(), pair) == model.space.pairs.end()) {
+      model.space.pairs.push_back(pair);
+    }
+  }
   std::vector<FeatureMdp> mdps;
   for (const InstructionMdp& m : g.mdps) mdps.push_back(model.space.featureMdp(m));
   auto progress = makeProgress(a.common);
@@ -175,46 +187,61 @@ int runSample(const SampleArgs& a) {
 }
 
 struct EvalArgs {
-  std::string model, corpus;
+  std::string model, corpus, split;
   CommonOptions common;
 };
 
+void printStats(const char* who, double nll, double diff, const StyleStatistics& s) {
+  std::printf("%-22s %10s %10s %8.2f %8.2f %9.2f %8.2f %7.2f\n", who, nll < 0 ? "-" : std::to_string(nll).substr(0, 7).c_str(),
+              diff < 0 ? "-" : std::to_string(diff).substr(0, 6).c_str(), s.instructions_per_route, s.landmarks_per_km,
+              s.street_names_per_route, s.counters_per_route, s.metric_per_route);
+}
+
 int runEval(const EvalArgs& a) {
   const DirectionsModel model = DirectionsModel::load(a.model);
-  const DirectionsModel baseline = DirectionsModel::turnByTurnBaseline();
-  const Corpus corpus = Corpus::load(a.corpus);
+  const Corpus corpus = Corpus::load(a.corpus).subset(a.split);
+  if (corpus.entries.empty()) throw InputError("--split", "no descriptions in '" + a.split + "'");
   const GroundedCorpus g = groundCorpus(corpus, a.corpus);
-  std::vector<FeatureMdp> mdps, base_mdps;
+  const CorpusModelEvaluation learned = evaluateModel(g, model);
+  const CorpusModelEvaluation baseline = evaluateModel(g, DirectionsModel::turnByTurnBaseline());
+  const CorpusModelEvaluation uniform = evaluateModel(g, uniformModel());
+  const StyleStatistics human = styleStatistics(g.mdps, g.demonstrations);
+  // Per-feature differences E[f] − f̃ on the model's own features.
+  std::vector<FeatureMdp> mdps;
   for (const InstructionMdp& m : g.mdps) mdps.push_back(model.space.featureMdp(m));
-  for (const InstructionMdp& m : g.mdps) base_mdps.push_back(baseline.space.featureMdp(m));
-  const double nll = MaxEntIrl::objective(mdps, g.demonstrations, model.weights, 0.0, nullptr);
-  const double base_nll = MaxEntIrl::objective(base_mdps, g.demonstrations, baseline.weights, 0.0, nullptr);
-  std::vector<double> diff(model.space.size()), base_diff(baseline.space.size());
+  std::vector<double> diff(model.space.size());
   (void)MaxEntIrl::objective(mdps, g.demonstrations, model.weights, 0.0, diff.data());
-  (void)MaxEntIrl::objective(base_mdps, g.demonstrations, baseline.weights, 0.0, base_diff.data());
   const std::vector<std::string> names = model.space.names();
   nlohmann::json table = nlohmann::json::array();
-  double norm = 0.0, base_norm = 0.0;
   for (std::size_t k = 0; k < diff.size(); ++k) {
-    norm += diff[k] * diff[k];
     table.push_back({{"feature", names[k]}, {"weight", model.weights[k]}, {"expected_minus_empirical", diff[k]}});
   }
-  for (const double x : base_diff) base_norm += x * x;
-  nlohmann::json result = {{"descriptions", g.demonstrations.size()}, {"mean_nll", nll},
-                           {"baseline_mean_nll", base_nll},         {"feature_difference", std::sqrt(norm)},
-                           {"baseline_feature_difference", std::sqrt(base_norm)}, {"features", table}};
+  nlohmann::json result = {{"descriptions", g.demonstrations.size()}, {"routes", g.mdps.size()},
+                           {"split", a.split}, {"human", human.toJson()}, {"learned", learned.toJson()},
+                           {"turn_by_turn", baseline.toJson()}, {"uniform", uniform.toJson()},
+                           {"weights_table", weightsTable(model)}, {"features", table}};
   if (a.common.json) {
     printJson(result);
     return 0;
   }
-  std::printf("%zu descriptions: mean NLL %.3f (turn-by-turn baseline %.3f), |E[f] - f~| %.3f (baseline %.3f)\n",
-              g.demonstrations.size(), nll, base_nll, std::sqrt(norm), std::sqrt(base_norm));
-  std::vector<std::size_t> order(diff.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return std::abs(diff[x]) > std::abs(diff[y]); });
-  std::printf("%-52s %10s %14s\n", "feature", "weight", "E[f] - f~");
-  for (std::size_t k = 0; k < std::min<std::size_t>(20, order.size()); ++k) {
-    std::printf("%-52s %10.3f %14.4f\n", names[order[k]].c_str(), model.weights[order[k]], diff[order[k]]);
+  std::printf("%zu descriptions of %zu routes%s\n", g.demonstrations.size(), g.mdps.size(),
+              a.split.empty() ? "" : (" (split " + a.split + ")").c_str());
+  std::printf("%-22s %10s %10s %8s %8s %9s %8s %7s\n", "", "mean NLL", "|E[f]-f~|", "instr", "lm/km", "streets",
+              "counters", "metric");
+  printStats("human descriptions", -1, -1, human);
+  printStats(("learned: " + model.name).c_str(), learned.mean_nll, learned.base_feature_difference, learned.expected);
+  printStats("turn-by-turn baseline", baseline.mean_nll, baseline.base_feature_difference, baseline.expected);
+  printStats("uniform (theta = 0)", uniform.mean_nll, uniform.base_feature_difference, uniform.expected);
+  // Table 2.3: street-name weights by context where the model has them (all context features with --json).
+  const nlohmann::json groups = weightsTable(model);
+  bool any23 = false;
+  for (const auto& group : groups) any23 = any23 || group["feature"] == "street_name_refs";
+  for (const auto& group : groups) {
+    if (any23 && group["feature"] != "street_name_refs") continue;
+    std::printf("\n%s | %s\n", group["feature"].get<std::string>().c_str(), group["context"].get<std::string>().c_str());
+    for (const auto& row : group["rows"]) {
+      std::printf("  %-28s %+7.2f\n", row["value"].get<std::string>().c_str(), row["weight"].get<double>());
+    }
   }
   return 0;
 }
@@ -366,6 +393,9 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--lambda", learn->irl.lambda, "L2 weight")->capture_default_str();
   v->add_option("--max-iterations", learn->irl.max_iterations, "L-BFGS iterations")->capture_default_str();
   v->add_option("--max-pairs", learn->max_pairs, "Most (feature, context) pairs (eq. 2.8/2.9)")->capture_default_str();
+  v->add_option("--split", learn->split, "Only descriptions of this split (train, test) or style (style:NAME)");
+  v->add_option("--force-pairs", learn->force_pairs, "Also learn these FEATURE:CONTEXT pairs (e.g. street_name_refs:turn_angle)")
+      ->delimiter(',');
   CommandRegistry::addCommonOptions(v, learn->common, false, false);
 
   auto sample = std::make_shared<SampleArgs>();
@@ -385,6 +415,7 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
                        [eval] { return runEval(*eval); });
   v->add_option("--model", eval->model, "Model JSON")->required();
   v->add_option("--corpus", eval->corpus, "Corpus JSON")->required();
+  v->add_option("--split", eval->split, "Only descriptions of this split (train, test) or style (style:NAME)");
   CommandRegistry::addCommonOptions(v, eval->common, false, false);
 
   auto annotate = std::make_shared<AnnotateArgs>();

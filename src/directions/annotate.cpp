@@ -282,12 +282,13 @@ class Aligner {
   std::vector<std::vector<int>> by_segment_;
 };
 
-double f1Confidence(int mentions, int matched, int slots, int supported, int contradictions, int empty) {
+double f1Confidence(int mentions, int matched, int slots, int supported, int contradictions, int empty, int count) {
   if (mentions == 0) return 0.0;
   const double precision = static_cast<double>(matched) / mentions;
   const double recall = slots > 0 ? static_cast<double>(supported) / slots : 1.0;
   const double f1 = precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0.0;
-  return f1 * std::max(0.0, 1.0 - 0.15 * contradictions - 0.25 * empty);
+  const double silent = count > 0 ? static_cast<double>(empty) / count : 0.0;
+  return f1 * std::max(0.0, 1.0 - 0.15 * contradictions) * (1.0 - 0.5 * silent);
 }
 
 }  // namespace
@@ -383,14 +384,14 @@ Grounding groundText(const WalkingMap& map, const InstructionMdp& mdp, std::stri
       const std::size_t b = analysis.segments[g.segment_begin].begin, e = analysis.segments[g.segment_end - 1].end;
       g.snippet = std::string(text.substr(b, e - b));
     }
-    g.confidence = empty ? 0.0 : f1Confidence(std::max(1, gs.mentions), gs.matched, gs.slots, gs.supported, gs.contradictions, 0);
+    g.confidence = empty ? 0.0 : f1Confidence(std::max(1, gs.mentions), gs.matched, gs.slots, gs.supported, gs.contradictions, 0, 1);
     out.actions.push_back(g.action);
     out.mentions += gs.mentions, out.mentions_matched += gs.matched, out.slots += gs.slots;
     out.slots_supported += gs.supported, out.contradictions += gs.contradictions;
     out.empty_actions += empty ? 1 : 0;
   }
   out.confidence = f1Confidence(out.mentions, out.mentions_matched, out.slots, out.slots_supported, out.contradictions,
-                                out.empty_actions);
+                                out.empty_actions, static_cast<int>(out.instructions.size()));
   return out;
 }
 

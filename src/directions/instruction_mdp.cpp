@@ -22,7 +22,8 @@ bool InstructionMdpOptions::isValid(std::string* why) const {
     return fail("landmark and street limits must be >= 0");
   }
   if (max_counter < 1 || max_times < 2) return fail("max_counter must be >= 1 and max_times >= 2");
-  if (!(head_towards_cone_deg > 0.0) || !(head_towards_max_m > 0.0) || !(destination_radius_m > 0.0)) {
+  if (!(head_towards_cone_deg > 0.0) || !(head_towards_max_m > 0.0) || !(destination_radius_m > 0.0) ||
+      !(destination_max_m > 0.0)) {
     return fail("angles and distances must be positive");
   }
   return true;
@@ -54,6 +55,12 @@ class MdpBuilder {
     mdp_.feature_begin_.push_back(0);
     for (int i = 0; i + 1 < n; ++i) {
       for (int j = i + 1; j < n; ++j) addPair(i, j);
+      // Nothing else leaves here: a far salient landmark as intermediate goal before an ambiguous fallback.
+      if (static_cast<int>(mdp_.actions_.size()) == mdp_.state_begin_.back()) {
+        far_destinations_ = true;
+        for (int j = i + 1; j < n; ++j) addPair(i, j);
+        far_destinations_ = false;
+      }
       if (static_cast<int>(mdp_.actions_.size()) == mdp_.state_begin_.back()) addFallback(i);
       mdp_.state_begin_.push_back(static_cast<int>(mdp_.actions_.size()));
     }
@@ -182,7 +189,7 @@ class MdpBuilder {
       if (same) out.push_back({Anchor::kTimes, Abstraction::kChunked, j - i});
     }
     // "Walk to <salient landmark>": any way there, the landmark marks j.
-    if (j - i >= 2) {
+    if (j - i >= 2 && (far_destinations_ || pts[j].along_m - pts[i].along_m <= options_.destination_max_m)) {
       for (const int l : end.visible_landmarks) {
         const Landmark& lm = map_.landmarks()[l];
         if (lm.saliency < options_.destination_min_saliency) continue;
@@ -425,6 +432,7 @@ class MdpBuilder {
   InstructionMdp& mdp_;
   RouteAnalysis analysis_;
   std::unordered_map<int, int> nearest_;
+  bool far_destinations_ = false;  // destinations beyond destination_max_m (only where nothing else is valid)
 };
 
 InstructionMdp InstructionMdp::build(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options) {

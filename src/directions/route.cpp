@@ -302,6 +302,10 @@ nlohmann::json Route::toGeoJson(const WalkingMap& map, const std::vector<int>& l
     const char* kind = i == 0 ? "start" : i + 1 == points.size() ? "goal" : "decision_point";
     nlohmann::json props = {{"kind", kind}, {"index", i}, {"along_m", points[i].along_m}};
     if (points[i].node >= 0) props["turn_deg"] = points[i].turn_angle * 180.0 / kPi;
+    if (points[i].street_in >= 0) props["street_in"] = map.streets()[points[i].street_in].name;
+    if (points[i].street_out >= 0) props["street_out"] = map.streets()[points[i].street_out].name;
+    props["category_out"] = streetCategoryName(points[i].category_out);
+    props["degree"] = points[i].degree;
     features.push_back({{"type", "Feature"},
                         {"geometry", {{"type", "Point"}, {"coordinates", lonlat(points[i].position)}}},
                         {"properties", props}});

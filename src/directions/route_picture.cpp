@@ -131,7 +131,7 @@ void drawPng(const Drawing& d, const std::filesystem::path& png, int size_px) {
                                            {"decision point", colors::kWhite, LegendEntry::Kind::kPoint},
                                            {"landmark", paletteColor(1), LegendEntry::Kind::kPoint}};
   picture.drawLegend(legend);
-  picture.drawScaleBar();
+  picture.drawScaleBar(d.panel.empty() ? Corner::kBottomLeft : Corner::kTopLeft);
   picture.savePng(png);
 }
 

@@ -118,7 +118,7 @@ std::vector<std::pair<std::size_t, std::size_t>> splitClauses(std::string_view t
     } else if (c == ' ' || c == ',') {
       // " then …", ", and …", " and <verb> …"
       const std::string next = word_after(i + 1);
-      if (next == "then") {
+      if (next == "then" && !fold(word_before(i)).ends_with("and")) {
         cuts.push_back(i + 1);
       } else if (next == "and") {
         std::size_t p = i + 1;

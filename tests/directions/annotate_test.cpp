@@ -9,7 +9,9 @@
 #include "hnav/core/error.hpp"
 #include "hnav/directions/annotate.hpp"
 #include "hnav/directions/describe.hpp"
+#include "hnav/core/io.hpp"
 #include "hnav/directions/follower.hpp"
+#include "hnav/directions/route_picture.hpp"
 #include "hnav/directions/street_grid.hpp"
 #include "test_support.hpp"
 
@@ -178,6 +180,24 @@ TEST(Annotate, MonacoRecoversRenderedTrajectories) {
   const WalkingMap map = WalkingMap::load(path);
   const InstructionMdp mdp = InstructionMdp::build(map, planRoute(map, GeoPoint{43.7396, 7.4277}, GeoPoint{43.7314, 7.4198}));
   expectRecovery("Monaco", map, mdp, 5, 0.7, 0.93);
+}
+
+TEST_F(AnnotateGrid, PicturesShowNumberedInstructionsAndTheirText) {
+  hnav::testing::TempDir dir;
+  const Description d = describeRoute(map_, mdp_, DirectionsModel::landmarkTeacher(), DescribeMode::kSample, 3);
+  std::vector<NumberedInstruction> numbered = numberedInstructions(d);
+  numbered.front().text = "Walk past <Café & Bar>";
+  saveRoutePictures(map_, mdp_.route(), numbered, dir / "r.png", dir / "r.svg", 600, "title");
+  EXPECT_TRUE(std::filesystem::exists(dir / "r.png"));
+  const std::string svg = readFile(dir / "r.svg");
+  EXPECT_TRUE(svg.starts_with("<svg ")) << svg.substr(0, 80);
+  EXPECT_TRUE(svg.ends_with("</svg>\n"));
+  EXPECT_NE(svg.find("1. Walk past &lt;Café &amp; Bar&gt;"), std::string::npos);
+  // One marker per instruction end and one dot per decision point on the way.
+  std::size_t circles = 0;
+  for (std::size_t p = svg.find("<circle"); p != std::string::npos; p = svg.find("<circle", p + 1)) ++circles;
+  EXPECT_GE(circles, numbered.size() + mdp_.route().points.size() - 2);
+  EXPECT_NE(svg.find(">" + std::to_string(numbered.size()) + "</text>"), std::string::npos);
 }
 
 TEST_F(AnnotateGrid, RejectsBadOptions) {

@@ -80,12 +80,12 @@ TextAnalysis analyseText(const WalkingMap& map, const InstructionMdp& mdp, std::
 /// Scores of the alignment (all dimensionless, higher = better match).
 struct GroundingOptions {
   double match_weight = 2.0;         ///< a mention that supports a slot (times the match quality, ≤ 1.25×)
-  double unmatched_penalty = 1.0;    ///< a content mention that no slot uses
+  double unmatched_penalty = 1.3;    ///< a content mention that no slot uses (or a skipped clause has)
   double contradiction_penalty = 2.0;///< a mention that contradicts the action (left vs right, wrong count)
   double unsupported_penalty = 1.2;  ///< an information slot of the action the text does not mention
-  double silent_turn_penalty = 0.6;  ///< a turn the text does not mention
+  double silent_turn_penalty = 0.4;  ///< a turn the text does not mention
   double action_penalty = 0.3;       ///< per action (fewer, longer instructions where the text allows)
-  double empty_action_penalty = 2.5; ///< an action covering no text at all
+  double empty_action_penalty = 0.8; ///< an action covering no text (people skip small zigzags)
   double mid_sentence_penalty = 0.6; ///< an instruction starting inside a sentence
   int max_group = 6;                 ///< most clauses one instruction may span
   bool isValid(std::string* why) const;
@@ -110,8 +110,8 @@ struct Grounding {
   std::vector<int> skipped_segments;        ///< clauses no instruction covers
   double score = 0.0;
   int mentions = 0, mentions_matched = 0, slots = 0, slots_supported = 0, contradictions = 0, empty_actions = 0;
-  /// F1 of (mentions matched / mentions, slots supported / slots) × max(0, 1 − 0.15 · contradictions − 0.25 ·
-  /// instructions without text); 0 for a text without any mention.
+  /// F1 of (mentions matched / mentions, slots supported / slots) × max(0, 1 − 0.15 · contradictions) ×
+  /// (1 − 0.5 · instructions without text / instructions); 0 for a text without any mention.
   double confidence = 0.0;
   nlohmann::json toJson(const InstructionMdp& mdp) const;
 };

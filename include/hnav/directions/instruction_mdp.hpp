@@ -74,6 +74,8 @@ struct InstructionMdpOptions {
   double head_towards_min_saliency = 0.3;
   double destination_min_saliency = 0.45;  ///< landmarks salient enough for "Walk to …"
   double destination_radius_m = 50.0;      ///< … when this close to the decision point
+  double destination_max_m = 500.0;        ///< … and at most this far along the route (a stranger finds it),
+                                           ///< unless no other instruction leaves the decision point
   bool isValid(std::string* why) const;
 };
 
