@@ -2,9 +2,12 @@
 // from demonstrations of two teachers, on a generated street grid and, when the data is present, in Monaco; the
 // reward-recovery learning curve on the grid.
 
+#include <cstdlib>
+#include <optional>
 #include <random>
 
 #include "demo/format.hpp"
+#include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/demo/demo.hpp"
 #include "hnav/directions/benchmark.hpp"
@@ -35,6 +38,25 @@ DirectionsModel learnStyle(const std::vector<InstructionMdp>& train, const Direc
   return learned;
 }
 
+// The shipped models learned from the written corpus (data/models, or $HNAV_MODELS_DIR), when present.
+std::optional<std::pair<DirectionsModel, DirectionsModel>> shippedStyles() {
+  const char* env = std::getenv("HNAV_MODELS_DIR");
+  const std::filesystem::path dir = env != nullptr ? std::filesystem::path(env) : std::filesystem::path("data/models");
+  std::error_code ec;
+  if (!std::filesystem::exists(dir / "style-landmark.json", ec) || !std::filesystem::exists(dir / "style-street.json", ec)) {
+    return std::nullopt;
+  }
+  try {
+    DirectionsModel a = DirectionsModel::load(dir / "style-landmark.json");
+    DirectionsModel b = DirectionsModel::load(dir / "style-street.json");
+    a.name = "landmark style (written corpus)";
+    b.name = "street style (written corpus)";
+    return std::make_pair(std::move(a), std::move(b));
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 std::string numbered(const Description& d) {
   std::string out;
   for (std::size_t k = 0; k < d.sentences.size(); ++k) out += (k ? " " : "") + std::to_string(k + 1) + ". " + d.sentences[k];
@@ -54,9 +76,9 @@ void describeThreeWays(ReportSection& section, const WalkingMap& map, const Rout
                    {"valid instructions (MDP actions)", std::to_string(mdp.numActions())},
                    {"MDP built in", fixed(1000.0 * mdp.summary().seconds, 1) + " ms"}});
   section.table({"style", "description"}, {{"turn-by-turn baseline", numbered(base)},
-                                           {"learned: landmark style", numbered(a)},
-                                           {"learned: street style", numbered(b)}});
-  saveRoutePicture(map, route, dir / "route.png", &a, 900);
+                                           {"learned: " + landmark.name, numbered(a)},
+                                           {"learned: " + street.name, numbered(b)}});
+  saveRoutePictures(map, route, numberedInstructions(a), dir / "route.png", dir / "route.svg", 900, landmark.name);
   section.pngFigure(readFile(dir / "route.png"), caption);
   writeJsonAtomic(dir / "descriptions.json", {{"turn_by_turn", base.toJson(mdp)}, {"landmark", a.toJson(mdp)},
                                               {"street", b.toJson(mdp)}});
@@ -102,10 +124,14 @@ nlohmann::json addDirectionsSection(HtmlReport& report, const DemoOptions& optio
       p->update(0.5, "directions: Monaco");
       const WalkingMap map = WalkingMap::load(*monaco);
       const Route route = planRoute(map, GeoPoint{43.7396, 7.4277}, GeoPoint{43.7314, 7.4198});
+      const auto shipped = shippedStyles();
       section.paragraph("Monaco (OpenStreetMap, " + std::to_string(map.edges().size()) + " street pieces, " +
                         std::to_string(map.landmarks().size()) + " landmarks): from the Casino to the Prince's "
-                        "Palace, described with the same two learned models.");
-      describeThreeWays(section, map, route, landmark, street, dir / "monaco",
+                        "Palace, described " + (shipped ? "with the two shipped models learned from the written "
+                        "corpus of human-style descriptions (data/models/style-*.json)." :
+                        "with the same two learned models."));
+      describeThreeWays(section, map, route, shipped ? shipped->first : landmark, shipped ? shipped->second : street,
+                        dir / "monaco",
                         "Monaco, Casino to Prince's Palace (© OpenStreetMap contributors, ODbL).", options.seed,
                         numbers["monaco"]);
     }

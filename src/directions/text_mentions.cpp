@@ -92,7 +92,7 @@ class MentionFinder {
     // German compounds split like names are ("Bachstraße" → "bach", "strasse"); both halves keep the word's bytes.
     for (Token& t : text::tokenize(text, clauses)) {
       bool split = false;
-      for (const char* suffix : {"strasse", "platz", "allee", "damm", "ufer", "gasse", "brucke", "str"}) {
+      for (const char* suffix : {"strasse", "platz", "allee", "damm", "ufer", "gasse", "brucke", "weg", "str"}) {
         const std::string x(suffix);
         if (!t.number && t.norm.size() >= x.size() + 3 && t.norm.ends_with(x) && t.norm != "instr") {
           Token stem = t;

@@ -182,6 +182,61 @@ TEST(Annotate, MonacoRecoversRenderedTrajectories) {
   expectRecovery("Monaco", map, mdp, 5, 0.7, 0.93);
 }
 
+// A hand-written description and the grounding a person checked on the route's picture: where each instruction
+// ends, its turn, and the street or anchor it names.
+struct Expected {
+  int to;
+  TurnDirection turn;
+  const char* street;  // name_out street, "" for none
+  Anchor anchor;
+};
+
+void expectGrounding(const std::filesystem::path& osm, GeoPoint from, GeoPoint to, const std::string& text,
+                     const std::vector<Expected>& expected, double min_confidence) {
+  const WalkingMap map = WalkingMap::load(osm);
+  const InstructionMdp mdp = InstructionMdp::build(map, planRoute(map, from, to));
+  const Grounding g = groundText(map, mdp, text);
+  ASSERT_EQ(g.actions.size(), expected.size()) << g.toJson(mdp).dump(1);
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const Instruction& in = mdp.actions()[g.actions[k]].instruction;
+    EXPECT_EQ(in.to, expected[k].to) << "instruction " << k;
+    EXPECT_EQ(in.turn, expected[k].turn) << "instruction " << k;
+    EXPECT_EQ(in.anchor, expected[k].anchor) << "instruction " << k;
+    EXPECT_EQ(in.name_out ? map.streets()[in.out_street].name : std::string(), expected[k].street) << "instruction " << k;
+  }
+  EXPECT_GE(g.confidence, min_confidence);
+}
+
+TEST(Annotate, HandWrittenBerlinDescription) {
+  HNAV_REQUIRE_DATA(path, "osm/berlin-siegessaeule.osm.gz");
+  using T = TurnDirection;
+  expectGrounding(path, GeoPoint{52.5138, 13.3420}, GeoPoint{52.5168, 13.3542},
+                  "Head east on Straße des 17. Juni for about 450 m. Turn left onto the footpath, then right, and right "
+                  "again onto Altonaer Straße. Turn left onto Großer Stern and follow it for about 200 m. Bear left onto "
+                  "Spreeweg; your destination is about 270 m ahead.",
+                  {{2, T::kLeft, "", Anchor::kMetric}, {3, T::kRight, "", Anchor::kNext},
+                   {4, T::kStraight, "", Anchor::kNext},  // a crossing the text skips
+                   {5, T::kRight, "Altonaer Straße", Anchor::kNext}, {6, T::kLeft, "Großer Stern", Anchor::kNext},
+                   {9, T::kSlightLeft, "Spreeweg", Anchor::kCounter}, {12, T::kStraight, "", Anchor::kMetric}},
+                  0.8);
+}
+
+TEST(Annotate, HandWrittenMonacoDescription) {
+  HNAV_REQUIRE_DATA(path, "osm/monaco.osm.gz");
+  using T = TurnDirection;
+  expectGrounding(path, GeoPoint{43.7396, 7.4277}, GeoPoint{43.7314, 7.4198},
+                  "Head south and turn left onto Place du Casino. Follow Place du Casino, keep right twice, then fork "
+                  "left into Avenue de Monte-Carlo. Avenue de Monte-Carlo becomes Avenue d'Ostende; stay on it for "
+                  "about 400 m. Carry straight on onto Boulevard Albert 1er and follow it for roughly 500 m. At the end "
+                  "of Boulevard Albert 1er go straight on, and after about 300 m you reach your destination.",
+                  {{1, T::kLeft, "Place du Casino", Anchor::kNext}, {3, T::kSlightRight, "", Anchor::kTimes},
+                   {4, T::kSlightLeft, "Avenue de Monte-Carlo", Anchor::kNext},
+                   {9, T::kStraight, "", Anchor::kCrossStreet},
+                   {14, T::kStraight, "Boulevard Albert 1er", Anchor::kMetric},
+                   {24, T::kStraight, "", Anchor::kMetric}, {27, T::kStraight, "", Anchor::kDestination}},
+                  0.9);
+}
+
 TEST_F(AnnotateGrid, PicturesShowNumberedInstructionsAndTheirText) {
   hnav::testing::TempDir dir;
   const Description d = describeRoute(map_, mdp_, DirectionsModel::landmarkTeacher(), DescribeMode::kSample, 3);
