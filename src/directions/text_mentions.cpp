@@ -478,7 +478,11 @@ class MentionFinder {
     }
     Mention m = make(MentionKind::kTurn, i, i);
     m.side = side;
-    for (const std::string& b : {before(1), before(2)}) {
+    // The word right before ("bear left", "sharp right"), or the one before "a"/"the"/"to" ("make a hard left").
+    std::vector<std::string> modifiers = {before(1)};
+    if (isAny(before(1), {"a", "the", "to"}) || isAny(before(2), {"a", "the"})) modifiers.push_back(before(2));
+    if (isAny(before(1), {"to"}) && isAny(before(2), {"the"})) modifiers.push_back(before(3));
+    for (const std::string& b : modifiers) {
       if (isAny(b, {"slight", "slightly", "bear", "fork", "veer", "half", "keep"})) m.degree = 1;
       if (isAny(b, {"sharp", "sharply", "hard", "double"})) m.degree = 2;
     }

@@ -118,7 +118,12 @@ std::vector<std::pair<std::size_t, std::size_t>> splitClauses(std::string_view t
     } else if (c == ' ' || c == ',') {
       // " then …", ", and …", " and <verb> …"
       const std::string next = word_after(i + 1);
+      static const std::set<std::string> kAfterComma = {"left", "right", "sharp", "straight", "slight", "up", "down",
+                                                        "past", "around", "round", "through", "into", "onto"};
       if (next == "then" && !fold(word_before(i)).ends_with("and")) {
+        cuts.push_back(i + 1);
+      } else if (c == ',' && (kAfterComma.count(next) != 0 || (clauseVerbs().count(next) != 0 && next != "at" &&
+                                                                 next != "when" && next != "once" && next != "you"))) {
         cuts.push_back(i + 1);
       } else if (next == "and") {
         std::size_t p = i + 1;
