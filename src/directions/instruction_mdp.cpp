@@ -47,7 +47,10 @@ std::vector<double> InstructionMdp::denseBaseFeatures(int a) const {
 class MdpBuilder {
  public:
   MdpBuilder(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options, InstructionMdp& mdp)
-      : map_(map), route_(route), options_(options), mdp_(mdp), analysis_(analyseRoute(map, route, options)) {}
+      : map_(map), route_(route), options_(options), mdp_(mdp), analysis_(analyseRoute(map, route, options)),
+        lateral_m_(map.landmarks().size(), 0.0) {
+    for (const RouteLandmark& r : analysis_.along) lateral_m_[r.landmark] = r.lateral_m;
+  }
 
   void run() {
     const int n = static_cast<int>(route_.points.size());
@@ -385,10 +388,7 @@ class MdpBuilder {
     }
     if (in.passing_landmark >= 0) {
       const Landmark& l = lms[in.passing_landmark];
-      lm_refs += 1, lm_sal += l.saliency;
-      for (const RouteLandmark& r : analysis_.along) {
-        if (r.landmark == in.passing_landmark) lm_dist += r.lateral_m / 100.0;
-      }
+      lm_refs += 1, lm_sal += l.saliency, lm_dist += lateral_m_[in.passing_landmark] / 100.0;
       put(kLandmarkSide, 1.0);
     }
     put(kLandmarkRefs, lm_refs);
@@ -432,6 +432,7 @@ class MdpBuilder {
   InstructionMdp& mdp_;
   RouteAnalysis analysis_;
   std::unordered_map<int, int> nearest_;
+  std::vector<double> lateral_m_;  // per landmark: how close the route passes (0 when it does not)
   bool far_destinations_ = false;  // destinations beyond destination_max_m (only where nothing else is valid)
 };
 
