@@ -172,7 +172,7 @@ int runSample(const SampleArgs& a) {
   for (const RouteRequest& r : routes) {
     const int m = g.addRoute(r);
     for (int k = 0; k < a.n; ++k) {
-      const Description d = describeRoute(*g.mdp_maps[m], g.mdps[m], model, DescribeMode::kSample, seed++);
+      const Description d = describeRoute(*g.mdp_maps[m], g.mdps[m], model, DescribeMode::kSample, seed++, false);
       CorpusEntry e;
       e.route = r;
       e.text = d.text();

@@ -122,8 +122,51 @@ nlohmann::json Description::toJson(const InstructionMdp& mdp) const {
   return {{"text", text()}, {"log_likelihood", log_likelihood}, {"instructions", items}};
 }
 
+namespace {
+
+// "Go straight on at the next intersection" repeated: a plain straight-on instruction to the next decision point.
+bool plainStraight(const Instruction& in) {
+  return in.anchor == Anchor::kNext && in.turn == TurnDirection::kStraight && in.turn_frame == TurnFrame::kEgocentric &&
+         !in.name_out && !in.category_out && in.passing_landmark < 0 && in.heading_landmark < 0 &&
+         in.start_frame == StartFrame::kNone;
+}
+
+}  // namespace
+
+std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions) {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < actions.size();) {
+    std::size_t end = k;
+    while (end < actions.size() && plainStraight(mdp.actions()[actions[end]].instruction)) ++end;
+    // The longest run from k that one counted instruction covers ("Go straight on through three intersections").
+    int merged = -1;
+    std::size_t merged_end = k;
+    for (std::size_t e = end; e >= k + 2 && merged < 0; --e) {
+      const Instruction& first = mdp.actions()[actions[k]].instruction;
+      const int to = mdp.actions()[actions[e - 1]].instruction.to;
+      const auto [begin, stop] = mdp.actionsFrom(first.from);
+      for (int a = begin; a < stop && merged < 0; ++a) {
+        const Instruction& in = mdp.actions()[a].instruction;
+        if (in.to == to && in.anchor == Anchor::kCounter && in.turn == TurnDirection::kStraight &&
+            in.turn_frame == TurnFrame::kEgocentric && in.name_along == first.name_along && !in.name_out &&
+            !in.category_out && in.passing_landmark < 0 && in.heading_landmark < 0) {
+          merged = a, merged_end = e;
+        }
+      }
+    }
+    if (merged >= 0) {
+      out.push_back(merged);
+      k = merged_end;
+    } else {
+      out.push_back(actions[k]);
+      ++k;
+    }
+  }
+  return out;
+}
+
 Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, const DirectionsModel& model,
-                          DescribeMode mode, std::uint64_t seed) {
+                          DescribeMode mode, std::uint64_t seed, bool filter_repeats) {
   if (static_cast<int>(model.weights.size()) != model.space.size()) {
     throw InputError("model", "weights do not match the model's features");
   }
@@ -132,6 +175,7 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   Description d;
   std::mt19937_64 rng(seed);
   d.actions = mode == DescribeMode::kSample ? sampleTrajectory(fm, v, rng) : mostLikelyTrajectory(fm, model.weights);
+  if (mode == DescribeMode::kSample && filter_repeats) d.actions = mergeRepeatedStraights(mdp, std::move(d.actions));
   d.log_likelihood = logLikelihood(fm, v, model.weights, d.actions);
   for (const int a : d.actions) d.instructions.push_back(mdp.actions()[a].instruction);
   renderDescription(map, mdp.route(), d, seed ^ 0x9e3779b97f4a7c15ULL);

@@ -142,7 +142,7 @@ void expectRecovery(const char* name, const WalkingMap& map, const InstructionMd
                                     DirectionsModel::streetTeacher(), uniform};
   for (const DirectionsModel& model : models) {
     for (int s = 0; s < seeds; ++s) {
-      const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, 100 + s);
+      const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, 100 + s, false);
       const Grounding g = groundText(map, mdp, d.text());
       ++total;
       instructions += static_cast<int>(d.actions.size());

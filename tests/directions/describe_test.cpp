@@ -61,6 +61,48 @@ TEST(Describe, MonacoDescriptionsAreValid) {
   expectValidDescriptions(map, InstructionMdp::build(map, route), 10);
 }
 
+TEST(Describe, RepeatedStraightOnsAreMerged) {
+  const WalkingMap map = makeStreetGrid({});
+  const Route route = planRoute(map, Eigen::Vector2d(5.0, 3.0), Eigen::Vector2d(600.0, 620.0));
+  const InstructionMdp mdp = InstructionMdp::build(map, route);
+  // A describer who likes "at the next intersection" and says little else: many plain straight-ons in a row.
+  DirectionsModel model = baseUniform();
+  for (const int f : {feature::kStreetNameRefs, feature::kLandmarkRefs, feature::kHeadTowardsRefs,
+                      feature::kStreetCategoryRefs, feature::kTurnCardinal}) {
+    model.weights[f] = -3.0;
+  }
+  model.weights[feature::kAnchorNext] = 3.0;
+  int merged = 0;
+  for (std::uint64_t s = 0; s < 20; ++s) {
+    const Description raw = describeRoute(map, mdp, model, DescribeMode::kSample, s, false);
+    const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, s);
+    EXPECT_LE(d.actions.size(), raw.actions.size());
+    merged += static_cast<int>(raw.actions.size() - d.actions.size());
+    EXPECT_TRUE(followDescription(map, route, d.instructions).ok) << d.text();
+    for (std::size_t k = 1; k < d.instructions.size(); ++k) {
+      const Instruction& a = d.instructions[k - 1];
+      const Instruction& b = d.instructions[k];
+      auto plain = [](const Instruction& in) {
+        return in.anchor == Anchor::kNext && in.turn == TurnDirection::kStraight &&
+               in.turn_frame == TurnFrame::kEgocentric && in.slots() == 1;
+      };
+      const bool plain_a = plain(a), plain_b = plain(b);
+      // Two plain straight-ons in a row remain only where no counted instruction covers both.
+      if (plain_a && plain_b) {
+        bool counted = false;
+        const auto [begin, end] = mdp.actionsFrom(a.from);
+        for (int x = begin; x < end; ++x) {
+          const Instruction& c = mdp.actions()[x].instruction;
+          counted = counted || (c.to == b.to && c.anchor == Anchor::kCounter && c.turn == TurnDirection::kStraight &&
+                                c.turn_frame == TurnFrame::kEgocentric && !c.name_along && c.slots() == 2);
+        }
+        EXPECT_FALSE(counted) << d.text();
+      }
+    }
+  }
+  EXPECT_GT(merged, 0);
+}
+
 TEST(Describe, DeterministicPerSeed) {
   const WalkingMap map = makeStreetGrid({});
   const Route route = planRoute(map, Eigen::Vector2d(5.0, 3.0), Eigen::Vector2d(600.0, 620.0));

@@ -55,9 +55,16 @@ struct Description {
   nlohmann::json toJson(const InstructionMdp& mdp) const;
 };
 
-/// Describes the route of `mdp` with `model`. Throws InputError("model", …) when the model's weights do not fit.
+/// The repetition filter of ch. 2.4.4: runs of plain "go straight on at the next intersection" instructions are
+/// replaced by the MDP's counted instruction over the same stretch where one exists ("… through three
+/// intersections"); the result is still a trajectory of `mdp`.
+std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions);
+
+/// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights; log_likelihood is that of
+/// the final actions). Throws InputError("model", …) when the model's weights do not fit.
+/// `filter_repeats` = false keeps samples exactly as drawn from the policy (demonstrations with a known reward).
 Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, const DirectionsModel& model,
-                          DescribeMode mode, std::uint64_t seed = 1);
+                          DescribeMode mode, std::uint64_t seed = 1, bool filter_repeats = true);
 
 /// Renders instructions to text (seeded choice among template variants, no template reused by consecutive
 /// paragraphs). Fills description.sentences and .templates.
