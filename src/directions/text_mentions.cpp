@@ -14,59 +14,11 @@ namespace {
 
 using text::Token;
 
-bool isAny(const std::string& w, std::initializer_list<const char*> words) {
-  for (const char* x : words) {
-    if (w == x) return true;
-  }
-  return false;
-}
-
-int numberWord(const std::string& w) {
-  static const std::map<std::string, int> k = {{"one", 1}, {"two", 2},   {"three", 3}, {"four", 4}, {"five", 5},
-                                               {"six", 6}, {"seven", 7}, {"eight", 8}, {"nine", 9}, {"ten", 10},
-                                               {"couple", 2}};
-  const auto it = k.find(w);
-  return it == k.end() ? 0 : it->second;
-}
-
-int ordinalWord(const std::string& w) {
-  static const std::map<std::string, int> k = {{"first", 1}, {"second", 2}, {"third", 3}, {"fourth", 4},
-                                               {"fifth", 5}, {"sixth", 6},  {"seventh", 7}, {"eighth", 8},
-                                               {"ninth", 9}, {"tenth", 10}, {"next", 1}};
-  const auto it = k.find(w);
-  return it == k.end() ? 0 : it->second;
-}
-
-// 1 intersection-like, 2 street-like, 0 neither.
-int counterNoun(const std::string& w) {
-  if (isAny(w, {"intersection", "intersections", "junction", "junctions", "crossing", "crossings", "crossroads",
-                "corner", "corners", "block", "blocks", "lights"})) {
-    return 1;
-  }
-  if (isAny(w, {"street", "streets", "road", "roads", "turning", "turnings", "turn", "turns", "left", "right",
-                "lane", "lanes", "alley", "exit", "opportunity", "possibility", "sidestreet", "sidestreets"})) {
-    return 2;
-  }
-  return 0;
-}
-
-// Landmark category words and the OSM category fragments they refer to.
-const std::map<std::string, std::vector<std::string>>& categoryWords() {
-  static const std::map<std::string, std::vector<std::string>> k = {
-      {"church", {"place_of_worship", "church"}}, {"chapel", {"place_of_worship", "chapel"}},
-      {"cathedral", {"place_of_worship", "cathedral"}}, {"pharmacy", {"pharmacy"}}, {"chemist", {"pharmacy"}},
-      {"cafe", {"cafe"}}, {"restaurant", {"restaurant"}}, {"bar", {"bar", "pub"}}, {"pub", {"pub", "bar"}},
-      {"hotel", {"hotel"}}, {"museum", {"museum"}}, {"bank", {"bank"}}, {"park", {"park", "garden"}},
-      {"garden", {"garden", "park"}}, {"fountain", {"fountain"}}, {"statue", {"artwork", "statue", "monument"}},
-      {"monument", {"monument", "memorial", "artwork"}}, {"memorial", {"memorial", "monument"}},
-      {"supermarket", {"supermarket"}}, {"bakery", {"bakery"}}, {"casino", {"casino"}}, {"school", {"school"}},
-      {"hospital", {"hospital", "clinic"}}, {"police", {"police"}}, {"station", {"station"}},
-      {"theater", {"theatre"}}, {"palace", {"castle", "palace"}}, {"castle", {"castle"}},
-      {"viewpoint", {"viewpoint"}}, {"playground", {"playground"}}, {"embassy", {"embassy"}},
-      {"library", {"library"}}, {"shop", {"shop="}}, {"kiosk", {"kiosk"}}, {"column", {"column", "memorial"}},
-      {"post", {"post_office"}}, {"cinema", {"cinema"}}, {"stadium", {"stadium"}}, {"gate", {"gate"}}};
-  return k;
-}
+using text::categoryWords;
+using text::counterNoun;
+using text::isAny;
+using text::numberWord;
+using text::ordinalWord;
 
 struct Entity {
   bool landmark = false;
@@ -226,63 +178,7 @@ class MentionFinder {
     }
   }
 
-  NameRole roleBefore(std::size_t first) const {
-    // Tokens before the mention in its clause, nearest first, skipping articles.
-    std::vector<std::string> before;
-    for (std::size_t k = first; k > 0 && before.size() < 5;) {
-      --k;
-      if (!sameSegment(k, first)) break;
-      if (isAny(w(k), {"the", "a", "an", "st", "saint", "sainte", "le", "la", "les", "l"})) continue;
-      before.push_back(w(k));
-    }
-    auto ends = [&](std::initializer_list<const char*> phrase) {
-      const std::vector<const char*> p(phrase);
-      if (p.size() > before.size()) return false;
-      for (std::size_t k = 0; k < p.size(); ++k) {
-        if (before[k] != p[p.size() - 1 - k]) return false;
-      }
-      return true;
-    };
-    if (before.empty()) return NameRole::kAny;
-    if (ends({"go", "on", "to"}) || ends({"walk", "on", "to"}) || ends({"up", "to"}) || ends({"as", "far", "as"}) ||
-        ends({"next", "to"}) || ends({"get", "to"}) || ends({"come", "to"}) || ends({"junction", "with"}) ||
-        ends({"corner", "of"}) || ends({"crossing", "with"})) {
-      return NameRole::kAt;
-    }
-    if (ends({"make", "your", "way", "to"}) || ends({"find", "your", "way", "to"}) || ends({"walk", "over", "to"}) ||
-        ends({"walk", "to"}) || ends({"go", "to"}) || ends({"head", "for"}) || ends({"head", "to"}) ||
-        ends({"go", "over", "to"}) || ends({"walk", "up", "to"})) {
-      return NameRole::kTo;
-    }
-    if (ends({"start", "on"}) || ends({"start", "at"}) || ends({"start", "from"}) || ends({"begin", "on"}) ||
-        ends({"start", "out", "on"}) || ends({"starts", "on"}) || ends({"begins", "on"}) || ends({"are", "on"}) ||
-        ends({"start", "in"})) {
-      return NameRole::kStart;
-    }
-    if (ends({"on", "to"}) || ends({"onto"}) || ends({"into"}) || ends({"take"}) ||
-        (before.size() >= 2 && isAny(before[0], {"on", "in"}) && isAny(before[1], {"left", "right"}))) {
-      return NameRole::kOnto;
-    }
-    if (ends({"along"}) || ends({"follow"}) || ends({"following"}) || ends({"down"}) || ends({"up"}) ||
-        ends({"stay", "on"}) || ends({"keep", "on"}) || ends({"keep", "to"}) || ends({"stick", "to"}) ||
-        ends({"continue", "on"}) || ends({"through"}) || ends({"via"}) || ends({"remain", "on"})) {
-      return NameRole::kAlong;
-    }
-    if (ends({"pass"}) || ends({"past"}) || ends({"passing"}) || ends({"go", "by"}) || ends({"walk", "by"}) ||
-        ends({"passes"})) {
-      return NameRole::kPast;
-    }
-    if (ends({"towards"}) || ends({"toward"}) || ends({"direction", "of"}) || ends({"facing"}) || ends({"face"}) ||
-        ends({"make", "for"}) || ends({"aim", "for"})) {
-      return NameRole::kTowards;
-    }
-    if (ends({"at"}) || ends({"reach"}) || ends({"reaching"}) || ends({"until"}) || ends({"till"}) ||
-        ends({"cross"}) || ends({"crossing"}) || ends({"across"}) || ends({"over"}) || ends({"meet"}) ||
-        ends({"meets"}) || ends({"hit"}) || ends({"by"}) || ends({"reached"})) {
-      return NameRole::kAt;
-    }
-    return NameRole::kAny;
-  }
+  NameRole roleBefore(std::size_t first) const { return text::roleBefore(tokens_, first); }
 
   void addName(std::size_t first, std::size_t last, std::vector<NameCandidate> candidates) {
     Mention m;

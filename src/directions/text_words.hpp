@@ -3,9 +3,13 @@
 // segmentation, and the normalised word lists of street and landmark names (generic street types and stop words
 // set apart, German "-straße" compounds split, a few French/German landmark words translated).
 
+#include <initializer_list>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "hnav/directions/annotate.hpp"
 
 namespace hnav::directions::text {
 
@@ -49,5 +53,21 @@ int editDistance(std::string_view a, std::string_view b, int limit);
 
 /// Two normalised words are the same up to typos: equal, or edit distance 1 for words of ≥ 5 letters (2 for ≥ 9).
 bool sameWord(const std::string& a, const std::string& b);
+
+/// The role cue in the tokens before a name at `first` in its clause ("onto", "along", "at", "past", "towards",
+/// "walk to", "start on"), skipping articles; kAny when there is none.
+NameRole roleBefore(const std::vector<Token>& tokens, std::size_t first);
+
+/// Whether `w` is one of `words`.
+bool isAny(const std::string& w, std::initializer_list<const char*> words);
+/// "one" … "ten" (and "couple") as numbers, 0 otherwise.
+int numberWord(const std::string& w);
+/// "first" … "tenth" (and "next" = 1) as numbers, 0 otherwise.
+int ordinalWord(const std::string& w);
+/// What a counted noun counts: 1 intersections ("junction", "block" …), 2 streets on a side ("street", "turning",
+/// "left" …), 0 neither.
+int counterNoun(const std::string& w);
+/// Landmark category words ("church", "pharmacy" …, translated) and the OSM category fragments they refer to.
+const std::map<std::string, std::vector<std::string>>& categoryWords();
 
 }  // namespace hnav::directions::text
