@@ -390,5 +390,4 @@ NameRole roleBefore(const std::vector<Token>& tokens, std::size_t first) {
   return NameRole::kAny;
 }
 
-
 }  // namespace hnav::directions::text
