@@ -10,6 +10,8 @@
 namespace hnav::explore {
 namespace {
 
+constexpr double kMillimetresPerMetre = 1000.0;
+
 // Cost between two graph nodes in the completed clique (finite even when a blocked edge split the graph).
 double cliqueCost(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, int a, int b,
                   const TourOptions& options) {
@@ -51,7 +53,12 @@ ExplorationTour solveOver(const TopoMetricGraph& graph, const AllPairsShortestPa
   std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      if (i != j) costs[static_cast<std::size_t>(i) * n + j] = cliqueCost(graph, paths, cities[i], cities[j], options);
+      // Whole millimetres: with integer costs the exact solver may round its bounds up, which is what lets it
+      // prove shortest-path metrics optimal quickly (the order is optimal to within n · 0.5 mm).
+      if (i != j) {
+        costs[static_cast<std::size_t>(i) * n + j] =
+            std::round(cliqueCost(graph, paths, cities[i], cities[j], options) * kMillimetresPerMetre);
+      }
     }
   }
   tsp::TspProblem problem = tsp::TspProblem::fromMatrix(n, std::move(costs), "exploration");

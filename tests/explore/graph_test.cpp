@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -207,6 +208,21 @@ TEST(Tour, JumpAcrossADisconnectedGraphCountsItsStraightLine) {
     expected += paths.reachable(a, b) ? paths.distance(a, b) : (g.nodes()[a].position - g.nodes()[b].position).norm();
   }
   EXPECT_NEAR(t.length_m, expected, 1e-9);
+}
+
+TEST(Tour, ExactOnTheShippedIntelGraph) {
+  // The shortest-path metric of the hand-placed Intel graph (60 nodes, lengths in fractional metres) ran out of
+  // a 5 s limit unproved while the solver saw raw metres; in whole millimetres it is proved in well under that.
+  const auto file =
+      std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "data/graphs/intel.graph.yaml";
+  const TopoMetricGraph g = loadTopoMetricGraph(file);
+  ASSERT_EQ(g.numNodes(), 60);
+  TourOptions o;  // the default 5 s limit
+  const ExplorationTour t = planTour(g, 0, o);
+  EXPECT_TRUE(t.optimal);
+  EXPECT_EQ(t.walk.front(), 0);  // closed: starts and ends at node 0
+  EXPECT_EQ(t.walk.back(), 0);
+  for (int v = 0; v < g.numNodes(); ++v) EXPECT_NE(std::find(t.walk.begin(), t.walk.end(), v), t.walk.end());
 }
 
 TEST(Tour, FloorPlanGraphIsConnected) {

@@ -17,8 +17,9 @@ namespace hnav::explore {
 /// Options of planTour() and replanTour().
 struct TourOptions {
   bool return_to_start = true;       ///< closed tour (ch. 3.3.2) or open path ending anywhere (--no-return)
-  /// Exact solver (auto = exact up to 1000 cities) with a time limit: on the shortest-path metrics of sparse
-  /// graphs the proof can take long; the best tour found is used then and ExplorationTour::optimal is false.
+  /// Exact solver (auto = exact up to 1000 cities) with a time limit; the costs go to it in whole millimetres,
+  /// so its bounds round up as on TSPLIB instances. Should a proof still run out of time, the best tour found
+  /// is used and ExplorationTour::optimal is false.
   tsp::TspSolverOptions tsp = [] {
     tsp::TspSolverOptions o;
     o.time_limit_s = 5.0;
