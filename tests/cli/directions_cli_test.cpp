@@ -78,8 +78,10 @@ TEST(DirectionsCli, SampleLearnEval) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto eval = nlohmann::json::parse(r.out);
   // The learned model explains its demonstrations far better than the turn-by-turn baseline.
-  EXPECT_LT(eval["mean_nll"].get<double>(), eval["baseline_mean_nll"].get<double>());
-  EXPECT_LT(eval["feature_difference"].get<double>(), eval["baseline_feature_difference"].get<double>());
+  EXPECT_LT(eval["learned"]["mean_nll"].get<double>(), eval["turn_by_turn"]["mean_nll"].get<double>());
+  EXPECT_LT(eval["learned"]["base_feature_difference"].get<double>(),
+            eval["turn_by_turn"]["base_feature_difference"].get<double>());
+  EXPECT_LT(eval["learned"]["mean_nll"].get<double>(), eval["uniform"]["mean_nll"].get<double>());
 }
 
 TEST(DirectionsCli, BenchPassesOnTheGrid) {
