@@ -8,7 +8,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -189,8 +188,7 @@ void BM_DecisionCycle(benchmark::State& state) {
   const int min_cells = 5;
   // The simulator's default preference for frontiers reached through observed space (3 of a coarse cell's 9
   // fine cells may be unknown), so the cycle includes its flood fill.
-  const int observed_max_unknown =
-      static_cast<int>(std::floor(SimulatorOptions{}.observed_max_unknown_share * s.planner->factor() * s.planner->factor() + 1e-9));
+  const int observed_max_unknown = SimulatorOptions{}.observedMaxUnknownCells(s.planner->factor() * s.planner->factor());
   for (auto _ : state) {
     map.integrateScan(s.walls, s.robot, {});
     s.time_s += 1.0;

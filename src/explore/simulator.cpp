@@ -35,6 +35,11 @@ bool SimulatorOptions::isValid(std::string* error) const {
   return true;
 }
 
+int SimulatorOptions::observedMaxUnknownCells(int cells) const {
+  if (observed_max_unknown_share < 0) return -1;
+  return static_cast<int>(std::floor(observed_max_unknown_share * cells + 1e-9));
+}
+
 nlohmann::json SimulationSummary::toJson() const {
   nlohmann::json samples = nlohmann::json::array();
   for (const ProgressSample& s : progress) samples.push_back({s.travelled_m, s.explored_m2});
@@ -246,11 +251,8 @@ SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::V
   const double res = truth.resolution();
   const int min_cells = std::max(1, static_cast<int>(std::ceil(options.min_frontier_size_m / res - 1e-9)));
   GridMask blacklist(truth.width(), truth.height(), 0);
-  const int coarse_cells = world.planner().factor() * world.planner().factor();
   const int observed_max_unknown =
-      options.observed_max_unknown_share < 0
-          ? -1
-          : static_cast<int>(std::floor(options.observed_max_unknown_share * coarse_cells + 1e-9));
+      options.observedMaxUnknownCells(world.planner().factor() * world.planner().factor());
   GridMask set_aside(truth.width(), truth.height(), 0);  // blacklisted or timed out (progress_timeout_s)
   bool timeouts_on = options.progress_timeout_s > 0;
   bool chasing = false;  // the frontier being driven to (by centroid), its closest distance so far and since when

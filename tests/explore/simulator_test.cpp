@@ -251,6 +251,7 @@ TEST(Simulator, ProgressTimeoutAndObservedShareAreValidated) {
   SimulatorOptions o;
   std::string why;
   EXPECT_TRUE(o.isValid(&why));
+  EXPECT_EQ(o.observedMaxUnknownCells(9), 3);  // a third of a 3 × 3 coarse cell
   o.progress_timeout_s = -1.0;
   EXPECT_FALSE(o.isValid(&why));
   o.progress_timeout_s = 0.0;  // off
@@ -258,6 +259,7 @@ TEST(Simulator, ProgressTimeoutAndObservedShareAreValidated) {
   EXPECT_FALSE(o.isValid(&why));
   o.observed_max_unknown_share = -1.0;  // off
   EXPECT_TRUE(o.isValid(&why));
+  EXPECT_EQ(o.observedMaxUnknownCells(9), -1);
 }
 
 }  // namespace

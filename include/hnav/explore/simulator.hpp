@@ -46,6 +46,8 @@ struct SimulatorOptions {
 
   /// True when every field is in range; otherwise false with the reason in *error.
   bool isValid(std::string* error) const;
+  /// observed_max_unknown_share as a count of the `cells` fine cells of one coarse cell; -1 when off.
+  int observedMaxUnknownCells(int cells) const;
 };
 
 /// One sample of the exploration progress (Fig. 3.8).
