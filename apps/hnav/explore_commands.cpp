@@ -27,6 +27,8 @@ struct ExploreFlags {
   std::string map, graph;
   bool no_return = false;
   bool no_replan = false;
+  bool no_defer_overdue = false;
+  std::string tour_direction = "solver";
   SimulatorOptions simulator;
   TourGuidedOptions tour_guided;
 };
@@ -50,6 +52,11 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f) {
   v->add_option("--alpha2", f.tour_guided.weights.alpha2, "Eq. 3.1: weight of the orientation")->capture_default_str();
   v->add_option("--alpha3", f.tour_guided.weights.alpha3, "Eq. 3.1: weight of the information gain")->capture_default_str();
   v->add_option("--alpha4", f.tour_guided.weights.alpha4, "Weight of the tour distance d (eq. 3.3)")->capture_default_str();
+  v->add_flag("--no-defer-overdue", f.no_defer_overdue,
+              "A frontier whose node the tour passed for the last time is explored at once (eq. 3.3 literally), "
+              "not when the tour comes closest again");
+  v->add_option("--tour-direction", f.tour_direction,
+                "Way round the closed tour: solver, nearer-first or earlier-completion")->capture_default_str();
   v->add_option("--tsp-time-limit", f.tour_guided.tour.tsp.time_limit_s,
                 "Seconds the exact TSP may take per solve (then the best tour is used)")->capture_default_str();
   v->add_option("--assignment-resolution", f.tour_guided.assignment_resolution_m,
@@ -60,6 +67,12 @@ void finishFlags(ExploreFlags& f) {
   f.simulator.return_to_start = !f.no_return;
   f.tour_guided.tour.return_to_start = !f.no_return;
   f.tour_guided.replan = !f.no_replan;
+  f.tour_guided.defer_overdue = !f.no_defer_overdue;
+  try {
+    f.tour_guided.tour.direction = parseTourDirection(f.tour_direction);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--tour-direction", e.what());
+  }
   std::string error;
   if (!f.simulator.isValid(&error)) throw InputError("options", error);
 }
@@ -188,7 +201,8 @@ int runBench(BenchArgs& a) {
     noise.push_back({{"sigma_m", sigma}, {"gain_percent", s.gain_percent}, {"p_value", s.test.p_value},
                      {"mean_difference_m", s.test.mean_difference}, {"tsp_relative_percent", s.tsp_relative_mean},
                      {"tsp_relative_ci95_percent", s.tsp_relative_ci95},
-                     {"explored_fraction_min", s.explored_fraction_min}, {"failures", s.failures}});
+                     {"explored_fraction_min", s.explored_fraction_min}, {"failures", s.failures},
+                     {"runs", s.toJson()["runs"]}});
     sigmas.push_back(sigma), relative.push_back(s.tsp_relative_mean), ci.push_back(s.tsp_relative_ci95);
   }
   if (!a.noise.empty()) result["noise"] = noise;

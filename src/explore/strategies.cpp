@@ -54,6 +54,30 @@ void TourGuided::setTour(ExplorationTour tour, const AllPairsShortestPaths& path
   tour_ = std::move(tour);
   tsp_seconds_ += tour_.tsp_seconds;
   tour_distance_ = tour_.lastVisitDistances(paths, graph_.numNodes());
+  node_distance_ = paths.distance;
+  progress_m_ = -1.0;  // recomputed at the next choice, for the new tour
+  completed_.assign(static_cast<std::size_t>(graph_.numNodes()), false);
+  deferral_.assign(static_cast<std::size_t>(graph_.numNodes()), Deferral{});
+}
+
+double TourGuided::effectiveTourDistance(const Frontier& f) {
+  const int node = f.node;
+  if (node < 0 || tour_distance_[node] < 0.0) return tour_.length_m;  // off the tour: after the whole tour
+  const double d = tour_distance_[node];
+  if (!options_.defer_overdue || d >= progress_m_) return d;
+  Deferral& later = deferral_[node];
+  if (later.d_m < 0.0) {  // the graph-nearest node whose last visit is still ahead (ties: the earlier one)
+    later = {tour_.length_m, std::numeric_limits<double>::infinity()};
+    for (int u = 0; u < graph_.numNodes(); ++u) {
+      const double du = tour_distance_[u];
+      if (du < progress_m_) continue;
+      const double gap = node_distance_(node, u);
+      if (gap < later.gap_m || (gap == later.gap_m && du < later.d_m)) later = {du, gap};
+    }
+  }
+  // Cheapest insertion: now, from where the robot stands, or from that node when the tour gets there.
+  const double from_node = assigner_->distanceOf(f.goal) + later.gap_m;
+  return f.distance_m <= from_node ? progress_m_ : later.d_m;
 }
 
 void TourGuided::begin(const DecisionInput& input) {
@@ -86,9 +110,21 @@ bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
   for (const GraphEdge& e : edges) {
     const auto path = searcher.aStar(cells[e.a], cells[e.b]);
     const double limit = options_.blocked_detour_factor * e.length_m + options_.blocked_detour_slack_m;
-    if (!path || path->length_cells * res > limit) {
+    if (!path) {
       graph_.removeEdge(e.a, e.b);
       blocked_.emplace_back(e.a, e.b);
+      found = true;
+    } else if (path->length_cells * res > limit) {
+      // Step 1, "correct the user's graph": the passage is much longer than drawn (a node sits in the wrong
+      // room, or the door is shut and the way round leads elsewhere). Its length becomes the observed one; where
+      // the way round passes other nodes this changes no shortest path, just as removing the edge would.
+      graph_.removeEdge(e.a, e.b);
+      if (options_.correct_long_edges) {
+        graph_.addEdge(e.a, e.b, path->length_cells * res);
+        corrected_.emplace_back(e.a, e.b);
+      } else {
+        blocked_.emplace_back(e.a, e.b);
+      }
       found = true;
     }
   }
@@ -103,9 +139,7 @@ void TourGuided::replan(const DecisionInput& input) {
   // is as done as a visited one: keeping it would route the new tour through explored space for nothing.
   std::vector<int> remaining;
   for (const int v : graph_.exploreNodes()) {
-    const std::optional<Cell> cell = input.map.geometry().worldToCell(graph_.nodes()[v].position);
-    const bool seen = cell && !input.map.isUnknown(*cell);
-    if ((!visited_[v] && !seen) || frontier_count_[v] > 0) remaining.push_back(v);
+    if (!seenWithoutFrontiers(v, input.map)) remaining.push_back(v);
   }
   ExplorationTour tour = replanTour(graph_, current, start_node_, remaining, options_.tour);
   setTour(std::move(tour), graph_.completeToClique());
@@ -120,19 +154,42 @@ void TourGuided::prepare(const DecisionInput& input) {
   }
 }
 
+bool TourGuided::seenWithoutFrontiers(int node, const LogOddsMap& map) const {
+  if (frontier_count_[node] > 0) return false;
+  if (visited_[node]) return true;
+  const std::optional<Cell> cell = map.geometry().worldToCell(graph_.nodes()[node].position);
+  return cell && !map.isUnknown(*cell);
+}
+
+void TourGuided::updateProgress(const DecisionInput& input) {
+  // A node is completed once it was visited or seen with no frontier left (it stays so when new frontiers turn
+  // up there later); the robot is as far along the tour as the d of the first node not completed.
+  double progress = tour_.length_m;
+  for (int v = 0; v < graph_.numNodes(); ++v) {
+    if (tour_distance_[v] < 0.0) continue;
+    if (!completed_[v] && seenWithoutFrontiers(v, input.map)) completed_[v] = true;
+    if (!completed_[v]) progress = std::min(progress, tour_distance_[v]);
+  }
+  if (progress != progress_m_) {
+    progress_m_ = progress;
+    std::fill(deferral_.begin(), deferral_.end(), Deferral{});
+  }
+}
+
 int TourGuided::choose(const DecisionInput& input) {
   std::fill(frontier_count_.begin(), frontier_count_.end(), 0);
   for (const Frontier& f : *input.frontiers) {
     if (f.node >= 0) ++frontier_count_[f.node];
   }
+  updateProgress(input);
   int best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   const double res = input.map.geometry().resolution();
   for (std::size_t i = 0; i < input.frontiers->size(); ++i) {
     const Frontier& f = (*input.frontiers)[i];
     if (excludedNode(f.node)) continue;
-    // Nodes off the tour (or unassigned frontiers) come after the whole tour.
-    const double d = (f.node >= 0 && tour_distance_[f.node] >= 0.0) ? tour_distance_[f.node] : tour_.length_m;
+    // Nodes off the tour (or unassigned frontiers) come after the whole tour; overdue nodes wait (defer_overdue).
+    const double d = effectiveTourDistance(f);
     const double cost = frontierCost(options_.weights, f.distance_m,
                                      orientationDifference(input.robot, input.heading_rad, f.centroid),
                                      frontierGain(f, res), d);
@@ -147,11 +204,14 @@ int TourGuided::choose(const DecisionInput& input) {
 nlohmann::json TourGuided::toJson() const {
   nlohmann::json blocked = nlohmann::json::array();
   for (const auto& [a, b] : blocked_) blocked.push_back({graph_.nodes()[a].id, graph_.nodes()[b].id});
+  nlohmann::json corrected = nlohmann::json::array();
+  for (const auto& [a, b] : corrected_) corrected.push_back({graph_.nodes()[a].id, graph_.nodes()[b].id});
   return {{"start_node", start_node_ >= 0 ? graph_.nodes()[start_node_].id : -1},
           {"initial_tour", initial_tour_.toJson()},
           {"tour", tour_.toJson()},
           {"replans", replans_},
           {"blocked_edges", blocked},
+          {"lengthened_edges", corrected},
           {"tsp_seconds", tsp_seconds_}};
 }
 

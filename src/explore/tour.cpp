@@ -38,6 +38,37 @@ std::vector<int> expandOrder(const AllPairsShortestPaths& paths, const std::vect
   return walk;
 }
 
+// Sum over the walk's nodes of the distance along it to their last visit (eq. 3.3 d).
+double sumOfLastVisits(const AllPairsShortestPaths& paths, const std::vector<int>& walk, int num_nodes) {
+  ExplorationTour probe;
+  probe.walk = walk;
+  double sum = 0.0;
+  for (const double d : probe.lastVisitDistances(paths, num_nodes)) sum += std::max(d, 0.0);
+  return sum;
+}
+
+// Picks the walking direction of a closed tour over `order` (order[0] = start) per `direction`.
+bool walkReversed(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, const std::vector<int>& order,
+                  const TourOptions& options) {
+  if (order.size() < 3) return false;
+  switch (options.direction) {
+    case TourDirection::kAsSolved:
+      return false;
+    case TourDirection::kNearerFirst: {
+      const double first = cliqueCost(graph, paths, order[0], order[1], options);
+      const double last = cliqueCost(graph, paths, order[0], order.back(), options);
+      return last < first;
+    }
+    case TourDirection::kEarlierCompletion: {
+      std::vector<int> reversed(order.rbegin(), order.rend() - 1);
+      reversed.insert(reversed.begin(), order[0]);
+      return sumOfLastVisits(paths, expandOrder(paths, reversed, true), graph.numNodes()) <
+             sumOfLastVisits(paths, expandOrder(paths, order, true), graph.numNodes());
+    }
+  }
+  return false;
+}
+
 ExplorationTour solveOver(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths,
                           const std::vector<int>& cities, int end_city, const TourOptions& options) {
   // cities[0] is the start. end_city: index into cities of a fixed end, or -1.
@@ -70,6 +101,7 @@ ExplorationTour solveOver(const TopoMetricGraph& graph, const AllPairsShortestPa
   tour.tsp_seconds = watch.wallSeconds();
   tour.optimal = summary.optimal;
   for (const int c : summary.tour) tour.order.push_back(cities[c]);
+  if (tour.closed && walkReversed(graph, paths, tour.order, options)) std::reverse(tour.order.begin() + 1, tour.order.end());
   tour.walk = expandOrder(paths, tour.order, tour.closed);
   // The length the robot would drive: a jump between parts the blocked edges disconnected counts with its
   // straight-line distance, not with the penalty that only steers the TSP.
@@ -89,6 +121,22 @@ std::vector<int> withStartFirst(int start, std::vector<int> nodes) {
 }
 
 }  // namespace
+
+TourDirection parseTourDirection(const std::string& name) {
+  if (name == "solver") return TourDirection::kAsSolved;
+  if (name == "nearer-first") return TourDirection::kNearerFirst;
+  if (name == "earlier-completion") return TourDirection::kEarlierCompletion;
+  throw std::invalid_argument("unknown tour direction '" + name + "' (solver, nearer-first, earlier-completion)");
+}
+
+std::string tourDirectionName(TourDirection direction) {
+  switch (direction) {
+    case TourDirection::kAsSolved: return "solver";
+    case TourDirection::kNearerFirst: return "nearer-first";
+    case TourDirection::kEarlierCompletion: return "earlier-completion";
+  }
+  return "solver";
+}
 
 std::vector<double> ExplorationTour::lastVisitDistances(const AllPairsShortestPaths& paths, int num_nodes) const {
   std::vector<double> d(static_cast<std::size_t>(num_nodes), -1.0);

@@ -210,6 +210,49 @@ TEST(Tour, JumpAcrossADisconnectedGraphCountsItsStraightLine) {
   EXPECT_NEAR(t.length_m, expected, 1e-9);
 }
 
+// A ring 0-1-2-3-0 (1, 1, 1, 2 m) with a 5 m dead end 1-4: every closed tour is 15 m long, but which way round
+// it is walked decides when each node is passed for the last time.
+TopoMetricGraph ringWithDeadEnd() {
+  TopoMetricGraph g;
+  const Eigen::Vector2d at[5] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {1, -5}};
+  for (int i = 0; i < 5; ++i) g.addNode({i, at[i], NodeLabel::kExplore, ""});
+  g.addEdge(0, 1, 1.0);
+  g.addEdge(1, 2, 1.0);
+  g.addEdge(2, 3, 1.0);
+  g.addEdge(3, 0, 2.0);
+  g.addEdge(1, 4, 5.0);
+  return g;
+}
+
+TEST(Tour, WalkingDirectionOfAClosedTour) {
+  const TopoMetricGraph g = ringWithDeadEnd();
+  const AllPairsShortestPaths paths = g.completeToClique();
+  TourOptions o;
+  for (const TourDirection dir : {TourDirection::kAsSolved, TourDirection::kNearerFirst,
+                                  TourDirection::kEarlierCompletion}) {
+    o.direction = dir;
+    const ExplorationTour t = planTour(g, 0, o);
+    EXPECT_NEAR(t.length_m, 15.0, 1e-9) << tourDirectionName(dir);  // both directions are equally short
+    EXPECT_EQ(t.walk.front(), 0);
+    EXPECT_EQ(t.walk.back(), 0);
+    EXPECT_EQ(std::set<int>(t.walk.begin(), t.walk.end()).size(), 5u);
+    if (dir == TourDirection::kNearerFirst) {  // the first leg is the cheaper of the start's two tour neighbours
+      EXPECT_LE(paths.distance(0, t.order[1]), paths.distance(0, t.order.back()));
+    }
+    if (dir == TourDirection::kEarlierCompletion) {
+      // 0 → 3 → 2 → 1 → 4 → 1 → 0: last visits 3 @ 2, 2 @ 3, 4 @ 9, 1 @ 14 (sum 28) beat the other way round,
+      // 0 → 1 → 4 → 1 → 2 → 3 → 0: 4 @ 6, 1 @ 11, 2 @ 12, 3 @ 13 (sum 42).
+      EXPECT_EQ(t.walk, (std::vector<int>{0, 3, 2, 1, 4, 1, 0}));
+      const std::vector<double> d = t.lastVisitDistances(paths, g.numNodes());
+      EXPECT_NEAR(d[1] + d[2] + d[3] + d[4], 28.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(parseTourDirection("nearer-first"), TourDirection::kNearerFirst);
+  EXPECT_EQ(parseTourDirection(tourDirectionName(TourDirection::kEarlierCompletion)),
+            TourDirection::kEarlierCompletion);
+  EXPECT_THROW(parseTourDirection("clockwise"), std::invalid_argument);
+}
+
 TEST(Tour, ExactOnTheShippedIntelGraph) {
   // The shortest-path metric of the hand-placed Intel graph (60 nodes, lengths in fractional metres) ran out of
   // a 5 s limit unproved while the solver saw raw metres; in whole millimetres it is proved in well under that.

@@ -178,8 +178,10 @@ TEST(Simulator, ReplanningAfterABlockedEdgeStillExploresEverything) {
   EXPECT_GE(run.explored_fraction, 0.99);
   EXPECT_GE(run.strategy_details["replans"].get<int>(), 1);
   const int door_node = static_cast<int>(plan.rooms.size()) + blocked;
+  // The way round leads through other rooms, so the door's edge is either removed or lengthened to that way.
   bool found = false;
   for (const auto& [a, b] : tsp.blockedEdges()) found |= (a == door_node || b == door_node);
+  for (const auto& [a, b] : tsp.lengthenedEdges()) found |= (a == door_node || b == door_node);
   EXPECT_TRUE(found);
 }
 

@@ -76,7 +76,15 @@ struct TourGuidedOptions {
   double blocked_check_period_s = 5.0;     ///< how often edges are checked against the map
   double blocked_detour_factor = 2.0;      ///< edge blocked when the map path > factor · length + slack
   double blocked_detour_slack_m = 1.0;
+  /// An edge whose observed path exceeds that limit gets the observed length (true) instead of being removed;
+  /// edges with no path at all are always removed.
+  bool correct_long_edges = true;
   double visit_radius_m = 1.0;             ///< a node counts as visited when the robot came this close
+  /// A frontier whose node the tour has already passed for the last time (it appeared or was re-assigned late)
+  /// is inserted where it is cheapest: explored with the current node's frontiers when the robot is nearer to
+  /// it than the graph-nearest node still ahead on the tour is, else it takes that node's d. false: d stays the
+  /// past last visit, so the robot turns back at once (eq. 3.3 read literally).
+  bool defer_overdue = true;
 };
 
 /// The TSP-guided exploration of ch. 3.3: frontiers assigned to nodes, cost + α4 · d to the node's last visit.
@@ -99,6 +107,8 @@ class TourGuided final : public ExplorationStrategy {
   const TopoMetricGraph& graph() const noexcept { return graph_; }
   /// Edges removed as blocked (node index pairs), in the order found.
   const std::vector<std::pair<int, int>>& blockedEdges() const noexcept { return blocked_; }
+  /// Edges whose length was corrected to the observed path (correct_long_edges), in the order found.
+  const std::vector<std::pair<int, int>>& lengthenedEdges() const noexcept { return corrected_; }
   /// Total TSP time (initial solve and re-plans), seconds.
   double tspSeconds() const noexcept { return tsp_seconds_; }
   int startNode() const noexcept { return start_node_; }
@@ -108,14 +118,25 @@ class TourGuided final : public ExplorationStrategy {
   bool checkBlockedEdges(const DecisionInput& input);
   void replan(const DecisionInput& input);
   void setTour(ExplorationTour tour, const AllPairsShortestPaths& paths);
+  double effectiveTourDistance(const Frontier& f);
+  bool seenWithoutFrontiers(int node, const LogOddsMap& map) const;
+  void updateProgress(const DecisionInput& input);
 
   TopoMetricGraph graph_;
   TourGuidedOptions options_;
   std::unique_ptr<FrontierAssigner> assigner_;
   ExplorationTour tour_, initial_tour_;
   std::vector<double> tour_distance_;  // eq. 3.3 d per node (-1: not on the tour)
+  Eigen::MatrixXd node_distance_;      // shortest paths between nodes on the (corrected) graph
+  double progress_m_ = -1.0;           // d of the first tour node not completed: how far along the tour the robot is
+  std::vector<bool> completed_;        // per node: visited or seen with no frontier left, once
+  struct Deferral {
+    double d_m = -1.0;   // d of the graph-nearest node ahead (-1: not computed for this progress_m_)
+    double gap_m = 0.0;  // graph distance to it
+  };
+  std::vector<Deferral> deferral_;     // per overdue node
   std::vector<bool> visited_;
-  std::vector<std::pair<int, int>> blocked_;
+  std::vector<std::pair<int, int>> blocked_, corrected_;
   std::vector<int> frontier_count_;   // frontiers per node at the last decision
   int start_node_ = -1;
   int replans_ = 0;

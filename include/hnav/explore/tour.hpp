@@ -5,6 +5,7 @@
 /// distance d along it to each node's last visit (eq. 3.2–3.3), and re-planning from the current node over the
 /// remaining nodes (steps 3–6, variants 4a and 4b).
 
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,18 @@
 #include "hnav/tsp/solver.hpp"
 
 namespace hnav::explore {
+
+/// Which way round a closed tour is walked; the TSP fixes only the cycle, both directions are equally short.
+enum class TourDirection {
+  kAsSolved,         ///< the direction the solver returned (arbitrary)
+  kNearerFirst,      ///< start with the nearer of the start's two tour neighbours
+  kEarlierCompletion ///< the direction whose explore-nodes get their last visit earlier on average (sum of d)
+};
+
+/// Parses "solver", "nearer-first" or "earlier-completion"; throws std::invalid_argument otherwise.
+TourDirection parseTourDirection(const std::string& name);
+/// The name parseTourDirection() accepts.
+std::string tourDirectionName(TourDirection direction);
 
 /// Options of planTour() and replanTour().
 struct TourOptions {
@@ -28,6 +41,8 @@ struct TourOptions {
   /// Cost (metres) used between nodes that the graph cannot connect (a blocked edge split it): their Euclidean
   /// distance plus this penalty, so the TSP stays finite and such pairs are used last.
   double disconnected_penalty_m = 1e4;
+  /// Direction of a closed tour (open paths and fixed ends have only one).
+  TourDirection direction = TourDirection::kAsSolved;
 };
 
 /// A planned exploration tour.
