@@ -1,6 +1,8 @@
 #include "hnav/directions/describe.hpp"
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "hnav/core/error.hpp"
@@ -165,6 +167,70 @@ std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<i
   return out;
 }
 
+namespace {
+
+// The landmarks an instruction names, in any role (turn anchor, destination, passed, headed for, at the start).
+std::array<int, 4> landmarksOf(const Instruction& in) {
+  return {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark};
+}
+
+// The same landmark, or two with the same name ("the pharmacy … the pharmacy"), in both instructions.
+bool shareLandmark(const WalkingMap& map, const Instruction& a, const Instruction& b) {
+  for (const int x : landmarksOf(a)) {
+    if (x < 0) continue;
+    for (const int y : landmarksOf(b)) {
+      if (y >= 0 && (x == y || map.landmarks()[x].name == map.landmarks()[y].name)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<int> avoidRepeatedLandmarks(const WalkingMap& map, const InstructionMdp& mdp, const FeatureMdp& fm,
+                                        std::span<const double> theta, std::vector<int> actions, int* unresolved) {
+  auto instruction = [&](int a) -> const Instruction& { return mdp.actions()[a].instruction; };
+  // No landmark in common with the neighbours of position k (other than `skip`, the one being replaced).
+  auto fits = [&](const Instruction& c, std::size_t k, std::size_t skip_to) {
+    if (k > 0 && shareLandmark(map, c, instruction(actions[k - 1]))) return false;
+    return skip_to + 1 >= actions.size() || !shareLandmark(map, c, instruction(actions[skip_to + 1]));
+  };
+  // The model's most likely action from `from` to `to` that fits between positions k − 1 and skip_to + 1: all
+  // candidates end in the same state, so π(a | s) ∝ exp(θᵀ f(a)).
+  auto best = [&](int from, int to, std::size_t k, std::size_t skip_to) {
+    int chosen = -1;
+    double top = -std::numeric_limits<double>::infinity();
+    const auto [begin, end] = mdp.actionsFrom(from);
+    for (int a = begin; a < end; ++a) {
+      const Instruction& c = instruction(a);
+      if (c.to != to || !fits(c, k, skip_to)) continue;
+      const double r = fm.reward(a, theta);
+      if (r > top) top = r, chosen = a;
+    }
+    return chosen;
+  };
+  int left = 0;
+  for (std::size_t k = 1; k < actions.size(); ++k) {
+    if (!shareLandmark(map, instruction(actions[k - 1]), instruction(actions[k]))) continue;
+    // Say the landmark once: the later instruction without it, else the earlier one, else one over both stretches.
+    const Instruction& later = instruction(actions[k]);
+    const Instruction& earlier = instruction(actions[k - 1]);
+    if (const int a = best(later.from, later.to, k, k); a >= 0) {
+      actions[k] = a;
+    } else if (const int b = best(earlier.from, earlier.to, k - 1, k - 1); b >= 0 && !shareLandmark(map, instruction(b), later)) {
+      actions[k - 1] = b;
+    } else if (const int c = best(earlier.from, later.to, k - 1, k); c >= 0) {
+      actions[k - 1] = c;
+      actions.erase(actions.begin() + static_cast<std::ptrdiff_t>(k));
+      --k;
+    } else {
+      ++left;
+    }
+  }
+  if (unresolved != nullptr) *unresolved = left;
+  return actions;
+}
+
 Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, const DirectionsModel& model,
                           DescribeMode mode, std::uint64_t seed, bool filter_repeats) {
   if (static_cast<int>(model.weights.size()) != model.space.size()) {
@@ -176,6 +242,7 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   std::mt19937_64 rng(seed);
   d.actions = mode == DescribeMode::kSample ? sampleTrajectory(fm, v, rng) : mostLikelyTrajectory(fm, model.weights);
   if (mode == DescribeMode::kSample && filter_repeats) d.actions = mergeRepeatedStraights(mdp, std::move(d.actions));
+  if (filter_repeats) d.actions = avoidRepeatedLandmarks(map, mdp, fm, model.weights, std::move(d.actions));
   d.log_likelihood = logLikelihood(fm, v, model.weights, d.actions);
   for (const int a : d.actions) d.instructions.push_back(mdp.actions()[a].instruction);
   renderDescription(map, mdp.route(), d, seed ^ 0x9e3779b97f4a7c15ULL);

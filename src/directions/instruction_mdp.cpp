@@ -286,6 +286,8 @@ class MdpBuilder {
         if (f.needs_name && !name) continue;
         for (const Extra& e : extras) {
           for (const Start& s : starts) {
+            // One landmark is named once per instruction ("Head towards X. … at X." says it twice).
+            if (s.landmark >= 0 && (s.landmark == e.passing || s.landmark == a.landmark)) continue;
             for (int along = 0; along <= (can_follow ? 1 : 0); ++along) {
               Instruction in;
               in.from = i, in.to = j;

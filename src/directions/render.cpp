@@ -156,9 +156,10 @@ class Renderer {
   // A template of `key`, never the one this key used last.
   int pick(const std::string& key, std::vector<int>& used) {
     const std::vector<int>& options = by_key_.at(key);
+    const auto last = last_.find(key);
     std::vector<int> fresh;
     for (const int t : options) {
-      if (t != last_[key]) fresh.push_back(t);
+      if (last == last_.end() || t != last->second) fresh.push_back(t);
     }
     const std::vector<int>& pool = fresh.empty() ? options : fresh;
     const int t = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng_)];

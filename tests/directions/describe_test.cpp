@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <set>
 
 #include "hnav/core/error.hpp"
@@ -23,6 +25,29 @@ DirectionsModel baseUniform() {
   return m;
 }
 
+// How often `sentence` names `name` as a whole ("Old Fountain" is not in "… Old Fountain 5 …").
+int namesPhrase(const std::string& sentence, const std::string& name) {
+  int n = 0;
+  for (std::size_t p = sentence.find(name); p != std::string::npos; p = sentence.find(name, p + 1)) {
+    const std::size_t e = p + name.size();
+    const bool continued = e < sentence.size() && (std::isalnum(static_cast<unsigned char>(sentence[e])) ||
+                                                   (sentence[e] == ' ' && e + 1 < sentence.size() &&
+                                                    std::isdigit(static_cast<unsigned char>(sentence[e + 1]))));
+    n += continued ? 0 : 1;
+  }
+  return n;
+}
+
+// The landmark named by both instructions in any role, −1 when none.
+int sharedLandmark(const Instruction& a, const Instruction& b) {
+  for (const int x : {a.anchor_landmark, a.passing_landmark, a.heading_landmark, a.start_landmark}) {
+    for (const int y : {b.anchor_landmark, b.passing_landmark, b.heading_landmark, b.start_landmark}) {
+      if (x >= 0 && x == y) return x;
+    }
+  }
+  return -1;
+}
+
 void expectValidDescriptions(const WalkingMap& map, const InstructionMdp& mdp, int samples) {
   const DirectionsModel models[] = {DirectionsModel::turnByTurnBaseline(), DirectionsModel::landmarkTeacher(),
                                     DirectionsModel::streetTeacher(), baseUniform()};
@@ -36,6 +61,7 @@ void expectValidDescriptions(const WalkingMap& map, const InstructionMdp& mdp, i
       ASSERT_EQ(d.sentences.size(), d.instructions.size());
       for (std::size_t k = 1; k < d.sentences.size(); ++k) {
         EXPECT_NE(d.sentences[k], d.sentences[k - 1]) << d.text();
+        EXPECT_EQ(sharedLandmark(d.instructions[k - 1], d.instructions[k]), -1) << d.text();
         // No template of one paragraph is used again by the next one.
         for (const int t : d.templates[k]) {
           EXPECT_EQ(std::count(d.templates[k - 1].begin(), d.templates[k - 1].end(), t), 0) << d.text();
@@ -101,6 +127,58 @@ TEST(Describe, RepeatedStraightOnsAreMerged) {
     }
   }
   EXPECT_GT(merged, 0);
+}
+
+TEST(Describe, NoLandmarkOrTemplateRepeatedInConsecutiveSentences) {
+  // Many landmarks close together and describers who love them: raw samples often name one landmark twice in a
+  // row (passed, then turned at; headed for, then passed).
+  StreetGridOptions o;
+  o.columns = o.rows = 10;
+  o.spacing_m = 70.0;
+  o.landmarks = 60;
+  o.seed = 5;
+  const WalkingMap map = makeStreetGrid(o);
+  DirectionsModel keen = DirectionsModel::landmarkTeacher();
+  keen.weights[feature::kLandmarkRefs] = 3.0;
+  keen.weights[feature::kHeadTowardsRefs] = 2.0;
+  int raw_repeats = 0, sentences = 0;
+  std::set<std::string> landmark_phrases;
+  for (const auto& [from, to] : {std::pair{Eigen::Vector2d(5, 3), Eigen::Vector2d(620, 600)},
+                                 std::pair{Eigen::Vector2d(600, 10), Eigen::Vector2d(10, 560)}}) {
+    const Route route = planRoute(map, from, to);
+    const InstructionMdp mdp = InstructionMdp::build(map, route);
+    for (const DirectionsModel& model : {keen, baseUniform()}) {
+      for (std::uint64_t s = 0; s < 60; ++s) {
+        const Description raw = describeRoute(map, mdp, model, DescribeMode::kSample, s, false);
+        for (std::size_t k = 1; k < raw.instructions.size(); ++k) {
+          raw_repeats += sharedLandmark(raw.instructions[k - 1], raw.instructions[k]) >= 0;
+        }
+        const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, s);
+        ASSERT_TRUE(followDescription(map, route, d.instructions).ok) << d.text();
+        for (std::size_t k = 1; k < d.instructions.size(); ++k) {
+          ++sentences;
+          const int l = sharedLandmark(d.instructions[k - 1], d.instructions[k]);
+          ASSERT_EQ(l, -1) << map.landmarks()[l].name << " twice in a row: " << d.text();
+          // Nor is its name in both paragraphs, nor twice in one.
+          const Instruction& in = d.instructions[k];
+          for (const int x : {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark}) {
+            if (x < 0) continue;
+            const std::string& name = map.landmarks()[x].name;
+            landmark_phrases.insert(name);
+            EXPECT_EQ(namesPhrase(d.sentences[k - 1], name), 0) << name << ": " << d.text();
+            EXPECT_EQ(namesPhrase(d.sentences[k], name), 1) << name << ": " << d.sentences[k];
+          }
+          for (const int t : d.templates[k]) {
+            ASSERT_EQ(std::count(d.templates[k - 1].begin(), d.templates[k - 1].end(), t), 0) << d.text();
+          }
+        }
+      }
+    }
+  }
+  std::printf("consecutive landmark repeats: %d in the raw samples, 0 of %d after the filter\n", raw_repeats, sentences);
+  EXPECT_GT(raw_repeats, 20);  // the filter had work to do
+  EXPECT_GT(sentences, 1000);
+  EXPECT_GT(landmark_phrases.size(), 10u);
 }
 
 TEST(Describe, DeterministicPerSeed) {

@@ -60,8 +60,17 @@ struct Description {
 /// intersections"); the result is still a trajectory of `mdp`.
 std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions);
 
-/// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights; log_likelihood is that of
-/// the final actions). Throws InputError("model", …) when the model's weights do not fit.
+/// The thesis's other repetition (ch. 2.4.4): two consecutive instructions naming the same landmark (or two
+/// landmarks of the same name) in any role. The later one is replaced by the most likely (under θ, over `fm`) instruction for the same stretch that does not name it,
+/// else the earlier one, else one instruction covering both stretches; the result is still a trajectory of `mdp`.
+/// `unresolved` (when not null) gets the number of repeats no replacement could remove.
+std::vector<int> avoidRepeatedLandmarks(const WalkingMap& map, const InstructionMdp& mdp, const FeatureMdp& fm,
+                                        std::span<const double> theta, std::vector<int> actions,
+                                        int* unresolved = nullptr);
+
+/// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, every description
+/// through avoidRepeatedLandmarks; log_likelihood is that of the final actions). Throws InputError("model", …)
+/// when the model's weights do not fit.
 /// `filter_repeats` = false keeps samples exactly as drawn from the policy (demonstrations with a known reward).
 Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, const DirectionsModel& model,
                           DescribeMode mode, std::uint64_t seed = 1, bool filter_repeats = true);
