@@ -13,7 +13,8 @@ namespace hnav::directions {
 namespace {
 
 enum class SlotKind : std::uint8_t {
-  kOutStreet, kAlongStreet, kStartStreet, kCrossStreet, kAnchorLandmark, kDestinationLandmark, kPassing, kHeading,
+  kOutStreet, kAlongStreet, kStartStreet, kCrossStreet, kDestinationStreet, kAnchorLandmark, kDestinationLandmark,
+  kPassing, kHeading,
   kCounter, kNext, kMetric, kTimes, kCategoryOut, kCrossCategory, kStartCardinal, kTurnCardinal, kTurn,
   kStraightEnd, kGoal, kLength
 };
@@ -41,7 +42,10 @@ std::vector<Slot> slotsOf(const InstructionMdp& mdp, const Instruction& in) {
   switch (in.anchor) {
     case Anchor::kCrossStreet: s.push_back({SlotKind::kCrossStreet, in.anchor_street}); break;
     case Anchor::kLandmark: s.push_back({SlotKind::kAnchorLandmark, in.anchor_landmark}); break;
-    case Anchor::kDestination: s.push_back({SlotKind::kDestinationLandmark, in.anchor_landmark}); break;
+    case Anchor::kDestination:
+      if (in.anchor_street >= 0) s.push_back({SlotKind::kDestinationStreet, in.anchor_street});
+      else s.push_back({SlotKind::kDestinationLandmark, in.anchor_landmark});
+      break;
     case Anchor::kCounter: s.push_back({SlotKind::kCounter, -1, in.counter, 1}); break;
     case Anchor::kSideCounter: s.push_back({SlotKind::kCounter, -1, in.counter, 2}); break;
     case Anchor::kMetric: s.push_back({SlotKind::kMetric, -1, 0, 0, in.metric_m}); break;
@@ -71,6 +75,8 @@ double roleFit(NameRole role, SlotKind slot) {
     case SlotKind::kAlongStreet: return role == NameRole::kAlong ? 1.0 : role == NameRole::kStart ? 0.8 : 0.5;
     case SlotKind::kStartStreet: return role == NameRole::kStart || role == NameRole::kAlong ? 1.0 : 0.6;
     case SlotKind::kCrossStreet: return role == NameRole::kAt ? 1.0 : 0.5;
+    case SlotKind::kDestinationStreet:
+      return role == NameRole::kTo ? 1.0 : role == NameRole::kAt ? 0.8 : role == NameRole::kOnto ? 0.7 : 0.55;
     case SlotKind::kAnchorLandmark: return role == NameRole::kAt ? 1.0 : role == NameRole::kTo ? 0.6 : 0.5;
     case SlotKind::kDestinationLandmark: return role == NameRole::kTo ? 1.0 : role == NameRole::kAt ? 0.6 : 0.55;
     case SlotKind::kPassing: return role == NameRole::kPast ? 1.0 : 0.5;
@@ -81,7 +87,7 @@ double roleFit(NameRole role, SlotKind slot) {
 
 bool isStreetSlot(SlotKind k) {
   return k == SlotKind::kOutStreet || k == SlotKind::kAlongStreet || k == SlotKind::kStartStreet ||
-         k == SlotKind::kCrossStreet;
+         k == SlotKind::kCrossStreet || k == SlotKind::kDestinationStreet;
 }
 bool isLandmarkSlot(SlotKind k) {
   return k == SlotKind::kAnchorLandmark || k == SlotKind::kDestinationLandmark || k == SlotKind::kPassing ||

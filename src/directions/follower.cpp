@@ -26,8 +26,12 @@ struct Walker {
     const double h = arrivalHeading(v, e);
     if (in.turn == TurnDirection::kStraight && in.turn_frame == TurnFrame::kEgocentric && !in.name_out) {
       const int s = straightContinuation(map, v, e);
-      if (s < 0) reason = "no clear way straight on";
-      return s;
+      // "Straight on onto the <category>" where straight on alone is unclear: the straight branch of that category.
+      if (s >= 0 && (!in.category_out || map.edges()[s].category == in.out_category)) return s;
+      if (!in.category_out) {
+        reason = "no clear way straight on";
+        return -1;
+      }
     }
     int chosen = -1, count = 0;
     bool skipped = false;
@@ -52,7 +56,8 @@ struct Walker {
       if (in.turn_frame == TurnFrame::kCounter) {
         fits = c != TurnDirection::kStraight && (angle > 0) == isLeft(in.turn);
       } else {
-        fits = c == in.turn && (!in.name_out || map.edges()[b].street == in.out_street);
+        fits = c == in.turn && (!in.name_out || map.edges()[b].street == in.out_street) &&
+               (!in.category_out || map.edges()[b].category == in.out_category);
       }
       if (fits) ++count, chosen = b;
     }
@@ -229,7 +234,16 @@ FollowResult followInstruction(const WalkingMap& map, const Route& route, const 
     e = route.points[in.from].edge_out;
   }
   auto [end, arrival] = std::pair<int, int>{-1, -1};
-  if (in.anchor == Anchor::kDestination) {
+  if (in.anchor == Anchor::kDestination && in.anchor_street >= 0) {
+    // "Walk to <street>": the recipient finds the street by other means and reaches its nearest point.
+    const int node = nearestStreetNode(map, in.anchor_street, route.points[in.from].position);
+    if (to_goal || node < 0 || node != route.points[in.to].node) {
+      result.reason = "the street is reached elsewhere";
+      return result;
+    }
+    end = node;
+    arrival = route.points[in.to].edge_in;  // arriving the way the route does
+  } else if (in.anchor == Anchor::kDestination) {
     // The recipient finds the landmark by other means and stands at the intersection nearest to it.
     const Eigen::Vector2d lp = map.landmarks()[in.anchor_landmark].position;
     int best = -1;

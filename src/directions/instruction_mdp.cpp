@@ -23,7 +23,7 @@ bool InstructionMdpOptions::isValid(std::string* why) const {
   }
   if (max_counter < 1 || max_times < 2) return fail("max_counter must be >= 1 and max_times >= 2");
   if (!(head_towards_cone_deg > 0.0) || !(head_towards_max_m > 0.0) || !(destination_radius_m > 0.0) ||
-      !(destination_max_m > 0.0)) {
+      !(destination_max_m > 0.0) || !(street_destination_max_m >= 0.0)) {
     return fail("angles and distances must be positive");
   }
   return true;
@@ -205,6 +205,18 @@ class MdpBuilder {
         break;
       }
     }
+    // "Walk to <street>": a named street the route first reaches at j, where its nearest point to i lies.
+    const int street = pts[j].street_out;
+    const double walked = pts[j].along_m - pts[i].along_m;
+    if (!isGoal(j) && j - i >= 2 && street >= 0 && walked <= options_.street_destination_max_m) {
+      bool seen = pts[i].street_out == street || pts[j].street_in == street;
+      for (int k = i + 1; k < j && !seen; ++k) seen = pts[k].street_in == street || pts[k].street_out == street;
+      if (!seen && nearestStreetNode(map_, street, pts[i].position) == pts[j].node) {
+        AnchorChoice c{Anchor::kDestination, Abstraction::kDestination};
+        c.street = street;
+        out.push_back(c);
+      }
+    }
     return out;
   }
 
@@ -221,21 +233,25 @@ class MdpBuilder {
     struct Frame {
       TurnFrame frame;
       int cardinal;
-      bool needs_name;
+      bool needs_name, needs_category;  // the direction picks the route's street only with its name / category
     };
     std::vector<Frame> frames;
     if (isGoal(j)) {
-      frames.push_back({TurnFrame::kNone, -1, false});
+      frames.push_back({TurnFrame::kNone, -1, false, false});
     } else if (a.anchor == Anchor::kSideCounter) {
-      frames.push_back({TurnFrame::kCounter, -1, false});
+      frames.push_back({TurnFrame::kCounter, -1, false, false});
     } else {
-      if (end.egocentric_ok) frames.push_back({TurnFrame::kEgocentric, -1, false});
-      else if (end.egocentric_with_name) frames.push_back({TurnFrame::kEgocentric, -1, true});
-      if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false});
+      if (end.egocentric_ok) {
+        frames.push_back({TurnFrame::kEgocentric, -1, false, false});
+      } else {
+        if (end.egocentric_with_name) frames.push_back({TurnFrame::kEgocentric, -1, true, false});
+        if (end.egocentric_with_category) frames.push_back({TurnFrame::kEgocentric, -1, false, true});
+      }
+      if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
     }
-    // Street naming at the end: none, the name, the category.
+    // Street naming at the end: none, the name, the category ("Walk to <street>" has named it already).
     std::vector<std::pair<bool, bool>> naming = {{false, false}};
-    if (!isGoal(j)) {
+    if (!isGoal(j) && !(a.anchor == Anchor::kDestination && a.street >= 0)) {
       // Naming the street only when it changes or the route turns ("onto Main Street" while on it says nothing).
       const bool news = pj.street_out != pj.street_in || end.turn != TurnDirection::kStraight;
       if (pj.street_out >= 0 && news) naming.push_back({true, false});
@@ -272,7 +288,7 @@ class MdpBuilder {
       if (s.cardinal >= 0) starts.push_back({StartFrame::kCardinal, -1, -1});
       for (const int l : s.heading_landmarks) starts.push_back({StartFrame::kLandmark, l, -1});
       // The street alone gives no direction: only with a landmark ahead to walk to.
-      const bool directed = a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination;
+      const bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination);
       if (route_.points[0].street_out >= 0 && directed) {
         starts.push_back({StartFrame::kStreet, -1, route_.points[0].street_out});
       }
@@ -283,7 +299,7 @@ class MdpBuilder {
     const bool can_follow = i > 0 && route_.points[i].street_out >= 0 && a.abstraction != Abstraction::kDestination;
     for (const Frame& f : frames) {
       for (const auto& [name, category] : naming) {
-        if (f.needs_name && !name) continue;
+        if ((f.needs_name && !name) || (f.needs_category && !category)) continue;
         for (const Extra& e : extras) {
           for (const Start& s : starts) {
             // One landmark is named once per instruction ("Head towards X. … at X." says it twice).
@@ -368,6 +384,7 @@ class MdpBuilder {
     if (in.name_out) street(in.out_street);
     if (in.name_along) street(in.along_street);
     if (in.start_frame == StartFrame::kStreet) street(in.start_street);
+    if (in.anchor == Anchor::kDestination && in.anchor_street >= 0) street(in.anchor_street);
     put(kStreetNameRefs, name_refs);
     put(kStreetNameSaliency, name_sal);
     if (in.anchor == Anchor::kCrossStreet) {

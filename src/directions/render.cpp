@@ -103,6 +103,9 @@ constexpr Template kTemplates[] = {
   {"destination_goal", "Walk to {L}; your destination is right there."}, {"destination_goal", "Make your way to {L}, and you have arrived."},
   {"destination_goal", "Head for {L}: that is where you are going."}, {"destination_goal", "Go to {L}; you will find your destination there."},
   {"destination_goal", "Find your way to {L}, your destination."}, {"destination_goal", "Your goal is at {L}: just walk there."},
+  {"destination_street", "Walk to {S}, then {turn}."}, {"destination_street", "Make your way to {S} and {turn} there."},
+  {"destination_street", "Find your way to {S}; there, {turn}."}, {"destination_street", "Get to {S} and {turn}."},
+  {"destination_street", "Walk over to {S}, then {turn}."}, {"destination_street", "Head for {S} and {turn} when you reach it."},
   // Arriving.
   {"goal", "Go on until you reach your destination."}, {"goal", "Keep going and you will arrive at your destination."},
   {"goal", "Your destination is just ahead."}, {"goal", "Walk on a little and you are there."},
@@ -240,7 +243,9 @@ class Renderer {
       case Anchor::kCrossCategory: key = straight_said ? "cross_category_straight" : "cross_category"; break;
       case Anchor::kGoal: key = "goal"; break;
       case Anchor::kTimes: key = in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times"; break;
-      case Anchor::kDestination: key = to_goal ? "destination_goal" : "destination"; break;
+      case Anchor::kDestination:
+        key = in.anchor_street >= 0 ? "destination_street" : to_goal ? "destination_goal" : "destination";
+        break;
     }
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
     std::string core = capitalize(fill(pick(key, used), in, turn));

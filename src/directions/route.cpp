@@ -118,6 +118,24 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
   return -1;
 }
 
+int nearestStreetNode(const WalkingMap& map, int street, const Eigen::Vector2d& p, double margin_m) {
+  int best = -1;
+  double d1 = std::numeric_limits<double>::infinity(), d2 = d1;  // nearest and second-nearest distinct node
+  for (const StreetEdge& e : map.edges()) {
+    if (e.street != street) continue;
+    for (const int u : {e.from, e.to}) {
+      const double d = (map.nodes()[u] - p).norm();
+      if (u == best) continue;
+      if (d < d1) {
+        d2 = d1, d1 = d, best = u;
+      } else if (d < d2) {
+        d2 = d;
+      }
+    }
+  }
+  return best >= 0 && d2 >= d1 + margin_m ? best : -1;
+}
+
 StreetWalk walkToIntersection(const WalkingMap& map, int node, int edge, int goal_edge) {
   StreetWalk w;
   int v = node, e = edge;

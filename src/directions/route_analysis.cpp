@@ -97,7 +97,7 @@ RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const Inst
     // An intersection on the way.
     p.turn = classifyTurn(d.turn_angle);
     const bool left = d.turn_angle > 0;
-    bool class_clash = false, name_clash = false;
+    bool class_clash = false, name_clash = false, category_clash = false;
     bool close_branch = false;
     std::vector<double> other_headings;
     for (const Branch& b : d.branches) {
@@ -106,6 +106,7 @@ RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const Inst
       if (sameClass(classifyTurn(b.angle), p.turn)) {
         class_clash = true;
         if (b.street == d.street_out && d.street_out >= 0) name_clash = true;
+        if (b.category == d.category_out) category_clash = true;
       }
       if (std::abs(angleDifference(d.turn_angle, b.angle)) < 40.0 * kDeg) close_branch = true;
       const TurnDirection bc = classifyTurn(b.angle);
@@ -135,6 +136,7 @@ RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const Inst
     }
     p.egocentric_ok = straight_route ? p.continues : !class_clash;
     p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
+    p.egocentric_with_category = !p.egocentric_ok && !category_clash;
     const int same_side = left ? p.left_branches : p.right_branches;
     p.route_alone_on_side = !straight_route && same_side == 0;
     p.cardinal = unambiguousCardinal(d.heading_out, other_headings);

@@ -22,6 +22,7 @@ struct PointAnalysis {
   bool continues = false;      ///< the route goes on "straight" here without an instruction
   bool egocentric_ok = false;  ///< "turn <direction>" picks the route's branch alone
   bool egocentric_with_name = false;  ///< … or does so once the outgoing street is named
+  bool egocentric_with_category = false;  ///< … or once its category is ("make a hard right onto the main road")
   int cardinal = -1;           ///< 0 … 7 when "turn/head <cardinal>" is unambiguous, else −1
   int left_branches = 0, right_branches = 0;  ///< side streets (non-route branches) on each side
   bool route_alone_on_side = false;           ///< no other branch on the side the route turns to

@@ -357,7 +357,7 @@ NameRole roleBefore(const std::vector<Token>& tokens, std::size_t first) {
   }
   if (ends({"make", "your", "way", "to"}) || ends({"find", "your", "way", "to"}) || ends({"walk", "over", "to"}) ||
       ends({"walk", "to"}) || ends({"go", "to"}) || ends({"head", "for"}) || ends({"head", "to"}) ||
-      ends({"go", "over", "to"}) || ends({"walk", "up", "to"})) {
+      ends({"go", "over", "to"}) || ends({"walk", "up", "to"}) || ends({"down", "to"}) || ends({"get", "onto"})) {
     return NameRole::kTo;
   }
   if (ends({"start", "on"}) || ends({"start", "at"}) || ends({"start", "from"}) || ends({"begin", "on"}) ||

@@ -233,7 +233,9 @@ TEST(Annotate, HandWrittenMonacoDescription) {
                    {4, T::kSlightLeft, "Avenue de Monte-Carlo", Anchor::kNext},
                    {9, T::kStraight, "", Anchor::kCrossStreet},
                    {14, T::kStraight, "Boulevard Albert 1er", Anchor::kMetric},
-                   {24, T::kStraight, "", Anchor::kMetric}, {27, T::kStraight, "", Anchor::kDestination}},
+                   // Boulevard Albert 1er ends at 25 (465 m after 14), where the route goes straight on onto
+                   // an unnamed residential street; the goal is 324 m further ("after about 300 m").
+                   {25, T::kStraight, "", Anchor::kMetric}, {27, T::kStraight, "", Anchor::kMetric}},
                   0.9);
 }
 

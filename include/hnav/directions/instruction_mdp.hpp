@@ -76,6 +76,7 @@ struct InstructionMdpOptions {
   double destination_radius_m = 50.0;      ///< … when this close to the decision point
   double destination_max_m = 500.0;        ///< … and at most this far along the route (a stranger finds it),
                                            ///< unless no other instruction leaves the decision point
+  double street_destination_max_m = 500.0; ///< "Walk to <street>" (reached at its nearest point) at most this far
   bool isValid(std::string* why) const;
 };
 

@@ -85,6 +85,10 @@ EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query);
 /// less than 70°. −1 when neither exists (an instruction is needed).
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m = 15.0);
 
+/// The node of `street` (an end of one of its edges) nearest to `p`, when every other node of it is at least
+/// `margin_m` farther: where someone told "walk to <street>" reaches it. −1 when ambiguous or the street has no edge.
+int nearestStreetNode(const WalkingMap& map, int street, const Eigen::Vector2d& p, double margin_m = 10.0);
+
 /// Walking from `node` along `edge` through nodes where only two streets meet, to the next intersection or dead
 /// end: the node reached, the edge arrived on and the length walked (metres). `goal_edge` ≥ 0 stops the walk
 /// when that edge is entered (reached_goal_edge = true, node = where it was entered).
