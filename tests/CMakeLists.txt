@@ -14,5 +14,5 @@ hnav_test_suite(NAME gl DEPS hnav::gl NO_LEAK_CHECK)
 hnav_test_suite(NAME scene DEPS hnav::scene NO_LEAK_CHECK)
 # the render tests build primitive shapes with the module's own helper
 target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)
-hnav_test_suite(NAME directions DEPS hnav::directions)
+hnav_test_suite(NAME directions DEPS hnav::directions hnav_osmium)  # libosmium writes the PBF a test reads
 target_compile_definitions(test_directions PRIVATE HNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

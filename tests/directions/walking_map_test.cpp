@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <osmium/io/any_input.hpp>
+#include <osmium/io/any_output.hpp>
+
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -142,6 +145,36 @@ TEST(WalkingMap, LoadsAllOfMonacoQuickly) {
   EXPECT_GT(r.length_m, 1000.0);
   EXPECT_LT(r.length_m, 4000.0);
   EXPECT_GE(r.points.size(), 8u);
+}
+
+TEST(WalkingMap, ReadsPbfAndGzipLikeXml) {
+  // The same extract as XML, gzip XML and PBF (written here with libosmium) gives the same walking graph.
+  testing::TempDir dir;
+  const std::filesystem::path xml = writeText(dir, "cross.osm", crossXml());
+  const std::filesystem::path gz = dir / "cross.osm.gz", pbf = dir / "cross.osm.pbf";
+  for (const std::filesystem::path& out : {gz, pbf}) {
+    osmium::io::Reader reader{xml.string()};
+    osmium::io::Writer writer{out.string()};
+    while (osmium::memory::Buffer buffer = reader.read()) writer(std::move(buffer));
+    writer.close();
+    reader.close();
+  }
+  const WalkingMap a = WalkingMap::load(xml), b = WalkingMap::load(gz), c = WalkingMap::load(pbf);
+  for (const WalkingMap* m : {&b, &c}) {
+    EXPECT_EQ(m->nodes().size(), a.nodes().size());
+    EXPECT_EQ(m->edges().size(), a.edges().size());
+    EXPECT_EQ(m->landmarks().size(), a.landmarks().size());
+    ASSERT_EQ(m->streets().size(), a.streets().size());
+    for (std::size_t k = 0; k < a.streets().size(); ++k) EXPECT_EQ(m->streets()[k].name, a.streets()[k].name);
+    double total_a = 0.0, total_m = 0.0;
+    for (const StreetEdge& e : a.edges()) total_a += e.length_m;
+    for (const StreetEdge& e : m->edges()) total_m += e.length_m;
+    EXPECT_NEAR(total_m, total_a, 1e-6 * total_a);
+  }
+  // A PBF cut in half is one InputError, not a crash.
+  const std::string bytes = readFile(pbf);
+  const std::filesystem::path cut = writeText(dir, "cut.osm.pbf", bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW((void)WalkingMap::load(cut), InputError);
 }
 
 TEST(WalkingMap, ReadsBzip2AndWarnsAboutBoundaryNodes) {
