@@ -7,6 +7,10 @@
 #include "features/haar_orientation.hpp"
 #include "features/lab.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hnav::features::detail {
 namespace {
 
@@ -38,6 +42,55 @@ int floorToInt(double v) {
 // The sums are below 2^31, so signed lanes hold them.
 Ints4 toInts(Lanes4 v) { return __builtin_convertvector(v, Ints4); }
 Floats4 toFloats(Lanes4 v) { return __builtin_convertvector(toInts(v), Floats4); }
+
+// A window centre (ix + fx, iy + fy), 0 ≤ fx, fy < 1.
+struct WindowPlace {
+  int ix, iy;
+  float fx, fy;
+};
+
+// The bilinearly blended sums of the (2·half + 1)² windows at `places` (all inside the image), 16 corners each.
+void windowSumsInside(const CornerGrid& grid, const WindowPlace* places, std::size_t n, int half, Floats4* out) {
+  for (std::size_t w = 0; w < n; ++w) {
+    const WindowPlace& q = places[w];
+    const int xa = 4 * (q.ix - half), xb = 4 * (q.ix + half + 1), ya = q.iy - half, yb = q.iy + half + 1;
+    const std::uint32_t* ra = grid.row(ya, ya);
+    const std::uint32_t* ra1 = grid.row(ya + 1, ya + 1);
+    const std::uint32_t* rb = grid.row(yb, yb - 1);
+    const std::uint32_t* rb1 = grid.row(yb + 1, yb);
+    const Floats4 a = toFloats(load(rb + xb) - load(rb + xa) - load(ra + xb) + load(ra + xa));
+    const Floats4 b = toFloats(load(rb + xb + 4) - load(rb + xa + 4) - load(ra + xb + 4) + load(ra + xa + 4));
+    const Floats4 d = toFloats(load(rb1 + xb) - load(rb1 + xa) - load(ra1 + xb) + load(ra1 + xa));
+    const Floats4 e = toFloats(load(rb1 + xb + 4) - load(rb1 + xa + 4) - load(ra1 + xb + 4) + load(ra1 + xa + 4));
+    const Floats4 top = a + (b - a) * q.fx, bottom = d + (e - d) * q.fx;
+    out[w] = top + (bottom - top) * q.fy;
+  }
+}
+
+// Fig. 4.2 from the 64 nibbles of gridTests(): bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit j of a
+// field is bit j % 8 of byte j / 8.
+void spreadNibbles(const std::uint8_t* nibbles, std::uint8_t* row) {
+#if defined(__SSE2__)
+  // Bit ch of 16 nibbles at once: shifted to each byte's top bit, collected by movemask.
+  for (int q = 0; q < 4; ++q) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(nibbles + 16 * q));
+    const int m[4] = {_mm_movemask_epi8(_mm_slli_epi16(v, 7)), _mm_movemask_epi8(_mm_slli_epi16(v, 6)),
+                      _mm_movemask_epi8(_mm_slli_epi16(v, 5)), _mm_movemask_epi8(_mm_slli_epi16(v, 4))};
+    for (int ch = 0; ch < 4; ++ch) {
+      row[ch * 8 + 2 * q] = static_cast<std::uint8_t>(m[ch]);
+      row[ch * 8 + 2 * q + 1] = static_cast<std::uint8_t>(m[ch] >> 8);
+    }
+  }
+#else
+  for (int ch = 0; ch < 4; ++ch) {
+    for (int b = 0; b < 8; ++b) {
+      std::uint8_t byte = 0;
+      for (int k = 0; k < 8; ++k) byte = static_cast<std::uint8_t>(byte | (((nibbles[8 * b + k] >> ch) & 1) << k));
+      row[ch * 8 + b] = byte;
+    }
+  }
+#endif
+}
 
 }  // namespace
 
@@ -82,8 +135,8 @@ void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
       for (int x = 0; x < kT; ++x) {
         const float d = depth[x] > 0.0f ? depth[x] : 0.0f;
         row[4 * x] = static_cast<std::int32_t>(std::min(d * 1000.0f, 65535.0f) + 0.5f);
-        t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], row + 4 * x + 1);
       }
+      for (int x = 0; x < kT; ++x) t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], row + 4 * x + 1);
     }
     return;
   }
@@ -124,12 +177,14 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
     c0[static_cast<std::size_t>(k)] = 4 * x0 + 1, cm[static_cast<std::size_t>(k)] = 4 * xm + 1;
     c2[static_cast<std::size_t>(k)] = 4 * x2 + 1;
   }
-  double sum_x = 0.0, sum_y = 0.0;
-  // Flat weights: the four half-square sums accumulate exactly in 64 bits (each below 2^32); when a half square
-  // (h × 2h pixels of values ≤ max_value) sums below 2^31, its responses do too and accumulate directly.
-  std::uint64_t right = 0, left = 0, bottom = 0, top = 0;
-  std::int64_t fast_x = 0, fast_y = 0;
+  // Flat weights: exact integer sums, in any order. A sample whose square is clipped to nothing (x0 = x2, so
+  // also xm = x0) reads equal corners and adds 0, so no flat sample needs a test. When a half square (h × 2h
+  // pixels of values ≤ max_value) sums below 2^31, each response fits 32 bits: two sums of 32-bit responses;
+  // else the four half-square sums, each below 2^32, accumulate in 64 bits.
   const bool small = 2.0 * h * h * static_cast<double>(max_value) < 2147483648.0;
+  std::int64_t fast_x = 0, fast_y = 0;
+  std::uint64_t right = 0, left = 0, bottom = 0, top = 0;
+  double sum_x = 0.0, sum_y = 0.0;
   for (int j = -n; j <= n; ++j) {
     const int py = roundToInt(y + j * s);
     const int y0 = std::clamp(py - h, 0, grid.height), ym = std::clamp(py, 0, grid.height);
@@ -139,36 +194,38 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
     const std::uint32_t* rm = grid.row(ym, std::min(ym, y2 - 1));
     const std::uint32_t* r2 = grid.row(y2, y2 - 1);
     const int reach = static_cast<int>(std::sqrt(static_cast<double>(n * n - j * j)) + 1e-9);  // i² + j² ≤ n²
-    if (flat) {
-      for (int i = -reach; i <= reach; ++i) {
-        const auto k = static_cast<std::size_t>(i + n);
-        if (!column_ok[k]) continue;
-        const std::uint32_t a0 = r0[c0[k]], am = r0[cm[k]], a2 = r0[c2[k]];
-        const std::uint32_t b0 = rm[c0[k]], b2 = rm[c2[k]];
-        const std::uint32_t d0 = r2[c0[k]], dm = r2[cm[k]], d2 = r2[c2[k]];
-        if (small) {
-          // Each half-square sum is below 2^31, so each response fits 32 bits: two sums instead of four.
-          fast_x += static_cast<std::int32_t>(d2 - 2u * dm + d0 - a2 + 2u * am - a0);
-          fast_y += static_cast<std::int32_t>(d2 - d0 - 2u * (b2 - b0) + a2 - a0);
-        } else {
-          right += d2 - dm - a2 + am, left += dm - d0 - am + a0;
-          bottom += d2 - d0 - b2 + b0, top += b2 - b0 - a2 + a0;
-        }
+    const std::size_t k0 = static_cast<std::size_t>(n - reach), k1 = static_cast<std::size_t>(n + reach);
+    if (flat && small) {
+      std::int64_t ax = 0, ay = 0;
+      for (std::size_t k = k0; k <= k1; ++k) {
+        const int a = c0[k], m = cm[k], b = c2[k];
+        const std::uint32_t a0 = r0[a], am = r0[m], a2 = r0[b], b0 = rm[a], b2 = rm[b];
+        const std::uint32_t d0 = r2[a], dm = r2[m], d2 = r2[b];
+        ax += static_cast<std::int32_t>(d2 - 2u * dm + d0 - a2 + 2u * am - a0);
+        ay += static_cast<std::int32_t>(d2 - d0 - 2u * (b2 - b0) + a2 - a0);
       }
-      continue;
-    }
-    const double ej = e[static_cast<std::size_t>(std::abs(j))];
-    for (int i = -reach; i <= reach; ++i) {
-      const auto k = static_cast<std::size_t>(i + n);
-      if (!column_ok[k]) continue;
-      const std::uint32_t s00 = r0[c0[k]], sm0 = r0[cm[k]], s20 = r0[c2[k]];
-      const std::uint32_t s0m = rm[c0[k]], s2m = rm[c2[k]];
-      const std::uint32_t s02 = r2[c0[k]], sm2 = r2[cm[k]], s22 = r2[c2[k]];
-      // As haarResponse(): right − left and bottom − top from the 8 corners (a zero response adds nothing).
-      const std::int64_t rx = haarDifference(s22 - sm2 - s20 + sm0, sm2 - s02 - sm0 + s00);
-      const std::int64_t ry = haarDifference(s22 - s02 - s2m + s0m, s2m - s0m - s20 + s00);
-      const double w = e[static_cast<std::size_t>(std::abs(i))] * ej;
-      sum_x += w * static_cast<double>(rx), sum_y += w * static_cast<double>(ry);
+      fast_x += ax, fast_y += ay;
+    } else if (flat) {
+      for (std::size_t k = k0; k <= k1; ++k) {
+        const int a = c0[k], m = cm[k], b = c2[k];
+        const std::uint32_t a0 = r0[a], am = r0[m], a2 = r0[b], b0 = rm[a], b2 = rm[b];
+        const std::uint32_t d0 = r2[a], dm = r2[m], d2 = r2[b];
+        right += d2 - dm - a2 + am, left += dm - d0 - am + a0;
+        bottom += d2 - d0 - b2 + b0, top += b2 - b0 - a2 + a0;
+      }
+    } else {
+      const double ej = e[static_cast<std::size_t>(std::abs(j))];
+      for (std::size_t k = k0; k <= k1; ++k) {
+        if (!column_ok[k]) continue;
+        const std::uint32_t s00 = r0[c0[k]], sm0 = r0[cm[k]], s20 = r0[c2[k]];
+        const std::uint32_t s0m = rm[c0[k]], s2m = rm[c2[k]];
+        const std::uint32_t s02 = r2[c0[k]], sm2 = r2[cm[k]], s22 = r2[c2[k]];
+        // As haarResponse(): right − left and bottom − top from the 8 corners (a zero response adds nothing).
+        const std::int64_t rx = haarDifference(s22 - sm2 - s20 + sm0, sm2 - s02 - sm0 + s00);
+        const std::int64_t ry = haarDifference(s22 - s02 - s2m + s0m, s2m - s0m - s20 + s00);
+        const double w = e[k > static_cast<std::size_t>(n) ? k - n : n - k] * ej;
+        sum_x += w * static_cast<double>(rx), sum_y += w * static_cast<double>(ry);
+      }
     }
   }
   if (flat) {
@@ -180,14 +237,17 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
 
 void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, double x, double y, double c,
                double s, int half, bool subpixel, bool inside, std::uint8_t* row) {
-  std::uint64_t bits[4] = {0, 0, 0, 0};
   const std::size_t pairs = std::min<std::size_t>(pattern.size(), 64);
-  // Bit j of each channel: 1 when window 1's sum is smaller (the comparison gives lanes of −1 there).
+  // Nibble j: bit ch set when window 1's sum of channel ch is the smaller (the comparison gives lanes of −1
+  // there); spread into the four 64-bit fields at the end.
+  std::array<std::uint8_t, 64> nibbles{};
+  auto nibble = [](const Ints4& smaller) {
+    return static_cast<std::uint8_t>((smaller[0] & 1) | (smaller[1] & 2) | (smaller[2] & 4) | (smaller[3] & 8));
+  };
   auto compare = [&](const auto& sums) {
     for (std::size_t j = 0; j < pairs; ++j) {
       const PointPair& p = pattern[j];
-      const auto smaller = sums(p.x1, p.y1) < sums(p.x2, p.y2);
-      for (int ch = 0; ch < 4; ++ch) bits[ch] |= static_cast<std::uint64_t>(smaller[ch] & 1) << j;
+      nibbles[j] = nibble(sums(p.x1, p.y1) < sums(p.x2, p.y2));
     }
   };
   if (!subpixel) {
@@ -215,29 +275,22 @@ void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, do
     };
     compare(sums);
   } else {
-    // As above for windows that all lie inside the image: no clipping, the 16 corners read directly.
-    auto sums = [&](float px, float py) {
+    // As above for windows that all lie inside the image (no clipping): first every window's place, then its
+    // sum from 16 corners read directly, then the comparisons.
+    const std::size_t windows = 2 * pairs;
+    std::array<WindowPlace, 128> places;
+    for (std::size_t w = 0; w < windows; ++w) {
+      const PointPair& p = pattern[w / 2];
+      const float px = (w & 1) != 0 ? p.x2 : p.x1, py = (w & 1) != 0 ? p.y2 : p.y1;
       const double ux = x + c * px - s * py, vy = y + s * px + c * py;
       const int ix = floorToInt(ux), iy = floorToInt(vy);
-      const auto fx = static_cast<float>(ux - ix), fy = static_cast<float>(vy - iy);
-      const int xa = 4 * (ix - half), xb = 4 * (ix + half + 1), ya = iy - half, yb = iy + half + 1;
-      const std::uint32_t* ra = grid.row(ya, ya);
-      const std::uint32_t* ra1 = grid.row(ya + 1, ya + 1);
-      const std::uint32_t* rb = grid.row(yb, yb - 1);
-      const std::uint32_t* rb1 = grid.row(yb + 1, yb);
-      const Floats4 a = toFloats(load(rb + xb) - load(rb + xa) - load(ra + xb) + load(ra + xa));
-      const Floats4 b = toFloats(load(rb + xb + 4) - load(rb + xa + 4) - load(ra + xb + 4) + load(ra + xa + 4));
-      const Floats4 d = toFloats(load(rb1 + xb) - load(rb1 + xa) - load(ra1 + xb) + load(ra1 + xa));
-      const Floats4 e = toFloats(load(rb1 + xb + 4) - load(rb1 + xa + 4) - load(ra1 + xb + 4) + load(ra1 + xa + 4));
-      const Floats4 top = a + (b - a) * fx, bottom = d + (e - d) * fx;
-      return top + (bottom - top) * fy;
-    };
-    compare(sums);
+      places[w] = {ix, iy, static_cast<float>(ux - ix), static_cast<float>(vy - iy)};
+    }
+    std::array<Floats4, 128> sums;
+    windowSumsInside(grid, places.data(), windows, half, sums.data());
+    for (std::size_t j = 0; j < pairs; ++j) nibbles[j] = nibble(sums[2 * j] < sums[2 * j + 1]);
   }
-  // Fig. 4.2: bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit j of a field is bit j % 8 of byte j / 8.
-  for (int ch = 0; ch < 4; ++ch) {
-    for (int b = 0; b < 8; ++b) row[ch * 8 + b] = static_cast<std::uint8_t>(bits[ch] >> (8 * b));
-  }
+  spreadNibbles(nibbles.data(), row);
 }
 
 }  // namespace hnav::features::detail
