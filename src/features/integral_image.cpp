@@ -64,10 +64,15 @@ LabFixedTables::LabFixedTables() {
     from_g[static_cast<std::size_t>(i)] = pack(1, 0);
     from_b[static_cast<std::size_t>(i)] = pack(2, 8);
   }
-  for (std::size_t i = 0; i < f.size(); ++i) {
+  for (std::size_t i = 0; i < f_delta.size(); ++i) {
     const double t = static_cast<double>(i) / kSteps;
     const double ft = t > LabTables::kEpsilon ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0;
-    f[i] = static_cast<std::int32_t>(std::lround(ft * kOne));
+    const auto value = static_cast<std::int32_t>(std::lround(ft * kOne));
+    // f rises, so each block's first entry is its least.
+    if (i % (std::size_t{1} << kBlockShift) == 0) f_base[i >> kBlockShift] = value;
+    const std::int32_t delta = value - f_base[i >> kBlockShift];
+    if (delta < 0 || delta > 0xFFFF) throw std::logic_error("LabFixedTables: f step out of range");
+    f_delta[i] = static_cast<std::uint16_t>(delta);
   }
 }
 
@@ -168,32 +173,40 @@ double depthScaledPatch(double z_m, double min_patch_px, double max_patch_px) {
 }
 
 float keypointDepth(const cv::Mat& depth_m, double x, double y, int radius) {
+  return keypointDepthAtLeast(depth_m, x, y, radius, 0.0f);
+}
+
+float keypointDepthAtLeast(const cv::Mat& depth_m, double x, double y, int radius, float floor) {
   const int cx = static_cast<int>(std::lround(x)), cy = static_cast<int>(std::lround(y));
   if (cx < 0 || cy < 0 || cx >= depth_m.cols || cy >= depth_m.rows) return 0.0f;
   const float centre = depth_m.at<float>(cy, cx);
-  if (centre > 0.0f) return centre;
+  if (centre > 0.0f) return std::max(centre, floor);
   // Kept per thread: a keypoint on a depth edge scans up to (2·radius + 1)² pixels, for every frame. Readings
   // are positive floats, which order like their bit patterns, so they are collected as those without a branch.
   static thread_local std::vector<std::uint32_t> readings;
   const int u0 = std::max(0, cx - radius), u1 = std::min(depth_m.cols - 1, cx + radius);
   const int v0 = std::max(0, cy - radius), v1 = std::min(depth_m.rows - 1, cy + radius);
   readings.resize(static_cast<std::size_t>(u1 - u0 + 1) * static_cast<std::size_t>(v1 - v0 + 1));
-  std::size_t n = 0;
+  std::size_t n = 0, at_most_floor = 0;
   for (int v = v0; v <= v1; ++v) {
     const auto* row = depth_m.ptr<float>(v);
     for (int u = u0; u <= u1; ++u) {
       std::uint32_t bits = 0;
       std::memcpy(&bits, &row[u], sizeof bits);
       readings[n] = bits;
-      n += row[u] > 0.0f ? 1u : 0u;
+      const bool valid = row[u] > 0.0f;
+      n += valid ? 1u : 0u;
+      at_most_floor += valid && row[u] <= floor ? 1u : 0u;
     }
   }
   if (n == 0) return 0.0f;
+  // The median is entry n / 2 of the sorted readings: at most the floor when more than n / 2 readings are.
+  if (at_most_floor > n / 2) return floor;
   const auto mid = readings.begin() + static_cast<std::ptrdiff_t>(n / 2);
   std::nth_element(readings.begin(), mid, readings.begin() + static_cast<std::ptrdiff_t>(n));
   float median = 0.0f;
   std::memcpy(&median, &*mid, sizeof median);
-  return median;
+  return std::max(median, floor);
 }
 
 }  // namespace hnav::features

@@ -145,7 +145,8 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     if (!(std::abs(k.pt.x) < 1e6f && std::abs(k.pt.y) < 1e6f)) continue;
     const int cx = detail::roundToInt(k.pt.x), cy = detail::roundToInt(k.pt.y);
     if (cx < 0 || cy < 0 || cx >= frame.width() || cy >= frame.height()) continue;
-    const float z = keypointDepth(frame.depth_m, k.pt.x, k.pt.y, options_.depth_search_radius);
+    // Every depth up to 2 m gives the same patch (depthScaledPatch), so none nearer needs the exact median.
+    const float z = keypointDepthAtLeast(frame.depth_m, k.pt.x, k.pt.y, options_.depth_search_radius, 2.0f);
     if (!(z > 0.0f)) continue;
     // Clamped so that window and orientation sums stay below 2^31 (ORB's 8 levels reach 1.2^7 ≈ 3.6).
     const double level = options_.keypoint_scale && k.size > 0

@@ -126,17 +126,25 @@ void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::in
 void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
   constexpr int kT = TiledIntegralImage::kTile;
   if (x0 + kT <= frame.width() && y0 + kT <= frame.height()) {
-    // A tile inside the image: one loop over its pixels (as convertPixels, about a fifth faster).
+    // A tile inside the image, row by row: the depths in mm and the packed X, Y, Z sums in loops of their own
+    // (the first vectorises), then the f(t) lookups and the interleaved stores — the same values as
+    // convertPixels, about a third faster.
     const LabFixedTables& t = labFixedTables();
     for (int r = 0; r < kT; ++r) {
       const std::uint8_t* bgr = frame.bgr.ptr<std::uint8_t>(y0 + r) + 3 * x0;
       const float* depth = frame.depth_m.ptr<float>(y0 + r) + x0;
       std::int32_t* row = out + static_cast<std::size_t>(r) * kT * 4u;
+      std::array<std::int32_t, kT> mm;
       for (int x = 0; x < kT; ++x) {
         const float d = depth[x] > 0.0f ? depth[x] : 0.0f;
-        row[4 * x] = static_cast<std::int32_t>(std::min(d * 1000.0f, 65535.0f) + 0.5f);
+        mm[static_cast<std::size_t>(x)] = static_cast<std::int32_t>(std::min(d * 1000.0f, 65535.0f) + 0.5f);
       }
-      for (int x = 0; x < kT; ++x) t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], row + 4 * x + 1);
+      std::array<std::uint64_t, kT> xyz;
+      for (int x = 0; x < kT; ++x) xyz[static_cast<std::size_t>(x)] = t.xyz(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2]);
+      for (int x = 0; x < kT; ++x) {
+        row[4 * x] = mm[static_cast<std::size_t>(x)];
+        t.lab(xyz[static_cast<std::size_t>(x)], row + 4 * x + 1);
+      }
     }
     return;
   }

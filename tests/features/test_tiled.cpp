@@ -194,7 +194,7 @@ TEST(RgbdDescriptor, AnglesAreThoseOfHaarOrientation) {
   }
 }
 
-TEST(KeypointDepth, IsTheReadingOrTheMedianOfTheReadingsNearby) {
+TEST(KeypointDepth, IsTheReadingOrTheMedianOfTheReadingsNearbyWithAFloorOrNot) {
   std::mt19937_64 rng(5);
   cv::Mat depth(60, 70, CV_32F);
   for (int y = 0; y < depth.rows; ++y)
@@ -211,6 +211,10 @@ TEST(KeypointDepth, IsTheReadingOrTheMedianOfTheReadingsNearby) {
       expected = readings[readings.size() / 2];
     }
     ASSERT_EQ(keypointDepth(depth, cx, cy, radius), expected) << cx << "," << cy << " r " << radius;
+    // With a floor (the descriptor's shortcut when most readings are below it): max(median, floor), 0 for none.
+    const float floor = 0.5f + static_cast<float>(rng() % 5000) * 1e-3f;
+    ASSERT_EQ(keypointDepthAtLeast(depth, cx, cy, radius, floor), expected > 0 ? std::max(expected, floor) : 0.0f)
+        << "floor " << floor;
   }
 }
 

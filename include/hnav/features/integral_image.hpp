@@ -102,5 +102,9 @@ double depthScaledPatch(double z_m, double min_patch_px = 9.0, double max_patch_
 /// The depth (metres) to use at keypoint (x, y): the reading at the nearest pixel if there is one, else the
 /// median of the readings within `radius` pixels; 0 when there is none.
 float keypointDepth(const cv::Mat& depth_m, double x, double y, int radius);
+/// max(keypointDepth(), floor) where there is a reading (else 0), without selecting the median when more than
+/// half the readings are at most `floor` — for a caller to whom all depths up to the floor are alike (the patch
+/// side is the largest up to 2 m).
+float keypointDepthAtLeast(const cv::Mat& depth_m, double x, double y, int radius, float floor);
 
 }  // namespace hnav::features
