@@ -181,27 +181,38 @@ float keypointDepthAtLeast(const cv::Mat& depth_m, double x, double y, int radiu
   if (cx < 0 || cy < 0 || cx >= depth_m.cols || cy >= depth_m.rows) return 0.0f;
   const float centre = depth_m.at<float>(cy, cx);
   if (centre > 0.0f) return std::max(centre, floor);
+  const int u0 = std::max(0, cx - radius), u1 = std::min(depth_m.cols - 1, cx + radius);
+  const int v0 = std::max(0, cy - radius), v1 = std::min(depth_m.rows - 1, cy + radius);
+  if (floor > 0.0f) {
+    // First only count (a loop that vectorises): the median is entry n / 2 of the sorted readings, so it is at
+    // most the floor when more than n / 2 readings are.
+    int n = 0, at_most_floor = 0;
+    for (int v = v0; v <= v1; ++v) {
+      const auto* row = depth_m.ptr<float>(v);
+      for (int u = u0; u <= u1; ++u) {
+        const int valid = row[u] > 0.0f ? 1 : 0;
+        n += valid;
+        at_most_floor += valid & (row[u] <= floor ? 1 : 0);
+      }
+    }
+    if (n == 0) return 0.0f;
+    if (at_most_floor > n / 2) return floor;
+  }
   // Kept per thread: a keypoint on a depth edge scans up to (2·radius + 1)² pixels, for every frame. Readings
   // are positive floats, which order like their bit patterns, so they are collected as those without a branch.
   static thread_local std::vector<std::uint32_t> readings;
-  const int u0 = std::max(0, cx - radius), u1 = std::min(depth_m.cols - 1, cx + radius);
-  const int v0 = std::max(0, cy - radius), v1 = std::min(depth_m.rows - 1, cy + radius);
   readings.resize(static_cast<std::size_t>(u1 - u0 + 1) * static_cast<std::size_t>(v1 - v0 + 1));
-  std::size_t n = 0, at_most_floor = 0;
+  std::size_t n = 0;
   for (int v = v0; v <= v1; ++v) {
     const auto* row = depth_m.ptr<float>(v);
     for (int u = u0; u <= u1; ++u) {
       std::uint32_t bits = 0;
       std::memcpy(&bits, &row[u], sizeof bits);
       readings[n] = bits;
-      const bool valid = row[u] > 0.0f;
-      n += valid ? 1u : 0u;
-      at_most_floor += valid && row[u] <= floor ? 1u : 0u;
+      n += row[u] > 0.0f ? 1u : 0u;
     }
   }
   if (n == 0) return 0.0f;
-  // The median is entry n / 2 of the sorted readings: at most the floor when more than n / 2 readings are.
-  if (at_most_floor > n / 2) return floor;
   const auto mid = readings.begin() + static_cast<std::ptrdiff_t>(n / 2);
   std::nth_element(readings.begin(), mid, readings.begin() + static_cast<std::ptrdiff_t>(n));
   float median = 0.0f;

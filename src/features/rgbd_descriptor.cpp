@@ -114,15 +114,29 @@ RgbdDescriptor::Footprint RgbdDescriptor::footprint(float x, float y, double pat
   const double s = std::max(options_.orientation_radius * patch_px / options_.orientation.steps, 0.5);
   const int h = std::max(1, detail::roundToInt(options_.orientation.wavelet * s / 2.0));
   const double reach = options_.orientation.steps * s;
-  Footprint f{detail::roundToInt(x - reach) - h, detail::roundToInt(y - reach) - h,
-              detail::roundToInt(x + reach) + h, detail::roundToInt(y + reach) + h};
   // Tests: window centres within the pattern's radius (scaled, any rotation) of the keypoint, rounded (+1) or,
   // subpixel, the windows around the exact centre up to one pixel further (+2).
+  const double tests_radius = pattern_radius_ * patch_px / options_.max_patch_px;
+  Footprint f{detail::roundToInt(x - reach) - h, detail::roundToInt(y - reach) - h,
+              detail::roundToInt(x + reach) + h, detail::roundToInt(y + reach) + h,
+              // A sample's pixels lie within h + 1/2 of its unrounded centre, a window's within half + 2.
+              reach + 0.5, h + 1.0, tests_radius + 0.5, windowHalf(level) + 2.0};
   const int cx = detail::roundToInt(x), cy = detail::roundToInt(y);
-  const int t = static_cast<int>(std::ceil(pattern_radius_ * patch_px / options_.max_patch_px)) + 2 + windowHalf(level);
+  const int t = static_cast<int>(std::ceil(tests_radius)) + 2 + windowHalf(level);
   f.x0 = std::min(f.x0, cx - t), f.y0 = std::min(f.y0, cy - t);
   f.x1 = std::max(f.x1, cx + t + 1), f.y1 = std::max(f.y1, cy + t + 1);
   return f;
+}
+
+bool RgbdDescriptor::Footprint::touches(double x, double y, int tx0, int ty0, int tx1, int ty1) const {
+  // The distance from (x, y) to the tile's pixels [tx0, tx1 − 1] × [ty0, ty1 − 1] grown by the margin, against
+  // the disc's radius.
+  auto near = [&](double radius, double margin) {
+    const double dx = std::max({0.0, tx0 - margin - x, x - (tx1 - 1 + margin)});
+    const double dy = std::max({0.0, ty0 - margin - y, y - (ty1 - 1 + margin)});
+    return dx * dx + dy * dy <= radius * radius;
+  };
+  return near(orient_radius, orient_margin) || near(tests_radius, tests_margin);
 }
 
 cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::KeyPoint>& keypoints,
@@ -160,7 +174,8 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     for (int ty = ty0; ty <= ty1; ++ty) {
       for (int tx = tx0; tx <= tx1; ++tx) {
         std::uint8_t& m = w.marked[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)];
-        marked += m == 0 ? 1 : 0;
+        if (m != 0 || !f.touches(k.pt.x, k.pt.y, tx * kTile, ty * kTile, (tx + 1) * kTile, (ty + 1) * kTile)) continue;
+        ++marked;
         m = 1;
       }
     }

@@ -92,9 +92,15 @@ class RgbdDescriptor final : public Descriptor {
   double orientation(const IntegralImage& integral, double x, double y, double patch_px) const;
 
  private:
-  // Pixel box [x0, x1) × [y0, y1) that a keypoint's orientation and tests read.
+  // Pixel box [x0, x1) × [y0, y1) that a keypoint's orientation and tests read, and within it the two rounded
+  // discs they really read: the pixels within L∞ distance orient_margin of the disc of radius orient_radius
+  // about the keypoint (the orientation samples' squares) or tests_margin of the one of radius tests_radius
+  // (the rotated test windows).
   struct Footprint {
     int x0, y0, x1, y1;
+    double orient_radius, orient_margin, tests_radius, tests_margin;
+    // Whether the tile [tx0, tx1) × [ty0, ty1) holds a pixel of either disc of the keypoint at (x, y).
+    bool touches(double x, double y, int tx0, int ty0, int tx1, int ty1) const;
   };
   // One keypoint to describe.
   struct Planned {
