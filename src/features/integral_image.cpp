@@ -64,15 +64,10 @@ LabFixedTables::LabFixedTables() {
     from_g[static_cast<std::size_t>(i)] = pack(1, 0);
     from_b[static_cast<std::size_t>(i)] = pack(2, 8);
   }
-  for (std::size_t i = 0; i < f_delta.size(); ++i) {
+  for (std::size_t i = 0; i < f.size(); ++i) {
     const double t = static_cast<double>(i) / kSteps;
     const double ft = t > LabTables::kEpsilon ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0;
-    const auto value = static_cast<std::int32_t>(std::lround(ft * kOne));
-    // f rises, so each block's first entry is its least.
-    if (i % (std::size_t{1} << kBlockShift) == 0) f_base[i >> kBlockShift] = value;
-    const std::int32_t delta = value - f_base[i >> kBlockShift];
-    if (delta < 0 || delta > 0xFFFF) throw std::logic_error("LabFixedTables: f step out of range");
-    f_delta[i] = static_cast<std::uint16_t>(delta);
+    f[i] = static_cast<std::int32_t>(std::lround(ft * kOne));
   }
 }
 

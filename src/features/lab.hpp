@@ -53,14 +53,7 @@ struct LabFixedTables {
   static constexpr std::int32_t kA0 = 268435;     // 128/500 in Q20
   static constexpr std::int32_t kB0 = 671089;     // 128/200 in Q20
   std::array<std::uint64_t, 256> from_b{}, from_g{}, from_r{};  // X/Xn << 42 | Y << 21 | Z/Zn, Q20
-  /// f(i / kSteps) in Q20 for i < kSteps + 16 (a little past 1 for rounding), stored as f_base[i >> 8] +
-  /// f_delta[i] (f rises by less than 2^15 over 256 steps): 130 KB instead of 256, so more of it stays cached.
-  static constexpr int kBlockShift = 8;
-  std::array<std::int32_t, ((kSteps + 16) >> kBlockShift) + 1> f_base{};
-  std::array<std::uint16_t, kSteps + 16> f_delta{};
-  std::int32_t f(std::uint64_t i) const {
-    return f_base[static_cast<std::size_t>(i >> kBlockShift)] + f_delta[static_cast<std::size_t>(i)];
-  }
+  std::array<std::int32_t, kSteps + 16> f{};  // f(i / kSteps) in Q20 (a little past 1 for rounding)
 
   LabFixedTables();
 
@@ -73,7 +66,9 @@ struct LabFixedTables {
   }
   /// convert() from the packed xyz().
   void lab(std::uint64_t t, std::int32_t* out) const {
-    const std::int32_t fx = f(t >> 46), fy = f((t >> 25) & 0x1FFFFu), fz = f((t >> 4) & 0x1FFFFu);
+    const std::int32_t fx = f[static_cast<std::size_t>(t >> 46)];
+    const std::int32_t fy = f[static_cast<std::size_t>((t >> 25) & 0x1FFFFu)];
+    const std::int32_t fz = f[static_cast<std::size_t>((t >> 4) & 0x1FFFFu)];
     out[0] = fy - kL0;
     out[1] = fx - fy + kA0;
     out[2] = fy - fz + kB0;
