@@ -224,7 +224,7 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     const double scale = p.side / options_.max_patch_px;
     detail::gridTests(grid, pattern_, keypoints[p.index].pt.x, keypoints[p.index].pt.y, std::cos(p.angle) * scale,
                       std::sin(p.angle) * scale, windowHalf(p.level), options_.subpixel_windows, p.inside,
-                      descriptors.ptr<std::uint8_t>(static_cast<int>(i)));
+                      descriptors.ptr<std::uint8_t>(static_cast<int>(i)), options_.simd);
   }
   std::vector<cv::KeyPoint> kept;
   kept.reserve(plan.size());

@@ -49,15 +49,25 @@ struct WindowPlace {
   float fx, fy;
 };
 
+// The corner rows of the windows at (ix, iy) and one row lower (ra … rb and ra1 … rb1), each read through a
+// pixel row of its window, and the entry offsets xa, xb of its left and right edge (+4: the window at ix + 1).
+struct WindowCorners {
+  const std::uint32_t *ra, *ra1, *rb, *rb1;
+  int xa, xb;
+  static WindowCorners of(const CornerGrid& grid, const WindowPlace& q, int half) {
+    const int ya = q.iy - half, yb = q.iy + half + 1;
+    return {grid.row(ya, ya), grid.row(ya + 1, ya + 1), grid.row(yb, yb - 1), grid.row(yb + 1, yb),
+            4 * (q.ix - half), 4 * (q.ix + half + 1)};
+  }
+};
+
 // The bilinearly blended sums of the (2·half + 1)² windows at `places` (all inside the image), 16 corners each.
 void windowSumsInside(const CornerGrid& grid, const WindowPlace* places, std::size_t n, int half, Floats4* out) {
   for (std::size_t w = 0; w < n; ++w) {
     const WindowPlace& q = places[w];
-    const int xa = 4 * (q.ix - half), xb = 4 * (q.ix + half + 1), ya = q.iy - half, yb = q.iy + half + 1;
-    const std::uint32_t* ra = grid.row(ya, ya);
-    const std::uint32_t* ra1 = grid.row(ya + 1, ya + 1);
-    const std::uint32_t* rb = grid.row(yb, yb - 1);
-    const std::uint32_t* rb1 = grid.row(yb + 1, yb);
+    const WindowCorners k = WindowCorners::of(grid, q, half);
+    const std::uint32_t *ra = k.ra, *ra1 = k.ra1, *rb = k.rb, *rb1 = k.rb1;
+    const int xa = k.xa, xb = k.xb;
     const Floats4 a = toFloats(load(rb + xb) - load(rb + xa) - load(ra + xb) + load(ra + xa));
     const Floats4 b = toFloats(load(rb + xb + 4) - load(rb + xa + 4) - load(ra + xb + 4) + load(ra + xa + 4));
     const Floats4 d = toFloats(load(rb1 + xb) - load(rb1 + xa) - load(ra1 + xb) + load(ra1 + xa));
@@ -66,6 +76,52 @@ void windowSumsInside(const CornerGrid& grid, const WindowPlace* places, std::si
     out[w] = top + (bottom - top) * q.fy;
   }
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// windowSumsInside() with AVX2: the two corners next to each other (windows at ix and ix + 1) in one 256-bit
+// load, so 8 loads instead of 16 per window; each lane does the same float operations in the same order, so
+// the sums are the same bits.
+using Lanes8 = std::uint32_t __attribute__((vector_size(32)));
+using Ints8 = std::int32_t __attribute__((vector_size(32)));
+using Floats8 = float __attribute__((vector_size(32)));
+
+__attribute__((target("avx2"), always_inline)) inline Lanes8 load8(const std::uint32_t* p) {
+  Lanes8 v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+
+__attribute__((target("avx2"))) void windowSumsInsideAvx2(const CornerGrid& grid, const WindowPlace* places,
+                                                          std::size_t n, int half, Floats4* out) {
+  for (std::size_t w = 0; w < n; ++w) {
+    const WindowPlace& q = places[w];
+    const WindowCorners k = WindowCorners::of(grid, q, half);
+    const std::uint32_t *ra = k.ra, *ra1 = k.ra1, *rb = k.rb, *rb1 = k.rb1;
+    const int xa = k.xa, xb = k.xb;
+    // Lanes 0–3: the window at ix, 4–7: at ix + 1 (a | b on rows ya…yb, d | e one row lower).
+    const Lanes8 ab = load8(rb + xb) - load8(rb + xa) - load8(ra + xb) + load8(ra + xa);
+    const Lanes8 de = load8(rb1 + xb) - load8(rb1 + xa) - load8(ra1 + xb) + load8(ra1 + xa);
+    const Floats8 fab = __builtin_convertvector(reinterpret_cast<const Ints8&>(ab), Floats8);
+    const Floats8 fde = __builtin_convertvector(reinterpret_cast<const Ints8&>(de), Floats8);
+    const Floats8 ad = __builtin_shufflevector(fab, fde, 0, 1, 2, 3, 8, 9, 10, 11);
+    const Floats8 be = __builtin_shufflevector(fab, fde, 4, 5, 6, 7, 12, 13, 14, 15);
+    const Floats8 top_bottom = ad + (be - ad) * q.fx;  // top | bottom
+    const Floats4 top = __builtin_shufflevector(top_bottom, top_bottom, 0, 1, 2, 3);
+    const Floats4 bottom = __builtin_shufflevector(top_bottom, top_bottom, 4, 5, 6, 7);
+    out[w] = top + (bottom - top) * q.fy;
+  }
+}
+
+bool haveAvx2() {
+  static const bool yes = __builtin_cpu_supports("avx2") != 0;
+  return yes;
+}
+#else
+void windowSumsInsideAvx2(const CornerGrid& grid, const WindowPlace* places, std::size_t n, int half, Floats4* out) {
+  windowSumsInside(grid, places, n, half, out);
+}
+bool haveAvx2() { return false; }
+#endif
 
 // Fig. 4.2 from the 64 nibbles of gridTests(): bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit j of a
 // field is bit j % 8 of byte j / 8.
@@ -244,7 +300,7 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
 }
 
 void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, double x, double y, double c,
-               double s, int half, bool subpixel, bool inside, std::uint8_t* row) {
+               double s, int half, bool subpixel, bool inside, std::uint8_t* row, bool simd) {
   const std::size_t pairs = std::min<std::size_t>(pattern.size(), 64);
   // Nibble j: bit ch set when window 1's sum of channel ch is the smaller (the comparison gives lanes of −1
   // there); spread into the four 64-bit fields at the end.
@@ -295,7 +351,11 @@ void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, do
       places[w] = {ix, iy, static_cast<float>(ux - ix), static_cast<float>(vy - iy)};
     }
     std::array<Floats4, 128> sums;
-    windowSumsInside(grid, places.data(), windows, half, sums.data());
+    if (simd && haveAvx2()) {
+      windowSumsInsideAvx2(grid, places.data(), windows, half, sums.data());
+    } else {
+      windowSumsInside(grid, places.data(), windows, half, sums.data());
+    }
     for (std::size_t j = 0; j < pairs; ++j) nibbles[j] = nibble(sums[2 * j] < sums[2 * j + 1]);
   }
   spreadNibbles(nibbles.data(), row);

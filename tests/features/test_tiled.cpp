@@ -174,6 +174,18 @@ TEST(RgbdDescriptorData, TilesGiveTheSameDescriptorsAsTheWholeImageOnTumDesk) {
   expectSameDescriptors(f, k);
 }
 
+TEST(RgbdDescriptor, AvxWindowSumsGiveTheSameBitsAsTheSse2Kernel) {
+  // On a processor without AVX2 both runs take the SSE2 kernel and the test holds trivially.
+  const RgbdFrame f = makeSyntheticFrame(320, 240, 5);
+  RgbdDescriptorOptions with, without;
+  without.simd = false;
+  std::vector<cv::KeyPoint> k1 = randomKeypoints(f, 400, 6), k2 = k1;
+  const cv::Mat a = RgbdDescriptor(with).compute(f, k1), b = RgbdDescriptor(without).compute(f, k2);
+  ASSERT_EQ(a.rows, b.rows);
+  ASSERT_GT(a.rows, 200);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_HAMMING), 0.0);
+}
+
 TEST(RgbdDescriptor, AnglesAreThoseOfHaarOrientation) {
   const RgbdFrame f = makeSyntheticFrame(240, 180, 8);
   const IntegralImage integral(RgbdDescriptor::channels(f));

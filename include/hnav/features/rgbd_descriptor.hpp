@@ -46,6 +46,9 @@ struct RgbdDescriptorOptions {
   /// windows around each) instead of at points rounded to the pixel grid: rotate:30 recall at precision ≥ 0.95
   /// 0.57 → 0.66 on the TUM frames, 0.55 → 0.59 on fr1_rpy (docs/benchmarks.md).
   bool subpixel_windows = true;
+  /// The subpixel window sums with AVX2 where the processor has it (checked at run time): the same bits as
+  /// without (tested), half the loads. Off: the SSE2 kernel only.
+  bool simd = true;
   std::uint64_t seed = 20170601;   ///< seed of the pattern
 
   bool isValid(std::string* why) const;
