@@ -101,8 +101,8 @@ __attribute__((target("avx2"))) void windowSumsInsideAvx2(const CornerGrid& grid
     // Lanes 0–3: the window at ix, 4–7: at ix + 1 (a | b on rows ya…yb, d | e one row lower).
     const Lanes8 ab = load8(rb + xb) - load8(rb + xa) - load8(ra + xb) + load8(ra + xa);
     const Lanes8 de = load8(rb1 + xb) - load8(rb1 + xa) - load8(ra1 + xb) + load8(ra1 + xa);
-    const Floats8 fab = __builtin_convertvector(reinterpret_cast<const Ints8&>(ab), Floats8);
-    const Floats8 fde = __builtin_convertvector(reinterpret_cast<const Ints8&>(de), Floats8);
+    const Floats8 fab = __builtin_convertvector(__builtin_convertvector(ab, Ints8), Floats8);
+    const Floats8 fde = __builtin_convertvector(__builtin_convertvector(de, Ints8), Floats8);
     const Floats8 ad = __builtin_shufflevector(fab, fde, 0, 1, 2, 3, 8, 9, 10, 11);
     const Floats8 be = __builtin_shufflevector(fab, fde, 4, 5, 6, 7, 12, 13, 14, 15);
     const Floats8 top_bottom = ad + (be - ad) * q.fx;  // top | bottom
