@@ -58,9 +58,14 @@ struct LabFixedTables {
   LabFixedTables();
 
   /// L*·2^20/116, (a* + 128)·2^20/500, (b* + 128)·2^20/200 of one BGR pixel into out[0..2].
-  void convert(std::uint8_t b8, std::uint8_t g8, std::uint8_t r8, std::int32_t* out) const {
+  void convert(std::uint8_t b8, std::uint8_t g8, std::uint8_t r8, std::int32_t* out) const { lab(xyz(b8, g8, r8), out); }
+  /// The packed X/Xn, Y, Z/Zn of one BGR pixel (Q20, each plus 8 to round it to Q16).
+  std::uint64_t xyz(std::uint8_t b8, std::uint8_t g8, std::uint8_t r8) const {
     // from_b carries the +8 that rounds each Q20 field to Q16.
-    const std::uint64_t t = from_b[b8] + from_g[g8] + from_r[r8];
+    return from_b[b8] + from_g[g8] + from_r[r8];
+  }
+  /// convert() from the packed xyz().
+  void lab(std::uint64_t t, std::int32_t* out) const {
     const std::int32_t fx = f[static_cast<std::size_t>(t >> 46)];
     const std::int32_t fy = f[static_cast<std::size_t>((t >> 25) & 0x1FFFFu)];
     const std::int32_t fz = f[static_cast<std::size_t>((t >> 4) & 0x1FFFFu)];

@@ -174,6 +174,18 @@ TEST(RgbdDescriptorData, TilesGiveTheSameDescriptorsAsTheWholeImageOnTumDesk) {
   expectSameDescriptors(f, k);
 }
 
+TEST(RgbdDescriptor, AvxWindowSumsGiveTheSameBitsAsTheSse2Kernel) {
+  // On a processor without AVX2 both runs take the SSE2 kernel and the test holds trivially.
+  const RgbdFrame f = makeSyntheticFrame(320, 240, 5);
+  RgbdDescriptorOptions with, without;
+  without.simd = false;
+  std::vector<cv::KeyPoint> k1 = randomKeypoints(f, 400, 6), k2 = k1;
+  const cv::Mat a = RgbdDescriptor(with).compute(f, k1), b = RgbdDescriptor(without).compute(f, k2);
+  ASSERT_EQ(a.rows, b.rows);
+  ASSERT_GT(a.rows, 200);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_HAMMING), 0.0);
+}
+
 TEST(RgbdDescriptor, AnglesAreThoseOfHaarOrientation) {
   const RgbdFrame f = makeSyntheticFrame(240, 180, 8);
   const IntegralImage integral(RgbdDescriptor::channels(f));
@@ -194,7 +206,7 @@ TEST(RgbdDescriptor, AnglesAreThoseOfHaarOrientation) {
   }
 }
 
-TEST(KeypointDepth, IsTheReadingOrTheMedianOfTheReadingsNearby) {
+TEST(KeypointDepth, IsTheReadingOrTheMedianOfTheReadingsNearbyWithAFloorOrNot) {
   std::mt19937_64 rng(5);
   cv::Mat depth(60, 70, CV_32F);
   for (int y = 0; y < depth.rows; ++y)
@@ -211,6 +223,10 @@ TEST(KeypointDepth, IsTheReadingOrTheMedianOfTheReadingsNearby) {
       expected = readings[readings.size() / 2];
     }
     ASSERT_EQ(keypointDepth(depth, cx, cy, radius), expected) << cx << "," << cy << " r " << radius;
+    // With a floor (the descriptor's shortcut when most readings are below it): max(median, floor), 0 for none.
+    const float floor = 0.5f + static_cast<float>(rng() % 5000) * 1e-3f;
+    ASSERT_EQ(keypointDepthAtLeast(depth, cx, cy, radius, floor), expected > 0 ? std::max(expected, floor) : 0.0f)
+        << "floor " << floor;
   }
 }
 

@@ -46,6 +46,9 @@ struct RgbdDescriptorOptions {
   /// windows around each) instead of at points rounded to the pixel grid: rotate:30 recall at precision ≥ 0.95
   /// 0.57 → 0.66 on the TUM frames, 0.55 → 0.59 on fr1_rpy (docs/benchmarks.md).
   bool subpixel_windows = true;
+  /// The subpixel window sums with AVX2 where the processor has it (checked at run time): the same bits as
+  /// without (tested), half the loads. Off: the SSE2 kernel only.
+  bool simd = true;
   std::uint64_t seed = 20170601;   ///< seed of the pattern
 
   bool isValid(std::string* why) const;
@@ -92,9 +95,15 @@ class RgbdDescriptor final : public Descriptor {
   double orientation(const IntegralImage& integral, double x, double y, double patch_px) const;
 
  private:
-  // Pixel box [x0, x1) × [y0, y1) that a keypoint's orientation and tests read.
+  // Pixel box [x0, x1) × [y0, y1) that a keypoint's orientation and tests read, and within it the two rounded
+  // discs they really read: the pixels within L∞ distance orient_margin of the disc of radius orient_radius
+  // about the keypoint (the orientation samples' squares) or tests_margin of the one of radius tests_radius
+  // (the rotated test windows).
   struct Footprint {
     int x0, y0, x1, y1;
+    double orient_radius, orient_margin, tests_radius, tests_margin;
+    // Whether the tile [tx0, tx1) × [ty0, ty1) holds a pixel of either disc of the keypoint at (x, y).
+    bool touches(double x, double y, int tx0, int ty0, int tx1, int ty1) const;
   };
   // One keypoint to describe.
   struct Planned {
