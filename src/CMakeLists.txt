@@ -7,6 +7,8 @@ hnav_module(NAME tsp DEPS hnav::core PRIVATE_DEPS PkgConfig::CLP Threads::Thread
 hnav_module(NAME explore DEPS hnav::core hnav::tsp)
 hnav_module(NAME features DEPS hnav::core opencv_core opencv_imgproc opencv_features2d opencv_calib3d
   PRIVATE_DEPS opencv_imgcodecs)
+# Every vector path of the L*a*b* channels gives the same bits only without fused multiply-adds.
+set_source_files_properties(features/lab_channels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 hnav_module(NAME gl DEPS hnav::core PkgConfig::GLESV2 PRIVATE_DEPS PkgConfig::EGL)
 hnav_module(NAME scene DEPS hnav::core hnav::gl PRIVATE_DEPS assimp::assimp embree PkgConfig::URDFDOM PNG::PNG)
 hnav_module(NAME directions DEPS hnav::core PRIVATE_DEPS hnav_osmium Ceres::ceres)

@@ -40,12 +40,12 @@ LabTables::LabTables() {
   }
 }
 
-const LabFixedTables& labFixedTables() {
-  static const LabFixedTables tables;
+const LabPackedTables& labPackedTables() {
+  static const LabPackedTables tables;
   return tables;
 }
 
-LabFixedTables::LabFixedTables() {
+LabPackedTables::LabPackedTables() {
   // sRGB → XYZ (D65) with X and Z divided by the white point, as in LabTables::convert.
   const double m[3][3] = {{0.412453 / 0.950456, 0.357580 / 0.950456, 0.180423 / 0.950456},
                           {0.212671, 0.715160, 0.072169},
@@ -53,21 +53,16 @@ LabFixedTables::LabFixedTables() {
   for (int i = 0; i < 256; ++i) {
     const double v = i / 255.0;
     const double lin = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-    auto pack = [&](int column, std::uint64_t rounding) {
+    auto pack = [&](int column) {
       std::uint64_t word = 0;
       for (int row = 0; row < 3; ++row) {
-        word = (word << 21) | (static_cast<std::uint64_t>(std::lround(m[row][column] * lin * kOne)) + rounding);
+        word = (word << 21) | static_cast<std::uint64_t>(std::lround(m[row][column] * lin * kOne));
       }
       return word;
     };
-    from_r[static_cast<std::size_t>(i)] = pack(0, 0);
-    from_g[static_cast<std::size_t>(i)] = pack(1, 0);
-    from_b[static_cast<std::size_t>(i)] = pack(2, 8);
-  }
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const double t = static_cast<double>(i) / kSteps;
-    const double ft = t > LabTables::kEpsilon ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0;
-    f[i] = static_cast<std::int32_t>(std::lround(ft * kOne));
+    from_r[static_cast<std::size_t>(i)] = pack(0);
+    from_g[static_cast<std::size_t>(i)] = pack(1);
+    from_b[static_cast<std::size_t>(i)] = pack(2);
   }
 }
 

@@ -88,11 +88,11 @@ RgbdDescriptor::RgbdDescriptor(RgbdDescriptorOptions options) : options_(options
   }
 }
 
-cv::Mat RgbdDescriptor::channels(const RgbdFrame& frame) {
+cv::Mat RgbdDescriptor::channels(const RgbdFrame& frame, SimdLevel simd) {
   cv::Mat out(frame.bgr.size(), CV_32SC4);
   for (int y = 0; y < frame.bgr.rows; ++y) {
     detail::convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.bgr.cols,
-                          out.ptr<std::int32_t>(y));
+                          out.ptr<std::int32_t>(y), simd);
   }
   return out;
 }
@@ -150,6 +150,8 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
   // The keypoints with a depth reading nearby, their patch sides and scales, and the tiles they touch.
   std::vector<Planned> plan;
   plan.reserve(keypoints.size());
+  std::vector<Footprint> footprints;
+  footprints.reserve(keypoints.size());
   const int tiles_x = TiledIntegralImage::tilesAcross(frame.width());
   const int tiles_y = TiledIntegralImage::tilesDown(frame.height());
   w.marked.assign(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), 0);
@@ -169,6 +171,7 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     const double side = depthScaledPatch(z, options_.min_patch_px, options_.max_patch_px) * level;
     const Footprint f = footprint(k.pt.x, k.pt.y, side, level);
     plan.push_back({i, side, level, 0.0, f.x0 >= 0 && f.y0 >= 0 && f.x1 <= frame.width() && f.y1 <= frame.height()});
+    footprints.push_back(f);
     const int tx0 = std::max(0, f.x0) / kTile, ty0 = std::max(0, f.y0) / kTile;
     const int tx1 = (std::min(frame.width(), f.x1) - 1) / kTile, ty1 = (std::min(frame.height(), f.y1) - 1) / kTile;
     for (int ty = ty0; ty <= ty1; ++ty) {
@@ -183,48 +186,82 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
   const bool tiled = marked < options_.max_tiled_fraction * tiles_x * tiles_y;
   const double tp = threadSeconds();
   cv::Mat descriptors = cv::Mat::zeros(static_cast<int>(plan.size()), 32, CV_8U);
-  double t1 = 0.0, t2 = 0.0;
   detail::CornerGrid grid;
-  if (tiled) {
-    // L*a*b* and depth in mm on the marked tiles only, each tile integrated right after its conversion (while it
-    // is in the cache); the ticks of the two parts split the time between the two steps of Table 4.4.
-    w.tile_values.resize(static_cast<std::size_t>(kTile) * kTile * 4u);
-    std::uint64_t convert_ticks = 0;
-    const std::uint64_t start = ticks();
-    w.tiled.build(frame.width(), frame.height(), w.marked, [&](int x0, int y0) {
-      const std::uint64_t before = ticks();
-      detail::convertTile(frame, x0, y0, w.tile_values.data());
-      convert_ticks += ticks() - before;
-      return w.tile_values.data();
-    });
-    const double all_ticks = static_cast<double>(std::max<std::uint64_t>(1, ticks() - start));
-    t2 = threadSeconds();
-    t1 = tp + (t2 - tp) * std::min(1.0, static_cast<double>(convert_ticks) / all_ticks);
-    grid = detail::CornerGrid::of(w.tiled);
-  } else {
-    w.values.create(frame.bgr.size(), CV_32SC4);
-    for (int y = 0; y < frame.height(); ++y) {
-      detail::convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.width(),
-                            w.values.ptr<std::int32_t>(y));
-    }
-    t1 = threadSeconds();
-    w.whole.assign(w.values);
-    t2 = threadSeconds();
-    grid = detail::CornerGrid::of(w.whole);
-  }
-  for (Planned& p : plan) {
+  // Orientation (L* channel values are below 2^20, lab.hpp) and tests of planned keypoint i.
+  auto orient = [&](std::size_t i) {
+    Planned& p = plan[i];
     const cv::KeyPoint& k = keypoints[p.index];
-    // L* channel values are below 2^20 (lab.hpp).
     p.angle = detail::gridOrientation(grid, k.pt.x, k.pt.y, options_.orientation_radius * p.side, options_.orientation,
                                       1u << 20);
-  }
-  const double t3 = threadSeconds();
-  for (std::size_t i = 0; i < plan.size(); ++i) {
+  };
+  auto test = [&](std::size_t i) {
     const Planned& p = plan[i];
     const double scale = p.side / options_.max_patch_px;
     detail::gridTests(grid, pattern_, keypoints[p.index].pt.x, keypoints[p.index].pt.y, std::cos(p.angle) * scale,
                       std::sin(p.angle) * scale, windowHalf(p.level), options_.subpixel_windows, p.inside,
-                      descriptors.ptr<std::uint8_t>(static_cast<int>(i)), options_.simd);
+                      descriptors.ptr<std::uint8_t>(static_cast<int>(i)), options_.simd != SimdLevel::kSse2);
+  };
+  // Thread CPU time of the four steps after the planning (Table 4.4).
+  double step_s[4] = {0.0, 0.0, 0.0, 0.0};
+  if (tiled) {
+    // L*a*b* and depth in mm on the marked tiles only, each tile integrated right after its conversion (while it
+    // is in the cache), and each keypoint described as soon as the last band of 16 rows its footprint reads is
+    // integrated (while its corners are in the cache: the whole tiled integral of a frame is larger than the
+    // L2 cache). Processor ticks split the common time between the four steps.
+    const int bands = tiles_y;
+    std::vector<std::uint32_t> first(static_cast<std::size_t>(bands) + 1u, 0u), order(plan.size());
+    std::vector<int> band_of(plan.size());
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      band_of[i] = std::clamp((std::min(frame.height(), footprints[i].y1) - 1) / kTile, 0, bands - 1);
+      ++first[static_cast<std::size_t>(band_of[i]) + 1u];
+    }
+    for (int b = 0; b < bands; ++b) first[static_cast<std::size_t>(b) + 1u] += first[static_cast<std::size_t>(b)];
+    {
+      std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+      for (std::size_t i = 0; i < plan.size(); ++i) order[next[static_cast<std::size_t>(band_of[i])]++] = static_cast<std::uint32_t>(i);
+    }
+    w.tile_values.resize(static_cast<std::size_t>(kTile) * kTile * 4u);
+    std::uint64_t step_ticks[4] = {0, 0, 0, 0};  // conversion, integration (the rest), orientation, tests
+    bool have_grid = false;
+    const std::uint64_t start = ticks();
+    w.tiled.build(
+        frame.width(), frame.height(), w.marked,
+        [&](int x0, int y0) {
+          const std::uint64_t before = ticks();
+          detail::convertTile(frame, x0, y0, w.tile_values.data(), options_.simd);
+          step_ticks[0] += ticks() - before;
+          return w.tile_values.data();
+        },
+        [&](int ty) {
+          const std::size_t b = static_cast<std::size_t>(ty);
+          if (first[b] == first[b + 1]) return;
+          if (!have_grid) grid = detail::CornerGrid::of(w.tiled), have_grid = true;
+          for (std::uint32_t j = first[b]; j < first[b + 1]; ++j) {
+            const std::uint64_t a = ticks();
+            orient(order[j]);
+            const std::uint64_t m = ticks();
+            test(order[j]);
+            step_ticks[2] += m - a, step_ticks[3] += ticks() - m;
+          }
+        });
+    const std::uint64_t all = std::max<std::uint64_t>(1, ticks() - start);
+    step_ticks[1] = all - std::min(all, step_ticks[0] + step_ticks[2] + step_ticks[3]);
+    const double seconds = threadSeconds() - tp;
+    for (int k = 0; k < 4; ++k) step_s[k] = seconds * static_cast<double>(step_ticks[k]) / static_cast<double>(all);
+  } else {
+    w.values.create(frame.bgr.size(), CV_32SC4);
+    for (int y = 0; y < frame.height(); ++y) {
+      detail::convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.width(),
+                            w.values.ptr<std::int32_t>(y), options_.simd);
+    }
+    const double t1 = threadSeconds();
+    w.whole.assign(w.values);
+    const double t2 = threadSeconds();
+    grid = detail::CornerGrid::of(w.whole);
+    for (std::size_t i = 0; i < plan.size(); ++i) orient(i);
+    const double t3 = threadSeconds();
+    for (std::size_t i = 0; i < plan.size(); ++i) test(i);
+    step_s[0] = t1 - tp, step_s[1] = t2 - t1, step_s[2] = t3 - t2, step_s[3] = threadSeconds() - t3;
   }
   std::vector<cv::KeyPoint> kept;
   kept.reserve(plan.size());
@@ -235,15 +272,14 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     k.size = static_cast<float>(p.side);
     kept.push_back(k);
   }
-  const double t4 = threadSeconds();
   keypoints = std::move(kept);
   if (timings != nullptr) {
-    // The keypoint planning (depth lookup, footprints) counts with the colour conversion; on tiles the fused
-    // conversion and integration are split by their processor ticks.
-    timings->lab_s += (t1 - t0);
-    timings->integral_s += (t2 - t1);
-    timings->orientation_s += (t3 - t2);
-    timings->tests_s += (t4 - t3);
+    // The keypoint planning (depth lookup, footprints) and the final keypoint list count with the colour
+    // conversion.
+    timings->lab_s += (tp - t0) + step_s[0] + (threadSeconds() - tp - step_s[0] - step_s[1] - step_s[2] - step_s[3]);
+    timings->integral_s += step_s[1];
+    timings->orientation_s += step_s[2];
+    timings->tests_s += step_s[3];
     timings->descriptors += descriptors.rows;
     (tiled ? timings->tiled_calls : timings->whole_image_calls) += 1;
     timings->marked_tile_fraction = static_cast<double>(marked) / (static_cast<double>(tiles_x) * tiles_y);

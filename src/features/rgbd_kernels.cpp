@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "features/haar_orientation.hpp"
-#include "features/lab.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -167,53 +166,6 @@ CornerGrid CornerGrid::of(const TiledIntegralImage& s) {
   static_assert(TiledIntegralImage::kTile == 16, "band_shift is log2 of the tile side");
   g.width = s.width(), g.height = s.height();
   return g;
-}
-
-void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out) {
-  for (int x = 0; x < n; ++x) {
-    // Millimetres, rounded, at most 65535; 0 (no reading) stays 0. Branch-free, so it vectorises.
-    const float d = depth_m[x] > 0.0f ? depth_m[x] : 0.0f;
-    out[4 * x] = static_cast<std::int32_t>(std::min(d * 1000.0f, 65535.0f) + 0.5f);
-  }
-  const LabFixedTables& t = labFixedTables();
-  for (int x = 0; x < n; ++x) t.convert(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2], out + 4 * x + 1);
-}
-
-void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out) {
-  constexpr int kT = TiledIntegralImage::kTile;
-  if (x0 + kT <= frame.width() && y0 + kT <= frame.height()) {
-    // A tile inside the image, row by row: the depths in mm and the packed X, Y, Z sums in loops of their own
-    // (the first vectorises), then the f(t) lookups and the interleaved stores — the same values as
-    // convertPixels, about a third faster.
-    const LabFixedTables& t = labFixedTables();
-    for (int r = 0; r < kT; ++r) {
-      const std::uint8_t* bgr = frame.bgr.ptr<std::uint8_t>(y0 + r) + 3 * x0;
-      const float* depth = frame.depth_m.ptr<float>(y0 + r) + x0;
-      std::int32_t* row = out + static_cast<std::size_t>(r) * kT * 4u;
-      std::array<std::int32_t, kT> mm;
-      for (int x = 0; x < kT; ++x) {
-        const float d = depth[x] > 0.0f ? depth[x] : 0.0f;
-        mm[static_cast<std::size_t>(x)] = static_cast<std::int32_t>(std::min(d * 1000.0f, 65535.0f) + 0.5f);
-      }
-      std::array<std::uint64_t, kT> xyz;
-      for (int x = 0; x < kT; ++x) xyz[static_cast<std::size_t>(x)] = t.xyz(bgr[3 * x], bgr[3 * x + 1], bgr[3 * x + 2]);
-      for (int x = 0; x < kT; ++x) {
-        row[4 * x] = mm[static_cast<std::size_t>(x)];
-        t.lab(xyz[static_cast<std::size_t>(x)], row + 4 * x + 1);
-      }
-    }
-    return;
-  }
-  const int n = std::min(kT, frame.width() - x0);
-  for (int r = 0; r < kT; ++r) {
-    std::int32_t* row = out + static_cast<std::size_t>(r) * kT * 4u;
-    if (y0 + r >= frame.height()) {
-      std::fill_n(row, kT * 4, 0);
-      continue;
-    }
-    convertPixels(frame.bgr.ptr<std::uint8_t>(y0 + r) + 3 * x0, frame.depth_m.ptr<float>(y0 + r) + x0, n, row);
-    std::fill(row + 4 * n, row + 4 * kT, 0);
-  }
 }
 
 double gridOrientation(const CornerGrid& grid, double x, double y, double radius_px,

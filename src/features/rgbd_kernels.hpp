@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hnav/features/integral_image.hpp"
+#include "hnav/features/rgbd_descriptor.hpp"
 #include "hnav/features/rgbd_frame.hpp"
 #include "hnav/features/tiled_integral_image.hpp"
 
@@ -29,10 +30,14 @@ struct CornerGrid {
   }
 };
 
-/// The descriptor's channels of n pixels (4 entries each) from BGR bytes and depth in metres.
-void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out);
+/// The widest of `wanted` and what the processor has.
+SimdLevel usableSimd(SimdLevel wanted);
+/// The descriptor's channels of n pixels (4 entries each) from BGR bytes and depth in metres (lab_channels.cpp;
+/// the same values with every SimdLevel).
+void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out,
+                   SimdLevel simd = SimdLevel::kAvx512);
 /// The channels of the tile with origin (x0, y0), TiledIntegralImage::kTile pixels square, 0 outside the image.
-void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out);
+void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out, SimdLevel simd = SimdLevel::kAvx512);
 
 /// haarOrientation() on channel 1 (L*) of the grid, with the same samples and sums in the same order (so the
 /// same result), the sample coordinates clipped once per row and column instead of once per response.

@@ -18,7 +18,7 @@ void store(std::uint32_t* p, Lanes4 v) { __builtin_memcpy(p, &v, sizeof v); }
 }  // namespace
 
 void TiledIntegralImage::build(int width, int height, const std::vector<std::uint8_t>& marked,
-                               const TileSource& values) {
+                               const TileSource& values, const BandDone& band_done) {
   if (width < 0 || height < 0) throw std::invalid_argument("TiledIntegralImage: negative size");
   width_ = width, height_ = height;
   tiles_x_ = tilesAcross(width), tiles_y_ = tilesDown(height);
@@ -38,7 +38,10 @@ void TiledIntegralImage::build(int width, int height, const std::vector<std::uin
   next_edge_.assign(stride_, 0u);
   for (int ty = 0; ty < tiles_y_; ++ty) {
     const std::uint8_t* row_marks = marked.data() + static_cast<std::size_t>(ty) * tiles_x_;
-    if (std::none_of(row_marks, row_marks + tiles_x_, [](std::uint8_t m) { return m != 0; })) continue;
+    if (std::none_of(row_marks, row_marks + tiles_x_, [](std::uint8_t m) { return m != 0; })) {
+      if (band_done) band_done(ty);
+      continue;
+    }
     Lanes4 left[kT];  // per row of the band: the sum of the pixels left of the current tile
     for (Lanes4& l : left) l = Lanes4{0u, 0u, 0u, 0u};
     Lanes4 band_left{0u, 0u, 0u, 0u};  // sum of the band's pixels left of the current tile
@@ -73,6 +76,7 @@ void TiledIntegralImage::build(int width, int height, const std::vector<std::uin
       band_left = load(bottom + 4 * kT) - load(&edge_[4 * (x0 + kT)]);
     }
     edge_.swap(next_edge_);
+    if (band_done) band_done(ty);
   }
 }
 

@@ -67,7 +67,7 @@ TEST(TiledIntegralImage, SumsInsideMarkedTilesEqualBruteForceAndTheWholeImage) {
   }
 }
 
-TEST(Lab, FixedPointChannelsFollowTheCieFormulas) {
+TEST(Lab, DescriptorChannelsFollowTheCieFormulas) {
   // Every 7th level of each channel (37³ colours, black and white included) through RgbdDescriptor::channels.
   std::vector<int> levels;
   for (int v = 0; v < 256; v += 7) levels.push_back(v);
@@ -103,9 +103,10 @@ TEST(Lab, FixedPointChannelsFollowTheCieFormulas) {
       }
     }
   }
-  EXPECT_LT(worst[0], 0.015);  // L*
-  EXPECT_LT(worst[1], 0.07);   // a*
-  EXPECT_LT(worst[2], 0.035);  // b*
+  // Over all 2^24 colours the worst errors are 0.0026, 0.011 and 0.0046 (docs/benchmarks.md).
+  EXPECT_LT(worst[0], 0.003);  // L*
+  EXPECT_LT(worst[1], 0.012);  // a*
+  EXPECT_LT(worst[2], 0.005);  // b*
   EXPECT_LT(worst_opencv, 0.6);  // OpenCV 4.6 interpolates its float conversion in a 3D table (errors ≈ 0.4)
 }
 
@@ -174,16 +175,30 @@ TEST(RgbdDescriptorData, TilesGiveTheSameDescriptorsAsTheWholeImageOnTumDesk) {
   expectSameDescriptors(f, k);
 }
 
-TEST(RgbdDescriptor, AvxWindowSumsGiveTheSameBitsAsTheSse2Kernel) {
-  // On a processor without AVX2 both runs take the SSE2 kernel and the test holds trivially.
-  const RgbdFrame f = makeSyntheticFrame(320, 240, 5);
-  RgbdDescriptorOptions with, without;
-  without.simd = false;
-  std::vector<cv::KeyPoint> k1 = randomKeypoints(f, 400, 6), k2 = k1;
-  const cv::Mat a = RgbdDescriptor(with).compute(f, k1), b = RgbdDescriptor(without).compute(f, k2);
-  ASSERT_EQ(a.rows, b.rows);
-  ASSERT_GT(a.rows, 200);
-  EXPECT_EQ(cv::norm(a, b, cv::NORM_HAMMING), 0.0);
+TEST(RgbdDescriptor, EverySimdLevelGivesTheSameChannelsAndBits) {
+  // On a processor without AVX-512 or AVX2 the wider levels fall back and the comparison holds trivially.
+  // Width 203: rows end in a partial group of lanes; the tiles over the right edge take the per-row kernel.
+  const RgbdFrame f = makeSyntheticFrame(203, 150, 5);
+  const SimdLevel levels[] = {SimdLevel::kSse2, SimdLevel::kAvx2, SimdLevel::kAvx512};
+  const cv::Mat reference = RgbdDescriptor::channels(f, SimdLevel::kSse2);
+  std::vector<cv::KeyPoint> k0 = randomKeypoints(f, 300, 6);
+  RgbdDescriptorOptions o;
+  o.simd = SimdLevel::kSse2;
+  std::vector<cv::KeyPoint> kr = k0;
+  const cv::Mat bits = RgbdDescriptor(o).compute(f, kr);
+  ASSERT_GT(bits.rows, 150);
+  for (const SimdLevel level : levels) {
+    const cv::Mat c = RgbdDescriptor::channels(f, level);
+    EXPECT_EQ(cv::norm(c.reshape(1), reference.reshape(1), cv::NORM_INF), 0.0) << static_cast<int>(level);
+    for (const double fraction : {0.0, 2.0}) {  // the whole image and the tiles
+      o.simd = level;
+      o.max_tiled_fraction = fraction;
+      std::vector<cv::KeyPoint> k = k0;
+      const cv::Mat d = RgbdDescriptor(o).compute(f, k);
+      ASSERT_EQ(d.rows, bits.rows);
+      EXPECT_EQ(cv::norm(d, bits, cv::NORM_HAMMING), 0.0) << static_cast<int>(level) << " " << fraction;
+    }
+  }
 }
 
 TEST(RgbdDescriptor, AnglesAreThoseOfHaarOrientation) {

@@ -17,6 +17,10 @@
 
 namespace hnav::features {
 
+/// The widest vector instruction set our descriptor's kernels may use; each is used only where the processor has
+/// it (checked at run time). Every level gives the same bits (tested); they differ in speed only.
+enum class SimdLevel { kSse2, kAvx2, kAvx512 };
+
 /// Settings of our descriptor; the defaults are the thesis's design (4.3), the rest is documented tuning.
 struct RgbdDescriptorOptions {
   int window_px = 9;               ///< side of the summed windows (4.3: 9×9)
@@ -46,9 +50,10 @@ struct RgbdDescriptorOptions {
   /// windows around each) instead of at points rounded to the pixel grid: rotate:30 recall at precision ≥ 0.95
   /// 0.57 → 0.66 on the TUM frames, 0.55 → 0.59 on fr1_rpy (docs/benchmarks.md).
   bool subpixel_windows = true;
-  /// The subpixel window sums with AVX2 where the processor has it (checked at run time): the same bits as
-  /// without (tested), half the loads. Off: the SSE2 kernel only.
-  bool simd = true;
+  /// Vector instructions for the L*a*b* channels (16 pixels per AVX-512 instruction) and the subpixel window
+  /// sums (AVX2: two corners per load), up to this level where the processor has them: the same bits at every
+  /// level (tested). kSse2: the SSE2 / generic kernels only.
+  SimdLevel simd = SimdLevel::kAvx512;
   std::uint64_t seed = 20170601;   ///< seed of the pattern
 
   bool isValid(std::string* why) const;
@@ -90,7 +95,7 @@ class RgbdDescriptor final : public Descriptor {
   /// The integer channels the tests compare, CV_32SC4: depth in millimetres (0 = no reading), L*·2^20/116,
   /// (a* + 128)·2^20/500, (b* + 128)·2^20/200 (fixed point of the CIE f(t) differences; only sums of one channel
   /// are compared, so the scales do not matter).
-  static cv::Mat channels(const RgbdFrame& frame);
+  static cv::Mat channels(const RgbdFrame& frame, SimdLevel simd = SimdLevel::kAvx512);
   /// The canonical orientation (radians) of a keypoint at (x, y) with the given patch side.
   double orientation(const IntegralImage& integral, double x, double y, double patch_px) const;
 

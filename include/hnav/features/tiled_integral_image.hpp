@@ -25,6 +25,9 @@ class TiledIntegralImage {
   /// The values of the tile with origin pixel (x0, y0): kTile rows of kTile pixels of 4 channels (row stride
   /// 4·kTile entries), pixels outside the image 0, values ≥ 0; valid until the next call.
   using TileSource = std::function<const std::int32_t*(int x0, int y0)>;
+  /// Called after band ty (pixel rows [16·ty, 16·ty + 16)) is complete: every corner of the marked tiles of
+  /// bands 0 … ty can be read from then on (rowOf(), at()), while they are still in the cache.
+  using BandDone = std::function<void(int ty)>;
 
   TiledIntegralImage() = default;
 
@@ -33,9 +36,10 @@ class TiledIntegralImage {
   static int tilesDown(int height) { return (height + kTile - 1) / kTile; }
 
   /// Rebuilds for an image of width × height pixels from `marked` (tilesAcross × tilesDown entries, row-major,
-  /// non-zero = marked); `values` is called once per marked tile, in row-major order. Reuses the memory of
-  /// earlier builds.
-  void build(int width, int height, const std::vector<std::uint8_t>& marked, const TileSource& values);
+  /// non-zero = marked); `values` is called once per marked tile, in row-major order, and `band_done` (if set)
+  /// after each band, in order. Reuses the memory of earlier builds.
+  void build(int width, int height, const std::vector<std::uint8_t>& marked, const TileSource& values,
+             const BandDone& band_done = nullptr);
 
   int width() const noexcept { return width_; }
   int height() const noexcept { return height_; }
