@@ -188,8 +188,13 @@ SimdLevel supported() { return SimdLevel::kSse2; }
 #undef HNAV_INTERLEAVE16
 
 }  // namespace
+}  // namespace hnav::features::detail
 
-SimdLevel usableSimd(SimdLevel wanted) { return std::min(wanted, supported()); }
+namespace hnav::features {
+SimdLevel usableSimd(SimdLevel wanted) { return std::min(wanted, detail::supported()); }
+}  // namespace hnav::features
+
+namespace hnav::features::detail {
 
 void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out, SimdLevel simd) {
   const LabPackedTables& t = labPackedTables();

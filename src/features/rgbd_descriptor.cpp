@@ -34,16 +34,25 @@ std::uint64_t ticks() {
 #endif
 }
 
+}  // namespace
+
 // Scratch memory of one thread, kept between compute() calls so each frame does not page in fresh buffers.
-struct Workspace {
+struct RgbdDescriptorWorkspace {
+  std::vector<RgbdDescriptor::Planned> plan;
+  std::vector<RgbdDescriptor::Footprint> footprints;
+  std::vector<std::uint32_t> band_first, band_next, band_order;  // keypoints bucketed by their last band
+  std::vector<int> band_of;
   std::vector<std::uint8_t> marked;
   std::vector<std::int32_t> tile_values;
   TiledIntegralImage tiled;
   cv::Mat values;
   IntegralImage whole;
 };
-Workspace& workspace() {
-  static thread_local Workspace w;
+
+namespace {
+
+RgbdDescriptorWorkspace& workspace() {
+  static thread_local RgbdDescriptorWorkspace w;
   return w;
 }
 
@@ -141,17 +150,21 @@ bool RgbdDescriptor::Footprint::touches(double x, double y, int tx0, int ty0, in
 
 cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::KeyPoint>& keypoints,
                                      RgbdDescriptorTimings* timings) const {
-  const double t0 = threadSeconds();
+  // Timed calls read the thread CPU clock (a system call on some virtual machines) only at the start and the
+  // end, and split that time between the steps by processor ticks; untimed calls read no clock at all.
+  const bool timed = timings != nullptr;
+  auto tick = [timed] { return timed ? ticks() : std::uint64_t{0}; };
+  const double t0 = timed ? threadSeconds() : 0.0;
+  const std::uint64_t k0 = tick();
   if (keypoints.empty()) {
     keypoints.clear();
     return cv::Mat(0, 32, CV_8U);
   }
-  Workspace& w = workspace();
+  RgbdDescriptorWorkspace& w = workspace();
   // The keypoints with a depth reading nearby, their patch sides and scales, and the tiles they touch.
-  std::vector<Planned> plan;
-  plan.reserve(keypoints.size());
-  std::vector<Footprint> footprints;
-  footprints.reserve(keypoints.size());
+  std::vector<Planned>& plan = w.plan;
+  std::vector<Footprint>& footprints = w.footprints;
+  plan.clear(), footprints.clear();
   const int tiles_x = TiledIntegralImage::tilesAcross(frame.width());
   const int tiles_y = TiledIntegralImage::tilesDown(frame.height());
   w.marked.assign(static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y), 0);
@@ -184,7 +197,7 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     }
   }
   const bool tiled = marked < options_.max_tiled_fraction * tiles_x * tiles_y;
-  const double tp = threadSeconds();
+  const std::uint64_t k_planned = tick();
   cv::Mat descriptors = cv::Mat::zeros(static_cast<int>(plan.size()), 32, CV_8U);
   detail::CornerGrid grid;
   // Orientation (L* channel values are below 2^20, lab.hpp) and tests of planned keypoint i.
@@ -201,35 +214,37 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
                       std::sin(p.angle) * scale, windowHalf(p.level), options_.subpixel_windows, p.inside,
                       descriptors.ptr<std::uint8_t>(static_cast<int>(i)), options_.simd != SimdLevel::kSse2);
   };
-  // Thread CPU time of the four steps after the planning (Table 4.4).
-  double step_s[4] = {0.0, 0.0, 0.0, 0.0};
+  // Ticks of the conversion, the integration, the orientation and the tests (Table 4.4).
+  std::uint64_t step_ticks[4] = {0, 0, 0, 0};
   if (tiled) {
     // L*a*b* and depth in mm on the marked tiles only, each tile integrated right after its conversion (while it
     // is in the cache), and each keypoint described as soon as the last band of 16 rows its footprint reads is
     // integrated (while its corners are in the cache: the whole tiled integral of a frame is larger than the
     // L2 cache). Processor ticks split the common time between the four steps.
     const int bands = tiles_y;
-    std::vector<std::uint32_t> first(static_cast<std::size_t>(bands) + 1u, 0u), order(plan.size());
-    std::vector<int> band_of(plan.size());
+    std::vector<std::uint32_t>& first = w.band_first;
+    std::vector<std::uint32_t>& order = w.band_order;
+    first.assign(static_cast<std::size_t>(bands) + 1u, 0u);
+    order.resize(plan.size());
+    w.band_of.resize(plan.size());
     for (std::size_t i = 0; i < plan.size(); ++i) {
-      band_of[i] = std::clamp((std::min(frame.height(), footprints[i].y1) - 1) / kTile, 0, bands - 1);
-      ++first[static_cast<std::size_t>(band_of[i]) + 1u];
+      w.band_of[i] = std::clamp((std::min(frame.height(), footprints[i].y1) - 1) / kTile, 0, bands - 1);
+      ++first[static_cast<std::size_t>(w.band_of[i]) + 1u];
     }
     for (int b = 0; b < bands; ++b) first[static_cast<std::size_t>(b) + 1u] += first[static_cast<std::size_t>(b)];
-    {
-      std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
-      for (std::size_t i = 0; i < plan.size(); ++i) order[next[static_cast<std::size_t>(band_of[i])]++] = static_cast<std::uint32_t>(i);
+    w.band_next.assign(first.begin(), first.end() - 1);
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      order[w.band_next[static_cast<std::size_t>(w.band_of[i])]++] = static_cast<std::uint32_t>(i);
     }
     w.tile_values.resize(static_cast<std::size_t>(kTile) * kTile * 4u);
-    std::uint64_t step_ticks[4] = {0, 0, 0, 0};  // conversion, integration (the rest), orientation, tests
     bool have_grid = false;
-    const std::uint64_t start = ticks();
+    const std::uint64_t start = tick();
     w.tiled.build(
         frame.width(), frame.height(), w.marked,
         [&](int x0, int y0) {
-          const std::uint64_t before = ticks();
+          const std::uint64_t before = tick();
           detail::convertTile(frame, x0, y0, w.tile_values.data(), options_.simd);
-          step_ticks[0] += ticks() - before;
+          step_ticks[0] += tick() - before;
           return w.tile_values.data();
         },
         [&](int ty) {
@@ -237,49 +252,48 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
           if (first[b] == first[b + 1]) return;
           if (!have_grid) grid = detail::CornerGrid::of(w.tiled), have_grid = true;
           for (std::uint32_t j = first[b]; j < first[b + 1]; ++j) {
-            const std::uint64_t a = ticks();
+            const std::uint64_t a = tick();
             orient(order[j]);
-            const std::uint64_t m = ticks();
+            const std::uint64_t m = tick();
             test(order[j]);
-            step_ticks[2] += m - a, step_ticks[3] += ticks() - m;
+            step_ticks[2] += m - a, step_ticks[3] += tick() - m;
           }
         });
-    const std::uint64_t all = std::max<std::uint64_t>(1, ticks() - start);
-    step_ticks[1] = all - std::min(all, step_ticks[0] + step_ticks[2] + step_ticks[3]);
-    const double seconds = threadSeconds() - tp;
-    for (int k = 0; k < 4; ++k) step_s[k] = seconds * static_cast<double>(step_ticks[k]) / static_cast<double>(all);
+    const std::uint64_t build = tick() - start;
+    step_ticks[1] = build - std::min(build, step_ticks[0] + step_ticks[2] + step_ticks[3]);
   } else {
     w.values.create(frame.bgr.size(), CV_32SC4);
     for (int y = 0; y < frame.height(); ++y) {
       detail::convertPixels(frame.bgr.ptr<std::uint8_t>(y), frame.depth_m.ptr<float>(y), frame.width(),
                             w.values.ptr<std::int32_t>(y), options_.simd);
     }
-    const double t1 = threadSeconds();
+    const std::uint64_t k1 = tick();
     w.whole.assign(w.values);
-    const double t2 = threadSeconds();
+    const std::uint64_t k2 = tick();
     grid = detail::CornerGrid::of(w.whole);
     for (std::size_t i = 0; i < plan.size(); ++i) orient(i);
-    const double t3 = threadSeconds();
+    const std::uint64_t k3 = tick();
     for (std::size_t i = 0; i < plan.size(); ++i) test(i);
-    step_s[0] = t1 - tp, step_s[1] = t2 - t1, step_s[2] = t3 - t2, step_s[3] = threadSeconds() - t3;
+    step_ticks[0] = k1 - k_planned, step_ticks[1] = k2 - k1, step_ticks[2] = k3 - k2, step_ticks[3] = tick() - k3;
   }
-  std::vector<cv::KeyPoint> kept;
-  kept.reserve(plan.size());
-  for (const Planned& p : plan) {
-    cv::KeyPoint k = keypoints[p.index];
-    k.angle = static_cast<float>(p.angle * 180.0 / M_PI);
+  // The described keypoints, in place (plan[j].index ≥ j, increasing).
+  for (std::size_t j = 0; j < plan.size(); ++j) {
+    cv::KeyPoint k = keypoints[plan[j].index];
+    k.angle = static_cast<float>(plan[j].angle * 180.0 / M_PI);
     if (k.angle < 0) k.angle += 360.0f;
-    k.size = static_cast<float>(p.side);
-    kept.push_back(k);
+    k.size = static_cast<float>(plan[j].side);
+    keypoints[j] = k;
   }
-  keypoints = std::move(kept);
-  if (timings != nullptr) {
-    // The keypoint planning (depth lookup, footprints) and the final keypoint list count with the colour
-    // conversion.
-    timings->lab_s += (tp - t0) + step_s[0] + (threadSeconds() - tp - step_s[0] - step_s[1] - step_s[2] - step_s[3]);
-    timings->integral_s += step_s[1];
-    timings->orientation_s += step_s[2];
-    timings->tests_s += step_s[3];
+  keypoints.resize(plan.size());
+  if (timed) {
+    // The keypoint planning (depth lookup, footprints) and the rest count with the colour conversion.
+    const double seconds = threadSeconds() - t0;
+    const double all = static_cast<double>(std::max<std::uint64_t>(1, tick() - k0));
+    const double lab = all - static_cast<double>(step_ticks[1] + step_ticks[2] + step_ticks[3]);
+    timings->lab_s += seconds * std::max(0.0, lab) / all;
+    timings->integral_s += seconds * static_cast<double>(step_ticks[1]) / all;
+    timings->orientation_s += seconds * static_cast<double>(step_ticks[2]) / all;
+    timings->tests_s += seconds * static_cast<double>(step_ticks[3]) / all;
     timings->descriptors += descriptors.rows;
     (tiled ? timings->tiled_calls : timings->whole_image_calls) += 1;
     timings->marked_tile_fraction = static_cast<double>(marked) / (static_cast<double>(tiles_x) * tiles_y);

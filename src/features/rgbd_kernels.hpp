@@ -30,8 +30,6 @@ struct CornerGrid {
   }
 };
 
-/// The widest of `wanted` and what the processor has.
-SimdLevel usableSimd(SimdLevel wanted);
 /// The descriptor's channels of n pixels (4 entries each) from BGR bytes and depth in metres (lab_channels.cpp;
 /// the same values with every SimdLevel).
 void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out,

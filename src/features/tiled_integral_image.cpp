@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+
 namespace hnav::features {
 namespace {
 
@@ -14,6 +15,26 @@ Lanes4 load(const std::uint32_t* p) {
   return v;
 }
 void store(std::uint32_t* p, Lanes4 v) { __builtin_memcpy(p, &v, sizeof v); }
+
+// Rows 1 … kT of a marked tile's corners: eq. 4.2 as "corner above + running row sum", the running sum of row r
+// starting from left[r] (the pixels left of the tile), which it leaves at the row's total.
+void integrateTile(const std::int32_t* values, std::uint32_t* s, std::size_t stride, Lanes4* left) {
+  for (int r = 1; r <= kT; ++r) {
+    const std::int32_t* v = values + static_cast<std::size_t>(r - 1) * kT * 4u;
+    const std::uint32_t* above = s + static_cast<std::size_t>(r - 1) * stride;
+    std::uint32_t* here = s + static_cast<std::size_t>(r) * stride;
+    Lanes4 acc = left[r - 1];
+    store(here, load(above) + acc);
+    for (int c = 0; c < kT; ++c) {
+      Lanes4 value;
+      __builtin_memcpy(&value, v + 4 * c, sizeof value);
+      acc += value;
+      store(here + 4 * (c + 1), load(above + 4 * (c + 1)) + acc);
+    }
+    left[r - 1] = acc;
+  }
+}
+
 
 }  // namespace
 
@@ -56,21 +77,7 @@ void TiledIntegralImage::build(int width, int height, const std::vector<std::uin
       const std::int32_t* tile_values = values(static_cast<int>(x0), ty * kT);
       std::uint32_t* s = band + 4 * x0;
       std::copy_n(edge_.data() + 4 * x0, 4 * (kT + 1), s);  // row 0: the band's top edge
-      // Eq. 4.2 as "corner above + running row sum", the running sum starting from the pixels left of the tile.
-      for (int r = 1; r <= kT; ++r) {
-        const std::int32_t* v = tile_values + static_cast<std::size_t>(r - 1) * kT * 4u;
-        const std::uint32_t* above = s + static_cast<std::size_t>(r - 1) * stride_;
-        std::uint32_t* here = s + static_cast<std::size_t>(r) * stride_;
-        Lanes4 acc = left[r - 1];
-        store(here, load(above) + acc);
-        for (int c = 0; c < kT; ++c) {
-          Lanes4 value;
-          __builtin_memcpy(&value, v + 4 * c, sizeof value);
-          acc += value;
-          store(here + 4 * (c + 1), load(above + 4 * (c + 1)) + acc);
-        }
-        left[r - 1] = acc;
-      }
+      integrateTile(tile_values, s, stride_, left);
       const std::uint32_t* bottom = s + static_cast<std::size_t>(kT) * stride_;
       std::copy_n(bottom + 4, 4 * kT, next_edge_.data() + 4 * (x0 + 1));
       band_left = load(bottom + 4 * kT) - load(&edge_[4 * (x0 + kT)]);

@@ -19,7 +19,7 @@
 namespace hnav::features {
 namespace {
 
-TEST(TiledIntegralImage, SumsInsideMarkedTilesEqualBruteForceAndTheWholeImage) {
+TEST(TiledIntegralImage, SumsInsideMarkedTilesEqualBruteForceAndTheWholeImageBandByBand) {
   std::mt19937_64 rng(11);
   const int w = 83, h = 61;  // partial tiles on the right and at the bottom
   cv::Mat values(h, w, CV_32SC4);
@@ -33,6 +33,20 @@ TEST(TiledIntegralImage, SumsInsideMarkedTilesEqualBruteForceAndTheWholeImage) {
     std::vector<std::uint8_t> marked(static_cast<std::size_t>(tx * ty));
     for (auto& m : marked) m = rng() % 3 != 0 ? 1 : 0;
     std::vector<std::int32_t> tile(16 * 16 * 4);
+    // After band b: its marked tiles' bottom corners already hold their final values; bands come in order.
+    struct Seen {
+      int x, y;
+      Lanes4 value;
+    };
+    std::vector<Seen> seen;
+    std::vector<int> bands;
+    auto band_done = [&](int b) {
+      bands.push_back(b);
+      const int y = std::min(h, 16 * b + 16);
+      for (int t = 0; t < tx; ++t) {
+        if (marked[static_cast<std::size_t>(b * tx + t)] != 0) seen.push_back({std::min(w, 16 * t + 16), y, tiled.at(std::min(w, 16 * t + 16), y, y - 1)});
+      }
+    };
     tiled.build(w, h, marked, [&](int x0, int y0) {
       for (int r = 0; r < 16; ++r)
         for (int c = 0; c < 16; ++c)
@@ -41,7 +55,13 @@ TEST(TiledIntegralImage, SumsInsideMarkedTilesEqualBruteForceAndTheWholeImage) {
             tile[static_cast<std::size_t>((r * 16 + c) * 4 + k)] = inside ? values.ptr<std::int32_t>(y0 + r)[4 * (x0 + c) + k] : 0;
           }
       return tile.data();
-    });
+    }, band_done);
+    ASSERT_EQ(static_cast<int>(bands.size()), ty);
+    for (int b = 0; b < ty; ++b) EXPECT_EQ(bands[static_cast<std::size_t>(b)], b);
+    for (const Seen& q : seen) {
+      const Lanes4 now = tiled.at(q.x, q.y, q.y - 1);
+      for (int k = 0; k < 4; ++k) ASSERT_EQ(now[k], q.value[k]);
+    }
     auto brute = [&](int x0, int y0, int x1, int y1, int c) {
       std::uint64_t sum = 0;
       for (int y = std::max(0, y0); y < std::min(h, y1); ++y)

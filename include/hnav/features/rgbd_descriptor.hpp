@@ -14,12 +14,9 @@
 
 #include "hnav/features/descriptor.hpp"
 #include "hnav/features/integral_image.hpp"
+#include "hnav/features/simd.hpp"
 
 namespace hnav::features {
-
-/// The widest vector instruction set our descriptor's kernels may use; each is used only where the processor has
-/// it (checked at run time). Every level gives the same bits (tested); they differ in speed only.
-enum class SimdLevel { kSse2, kAvx2, kAvx512 };
 
 /// Settings of our descriptor; the defaults are the thesis's design (4.3), the rest is documented tuning.
 struct RgbdDescriptorOptions {
@@ -100,6 +97,7 @@ class RgbdDescriptor final : public Descriptor {
   double orientation(const IntegralImage& integral, double x, double y, double patch_px) const;
 
  private:
+  friend struct RgbdDescriptorWorkspace;
   // Pixel box [x0, x1) × [y0, y1) that a keypoint's orientation and tests read, and within it the two rounded
   // discs they really read: the pixels within L∞ distance orient_margin of the disc of radius orient_radius
   // about the keypoint (the orientation samples' squares) or tests_margin of the one of radius tests_radius
