@@ -48,6 +48,45 @@ struct WindowPlace {
   float fx, fy;
 };
 
+// The places of the 2·pairs windows of gridTests(): window 2j + k at the pattern's point k of pair j rotated and
+// scaled by (c, s) about (x, y). In arrays of each coordinate first, so the loop vectorises; the same double
+// operations in the same order in every build (no multiply-add: AVX2 without FMA), so the same places.
+__attribute__((always_inline)) inline void placeWindowsBody(const std::vector<PointPair>& pattern, std::size_t pairs,
+                                                            double x, double y, double c, double s,
+                                                            WindowPlace* places) {
+  alignas(32) double px[128], py[128];
+  alignas(32) int ix[128], iy[128];
+  alignas(32) float fx[128], fy[128];
+  const std::size_t n = 2 * pairs;
+  for (std::size_t j = 0; j < pairs; ++j) {
+    px[2 * j] = pattern[j].x1, py[2 * j] = pattern[j].y1;
+    px[2 * j + 1] = pattern[j].x2, py[2 * j + 1] = pattern[j].y2;
+  }
+  for (std::size_t w = 0; w < n; ++w) {
+    const double ux = x + c * px[w] - s * py[w], vy = y + s * px[w] + c * py[w];
+    const int tx = static_cast<int>(ux), ty = static_cast<int>(vy);
+    const int jx = tx - (ux < tx ? 1 : 0), jy = ty - (vy < ty ? 1 : 0);
+    ix[w] = jx, iy[w] = jy;
+    fx[w] = static_cast<float>(ux - jx), fy[w] = static_cast<float>(vy - jy);
+  }
+  for (std::size_t w = 0; w < n; ++w) places[w] = {ix[w], iy[w], fx[w], fy[w]};
+}
+
+void placeWindows(const std::vector<PointPair>& pattern, std::size_t pairs, double x, double y, double c, double s,
+                  WindowPlace* places) {
+  placeWindowsBody(pattern, pairs, x, y, c, s, places);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void placeWindowsAvx2(const std::vector<PointPair>& pattern, std::size_t pairs,
+                                                      double x, double y, double c, double s, WindowPlace* places) {
+  placeWindowsBody(pattern, pairs, x, y, c, s, places);
+}
+#else
+void placeWindowsAvx2(const std::vector<PointPair>& pattern, std::size_t pairs, double x, double y, double c,
+                      double s, WindowPlace* places);
+#endif
+
 // The corner rows of the windows at (ix, iy) and one row lower (ra … rb and ra1 … rb1), each read through a
 // pixel row of its window, and the entry offsets xa, xb of its left and right edge (+4: the window at ix + 1).
 struct WindowCorners {
@@ -116,6 +155,10 @@ bool haveAvx2() {
   return yes;
 }
 #else
+void placeWindowsAvx2(const std::vector<PointPair>& pattern, std::size_t pairs, double x, double y, double c,
+                      double s, WindowPlace* places) {
+  placeWindows(pattern, pairs, x, y, c, s, places);
+}
 void windowSumsInsideAvx2(const CornerGrid& grid, const WindowPlace* places, std::size_t n, int half, Floats4* out) {
   windowSumsInside(grid, places, n, half, out);
 }
@@ -295,17 +338,12 @@ void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, do
     // sum from 16 corners read directly, then the comparisons.
     const std::size_t windows = 2 * pairs;
     std::array<WindowPlace, 128> places;
-    for (std::size_t w = 0; w < windows; ++w) {
-      const PointPair& p = pattern[w / 2];
-      const float px = (w & 1) != 0 ? p.x2 : p.x1, py = (w & 1) != 0 ? p.y2 : p.y1;
-      const double ux = x + c * px - s * py, vy = y + s * px + c * py;
-      const int ix = floorToInt(ux), iy = floorToInt(vy);
-      places[w] = {ix, iy, static_cast<float>(ux - ix), static_cast<float>(vy - iy)};
-    }
     std::array<Floats4, 128> sums;
     if (simd && haveAvx2()) {
+      placeWindowsAvx2(pattern, pairs, x, y, c, s, places.data());
       windowSumsInsideAvx2(grid, places.data(), windows, half, sums.data());
     } else {
+      placeWindows(pattern, pairs, x, y, c, s, places.data());
       windowSumsInside(grid, places.data(), windows, half, sums.data());
     }
     for (std::size_t j = 0; j < pairs; ++j) nibbles[j] = nibble(sums[2 * j] < sums[2 * j + 1]);
