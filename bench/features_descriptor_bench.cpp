@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "hnav/core/io.hpp"
 #include "hnav/features/brand.hpp"
@@ -37,10 +38,20 @@ const Scene& scene() {
     } else {
       out.frame = makeSyntheticFrame(640, 480, 1);
     }
-    std::vector<cv::KeyPoint> all = detectKeypoints(out.frame);
-    for (const std::string& name : descriptorNames()) makeDescriptor(name)->compute(out.frame, all);
-    all.resize(std::min<std::size_t>(all.size(), 100));
-    out.keypoints = all;
+    // The first 100 detected keypoints that every descriptor describes, as detected (each descriptor rewrites
+    // the size and angle of the keypoints it is given, so each runs on a copy).
+    std::vector<cv::KeyPoint> detected = detectKeypoints(out.frame);
+    for (std::size_t i = 0; i < detected.size(); ++i) detected[i].class_id = static_cast<int>(i);
+    std::vector<int> described(detected.size(), 0);
+    const std::vector<std::string> names = descriptorNames();
+    for (const std::string& name : names) {
+      std::vector<cv::KeyPoint> copy = detected;
+      makeDescriptor(name)->compute(out.frame, copy);
+      for (const cv::KeyPoint& k : copy) ++described[static_cast<std::size_t>(k.class_id)];
+    }
+    for (std::size_t i = 0; i < detected.size() && out.keypoints.size() < 100; ++i) {
+      if (described[i] == static_cast<int>(names.size())) out.keypoints.push_back(detected[i]);
+    }
     return out;
   }();
   return s;
@@ -61,10 +72,30 @@ BENCHMARK(BM_Describe100<RgbdDescriptor>)->Name("Describe100/ours")->Unit(benchm
 BENCHMARK(BM_Describe100<BrandDescriptor>)->Name("Describe100/brand")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Describe100<SiftDescriptor>)->Name("Describe100/sift")->Unit(benchmark::kMillisecond);
 
+// Our channels of the whole frame at each vector level (the same values), against OpenCV's 8-bit and float
+// BGR → L*a*b* conversions of the same frame (colour only, one thread).
 void BM_StepChannels(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(RgbdDescriptor::channels(scene().frame));
+  const auto simd = static_cast<SimdLevel>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(RgbdDescriptor::channels(scene().frame, simd));
+  state.counters["pixels"] = benchmark::Counter(static_cast<double>(scene().frame.bgr.total()),
+                                                benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_StepChannels)->Name("Step/lab_and_depth_channels")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepChannels)->Name("Step/lab_and_depth_channels/avx512")->Arg(static_cast<int>(SimdLevel::kAvx512))->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepChannels)->Name("Step/lab_and_depth_channels/avx2")->Arg(static_cast<int>(SimdLevel::kAvx2))->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepChannels)->Name("Step/lab_and_depth_channels/sse2")->Arg(static_cast<int>(SimdLevel::kSse2))->Unit(benchmark::kMillisecond);
+
+void BM_OpenCvLab(benchmark::State& state) {
+  cv::Mat input = scene().frame.bgr, lab;
+  if (state.range(0) != 0) scene().frame.bgr.convertTo(input, CV_32F, 1.0 / 255.0);
+  for (auto _ : state) {
+    cv::cvtColor(input, lab, cv::COLOR_BGR2Lab);
+    benchmark::DoNotOptimize(lab.data);
+  }
+  state.counters["pixels"] = benchmark::Counter(static_cast<double>(input.total()),
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_OpenCvLab)->Name("Step/lab_opencv_cvtColor/8u")->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OpenCvLab)->Name("Step/lab_opencv_cvtColor/32f")->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_StepIntegral(benchmark::State& state) {
   const cv::Mat values = RgbdDescriptor::channels(scene().frame);
