@@ -241,6 +241,39 @@ TEST(RgbdDescriptor, AnglesAreThoseOfHaarOrientation) {
   }
 }
 
+TEST(KeypointDepth, MedianSelectionEqualsNthElementOnWideRangesTiesAndHoles) {
+  // The bucketed selection against std::nth_element: depths from 1 mm to 50 m (past both end buckets), long runs
+  // of equal readings (a sensor's steps), holes, and radii up to 40.
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 200; ++trial) {
+    cv::Mat depth(90, 90, CV_32F);
+    const int style = trial % 3;
+    for (int y = 0; y < depth.rows; ++y) {
+      for (int x = 0; x < depth.cols; ++x) {
+        float z = 0.0f;
+        if (rng() % 4 != 0) {
+          if (style == 0) z = static_cast<float>(std::exp(std::log(0.001) + (std::log(50.0) - std::log(0.001)) * static_cast<double>(rng() % 100000) * 1e-5));
+          if (style == 1) z = 2.0f + static_cast<float>(rng() % 4) * 0.002f;  // four values only
+          if (style == 2) z = 0.5f + static_cast<float>(rng() % 5000) * 1e-3f;
+        }
+        depth.at<float>(y, x) = z;
+      }
+    }
+    const int cx = static_cast<int>(rng() % 90), cy = static_cast<int>(rng() % 90), radius = static_cast<int>(rng() % 41);
+    depth.at<float>(cy, cx) = 0.0f;  // no reading at the keypoint: the median decides
+    std::vector<float> readings;
+    for (int y = std::max(0, cy - radius); y <= std::min(89, cy + radius); ++y)
+      for (int x = std::max(0, cx - radius); x <= std::min(89, cx + radius); ++x)
+        if (depth.at<float>(y, x) > 0) readings.push_back(depth.at<float>(y, x));
+    float expected = 0.0f;
+    if (!readings.empty()) {
+      std::nth_element(readings.begin(), readings.begin() + static_cast<std::ptrdiff_t>(readings.size() / 2), readings.end());
+      expected = readings[readings.size() / 2];
+    }
+    ASSERT_EQ(keypointDepth(depth, cx, cy, radius), expected) << trial;
+  }
+}
+
 TEST(KeypointDepth, IsTheReadingOrTheMedianOfTheReadingsNearbyWithAFloorOrNot) {
   std::mt19937_64 rng(5);
   cv::Mat depth(60, 70, CV_32F);
