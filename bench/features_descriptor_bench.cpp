@@ -72,6 +72,20 @@ BENCHMARK(BM_Describe100<RgbdDescriptor>)->Name("Describe100/ours")->Unit(benchm
 BENCHMARK(BM_Describe100<BrandDescriptor>)->Name("Describe100/brand")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Describe100<SiftDescriptor>)->Name("Describe100/sift")->Unit(benchmark::kMillisecond);
 
+// Ours at each vector level (the same bits): what a processor without AVX-512 (or AVX2) runs.
+void BM_Describe100OursAt(benchmark::State& state) {
+  const Scene& s = scene();
+  RgbdDescriptorOptions options;
+  options.simd = static_cast<SimdLevel>(state.range(0));
+  const RgbdDescriptor descriptor(options);
+  for (auto _ : state) {
+    std::vector<cv::KeyPoint> k = s.keypoints;
+    benchmark::DoNotOptimize(descriptor.compute(s.frame, k));
+  }
+}
+BENCHMARK(BM_Describe100OursAt)->Name("Describe100/ours_avx2")->Arg(static_cast<int>(SimdLevel::kAvx2))->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Describe100OursAt)->Name("Describe100/ours_sse2")->Arg(static_cast<int>(SimdLevel::kSse2))->Unit(benchmark::kMillisecond);
+
 // Our channels of the whole frame at each vector level (the same values), against OpenCV's 8-bit and float
 // BGR → L*a*b* conversions of the same frame (colour only, one thread).
 void BM_StepChannels(benchmark::State& state) {

@@ -87,47 +87,56 @@ TEST(TiledIntegralImage, SumsInsideMarkedTilesEqualBruteForceAndTheWholeImageBan
   }
 }
 
-TEST(Lab, DescriptorChannelsFollowTheCieFormulas) {
-  // Every 7th level of each channel (37³ colours, black and white included) through RgbdDescriptor::channels.
-  std::vector<int> levels;
-  for (int v = 0; v < 256; v += 7) levels.push_back(v);
-  levels.push_back(255);
-  const int n = static_cast<int>(levels.size());
-  cv::Mat bgr(n * n, n, CV_8UC3);
-  for (int i = 0; i < n * n * n; ++i) {
-    bgr.at<cv::Vec3b>(i / n, i % n) = cv::Vec3b(static_cast<std::uint8_t>(levels[i % n]), static_cast<std::uint8_t>(levels[(i / n) % n]),
-                                                static_cast<std::uint8_t>(levels[i / (n * n)]));
+TEST(Lab, DescriptorChannelsFollowTheCieFormulasForAllColours) {
+  // Every one of the 2^24 colours through RgbdDescriptor::channels, in 16 frames of 256 × 4096, against the CIE
+  // formulas in double precision (and OpenCV's float conversion on every 7th level of each channel).
+  double lin[256];
+  for (int v = 0; v < 256; ++v) {
+    const double c = v / 255.0;
+    lin[v] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
   }
+  auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
   CameraIntrinsics camera{500, 500, 0, 0, 5000, 0, 0};
-  const RgbdFrame frame = makeRgbdFrame(bgr, cv::Mat(bgr.size(), CV_32F, cv::Scalar(1.25)), camera, "colours");
-  const cv::Mat channels = RgbdDescriptor::channels(frame);
-  cv::Mat unit, opencv;
-  bgr.convertTo(unit, CV_32F, 1.0 / 255.0);
-  cv::cvtColor(unit, opencv, cv::COLOR_BGR2Lab);
   double worst[3] = {0, 0, 0}, worst_opencv = 0;
-  for (int y = 0; y < bgr.rows; ++y) {
-    for (int x = 0; x < bgr.cols; ++x) {
-      const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
-      auto lin = [](double v) { v /= 255.0; return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
-      const double r = lin(p[2]), g = lin(p[1]), b = lin(p[0]);
-      const double X = (0.412453 * r + 0.357580 * g + 0.180423 * b) / 0.950456, Y = 0.212671 * r + 0.715160 * g + 0.072169 * b,
-                   Z = (0.019334 * r + 0.119193 * g + 0.950227 * b) / 1.088754;
-      auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
-      const double lab[3] = {Y > 0.008856 ? 116.0 * std::cbrt(Y) - 16.0 : 903.3 * Y, 500.0 * (f(X) - f(Y)), 200.0 * (f(Y) - f(Z))};
-      const auto* v = channels.ptr<std::int32_t>(y) + 4 * x;
-      ASSERT_EQ(v[0], 1250);  // depth in mm
-      const double ours[3] = {v[1] * 116.0 / (1 << 20), v[2] * 500.0 / (1 << 20) - 128.0, v[3] * 200.0 / (1 << 20) - 128.0};
-      for (int c = 0; c < 3; ++c) {
-        worst[c] = std::max(worst[c], std::abs(ours[c] - lab[c]));
-        worst_opencv = std::max(worst_opencv, std::abs(ours[c] - static_cast<double>(opencv.at<cv::Vec3f>(y, x)[c])));
+  cv::Mat bgr(256, 4096, CV_8UC3);
+  for (int band = 0; band < 16; ++band) {
+    for (int y = 0; y < bgr.rows; ++y) {
+      for (int x = 0; x < bgr.cols; ++x) {
+        const int i = (band * 256 + y) * 4096 + x;  // colour i: B = bits 0–7, G = 8–15, R = 16–23
+        bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<std::uint8_t>(i & 255), static_cast<std::uint8_t>((i >> 8) & 255),
+                                            static_cast<std::uint8_t>(i >> 16));
+      }
+    }
+    const RgbdFrame frame = makeRgbdFrame(bgr, cv::Mat(bgr.size(), CV_32F, cv::Scalar(1.25)), camera, "colours");
+    const cv::Mat channels = RgbdDescriptor::channels(frame);
+    cv::Mat unit, opencv;
+    bgr.convertTo(unit, CV_32F, 1.0 / 255.0);
+    cv::cvtColor(unit, opencv, cv::COLOR_BGR2Lab);
+    for (int y = 0; y < bgr.rows; ++y) {
+      for (int x = 0; x < bgr.cols; ++x) {
+        const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
+        const double r = lin[p[2]], g = lin[p[1]], b = lin[p[0]];
+        const double X = (0.412453 * r + 0.357580 * g + 0.180423 * b) / 0.950456, Y = 0.212671 * r + 0.715160 * g + 0.072169 * b,
+                     Z = (0.019334 * r + 0.119193 * g + 0.950227 * b) / 1.088754;
+        const double lab[3] = {Y > 0.008856 ? 116.0 * std::cbrt(Y) - 16.0 : 903.3 * Y, 500.0 * (f(X) - f(Y)), 200.0 * (f(Y) - f(Z))};
+        const auto* v = channels.ptr<std::int32_t>(y) + 4 * x;
+        ASSERT_EQ(v[0], 1250);  // depth in mm
+        const double ours[3] = {v[1] * 116.0 / (1 << 20), v[2] * 500.0 / (1 << 20) - 128.0, v[3] * 200.0 / (1 << 20) - 128.0};
+        const bool sampled = p[0] % 7 == 0 && p[1] % 7 == 0 && p[2] % 7 == 0;
+        for (int c = 0; c < 3; ++c) {
+          worst[c] = std::max(worst[c], std::abs(ours[c] - lab[c]));
+          if (sampled) worst_opencv = std::max(worst_opencv, std::abs(ours[c] - static_cast<double>(opencv.at<cv::Vec3f>(y, x)[c])));
+        }
       }
     }
   }
-  // Over all 2^24 colours the worst errors are 0.0026, 0.011 and 0.0046 (docs/benchmarks.md).
-  EXPECT_LT(worst[0], 0.003);  // L*
-  EXPECT_LT(worst[1], 0.012);  // a*
-  EXPECT_LT(worst[2], 0.005);  // b*
+  EXPECT_LT(worst[0], 0.0027);  // L*  (0.0026 measured)
+  EXPECT_LT(worst[1], 0.0115);  // a*  (0.011)
+  EXPECT_LT(worst[2], 0.0048);  // b*  (0.0046)
   EXPECT_LT(worst_opencv, 0.6);  // OpenCV 4.6 interpolates its float conversion in a 3D table (errors ≈ 0.4)
+  RecordProperty("worst_l", std::to_string(worst[0]));
+  RecordProperty("worst_a", std::to_string(worst[1]));
+  RecordProperty("worst_b", std::to_string(worst[2]));
 }
 
 // Keypoints anywhere (borders included), at ORB's pyramid sizes, each with a descriptor row and an angle.
