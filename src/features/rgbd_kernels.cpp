@@ -64,8 +64,7 @@ __attribute__((always_inline)) inline void placeWindowsBody(const std::vector<Po
   }
   for (std::size_t w = 0; w < n; ++w) {
     const double ux = x + c * px[w] - s * py[w], vy = y + s * px[w] + c * py[w];
-    const int tx = static_cast<int>(ux), ty = static_cast<int>(vy);
-    const int jx = tx - (ux < tx ? 1 : 0), jy = ty - (vy < ty ? 1 : 0);
+    const int jx = floorToInt(ux), jy = floorToInt(vy);
     ix[w] = jx, iy[w] = jy;
     fx[w] = static_cast<float>(ux - jx), fy[w] = static_cast<float>(vy - jy);
   }

@@ -1,7 +1,7 @@
 #pragma once
 // The per-pixel and per-keypoint kernels of our descriptor (internal to hnav::features): the integer channels
-// (depth in mm, 100·L*, 100·(a* + 128), 100·(b* + 128)), and the orientation and the tests read from the corner
-// values of either kind of integral image through one view.
+// (depth in mm and L*, a* + 128, b* + 128 in Q20, lab_channels.cpp), and the orientation and the tests read from
+// the corner values of either kind of integral image through one view.
 
 #include <cstddef>
 #include <cstdint>
