@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include "hnav/viz/progress_bar.hpp"
+
 namespace hnav::cli {
 
 CLI::App* CommandRegistry::addVerb(CLI::App& parent, const std::string& name, const std::string& description,

@@ -8,14 +8,14 @@
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/occupancy_grid.hpp"
-#include "hnav/core/picture.hpp"
-#include "hnav/core/plot.hpp"
 #include "hnav/explore/benchmark.hpp"
 #include "hnav/explore/graph_draft.hpp"
 #include "hnav/explore/run_picture.hpp"
 #include "hnav/explore/simulator.hpp"
 #include "hnav/explore/strategy.hpp"
 #include "hnav/explore/topo_metric_graph.hpp"
+#include "hnav/viz/picture.hpp"
+#include "hnav/viz/plot.hpp"
 
 namespace hnav::cli {
 namespace {

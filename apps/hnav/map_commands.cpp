@@ -10,7 +10,7 @@
 #include "hnav/core/io.hpp"
 #include "hnav/core/map_path.hpp"
 #include "hnav/core/occupancy_grid.hpp"
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/picture.hpp"
 
 namespace hnav::cli {
 namespace {

@@ -11,8 +11,8 @@
 #include "hnav/core/grid_search.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/map_path.hpp"
-#include "hnav/core/picture.hpp"
-#include "hnav/core/plot.hpp"
+#include "hnav/viz/picture.hpp"
+#include "hnav/viz/plot.hpp"
 #include "demo/format.hpp"
 #include "hnav/demo/demo.hpp"
 

@@ -5,10 +5,10 @@
 
 #include "demo/format.hpp"
 #include "hnav/core/io.hpp"
-#include "hnav/core/picture.hpp"
-#include "hnav/core/plot.hpp"
 #include "hnav/demo/demo.hpp"
 #include "hnav/explore/benchmark.hpp"
+#include "hnav/viz/picture.hpp"
+#include "hnav/viz/plot.hpp"
 
 namespace hnav::demo {
 namespace {

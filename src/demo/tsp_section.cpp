@@ -9,7 +9,7 @@
 #include "hnav/core/grid_search.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/map_path.hpp"
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/picture.hpp"
 #include "demo/format.hpp"
 #include "hnav/demo/demo.hpp"
 #include "hnav/tsp/solver.hpp"

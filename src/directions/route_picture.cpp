@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <string>
 
-#include "hnav/core/html_report.hpp"
 #include "hnav/core/io.hpp"
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/html_report.hpp"
+#include "hnav/viz/picture.hpp"
 
 namespace hnav::directions {
 namespace {

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "hnav/core/color.hpp"
 #include "hnav/core/io.hpp"
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/color.hpp"
+#include "hnav/viz/picture.hpp"
 
 namespace hnav::explore {
 

@@ -1,7 +1,7 @@
 #include "hnav/tsp/tour_picture.hpp"
 
 #include "hnav/core/error.hpp"
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/picture.hpp"
 
 namespace hnav::tsp {
 

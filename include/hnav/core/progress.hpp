@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Progress reporting and timing for long computations. Library code takes a `Progress*` (nullptr = silent) and
-/// reports a fraction in [0, 1] with a short stage name; the CLI decides how to show it.
+/// reports a fraction in [0, 1] with a short stage name; the CLI decides how to show it (hnav/viz/progress_bar.hpp
+/// draws a terminal bar).
 
 #include <chrono>
 #include <cstdio>
@@ -24,26 +25,6 @@ class Progress {
 class SilentProgress final : public Progress {
  public:
   void update(double, std::string_view) override {}
-};
-
-/// A one-line progress bar with elapsed time, redrawn in place at most 10 times a second.
-class TerminalProgressBar final : public Progress {
- public:
-  explicit TerminalProgressBar(std::FILE* stream = stderr, int width = 30);
-  ~TerminalProgressBar() override;
-  void update(double fraction, std::string_view stage) override;
-  void finish() override;
-
- private:
-  void draw();
-  std::FILE* stream_;
-  int width_;
-  double fraction_ = 0.0;
-  std::string stage_;
-  bool dirty_ = false;
-  bool finished_ = false;
-  std::chrono::steady_clock::time_point start_;
-  std::chrono::steady_clock::time_point last_draw_;
 };
 
 /// Reports a sub-range [begin, end] of a parent's progress, so nested computations compose.

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "hnav/core/floor_plan.hpp"
-#include "hnav/core/html_report.hpp"
 #include "hnav/core/progress.hpp"
+#include "hnav/viz/html_report.hpp"
 
 namespace hnav::demo {
 

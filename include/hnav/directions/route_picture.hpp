@@ -2,7 +2,7 @@
 /// @file
 /// Pictures of a route for people to check: the streets around it (wider for bigger categories), the route,
 /// its decision points, nearby landmarks with names, optionally numbered instruction ends with the landmarks they
-/// name, and a text panel below the map (one line per numbered instruction). PNG (core/picture.hpp) and SVG.
+/// name, and a text panel below the map (one line per numbered instruction). PNG (viz/picture.hpp) and SVG.
 
 #include <filesystem>
 #include <string>

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "hnav/core/plot.hpp"
 #include "hnav/features/evaluation.hpp"
+#include "hnav/viz/plot.hpp"
 
 namespace hnav::features {
 

@@ -8,26 +8,23 @@
 #include <memory>
 #include <stdexcept>
 
-#include "hnav/core/html_report.hpp"
 #include "hnav/core/io.hpp"
-#include "hnav/core/plot.hpp"
+#include "hnav/viz/html_report.hpp"
+#include "hnav/viz/plot.hpp"
 
-// Cairo's toy text API keeps fontconfig patterns in process-wide caches that are never freed, so LeakSanitizer
-// reports them at the exit of every program that draws text. In sanitizer builds, suppress exactly those
-// (allocations inside libfontconfig). Weak, so a program's own suppression list takes precedence; picture.cpp
-// carries the same definition.
+#include "cairo_support.hpp"
+
 namespace hnav {
 namespace {
 
+using viz_detail::appendToString;
+using viz_detail::ContextPtr;
+using viz_detail::setColor;
+using viz_detail::SurfacePtr;
+
 constexpr double kTitleSize = 16.0, kLabelSize = 13.0, kTickSize = 11.0, kLegendSize = 11.0;
 
-void setColor(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
-
-void font(cairo_t* cr, double size, bool bold = false) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
+void font(cairo_t* cr, double size, bool bold = false) { viz_detail::selectFont(cr, size, bold); }
 
 double textWidth(cairo_t* cr, const std::string& s) {
   cairo_text_extents_t e;
@@ -41,11 +38,6 @@ void text(cairo_t* cr, const std::string& s, double x, double y, double align) {
   cairo_font_extents(cr, &fe);
   cairo_move_to(cr, x - align * textWidth(cr, s), y + (fe.ascent - fe.descent) / 2.0);
   cairo_show_text(cr, s.c_str());
-}
-
-cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
 }
 
 struct Box {
@@ -453,22 +445,13 @@ class PlotRenderer {
   Box legend_box_{};
 };
 
-namespace {
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-}  // namespace
-
 std::string Plot::encodeSvg() const {
   std::string bytes;
   {
-    std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+    SurfacePtr surface(
         cairo_svg_surface_create_for_stream(&appendToString, &bytes, width_px_, height_px_));
     cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_USER);  // width="720", i.e. CSS pixels
-    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+    ContextPtr cr(cairo_create(surface.get()));
     PlotRenderer(*this, cr.get()).render();
     cr.reset();
     cairo_surface_finish(surface.get());
@@ -489,11 +472,11 @@ std::string Plot::encodeSvg() const {
 }
 
 std::string Plot::encodePng() const {
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+  SurfacePtr surface(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px_, height_px_));
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("Plot: no memory");
   {
-    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+    ContextPtr cr(cairo_create(surface.get()));
     PlotRenderer(*this, cr.get()).render();
   }
   cairo_surface_flush(surface.get());

@@ -11,7 +11,7 @@
 #include "hnav/core/image.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/occupancy_grid.hpp"
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/picture.hpp"
 #include "test_support.hpp"
 
 namespace hnav {

@@ -1,4 +1,4 @@
-#include "hnav/core/html_report.hpp"
+#include "hnav/viz/html_report.hpp"
 
 #include "hnav/core/io.hpp"
 

@@ -1,4 +1,4 @@
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/picture.hpp"
 
 #include <cairo.h>
 
@@ -12,27 +12,20 @@
 #include "hnav/core/io.hpp"
 #include "hnav/core/occupancy_grid.hpp"
 
-// Cairo's toy text API keeps fontconfig patterns in process-wide caches that are never freed, so LeakSanitizer
-// reports them at the exit of every program that draws text. In sanitizer builds, suppress exactly those
-// (allocations inside libfontconfig). Weak, so a program's own suppression list takes precedence; plot_render.cpp
-// carries the same definition for programs that draw only plots.
+#include "cairo_support.hpp"
+
 namespace hnav {
 namespace {
+
+using viz_detail::appendToString;
+using viz_detail::ContextPtr;
+using viz_detail::selectFont;
+using viz_detail::setColor;
+using viz_detail::SurfacePtr;
 
 /// Largest picture in pixels (as for images read from disk) and Cairo's per-side limit.
 constexpr double kMaxPixels = 268435456.0;
 constexpr int kMaxSide = 32767;
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
-
-void setColor(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
 /// One ARGB32 pixel, premultiplied, as Cairo stores it.
 std::uint32_t packPremultiplied(const Color& c) {
@@ -50,19 +43,8 @@ Color cellColor(std::int8_t value) {
   return Color{shade, shade, shade};
 }
 
-cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 /// Relative luminance, to pick a halo that contrasts with the text colour.
 double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
-
-void selectFont(cairo_t* cr, double size_px, bool bold = false) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size_px);
-}
 
 /// Text with its baseline starting at (x, y), outlined by a halo of the contrasting shade.
 void haloText(cairo_t* cr, double x, double y, const std::string& text, const Color& color, double size_px) {

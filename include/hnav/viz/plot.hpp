@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "hnav/core/color.hpp"
+#include "hnav/viz/color.hpp"
 
 namespace hnav {
 

@@ -1,4 +1,4 @@
-#include "hnav/core/plot.hpp"
+#include "hnav/viz/plot.hpp"
 
 #include <algorithm>
 #include <cmath>

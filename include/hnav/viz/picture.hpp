@@ -16,9 +16,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "hnav/core/color.hpp"
 #include "hnav/core/geometry.hpp"
 #include "hnav/core/grid.hpp"
+#include "hnav/viz/color.hpp"
 
 namespace hnav {
 

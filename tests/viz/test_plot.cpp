@@ -11,7 +11,7 @@
 
 #include "hnav/core/image.hpp"
 #include "hnav/core/io.hpp"
-#include "hnav/core/plot.hpp"
+#include "hnav/viz/plot.hpp"
 #include "test_support.hpp"
 
 namespace hnav {
