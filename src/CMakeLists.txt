@@ -1,18 +1,48 @@
-# One static library per module; dependencies point downward only (docs/architecture.md).
+# One static library per module; dependencies point downward only (docs/architecture.md). Which modules are built
+# is decided in the top-level CMakeLists.txt (HNAV_HAVE_<MODULE>).
 hnav_module(NAME core
   DEPS Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
   PRIVATE_DEPS PNG::PNG Threads::Threads)
-target_compile_definitions(hnav_core PRIVATE HNAV_VERSION="${PROJECT_VERSION}" HNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Pictures, plots, HTML reports and the terminal progress bar (Cairo).
-hnav_module(NAME viz DEPS hnav::core PRIVATE_DEPS PkgConfig::CAIRO)
-hnav_module(NAME tsp DEPS hnav::core PRIVATE_DEPS hnav::viz PkgConfig::CLP Threads::Threads)
-hnav_module(NAME explore DEPS hnav::core hnav::tsp hnav::viz)
-hnav_module(NAME features DEPS hnav::core hnav::viz opencv_core opencv_imgproc opencv_features2d opencv_calib3d
-  PRIVATE_DEPS opencv_imgcodecs)
-# Every vector path of the L*a*b* channels gives the same bits only without fused multiply-adds.
-set_source_files_properties(features/lab_channels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-hnav_module(NAME gl DEPS hnav::core PkgConfig::GLESV2 PRIVATE_DEPS PkgConfig::EGL)
-hnav_module(NAME scene DEPS hnav::core hnav::gl PRIVATE_DEPS assimp::assimp embree PkgConfig::URDFDOM PNG::PNG)
-hnav_module(NAME directions DEPS hnav::core hnav::viz PRIVATE_DEPS hnav_osmium Ceres::ceres)
-# The demo page composes every system; nothing depends on it but the CLI.
-hnav_module(NAME demo DEPS hnav::core hnav::viz hnav::tsp hnav::explore hnav::features hnav::scene hnav::directions)
+target_compile_definitions(hnav_core PRIVATE HNAV_VERSION="${PROJECT_VERSION}")
+if(HNAV_HAVE_VIZ)
+  # Pictures, plots, HTML reports and the terminal progress bar (Cairo).
+  hnav_module(NAME viz DEPS hnav::core PRIVATE_DEPS PkgConfig::CAIRO)
+endif()
+if(HNAV_HAVE_TSP)
+  # The tour picture (writeTourPicture) is built only with hnav::viz.
+  hnav_module(NAME tsp DEPS hnav::core PRIVATE_DEPS PkgConfig::CLP Threads::Threads DRAWING tour_picture)
+endif()
+if(HNAV_HAVE_EXPLORE)
+  hnav_module(NAME explore DEPS hnav::core hnav::tsp hnav::viz)
+endif()
+if(HNAV_HAVE_FEATURES)
+  hnav_module(NAME features DEPS hnav::core hnav::viz opencv_core opencv_imgproc opencv_features2d opencv_calib3d
+    PRIVATE_DEPS opencv_imgcodecs)
+  # Every vector path of the L*a*b* channels gives the same bits only without fused multiply-adds.
+  set_source_files_properties(features/lab_channels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()
+if(HNAV_HAVE_GL)
+  hnav_module(NAME gl DEPS hnav::core PkgConfig::GLESV2 PRIVATE_DEPS PkgConfig::EGL)
+endif()
+if(HNAV_HAVE_SCENE)
+  hnav_module(NAME scene DEPS hnav::core hnav::gl PRIVATE_DEPS assimp::assimp embree PkgConfig::URDFDOM PNG::PNG)
+endif()
+if(HNAV_HAVE_DIRECTIONS)
+  hnav_module(NAME directions DEPS hnav::core hnav::viz
+    PRIVATE_DEPS $<BUILD_INTERFACE:hnav_osmium> EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Ceres::ceres)
+endif()
+if(HNAV_HAVE_DEMO)
+  # The demo page composes a section per system that is built; nothing depends on it but the CLI.
+  set(demo_deps hnav::core hnav::viz)
+  set(demo_excluded "")
+  foreach(module tsp explore features scene directions)
+    string(TOUPPER ${module} upper)
+    if(HNAV_HAVE_${upper})
+      list(APPEND demo_deps hnav::${module})
+    else()
+      list(APPEND demo_excluded ${module}_section.cpp)
+    endif()
+  endforeach()
+  hnav_module(NAME demo DEPS ${demo_deps} EXCLUDE ${demo_excluded})
+  hnav_have_definitions(hnav_demo PRIVATE)
+endif()

@@ -3,7 +3,9 @@
 #include <cstdio>
 #include <iostream>
 
+#ifdef HNAV_HAVE_VIZ
 #include "hnav/viz/progress_bar.hpp"
+#endif
 
 namespace hnav::cli {
 
@@ -30,8 +32,13 @@ int CommandRegistry::runParsed() const {
 }
 
 std::unique_ptr<Progress> makeProgress(const CommonOptions& options) {
+#ifdef HNAV_HAVE_VIZ
   if (options.quiet || options.json || !isTerminal(stderr)) return std::make_unique<SilentProgress>();
   return std::make_unique<TerminalProgressBar>(stderr);
+#else
+  (void)options;  // no bar without hnav::viz
+  return std::make_unique<SilentProgress>();
+#endif
 }
 
 void printJson(const nlohmann::json& document) { std::cout << document.dump() << std::endl; }

@@ -19,14 +19,31 @@ int main(int argc, char** argv) {
   app.footer("Run 'hnav <system> --help' for a system's verbs, 'hnav <system> <verb> --help' for a verb.");
 
   hnav::cli::CommandRegistry registry;
+  // Only the systems whose modules were built (HNAV_WITH_<MODULE>, apps/hnav/CMakeLists.txt) have verbs.
+#ifdef HNAV_HAVE_VIZ
   hnav::cli::registerMapCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_TSP
   hnav::cli::registerTspCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_EXPLORE
   hnav::cli::registerExploreCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_FEATURES
   hnav::cli::registerFeaturesCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_GL
   hnav::cli::registerGlCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_SCENE
   hnav::cli::registerSceneCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_DIRECTIONS
   hnav::cli::registerDirectionsCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_DEMO
   hnav::cli::registerDemoCommand(app, registry);
+#endif
 
   try {
     app.parse(argc, argv);

@@ -10,7 +10,9 @@
 #include "hnav/core/io.hpp"
 #include "hnav/tsp/benchmark.hpp"
 #include "hnav/tsp/solver.hpp"
+#ifdef HNAV_HAVE_VIZ
 #include "hnav/tsp/tour_picture.hpp"
+#endif
 #include "hnav/tsp/tsplib.hpp"
 
 namespace hnav::cli {
@@ -55,7 +57,9 @@ int runSolve(const SolveArgs& a) {
     ensureDirectory(dir);
     tsp::writeTour(dir / (summary.name + ".tour"), summary.name, summary.tour, summary.length);
     writeJsonAtomic(dir / (summary.name + ".json"), summary.toJson());
+#ifdef HNAV_HAVE_VIZ
     if (!problem.coordinates().empty()) tsp::writeTourPicture(problem, summary.tour, dir / (summary.name + ".png"));
+#endif
   }
   if (a.common.json) {
     printJson(summary.toJson());

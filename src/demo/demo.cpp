@@ -28,35 +28,38 @@ DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
                         "), with real public data where it was found. Every number on this page was computed "
                         "in this run.");
   DemoSummary summary;
-  {
-    ScopedProgress core(p, 0.0, 0.15);
-    summary.numbers["core"] = addCoreSection(report, options, &core);
-    summary.sections.push_back("core");
-  }
-  {
-    ScopedProgress tsp(p, 0.15, 0.3);
-    summary.numbers["tsp"] = addTspSection(report, options, &tsp);
-    summary.sections.push_back("tsp");
-  }
-  {
-    ScopedProgress explore(p, 0.3, 0.55);
-    summary.numbers["explore"] = addExploreSection(report, options, &explore);
-    summary.sections.push_back("explore");
-  }
-  {
-    ScopedProgress features(p, 0.55, 0.7);
-    summary.numbers["features"] = addFeaturesSection(report, options, &features);
-    summary.sections.push_back("features");
-  }
-  {
-    ScopedProgress scene(p, 0.7, 0.85);
-    summary.numbers["scene"] = addSceneSection(report, options, &scene);
-    summary.sections.push_back("scene");
-  }
-  {
-    ScopedProgress directions(p, 0.85, 1.0);
-    summary.numbers["directions"] = addDirectionsSection(report, options, &directions);
-    summary.sections.push_back("directions");
+  // One section per system that is built (HNAV_HAVE_<MODULE>), each with its share of the progress bar.
+  struct Section {
+    const char* id;
+    nlohmann::json (*add)(HtmlReport&, const DemoOptions&, Progress*);
+    double weight;
+  };
+  const Section sections[] = {
+      {"core", &addCoreSection, 0.15},
+#ifdef HNAV_HAVE_TSP
+      {"tsp", &addTspSection, 0.15},
+#endif
+#ifdef HNAV_HAVE_EXPLORE
+      {"explore", &addExploreSection, 0.25},
+#endif
+#ifdef HNAV_HAVE_FEATURES
+      {"features", &addFeaturesSection, 0.15},
+#endif
+#ifdef HNAV_HAVE_SCENE
+      {"scene", &addSceneSection, 0.15},
+#endif
+#ifdef HNAV_HAVE_DIRECTIONS
+      {"directions", &addDirectionsSection, 0.15},
+#endif
+  };
+  double total = 0.0;
+  for (const Section& section : sections) total += section.weight;
+  double done = 0.0;
+  for (const Section& section : sections) {
+    ScopedProgress part(p, done / total, (done + section.weight) / total);
+    summary.numbers[section.id] = section.add(report, options, &part);
+    summary.sections.push_back(section.id);
+    done += section.weight;
   }
   summary.index = options.out / "index.html";
   report.save(summary.index);
