@@ -94,3 +94,4 @@ if(HNAV_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+include(cmake/HnavInstall.cmake)

@@ -103,14 +103,18 @@ void ensureDirectory(const fs::path& dir) {
 
 fs::path dataDirectory() {
   if (const char* env = std::getenv("HNAV_DATA_DIR"); env != nullptr && *env != '\0') return fs::path(env);
-  const fs::path beside_cwd = fs::path("..") / "shared" / "data";
+  const fs::path relative = fs::path("shared") / "data";
+  const fs::path beside_cwd = fs::path("..") / relative;
   std::error_code ec;
   if (fs::is_directory(beside_cwd, ec)) return beside_cwd;
-#ifdef HNAV_SOURCE_DIR
-  // Programs run from a build directory (ctest, benchmarks): ../shared/data beside the source tree.
-  const fs::path beside_source = fs::path(HNAV_SOURCE_DIR) / ".." / "shared" / "data";
-  if (fs::is_directory(beside_source, ec)) return beside_source.lexically_normal();
-#endif
+  // Programs run from elsewhere (ctest, an installed hnav): shared/data beside a directory above the program.
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (fs::path dir = exe.parent_path(); !dir.empty() && dir.has_relative_path(); dir = dir.parent_path()) {
+      const fs::path candidate = dir.parent_path() / relative;
+      if (fs::is_directory(candidate, ec)) return candidate;
+    }
+  }
   return beside_cwd;
 }
 

@@ -36,7 +36,9 @@ YAML::Node readYamlFile(const std::filesystem::path& path);
 void ensureDirectory(const std::filesystem::path& dir);
 
 /// The real-data directory: $HNAV_DATA_DIR, else "../shared/data" relative to the working directory, else
-/// relative to the source tree hnav was built from.
+/// shared/data beside the nearest directory above the running program that has one (/proc/self/exe: a program in
+/// build/release/bin of a checkout finds the checkout's ../shared/data), else "../shared/data". Nothing is baked
+/// in at build time.
 std::filesystem::path dataDirectory();
 
 /// dataDirectory() / relative if that file exists, else nullopt (tests then skip with "skipped: <file> not found").
