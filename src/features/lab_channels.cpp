@@ -1,5 +1,6 @@
 // The descriptor's integer channels (depth in mm and fixed-point L*, a*, b*) from BGR bytes and depth in metres,
-// 16, 8 or 4 pixels at a time (AVX-512, AVX2 or SSE2 / generic vectors, chosen at run time).
+// 16, 8 or 4 pixels at a time (AVX-512, AVX2 or GCC's generic 4-lane vectors, chosen at run time; only the
+// generic kernel outside x86-64 and with HNAV_PORTABLE).
 //
 // Per pixel: X/Xn, Y, Z/Zn in Q20 as the sum of three packed table entries (LabPackedTables, exact integers);
 // then in float lanes f(t) = t^(1/3) above the CIE knee — an inverse cube root r ≈ t^(-1/3) from the bit pattern
@@ -15,6 +16,7 @@
 
 #include "features/lab.hpp"
 #include "features/rgbd_kernels.hpp"
+#include "features/simd_support.hpp"
 
 namespace hnav::features::detail {
 namespace {
@@ -163,7 +165,7 @@ void packedXyz(const LabPackedTables& t, const std::uint8_t* bgr, int n, std::ui
   } while (0)
 
 HNAV_LAB_KERNELS(generic, 4, , HNAV_INTERLEAVE4)
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef HNAV_FEATURES_X86_64
 HNAV_LAB_KERNELS(avx2, 8, __attribute__((target("avx2"))), HNAV_INTERLEAVE8)
 HNAV_LAB_KERNELS(avx512, 16, __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq"))), HNAV_INTERLEAVE16)
 
@@ -179,7 +181,7 @@ SimdLevel supported() {
   return level;
 }
 #else
-SimdLevel supported() { return SimdLevel::kSse2; }
+SimdLevel supported() { return SimdLevel::kPortable; }
 #endif
 
 #undef HNAV_LAB_KERNELS
@@ -199,7 +201,7 @@ namespace hnav::features::detail {
 void convertPixels(const std::uint8_t* bgr, const float* depth_m, int n, std::int32_t* out, SimdLevel simd) {
   const LabPackedTables& t = labPackedTables();
   switch (usableSimd(simd)) {
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef HNAV_FEATURES_X86_64
     case SimdLevel::kAvx512: return avx512::run(t, bgr, depth_m, n, out);
     case SimdLevel::kAvx2: return avx2::run(t, bgr, depth_m, n, out);
 #endif
@@ -211,7 +213,7 @@ void convertTile(const RgbdFrame& frame, int x0, int y0, std::int32_t* out, Simd
   if (x0 + kT <= frame.width() && y0 + kT <= frame.height()) {
     const LabPackedTables& t = labPackedTables();
     switch (usableSimd(simd)) {
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef HNAV_FEATURES_X86_64
       case SimdLevel::kAvx512: return avx512::tile(t, frame, x0, y0, out);
       case SimdLevel::kAvx2: return avx2::tile(t, frame, x0, y0, out);
 #endif

@@ -5,7 +5,11 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "features/simd_support.hpp"
+
+#ifdef HNAV_FEATURES_X86_64
 #include <immintrin.h>
+#endif
 
 namespace hnav::features {
 namespace {
@@ -23,6 +27,9 @@ int hammingPortable(const std::uint8_t* a, const std::uint8_t* b, int bytes) {
   return d;
 }
 
+using HammingFn = int (*)(const std::uint8_t*, const std::uint8_t*, int);
+
+#ifdef HNAV_FEATURES_X86_64
 __attribute__((target("popcnt"))) int hammingPopcnt(const std::uint8_t* a, const std::uint8_t* b, int bytes) {
   int d = 0, i = 0;
   for (; i + 8 <= bytes; i += 8) d += static_cast<int>(_mm_popcnt_u64(load64(a + i) ^ load64(b + i)));
@@ -51,14 +58,15 @@ __attribute__((target("avx2,popcnt"))) int hammingAvx2(const std::uint8_t* a, co
   return d;
 }
 
-using HammingFn = int (*)(const std::uint8_t*, const std::uint8_t*, int);
-
 HammingFn chooseKernel() {
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt")) return hammingAvx2;
   if (__builtin_cpu_supports("popcnt")) return hammingPopcnt;
   return hammingPortable;
 }
+#else
+HammingFn chooseKernel() { return hammingPortable; }
+#endif
 
 const HammingFn kHamming = chooseKernel();
 
@@ -104,8 +112,10 @@ int hammingDistanceNaive(const std::uint8_t* a, const std::uint8_t* b, int bytes
 }
 
 std::string hammingKernel() {
+#ifdef HNAV_FEATURES_X86_64
   if (kHamming == hammingAvx2) return "avx2";
   if (kHamming == hammingPopcnt) return "popcnt";
+#endif
   return "portable";
 }
 

@@ -212,7 +212,7 @@ cv::Mat RgbdDescriptor::computeTimed(const RgbdFrame& frame, std::vector<cv::Key
     const double scale = p.side / options_.max_patch_px;
     detail::gridTests(grid, pattern_, keypoints[p.index].pt.x, keypoints[p.index].pt.y, std::cos(p.angle) * scale,
                       std::sin(p.angle) * scale, windowHalf(p.level), options_.subpixel_windows, p.inside,
-                      descriptors.ptr<std::uint8_t>(static_cast<int>(i)), options_.simd != SimdLevel::kSse2);
+                      descriptors.ptr<std::uint8_t>(static_cast<int>(i)), options_.simd);
   };
   // Ticks of the conversion, the integration, the orientation and the tests (Table 4.4).
   std::uint64_t step_ticks[4] = {0, 0, 0, 0};

@@ -5,8 +5,9 @@
 #include <cmath>
 
 #include "features/haar_orientation.hpp"
+#include "features/simd_support.hpp"
 
-#if defined(__SSE2__)
+#ifdef HNAV_FEATURES_SSE2
 #include <emmintrin.h>
 #endif
 
@@ -76,7 +77,7 @@ void placeWindows(const std::vector<PointPair>& pattern, std::size_t pairs, doub
   placeWindowsBody(pattern, pairs, x, y, c, s, places);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef HNAV_FEATURES_X86_64
 __attribute__((target("avx2"))) void placeWindowsAvx2(const std::vector<PointPair>& pattern, std::size_t pairs,
                                                       double x, double y, double c, double s, WindowPlace* places) {
   placeWindowsBody(pattern, pairs, x, y, c, s, places);
@@ -114,7 +115,7 @@ void windowSumsInside(const CornerGrid& grid, const WindowPlace* places, std::si
   }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef HNAV_FEATURES_X86_64
 // windowSumsInside() with AVX2: the two corners next to each other (windows at ix and ix + 1) in one 256-bit
 // load, so 8 loads instead of 16 per window; each lane does the same float operations in the same order, so
 // the sums are the same bits.
@@ -165,11 +166,11 @@ bool haveAvx2() { return false; }
 #endif
 
 // Fig. 4.2 from the 64 nibbles of gridTests(): bits 0–63 depth, 64–127 L*, 128–191 a*, 192–255 b*; bit j of a
-// field is bit j % 8 of byte j / 8.
-void spreadNibbles(const std::uint8_t* nibbles, std::uint8_t* row) {
-#if defined(__SSE2__)
+// field is bit j % 8 of byte j / 8. `sse2`: 16 nibbles per instruction where compiled (the same bytes).
+void spreadNibbles(const std::uint8_t* nibbles, std::uint8_t* row, bool sse2) {
+#ifdef HNAV_FEATURES_SSE2
   // Bit ch of 16 nibbles at once: shifted to each byte's top bit, collected by movemask.
-  for (int q = 0; q < 4; ++q) {
+  for (int q = 0; sse2 && q < 4; ++q) {
     const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(nibbles + 16 * q));
     const int m[4] = {_mm_movemask_epi8(_mm_slli_epi16(v, 7)), _mm_movemask_epi8(_mm_slli_epi16(v, 6)),
                       _mm_movemask_epi8(_mm_slli_epi16(v, 5)), _mm_movemask_epi8(_mm_slli_epi16(v, 4))};
@@ -178,7 +179,10 @@ void spreadNibbles(const std::uint8_t* nibbles, std::uint8_t* row) {
       row[ch * 8 + 2 * q + 1] = static_cast<std::uint8_t>(m[ch] >> 8);
     }
   }
+  if (sse2) return;
 #else
+  (void)sse2;
+#endif
   for (int ch = 0; ch < 4; ++ch) {
     for (int b = 0; b < 8; ++b) {
       std::uint8_t byte = 0;
@@ -186,7 +190,6 @@ void spreadNibbles(const std::uint8_t* nibbles, std::uint8_t* row) {
       row[ch * 8 + b] = byte;
     }
   }
-#endif
 }
 
 }  // namespace
@@ -294,7 +297,8 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
 }
 
 void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, double x, double y, double c,
-               double s, int half, bool subpixel, bool inside, std::uint8_t* row, bool simd) {
+               double s, int half, bool subpixel, bool inside, std::uint8_t* row, SimdLevel simd) {
+  const SimdLevel level = usableSimd(simd);
   const std::size_t pairs = std::min<std::size_t>(pattern.size(), 64);
   // Nibble j: bit ch set when window 1's sum of channel ch is the smaller (the comparison gives lanes of −1
   // there); spread into the four 64-bit fields at the end.
@@ -338,7 +342,7 @@ void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, do
     const std::size_t windows = 2 * pairs;
     std::array<WindowPlace, 128> places;
     std::array<Floats4, 128> sums;
-    if (simd && haveAvx2()) {
+    if (level >= SimdLevel::kAvx2 && haveAvx2()) {
       placeWindowsAvx2(pattern, pairs, x, y, c, s, places.data());
       windowSumsInsideAvx2(grid, places.data(), windows, half, sums.data());
     } else {
@@ -347,7 +351,7 @@ void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, do
     }
     for (std::size_t j = 0; j < pairs; ++j) nibbles[j] = nibble(sums[2 * j] < sums[2 * j + 1]);
   }
-  spreadNibbles(nibbles.data(), row);
+  spreadNibbles(nibbles.data(), row, level >= SimdLevel::kSse2);
 }
 
 }  // namespace hnav::features::detail

@@ -47,9 +47,10 @@ double gridOrientation(const CornerGrid& grid, double x, double y, double radius
 /// of the (2·half + 1)² windows at (x, y) + R·p1 and (x, y) + R·p2, R = [c −s; s c]. `subpixel`: the window
 /// sums at the exact (fractional) centres, bilinearly interpolated between the four integer-centred windows;
 /// else at the rounded centres around the rounded keypoint. `inside`: every window lies inside the image (the
-/// caller checked the footprint), so none needs clipping. `simd`: the window sums with AVX2 where the processor
-/// has it (the same bits; RgbdDescriptorOptions::simd).
+/// caller checked the footprint), so none needs clipping. `simd`: the widest vector code allowed (AVX2 window
+/// sums, SSE2 bit spreading) where the processor has it (the same bits; RgbdDescriptorOptions::simd).
 void gridTests(const CornerGrid& grid, const std::vector<PointPair>& pattern, double x, double y, double c,
-               double s, int half, bool subpixel, bool inside, std::uint8_t* row, bool simd = true);
+               double s, int half, bool subpixel, bool inside, std::uint8_t* row,
+               SimdLevel simd = SimdLevel::kAvx512);
 
 }  // namespace hnav::features::detail

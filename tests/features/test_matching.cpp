@@ -10,6 +10,7 @@
 
 #include "hnav/features/matching.hpp"
 #include "hnav/features/rigid_fit.hpp"
+#include "hnav/features/simd.hpp"
 
 namespace hnav::features {
 namespace {
@@ -33,6 +34,16 @@ TEST(Hamming, EqualsANaiveBitCountForAnyLength) {
   const std::uint8_t zeros[32] = {};
   EXPECT_EQ(hammingDistance(ones, zeros, 32), 256);
   EXPECT_FALSE(hammingKernel().empty());
+}
+
+TEST(Hamming, PortableBuildsRunOnlyThePortableCode) {
+  // With HNAV_PORTABLE (or off x86-64) no intrinsic path may be picked: the tests above then check the fallback.
+#if defined(HNAV_PORTABLE) || !defined(__x86_64__)
+  EXPECT_EQ(hammingKernel(), "portable");
+  EXPECT_EQ(usableSimd(SimdLevel::kAvx512), SimdLevel::kPortable);
+#else
+  EXPECT_GE(usableSimd(SimdLevel::kAvx512), SimdLevel::kSse2);  // every x86-64 processor has SSE2
+#endif
 }
 
 TEST(BruteForce, AgreesWithOpenCvsMatcher) {

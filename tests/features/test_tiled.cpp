@@ -205,14 +205,15 @@ TEST(RgbdDescriptorData, TilesGiveTheSameDescriptorsAsTheWholeImageOnTumDesk) {
 }
 
 TEST(RgbdDescriptor, EverySimdLevelGivesTheSameChannelsAndBits) {
-  // On a processor without AVX-512 or AVX2 the wider levels fall back and the comparison holds trivially.
+  // The reference is the portable code (no intrinsics: what aarch64 and HNAV_PORTABLE builds run). On a
+  // processor without AVX-512 or AVX2, or in such a build, the wider levels fall back and compare trivially.
   // Width 203: rows end in a partial group of lanes; the tiles over the right edge take the per-row kernel.
   const RgbdFrame f = makeSyntheticFrame(203, 150, 5);
-  const SimdLevel levels[] = {SimdLevel::kSse2, SimdLevel::kAvx2, SimdLevel::kAvx512};
-  const cv::Mat reference = RgbdDescriptor::channels(f, SimdLevel::kSse2);
+  const SimdLevel levels[] = {SimdLevel::kPortable, SimdLevel::kSse2, SimdLevel::kAvx2, SimdLevel::kAvx512};
+  const cv::Mat reference = RgbdDescriptor::channels(f, SimdLevel::kPortable);
   std::vector<cv::KeyPoint> k0 = randomKeypoints(f, 300, 6);
   RgbdDescriptorOptions o;
-  o.simd = SimdLevel::kSse2;
+  o.simd = SimdLevel::kPortable;
   std::vector<cv::KeyPoint> kr = k0;
   const cv::Mat bits = RgbdDescriptor(o).compute(f, kr);
   ASSERT_GT(bits.rows, 150);

@@ -49,7 +49,7 @@ struct RgbdDescriptorOptions {
   bool subpixel_windows = true;
   /// Vector instructions for the L*a*b* channels (16 pixels per AVX-512 instruction) and the subpixel window
   /// sums (AVX2: two corners per load), up to this level where the processor has them: the same bits at every
-  /// level (tested). kSse2: the SSE2 / generic kernels only.
+  /// level (tested). kSse2: the SSE2 / generic kernels only; kPortable: no intrinsics (as HNAV_PORTABLE builds).
   SimdLevel simd = SimdLevel::kAvx512;
   std::uint64_t seed = 20170601;   ///< seed of the pattern
 
