@@ -53,7 +53,9 @@ nlohmann::json addDirectionsSection(HtmlReport& report, const DemoOptions& optio
 /// The floor plan every section of the demo shares (30 m × 20 m office floor, wide margin for legends).
 FloorPlanOptions demoFloorPlanOptions(std::uint64_t seed);
 
-/// Runs every section and writes DIR/index.html (atomically). Throws InputError when out is not a directory.
+/// Runs the section of every system that is built (core always; tsp, explore, features, scene and directions
+/// when their modules are, HNAV_WITH_<MODULE>; only those add*Section functions exist) and writes DIR/index.html
+/// (atomically). Throws InputError when out is not a directory.
 DemoSummary runDemo(const DemoOptions& options, Progress* progress = nullptr);
 
 /// The core section: a generated floor plan with inflation, clearance, a shortest path and path statistics,
