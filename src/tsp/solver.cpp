@@ -179,8 +179,8 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
   bc.progress = progress;
   if (graph.forced.empty()) {
     // Strong branching pays on plain symmetric instances but not on the 2n-node ATSP transformation, whose forced
-    // edges make short dual solves poor guides (p43: 117 -> 327 nodes). Branching on subtour sets x(δ(S)) = 2 or
-    // ≥ 4 as well as on edges: pr76 357 -> 43 nodes, ch130 35 -> 15, a280 11 -> 3.
+    // edges make short dual solves poor guides (p43 needs 327 nodes with it, 117 without). Candidates are subtour
+    // sets x(δ(S)) = 2 or ≥ 4 as well as edges, as Concorde branches on cuts (node counts: docs/benchmarks.md).
     bc.strong_candidates = 5;
     bc.strong_sets = 10;
     bc.strong_iterations = 15;

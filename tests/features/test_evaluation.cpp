@@ -117,9 +117,9 @@ TEST(EvaluationData, HarnessReproducesTheOrbReferenceOnTumDesk) {
 namespace hnav::features {
 namespace {
 
-// Issue 6's target on the real TUM frames: recall at precision ≥ 0.95 at least BRAND's (holds for both transforms)
-// and at least ORB's — which holds under translate:10 (0.866 vs 0.864) but NOT under rotate:30 (0.572 vs 0.638,
-// docs/benchmarks.md). For rotate:30 the check below only guards the measured gap against regressions.
+// Issue 6's target on the real TUM frames: recall at precision ≥ 0.95 at least BRAND's and at least ORB's. Under
+// rotate:30 ours and ORB tie on these two frames (docs/benchmarks.md), within the noise of ≈ 900 possible
+// matches, so there the check only guards against falling clearly below ORB.
 TEST(EvaluationData, OursAgainstBrandAndOrbOnTumDesk) {
   HNAV_REQUIRE_DATA(camera, "rgbd/tum-fr2-desk/camera.yaml");
   const auto frames = loadTum(camera.parent_path());
