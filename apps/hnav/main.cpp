@@ -1,4 +1,4 @@
-// hnav: one command-line tool for the five systems of "Robot Navigation in Human Environments".
+// hnav: one command-line tool for the systems of "Robot Navigation in Human Environments" implemented so far.
 // Exit codes: 0 success, 1 bad input (one line "hnav: error: <file>: <what>"), 2 usage error, 3 internal error,
 // 4 an experiment ran but failed its success criterion (e.g. exploration below 99 %).
 
@@ -11,8 +11,8 @@
 #include "hnav/core/error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"hnav — robot navigation in human environments (route directions, guided exploration, RGB-D "
-               "SLAM, humanoid coverage, next-best-view planning)",
+  CLI::App app{"hnav — robot navigation in human environments: route directions, TSP-guided exploration, RGB-D "
+               "descriptors, articulated 3D scenes and their headless rendering",
                "hnav"};
   app.set_version_flag("--version", std::string("hnav ") + HNAV_VERSION);
   app.require_subcommand(1);
