@@ -44,9 +44,8 @@ struct RgbdDescriptorOptions {
   /// Both give the same sums, so the same descriptors. 0: always the whole image; > 1: always tiles.
   double max_tiled_fraction = 0.9;
   /// Window sums at the exact rotated and scaled pattern points (bilinear between the four integer-centred
-  /// windows around each) instead of at points rounded to the pixel grid, so that a keypoint found a fraction of
-  /// a pixel away from its rotated twin still sums the same areas; what it buys under rotation and what it costs
-  /// (16 instead of 4 corner reads per window) are in docs/benchmarks.md (features, decisions).
+  /// windows around each) instead of at points rounded to the pixel grid, so a keypoint found off its rotated
+  /// twin's pixel still sums the same areas; its gain and cost: docs/benchmarks.md (features, decisions).
   bool subpixel_windows = true;
   /// Vector instructions for the L*a*b* channels (16 pixels per AVX-512 instruction) and the subpixel window
   /// sums (AVX2: two corners per load), up to this level where the processor has them: the same bits at every
