@@ -185,6 +185,84 @@ struct Walker {
   }
 };
 
+// Where walking starts: from node v along edge e, with `walked` metres already behind (negative: the part of the
+// edge behind the start).
+struct WalkStart {
+  int v = -1, e = -1;
+  double walked = 0.0;
+};
+
+// The start of the first instruction: its start frame (or, naming only the street, where the anchor lies) picks
+// one of the two directions. Returns false when that already decides `result`.
+bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in, FollowResult& result,
+               WalkStart& start) {
+  double target = 0.0;
+  if (in.start_frame == StartFrame::kCardinal) {
+    target = (90.0 - 45.0 * in.start_cardinal) * kDeg;
+  } else {
+    if (in.start_frame != StartFrame::kLandmark && in.anchor_landmark < 0) {
+      result.reason = "the start gives no direction";
+      return false;
+    }
+    const Eigen::Vector2d p = in.start_frame == StartFrame::kLandmark ? map.landmarks()[in.start_landmark].position
+                                                                      : map.landmarks()[in.anchor_landmark].position;
+    const Eigen::Vector2d d = p - route.start;
+    target = std::atan2(d.y(), d.x());
+  }
+  const double forward = route.points[0].heading_out;
+  if (std::abs(angleDifference(target, forward)) >= std::abs(angleDifference(target, normalizeAngle(forward + kPi)))) {
+    result.reason = "the start frame points the wrong way";
+    return false;
+  }
+  if (route.nodes.empty()) {
+    result.ok = in.to + 1 == static_cast<int>(route.points.size());
+    if (!result.ok) result.reason = "the goal is before the first intersection";
+    return false;
+  }
+  const StreetEdge& se = map.edges()[route.points[0].edge_out];
+  const EdgeSnap snap = snapToEdge(map, route.start);
+  const bool towards_to = route.nodes.front() == se.to;
+  start.v = towards_to ? se.from : se.to;
+  start.e = route.points[0].edge_out;
+  start.walked = -(towards_to ? snap.along_m : se.length_m - snap.along_m);
+  return true;
+}
+
+// "Walk to <street>" or "walk to <landmark>": the recipient finds it by other means and stands at its nearest
+// point (arriving the way the route does). Returns false when that already decides `result`.
+bool destinationEnd(const WalkingMap& map, const Route& route, const Instruction& in, FollowResult& result, int& end,
+                    int& arrival) {
+  const bool to_goal = in.to + 1 == static_cast<int>(route.points.size());
+  if (in.anchor_street >= 0) {
+    const int node = nearestStreetNode(map, in.anchor_street, route.points[in.from].position);
+    if (to_goal || node < 0 || node != route.points[in.to].node) {
+      result.reason = "the street is reached elsewhere";
+      return false;
+    }
+    end = node;
+    arrival = route.points[in.to].edge_in;
+    return true;
+  }
+  // The intersection nearest to the landmark.
+  const Eigen::Vector2d lp = map.landmarks()[in.anchor_landmark].position;
+  int best = -1;
+  for (int u = 0; u < static_cast<int>(map.nodes().size()); ++u) {
+    if (map.degree(u) >= 3 && (best < 0 || (map.nodes()[u] - lp).norm() < (map.nodes()[best] - lp).norm())) best = u;
+  }
+  if (to_goal) {
+    result.ok = (map.nodes()[best] - route.goal).norm() <= 2 * map.landmarks()[in.anchor_landmark].visibility_m;
+    if (!result.ok) result.reason = "the landmark is not at the goal";
+    return false;
+  }
+  if (best != route.points[in.to].node) {
+    result.reason = "the landmark's nearest intersection is elsewhere";
+    return false;
+  }
+  end = best;
+  arrival = route.points[in.to].edge_in;
+  return true;
+}
+
 }  // namespace
 
 FollowResult followInstruction(const WalkingMap& map, const Route& route, const Instruction& in) {
@@ -196,73 +274,18 @@ FollowResult followInstruction(const WalkingMap& map, const Route& route, const 
   }
   const bool to_goal = in.to == n - 1;
   Walker walker{map, route, in, route.points.back().edge_in, {}};
-  int v = -1, e = -1;
-  double walked = 0.0;
+  WalkStart start;
   if (in.from == 0) {
-    // The start frame (or, naming only the street, where the anchor lies) picks one of the two directions.
-    double target = 0.0;
-    if (in.start_frame == StartFrame::kCardinal) {
-      target = (90.0 - 45.0 * in.start_cardinal) * kDeg;
-    } else {
-      if (in.start_frame != StartFrame::kLandmark && in.anchor_landmark < 0) {
-        result.reason = "the start gives no direction";
-        return result;
-      }
-      const Eigen::Vector2d p = in.start_frame == StartFrame::kLandmark ? map.landmarks()[in.start_landmark].position
-                                                                        : map.landmarks()[in.anchor_landmark].position;
-      const Eigen::Vector2d d = p - route.start;
-      target = std::atan2(d.y(), d.x());
-    }
-    const double forward = route.points[0].heading_out;
-    if (std::abs(angleDifference(target, forward)) >= std::abs(angleDifference(target, normalizeAngle(forward + kPi)))) {
-      result.reason = "the start frame points the wrong way";
-      return result;
-    }
-    if (route.nodes.empty()) {
-      result.ok = to_goal;
-      if (!result.ok) result.reason = "the goal is before the first intersection";
-      return result;
-    }
-    const StreetEdge& se = map.edges()[route.points[0].edge_out];
-    const EdgeSnap snap = snapToEdge(map, route.start);
-    const bool towards_to = route.nodes.front() == se.to;
-    v = towards_to ? se.from : se.to;
-    e = route.points[0].edge_out;
-    walked = -(towards_to ? snap.along_m : se.length_m - snap.along_m);  // the part of the edge behind the start
+    if (!startWalk(map, route, in, result, start)) return result;
   } else {
-    v = route.points[in.from].node;
-    e = route.points[in.from].edge_out;
+    start.v = route.points[in.from].node;
+    start.e = route.points[in.from].edge_out;
   }
-  auto [end, arrival] = std::pair<int, int>{-1, -1};
-  if (in.anchor == Anchor::kDestination && in.anchor_street >= 0) {
-    // "Walk to <street>": the recipient finds the street by other means and reaches its nearest point.
-    const int node = nearestStreetNode(map, in.anchor_street, route.points[in.from].position);
-    if (to_goal || node < 0 || node != route.points[in.to].node) {
-      result.reason = "the street is reached elsewhere";
-      return result;
-    }
-    end = node;
-    arrival = route.points[in.to].edge_in;  // arriving the way the route does
-  } else if (in.anchor == Anchor::kDestination) {
-    // The recipient finds the landmark by other means and stands at the intersection nearest to it.
-    const Eigen::Vector2d lp = map.landmarks()[in.anchor_landmark].position;
-    int best = -1;
-    for (int u = 0; u < static_cast<int>(map.nodes().size()); ++u) {
-      if (map.degree(u) >= 3 && (best < 0 || (map.nodes()[u] - lp).norm() < (map.nodes()[best] - lp).norm())) best = u;
-    }
-    if (to_goal) {
-      result.ok = (map.nodes()[best] - route.goal).norm() <= 2 * map.landmarks()[in.anchor_landmark].visibility_m;
-      if (!result.ok) result.reason = "the landmark is not at the goal";
-      return result;
-    }
-    if (best != route.points[in.to].node) {
-      result.reason = "the landmark's nearest intersection is elsewhere";
-      return result;
-    }
-    end = best;
-    arrival = route.points[in.to].edge_in;  // arriving the way the route does
+  int end = -1, arrival = -1;
+  if (in.anchor == Anchor::kDestination) {
+    if (!destinationEnd(map, route, in, result, end, arrival)) return result;
   } else {
-    std::tie(end, arrival) = walker.walk(v, e, walked);
+    std::tie(end, arrival) = walker.walk(start.v, start.e, start.walked);
     if (end == -2) {
       result.ok = true;
       return result;

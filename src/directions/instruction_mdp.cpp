@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
+#include "directions/instruction_anchors.hpp"
 #include "directions/route_analysis.hpp"
 #include "hnav/core/error.hpp"
 #include "hnav/core/progress.hpp"
@@ -48,7 +48,7 @@ class MdpBuilder {
  public:
   MdpBuilder(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options, InstructionMdp& mdp)
       : map_(map), route_(route), options_(options), mdp_(mdp), analysis_(analyseRoute(map, route, options)),
-        lateral_m_(map.landmarks().size(), 0.0) {
+        anchors_(map, route, options, analysis_), lateral_m_(map.landmarks().size(), 0.0) {
     for (const RouteLandmark& r : analysis_.along) lateral_m_[r.landmark] = r.lateral_m;
   }
 
@@ -71,170 +71,32 @@ class MdpBuilder {
   }
 
  private:
-  struct AnchorChoice {
-    Anchor anchor;
-    Abstraction abstraction;
-    int counter = 0;
-    double metric = 0.0;
-    int landmark = -1, street = -1;
-    StreetCategory category = StreetCategory::kFootway;
-  };
-
-  // The intersection (≥ 3 streets) of the whole map nearest to landmark l.
-  int nearestIntersection(int l) {
-    auto it = nearest_.find(l);
-    if (it != nearest_.end()) return it->second;
-    const Eigen::Vector2d& p = map_.landmarks()[l].position;
-    int best = -1;
-    for (int u = 0; u < static_cast<int>(map_.nodes().size()); ++u) {
-      if (map_.degree(u) >= 3 && (best < 0 || (map_.nodes()[u] - p).norm() < (map_.nodes()[best] - p).norm())) best = u;
-    }
-    nearest_[l] = best;
-    return best;
-  }
-
   bool isGoal(int j) const { return j + 1 == static_cast<int>(route_.points.size()); }
-
-  // The nearest decision point in (i, j] to a position is j, by a margin.
-  bool nearestIsEnd(int i, int j, const Eigen::Vector2d& p) const {
-    const double dj = (route_.points[j].position - p).norm();
-    for (int k = i + 1; k < j; ++k) {
-      if ((route_.points[k].position - p).norm() < dj + 10.0) return false;
-    }
-    return true;
-  }
-
-  std::vector<AnchorChoice> anchors(int i, int j, bool chunk_ok) {
-    std::vector<AnchorChoice> out;
-    const PointAnalysis& end = analysis_.points[j];
-    const auto& pts = route_.points;
-    const Abstraction level = j == i + 1 ? Abstraction::kTurnByTurn : Abstraction::kChunked;
-    if (chunk_ok) {
-      if (isGoal(j)) out.push_back({Anchor::kGoal, level});
-      if (!isGoal(j) && j == i + 1) out.push_back({Anchor::kNext, level});
-      if (!isGoal(j) && j - i >= 2 && j - i <= options_.max_counter) {
-        out.push_back({Anchor::kCounter, level, j - i});
-      }
-      if (!isGoal(j) && end.route_alone_on_side && !end.continues) {
-        const bool left = isLeft(end.turn);
-        int count = 1;
-        for (int k = i + 1; k < j; ++k) count += left ? analysis_.points[k].left_branches : analysis_.points[k].right_branches;
-        if (count <= options_.max_counter) out.push_back({Anchor::kSideCounter, level, count});
-      }
-      int used = 0;
-      for (const int l : end.visible_landmarks) {
-        if (used >= options_.max_anchor_landmarks) break;
-        const Eigen::Vector2d& lp = map_.landmarks()[l].position;
-        if (!nearestIsEnd(i, j, lp)) continue;
-        // On the way, wherever it is visible, the next intersection must bring the recipient closer to it.
-        bool early = false;
-        for (int k = i + 1; k < j && !early; ++k) {
-          const double dk = (pts[k].position - lp).norm();
-          early = dk <= map_.landmarks()[l].visibility_m && (pts[k + 1].position - lp).norm() >= dk - 10.0;
-        }
-        if (early) continue;
-        // Someone going straight on would see the next intersection closer to it: not the place to turn.
-        if (!isGoal(j) && end.has_next_straight &&
-            (end.next_straight - lp).norm() < (pts[j].position - lp).norm() - 10.0) {
-          continue;
-        }
-        AnchorChoice c{Anchor::kLandmark, level};
-        c.landmark = l;
-        out.push_back(c);
-        ++used;
-      }
-      const double dist = pts[j].along_m - pts[i].along_m;
-      const double said = roundedDistance(dist);
-      double gap = j > i + 1 ? pts[j].along_m - pts[j - 1].along_m : dist;
-      if (!isGoal(j) && end.has_next_straight) gap = std::min(gap, end.next_straight_m);
-      if (said >= 30.0 && std::abs(said - dist) < 0.4 * gap) {
-        AnchorChoice c{Anchor::kMetric, level};
-        c.metric = said;
-        out.push_back(c);
-      }
-      if (!isGoal(j)) {
-        int streets = 0;
-        for (const int s : end.cross_streets) {
-          if (streets >= options_.max_cross_streets) break;
-          bool seen = false;
-          for (int k = i + 1; k < j && !seen; ++k) {
-            const auto& cs = analysis_.points[k].cross_streets;
-            seen = std::find(cs.begin(), cs.end(), s) != cs.end() || pts[k].street_in == s;
-          }
-          if (seen || s == pts[j].street_in) continue;
-          AnchorChoice c{Anchor::kCrossStreet, level};
-          c.street = s;
-          out.push_back(c);
-          ++streets;
-        }
-        if (!end.cross_categories.empty()) {
-          const StreetCategory biggest = *std::max_element(end.cross_categories.begin(), end.cross_categories.end());
-          bool seen = false;
-          for (int k = i + 1; k < j && !seen; ++k) {
-            const auto& cc = analysis_.points[k].cross_categories;
-            seen = std::find(cc.begin(), cc.end(), biggest) != cc.end() || pts[k].category_out == biggest;
-          }
-          if (!seen) {
-            AnchorChoice c{Anchor::kCrossCategory, level};
-            c.category = biggest;
-            out.push_back(c);
-          }
-        }
-      }
-    }
-    // "Turn right twice": every decision point in (i, j] turns the same unambiguous way.
-    if (!isGoal(j) && j - i >= 2 && j - i <= options_.max_times) {
-      bool same = true;
-      for (int k = i + 1; k <= j && same; ++k) {
-        const PointAnalysis& p = analysis_.points[k];
-        same = p.turn != TurnDirection::kStraight && p.egocentric_ok && isLeft(p.turn) == isLeft(end.turn);
-      }
-      if (same) out.push_back({Anchor::kTimes, Abstraction::kChunked, j - i});
-    }
-    // "Walk to <salient landmark>": any way there, the landmark marks j.
-    if (j - i >= 2 && (far_destinations_ || pts[j].along_m - pts[i].along_m <= options_.destination_max_m)) {
-      for (const int l : end.visible_landmarks) {
-        const Landmark& lm = map_.landmarks()[l];
-        if (lm.saliency < options_.destination_min_saliency) continue;
-        if ((lm.position - pts[j].position).norm() > options_.destination_radius_m) continue;
-        if (!nearestIsEnd(i, j, lm.position)) continue;
-        if (!isGoal(j) && nearestIntersection(l) != pts[j].node) continue;  // found by other means: must be here
-        AnchorChoice c{Anchor::kDestination, Abstraction::kDestination};
-        c.landmark = l;
-        out.push_back(c);
-        break;
-      }
-    }
-    // "Walk to <street>": a named street the route first reaches at j, where its nearest point to i lies.
-    const int street = pts[j].street_out;
-    const double walked = pts[j].along_m - pts[i].along_m;
-    if (!isGoal(j) && j - i >= 2 && street >= 0 && walked <= options_.street_destination_max_m) {
-      bool seen = pts[i].street_out == street || pts[j].street_in == street;
-      for (int k = i + 1; k < j && !seen; ++k) seen = pts[k].street_in == street || pts[k].street_out == street;
-      if (!seen && nearestStreetNode(map_, street, pts[i].position) == pts[j].node) {
-        AnchorChoice c{Anchor::kDestination, Abstraction::kDestination};
-        c.street = street;
-        out.push_back(c);
-      }
-    }
-    return out;
-  }
 
   void addPair(int i, int j) {
     bool chunk_ok = true;
     for (int k = i + 1; k < j && chunk_ok; ++k) chunk_ok = analysis_.points[k].continues;
-    for (const AnchorChoice& a : anchors(i, j, chunk_ok)) addVariants(i, j, a);
+    for (const AnchorChoice& a : anchors_.find(i, j, chunk_ok, far_destinations_)) addVariants(i, j, a);
   }
 
-  // Every combination of turn frame, street naming, landmarks and start frame for one anchor.
-  void addVariants(int i, int j, const AnchorChoice& a) {
+  // One way of giving the turn at j.
+  struct Frame {
+    TurnFrame frame;
+    int cardinal;
+    bool needs_name, needs_category;  // the direction picks the route's street only with its name / category
+  };
+  // A landmark on the way: passed (with its side) or headed towards.
+  struct Extra {
+    int passing = -1, side = 0, heading = -1;
+  };
+  // One way of starting the first instruction.
+  struct Start {
+    StartFrame frame;
+    int landmark, street;
+  };
+
+  std::vector<Frame> turnFrames(int j, const AnchorChoice& a) const {
     const PointAnalysis& end = analysis_.points[j];
-    const DecisionPoint& pj = route_.points[j];
-    struct Frame {
-      TurnFrame frame;
-      int cardinal;
-      bool needs_name, needs_category;  // the direction picks the route's street only with its name / category
-    };
     std::vector<Frame> frames;
     if (isGoal(j)) {
       frames.push_back({TurnFrame::kNone, -1, false, false});
@@ -249,7 +111,13 @@ class MdpBuilder {
       }
       if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
     }
-    // Street naming at the end: none, the name, the category ("Walk to <street>" has named it already).
+    return frames;
+  }
+
+  // Street naming at the end: none, the name, the category ("Walk to <street>" has named it already).
+  std::vector<std::pair<bool, bool>> streetNamings(int j, const AnchorChoice& a) const {
+    const PointAnalysis& end = analysis_.points[j];
+    const DecisionPoint& pj = route_.points[j];
     std::vector<std::pair<bool, bool>> naming = {{false, false}};
     if (!isGoal(j) && !(a.anchor == Anchor::kDestination && a.street >= 0)) {
       // Naming the street only when it changes or the route turns ("onto Main Street" while on it says nothing).
@@ -257,45 +125,86 @@ class MdpBuilder {
       if (pj.street_out >= 0 && news) naming.push_back({true, false});
       if (pj.category_out != pj.category_in || end.turn != TurnDirection::kStraight) naming.push_back({false, true});
     }
-    // Landmarks on the way: none, passed ones, or one to head towards (after the start).
-    struct Extra {
-      int passing = -1, side = 0, heading = -1;
-    };
+    return naming;
+  }
+
+  // Landmarks on the way: none, passed ones, or one to head towards (after the start).
+  std::vector<Extra> wayLandmarks(int i, int j, const AnchorChoice& a) const {
     std::vector<Extra> extras = {Extra{}};
-    if (a.abstraction != Abstraction::kDestination) {
-      int passing = 0;
-      const double lo = route_.points[i].along_m + 15.0, hi = pj.along_m - 15.0;
-      for (const RouteLandmark& r : analysis_.along) {
-        if (passing >= options_.max_passing_landmarks) break;
-        if (r.along_m <= lo || r.along_m >= hi || r.landmark == a.landmark) continue;
-        extras.push_back({r.landmark, r.side, -1});
-        ++passing;
-      }
-      if (i > 0) {
-        for (const int l : analysis_.points[i].heading_landmarks) {
-          if (l != a.landmark) extras.push_back({-1, 0, l});
-        }
+    if (a.abstraction == Abstraction::kDestination) return extras;
+    int passing = 0;
+    const double lo = route_.points[i].along_m + 15.0, hi = route_.points[j].along_m - 15.0;
+    for (const RouteLandmark& r : analysis_.along) {
+      if (passing >= options_.max_passing_landmarks) break;
+      if (r.along_m <= lo || r.along_m >= hi || r.landmark == a.landmark) continue;
+      extras.push_back({r.landmark, r.side, -1});
+      ++passing;
+    }
+    if (i > 0) {
+      for (const int l : analysis_.points[i].heading_landmarks) {
+        if (l != a.landmark) extras.push_back({-1, 0, l});
       }
     }
-    // Start frames.
-    struct Start {
-      StartFrame frame;
-      int landmark, street;
-    };
+    return extras;
+  }
+
+  // Start frames; empty when the first instruction has no way to give the start direction.
+  std::vector<Start> startFrames(int i, const AnchorChoice& a) const {
     std::vector<Start> starts;
-    if (i == 0) {
-      const PointAnalysis& s = analysis_.points[0];
-      if (s.cardinal >= 0) starts.push_back({StartFrame::kCardinal, -1, -1});
-      for (const int l : s.heading_landmarks) starts.push_back({StartFrame::kLandmark, l, -1});
-      // The street alone gives no direction: only with a landmark ahead to walk to.
-      const bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination);
-      if (route_.points[0].street_out >= 0 && directed) {
-        starts.push_back({StartFrame::kStreet, -1, route_.points[0].street_out});
-      }
-      if (starts.empty()) return;
-    } else {
+    if (i != 0) {
       starts.push_back({StartFrame::kNone, -1, -1});
+      return starts;
     }
+    const PointAnalysis& s = analysis_.points[0];
+    if (s.cardinal >= 0) starts.push_back({StartFrame::kCardinal, -1, -1});
+    for (const int l : s.heading_landmarks) starts.push_back({StartFrame::kLandmark, l, -1});
+    // The street alone gives no direction: only with a landmark ahead to walk to.
+    const bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination);
+    if (route_.points[0].street_out >= 0 && directed) {
+      starts.push_back({StartFrame::kStreet, -1, route_.points[0].street_out});
+    }
+    return starts;
+  }
+
+  // The instruction from i to j with the given slots.
+  Instruction variant(int i, int j, const AnchorChoice& a, const Frame& f, bool name, bool category, const Extra& e,
+                      const Start& s, bool along) const {
+    const DecisionPoint& pj = route_.points[j];
+    Instruction in;
+    in.from = i, in.to = j;
+    in.abstraction = a.abstraction;
+    in.anchor = a.anchor;
+    in.counter = a.counter;
+    in.metric_m = a.metric;
+    in.anchor_landmark = a.landmark;
+    in.anchor_street = a.street;
+    in.anchor_category = a.category;
+    in.turn_frame = f.frame;
+    in.turn = isGoal(j) ? TurnDirection::kStraight : analysis_.points[j].turn;
+    in.cardinal = f.frame == TurnFrame::kCardinal ? f.cardinal : -1;
+    in.start_frame = s.frame;
+    in.start_landmark = s.landmark;
+    in.start_street = s.street;
+    if (s.frame == StartFrame::kCardinal) in.start_cardinal = analysis_.points[0].cardinal;
+    in.name_out = name;
+    in.category_out = category;
+    in.name_along = along;
+    in.out_street = isGoal(j) ? -1 : pj.street_out;
+    in.out_category = pj.category_out;
+    in.along_street = route_.points[i].street_out;
+    in.passing_landmark = e.passing;
+    in.passing_side = e.side;
+    in.heading_landmark = e.heading;
+    return in;
+  }
+
+  // Every combination of turn frame, street naming, landmarks and start frame for one anchor.
+  void addVariants(int i, int j, const AnchorChoice& a) {
+    const std::vector<Frame> frames = turnFrames(j, a);
+    const std::vector<std::pair<bool, bool>> naming = streetNamings(j, a);
+    const std::vector<Extra> extras = wayLandmarks(i, j, a);
+    const std::vector<Start> starts = startFrames(i, a);
+    if (starts.empty()) return;
     const bool can_follow = i > 0 && route_.points[i].street_out >= 0 && a.abstraction != Abstraction::kDestination;
     for (const Frame& f : frames) {
       for (const auto& [name, category] : naming) {
@@ -305,32 +214,7 @@ class MdpBuilder {
             // One landmark is named once per instruction ("Head towards X. … at X." says it twice).
             if (s.landmark >= 0 && (s.landmark == e.passing || s.landmark == a.landmark)) continue;
             for (int along = 0; along <= (can_follow ? 1 : 0); ++along) {
-              Instruction in;
-              in.from = i, in.to = j;
-              in.abstraction = a.abstraction;
-              in.anchor = a.anchor;
-              in.counter = a.counter;
-              in.metric_m = a.metric;
-              in.anchor_landmark = a.landmark;
-              in.anchor_street = a.street;
-              in.anchor_category = a.category;
-              in.turn_frame = f.frame;
-              in.turn = isGoal(j) ? TurnDirection::kStraight : end.turn;
-              in.cardinal = f.frame == TurnFrame::kCardinal ? f.cardinal : -1;
-              in.start_frame = s.frame;
-              in.start_landmark = s.landmark;
-              in.start_street = s.street;
-              if (s.frame == StartFrame::kCardinal) in.start_cardinal = analysis_.points[0].cardinal;
-              in.name_out = name;
-              in.category_out = category;
-              in.name_along = along == 1;
-              in.out_street = isGoal(j) ? -1 : pj.street_out;
-              in.out_category = pj.category_out;
-              in.along_street = route_.points[i].street_out;
-              in.passing_landmark = e.passing;
-              in.passing_side = e.side;
-              in.heading_landmark = e.heading;
-              emit(in);
+              emit(variant(i, j, a, f, name, category, e, s, along == 1));
             }
           }
         }
@@ -450,7 +334,7 @@ class MdpBuilder {
   const InstructionMdpOptions& options_;
   InstructionMdp& mdp_;
   RouteAnalysis analysis_;
-  std::unordered_map<int, int> nearest_;
+  AnchorFinder anchors_;
   std::vector<double> lateral_m_;  // per landmark: how close the route passes (0 when it does not)
   bool far_destinations_ = false;  // destinations beyond destination_max_m (only where nothing else is valid)
 };

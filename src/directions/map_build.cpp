@@ -21,8 +21,7 @@ void MapBuilder::addWay(std::vector<std::int64_t> ids, std::vector<GeoPoint> poi
 
 void MapBuilder::addLandmark(LandmarkInput landmark) { landmarks_.push_back(std::move(landmark)); }
 
-WalkingMap MapBuilder::build(const std::string& source) const {
-  // Projection origin: centre of the bounding box of every way point that exists.
+LocalProjection MapBuilder::projection(const std::string& source) const {
   double lat_min = std::numeric_limits<double>::infinity(), lat_max = -lat_min, lon_min = lat_min, lon_max = -lat_min;
   for (const Way& w : ways_) {
     for (const GeoPoint& p : w.points) {
@@ -32,13 +31,10 @@ WalkingMap MapBuilder::build(const std::string& source) const {
     }
   }
   if (!std::isfinite(lat_min)) throw InputError(source, "no walkable street has nodes in the extract");
-  const LocalProjection projection(GeoPoint{(lat_min + lat_max) / 2, (lon_min + lon_max) / 2});
+  return LocalProjection(GeoPoint{(lat_min + lat_max) / 2, (lon_min + lon_max) / 2});
+}
 
-  // Runs of consecutive existing nodes; a node is an intersection when two runs share it or a run ends there.
-  struct Run {
-    const Way* way;
-    std::size_t begin, end;  // [begin, end) into way->ids
-  };
+MapBuilder::Network MapBuilder::network(const LocalProjection& projection) const {
   std::vector<Run> runs;
   std::unordered_map<std::int64_t, int> uses;
   for (const Way& w : ways_) {
@@ -56,47 +52,46 @@ WalkingMap MapBuilder::build(const std::string& source) const {
       i = j;
     }
   }
-  std::vector<Eigen::Vector2d> nodes;
+  Network out;
   std::unordered_map<std::int64_t, int> vertex;
-  std::vector<Street> streets;
   std::unordered_map<std::string, int> street_index;
-  std::vector<StreetEdge> edges;
   for (const Run& run : runs) {
     const Way& w = *run.way;
     int street = -1;
     if (!w.name.empty()) {
-      auto [it, inserted] = street_index.emplace(w.name, static_cast<int>(streets.size()));
-      if (inserted) streets.push_back(Street{w.name, 0.0, w.category, 0.0});
+      auto [it, inserted] = street_index.emplace(w.name, static_cast<int>(out.streets.size()));
+      if (inserted) out.streets.push_back(Street{w.name, 0.0, w.category, 0.0});
       street = it->second;
     }
     auto vertexOf = [&](std::size_t k) {
-      auto [it, inserted] = vertex.emplace(w.ids[k], static_cast<int>(nodes.size()));
-      if (inserted) nodes.push_back(projection.toLocal(w.points[k]));
+      auto [it, inserted] = vertex.emplace(w.ids[k], static_cast<int>(out.nodes.size()));
+      if (inserted) out.nodes.push_back(projection.toLocal(w.points[k]));
       return it->second;
     };
     StreetEdge edge;
     edge.from = vertexOf(run.begin);
-    edge.polyline.push_back(nodes[edge.from]);
+    edge.polyline.push_back(out.nodes[edge.from]);
     for (std::size_t k = run.begin + 1; k < run.end; ++k) {
       const Eigen::Vector2d p = projection.toLocal(w.points[k]);
       edge.length_m += (p - edge.polyline.back()).norm();
       edge.polyline.push_back(p);
       if (uses[w.ids[k]] < 2) continue;
       edge.to = vertexOf(k);
-      edge.polyline.back() = nodes[edge.to];
+      edge.polyline.back() = out.nodes[edge.to];
       edge.street = street;
       edge.category = w.category;
       edge.way_id = w.id;
-      if (edge.to != edge.from && edge.length_m > 0.0) edges.push_back(edge);  // closed loops at one node dropped
+      if (edge.to != edge.from && edge.length_m > 0.0) out.edges.push_back(edge);  // closed loops at one node dropped
       const int next_from = edge.to;
       edge = StreetEdge{};
       edge.from = next_from;
-      edge.polyline.push_back(nodes[next_from]);
+      edge.polyline.push_back(out.nodes[next_from]);
     }
   }
-  if (edges.empty()) throw InputError(source, "no walkable streets (no usable walking network)");
+  return out;
+}
 
-  // Landmarks: category counts for rarity, same name or brand within 500 m for chain ambiguity.
+std::vector<Landmark> MapBuilder::landmarks(const LocalProjection& projection) const {
   std::vector<Landmark> landmarks;
   std::unordered_map<std::string, int> category_count;
   for (const LandmarkInput& l : landmarks_) ++category_count[l.category];
@@ -123,8 +118,15 @@ WalkingMap MapBuilder::build(const std::string& source) const {
     out.saliency = landmarkSaliency(l.famous, landmarkProminence(l.category), rarity, same);
     landmarks.push_back(std::move(out));
   }
-  return WalkingMap::fromParts(std::move(nodes), std::move(edges), std::move(streets), std::move(landmarks),
-                               projection);
+  return landmarks;
+}
+
+WalkingMap MapBuilder::build(const std::string& source) const {
+  const LocalProjection local = projection(source);
+  Network net = network(local);
+  if (net.edges.empty()) throw InputError(source, "no walkable streets (no usable walking network)");
+  return WalkingMap::fromParts(std::move(net.nodes), std::move(net.edges), std::move(net.streets), landmarks(local),
+                               local);
 }
 
 }  // namespace hnav::directions

@@ -36,6 +36,24 @@ class MapBuilder {
     StreetCategory category;
     std::int64_t id;
   };
+  // Runs of consecutive existing nodes of one way: [begin, end) into way->ids.
+  struct Run {
+    const Way* way;
+    std::size_t begin, end;
+  };
+  // The pieces of a walking network: nodes, the edges between them and the named streets.
+  struct Network {
+    std::vector<Eigen::Vector2d> nodes;
+    std::vector<Street> streets;
+    std::vector<StreetEdge> edges;
+  };
+  // Projection about the centre of the bounding box of every way point that exists.
+  LocalProjection projection(const std::string& source) const;
+  // Intersections become nodes (two runs share them or a run ends there), the pieces between them edges.
+  Network network(const LocalProjection& projection) const;
+  // Landmarks with saliency: category counts for rarity, same name or brand within 500 m for chain ambiguity.
+  std::vector<Landmark> landmarks(const LocalProjection& projection) const;
+
   std::vector<Way> ways_;
   std::vector<LandmarkInput> landmarks_;
 };

@@ -183,25 +183,22 @@ Route planRoute(const WalkingMap& map, GeoPoint from, GeoPoint to, const RouteOp
   return r;
 }
 
-Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                const RouteOptions& options) {
-  std::string why;
-  if (!options.isValid(&why)) throw InputError("route options", why);
-  if (!from.allFinite() || !to.allFinite()) throw InputError("route", "start and goal must be finite");
-  const EdgeSnap s = snapToEdge(map, from), g = snapToEdge(map, to);
-  auto far = [&](const EdgeSnap& snap, const char* name) {
-    if (snap.edge < 0 || snap.distance_m > options.max_snap_m) {
-      throw InputError(name, "no walkable street within " + std::to_string(static_cast<int>(options.max_snap_m)) +
-                                 " m (nearest is " +
-                                 (snap.edge < 0 ? std::string("none") : std::to_string(static_cast<int>(snap.distance_m)) + " m") +
-                                 " away)");
-    }
-  };
-  far(s, "--from");
-  far(g, "--to");
+namespace {
+
+// Throws InputError(name, …) when no street lies within max_snap_m of the point.
+void requireNearStreet(const EdgeSnap& snap, const char* name, const RouteOptions& options) {
+  if (snap.edge < 0 || snap.distance_m > options.max_snap_m) {
+    throw InputError(name, "no walkable street within " + std::to_string(static_cast<int>(options.max_snap_m)) +
+                               " m (nearest is " +
+                               (snap.edge < 0 ? std::string("none") : std::to_string(static_cast<int>(snap.distance_m)) + " m") +
+                               " away)");
+  }
+}
+
+// The street nodes of the shortest walk from snap point s to snap point g (either may lie mid-edge).
+std::vector<int> shortestNodes(const WalkingMap& map, const EdgeSnap& s, const EdgeSnap& g) {
   const StreetEdge& se = map.edges()[s.edge];
   const StreetEdge& ge = map.edges()[g.edge];
-
   Graph graph = map.graph();
   const int S = graph.addNode(), G = graph.addNode();
   graph.addUndirectedEdge(S, se.from, std::max(s.along_m, 1e-9));
@@ -212,13 +209,13 @@ Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen:
   const ShortestPaths sp = dijkstra(graph, S);
   if (!sp.reachable(G)) throw InputError("route", "no walking path connects the start and the goal");
   const std::vector<int> path = sp.pathTo(G);  // S, nodes…, G
+  return {path.begin() + 1, path.end() - 1};
+}
 
-  Route r;
-  r.start = s.point;
-  r.goal = g.point;
-  r.start_snap_m = s.distance_m;
-  r.goal_snap_m = g.distance_m;
-  r.nodes.assign(path.begin() + 1, path.end() - 1);
+// Fills the route's edges, polyline and arclengths from its snaps and nodes.
+void traceRoute(const WalkingMap& map, const EdgeSnap& s, const EdgeSnap& g, Route& r) {
+  const StreetEdge& se = map.edges()[s.edge];
+  const StreetEdge& ge = map.edges()[g.edge];
   if (r.nodes.empty()) {
     r.edges = {s.edge};
     append(r.polyline, subPolyline(se, s.along_m, g.along_m));
@@ -243,65 +240,85 @@ Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen:
     r.polyline_along[k] = r.polyline_along[k - 1] + (r.polyline[k] - r.polyline[k - 1]).norm();
   }
   r.length_m = r.polyline_along.back();
+}
+
+// The start or goal: on edge `edge` heading `heading`, a degree-2 point without branches.
+DecisionPoint endPoint(const WalkingMap& map, const Eigen::Vector2d& position, double along_m, double heading,
+                       int edge) {
+  const StreetEdge& e = map.edges()[edge];
+  DecisionPoint d;
+  d.position = position;
+  d.along_m = along_m;
+  d.heading_in = d.heading_out = heading;
+  d.street_in = d.street_out = e.street;
+  d.edge_in = d.edge_out = edge;
+  d.category_in = d.category_out = e.category;
+  d.degree = 2;
+  return d;
+}
+
+// The decision point at intersection v, reached by edge `in` and left by edge `out`, with every other branch.
+DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, double along_m, double look) {
+  DecisionPoint d;
+  d.position = map.nodes()[v];
+  d.node = v;
+  d.along_m = along_m;
+  d.heading_in = normalizeAngle(edgeHeadingFrom(map, in, v, look) + kPi);
+  d.heading_out = edgeHeadingFrom(map, out, v, look);
+  d.turn_angle = angleDifference(d.heading_in, d.heading_out);
+  d.edge_in = in;
+  d.edge_out = out;
+  d.street_in = map.edges()[in].street;
+  d.street_out = map.edges()[out].street;
+  d.category_in = map.edges()[in].category;
+  d.category_out = map.edges()[out].category;
+  d.degree = map.degree(v);
+  bool skipped_in = false;
+  for (const int e : map.incident(v)) {
+    if (e == in && !skipped_in) {
+      skipped_in = true;
+      continue;
+    }
+    Branch b;
+    b.edge = e;
+    b.angle = angleDifference(d.heading_in, edgeHeadingFrom(map, e, v, look));
+    b.street = map.edges()[e].street;
+    b.category = map.edges()[e].category;
+    b.on_route = e == out;
+    d.branches.push_back(b);
+  }
+  return d;
+}
+
+}  // namespace
+
+Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                const RouteOptions& options) {
+  std::string why;
+  if (!options.isValid(&why)) throw InputError("route options", why);
+  if (!from.allFinite() || !to.allFinite()) throw InputError("route", "start and goal must be finite");
+  const EdgeSnap s = snapToEdge(map, from), g = snapToEdge(map, to);
+  requireNearStreet(s, "--from", options);
+  requireNearStreet(g, "--to", options);
+  Route r;
+  r.nodes = shortestNodes(map, s, g);
+  r.start = s.point;
+  r.goal = g.point;
+  r.start_snap_m = s.distance_m;
+  r.goal_snap_m = g.distance_m;
+  traceRoute(map, s, g, r);
 
   // Decision points: start, intersections of ≥ 3 streets, goal.
   const double look = options.heading_lookahead_m;
-  DecisionPoint start;
-  start.position = r.start;
-  start.heading_out = polylineHeading(r, 0.0, look);
-  start.heading_in = start.heading_out;
-  start.street_in = start.street_out = se.street;
-  start.edge_in = start.edge_out = s.edge;
-  start.category_in = start.category_out = se.category;
-  start.degree = 2;
-  r.points.push_back(start);
+  r.points.push_back(endPoint(map, r.start, 0.0, polylineHeading(r, 0.0, look), s.edge));
   std::size_t cursor = 0;  // nodes are polyline points, in order
   for (std::size_t k = 0; k < r.nodes.size(); ++k) {
     const int v = r.nodes[k];
-    const int in = r.edges[k], out = r.edges[k + 1];
     while (cursor + 1 < r.polyline.size() && (r.polyline[cursor] - map.nodes()[v]).norm() > 1e-6) ++cursor;
-    const double along = r.polyline_along[cursor];
     if (map.degree(v) < 3) continue;
-    DecisionPoint d;
-    d.position = map.nodes()[v];
-    d.node = v;
-    d.along_m = along;
-    d.heading_in = normalizeAngle(edgeHeadingFrom(map, in, v, look) + kPi);
-    d.heading_out = edgeHeadingFrom(map, out, v, look);
-    d.turn_angle = angleDifference(d.heading_in, d.heading_out);
-    d.edge_in = in;
-    d.edge_out = out;
-    d.street_in = map.edges()[in].street;
-    d.street_out = map.edges()[out].street;
-    d.category_in = map.edges()[in].category;
-    d.category_out = map.edges()[out].category;
-    d.degree = map.degree(v);
-    bool skipped_in = false;
-    for (const int e : map.incident(v)) {
-      if (e == in && !skipped_in) {
-        skipped_in = true;
-        continue;
-      }
-      Branch b;
-      b.edge = e;
-      b.angle = angleDifference(d.heading_in, edgeHeadingFrom(map, e, v, look));
-      b.street = map.edges()[e].street;
-      b.category = map.edges()[e].category;
-      b.on_route = e == out;
-      d.branches.push_back(b);
-    }
-    r.points.push_back(std::move(d));
+    r.points.push_back(intersectionPoint(map, v, r.edges[k], r.edges[k + 1], r.polyline_along[cursor], look));
   }
-  DecisionPoint goal;
-  goal.position = r.goal;
-  goal.along_m = r.length_m;
-  goal.heading_in = polylineHeading(r, r.length_m, -look);
-  goal.heading_out = goal.heading_in;
-  goal.street_in = goal.street_out = ge.street;
-  goal.edge_in = goal.edge_out = g.edge;
-  goal.category_in = goal.category_out = ge.category;
-  goal.degree = 2;
-  r.points.push_back(goal);
+  r.points.push_back(endPoint(map, r.goal, r.length_m, polylineHeading(r, r.length_m, -look), g.edge));
   return r;
 }
 

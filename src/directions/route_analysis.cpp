@@ -58,93 +58,91 @@ int landmarkDirection(const Eigen::Vector2d& from, double heading, const Eigen::
   return a < 60.0 ? 0 : a <= 120.0 ? 1 : 2;
 }
 
-RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options) {
-  RouteAnalysis out;
-  const auto& landmarks = map.landmarks();
-  const int n = static_cast<int>(route.points.size());
-  out.points.resize(n);
-  for (int k = 0; k < n; ++k) {
-    const DecisionPoint& d = route.points[k];
-    PointAnalysis& p = out.points[k];
-    for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
-      if ((landmarks[l].position - d.position).norm() <= landmarks[l].visibility_m) p.visible_landmarks.push_back(l);
-    }
-    std::stable_sort(p.visible_landmarks.begin(), p.visible_landmarks.end(),
-                     [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
-    if (!p.visible_landmarks.empty()) p.best_saliency = landmarks[p.visible_landmarks.front()].saliency;
-    // "Head towards" candidates: salient landmarks close to the departure heading, not too far.
-    for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
-      const Eigen::Vector2d v = landmarks[l].position - d.position;
-      const double dist = v.norm();
-      if (dist < 30.0 || dist > options.head_towards_max_m) continue;
-      if (landmarks[l].saliency < options.head_towards_min_saliency) continue;
-      if (std::abs(angleDifference(d.heading_out, std::atan2(v.y(), v.x()))) > options.head_towards_cone_deg * kDeg) {
-        continue;
-      }
-      p.heading_landmarks.push_back(l);
-    }
-    std::stable_sort(p.heading_landmarks.begin(), p.heading_landmarks.end(),
-                     [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
-    if (p.heading_landmarks.size() > static_cast<std::size_t>(options.max_heading_landmarks)) {
-      p.heading_landmarks.resize(options.max_heading_landmarks);
-    }
-    if (k == 0) {
-      // At the start only the opposite direction competes: the nearest of the eight directions is always clear.
-      p.cardinal = static_cast<int>(std::lround(compassBearing(d.heading_out) / 45.0)) % 8;
+namespace {
+
+// Landmarks seen from decision point d: every visible one and the "head towards" candidates, most salient first.
+void findLandmarks(const std::vector<Landmark>& landmarks, const DecisionPoint& d, const InstructionMdpOptions& options,
+                   PointAnalysis& p) {
+  for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
+    if ((landmarks[l].position - d.position).norm() <= landmarks[l].visibility_m) p.visible_landmarks.push_back(l);
+  }
+  std::stable_sort(p.visible_landmarks.begin(), p.visible_landmarks.end(),
+                   [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
+  if (!p.visible_landmarks.empty()) p.best_saliency = landmarks[p.visible_landmarks.front()].saliency;
+  // "Head towards" candidates: salient landmarks close to the departure heading, not too far.
+  for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
+    const Eigen::Vector2d v = landmarks[l].position - d.position;
+    const double dist = v.norm();
+    if (dist < 30.0 || dist > options.head_towards_max_m) continue;
+    if (landmarks[l].saliency < options.head_towards_min_saliency) continue;
+    if (std::abs(angleDifference(d.heading_out, std::atan2(v.y(), v.x()))) > options.head_towards_cone_deg * kDeg) {
       continue;
     }
-    if (k == n - 1) continue;
-    // An intersection on the way.
-    p.turn = classifyTurn(d.turn_angle);
-    const bool left = d.turn_angle > 0;
-    bool class_clash = false, name_clash = false, category_clash = false;
-    bool close_branch = false;
-    std::vector<double> other_headings;
-    for (const Branch& b : d.branches) {
-      if (b.on_route) continue;
-      other_headings.push_back(d.heading_in + b.angle);
-      if (sameClass(classifyTurn(b.angle), p.turn)) {
-        class_clash = true;
-        if (b.street == d.street_out && d.street_out >= 0) name_clash = true;
-        if (b.category == d.category_out) category_clash = true;
-      }
-      if (std::abs(angleDifference(d.turn_angle, b.angle)) < 40.0 * kDeg) close_branch = true;
-      const TurnDirection bc = classifyTurn(b.angle);
-      if (bc != TurnDirection::kStraight) (b.angle > 0 ? p.left_branches : p.right_branches) += 1;
-      if (b.street >= 0 && b.street != d.street_in &&
-          std::find(p.cross_streets.begin(), p.cross_streets.end(), b.street) == p.cross_streets.end()) {
-        p.cross_streets.push_back(b.street);
-      }
-      if (std::find(p.cross_categories.begin(), p.cross_categories.end(), b.category) == p.cross_categories.end()) {
-        p.cross_categories.push_back(b.category);
-      }
-    }
-    if (d.street_out >= 0 && d.street_out != d.street_in &&
-        std::find(p.cross_streets.begin(), p.cross_streets.end(), d.street_out) == p.cross_streets.end()) {
-      p.cross_streets.push_back(d.street_out);
-    }
-    const bool straight_route = p.turn == TurnDirection::kStraight;
-    const int straight = straightContinuation(map, d.node, d.edge_in);
-    p.continues = straight == d.edge_out;
-    if (straight >= 0) {
-      const StreetWalk w = walkToIntersection(map, d.node, straight);
-      if (map.degree(w.node) >= 3) {
-        p.has_next_straight = true;
-        p.next_straight = map.nodes()[w.node];
-        p.next_straight_m = w.length_m;
-      }
-    }
-    p.egocentric_ok = straight_route ? p.continues : !class_clash;
-    p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
-    p.egocentric_with_category = !p.egocentric_ok && !category_clash;
-    const int same_side = left ? p.left_branches : p.right_branches;
-    p.route_alone_on_side = !straight_route && same_side == 0;
-    p.cardinal = unambiguousCardinal(d.heading_out, other_headings);
-    p.complexity = std::clamp(1 + (d.degree >= 4 ? 1 : 0) + ((d.degree >= 5 || close_branch) ? 1 : 0) +
-                                  ((d.street_in != d.street_out || d.street_in < 0) ? 1 : 0),
-                              1, 4);
+    p.heading_landmarks.push_back(l);
   }
-  // Landmarks along the route: closest route point, lateral distance and side.
+  std::stable_sort(p.heading_landmarks.begin(), p.heading_landmarks.end(),
+                   [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
+  if (p.heading_landmarks.size() > static_cast<std::size_t>(options.max_heading_landmarks)) {
+    p.heading_landmarks.resize(options.max_heading_landmarks);
+  }
+}
+
+// An intersection on the way: turn class, which instructions pick the route's branch alone, side streets, cross
+// streets, the straight continuation, cardinal direction and complexity.
+void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, PointAnalysis& p) {
+  p.turn = classifyTurn(d.turn_angle);
+  const bool left = d.turn_angle > 0;
+  bool class_clash = false, name_clash = false, category_clash = false;
+  bool close_branch = false;
+  std::vector<double> other_headings;
+  for (const Branch& b : d.branches) {
+    if (b.on_route) continue;
+    other_headings.push_back(d.heading_in + b.angle);
+    if (sameClass(classifyTurn(b.angle), p.turn)) {
+      class_clash = true;
+      if (b.street == d.street_out && d.street_out >= 0) name_clash = true;
+      if (b.category == d.category_out) category_clash = true;
+    }
+    if (std::abs(angleDifference(d.turn_angle, b.angle)) < 40.0 * kDeg) close_branch = true;
+    const TurnDirection bc = classifyTurn(b.angle);
+    if (bc != TurnDirection::kStraight) (b.angle > 0 ? p.left_branches : p.right_branches) += 1;
+    if (b.street >= 0 && b.street != d.street_in &&
+        std::find(p.cross_streets.begin(), p.cross_streets.end(), b.street) == p.cross_streets.end()) {
+      p.cross_streets.push_back(b.street);
+    }
+    if (std::find(p.cross_categories.begin(), p.cross_categories.end(), b.category) == p.cross_categories.end()) {
+      p.cross_categories.push_back(b.category);
+    }
+  }
+  if (d.street_out >= 0 && d.street_out != d.street_in &&
+      std::find(p.cross_streets.begin(), p.cross_streets.end(), d.street_out) == p.cross_streets.end()) {
+    p.cross_streets.push_back(d.street_out);
+  }
+  const bool straight_route = p.turn == TurnDirection::kStraight;
+  const int straight = straightContinuation(map, d.node, d.edge_in);
+  p.continues = straight == d.edge_out;
+  if (straight >= 0) {
+    const StreetWalk w = walkToIntersection(map, d.node, straight);
+    if (map.degree(w.node) >= 3) {
+      p.has_next_straight = true;
+      p.next_straight = map.nodes()[w.node];
+      p.next_straight_m = w.length_m;
+    }
+  }
+  p.egocentric_ok = straight_route ? p.continues : !class_clash;
+  p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
+  p.egocentric_with_category = !p.egocentric_ok && !category_clash;
+  const int same_side = left ? p.left_branches : p.right_branches;
+  p.route_alone_on_side = !straight_route && same_side == 0;
+  p.cardinal = unambiguousCardinal(d.heading_out, other_headings);
+  p.complexity = std::clamp(1 + (d.degree >= 4 ? 1 : 0) + ((d.degree >= 5 || close_branch) ? 1 : 0) +
+                                ((d.street_in != d.street_out || d.street_in < 0) ? 1 : 0),
+                            1, 4);
+}
+
+// Landmarks visible from the route: closest route point, lateral distance and side, by along_m.
+std::vector<RouteLandmark> landmarksAlong(const std::vector<Landmark>& landmarks, const Route& route) {
+  std::vector<RouteLandmark> along;
   for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
     const Landmark& lm = landmarks[l];
     double best = lm.visibility_m, best_along = 0.0;
@@ -164,10 +162,31 @@ RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const Inst
         side = ab.x() * r.y() - ab.y() * r.x() > 0 ? 1 : -1;
       }
     }
-    if (side != 0) out.along.push_back({l, best_along, best, side});
+    if (side != 0) along.push_back({l, best_along, best, side});
   }
-  std::sort(out.along.begin(), out.along.end(),
+  std::sort(along.begin(), along.end(),
             [](const RouteLandmark& a, const RouteLandmark& b) { return a.along_m < b.along_m; });
+  return along;
+}
+
+}  // namespace
+
+RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options) {
+  RouteAnalysis out;
+  const int n = static_cast<int>(route.points.size());
+  out.points.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const DecisionPoint& d = route.points[k];
+    PointAnalysis& p = out.points[k];
+    findLandmarks(map.landmarks(), d, options, p);
+    if (k == 0) {
+      // At the start only the opposite direction competes: the nearest of the eight directions is always clear.
+      p.cardinal = static_cast<int>(std::lround(compassBearing(d.heading_out) / 45.0)) % 8;
+    } else if (k < n - 1) {
+      analyseIntersection(map, d, p);
+    }
+  }
+  out.along = landmarksAlong(map.landmarks(), route);
   if (!route.edges.empty()) {
     const StreetEdge& e = map.edges()[route.edges.front()];
     out.start_dead_end = map.degree(e.from) == 1 || map.degree(e.to) == 1;

@@ -230,24 +230,96 @@ std::vector<Frontier> reachableFrontiers(const LogOddsMap& map, const Exploratio
   return frontiers;
 }
 
+namespace {
+
+// The reachable free space the robot should see, from a start that must be free and clear of walls.
+GridMask startTarget(const OccupancyGrid& truth, const Eigen::Vector2d& start, const SimulatorOptions& options,
+                     Cell* start_cell) {
+  const auto cell = truth.worldToCell(start);
+  std::ostringstream where;
+  where << "start (" << start.x() << ", " << start.y() << ")";
+  if (!cell) throw InputError("--start", where.str() + " lies outside the map");
+  GridMask target = reachableFreeSpace(truth, *cell, options.robot_radius_m);
+  if (!target[*cell]) {
+    throw InputError("--start", where.str() + " is not free space at least the robot radius away from walls");
+  }
+  *start_cell = *cell;
+  return target;
+}
+
+// The progress timeout (progress_timeout_s): the frontier being driven to (by centroid), its closest distance so
+// far and since when.
+struct ChaseTimer {
+  bool chasing = false;
+  Eigen::Vector2d target{0.0, 0.0};
+  double best_m = std::numeric_limits<double>::infinity(), since_s = 0.0;
+
+  // Whether the chosen frontier made no progress for longer than `timeout_s` (then the chase ends).
+  bool expired(const Frontier& chosen, double time_s, double timeout_s) {
+    // The frontier's cells shift as it is observed: a chosen frontier whose centroid lies within this
+    // distance of the last one continues the same chase.
+    constexpr double kSameTargetM = 5.0;
+    const bool same = chasing && (chosen.centroid - target).norm() <= kSameTargetM;
+    if (!same || chosen.distance_m < best_m - 1e-9) {  // a new target, or progress
+      chasing = true;
+      target = chosen.centroid;
+      best_m = chosen.distance_m;
+      since_s = time_s;
+      return false;
+    }
+    if (time_s - since_s > timeout_s) {
+      chasing = false;
+      return true;
+    }
+    return false;
+  }
+};
+
+// Drives back to the start cell (up to 100 legs); returns the time taken, seconds.
+double returnToStart(World& world, Robot& robot, Cell start_cell, const SimulatorOptions& options) {
+  double time_s = 0.0;
+  for (int attempt = 0; attempt < 100 && !(robot.cell() == start_cell); ++attempt) {
+    const auto path = world.planner().path(robot.cell(), start_cell);
+    if (!path) break;
+    time_s += robot.drive(path->cells, std::numeric_limits<double>::infinity()) / options.speed_mps;
+  }
+  return time_s;
+}
+
+// Fills the summary's results once exploration has ended.
+void finishSummary(SimulationSummary& summary, GridMask& target, const World& world,
+                   const ExplorationStrategy& strategy, const SimulatorOptions& options, double time_s) {
+  const double res = world.truth().resolution();
+  // The target excludes the areas of skip-nodes (their frontiers were left open on purpose).
+  if (const FrontierAssigner* assigner = strategy.assigner()) {
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      if (target[i] && strategy.excludedNode(assigner->nodeOf(target.cellOf(i)))) target[i] = 0;
+    }
+  }
+  const auto [known, total] = observedCells(target, world.map());
+  summary.explored_fraction = total > 0 ? static_cast<double>(known) / static_cast<double>(total) : 1.0;
+  summary.reachable_area_m2 = static_cast<double>(total) * res * res;
+  summary.progress.push_back({summary.travelled_m, static_cast<double>(known) * res * res});
+  summary.simulated_s = time_s;
+  summary.success = summary.termination == "no_frontiers" && summary.explored_fraction >= options.min_explored_fraction;
+  summary.final_map = world.map().toOccupancyGrid();
+  summary.strategy_details = strategy.toJson();
+}
+
+}  // namespace
+
 SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::Vector2d& start,
                                       ExplorationStrategy& strategy, const SimulatorOptions& options,
                                       Progress* progress, SimulationObserver* observer) {
   std::string error;
   if (!options.isValid(&error)) throw InputError("simulator options", error);
-  const auto start_cell = truth.worldToCell(start);
-  std::ostringstream where;
-  where << "start (" << start.x() << ", " << start.y() << ")";
-  if (!start_cell) throw InputError("--start", where.str() + " lies outside the map");
-  GridMask target = reachableFreeSpace(truth, *start_cell, options.robot_radius_m);
-  if (!target[*start_cell]) {
-    throw InputError("--start", where.str() + " is not free space at least the robot radius away from walls");
-  }
+  Cell start_cell{};
+  GridMask target = startTarget(truth, start, options, &start_cell);
   const Stopwatch watch;
   SimulationSummary summary;
   summary.strategy = strategy.name();
   World world(truth, options);
-  Robot robot(world, *start_cell, options, summary);
+  Robot robot(world, start_cell, options, summary);
   const double res = truth.resolution();
   const int min_cells = std::max(1, static_cast<int>(std::ceil(options.min_frontier_size_m / res - 1e-9)));
   GridMask blacklist(truth.width(), truth.height(), 0);
@@ -255,9 +327,7 @@ SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::V
       options.observedMaxUnknownCells(world.planner().factor() * world.planner().factor());
   GridMask set_aside(truth.width(), truth.height(), 0);  // blacklisted or timed out (progress_timeout_s)
   bool timeouts_on = options.progress_timeout_s > 0;
-  bool chasing = false;  // the frontier being driven to (by centroid), its closest distance so far and since when
-  Eigen::Vector2d chase_target(0.0, 0.0);
-  double chase_best_m = std::numeric_limits<double>::infinity(), chase_since_s = 0.0;
+  ChaseTimer chase;
   auto input = [&](double t) {
     return DecisionInput{world.map(), robot.position(), robot.cell(), robot.heading(), t, nullptr};
   };
@@ -300,23 +370,10 @@ SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::V
       break;
     }
     const Cell goal = frontiers[choice].goal;
-    if (timeouts_on) {
-      // The frontier's cells shift as it is observed: a chosen frontier whose centroid lies within this
-      // distance of the last one continues the same chase.
-      constexpr double kSameTargetM = 5.0;
-      const Eigen::Vector2d aim = frontiers[choice].centroid;
-      const bool same = chasing && (aim - chase_target).norm() <= kSameTargetM;
-      if (!same || frontiers[choice].distance_m < chase_best_m - 1e-9) {  // a new target, or progress
-        chasing = true;
-        chase_target = aim;
-        chase_best_m = frontiers[choice].distance_m;
-        chase_since_s = time_s;
-      } else if (time_s - chase_since_s > options.progress_timeout_s) {
-        for (const Cell& c : frontiers[choice].cells) set_aside[c] = 1;
-        ++summary.set_aside;
-        chasing = false;
-        continue;
-      }
+    if (timeouts_on && chase.expired(frontiers[choice], time_s, options.progress_timeout_s)) {
+      for (const Cell& c : frontiers[choice].cells) set_aside[c] = 1;
+      ++summary.set_aside;
+      continue;
     }
     const auto found = planner.path(robot.cell(), goal);
     if (!found) {  // reachable on the coarse grid only (walls thinner than a coarse cell): drop the frontier
@@ -337,26 +394,9 @@ SimulationSummary simulateExploration(const OccupancyGrid& truth, const Eigen::V
     }
   }
   if (options.return_to_start && summary.termination == "no_frontiers") {
-    for (int attempt = 0; attempt < 100 && !(robot.cell() == *start_cell); ++attempt) {
-      const auto path = world.planner().path(robot.cell(), *start_cell);
-      if (!path) break;
-      time_s += robot.drive(path->cells, std::numeric_limits<double>::infinity()) / options.speed_mps;
-    }
+    time_s += returnToStart(world, robot, start_cell, options);
   }
-  // The target excludes the areas of skip-nodes (their frontiers were left open on purpose).
-  if (const FrontierAssigner* assigner = strategy.assigner()) {
-    for (std::size_t i = 0; i < target.size(); ++i) {
-      if (target[i] && strategy.excludedNode(assigner->nodeOf(target.cellOf(i)))) target[i] = 0;
-    }
-  }
-  const auto [known, total] = observedCells(target, world.map());
-  summary.explored_fraction = total > 0 ? static_cast<double>(known) / static_cast<double>(total) : 1.0;
-  summary.reachable_area_m2 = static_cast<double>(total) * res * res;
-  summary.progress.push_back({summary.travelled_m, static_cast<double>(known) * res * res});
-  summary.simulated_s = time_s;
-  summary.success = summary.termination == "no_frontiers" && summary.explored_fraction >= options.min_explored_fraction;
-  summary.final_map = world.map().toOccupancyGrid();
-  summary.strategy_details = strategy.toJson();
+  finishSummary(summary, target, world, strategy, options, time_s);
   summary.wall_s = watch.wallSeconds();
   if (progress != nullptr) progress->finish();
   return summary;

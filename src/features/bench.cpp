@@ -38,6 +38,38 @@ class SingleThread {
   int previous_;
 };
 
+// The detected keypoints (class_id = detection index) that every descriptor describes, in detection order.
+std::vector<cv::KeyPoint> describedByAll(const RgbdFrame& frame, const std::vector<const Descriptor*>& descriptors,
+                                         const std::vector<cv::KeyPoint>& detected) {
+  std::vector<bool> usable(detected.size(), true);
+  for (const Descriptor* d : descriptors) {
+    std::vector<cv::KeyPoint> k = detected;
+    d->compute(frame, k);
+    std::vector<bool> kept(detected.size(), false);
+    for (const cv::KeyPoint& p : k) kept[static_cast<std::size_t>(p.class_id)] = true;
+    for (std::size_t i = 0; i < usable.size(); ++i) usable[i] = usable[i] && kept[i];
+  }
+  std::vector<cv::KeyPoint> all;
+  for (std::size_t i = 0; i < detected.size(); ++i) {
+    if (usable[i]) all.push_back(detected[i]);
+  }
+  return all;
+}
+
+// Matching cost, milliseconds: 500 × 500 random binary rows, both directions, median of 5.
+double matchingMs() {
+  std::mt19937_64 rng(1);
+  cv::Mat a(500, 32, CV_8U), b(500, 32, CV_8U);
+  for (int i = 0; i < a.rows * 32; ++i) a.data[i] = static_cast<std::uint8_t>(rng()), b.data[i] = static_cast<std::uint8_t>(rng());
+  std::vector<double> match_ms;
+  for (int r = 0; r < 5; ++r) {
+    const double start = nowMs();
+    const auto m = matchDescriptors(a, b);
+    match_ms.push_back(nowMs() - start + 0.0 * static_cast<double>(m.size()));
+  }
+  return median(match_ms);
+}
+
 }  // namespace
 
 bool DescriptorBenchOptions::isValid(std::string* why) const {
@@ -84,20 +116,7 @@ DescriptorBenchSummary benchmarkDescriptors(const RgbdFrame& frame, const std::v
   const SingleThread single;
   DescriptorBenchOptions o = options;
   o.detector.features = std::max(o.detector.features, o.keypoints * 5);
-  const std::vector<cv::KeyPoint> detected = detectKeypoints(frame, o.detector);
-  // The keypoints every descriptor describes, in detection order.
-  std::vector<bool> usable(detected.size(), true);
-  for (const Descriptor* d : descriptors) {
-    std::vector<cv::KeyPoint> k = detected;
-    d->compute(frame, k);
-    std::vector<bool> kept(detected.size(), false);
-    for (const cv::KeyPoint& p : k) kept[static_cast<std::size_t>(p.class_id)] = true;
-    for (std::size_t i = 0; i < usable.size(); ++i) usable[i] = usable[i] && kept[i];
-  }
-  std::vector<cv::KeyPoint> all;  // every keypoint that every descriptor describes
-  for (std::size_t i = 0; i < detected.size(); ++i) {
-    if (usable[i]) all.push_back(detected[i]);
-  }
+  const std::vector<cv::KeyPoint> all = describedByAll(frame, descriptors, detectKeypoints(frame, o.detector));
   const std::vector<cv::KeyPoint> chosen(all.begin(), all.begin() + std::min<std::ptrdiff_t>(o.keypoints, static_cast<std::ptrdiff_t>(all.size())));
   if (static_cast<int>(chosen.size()) < o.keypoints) {
     throw InputError(frame.name, "only " + std::to_string(chosen.size()) + " keypoints can be described by every "
@@ -165,17 +184,7 @@ DescriptorBenchSummary benchmarkDescriptors(const RgbdFrame& frame, const std::v
     }
     summary.timings.push_back(std::move(t));
   }
-  // Matching cost: 500 × 500 random binary rows, both directions, median of 5.
-  std::mt19937_64 rng(1);
-  cv::Mat a(500, 32, CV_8U), b(500, 32, CV_8U);
-  for (int i = 0; i < a.rows * 32; ++i) a.data[i] = static_cast<std::uint8_t>(rng()), b.data[i] = static_cast<std::uint8_t>(rng());
-  std::vector<double> match_ms;
-  for (int r = 0; r < 5; ++r) {
-    const double start = nowMs();
-    const auto m = matchDescriptors(a, b);
-    match_ms.push_back(nowMs() - start + 0.0 * static_cast<double>(m.size()));
-  }
-  summary.match_500_ms = median(match_ms);
+  summary.match_500_ms = matchingMs();
   return summary;
 }
 

@@ -1,0 +1,182 @@
+// The anchors of instructions (ch. 2.3.1): which ways of saying where an instruction ends pick that decision
+// point alone.
+
+#include "directions/instruction_anchors.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hnav::directions {
+
+// The intersection (≥ 3 streets) of the whole map nearest to landmark l.
+int AnchorFinder::nearestIntersection(int l) {
+  auto it = nearest_.find(l);
+  if (it != nearest_.end()) return it->second;
+  const Eigen::Vector2d& p = map_.landmarks()[l].position;
+  int best = -1;
+  for (int u = 0; u < static_cast<int>(map_.nodes().size()); ++u) {
+    if (map_.degree(u) >= 3 && (best < 0 || (map_.nodes()[u] - p).norm() < (map_.nodes()[best] - p).norm())) best = u;
+  }
+  nearest_[l] = best;
+  return best;
+}
+
+// The nearest decision point in (i, j] to a position is j, by a margin.
+bool AnchorFinder::nearestIsEnd(int i, int j, const Eigen::Vector2d& p) const {
+  const double dj = (route_.points[j].position - p).norm();
+  for (int k = i + 1; k < j; ++k) {
+    if ((route_.points[k].position - p).norm() < dj + 10.0) return false;
+  }
+  return true;
+}
+
+std::vector<AnchorChoice> AnchorFinder::find(int i, int j, bool chunk_ok, bool far_destinations) {
+  std::vector<AnchorChoice> out;
+  const Abstraction level = j == i + 1 ? Abstraction::kTurnByTurn : Abstraction::kChunked;
+  if (chunk_ok) {
+    positionAnchors(i, j, level, out);
+    landmarkAnchors(i, j, level, out);
+    metricAnchor(i, j, level, out);
+    if (!isGoal(j)) crossStreetAnchors(i, j, level, out);
+  }
+  timesAnchor(i, j, out);
+  destinationAnchors(i, j, far_destinations, out);
+  return out;
+}
+
+// The goal, "the next intersection", "the k-th intersection", "the k-th street on the left/right".
+void AnchorFinder::positionAnchors(int i, int j, Abstraction level, std::vector<AnchorChoice>& out) const {
+  const PointAnalysis& end = analysis_.points[j];
+  if (isGoal(j)) out.push_back({Anchor::kGoal, level});
+  if (!isGoal(j) && j == i + 1) out.push_back({Anchor::kNext, level});
+  if (!isGoal(j) && j - i >= 2 && j - i <= options_.max_counter) {
+    out.push_back({Anchor::kCounter, level, j - i});
+  }
+  if (!isGoal(j) && end.route_alone_on_side && !end.continues) {
+    const bool left = isLeft(end.turn);
+    int count = 1;
+    for (int k = i + 1; k < j; ++k) count += left ? analysis_.points[k].left_branches : analysis_.points[k].right_branches;
+    if (count <= options_.max_counter) out.push_back({Anchor::kSideCounter, level, count});
+  }
+}
+
+// "At <landmark>": visible landmarks that mark j and no point before it.
+void AnchorFinder::landmarkAnchors(int i, int j, Abstraction level, std::vector<AnchorChoice>& out) const {
+  const PointAnalysis& end = analysis_.points[j];
+  const auto& pts = route_.points;
+  int used = 0;
+  for (const int l : end.visible_landmarks) {
+    if (used >= options_.max_anchor_landmarks) break;
+    const Eigen::Vector2d& lp = map_.landmarks()[l].position;
+    if (!nearestIsEnd(i, j, lp)) continue;
+    // On the way, wherever it is visible, the next intersection must bring the recipient closer to it.
+    bool early = false;
+    for (int k = i + 1; k < j && !early; ++k) {
+      const double dk = (pts[k].position - lp).norm();
+      early = dk <= map_.landmarks()[l].visibility_m && (pts[k + 1].position - lp).norm() >= dk - 10.0;
+    }
+    if (early) continue;
+    // Someone going straight on would see the next intersection closer to it: not the place to turn.
+    if (!isGoal(j) && end.has_next_straight &&
+        (end.next_straight - lp).norm() < (pts[j].position - lp).norm() - 10.0) {
+      continue;
+    }
+    AnchorChoice c{Anchor::kLandmark, level};
+    c.landmark = l;
+    out.push_back(c);
+    ++used;
+  }
+}
+
+// "After <distance>": the rounded distance, when it is closer to j than to its neighbours.
+void AnchorFinder::metricAnchor(int i, int j, Abstraction level, std::vector<AnchorChoice>& out) const {
+  const PointAnalysis& end = analysis_.points[j];
+  const auto& pts = route_.points;
+  const double dist = pts[j].along_m - pts[i].along_m;
+  const double said = roundedDistance(dist);
+  double gap = j > i + 1 ? pts[j].along_m - pts[j - 1].along_m : dist;
+  if (!isGoal(j) && end.has_next_straight) gap = std::min(gap, end.next_straight_m);
+  if (said >= 30.0 && std::abs(said - dist) < 0.4 * gap) {
+    AnchorChoice c{Anchor::kMetric, level};
+    c.metric = said;
+    out.push_back(c);
+  }
+}
+
+// "At <cross street>" and "at the <category>": first met at j.
+void AnchorFinder::crossStreetAnchors(int i, int j, Abstraction level, std::vector<AnchorChoice>& out) const {
+  const PointAnalysis& end = analysis_.points[j];
+  const auto& pts = route_.points;
+  int streets = 0;
+  for (const int s : end.cross_streets) {
+    if (streets >= options_.max_cross_streets) break;
+    bool seen = false;
+    for (int k = i + 1; k < j && !seen; ++k) {
+      const auto& cs = analysis_.points[k].cross_streets;
+      seen = std::find(cs.begin(), cs.end(), s) != cs.end() || pts[k].street_in == s;
+    }
+    if (seen || s == pts[j].street_in) continue;
+    AnchorChoice c{Anchor::kCrossStreet, level};
+    c.street = s;
+    out.push_back(c);
+    ++streets;
+  }
+  if (end.cross_categories.empty()) return;
+  const StreetCategory biggest = *std::max_element(end.cross_categories.begin(), end.cross_categories.end());
+  bool seen = false;
+  for (int k = i + 1; k < j && !seen; ++k) {
+    const auto& cc = analysis_.points[k].cross_categories;
+    seen = std::find(cc.begin(), cc.end(), biggest) != cc.end() || pts[k].category_out == biggest;
+  }
+  if (!seen) {
+    AnchorChoice c{Anchor::kCrossCategory, level};
+    c.category = biggest;
+    out.push_back(c);
+  }
+}
+
+// "Turn right twice": every decision point in (i, j] turns the same unambiguous way.
+void AnchorFinder::timesAnchor(int i, int j, std::vector<AnchorChoice>& out) const {
+  const PointAnalysis& end = analysis_.points[j];
+  if (isGoal(j) || j - i < 2 || j - i > options_.max_times) return;
+  bool same = true;
+  for (int k = i + 1; k <= j && same; ++k) {
+    const PointAnalysis& p = analysis_.points[k];
+    same = p.turn != TurnDirection::kStraight && p.egocentric_ok && isLeft(p.turn) == isLeft(end.turn);
+  }
+  if (same) out.push_back({Anchor::kTimes, Abstraction::kChunked, j - i});
+}
+
+// "Walk to <salient landmark>" and "walk to <street>": destinations that mark j whatever the way there.
+void AnchorFinder::destinationAnchors(int i, int j, bool far_destinations, std::vector<AnchorChoice>& out) {
+  const PointAnalysis& end = analysis_.points[j];
+  const auto& pts = route_.points;
+  // Any way there, the landmark marks j.
+  if (j - i >= 2 && (far_destinations || pts[j].along_m - pts[i].along_m <= options_.destination_max_m)) {
+    for (const int l : end.visible_landmarks) {
+      const Landmark& lm = map_.landmarks()[l];
+      if (lm.saliency < options_.destination_min_saliency) continue;
+      if ((lm.position - pts[j].position).norm() > options_.destination_radius_m) continue;
+      if (!nearestIsEnd(i, j, lm.position)) continue;
+      if (!isGoal(j) && nearestIntersection(l) != pts[j].node) continue;  // found by other means: must be here
+      AnchorChoice c{Anchor::kDestination, Abstraction::kDestination};
+      c.landmark = l;
+      out.push_back(c);
+      break;
+    }
+  }
+  // A named street the route first reaches at j, where its nearest point to i lies.
+  const int street = pts[j].street_out;
+  const double walked = pts[j].along_m - pts[i].along_m;
+  if (!isGoal(j) && j - i >= 2 && street >= 0 && walked <= options_.street_destination_max_m) {
+    bool seen = pts[i].street_out == street || pts[j].street_in == street;
+    for (int k = i + 1; k < j && !seen; ++k) seen = pts[k].street_in == street || pts[k].street_out == street;
+    if (!seen && nearestStreetNode(map_, street, pts[i].position) == pts[j].node) {
+      AnchorChoice c{Anchor::kDestination, Abstraction::kDestination};
+      c.street = street;
+      out.push_back(c);
+    }
+  }
+}
+
+}  // namespace hnav::directions
