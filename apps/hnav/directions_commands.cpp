@@ -16,6 +16,7 @@
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/route_picture.hpp"
 #include "hnav/directions/street_grid.hpp"
+#include "hnav/directions/training.hpp"
 
 namespace hnav::cli {
 namespace {
@@ -116,6 +117,13 @@ int runDescribe(const DescribeArgs& a) {
   return 0;
 }
 
+// The descriptions of `split` in a corpus file, grounded in their routes; --split naming no description is an error.
+GroundedCorpus groundSplit(const std::string& path, const std::string& split) {
+  const Corpus corpus = Corpus::load(path).subset(split);
+  if (corpus.entries.empty()) throw InputError("--split", "no descriptions in '" + split + "'");
+  return groundCorpus(corpus, path);
+}
+
 struct LearnArgs {
   std::string corpus, out, split;
   std::vector<std::string> force_pairs;
@@ -125,33 +133,21 @@ struct LearnArgs {
 };
 
 int runLearn(const LearnArgs& a) {
-  const Corpus corpus = Corpus::load(a.corpus).subset(a.split);
-  if (corpus.entries.empty()) throw InputError("--split", "no descriptions in '" + a.split + "'");
-  const GroundedCorpus g = groundCorpus(corpus, a.corpus);
-  DirectionsModel model;
-  model.name = std::filesystem::path(a.out).stem().string();
-  model.space = FeatureSpace::select(g.mdps, g.demonstrations, a.max_pairs);
-  for (const std::string& p : a.force_pairs) {
-    const auto pair = parseFeatureContext(p, "--force-pairs");
-    if (std::find(model.space.pairs.begin(), model.space.pairs.end(), pair) == model.space.pairs.end()) {
-      model.space.pairs.push_back(pair);
-    }
-  }
-  std::vector<FeatureMdp> mdps;
-  for (const InstructionMdp& m : g.mdps) mdps.push_back(model.space.featureMdp(m));
+  const GroundedCorpus g = groundSplit(a.corpus, a.split);
+  TrainingOptions options;
+  options.name = std::filesystem::path(a.out).stem().string();
+  options.max_pairs = a.max_pairs;
+  options.irl = a.irl;
+  for (const std::string& p : a.force_pairs) options.force_pairs.push_back(parseFeatureContext(p, "--force-pairs"));
   auto progress = makeProgress(a.common);
-  MaxEntIrl::Summary summary;
-  model.weights = MaxEntIrl::learn(mdps, g.demonstrations, a.irl, &summary, {}, progress.get());
-  model.save(a.out);
-  nlohmann::json result = summary.toJson();
-  result["features"] = model.space.size();
-  result["demonstrations"] = g.demonstrations.size();
-  result["routes"] = g.mdps.size();
+  const TrainedModel trained = trainDirectionsModel(g, options, progress.get());
+  trained.model.save(a.out);
   if (a.common.json) {
-    printJson(result);
+    printJson(trained.toJson());
   } else if (!a.common.quiet) {
+    const MaxEntIrl::Summary& summary = trained.summary;
     std::printf("learned %d weights from %zu descriptions of %zu routes: mean NLL %.3f, |f~ - E[f]| %.2e (%s)\n",
-                model.space.size(), g.demonstrations.size(), g.mdps.size(), summary.mean_nll,
+                trained.model.space.size(), trained.demonstrations, trained.routes, summary.mean_nll,
                 summary.feature_difference, summary.termination.c_str());
   }
   return 0;
@@ -166,21 +162,7 @@ struct SampleArgs {
 int runSample(const SampleArgs& a) {
   const DirectionsModel model = modelFrom(a.model, a.style);
   const std::vector<RouteRequest> routes = loadRoutes(a.routes);
-  GroundedCorpus g;
-  Corpus corpus;
-  std::uint64_t seed = a.common.seed;
-  for (const RouteRequest& r : routes) {
-    const int m = g.addRoute(r);
-    for (int k = 0; k < a.n; ++k) {
-      const Description d = describeRoute(*g.mdp_maps[m], g.mdps[m], model, DescribeMode::kSample, seed++, false);
-      CorpusEntry e;
-      e.route = r;
-      e.text = d.text();
-      e.origin = "sampled:" + model.name;
-      for (const Instruction& in : d.instructions) e.actions.push_back(in.toJson());
-      corpus.entries.push_back(std::move(e));
-    }
-  }
+  const Corpus corpus = sampleCorpus(routes, model, a.n, a.common.seed);
   corpus.save(a.out);
   if (!a.common.quiet) std::printf("%zu descriptions of %zu routes -> %s\n", corpus.entries.size(), routes.size(), a.out.c_str());
   return 0;
@@ -199,41 +181,25 @@ void printStats(const char* who, double nll, double diff, const StyleStatistics&
 
 int runEval(const EvalArgs& a) {
   const DirectionsModel model = DirectionsModel::load(a.model);
-  const Corpus corpus = Corpus::load(a.corpus).subset(a.split);
-  if (corpus.entries.empty()) throw InputError("--split", "no descriptions in '" + a.split + "'");
-  const GroundedCorpus g = groundCorpus(corpus, a.corpus);
-  const CorpusModelEvaluation learned = evaluateModel(g, model);
-  const CorpusModelEvaluation baseline = evaluateModel(g, DirectionsModel::turnByTurnBaseline());
-  const CorpusModelEvaluation uniform = evaluateModel(g, uniformModel());
-  const StyleStatistics human = styleStatistics(g.mdps, g.demonstrations);
-  // Per-feature differences E[f] − f̃ on the model's own features.
-  std::vector<FeatureMdp> mdps;
-  for (const InstructionMdp& m : g.mdps) mdps.push_back(model.space.featureMdp(m));
-  std::vector<double> diff(model.space.size());
-  (void)MaxEntIrl::objective(mdps, g.demonstrations, model.weights, 0.0, diff.data());
-  const std::vector<std::string> names = model.space.names();
-  nlohmann::json table = nlohmann::json::array();
-  for (std::size_t k = 0; k < diff.size(); ++k) {
-    table.push_back({{"feature", names[k]}, {"weight", model.weights[k]}, {"expected_minus_empirical", diff[k]}});
-  }
-  nlohmann::json result = {{"descriptions", g.demonstrations.size()}, {"routes", g.mdps.size()},
-                           {"split", a.split}, {"human", human.toJson()}, {"learned", learned.toJson()},
-                           {"turn_by_turn", baseline.toJson()}, {"uniform", uniform.toJson()},
-                           {"weights_table", weightsTable(model)}, {"features", table}};
+  const GroundedCorpus g = groundSplit(a.corpus, a.split);
+  const CorpusEvaluationReport report = evaluateOnCorpus(g, model, a.split);
   if (a.common.json) {
-    printJson(result);
+    printJson(report.toJson());
     return 0;
   }
-  std::printf("%zu descriptions of %zu routes%s\n", g.demonstrations.size(), g.mdps.size(),
+  std::printf("%zu descriptions of %zu routes%s\n", report.descriptions, report.routes,
               a.split.empty() ? "" : (" (split " + a.split + ")").c_str());
   std::printf("%-22s %10s %10s %8s %8s %9s %8s %7s\n", "", "mean NLL", "|E[f]-f~|", "instr", "lm/km", "streets",
               "counters", "metric");
-  printStats("human descriptions", -1, -1, human);
-  printStats(("learned: " + model.name).c_str(), learned.mean_nll, learned.base_feature_difference, learned.expected);
-  printStats("turn-by-turn baseline", baseline.mean_nll, baseline.base_feature_difference, baseline.expected);
-  printStats("uniform (theta = 0)", uniform.mean_nll, uniform.base_feature_difference, uniform.expected);
+  printStats("human descriptions", -1, -1, report.human);
+  printStats(("learned: " + model.name).c_str(), report.learned.mean_nll, report.learned.base_feature_difference,
+             report.learned.expected);
+  printStats("turn-by-turn baseline", report.turn_by_turn.mean_nll, report.turn_by_turn.base_feature_difference,
+             report.turn_by_turn.expected);
+  printStats("uniform (theta = 0)", report.uniform.mean_nll, report.uniform.base_feature_difference,
+             report.uniform.expected);
   // Table 2.3: street-name weights by context where the model has them (all context features with --json).
-  const nlohmann::json groups = weightsTable(model);
+  const nlohmann::json& groups = report.weights_table;
   bool any23 = false;
   for (const auto& group : groups) any23 = any23 || group["feature"] == "street_name_refs";
   for (const auto& group : groups) {

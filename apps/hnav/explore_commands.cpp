@@ -8,9 +8,8 @@
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/occupancy_grid.hpp"
-#include "hnav/core/picture.hpp"
-#include "hnav/core/plot.hpp"
 #include "hnav/explore/benchmark.hpp"
+#include "hnav/explore/figures.hpp"
 #include "hnav/explore/graph_draft.hpp"
 #include "hnav/explore/run_picture.hpp"
 #include "hnav/explore/simulator.hpp"
@@ -148,32 +147,6 @@ struct BenchArgs {
   std::vector<double> noise;
 };
 
-// Fig. 3.6: mean and 95 % CI of the travelled distance, greedy = 100 %.
-void drawFig36(const BenchmarkSummary& s, const std::filesystem::path& dir) {
-  Plot plot("Travelled distance (greedy = 100 %)");
-  plot.setYLabel("travelled distance [%]");
-  const std::vector<double> greedy = {100.0}, tsp = {s.tsp_relative_mean}, tsp_err = {s.tsp_relative_ci95};
-  plot.addBars({"map"}, "greedy", greedy);
-  plot.addBars({"map"}, "TSP-guided", tsp, tsp_err);
-  plot.setYRange(0.0, 130.0);
-  plot.saveSvg(dir / "fig3_6.svg");
-  plot.savePng(dir / "fig3_6.png");
-}
-
-// Fig. 3.8: explored area against travelled distance for the first start.
-void drawFig38(const BenchmarkRun& run, const std::filesystem::path& dir) {
-  Plot plot("Exploration progress (first start)");
-  plot.setXLabel("travelled distance [m]");
-  plot.setYLabel("explored area [m²]");
-  for (const SimulationSummary* s : {&run.greedy, &run.tsp}) {
-    std::vector<double> xs, ys;
-    for (const ProgressSample& p : s->progress) xs.push_back(p.travelled_m), ys.push_back(p.explored_m2);
-    plot.addLine(s->strategy == "tsp" ? "TSP-guided" : "greedy", xs, ys, {}, std::nullopt, Marker::kNone);
-  }
-  plot.saveSvg(dir / "fig3_8.svg");
-  plot.savePng(dir / "fig3_8.png");
-}
-
 int runBench(BenchArgs& a) {
   finishFlags(a.flags);
   const OccupancyGrid map = loadMap(a.flags.map);
@@ -193,34 +166,15 @@ int runBench(BenchArgs& a) {
   result["map"] = a.flags.map;
   result["graph"] = a.flags.graph;
   result["return_to_start"] = !a.flags.no_return;
-  nlohmann::json noise = nlohmann::json::array();
-  std::vector<double> sigmas, relative, ci;
-  for (const double sigma : a.noise) {
-    options.node_noise_sigma_m = sigma;
-    const BenchmarkSummary s = runBenchmark(map, graph, options, progress.get());
-    noise.push_back({{"sigma_m", sigma}, {"gain_percent", s.gain_percent}, {"p_value", s.test.p_value},
-                     {"mean_difference_m", s.test.mean_difference}, {"tsp_relative_percent", s.tsp_relative_mean},
-                     {"tsp_relative_ci95_percent", s.tsp_relative_ci95},
-                     {"explored_fraction_min", s.explored_fraction_min}, {"failures", s.failures},
-                     {"runs", s.toJson()["runs"]}});
-    sigmas.push_back(sigma), relative.push_back(s.tsp_relative_mean), ci.push_back(s.tsp_relative_ci95);
+  const std::vector<NoiseRun> noise = runNoiseSweep(map, graph, options, a.noise, progress.get());
+  if (!noise.empty()) {
+    result["noise"] = nlohmann::json::array();
+    for (const NoiseRun& r : noise) result["noise"].push_back(r.toJson());
   }
-  if (!a.noise.empty()) result["noise"] = noise;
   if (!a.common.out.empty()) {
     ensureDirectory(a.common.out);
     const std::filesystem::path dir(a.common.out);
-    drawFig36(main, dir);
-    drawFig38(main.runs.front(), dir);
-    if (!sigmas.empty()) {  // Fig. 3.7
-      Plot plot("Robustness to noise on the node positions (greedy = 100 %)");
-      plot.setXLabel("σ [m]");
-      plot.setYLabel("TSP-guided travelled distance [%]");
-      const std::vector<double> hundred(sigmas.size(), 100.0);
-      plot.addLine("greedy", sigmas, hundred, {}, std::nullopt, Marker::kNone);
-      plot.addLine("TSP-guided", sigmas, relative, ci);
-      plot.saveSvg(dir / "fig3_7.svg");
-      plot.savePng(dir / "fig3_7.png");
-    }
+    writeBenchmarkFigures(main, noise, dir);
     writeJsonAtomic(dir / "bench.json", result);
   }
   if (a.common.json) {
@@ -246,12 +200,7 @@ int runGenerate(const GenerateArgs& a) {
   const std::filesystem::path dir(a.common.out);
   const auto yaml = saveMap(m.plan.map, dir / (m.name + ".yaml"));
   saveTopoMetricGraph(m.graph, dir / (m.name + ".graph.yaml"));
-  MapPicture picture(m.plan.map, runPictureScale(m.plan.map));
-  const auto positions = m.graph.positions();
-  const auto edges = m.graph.edgePairs();
-  picture.drawGraph(positions, edges, paletteColor(0), paletteColor(0).withAlpha(0.6), 4.0, 1.5);
-  picture.drawScaleBar();
-  picture.savePng(dir / (m.name + ".png"));
+  saveGraphPicture(m.plan.map, m.graph, dir / (m.name + ".png"));
   const nlohmann::json result = {{"map", yaml.string()},
                                  {"graph", (dir / (m.name + ".graph.yaml")).string()},
                                  {"picture", (dir / (m.name + ".png")).string()},
@@ -270,8 +219,7 @@ struct GraphArgs {
   GraphDraftOptions options;
 };
 
-// Draws a graph over its map for a person to review: nodes (explore blue, skip red) with their ids, edges,
-// optionally a coordinate grid to read positions off.
+// Drafts a graph from a map or checks one, and draws it over its map for a person to review.
 int runGraphCheck(const GraphArgs& a) {
   if (a.common.out.empty()) throw InputError("--out", "an output directory is required");
   if (!(a.grid_m >= 0) || !std::isfinite(a.grid_m)) throw InputError("--grid", "must be a finite spacing ≥ 0");
@@ -285,36 +233,8 @@ int runGraphCheck(const GraphArgs& a) {
   } else {
     graph = loadTopoMetricGraph(a.check, &map);
   }
-  MapPicture picture(map, std::max(1.0, runPictureScale(map)));
-  if (a.grid_m > 0) {
-    const auto& o = map.metadata().origin;
-    const double w = map.width() * map.resolution(), h = map.height() * map.resolution();
-    for (double x = std::ceil(o.x / a.grid_m) * a.grid_m; x <= o.x + w; x += a.grid_m) {
-      const std::vector<Eigen::Vector2d> line = {{x, o.y}, {x, o.y + h}};
-      picture.drawPath(line, colors::kGrey.withAlpha(0.35), 1.0);
-      picture.drawLabel({x, o.y + 0.2}, formatTick(x, a.grid_m), colors::kDarkGrey, 10.0);
-    }
-    for (double y = std::ceil(o.y / a.grid_m) * a.grid_m; y <= o.y + h; y += a.grid_m) {
-      const std::vector<Eigen::Vector2d> line = {{o.x, y}, {o.x + w, y}};
-      picture.drawPath(line, colors::kGrey.withAlpha(0.35), 1.0);
-      picture.drawLabel({o.x + 0.2, y}, formatTick(y, a.grid_m), colors::kDarkGrey, 10.0);
-    }
-  }
-  const auto positions = graph.positions();
-  const auto edges = graph.edgePairs();
-  picture.drawGraph(positions, edges, paletteColor(0), paletteColor(0).withAlpha(0.7), 4.0, 1.5);
-  std::vector<Eigen::Vector2d> skipped;
-  for (const GraphNode& n : graph.nodes()) {
-    if (n.label == NodeLabel::kSkip) skipped.push_back(n.position);
-    picture.drawLabel(n.position, std::to_string(n.id), colors::kBlack, 11.0);
-  }
-  picture.drawPoints(skipped, paletteColor(3), 4.0, colors::kBlack);
-  const std::vector<LegendEntry> legend = {{"explore node", paletteColor(0), LegendEntry::Kind::kPoint},
-                                           {"skip node", paletteColor(3), LegendEntry::Kind::kPoint}};
-  picture.drawLegend(legend);
-  picture.drawScaleBar();
   const auto png = std::filesystem::path(a.common.out) / "graph.png";
-  picture.savePng(png);
+  saveGraphReviewPicture(map, graph, a.grid_m, png);
   const nlohmann::json result = {{"graph", a.check.empty() ? (std::filesystem::path(a.common.out) / a.draft).string() : a.check},
                                  {"nodes", graph.numNodes()},
                                  {"explore_nodes", graph.exploreNodes().size()},

@@ -109,18 +109,7 @@ int runEval(EvalArgs& a) {
     ensureDirectory(a.common.out);
     const std::filesystem::path dir(a.common.out);
     writeJsonAtomic(dir / "results.json", result);
-    const Plot plot = precisionRecallPlot(summary, "Precision–recall, " + summary.transform + " (" +
-                                                       std::to_string(summary.frames) + " frames)");
-    plot.saveSvg(dir / "pr.svg");
-    plot.savePng(dir / "pr.png");
-    const RgbdFrame first = load(0);
-    const RgbdFrame second = transformFrame(first, options.transform);
-    for (const DescriptorEvaluation& d : summary.descriptors) {
-      const PrPoint at = d.bestRecallAtPrecision(0.95);
-      const double t = at.returned > 0 ? at.threshold : d.curve.back().threshold;
-      writeFileAtomic(dir / ("matches-" + d.name + ".png"),
-                      matchPicturePng(first, second, d.first_frame, d.name + ", T = " + std::to_string(std::lround(t)), t));
-    }
+    writeEvaluationPictures(summary, load(0), options.transform, dir);
   }
   if (a.common.json) {
     printJson(result["summary"]);

@@ -6,9 +6,9 @@
 #include "demo/format.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/picture.hpp"
-#include "hnav/core/plot.hpp"
 #include "hnav/demo/demo.hpp"
 #include "hnav/explore/benchmark.hpp"
+#include "hnav/explore/figures.hpp"
 
 namespace hnav::demo {
 namespace {
@@ -79,19 +79,7 @@ nlohmann::json addExploreSection(HtmlReport& report, const DemoOptions& options,
                           fixed(first.greedy.travelled_m, 1) + " m).");
     section.pngFigure(runPicture(first.tsp, map.graph, paletteColor(0), dir / "tsp.png"),
                       "TSP-guided, start 1: final map and trajectory (" + fixed(first.tsp.travelled_m, 1) + " m).");
-    Plot area("Explored area over travelled distance (start 1)");
-    area.setXLabel("travelled distance (m)");
-    area.setYLabel("explored free area (m²)");
-    for (const auto* run : {&first.greedy, &first.tsp}) {
-      std::vector<double> xs, ys;
-      for (const auto& s : run->progress) {
-        xs.push_back(s.travelled_m);
-        ys.push_back(s.explored_m2);
-      }
-      area.addLine(run->strategy == "tsp" ? "TSP-guided" : "greedy", xs, ys, {},
-                   run->strategy == "tsp" ? paletteColor(0) : paletteColor(5), Marker::kNone);
-    }
-    const std::string svg = area.encodeSvg();
+    const std::string svg = explore::progressFigure(first).encodeSvg();
     writeFileAtomic(dir / "explored-area.svg", svg);
     section.svgFigure(svg, "Explored area as the robot travels (as Fig. 3.8 of the thesis).");
   }

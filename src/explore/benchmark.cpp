@@ -158,4 +158,22 @@ BenchmarkSummary runBenchmark(const OccupancyGrid& truth, const TopoMetricGraph&
   return out;
 }
 
+nlohmann::json NoiseRun::toJson() const {
+  const BenchmarkSummary& s = summary;
+  return {{"sigma_m", sigma_m}, {"gain_percent", s.gain_percent}, {"p_value", s.test.p_value},
+          {"mean_difference_m", s.test.mean_difference}, {"tsp_relative_percent", s.tsp_relative_mean},
+          {"tsp_relative_ci95_percent", s.tsp_relative_ci95}, {"explored_fraction_min", s.explored_fraction_min},
+          {"failures", s.failures}, {"runs", s.toJson()["runs"]}};
+}
+
+std::vector<NoiseRun> runNoiseSweep(const OccupancyGrid& truth, const TopoMetricGraph& graph, BenchmarkOptions options,
+                                    const std::vector<double>& sigmas_m, Progress* progress) {
+  std::vector<NoiseRun> out;
+  for (const double sigma : sigmas_m) {
+    options.node_noise_sigma_m = sigma;
+    out.push_back({sigma, runBenchmark(truth, graph, options, progress)});
+  }
+  return out;
+}
+
 }  // namespace hnav::explore

@@ -9,6 +9,7 @@
 #include "hnav/core/color.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/picture.hpp"
+#include "hnav/core/plot.hpp"
 
 namespace hnav::explore {
 
@@ -34,6 +35,48 @@ void saveRunPicture(const SimulationSummary& run, const TopoMetricGraph& graph, 
   const std::vector<LegendEntry> legend = {{"graph", paletteColor(0), LegendEntry::Kind::kPoint},
                                            {"TSP tour", paletteColor(2), LegendEntry::Kind::kLine},
                                            {"trajectory (" + distance + " m)", paletteColor(1), LegendEntry::Kind::kLine}};
+  picture.drawLegend(legend);
+  picture.drawScaleBar();
+  picture.savePng(png);
+}
+
+void saveGraphPicture(const OccupancyGrid& map, const TopoMetricGraph& graph, const std::filesystem::path& png) {
+  MapPicture picture(map, runPictureScale(map));
+  const auto positions = graph.positions();
+  const auto edges = graph.edgePairs();
+  picture.drawGraph(positions, edges, paletteColor(0), paletteColor(0).withAlpha(0.6), 4.0, 1.5);
+  picture.drawScaleBar();
+  picture.savePng(png);
+}
+
+void saveGraphReviewPicture(const OccupancyGrid& map, const TopoMetricGraph& graph, double grid_m,
+                            const std::filesystem::path& png) {
+  MapPicture picture(map, std::max(1.0, runPictureScale(map)));
+  if (grid_m > 0) {
+    const auto& o = map.metadata().origin;
+    const double w = map.width() * map.resolution(), h = map.height() * map.resolution();
+    for (double x = std::ceil(o.x / grid_m) * grid_m; x <= o.x + w; x += grid_m) {
+      const std::vector<Eigen::Vector2d> line = {{x, o.y}, {x, o.y + h}};
+      picture.drawPath(line, colors::kGrey.withAlpha(0.35), 1.0);
+      picture.drawLabel({x, o.y + 0.2}, formatTick(x, grid_m), colors::kDarkGrey, 10.0);
+    }
+    for (double y = std::ceil(o.y / grid_m) * grid_m; y <= o.y + h; y += grid_m) {
+      const std::vector<Eigen::Vector2d> line = {{o.x, y}, {o.x + w, y}};
+      picture.drawPath(line, colors::kGrey.withAlpha(0.35), 1.0);
+      picture.drawLabel({o.x + 0.2, y}, formatTick(y, grid_m), colors::kDarkGrey, 10.0);
+    }
+  }
+  const auto positions = graph.positions();
+  const auto edges = graph.edgePairs();
+  picture.drawGraph(positions, edges, paletteColor(0), paletteColor(0).withAlpha(0.7), 4.0, 1.5);
+  std::vector<Eigen::Vector2d> skipped;
+  for (const GraphNode& n : graph.nodes()) {
+    if (n.label == NodeLabel::kSkip) skipped.push_back(n.position);
+    picture.drawLabel(n.position, std::to_string(n.id), colors::kBlack, 11.0);
+  }
+  picture.drawPoints(skipped, paletteColor(3), 4.0, colors::kBlack);
+  const std::vector<LegendEntry> legend = {{"explore node", paletteColor(0), LegendEntry::Kind::kPoint},
+                                           {"skip node", paletteColor(3), LegendEntry::Kind::kPoint}};
   picture.drawLegend(legend);
   picture.drawScaleBar();
   picture.savePng(png);

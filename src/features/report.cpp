@@ -1,7 +1,11 @@
 #include "hnav/features/report.hpp"
 
+#include <cmath>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "hnav/core/io.hpp"
 
 namespace hnav::features {
 
@@ -52,6 +56,25 @@ std::string matchPicturePng(const RgbdFrame& frame1, const RgbdFrame& frame2, co
   std::vector<unsigned char> png;
   cv::imencode(".png", canvas, png);
   return std::string(png.begin(), png.end());
+}
+
+std::vector<std::filesystem::path> writeEvaluationPictures(const EvaluationSummary& summary, const RgbdFrame& first,
+                                                           const ImageTransform& transform,
+                                                           const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files = {dir / "pr.svg", dir / "pr.png"};
+  const Plot plot = precisionRecallPlot(summary, "Precision–recall, " + summary.transform + " (" +
+                                                     std::to_string(summary.frames) + " frames)");
+  plot.saveSvg(files[0]);
+  plot.savePng(files[1]);
+  const RgbdFrame second = transformFrame(first, transform);
+  for (const DescriptorEvaluation& d : summary.descriptors) {
+    const PrPoint at = d.bestRecallAtPrecision(0.95);
+    const double t = at.returned > 0 ? at.threshold : d.curve.back().threshold;
+    files.push_back(dir / ("matches-" + d.name + ".png"));
+    writeFileAtomic(files.back(),
+                    matchPicturePng(first, second, d.first_frame, d.name + ", T = " + std::to_string(std::lround(t)), t));
+  }
+  return files;
 }
 
 }  // namespace hnav::features

@@ -94,4 +94,17 @@ TopoMetricGraph perturbGraph(const TopoMetricGraph& graph, double sigma_m, std::
 BenchmarkSummary runBenchmark(const OccupancyGrid& truth, const TopoMetricGraph& graph,
                               const BenchmarkOptions& options, Progress* progress = nullptr);
 
+/// One point of the noise sweep (Fig. 3.7): the benchmark with Gaussian noise of sigma_m on the node positions.
+struct NoiseRun {
+  double sigma_m = 0.0;
+  BenchmarkSummary summary;
+  /// {"sigma_m", "gain_percent", "p_value", "mean_difference_m", "tsp_relative_percent",
+  /// "tsp_relative_ci95_percent", "explored_fraction_min", "failures", "runs"}.
+  nlohmann::json toJson() const;
+};
+
+/// runBenchmark once per sigma (metres, in order) with options.node_noise_sigma_m set to it.
+std::vector<NoiseRun> runNoiseSweep(const OccupancyGrid& truth, const TopoMetricGraph& graph, BenchmarkOptions options,
+                                    const std::vector<double>& sigmas_m, Progress* progress = nullptr);
+
 }  // namespace hnav::explore

@@ -22,6 +22,14 @@ double runPictureScale(const OccupancyGrid& map);
 void saveRunPicture(const SimulationSummary& run, const TopoMetricGraph& graph, const std::vector<int>& walk,
                     const std::filesystem::path& png);
 
+/// Writes `map` with `graph` over it and a scale bar as a PNG (the picture of a generated map).
+void saveGraphPicture(const OccupancyGrid& map, const TopoMetricGraph& graph, const std::filesystem::path& png);
+
+/// Writes a graph over its map for a person to review as a PNG: nodes (explore blue, skip red) with their ids,
+/// edges, a legend and, when grid_m > 0, a coordinate grid every grid_m metres to read positions off.
+void saveGraphReviewPicture(const OccupancyGrid& map, const TopoMetricGraph& graph, double grid_m,
+                            const std::filesystem::path& png);
+
 /// Writes `dir`/frame_00000.png, frame_00001.png … at every `every`-th decision (and the last one): the robot's map,
 /// the trajectory so far, the graph (when given), every candidate frontier and the chosen goal.
 class FrameRecorder final : public SimulationObserver {
