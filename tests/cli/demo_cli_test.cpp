@@ -91,25 +91,12 @@ class ScopedEnv {
   std::optional<std::string> old_;
 };
 
-TEST(DemoCli, WritesAPageWhosePicturesDecodeAndWhoseNumbersAreSane) {
-  TempDir dir;
-  std::filesystem::create_directories(dir / "no-data");
-  const ScopedEnv data("HNAV_DATA_DIR", (dir / "no-data").string());
-  const ScopedEnv models("HNAV_MODELS_DIR", (dir / "no-data").string());
-  const auto out = dir / "demo";
-  const CliResult r = runCli("demo --no-data --quiet --json --seed 2 --out '" + out.string() + "'", dir / "run");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err, "");
-  const nlohmann::json summary = nlohmann::json::parse(r.out);
-  EXPECT_EQ(summary["sections"],
-            nlohmann::json::array({"core", "tsp", "explore", "features", "scene", "directions"}));
-  EXPECT_EQ(summary["index"], (out / "index.html").string());
-  expectFinite(summary["numbers"], "numbers");
-
-  // The page: one section per id, every <img> a data URI whose bytes decode as the type it says.
+// The page: one section per id, every <img> a data URI whose bytes decode as the type it says, every link an
+// anchor that exists or a file beside the page.
+void checkPage(const std::filesystem::path& out, const nlohmann::json& sections) {
   const std::string html = slurp(out / "index.html");
   ASSERT_FALSE(html.empty());
-  for (const auto& id : summary["sections"]) {
+  for (const auto& id : sections) {
     EXPECT_NE(html.find("id=\"" + id.get<std::string>() + "\""), std::string::npos) << id;
   }
   int pngs = 0, svgs = 0;
@@ -142,9 +129,10 @@ TEST(DemoCli, WritesAPageWhosePicturesDecodeAndWhoseNumbersAreSane) {
       EXPECT_TRUE(std::filesystem::exists(out / target)) << target;
     }
   }
+}
 
-  // Each section's key numbers.
-  const nlohmann::json& n = summary["numbers"];
+// Each section's key numbers lie in their ranges.
+void checkNumbers(const nlohmann::json& n) {
   const nlohmann::json& ex = n["explore"];
   EXPECT_GT(ex["mean_greedy_m"].get<double>(), 10.0);
   EXPECT_GT(ex["mean_tsp_m"].get<double>(), 10.0);
@@ -193,6 +181,24 @@ TEST(DemoCli, WritesAPageWhosePicturesDecodeAndWhoseNumbersAreSane) {
       EXPECT_GT(kitchen[state]["depth_within_1mm_of_ray_cast"].get<double>(), 0.99) << state;
     }
   }
+}
+
+TEST(DemoCli, WritesAPageWhosePicturesDecodeAndWhoseNumbersAreSane) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "no-data");
+  const ScopedEnv data("HNAV_DATA_DIR", (dir / "no-data").string());
+  const ScopedEnv models("HNAV_MODELS_DIR", (dir / "no-data").string());
+  const auto out = dir / "demo";
+  const CliResult r = runCli("demo --no-data --quiet --json --seed 2 --out '" + out.string() + "'", dir / "run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["sections"],
+            nlohmann::json::array({"core", "tsp", "explore", "features", "scene", "directions"}));
+  EXPECT_EQ(summary["index"], (out / "index.html").string());
+  expectFinite(summary["numbers"], "numbers");
+  checkPage(out, summary["sections"]);
+  checkNumbers(summary["numbers"]);
   // The raw outputs beside the page parse as JSON.
   for (const char* file : {"explore/bench.json", "directions/bench.json", "directions/grid/descriptions.json"}) {
     EXPECT_TRUE(nlohmann::json::accept(slurp(out / file))) << file;
