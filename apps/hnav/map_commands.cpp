@@ -10,7 +10,7 @@
 #include "hnav/core/io.hpp"
 #include "hnav/core/map_path.hpp"
 #include "hnav/core/occupancy_grid.hpp"
-#include "hnav/core/picture.hpp"
+#include "hnav/viz/map_pictures.hpp"
 
 namespace hnav::cli {
 namespace {
@@ -64,20 +64,9 @@ int runRender(RenderArgs& a) {
   ensureDirectory(a.common.out);
   const OccupancyGrid grid = loadMap(a.file);
   const MapPathPlanner planner(grid, a.path);
-  MapPicture map(grid, a.scale);
-  map.drawMask(planner.inflationBand(), Color{0.9, 0.3, 0.2, 0.45});
-  map.drawScaleBar();
-  const std::vector<LegendEntry> legend = {{"inflated by robot radius", Color{0.9, 0.3, 0.2, 0.45}}};
-  map.drawLegend(legend);
   const std::filesystem::path dir(a.common.out);
-  map.savePng(dir / "map.png");
-  MapPicture clearance(grid, a.scale);
-  const Grid2D<float>& field = planner.clearance();
-  float vmax = 0.0f;
-  for (const float v : field.data()) if (std::isfinite(v)) vmax = std::max(vmax, v);
-  clearance.drawHeatmap(field, 0.0, std::max(1e-3f, vmax));
-  clearance.drawScaleBar();
-  clearance.savePng(dir / "clearance.png");
+  saveInflationPicture(grid, planner, a.scale, dir / "map.png");
+  const float vmax = saveClearancePicture(grid, planner, a.scale, dir / "clearance.png");
   nlohmann::json result = mapSummary(a.file, grid);
   result["pictures"] = {(dir / "map.png").string(), (dir / "clearance.png").string()};
   result["max_clearance_m"] = vmax;
@@ -103,13 +92,8 @@ int runPath(const PathArgs& a) {
                            {"expansions", path->expansions}};
   if (!a.common.out.empty()) {
     ensureDirectory(a.common.out);
-    MapPicture picture(grid, grid.width() < 400 ? 4.0 : 1.0);
-    picture.drawPath(path->waypoints, paletteColor(0), 3.0);
-    const std::vector<Eigen::Vector2d> ends = {path->waypoints.front(), path->waypoints.back()};
-    picture.drawPoints(ends, paletteColor(1), 6.0, colors::kBlack);
-    picture.drawScaleBar();
     const auto png = std::filesystem::path(a.common.out) / "path.png";
-    picture.savePng(png);
+    savePathPicture(grid, path->waypoints, png);
     result["picture"] = png.string();
   }
   if (a.common.json) printJson(result);
@@ -132,23 +116,16 @@ int runGenerate(GenerateArgs& a) {
   const std::filesystem::path dir(a.common.out);
   const auto yaml = saveMap(plan.map, dir / "floorplan.yaml");
   nlohmann::json rooms = nlohmann::json::array(), anchors = nlohmann::json::array(), doors = nlohmann::json::array();
-  std::vector<Eigen::Vector2d> nodes;
   for (const FloorPlanRoom& r : plan.rooms) {
     rooms.push_back({{"id", r.id}, {"name", r.name}, {"min", {r.bounds.min().x(), r.bounds.min().y()}},
                      {"max", {r.bounds.max().x(), r.bounds.max().y()}}});
     anchors.push_back({r.anchor().x(), r.anchor().y()});
-    nodes.push_back(r.center());
   }
-  std::vector<std::pair<int, int>> edges;
   for (const FloorPlanDoor& d : plan.doors) {
     doors.push_back({{"rooms", {d.room_a, d.room_b}}, {"position", {d.position.x(), d.position.y()}}});
-    edges.emplace_back(d.room_a, d.room_b);
   }
   writeJsonAtomic(dir / "floorplan.json", {{"seed", a.plan.seed}, {"rooms", rooms}, {"doors", doors}});
-  MapPicture picture(plan.map, 2.0);
-  picture.drawGraph(nodes, edges, paletteColor(0), paletteColor(0).withAlpha(0.6), 5.0, 2.0);
-  picture.drawScaleBar();
-  picture.savePng(dir / "floorplan.png");
+  saveFloorPlanPicture(plan, dir / "floorplan.png");
   const nlohmann::json result = {{"map", yaml.string()},           {"width", plan.map.width()},
                                  {"height", plan.map.height()},    {"rooms", plan.rooms.size()},
                                  {"doors", plan.doors.size()},     {"room_anchors", anchors},

@@ -5,10 +5,10 @@
 
 #include "demo/format.hpp"
 #include "hnav/core/io.hpp"
-#include "hnav/core/picture.hpp"
 #include "hnav/demo/demo.hpp"
 #include "hnav/explore/benchmark.hpp"
 #include "hnav/explore/figures.hpp"
+#include "hnav/viz/picture.hpp"
 
 namespace hnav::demo {
 namespace {

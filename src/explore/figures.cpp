@@ -1,6 +1,6 @@
 #include "hnav/explore/figures.hpp"
 
-#include "hnav/core/color.hpp"
+#include "hnav/viz/color.hpp"
 #include "hnav/core/error.hpp"
 
 namespace hnav::explore {

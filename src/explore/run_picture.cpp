@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "hnav/core/color.hpp"
 #include "hnav/core/io.hpp"
-#include "hnav/core/picture.hpp"
-#include "hnav/core/plot.hpp"
+#include "hnav/viz/color.hpp"
+#include "hnav/viz/picture.hpp"
+#include "hnav/viz/plot.hpp"
 
 namespace hnav::explore {
 

@@ -131,9 +131,28 @@ void checkPage(const std::filesystem::path& out, const nlohmann::json& sections)
   }
 }
 
-// Each section's key numbers lie in their ranges.
-void checkNumbers(const nlohmann::json& n) {
-  const nlohmann::json& ex = n["explore"];
+// The page's sections: core and one per module that is built, in page order.
+nlohmann::json expectedSections() {
+  nlohmann::json s = {"core"};
+#ifdef HNAV_HAVE_TSP
+  s.push_back("tsp");
+#endif
+#ifdef HNAV_HAVE_EXPLORE
+  s.push_back("explore");
+#endif
+#ifdef HNAV_HAVE_FEATURES
+  s.push_back("features");
+#endif
+#ifdef HNAV_HAVE_SCENE
+  s.push_back("scene");
+#endif
+#ifdef HNAV_HAVE_DIRECTIONS
+  s.push_back("directions");
+#endif
+  return s;
+}
+
+void checkExplore(const nlohmann::json& ex) {
   EXPECT_GT(ex["mean_greedy_m"].get<double>(), 10.0);
   EXPECT_GT(ex["mean_tsp_m"].get<double>(), 10.0);
   EXPECT_GE(ex["explored_fraction_min"].get<double>(), 0.9);
@@ -141,22 +160,30 @@ void checkNumbers(const nlohmann::json& n) {
   EXPECT_EQ(ex["failures"], 0);
   EXPECT_GE(ex["p_value"].get<double>(), 0.0);
   EXPECT_LE(ex["p_value"].get<double>(), 1.0);
-  const nlohmann::json& grid = n["directions"]["grid"];
+}
+
+void checkDirections(const nlohmann::json& d) {
+  const nlohmann::json& grid = d["grid"];
   EXPECT_GT(grid["route_m"].get<double>(), 500.0);
   EXPECT_GE(grid["decision_points"].get<int>(), 2);
   EXPECT_GT(grid["actions"].get<int>(), 0);
   for (const char* style : {"turn_by_turn", "landmark", "street"}) EXPECT_GE(grid["instructions"][style].get<int>(), 1);
-  EXPECT_GT(n["directions"]["reward_recovery_ratio"].get<double>(), 0.5);
-  EXPECT_LT(n["directions"]["reward_recovery_ratio"].get<double>(), 1.5);
-  EXPECT_FALSE(n["directions"].contains("monaco"));  // no data: no Monaco part
-  const nlohmann::json& core = n["core"];
+  EXPECT_GT(d["reward_recovery_ratio"].get<double>(), 0.5);
+  EXPECT_LT(d["reward_recovery_ratio"].get<double>(), 1.5);
+  EXPECT_FALSE(d.contains("monaco"));  // no data: no Monaco part
+}
+
+void checkCore(const nlohmann::json& core) {
   EXPECT_GT(core["rooms"].get<int>(), 1);
   EXPECT_GE(core["doors"].get<int>() + 1, core["rooms"].get<int>());  // the rooms are connected
   EXPECT_GT(core["straight_line_m"].get<double>(), 0.0);
   EXPECT_GE(core["path_m"].get<double>(), core["straight_line_m"].get<double>());
   EXPECT_EQ(core["intel"], "skipped");
+}
+
+void checkTsp(const nlohmann::json& tsp) {
   for (const char* instance : {"random", "rooms"}) {
-    const nlohmann::json& t = n["tsp"][instance];
+    const nlohmann::json& t = tsp[instance];
     EXPECT_GT(t["n"].get<int>(), 2) << instance;
     EXPECT_LE(t["lower_bound"].get<double>(), t["length"].get<double>() + 1e-6) << instance;
     EXPECT_LE(t["length"].get<double>(), t["lk_length"].get<double>() + 1e-6) << instance;
@@ -164,8 +191,11 @@ void checkNumbers(const nlohmann::json& n) {
       EXPECT_NEAR(t["lower_bound"].get<double>(), t["length"].get<double>(), 1e-6) << instance;
     }
   }
-  for (const auto& [name, ms] : n["features"]["ms_per_100"].items()) EXPECT_GT(ms.get<double>(), 0.0) << name;
-  for (const auto& [transform, descriptors] : n["features"]["synthetic"].items()) {
+}
+
+void checkFeatures(const nlohmann::json& f) {
+  for (const auto& [name, ms] : f["ms_per_100"].items()) EXPECT_GT(ms.get<double>(), 0.0) << name;
+  for (const auto& [transform, descriptors] : f["synthetic"].items()) {
     for (const auto& [name, d] : descriptors.items()) {
       for (const char* key : {"final_precision", "final_recall", "recall_at_p95"}) {
         EXPECT_GE(d[key].get<double>(), 0.0) << transform << " " << name << " " << key;
@@ -173,13 +203,29 @@ void checkNumbers(const nlohmann::json& n) {
       }
     }
   }
-  EXPECT_GT(n["features"]["synthetic"]["translate:10"]["ours"]["final_precision"].get<double>(), 0.9);
-  const nlohmann::json& kitchen = n["scene"]["kitchen"];
+  EXPECT_GT(f["synthetic"]["translate:10"]["ours"]["final_precision"].get<double>(), 0.9);
+}
+
+void checkScene(const nlohmann::json& scene) {
+  const nlohmann::json& kitchen = scene["kitchen"];
   EXPECT_GE(kitchen["articulations"].get<int>(), 1);
   for (const char* state : {"closed", "open"}) {
     if (kitchen[state].contains("depth_within_1mm_of_ray_cast")) {  // GLES available: it agrees with the ray caster
       EXPECT_GT(kitchen[state]["depth_within_1mm_of_ray_cast"].get<double>(), 0.99) << state;
     }
+  }
+}
+
+// Each section's key numbers lie in their ranges.
+void checkNumbers(const nlohmann::json& n) {
+  for (const auto& [section, numbers] : n.items()) {
+    SCOPED_TRACE(section);
+    if (section == "core") checkCore(numbers);
+    if (section == "tsp") checkTsp(numbers);
+    if (section == "explore") checkExplore(numbers);
+    if (section == "features") checkFeatures(numbers);
+    if (section == "scene") checkScene(numbers);
+    if (section == "directions") checkDirections(numbers);
   }
 }
 
@@ -193,15 +239,17 @@ TEST(DemoCli, WritesAPageWhosePicturesDecodeAndWhoseNumbersAreSane) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const nlohmann::json summary = nlohmann::json::parse(r.out);
-  EXPECT_EQ(summary["sections"],
-            nlohmann::json::array({"core", "tsp", "explore", "features", "scene", "directions"}));
+  EXPECT_EQ(summary["sections"], expectedSections());
   EXPECT_EQ(summary["index"], (out / "index.html").string());
   expectFinite(summary["numbers"], "numbers");
   checkPage(out, summary["sections"]);
   checkNumbers(summary["numbers"]);
   // The raw outputs beside the page parse as JSON.
   for (const char* file : {"explore/bench.json", "directions/bench.json", "directions/grid/descriptions.json"}) {
-    EXPECT_TRUE(nlohmann::json::accept(slurp(out / file))) << file;
+    const std::string section = std::string(file).substr(0, std::string(file).find('/'));
+    if (summary["numbers"].contains(section)) {
+      EXPECT_TRUE(nlohmann::json::accept(slurp(out / file))) << file;
+    }
   }
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "hnav/core/plot.hpp"
+#include "hnav/viz/plot.hpp"
 #include "hnav/explore/benchmark.hpp"
 
 namespace hnav::explore {

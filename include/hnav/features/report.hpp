@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "hnav/core/plot.hpp"
 #include "hnav/features/evaluation.hpp"
+#include "hnav/viz/plot.hpp"
 
 namespace hnav::features {
 
