@@ -1,5 +1,6 @@
-// Google Benchmark programs for hnav::tsp: exact certification of TSPLIB instances (compare CPU time with
-// Concorde's, quoted in issue 3) and Lin–Kernighan on a280 and on 1,000 random uniform points.
+// Google Benchmark programs for hnav::tsp: exact certification of TSPLIB instances (compare CPU time with the
+// reference Concorde figures quoted in issue 3, or with `hnav tsp bench --concorde PATH`, which runs Concorde
+// beside ours) and Lin–Kernighan on a280 and on 1,000 random uniform points.
 // Run: build/release/bin/bench_tsp --benchmark_filter=exactTsplib   (needs $HNAV_DATA_DIR/tsplib); the 1,000-point
 // LK references (60 s LK, 120 s exact bound) take about 3 minutes: --benchmark_filter=linKernighan|exactRandom
 

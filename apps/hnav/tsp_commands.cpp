@@ -1,9 +1,11 @@
 // `hnav tsp solve` and `hnav tsp bench`: flags map one-to-one onto hnav::tsp options; the library does the work.
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "command.hpp"
 #include "hnav/core/error.hpp"
@@ -15,6 +17,27 @@
 
 namespace hnav::cli {
 namespace {
+
+std::string formatValue(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+/// Throws InputError(option) unless value is a number of seconds in (0, kMaxTimeLimitSeconds].
+void requireSeconds(const char* option, double value) {
+  if (!(value > 0.0 && value <= tsp::kMaxTimeLimitSeconds)) {
+    throw InputError(option, "must be a number of seconds in (0, 1e7], got " + formatValue(value));
+  }
+}
+
+/// Throws InputError(option) unless lo ≤ value ≤ hi.
+void requireRange(const char* option, long value, long lo, long hi) {
+  if (value < lo || value > hi) {
+    throw InputError(option, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
+                                 std::to_string(value));
+  }
+}
 
 struct SolveArgs {
   std::string file;
@@ -29,6 +52,8 @@ struct SolveArgs {
 };
 
 int runSolve(const SolveArgs& a) {
+  requireSeconds("--time-limit", a.time_limit_s);
+  requireRange("--threads", a.threads, 1, tsp::kMaxThreads);
   tsp::TspProblem problem = tsp::readTsplib(a.file);
   problem.setName(std::filesystem::path(a.file).stem().string());  // output files are named after the input
   if (a.open) {
@@ -47,7 +72,7 @@ int runSolve(const SolveArgs& a) {
   options.threads = a.threads;
   options.tune_allocator = true;  // the CLI owns its process, so it may change glibc's malloc settings
   std::string why;
-  if (!options.isValid(&why)) throw InputError("options", why);
+  if (!options.isValid(&why)) throw InputError("tsp solve options", why);
   auto progress = makeProgress(a.common);
   const tsp::TspSummary summary = tsp::TspSolver::solve(problem, options, progress.get());
   if (!a.common.out.empty()) {
@@ -69,18 +94,27 @@ struct BenchArgs {
   std::string dir;
   std::string optima;
   double time_limit_s = 600.0;
-  int max_cities = 1000000;
+  int max_cities = tsp::kMaxCities;
+  std::string concorde;
   CommonOptions common;
 };
 
 int runBench(const BenchArgs& a) {
+  requireSeconds("--time-limit", a.time_limit_s);
+  if (a.max_cities < 1) throw InputError("--max-cities", "must be at least 1, got " + std::to_string(a.max_cities));
+  if (!a.concorde.empty() && !tsp::isExecutableFile(a.concorde)) {
+    throw InputError(a.concorde, "not an executable file (--concorde)");
+  }
   tsp::BenchmarkOptions options;
   options.optima = a.optima;
+  options.concorde = a.concorde;
   options.solver.time_limit_s = a.time_limit_s;
   options.solver.seed = a.common.seed;
   options.solver.tune_allocator = true;  // the CLI owns its process, so it may change glibc's malloc settings
   options.lk.seed = a.common.seed;
-  options.max_cities = a.max_cities;
+  options.max_cities = std::min(a.max_cities, tsp::kMaxCities);  // no instance is larger
+  std::string why;
+  if (!options.isValid(&why)) throw InputError("tsp bench options", why);
   auto progress = makeProgress(a.common);
   const auto rows = tsp::runTsplibBenchmark(a.dir, options, progress.get());
   const std::string table = tsp::benchmarkToMarkdown(rows);
@@ -95,7 +129,9 @@ int runBench(const BenchArgs& a) {
   } else if (!a.common.quiet) {
     std::cout << table;
   }
-  return 0;
+  const auto failures = tsp::benchmarkFailures(rows);
+  for (const auto& f : failures) std::cerr << "hnav: tsp bench failed: " << f << "\n";
+  return failures.empty() ? 0 : 4;  // 4: the benchmark ran but a certified length is wrong
 }
 
 }  // namespace
@@ -112,28 +148,30 @@ void registerTspCommands(CLI::App& app, CommandRegistry& registry) {
   auto* exact = s->add_flag("--exact", solve->exact, "Branch-and-cut to a proof of optimality");
   auto* heuristic = s->add_flag("--heuristic", solve->heuristic, "Lin-Kernighan only (no proof)");
   exact->excludes(heuristic);
-  s->add_option("--time-limit", solve->time_limit_s, "Wall-clock limit in seconds (best tour, bound and gap after)")
-      ->check(CLI::PositiveNumber);
-  s->add_option("--start", solve->start, "Start city (0-based)")->check(CLI::NonNegativeNumber);
+  // Numeric values are range-checked by the verb (exit 1 with the option's name), not by CLI11 (exit 2).
+  s->add_option("--time-limit", solve->time_limit_s,
+                "Wall-clock limit in seconds, at most 1e7 (best tour, bound and gap after)");
+  s->add_option("--start", solve->start, "Start city (0-based)");
   auto* open = s->add_flag("--open", solve->open, "Open path from the start city to any end");
-  auto* end = s->add_option("--end", solve->end, "Path from the start city to this end city (0-based)")
-                  ->check(CLI::NonNegativeNumber);
+  auto* end = s->add_option("--end", solve->end, "Path from the start city to this end city (0-based)");
   open->excludes(end);
-  s->add_option("--threads", solve->threads, "Parallel Lin-Kernighan restarts, best tour wins (default 1)")
-      ->check(CLI::Range(1, 256));
+  s->add_option("--threads", solve->threads, "Parallel Lin-Kernighan restarts (1..256), best tour wins (default 1)");
   CommandRegistry::addCommonOptions(s, solve->common);
 
   auto bench = std::make_shared<BenchArgs>();
   CLI::App* b = registry.addVerb(*tsp, "bench",
                                  "Solve every instance of a directory; table of optimum, our length, proof, times, "
-                                 "LK gap, and Concorde's reference times",
+                                 "LK gap, Concorde run here (--concorde) and Concorde's reference times from issue 3; "
+                                 "exit 4 when a proved length differs from a known optimum or from Concorde's",
                                  "hnav tsp bench ../shared/data/tsplib --optima ../shared/data/tsplib/optima.txt",
                                  [bench] { return runBench(*bench); });
   b->add_option("DIR", bench->dir, "Directory of TSPLIB instances")->required();
   b->add_option("--optima", bench->optima, "File of 'name optimum' lines (default DIR/optima.txt)");
-  b->add_option("--time-limit", bench->time_limit_s, "Per-instance wall-clock limit in seconds")
-      ->check(CLI::PositiveNumber);
-  b->add_option("--max-cities", bench->max_cities, "Skip larger instances")->check(CLI::PositiveNumber);
+  b->add_option("--time-limit", bench->time_limit_s, "Per-instance wall-clock limit in seconds, at most 1e7");
+  b->add_option("--max-cities", bench->max_cities, "Skip larger instances");
+  b->add_option("--concorde", bench->concorde,
+                "A Concorde binary to run on every symmetric instance right after ours (CPU time and length "
+                "compared in the same run)");
   CommandRegistry::addCommonOptions(b, bench->common);
 }
 

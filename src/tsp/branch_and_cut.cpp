@@ -10,8 +10,24 @@
 
 namespace hnav::tsp::detail {
 
+namespace {
+
+/// The power of two that brings the largest allowed cost into [1, 2^16] (1 when it already is, or is 0).
+double lpScale(const CoreGraph& g) {
+  double largest = 0.0;
+  for (int u = 0; u < g.n; ++u)
+    for (int v = u + 1; v < g.n; ++v)
+      if (g.allowed(u, v)) largest = std::max(largest, g.c(u, v));
+  if (largest == 0.0 || (largest >= 1.0 && largest <= 0x1p16)) return 1.0;
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest = f · 2^exponent, f in [0.5, 1)
+  return std::ldexp(1.0, largest > 1.0 ? 16 - exponent : 1 - exponent);
+}
+
+}  // namespace
+
 BranchAndCut::BranchAndCut(const CoreGraph& g, const std::vector<int>& tour, const BranchCutParams& params)
-    : g_(g), n_(g.n), params_(params), best_tour_(tour), ub_(g.tourCost(tour)) {
+    : g_(g), n_(g.n), scale_(lpScale(g)), params_(params), best_tour_(tour), ub_(g.tourCost(tour) * scale_) {
   col_of_.assign(static_cast<std::size_t>(n_) * n_, -1);
   eliminated_.assign(static_cast<std::size_t>(n_) * n_, 0);
   w_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
@@ -41,7 +57,7 @@ void BranchAndCut::addColumns(const std::vector<std::pair<int, int>>& edges) {
     gub_.push_back(gone ? 0.0 : 1.0);
     lower.push_back(glb_.back());
     upper.push_back(gub_.back());
-    obj.push_back(g_.c(u, v));
+    obj.push_back(cost(u, v));
     rows.push_back(u);
     elements.push_back(1.0);
     rows.push_back(v);
@@ -145,51 +161,6 @@ bool BranchAndCut::solveLp() {
   return lp_.isProvenOptimal();
 }
 
-long double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc) {
-  const double* y = lp_.dualRowSolution();
-  const double* lo = lp_.columnLower();
-  const double* up = lp_.columnUpper();
-  std::vector<double> pi(n_, 0.0);
-  long double bound = 0.0L;
-  for (int v = 0; v < n_; ++v) bound += 2.0L * y[v];
-  std::vector<std::pair<const CutSet*, double>> active;
-  const double* row_lo = lp_.rowLower();
-  const double* row_up = lp_.rowUpper();
-  for (std::size_t r = 0; r < rows_.size(); ++r) {
-    // y ≥ 0 prices the row's lower bound; y < 0 is only valid against a finite upper bound (x(δ(S)) = 2 branches).
-    const double up_r = row_up[n_ + r];
-    const double yr = up_r < 1e20 ? y[n_ + r] : std::max(0.0, y[n_ + r]);
-    if (yr == 0.0) continue;
-    bound += static_cast<long double>(yr > 0.0 ? row_lo[n_ + r] : up_r) * yr;
-    for (const auto& s : rows_[r].sets) {
-      active.emplace_back(&s, yr);
-      for (std::size_t a = 0; a < s.nodes.size(); ++a) {
-        const int u = s.nodes[a];
-        pi[u] += yr;
-        for (std::size_t b = a + 1; b < s.nodes.size(); ++b) w_[idx(u, s.nodes[b])] += yr;
-      }
-    }
-  }
-  if (rc != nullptr) rc->assign(static_cast<std::size_t>(n_) * n_, 0.0);
-  for (int u = 0; u < n_; ++u) {
-    for (int v = u + 1; v < n_; ++v) {
-      if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0) continue;
-      const double r = g_.c(u, v) - y[u] - y[v] - pi[u] - pi[v] + 2.0 * w_[idx(u, v)];
-      const int col = col_of_[idx(u, v)];
-      const double l = col >= 0 ? lo[col] : 0.0;
-      const double h = col >= 0 ? up[col] : 1.0;
-      bound += r < 0.0 ? static_cast<long double>(r) * h : static_cast<long double>(r) * l;
-      if (col < 0 && r < -1e-9 && negatives != nullptr) negatives->emplace_back(r, idx(u, v));
-      if (rc != nullptr) (*rc)[idx(u, v)] = r;
-    }
-  }
-  for (const auto& [s, yr] : active) {
-    for (std::size_t a = 0; a < s->nodes.size(); ++a)
-      for (std::size_t b = a + 1; b < s->nodes.size(); ++b) w_[idx(s->nodes[a], s->nodes[b])] = 0.0;
-  }
-  return bound;
-}
-
 std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
   std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
   if (params_.blossoms) {
@@ -214,7 +185,7 @@ bool BranchAndCut::expandColumns() {
         if (g_.allowed(u, v) && eliminated_[idx(u, v)] == 0) cand.push_back(v);
       const int k = std::min<int>(25, static_cast<int>(cand.size()));
       std::partial_sort(cand.begin(), cand.begin() + k, cand.end(),
-                        [&](int a, int b) { return g_.c(u, a) < g_.c(u, b); });
+                        [&](int a, int b) { return cost(u, a) < cost(u, b); });
       for (int i = 0; i < k; ++i) edges.emplace_back(u, cand[i]);
     }
   } else {
@@ -224,24 +195,6 @@ bool BranchAndCut::expandColumns() {
   }
   addColumns(edges);
   return true;
-}
-
-void BranchAndCut::fixByReducedCost() {
-  if (!have_root_) return;
-  for (int u = 0; u < n_; ++u) {
-    for (int v = u + 1; v < n_; ++v) {
-      if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0 || g_.isForced(u, v)) continue;
-      const double r = root_rc_[idx(u, v)];
-      const int col = col_of_[idx(u, v)];
-      if (r > 0.0 && prunable(root_bound_ + r)) {
-        eliminated_[idx(u, v)] = 1;
-        ++eliminated_count_;
-        if (col >= 0) gub_[col] = 0.0;
-      } else if (r < 0.0 && col >= 0 && prunable(root_bound_ - r)) {
-        glb_[col] = 1.0;
-      }
-    }
-  }
 }
 
 BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector<SearchNode>& children) {
@@ -268,7 +221,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     }
     std::vector<std::pair<double, std::size_t>> negatives;
     const bool at_root = node.depth == 0;
-    const double bound = static_cast<double>(dualBound(&negatives, nullptr));
+    const double bound = dualBound(&negatives, nullptr);
     node.bound = std::max(node.bound, bound);
     if (prunable(node.bound)) return NodeResult::kPruned;
     if (!negatives.empty()) {
@@ -290,7 +243,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       const double f = std::min(x[j], 1.0 - x[j]);
       if (f <= kIntTol) continue;
       // Most fractional edge; ties go to the dearer edge.
-      const double score = f + 1e-9 * g_.c(col_edge_[j].first, col_edge_[j].second);
+      const double score = f + 1e-9 * cost(col_edge_[j].first, col_edge_[j].second);
       if (score > branch_score) {
         branch_score = score;
         branch_col = j;
@@ -313,14 +266,16 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       continue;
     }
     if (at_root && !have_root_) {
-      root_bound_ = node.bound;
-      dualBound(nullptr, &root_rc_);
+      // Fixing adds reduced costs to the bound of the same duals, so both come from this last root LP.
+      root_bound_ = dualBound(nullptr, &root_rc_);
       have_root_ = true;
       fixByReducedCost();
       report(effective(node.bound));
     }
     if (branch_col < 0) {
-      if (acceptTour(x, z, node)) return NodeResult::kPruned;
+      // An integral LP optimum: a tour, if the check passes, and the node is closed only if its rigorous bound
+      // proves that nothing in it beats the incumbent (an LP solved too loosely for that counts as a failure).
+      if (acceptTour(x) && prunable(node.bound)) return NodeResult::kPruned;
       failed_ = true;
       return NodeResult::kFailed;
     }
@@ -343,35 +298,6 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
   }
 }
 
-bool BranchAndCut::acceptTour(const double* x, double z, SearchNode& node) {
-  // Integral, connected, degree 2: a tour.
-  std::vector<std::vector<int>> adj(n_);
-  for (std::size_t j = 0; j < col_edge_.size(); ++j) {
-    if (x[j] > 0.5) {
-      adj[col_edge_[j].first].push_back(col_edge_[j].second);
-      adj[col_edge_[j].second].push_back(col_edge_[j].first);
-    }
-  }
-  std::vector<int> tour{0};
-  int prev = -1;
-  int cur = 0;
-  for (int k = 1; k < n_; ++k) {
-    if (adj[cur].size() != 2) return false;
-    const int nxt = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
-    prev = cur;
-    cur = nxt;
-    tour.push_back(cur);
-  }
-  const double cost = g_.tourCost(tour);
-  if (cost < ub_) {
-    ub_ = cost;
-    best_tour_ = tour;
-    fixByReducedCost();
-  }
-  node.bound = std::max(node.bound, std::min(z, cost));
-  return true;
-}
-
 void BranchAndCut::report(double lower) {
   if (params_.progress == nullptr) return;
   const double gap = ub_ > 0 ? std::max(0.0, (ub_ - lower) / ub_) : 0.0;
@@ -389,7 +315,7 @@ BranchCutOutcome BranchAndCut::run() {
       if (g_.allowed(u, v)) cand.push_back(v);
     const int kk = std::min<int>(k, static_cast<int>(cand.size()));
     std::partial_sort(cand.begin(), cand.begin() + kk, cand.end(),
-                      [&](int a, int b) { return g_.c(u, a) < g_.c(u, b); });
+                      [&](int a, int b) { return cost(u, a) < cost(u, b); });
     for (int i = 0; i < kk; ++i) edges.emplace_back(u, cand[i]);
   }
   for (std::size_t i = 0; i < best_tour_.size(); ++i)
@@ -426,9 +352,9 @@ BranchCutOutcome BranchAndCut::run() {
   double lower = std::min(closed_min, ub_);
   if (!open.empty()) lower = std::min(lower, effective(open.minBound()));
   out.tour = best_tour_;
-  out.cost = ub_;
-  out.lower_bound = std::max(lower, -std::numeric_limits<double>::max());
-  out.root_bound = have_root_ ? effective(root_bound_) : out.lower_bound;
+  out.cost = g_.tourCost(best_tour_);
+  out.lower_bound = std::max(lower / scale_, -std::numeric_limits<double>::max());
+  out.root_bound = have_root_ ? effective(root_bound_) / scale_ : out.lower_bound;
   out.optimal = !stopped && open.empty();
   out.time_limit = stopped && !failed_;
   out.lp_failure = failed_;

@@ -1,6 +1,11 @@
 #pragma once
 // Internal: the state of one branch-and-cut search (sparse CLP model, cut rows, upper bound) shared by
-// branch_and_cut.cpp (LP, cutting, pricing, node loop) and strong_branching.cpp (choice of the branching object).
+// branch_and_cut.cpp (LP, cutting, pricing, node loop), safe_bound.cpp (what the proof rests on: the rigorous dual
+// bound, reduced-cost fixing, the check of accepted tours) and strong_branching.cpp (the branching object).
+//
+// Units: the LP sees every cost times scale_, a power of two that brings the largest cost into [1, 2^16] (1 when it
+// already is). The scaling is exact, so bounds and tour costs convert back without rounding, and CLP's absolute
+// tolerances (1e-9) act as tolerances relative to the cost scale. ub_, node bounds and reduced costs are in LP units.
 
 #include <ClpSimplex.hpp>
 
@@ -31,9 +36,15 @@ class BranchAndCut {
 
   std::size_t idx(int u, int v) const { return static_cast<std::size_t>(u) * n_ + v; }
   bool timeUp() const { return std::chrono::steady_clock::now() > params_.deadline; }
-  double effective(double bound) const { return g_.integral ? std::ceil(bound - 1e-7) : bound; }
+  /// Cost of edge (u, v) in LP units.
+  double cost(int u, int v) const { return g_.c(u, v) * scale_; }
+  /// The best bound a rigorous lower bound on a node implies: for integer costs no tour costs less than the next
+  /// integer (in problem units) at or above it, so it is rounded up exactly, without a tolerance.
+  double effective(double bound) const { return g_.integral ? std::ceil(bound / scale_) * scale_ : bound; }
+  /// A node whose rigorous lower bound is this cannot hold a better tour: for integer costs none cheaper than ub_
+  /// (exact), for real costs none cheaper by more than 0.5e-9 relative (so `optimal` means within 1e-9).
   bool prunable(double bound) const {
-    if (g_.integral) return effective(bound) >= ub_ - 1e-9;
+    if (g_.integral) return effective(bound) >= ub_;
     return bound >= ub_ - 0.5e-9 * std::max(1.0, std::abs(ub_));
   }
   void addColumns(const std::vector<std::pair<int, int>>& edges);
@@ -41,12 +52,13 @@ class BranchAndCut {
   void purgeRows();
   bool applyBounds(const SearchNode& node);
   bool solveLp();
-  long double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
+  // safe_bound.cpp
+  double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
   std::vector<CutRow> separate(const double* x, int depth);
   bool expandColumns();
   void fixByReducedCost();
   NodeResult processNode(SearchNode& node, std::vector<SearchNode>& children);
-  bool acceptTour(const double* x, double z, SearchNode& node);
+  bool acceptTour(const double* x);
   // strong_branching.cpp
   Branch strongBranch(const double* x, int fallback, double z);
   std::vector<int> branchSetRows(const double* x);
@@ -54,6 +66,7 @@ class BranchAndCut {
 
   const CoreGraph& g_;
   int n_;
+  double scale_ = 1.0;          ///< LP units per problem unit (a power of two)
   BranchCutParams params_;
   ClpSimplex lp_;
   std::vector<std::pair<int, int>> col_edge_;  ///< column -> edge (u < v)
@@ -70,6 +83,9 @@ class BranchAndCut {
   bool have_root_ = false;
   double root_bound_ = 0.0;
   std::vector<double> root_rc_;
+  std::vector<double> root_magnitude_;  ///< per node |y_v| + 2 Σ |y_r| over cut sets holding v, root duals
+  double root_gamma_ = 0.0;             ///< relative rounding-error factor of root_rc_ (see safe_bound.cpp)
+  std::vector<double> magnitude_scratch_;  ///< dualBound's per-node magnitudes (kept to reuse the storage)
   long nodes_ = 0;
   long cuts_ = 0;
   long eliminated_count_ = 0;

@@ -86,6 +86,7 @@ class MaxFlow {
 }  // namespace
 
 CutTree gomoryHuTree(int n, const std::vector<WeightedEdge>& edges) {
+  checkWeightedGraph("gomoryHuTree", n, edges, 1);
   CutTree tree;
   tree.parent.assign(n, 0);
   tree.value.assign(n, 0.0);

@@ -1,14 +1,32 @@
 #include "hnav/tsp/min_cut.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
-#include <stdexcept>
+#include <string>
+
+#include "hnav/core/error.hpp"
 
 namespace hnav::tsp {
 
+void checkWeightedGraph(const char* what, int n, const std::vector<WeightedEdge>& edges, int min_nodes) {
+  if (n < min_nodes) {
+    throw InputError(what, "needs at least " + std::to_string(min_nodes) + " nodes, got " + std::to_string(n));
+  }
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const WeightedEdge& e = edges[k];
+    if (e.u < 0 || e.u >= n || e.v < 0 || e.v >= n) {
+      throw InputError(what, "edge " + std::to_string(k) + " joins nodes outside 0.." + std::to_string(n - 1));
+    }
+    if (!(e.weight >= 0.0) || !std::isfinite(e.weight)) {
+      throw InputError(what, "edge " + std::to_string(k) + " has a negative or non-finite weight");
+    }
+  }
+}
+
 Cut stoerWagner(int n, const std::vector<WeightedEdge>& edges, double threshold, std::vector<Cut>* phase_cuts) {
-  if (n < 2) throw std::invalid_argument("stoerWagner needs at least two nodes");
+  checkWeightedGraph("stoerWagner", n, edges, 2);
   std::vector<double> w(static_cast<std::size_t>(n) * n, 0.0);
   for (const auto& e : edges) {
     if (e.u == e.v) continue;
@@ -70,6 +88,7 @@ Cut stoerWagner(int n, const std::vector<WeightedEdge>& edges, double threshold,
 }
 
 std::vector<std::vector<int>> connectedComponents(int n, const std::vector<WeightedEdge>& edges, double min_weight) {
+  checkWeightedGraph("connectedComponents", n, edges, 0);
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {

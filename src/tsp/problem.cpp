@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "hnav/core/error.hpp"
+#include "tsp/number_text.hpp"
 
 namespace hnav::tsp {
 
@@ -18,6 +19,10 @@ std::string toString(TourKind kind) {
 
 TspProblem TspProblem::fromMatrix(int n, std::vector<double> row_major_costs, std::string name) {
   if (n < 1) throw InputError(name, "a TSP needs at least one city, got n = " + std::to_string(n));
+  if (n > kMaxCities) {
+    throw InputError(name, std::to_string(n) + " cities exceed the supported maximum of " +
+                               std::to_string(kMaxCities) + " (the solvers keep dense n x n cost matrices)");
+  }
   const std::size_t nn = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
   if (row_major_costs.size() != nn) {
     throw InputError(name, "cost matrix has " + std::to_string(row_major_costs.size()) + " entries, expected " +
@@ -26,6 +31,7 @@ TspProblem TspProblem::fromMatrix(int n, std::vector<double> row_major_costs, st
   TspProblem p;
   p.n_ = n;
   p.name_ = std::move(name);
+  const double max_cost = kMaxCostTimesCities / n;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       double& c = row_major_costs[static_cast<std::size_t>(i) * n + j];
@@ -39,7 +45,13 @@ TspProblem TspProblem::fromMatrix(int n, std::vector<double> row_major_costs, st
       if (c < 0.0) {
         throw InputError(p.name_, "cost(" + std::to_string(i) + ", " + std::to_string(j) + ") is negative");
       }
-      if (c != std::floor(c) || c > 1e15) p.integer_costs_ = false;
+      if (c > max_cost) {
+        throw InputError(p.name_, "cost(" + std::to_string(i) + ", " + std::to_string(j) +
+                                      ") = " + detail::numberText(c) + " exceeds 2^50 / n = " +
+                                      detail::numberText(max_cost) +
+                                      " (n times the largest cost must stay below 2^50 for exact tour lengths)");
+      }
+      if (c != std::floor(c)) p.integer_costs_ = false;
     }
   }
   for (int i = 0; i < n && p.symmetric_; ++i) {
@@ -55,9 +67,17 @@ TspProblem TspProblem::fromMatrix(int n, std::vector<double> row_major_costs, st
 }
 
 TspProblem TspProblem::fromPoints(const std::vector<Eigen::Vector2d>& points, std::string name) {
+  if (points.size() > static_cast<std::size_t>(kMaxCities)) {
+    throw InputError(name, std::to_string(points.size()) + " points exceed the supported maximum of " +
+                               std::to_string(kMaxCities) + " cities (the solvers keep dense n x n cost matrices)");
+  }
   const int n = static_cast<int>(points.size());
-  for (const auto& q : points) {
-    if (!q.allFinite()) throw InputError(name, "a point has a non-finite coordinate");
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto& q = points[k];
+    if (!q.allFinite()) throw InputError(name, "point " + std::to_string(k) + " has a non-finite coordinate");
+    if (q.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      throw InputError(name, "point " + std::to_string(k) + " has a coordinate beyond ±1e9");
+    }
   }
   std::vector<double> c(static_cast<std::size_t>(n) * n, 0.0);
   for (int i = 0; i < n; ++i) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -37,14 +38,21 @@ std::string toString(SolveMethod method) {
   return "unknown";
 }
 
-bool TspSolverOptions::isValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error != nullptr) *error = why;
+bool TspSolverOptions::isValid(std::string* why) const {
+  auto fail = [&](const std::string& reason) {
+    if (why != nullptr) *why = reason;
     return false;
   };
-  if (!(time_limit_s > 0.0) || !std::isfinite(time_limit_s)) return fail("time_limit_s must be positive");
-  if (threads < 1) return fail("threads must be at least 1");
-  if (lk_time_limit_s != -1.0 && !(lk_time_limit_s > 0.0)) return fail("lk_time_limit_s must be positive or -1");
+  if (method != SolveMethod::kExact && method != SolveMethod::kHeuristic && method != SolveMethod::kAuto) {
+    return fail("method must be exact, heuristic or auto");
+  }
+  if (!(time_limit_s > 0.0 && time_limit_s <= kMaxTimeLimitSeconds)) {
+    return fail("time_limit_s must be a number of seconds in (0, 1e7]");
+  }
+  if (threads < 1 || threads > kMaxThreads) return fail("threads must be in 1.." + std::to_string(kMaxThreads));
+  if (lk_time_limit_s != -1.0 && !(lk_time_limit_s > 0.0 && lk_time_limit_s <= kMaxTimeLimitSeconds)) {
+    return fail("lk_time_limit_s must be a number of seconds in (0, 1e7] or -1");
+  }
   if (lk_kicks < -1) return fail("lk_kicks must be non-negative or -1");
   if (auto_exact_max_cities < 1) return fail("auto_exact_max_cities must be at least 1");
   return true;
@@ -132,6 +140,12 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
                      (options.method == SolveMethod::kAuto && n <= options.auto_exact_max_cities);
   s.method = exact ? "exact" : "heuristic";
   auto finish = [&]() {
+    // Every reported route is checked (a permutation from the start, ending at the end city for fixed ends) and
+    // its length recomputed from the problem's costs; a failure here is a bug, not bad input.
+    std::string invalid;
+    if (!problem.isValidRoute(s.tour, &invalid)) {
+      throw std::logic_error("tsp solver produced an invalid route: " + invalid);
+    }
     s.length = problem.routeLength(s.tour);
     s.gap = s.length > 0.0 ? std::max(0.0, (s.length - s.lower_bound) / s.length) : 0.0;
     if (s.optimal) s.gap = std::max(0.0, s.gap);

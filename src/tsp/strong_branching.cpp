@@ -55,7 +55,7 @@ BranchAndCut::Branch BranchAndCut::strongBranch(const double* x_in, int fallback
   std::vector<std::pair<double, int>> cand;
   for (int j = 0; j < ncols; ++j) {
     const double f = std::min(x_in[j], 1.0 - x_in[j]);
-    if (f > kIntTol) cand.emplace_back(-(f + 1e-9 * g_.c(col_edge_[j].first, col_edge_[j].second)), j);
+    if (f > kIntTol) cand.emplace_back(-(f + 1e-9 * cost(col_edge_[j].first, col_edge_[j].second)), j);
   }
   const std::size_t k = std::min<std::size_t>(cand.size(), static_cast<std::size_t>(params_.strong_candidates));
   std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(k), cand.end());

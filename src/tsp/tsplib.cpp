@@ -4,11 +4,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
+#include "tsp/number_text.hpp"
 
 namespace hnav::tsp {
 namespace {
@@ -51,7 +53,9 @@ bool startsLikeKeyword(std::string_view token) {
   return !token.empty() && std::isalpha(static_cast<unsigned char>(token.front())) != 0;
 }
 
-int nint(double x) { return static_cast<int>(x + 0.5); }
+/// TSPLIB's nint (round half up) in double precision: exact for every distance the coordinate limit allows, and
+/// free of the int conversion that overflows beyond 2^31.
+double nint(double x) { return std::floor(x + 0.5); }
 
 double geoRadians(double v) {
   const double pi = 3.141592;
@@ -90,6 +94,8 @@ class Parser {
   std::size_t skipSection(std::size_t line);
   std::size_t expectedWeights() const;
   std::vector<double> buildMatrix() const;
+  /// 0-based line of the k-th edge weight.
+  std::size_t lineOfWeight(std::size_t k) const;
 
   std::string source_;
   TsplibOptions options_;
@@ -104,6 +110,7 @@ class Parser {
   std::vector<double> weights_;
   bool have_weights_ = false;
   std::size_t weights_line_ = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> weight_lines_;  ///< (index of a line's first weight, line)
 };
 
 void Parser::readHeader(const std::string& key, std::string_view value, std::size_t line) {
@@ -122,7 +129,7 @@ void Parser::readHeader(const std::string& key, std::string_view value, std::siz
     if (*v < 1) fail("DIMENSION " + std::string(value) + " must be at least 1", line);
     if (*v > options_.max_dimension) {
       fail("DIMENSION " + std::string(value) + " exceeds the supported maximum " +
-               std::to_string(options_.max_dimension),
+               std::to_string(options_.max_dimension) + " (the solvers keep dense n x n cost matrices)",
            line);
     }
     dimension_ = static_cast<int>(*v);
@@ -169,6 +176,11 @@ std::size_t Parser::readCoordinates(std::size_t line) {
     if (!idx || *idx != std::floor(*idx)) fail("node index '" + std::string(tok[0]) + "' is not an integer", i);
     if (!x) fail("coordinate '" + std::string(tok[1]) + "' is not a number", i);
     if (!y) fail("coordinate '" + std::string(tok[2]) + "' is not a number", i);
+    if (std::abs(*x) > kMaxCoordinate || std::abs(*y) > kMaxCoordinate) {
+      fail("coordinate '" + std::string(std::abs(*x) > kMaxCoordinate ? tok[1] : tok[2]) +
+               "' is beyond the supported range ±1e9",
+           i);
+    }
     if (*idx < 1 || *idx > dimension_) {
       fail("node index " + std::string(tok[0]) + " is out of range 1.." + std::to_string(dimension_), i);
     }
@@ -219,6 +231,7 @@ std::size_t Parser::readWeights(std::size_t line) {
     const auto tok = tokens(lines_[i]);
     if (tok.empty()) continue;
     if (startsLikeKeyword(tok[0])) break;
+    weight_lines_.emplace_back(weights_.size(), i);
     for (const auto t : tok) {
       const auto v = parseNumber(t);
       if (!v) fail("edge weight '" + std::string(t) + "' is not a number", i);
@@ -247,6 +260,12 @@ std::size_t Parser::skipSection(std::size_t line) {
   return i;
 }
 
+std::size_t Parser::lineOfWeight(std::size_t k) const {
+  const auto it = std::upper_bound(weight_lines_.begin(), weight_lines_.end(), k,
+                                   [](std::size_t v, const auto& entry) { return v < entry.first; });
+  return it == weight_lines_.begin() ? weights_line_ : std::prev(it)->second;
+}
+
 std::vector<double> Parser::buildMatrix() const {
   const int n = dimension_;
   std::vector<double> c(static_cast<std::size_t>(n) * n, 0.0);
@@ -261,16 +280,33 @@ std::vector<double> Parser::buildMatrix() const {
     }
     return c;
   }
+  // Off-diagonal weights: non-negative and at most 2^50 / DIMENSION (the diagonal is ignored, as in TSPLIB).
+  const double max_weight = kMaxCostTimesCities / n;
   std::size_t k = 0;
-  const std::string& f = weight_format_;
-  auto set = [&](int i, int j) {
-    at(i, j) = weights_[k];
-    at(j, i) = weights_[k];
+  auto weight = [&](int i, int j) {
+    const double w = weights_[k];
+    if (i != j && w < 0.0) {
+      fail("negative edge weight " + detail::numberText(w) + " between nodes " + std::to_string(i + 1) +
+               " and " + std::to_string(j + 1),
+           lineOfWeight(k));
+    }
+    if (i != j && w > max_weight) {
+      fail("edge weight " + detail::numberText(w) + " between nodes " + std::to_string(i + 1) + " and " +
+               std::to_string(j + 1) + " exceeds 2^50 / DIMENSION = " + detail::numberText(max_weight),
+           lineOfWeight(k));
+    }
     ++k;
+    return w;
   };
+  auto set = [&](int i, int j) {
+    const double w = weight(i, j);
+    at(i, j) = w;
+    at(j, i) = w;
+  };
+  const std::string& f = weight_format_;
   if (f == "FULL_MATRIX") {
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) at(i, j) = weights_[k++];
+      for (int j = 0; j < n; ++j) at(i, j) = weight(i, j);
   } else if (f == "UPPER_ROW" || f == "LOWER_COL") {
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) set(i, j);
@@ -335,14 +371,6 @@ TspProblem Parser::parse() {
   }
   std::vector<double> matrix = buildMatrix();
   const int n = dimension_;
-  for (int a = 0; a < n; ++a) {
-    for (int b = 0; b < n; ++b) {
-      if (a != b && matrix[static_cast<std::size_t>(a) * n + b] < 0.0) {
-        fail("negative edge weight between nodes " + std::to_string(a + 1) + " and " + std::to_string(b + 1),
-             weights_line_);
-      }
-    }
-  }
   TspProblem p = TspProblem::fromMatrix(n, std::move(matrix), name_.empty() ? source_ : name_);
   if (type_ == "TSP" && !p.symmetric()) {
     fail("TYPE is TSP but the edge weights are not symmetric (use TYPE: ATSP)", weights_line_);
@@ -367,8 +395,8 @@ double tsplibDistance(std::string_view type, double xi, double yi, double xj, do
   if (type == "MAX_2D") return std::max(nint(std::abs(dx)), nint(std::abs(dy)));
   if (type == "ATT") {
     const double r = std::sqrt((dx * dx + dy * dy) / 10.0);
-    const int t = nint(r);
-    return t < r ? t + 1 : t;
+    const double t = nint(r);
+    return t < r ? t + 1.0 : t;
   }
   if (type == "GEO") {
     const double rrr = 6378.388;
@@ -379,12 +407,22 @@ double tsplibDistance(std::string_view type, double xi, double yi, double xj, do
     const double q1 = std::cos(lon_i - lon_j);
     const double q2 = std::cos(lat_i - lat_j);
     const double q3 = std::cos(lat_i + lat_j);
-    return static_cast<int>(rrr * std::acos(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3)) + 1.0);
+    // Rounding may push the cosine a hair outside [-1, 1], where acos is NaN.
+    const double cosine = std::clamp(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3), -1.0, 1.0);
+    return std::trunc(rrr * std::acos(cosine) + 1.0);
   }
   throw InputError("EDGE_WEIGHT_TYPE", "no distance function for '" + std::string(type) + "'");
 }
 
+bool TsplibOptions::isValid(std::string* why) const {
+  if (max_dimension >= 1 && max_dimension <= kMaxCities) return true;
+  if (why != nullptr) *why = "max_dimension must be in 1.." + std::to_string(kMaxCities);
+  return false;
+}
+
 TspProblem parseTsplib(std::string_view text, const std::string& source, const TsplibOptions& options) {
+  std::string why;
+  if (!options.isValid(&why)) throw InputError("TsplibOptions", why);
   Parser parser(text, source, options);
   return parser.parse();
 }
@@ -392,6 +430,29 @@ TspProblem parseTsplib(std::string_view text, const std::string& source, const T
 TspProblem readTsplib(const std::filesystem::path& path, const TsplibOptions& options) {
   const std::string text = readFile(path);
   return parseTsplib(text, path.string(), options);
+}
+
+std::string formatTsplib(const TspProblem& problem) {
+  const int n = problem.size();
+  std::string name = problem.name();
+  for (char& c : name)
+    if (c == '\n' || c == '\r') c = ' ';
+  std::string out;
+  out += "NAME: " + name + "\nTYPE: " + (problem.symmetric() ? "TSP" : "ATSP") +
+         "\nDIMENSION: " + std::to_string(n) + "\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: " +
+         (problem.symmetric() ? "UPPER_ROW" : "FULL_MATRIX") + "\nEDGE_WEIGHT_SECTION\n";
+  char buf[32];
+  for (int i = 0; i < n; ++i) {
+    bool any = false;
+    for (int j = problem.symmetric() ? i + 1 : 0; j < n; ++j) {
+      std::snprintf(buf, sizeof buf, any ? " %.17g" : "%.17g", problem.cost(i, j));
+      out += buf;
+      any = true;
+    }
+    if (any) out += "\n";
+  }
+  out += "EOF\n";
+  return out;
 }
 
 std::string formatTour(const std::string& name, const std::vector<int>& route, double length) {
@@ -414,29 +475,59 @@ void writeTour(const std::filesystem::path& path, const std::string& name, const
 
 std::vector<int> readTour(const std::filesystem::path& path) {
   const std::string text = readFile(path);
+  const std::string source = path.string();
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
   bool in_section = false;
+  int dimension = 0;  // from the DIMENSION header; 0 = not given
   std::vector<int> route;
+  auto finish = [&](int at_line) {
+    if (dimension > 0 && static_cast<int>(route.size()) != dimension) {
+      throw InputError(source, "the tour lists " + std::to_string(route.size()) + " nodes, DIMENSION says " +
+                                   std::to_string(dimension), at_line);
+    }
+    return route;
+  };
   while (std::getline(in, line)) {
     ++line_no;
     const auto tok = tokens(line);
     if (tok.empty()) continue;
     if (!in_section) {
-      if (upper(tok[0]).rfind("TOUR_SECTION", 0) == 0) in_section = true;
+      const std::string key = upper(tok[0]);
+      if (key.rfind("TOUR_SECTION", 0) == 0) {
+        in_section = true;
+      } else if (key.rfind("DIMENSION", 0) == 0) {
+        const std::size_t colon = line.find(':');
+        const auto v = parseNumber(colon == std::string::npos ? (tok.size() > 1 ? tok[1] : std::string_view())
+                                                              : trim(std::string_view(line).substr(colon + 1)));
+        if (!v || *v != std::floor(*v) || *v < 1 || *v > kMaxCities) {
+          throw InputError(source, "DIMENSION must be an integer in 1.." + std::to_string(kMaxCities), line_no);
+        }
+        dimension = static_cast<int>(*v);
+      }
       continue;
     }
+    const int max_node = dimension > 0 ? dimension : kMaxCities;
     for (const auto t : tok) {
+      if (upper(t) == "EOF") return finish(line_no);
       const auto v = parseNumber(t);
-      if (!v || *v != std::floor(*v)) throw InputError(path.string(), "tour entry '" + std::string(t) + "'", line_no);
-      if (*v == -1) return route;
-      if (*v < 1) throw InputError(path.string(), "tour entry " + std::string(t) + " is not a node", line_no);
+      if (!v || *v != std::floor(*v)) {
+        throw InputError(source, "tour entry '" + std::string(t) + "' is not an integer", line_no);
+      }
+      if (*v == -1) return finish(line_no);
+      if (*v < 1 || *v > max_node) {
+        throw InputError(source, "tour entry " + std::string(t) + " is not a node 1.." + std::to_string(max_node),
+                         line_no);
+      }
+      if (static_cast<int>(route.size()) == max_node) {
+        throw InputError(source, "the tour lists more than " + std::to_string(max_node) + " nodes", line_no);
+      }
       route.push_back(static_cast<int>(*v) - 1);
     }
   }
-  if (!in_section) throw InputError(path.string(), "no TOUR_SECTION");
-  return route;
+  if (!in_section) throw InputError(source, "no TOUR_SECTION");
+  return finish(line_no);
 }
 
 }  // namespace hnav::tsp

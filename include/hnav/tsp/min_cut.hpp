@@ -6,7 +6,8 @@
 
 namespace hnav::tsp {
 
-/// An undirected edge with a non-negative weight.
+/// An undirected edge with a non-negative weight. The functions below throw InputError for an edge whose ends are
+/// not nodes 0..n-1 or whose weight is negative or not finite.
 struct WeightedEdge {
   int u = 0;
   int v = 0;
@@ -19,15 +20,19 @@ struct Cut {
   double value = 0.0;
 };
 
-/// Stoer–Wagner global minimum cut of a graph on nodes 0..n-1 (n ≥ 2; parallel edges add up). Also appends to
-/// *phase_cuts (when given) every "cut of the phase" with value < threshold — many violated subtour cuts from
-/// one run. Runs in O(n³) on a dense matrix.
+/// Stoer–Wagner global minimum cut of a graph on nodes 0..n-1 (n ≥ 2, else InputError; parallel edges add up).
+/// Also appends to *phase_cuts (when given) every "cut of the phase" with value < threshold — many violated
+/// subtour cuts from one run. Runs in O(n³) on a dense matrix.
 Cut stoerWagner(int n, const std::vector<WeightedEdge>& edges, double threshold = 0.0,
                 std::vector<Cut>* phase_cuts = nullptr);
 
-/// Connected components (as sorted node lists) of the graph formed by edges with weight > min_weight.
+/// Connected components (as sorted node lists) of the graph formed by edges with weight > min_weight (n ≥ 0).
 std::vector<std::vector<int>> connectedComponents(int n, const std::vector<WeightedEdge>& edges,
                                                   double min_weight = 0.0);
+
+/// Throws InputError (source `what`) unless n ≥ min_nodes and every edge joins nodes 0..n-1 with a finite,
+/// non-negative weight; the check behind the three functions of this header.
+void checkWeightedGraph(const char* what, int n, const std::vector<WeightedEdge>& edges, int min_nodes);
 
 }  // namespace hnav::tsp
 
@@ -40,7 +45,7 @@ struct CutTree {
   std::vector<double> value; ///< value[0] = 0
 };
 
-/// Gusfield's algorithm: n - 1 maximum flows (Dinic) on the undirected graph; n ≥ 1.
+/// Gusfield's algorithm: n - 1 maximum flows (Dinic) on the undirected graph; n ≥ 1, else InputError.
 CutTree gomoryHuTree(int n, const std::vector<WeightedEdge>& edges);
 
 }  // namespace hnav::tsp

@@ -11,6 +11,19 @@
 
 namespace hnav::tsp {
 
+/// Largest number of cities of a TspProblem: the solvers keep dense n×n cost matrices (at 5000 cities one is
+/// 200 MB of doubles, and the exact solver holds several such arrays), so larger instances are refused up front.
+inline constexpr int kMaxCities = 5000;
+
+/// Bound on n · (largest off-diagonal cost): 2^50, i.e. 2^53 / 8. Below it every sum of integer costs along a
+/// route is exact in double precision, and the exact solver's rounding margins on its bounds stay far below one
+/// cost unit, so integer optima are proved exactly. Costs beyond it are refused (InputError).
+inline constexpr double kMaxCostTimesCities = 0x1p50;
+
+/// Largest |coordinate| fromPoints and the TSPLIB reader accept: 1e9, so that any coordinate distance (at most
+/// 4e9 for MAN_2D) times kMaxCities stays below kMaxCostTimesCities.
+inline constexpr double kMaxCoordinate = 1e9;
+
 /// What kind of route a solution is: the ch. 3.3.2 / 3.3.5 variants of the plain tour.
 enum class TourKind {
   kClosed,         ///< a Hamiltonian cycle; the reported order starts at start()
@@ -22,14 +35,18 @@ enum class TourKind {
 std::string toString(TourKind kind);
 
 /// A TSP instance: n cities, cost(i, j) of going from i to j (diagonal ignored), and the wanted tour kind.
-/// Costs must be finite and non-negative off the diagonal; every violation throws hnav::InputError.
+/// Costs must be finite, non-negative and at most kMaxCostTimesCities / n off the diagonal, and n at most
+/// kMaxCities; every violation throws hnav::InputError.
 class TspProblem {
  public:
   /// Builds an instance from a row-major n×n cost matrix. `symmetric` is detected (exact equality).
-  /// Throws InputError for n < 1, a matrix that is not n×n, NaN, infinite or negative off-diagonal costs.
+  /// Throws InputError for n < 1 or n > kMaxCities, a matrix that is not n×n, and NaN, infinite, negative or too
+  /// large (n · cost > kMaxCostTimesCities) off-diagonal costs.
   static TspProblem fromMatrix(int n, std::vector<double> row_major_costs, std::string name = "problem");
 
-  /// Builds a symmetric instance with rounded-free Euclidean costs between planar points (metres).
+  /// Builds a symmetric instance with rounded-free Euclidean costs between planar points (metres). Throws
+  /// InputError for more than kMaxCities points (before allocating the matrix) and for a coordinate that is not
+  /// finite or exceeds kMaxCoordinate in magnitude.
   static TspProblem fromPoints(const std::vector<Eigen::Vector2d>& points, std::string name = "points");
 
   /// Number of cities.

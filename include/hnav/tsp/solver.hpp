@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hnav/core/progress.hpp"
+#include "hnav/tsp/lin_kernighan.hpp"
 #include "hnav/tsp/problem.hpp"
 
 namespace hnav::tsp {
@@ -25,7 +26,7 @@ enum class SolveMethod {
 
 /// Why solve() stopped.
 enum class Termination {
-  kOptimal,     ///< the tour is proved optimal (within 1e-9 relative)
+  kOptimal,     ///< the tour is proved optimal: exactly for integer costs, within 1e-9 relative for real costs
   kTimeLimit,   ///< the time limit hit: best tour, bound and gap are reported
   kHeuristic,   ///< heuristic method: no proof was attempted
   kLpFailure,   ///< the LP solver failed numerically; the bound is still valid
@@ -39,12 +40,12 @@ std::string toString(SolveMethod method);
 /// Every knob of TspSolver::solve, with its default.
 struct TspSolverOptions {
   SolveMethod method = SolveMethod::kAuto;  ///< exact | heuristic | auto
-  double time_limit_s = 600.0;              ///< wall-clock limit of the whole solve, seconds (> 0)
+  double time_limit_s = 600.0;              ///< wall-clock limit of the whole solve, seconds, (0, 1e7]
   std::uint64_t seed = 1;                   ///< seed of the heuristic's kicks (same seed, same result)
   /// Lin–Kernighan restarts run in parallel (≥ 1), in both methods: run t gets a seed derived from (seed, t) and
   /// the cheapest tour wins (ties to the lowest t), so the result is the same on every run whenever the kick budget
   /// (normally so in the exact method) rather than the time limit ends the runs. The branch-and-cut after LK is
-  /// sequential. 1 = a single LK run.
+  /// sequential. 1 = a single LK run; at most kMaxThreads.
   int threads = 1;
   /// LK wall-clock seconds; -1 = automatic: heuristic 0.05 s + 1 ms per city, exact 10 % of time_limit_s (the
   /// exact method's 2n kicks normally end LK first, so its upper bound does not depend on the machine's load).
@@ -57,8 +58,8 @@ struct TspSolverOptions {
   /// Off by default: mallopt is process-wide, so only the owner of the process (e.g. the hnav CLI) may opt in.
   bool tune_allocator = false;
 
-  /// True when every field is in range; otherwise false with the reason in *error.
-  bool isValid(std::string* error) const;
+  /// True when every field is in range; otherwise false with the reason in *why (when given).
+  bool isValid(std::string* why) const;
 };
 
 /// What solve() did and found.
@@ -70,7 +71,9 @@ struct TspSummary {
   double length = 0.0;              ///< route length of tour
   double lower_bound = 0.0;         ///< proved lower bound on every route of the problem
   double gap = 0.0;                 ///< (length - lower_bound) / length, 0 when optimal
-  bool optimal = false;             ///< true only when lower_bound proves length optimal
+  /// True only when lower_bound proves length optimal (see Termination::kOptimal), and the tour passed the check
+  /// that it is a Hamiltonian route of the problem whose length, recomputed from the costs, is `length`.
+  bool optimal = false;
   long nodes = 0;                   ///< branch-and-bound nodes processed
   long cuts = 0;                    ///< cuts added to the LP
   double seconds = 0.0;             ///< wall-clock seconds

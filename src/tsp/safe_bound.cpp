@@ -1,0 +1,202 @@
+// What the optimality proof of the branch-and-cut search rests on, kept apart from the search itself:
+//  - dualBound: a lower bound on every tour of a node, recomputed from the LP duals over every edge of the complete
+//    graph and made rigorous by an explicit a-priori bound on its floating-point rounding error;
+//  - fixByReducedCost: edges fixed to 0 or 1 for good, with the same error margin on each reduced cost;
+//  - acceptTour: the check of every integral LP solution before it becomes the incumbent.
+//
+// The bound (Lagrangian duality): for any duals y_v of the degree rows and y_r of the cut rows (y_r ≥ 0 on rows
+// that only have a lower bound), every tour x of the node costs at least
+//   B(y) = Σ_v 2 y_v + Σ_r rhs_r y_r + Σ_e min(r_e · lo_e, r_e · up_e),   r_e = c_e − y_u − y_v − Σ_r a_re y_r,
+// over all allowed edges e = (u, v) with the node's column bounds lo_e, up_e ∈ {0, 1} (0 and 1 outside the LP). This
+// holds for any y, so the LP's accuracy does not matter; only the arithmetic of B must be bounded. That is done by
+// standard error analysis of round-to-nearest arithmetic (unit roundoff u = 2^-53 for double, u_L for long double,
+// γ_k = k u / (1 − k u)), rather than by switching the rounding mode: it needs no compiler support for directed
+// rounding and costs no time in the O(n²) loop. With m the largest number of cut sets holding one node:
+//  - r_e is a double expression in which every term (c_e, y_u, y_v, the y_r of the sums π_u, π_v, w_e) passes
+//    through at most m + 5 roundings, so |r_e − fl(r_e)| ≤ γ_{m+5} (|c_e| + M_u + M_v) with M_v = |y_v| + 2 P_v and
+//    P_v = Σ |y_r| over the sets holding v (w_e's terms are bounded by min(P_u, P_v));
+//  - the term min(r_e lo_e, r_e up_e) is 1-Lipschitz in r_e (bounds in [0, 1]), so it errs by at most that
+//    bound E_e, and not at all when lo_e = up_e = 0, or when lo_e = 0 < up_e and fl(r_e) > E_e (both the computed
+//    and the exact r_e are positive, the term is 0): only the few edges near or in the LP support add E_e;
+//  - B is summed in long double over its N non-zero terms: that sum errs by at most γ_L,N+1 Σ |terms| more.
+// The computed B minus that margin (and the final conversion to double) is a rigorous lower bound on the exact B.
+// For integer costs it is then rounded up to an integer without any tolerance (BranchAndCut::effective).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "tsp/branch_and_cut_search.hpp"
+
+namespace hnav::tsp::detail {
+namespace {
+
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() / 2.0;
+constexpr double kUnitRoundoffLong = static_cast<double>(std::numeric_limits<long double>::epsilon() / 2.0L);
+
+/// γ_k = k u / (1 − k u) for unit roundoff u: the relative error bound of k successive roundings.
+double roundingGamma(double k, double u) { return k * u / (1.0 - k * u); }
+
+/// A double at or below v, where x is a computed value with |x − v| ≤ error + u |x| (one final rounding).
+/// The margin is inflated by (1 + 8u) so that the rounding of this subtraction cannot undo it.
+double safelyBelow(double x, double error) {
+  const double margin = (error + 2.0 * kUnitRoundoff * std::abs(x)) * (1.0 + 8.0 * kUnitRoundoff);
+  return x - margin;
+}
+
+}  // namespace
+
+double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc) {
+  const double* y = lp_.dualRowSolution();
+  const double* lo = lp_.columnLower();
+  const double* up = lp_.columnUpper();
+  std::vector<double> pi(n_, 0.0);
+  std::vector<double> pi_abs(n_, 0.0);  // P_v
+  std::vector<int> holding(n_, 0);      // cut sets holding v
+  long double bound = 0.0L;
+  double head_abs = 0.0;  // Σ |head terms|
+  for (int v = 0; v < n_; ++v) {
+    bound += 2.0L * y[v];
+    head_abs += 2.0 * std::abs(y[v]);
+  }
+  long terms = n_;
+  std::vector<std::pair<const CutSet*, double>> active;
+  const double* row_lo = lp_.rowLower();
+  const double* row_up = lp_.rowUpper();
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    // y ≥ 0 prices the row's lower bound; y < 0 is only valid against a finite upper bound (x(δ(S)) = 2 branches).
+    const double up_r = row_up[n_ + r];
+    const double yr = up_r < 1e20 ? y[n_ + r] : std::max(0.0, y[n_ + r]);
+    if (yr == 0.0) continue;
+    const double rhs = yr > 0.0 ? row_lo[n_ + r] : up_r;
+    bound += static_cast<long double>(rhs) * yr;
+    head_abs += std::abs(rhs * yr) * (1.0 + kUnitRoundoff);
+    ++terms;
+    for (const auto& s : rows_[r].sets) {
+      active.emplace_back(&s, yr);
+      for (std::size_t a = 0; a < s.nodes.size(); ++a) {
+        const int u = s.nodes[a];
+        pi[u] += yr;
+        pi_abs[u] += std::abs(yr);
+        ++holding[u];
+        for (std::size_t b = a + 1; b < s.nodes.size(); ++b) w_[idx(u, s.nodes[b])] += yr;
+      }
+    }
+  }
+  // Per-node magnitudes M_v and the relative error factor of every reduced cost (see the file comment).
+  std::vector<double>& magnitude = magnitude_scratch_;
+  magnitude.assign(n_, 0.0);
+  int most_holding = 0;
+  for (int v = 0; v < n_; ++v) {
+    magnitude[v] = std::abs(y[v]) + 2.0 * pi_abs[v];
+    most_holding = std::max(most_holding, holding[v]);
+  }
+  const double edge_gamma = roundingGamma(most_holding + 5.0, kUnitRoundoff);
+  if (rc != nullptr) {
+    rc->assign(static_cast<std::size_t>(n_) * n_, 0.0);
+    root_magnitude_ = magnitude;
+    root_gamma_ = edge_gamma;
+  }
+  double edge_error = 0.0;  // Σ of the per-edge error bounds of the terms that may differ from the exact ones
+  double edge_abs = 0.0;    // Σ |edge terms|
+  for (int u = 0; u < n_; ++u) {
+    for (int v = u + 1; v < n_; ++v) {
+      if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0) continue;
+      const double c = cost(u, v);
+      const double r = c - y[u] - y[v] - pi[u] - pi[v] + 2.0 * w_[idx(u, v)];
+      const int col = col_of_[idx(u, v)];
+      const double l = col >= 0 ? lo[col] : 0.0;
+      const double h = col >= 0 ? up[col] : 1.0;
+      const double term = r < 0.0 ? r * h : r * l;  // exact: l, h ∈ {0, 1}
+      bound += term;
+      // min(r l, r h) is exact for l = h = 0, and for l = 0 < h when r and the exact r are both positive.
+      if (h != 0.0) {
+        const double error = edge_gamma * (std::abs(c) + magnitude[u] + magnitude[v]);
+        if (l != 0.0 || r <= error) {
+          edge_error += error;
+          edge_abs += std::abs(term);
+          ++terms;
+        }
+      }
+      if (col < 0 && r < -1e-9 && negatives != nullptr) negatives->emplace_back(r, idx(u, v));
+      if (rc != nullptr) (*rc)[idx(u, v)] = r;
+    }
+  }
+  for (const auto& [s, yr] : active) {
+    for (std::size_t a = 0; a < s->nodes.size(); ++a)
+      for (std::size_t b = a + 1; b < s->nodes.size(); ++b) w_[idx(s->nodes[a], s->nodes[b])] = 0.0;
+  }
+  // The long double sum of `terms` non-zero terms, then the margin; (1 + 1e-6) covers the rounding of the
+  // margin's own arithmetic.
+  const double sum_gamma = roundingGamma(static_cast<double>(terms) + 1.0, kUnitRoundoffLong);
+  const double error = (edge_error + sum_gamma * (head_abs + edge_abs + edge_error)) * (1.0 + 1e-6);
+  return safelyBelow(static_cast<double>(bound), error);
+}
+
+void BranchAndCut::fixByReducedCost() {
+  if (!have_root_) return;
+  for (int u = 0; u < n_; ++u) {
+    for (int v = u + 1; v < n_; ++v) {
+      if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0 || g_.isForced(u, v)) continue;
+      const double r = root_rc_[idx(u, v)];
+      const int col = col_of_[idx(u, v)];
+      // |r − exact reduced cost| ≤ error; the root bound is rigorous already. Forcing the edge in (r > 0) or out
+      // (r < 0, edge at its upper bound 1) raises the root bound by at least |exact r|.
+      const double error = root_gamma_ * (std::abs(cost(u, v)) + root_magnitude_[u] + root_magnitude_[v]);
+      if (r > 0.0 && prunable(safelyBelow(root_bound_ + r, error))) {
+        eliminated_[idx(u, v)] = 1;
+        ++eliminated_count_;
+        if (col >= 0) gub_[col] = 0.0;
+      } else if (r < 0.0 && col >= 0 && prunable(safelyBelow(root_bound_ - r, error))) {
+        glb_[col] = 1.0;
+      }
+    }
+  }
+}
+
+bool BranchAndCut::acceptTour(const double* x) {
+  // The edges at 1 must form one Hamiltonian cycle of allowed edges that uses every forced edge.
+  std::vector<std::array<int, 2>> adj(n_, {-1, -1});
+  for (std::size_t j = 0; j < col_edge_.size(); ++j) {
+    if (x[j] <= 0.5) continue;
+    const auto [u, v] = col_edge_[j];
+    if (!g_.allowed(u, v)) return false;
+    for (const auto& [a, b] : {std::pair{u, v}, std::pair{v, u}}) {
+      if (adj[a][0] < 0) {
+        adj[a][0] = b;
+      } else if (adj[a][1] < 0) {
+        adj[a][1] = b;
+      } else {
+        return false;  // degree above 2
+      }
+    }
+  }
+  for (const auto& mates : adj)
+    if (mates[1] < 0) return false;  // degree below 2
+  std::vector<char> seen(n_, 0);
+  std::vector<int> tour{0};
+  seen[0] = 1;
+  for (int prev = -1, cur = 0; static_cast<int>(tour.size()) < n_;) {
+    const int next = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
+    if (seen[next] != 0) return false;  // a subtour closed early
+    seen[next] = 1;
+    tour.push_back(next);
+    prev = cur;
+    cur = next;
+  }
+  const int last = tour.back();
+  if (adj[last][0] != 0 && adj[last][1] != 0) return false;
+  for (const auto& [a, b] : g_.forced)
+    if (adj[a][0] != b && adj[a][1] != b) return false;
+  const double tour_cost = g_.tourCost(tour) * scale_;  // recomputed from the costs, not taken from the LP
+  if (!std::isfinite(tour_cost)) return false;
+  if (tour_cost < ub_) {
+    ub_ = tour_cost;
+    best_tour_ = tour;
+    fixByReducedCost();
+  }
+  return true;
+}
+
+}  // namespace hnav::tsp::detail
