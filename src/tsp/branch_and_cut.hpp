@@ -27,11 +27,11 @@ struct BranchCutParams {
 struct BranchCutOutcome {
   std::vector<int> tour;     ///< best core tour (the given one if nothing better was found)
   double cost = 0.0;         ///< its cost
-  double lower_bound = 0.0;  ///< valid lower bound on every core tour (rounded up for integral costs)
+  double lower_bound = 0.0;  ///< rigorous lower bound on every core tour (rounded up for integral costs)
   double root_bound = 0.0;   ///< bound of the root LP after cutting and pricing
-  bool optimal = false;      ///< the search finished: cost is optimal within 1e-9 relative
+  bool optimal = false;      ///< the search finished: cost is optimal (exactly for integral costs, else 1e-9 rel.)
   bool time_limit = false;   ///< stopped by the deadline
-  bool lp_failure = false;   ///< CLP failed numerically (the bound stays valid)
+  bool lp_failure = false;   ///< CLP failed numerically, or an integral LP optimum failed the tour check (bound valid)
   long nodes = 0;            ///< branch-and-bound nodes processed
   long cuts = 0;             ///< cuts added
   long columns = 0;          ///< edges in the LP at the end

@@ -9,6 +9,7 @@
 #include "hnav/tsp/held_karp.hpp"
 #include "hnav/tsp/lin_kernighan.hpp"
 #include "hnav/tsp/solver.hpp"
+#include "hnav/tsp/tsplib.hpp"
 
 namespace hnav::tsp {
 namespace {
@@ -104,6 +105,51 @@ TEST(ExactSmall, InvalidInputs) {
   EXPECT_FALSE(why.empty());
   EXPECT_THROW(TspSolver::solve(p, o), InputError);
   EXPECT_THROW(heldKarp(TspProblem::fromMatrix(17, std::vector<double>(17 * 17, 1.0))), InputError);
+}
+
+TEST(ExactSmall, EveryOptionsStructRejectsOutOfRangeValues) {
+  const TspProblem p = randomProblem(6, true, 11);
+  auto rejected = [](const auto& options) {
+    std::string why;
+    const bool valid = options.isValid(&why);
+    return !valid && !why.empty();
+  };
+  LinKernighanOptions lk;
+  EXPECT_TRUE(lk.isValid(nullptr));
+  for (const double t : {0.0, -1.0, 2e7, std::nan(""), HUGE_VAL}) {
+    lk.time_limit_s = t;
+    EXPECT_TRUE(rejected(lk)) << t;
+    EXPECT_THROW(linKernighan(p, lk), InputError) << t;
+  }
+  lk = {};
+  lk.neighbours = 0;
+  EXPECT_TRUE(rejected(lk));
+  lk = {};
+  lk.threads = kMaxThreads + 1;
+  EXPECT_TRUE(rejected(lk));
+  lk = {};
+  lk.max_kicks = -2;
+  EXPECT_TRUE(rejected(lk));
+
+  TspSolverOptions solver;
+  EXPECT_TRUE(solver.isValid(nullptr));
+  solver.time_limit_s = 1e300;  // would overflow the deadline arithmetic
+  EXPECT_TRUE(rejected(solver));
+  EXPECT_THROW(TspSolver::solve(p, solver), InputError);
+  solver = {};
+  solver.lk_time_limit_s = std::nan("");
+  EXPECT_TRUE(rejected(solver));
+  solver = {};
+  solver.threads = 0;
+  EXPECT_TRUE(rejected(solver));
+  solver = {};
+  solver.method = static_cast<SolveMethod>(7);
+  EXPECT_TRUE(rejected(solver));
+
+  TsplibOptions tsplib;
+  EXPECT_TRUE(tsplib.isValid(nullptr));
+  tsplib.max_dimension = 0;
+  EXPECT_TRUE(rejected(tsplib));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "hnav/core/error.hpp"
@@ -87,6 +88,16 @@ TEST(MinCut, GomoryHuTreeGivesPairwiseCuts) {
   double path_min = 1e9;
   for (int v = 5; v != 0; v = t.parent[v]) path_min = std::min(path_min, t.value[v]);
   EXPECT_DOUBLE_EQ(path_min, 0.5);
+}
+
+TEST(MinCut, BadGraphsThrowInputError) {
+  EXPECT_THROW(stoerWagner(1, {}), InputError);
+  EXPECT_THROW(stoerWagner(3, {{0, 3, 1.0}}), InputError);
+  EXPECT_THROW(stoerWagner(3, {{0, 1, -1.0}}), InputError);
+  EXPECT_THROW(gomoryHuTree(0, {}), InputError);
+  EXPECT_THROW(gomoryHuTree(2, {{0, 1, std::nan("")}}), InputError);
+  EXPECT_THROW(connectedComponents(2, {{-1, 1, 1.0}}), InputError);
+  EXPECT_EQ(connectedComponents(0, {}).size(), 0u);
 }
 
 TEST(TspSolver, TimeLimitReturnsTourBoundAndGap) {

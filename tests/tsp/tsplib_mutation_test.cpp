@@ -114,7 +114,7 @@ TEST(TsplibMutation, EveryMutantParsesOrThrowsInputErrorAndSolvesWithoutAborting
   int parsed = 0;
   int rejected = 0;
   int proved = 0;
-  for (int round = 0; round < 1000; ++round) {
+  for (int round = 0; round < 3000; ++round) {
     for (const char* original : kInstances) {
       const std::string text = mutate(original, rng);
       std::optional<TspProblem> problem;
@@ -151,9 +151,9 @@ TEST(TsplibMutation, EveryMutantParsesOrThrowsInputErrorAndSolvesWithoutAborting
       }
     }
   }
-  EXPECT_GT(parsed, 300);  // the mutations leave many files valid …
-  EXPECT_GT(rejected, 300);  // … and break many
-  EXPECT_GT(proved, 300);
+  EXPECT_GT(parsed, 1000);  // the mutations leave many files valid …
+  EXPECT_GT(rejected, 1000);  // … and break many
+  EXPECT_GT(proved, 1000);
   EXPECT_LT(peakResidentKilobytes() - rss_before, 256 * 1024) << "a mutant made the reader allocate > 256 MB";
 }
 
