@@ -69,6 +69,8 @@ void compareWithConcorde(const std::filesystem::path& binary, const TspProblem& 
     row.concorde_skipped = "asymmetric: Concorde solves symmetric instances only";
   } else if (!p.integerCosts()) {
     row.concorde_skipped = "real-valued costs: Concorde takes integers only";
+  } else if (largestCost(p) > kConcordeMaxCost) {
+    row.concorde_skipped = "a cost above 2^31 - 1: Concorde's edge lengths are 32-bit ints";
   } else {
     row.concorde = runConcorde(binary, p, time_limit_s);
     // Concorde prints the length with two decimals.

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -126,6 +127,13 @@ std::string firstLine(const std::filesystem::path& path) {
 
 }  // namespace
 
+double largestCost(const TspProblem& problem) {
+  double largest = 0.0;
+  for (int i = 0; i < problem.size(); ++i)
+    for (int j = 0; j < problem.size(); ++j) largest = std::max(largest, problem.cost(i, j));
+  return largest;
+}
+
 ConcordeRun parseConcordeOutput(std::string_view text, const std::string& source) {
   ConcordeRun run;
   const auto length = numberAfter(text, "Optimal Solution:");
@@ -147,6 +155,9 @@ ConcordeRun runConcorde(const std::filesystem::path& binary, const TspProblem& p
   if (!isExecutableFile(binary)) throw InputError(source, "not an executable file (--concorde)");
   if (!problem.symmetric()) throw InputError(problem.name(), "Concorde solves symmetric instances only");
   if (!problem.integerCosts()) throw InputError(problem.name(), "Concorde takes integer costs only");
+  if (largestCost(problem) > kConcordeMaxCost) {
+    throw InputError(problem.name(), "a cost exceeds 2^31 - 1, beyond Concorde's integer edge lengths");
+  }
   if (!(time_limit_s > 0.0 && std::isfinite(time_limit_s))) throw InputError(source, "time limit must be positive");
   const ScratchDirectory dir;
   writeFileAtomic(dir.path() / "instance.tsp", formatTsplib(problem));

@@ -24,6 +24,12 @@ struct ConcordeRun {
 /// cpu_seconds and wall_seconds fields stay 0). Throws InputError(source, …) when either line is missing or bad.
 ConcordeRun parseConcordeOutput(std::string_view text, const std::string& source);
 
+/// Largest edge length Concorde takes: its lengths are 32-bit ints.
+inline constexpr double kConcordeMaxCost = 2147483647.0;
+
+/// The largest cost of the problem (0 for one city).
+double largestCost(const TspProblem& problem);
+
 /// True when `path` names an existing regular file this process may execute.
 bool isExecutableFile(const std::filesystem::path& path);
 
@@ -32,7 +38,7 @@ bool isExecutableFile(const std::filesystem::path& path);
 /// waits at most time_limit_s (then kills it), measures its CPU time with wait4, parses its output and removes the
 /// directory. Throws InputError naming `binary` when it is not executable, cannot start, exits with a failure
 /// status or a signal, runs out of time, or prints no solution; InputError naming the problem when its costs are
-/// asymmetric or not integers.
+/// asymmetric, not integers or above kConcordeMaxCost.
 ConcordeRun runConcorde(const std::filesystem::path& binary, const TspProblem& problem, double time_limit_s);
 
 }  // namespace hnav::tsp
