@@ -7,11 +7,13 @@
 // The bound (Lagrangian duality): for any duals y_v of the degree rows and y_r of the cut rows (y_r ≥ 0 on rows
 // that only have a lower bound), every tour x of the node costs at least
 //   B(y) = Σ_v 2 y_v + Σ_r rhs_r y_r + Σ_e min(r_e · lo_e, r_e · up_e),   r_e = c_e − y_u − y_v − Σ_r a_re y_r,
-// over all allowed edges e = (u, v) with the node's column bounds lo_e, up_e ∈ {0, 1} (0 and 1 outside the LP). This
+// over all allowed edges e = (u, v) with the node's column bounds lo_e, up_e ∈ {0, 1} (0 and 1 outside the LP;
+// edges eliminated by reduced-cost fixing are 0 in every tour that can beat the incumbent and are left out). This
 // holds for any y, so the LP's accuracy does not matter; only the arithmetic of B must be bounded. That is done by
 // standard error analysis of round-to-nearest arithmetic (unit roundoff u = 2^-53 for double, u_L for long double,
 // γ_k = k u / (1 − k u)), rather than by switching the rounding mode: it needs no compiler support for directed
-// rounding and costs no time in the O(n²) loop. With m the largest number of cut sets holding one node:
+// rounding (GCC's -frounding-math is documented as incomplete) and adds only a few flops per edge to the O(n²) loop.
+// With m the largest number of cut sets holding one node:
 //  - r_e is a double expression in which every term (c_e, y_u, y_v, the y_r of the sums π_u, π_v, w_e) passes
 //    through at most m + 5 roundings, so |r_e − fl(r_e)| ≤ γ_{m+5} (|c_e| + M_u + M_v) with M_v = |y_v| + 2 P_v and
 //    P_v = Σ |y_r| over the sets holding v (w_e's terms are bounded by min(P_u, P_v));
@@ -19,8 +21,10 @@
 //    bound E_e, and not at all when lo_e = up_e = 0, or when lo_e = 0 < up_e and fl(r_e) > E_e (both the computed
 //    and the exact r_e are positive, the term is 0): only the few edges near or in the LP support add E_e;
 //  - B is summed in long double over its N non-zero terms: that sum errs by at most γ_L,N+1 Σ |terms| more.
-// The computed B minus that margin (and the final conversion to double) is a rigorous lower bound on the exact B.
-// For integer costs it is then rounded up to an integer without any tolerance (BranchAndCut::effective).
+// The computed B minus that margin (and the final conversion to double) is a rigorous lower bound on the exact B;
+// measured on the TSPLIB instances the margin is below 1e-13 of the bound. For integer costs it is then rounded up
+// to an integer without any tolerance (BranchAndCut::effective). What the proof still takes from CLP: a node whose
+// LP CLP declares primal infeasible (after every edge was added) is closed without a certificate of its own.
 
 #include <algorithm>
 #include <array>
