@@ -213,6 +213,11 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
           if (!applyBounds(node)) return NodeResult::kPruned;
           continue;
         }
+        // Closed only on a checked certificate; without one the search cannot claim optimality.
+        if (!infeasibilityProved()) {
+          failed_ = true;
+          return NodeResult::kFailed;
+        }
         node.bound = std::numeric_limits<double>::infinity();
         return NodeResult::kPruned;
       }

@@ -31,7 +31,7 @@ struct BranchCutOutcome {
   double root_bound = 0.0;   ///< bound of the root LP after cutting and pricing
   bool optimal = false;      ///< the search finished: cost is optimal (exactly for integral costs, else 1e-9 rel.)
   bool time_limit = false;   ///< stopped by the deadline
-  bool lp_failure = false;   ///< CLP failed numerically, or an integral LP optimum failed the tour check (bound valid)
+  bool lp_failure = false;   ///< CLP failed, or an answer of it failed a check (tour, certificate); bound valid
   long nodes = 0;            ///< branch-and-bound nodes processed
   long cuts = 0;             ///< cuts added
   long columns = 0;          ///< edges in the LP at the end

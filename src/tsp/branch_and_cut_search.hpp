@@ -53,7 +53,14 @@ class BranchAndCut {
   bool applyBounds(const SearchNode& node);
   bool solveLp();
   // safe_bound.cpp
+  /// Rigorous lower bound B(y) of the node from the current LP duals (LP units); the negative reduced costs of
+  /// edges outside the LP into *negatives, all reduced costs into *rc (root fixing), when given.
   double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
+  /// B(y) for row multipliers y with the costs times cost_weight (1, or 0 for an infeasibility certificate).
+  double lagrangianBound(const double* y, double cost_weight, std::vector<std::pair<double, std::size_t>>* negatives,
+                         std::vector<double>* rc);
+  /// True when CLP's infeasibility ray, checked rigorously, proves the node's LP infeasible.
+  bool infeasibilityProved();
   std::vector<CutRow> separate(const double* x, int depth);
   bool expandColumns();
   void fixByReducedCost();

@@ -2,7 +2,8 @@
 //  - dualBound: a lower bound on every tour of a node, recomputed from the LP duals over every edge of the complete
 //    graph and made rigorous by an explicit a-priori bound on its floating-point rounding error;
 //  - fixByReducedCost: edges fixed to 0 or 1 for good, with the same error margin on each reduced cost;
-//  - acceptTour: the check of every integral LP solution before it becomes the incumbent.
+//  - acceptTour: the check of every integral LP solution before it becomes the incumbent;
+//  - infeasibilityProved: the check of CLP's certificate before an infeasible node is closed.
 //
 // The bound (Lagrangian duality): for any duals y_v of the degree rows and y_r of the cut rows (y_r ≥ 0 on rows
 // that only have a lower bound), every tour x of the node costs at least
@@ -23,8 +24,12 @@
 //  - B is summed in long double over its N non-zero terms: that sum errs by at most γ_L,N+1 Σ |terms| more.
 // The computed B minus that margin (and the final conversion to double) is a rigorous lower bound on the exact B;
 // measured on the TSPLIB instances the margin is below 1e-13 of the bound. For integer costs it is then rounded up
-// to an integer without any tolerance (BranchAndCut::effective). What the proof still takes from CLP: a node whose
-// LP CLP declares primal infeasible (after every edge was added) is closed without a certificate of its own.
+// to an integer without any tolerance (BranchAndCut::effective).
+//
+// Infeasible nodes: with zero costs and row multipliers y from CLP's infeasibility ray, B(y) > 0 proves that no x
+// within the node's bounds satisfies its rows (a Farkas certificate, checked with the same error margin), so a
+// node CLP declares infeasible is closed only when its ray passes that check; otherwise the search reports an LP
+// failure and claims no optimality.
 
 #include <algorithm>
 #include <array>
@@ -52,7 +57,24 @@ double safelyBelow(double x, double error) {
 }  // namespace
 
 double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc) {
-  const double* y = lp_.dualRowSolution();
+  return lagrangianBound(lp_.dualRowSolution(), 1.0, negatives, rc);
+}
+
+bool BranchAndCut::infeasibilityProved() {
+  // A Farkas certificate: row multipliers y with B(y) > 0 for zero costs prove that no x within the node's bounds
+  // satisfies the rows (B(t y) = t B(y) grows without bound). CLP's ray is checked in both signs, rigorously.
+  double* ray = lp_.infeasibilityRay();
+  if (ray == nullptr) return false;
+  const int rows = lp_.getNumRows();
+  std::vector<double> y(ray, ray + rows);
+  delete[] ray;
+  if (lagrangianBound(y.data(), 0.0, nullptr, nullptr) > 0.0) return true;
+  for (double& v : y) v = -v;
+  return lagrangianBound(y.data(), 0.0, nullptr, nullptr) > 0.0;
+}
+
+double BranchAndCut::lagrangianBound(const double* y, double cost_weight,
+                                     std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc) {
   const double* lo = lp_.columnLower();
   const double* up = lp_.columnUpper();
   std::vector<double> pi(n_, 0.0);
@@ -107,7 +129,7 @@ double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* nega
   for (int u = 0; u < n_; ++u) {
     for (int v = u + 1; v < n_; ++v) {
       if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0) continue;
-      const double c = cost(u, v);
+      const double c = cost(u, v) * cost_weight;  // exact: the weight is 1 or 0
       const double r = c - y[u] - y[v] - pi[u] - pi[v] + 2.0 * w_[idx(u, v)];
       const int col = col_of_[idx(u, v)];
       const double l = col >= 0 ? lo[col] : 0.0;

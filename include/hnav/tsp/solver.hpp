@@ -29,7 +29,9 @@ enum class Termination {
   kOptimal,     ///< the tour is proved optimal: exactly for integer costs, within 1e-9 relative for real costs
   kTimeLimit,   ///< the time limit hit: best tour, bound and gap are reported
   kHeuristic,   ///< heuristic method: no proof was attempted
-  kLpFailure,   ///< the LP solver failed numerically; the bound is still valid
+  /// The LP solver failed numerically, or one of its answers failed a check (an integral solution that is not a
+  /// tour, an infeasibility without a valid certificate); the bound is still valid, optimality is not claimed.
+  kLpFailure,
 };
 
 /// "optimal", "time_limit", "heuristic", "lp_failure".
