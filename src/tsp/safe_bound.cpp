@@ -114,9 +114,11 @@ double BranchAndCut::lagrangianBound(const double* y, double cost_weight,
   std::vector<double>& magnitude = magnitude_scratch_;
   magnitude.assign(n_, 0.0);
   int most_holding = 0;
+  double most_magnitude = 0.0;
   for (int v = 0; v < n_; ++v) {
     magnitude[v] = std::abs(y[v]) + 2.0 * pi_abs[v];
     most_holding = std::max(most_holding, holding[v]);
+    most_magnitude = std::max(most_magnitude, magnitude[v]);
   }
   const double edge_gamma = roundingGamma(most_holding + 5.0, kUnitRoundoff);
   if (rc != nullptr) {
@@ -126,10 +128,13 @@ double BranchAndCut::lagrangianBound(const double* y, double cost_weight,
   }
   double edge_error = 0.0;  // Σ of the per-edge error bounds of the terms that may differ from the exact ones
   double edge_abs = 0.0;    // Σ |edge terms|
+  // A cheap test first: r above this (with u's magnitude and the largest one) is above every edge's E_e.
+  const double filter_gamma = edge_gamma * (1.0 + 1e-6);
   for (int u = 0; u < n_; ++u) {
+    const double reach = filter_gamma * (magnitude[u] + most_magnitude);
     for (int v = u + 1; v < n_; ++v) {
       if (!g_.allowed(u, v) || eliminated_[idx(u, v)] != 0) continue;
-      const double c = cost(u, v) * cost_weight;  // exact: the weight is 1 or 0
+      const double c = cost(u, v) * cost_weight;  // exact: the weight is 1 or 0; c ≥ 0
       const double r = c - y[u] - y[v] - pi[u] - pi[v] + 2.0 * w_[idx(u, v)];
       const int col = col_of_[idx(u, v)];
       const double l = col >= 0 ? lo[col] : 0.0;
@@ -137,8 +142,8 @@ double BranchAndCut::lagrangianBound(const double* y, double cost_weight,
       const double term = r < 0.0 ? r * h : r * l;  // exact: l, h ∈ {0, 1}
       bound += term;
       // min(r l, r h) is exact for l = h = 0, and for l = 0 < h when r and the exact r are both positive.
-      if (h != 0.0) {
-        const double error = edge_gamma * (std::abs(c) + magnitude[u] + magnitude[v]);
+      if (h != 0.0 && (l != 0.0 || r <= filter_gamma * c + reach)) {
+        const double error = edge_gamma * (c + magnitude[u] + magnitude[v]);
         if (l != 0.0 || r <= error) {
           edge_error += error;
           edge_abs += std::abs(term);
