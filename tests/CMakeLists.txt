@@ -4,6 +4,7 @@ target_include_directories(hnav_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(hnav_test_support INTERFACE HNAV_CLI_PATH="$<TARGET_FILE:hnav>")
 
 hnav_test_suite(NAME core DEPS hnav::core)
+target_link_libraries(test_core PRIVATE PNG::PNG ZLIB::ZLIB)  # the PNG bit-depth test writes its own files
 hnav_test_suite(NAME cli DEPS hnav::core NO_LEAK_CHECK)
 add_dependencies(test_cli hnav)
 hnav_test_suite(NAME tsp DEPS hnav::tsp)

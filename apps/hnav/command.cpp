@@ -1,7 +1,11 @@
 #include "command.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
+
+#include "hnav/core/error.hpp"
 
 namespace hnav::cli {
 
@@ -25,6 +29,20 @@ int CommandRegistry::runParsed() const {
     if (verb.app->parsed()) return verb.action();
   }
   return -1;
+}
+
+CLI::Validator numberIn(double lo, double hi, bool lo_open) {
+  std::ostringstream range;
+  range << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+  auto check = [lo, hi, lo_open](std::string& text) -> std::string {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    const double v = std::strtod(begin, &end);
+    if (end == begin || *end != '\0') return {};  // not a number: CLI11's conversion reports the usage error
+    std::string why;
+    return checkRange(v, lo, hi, "the value", &why, lo_open) ? std::string() : why;
+  };
+  return CLI::Validator(check, "NUMBER in " + range.str(), "numberIn");
 }
 
 std::unique_ptr<Progress> makeProgress(const CommonOptions& options) {

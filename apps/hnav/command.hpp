@@ -42,6 +42,14 @@ class CommandRegistry {
   std::vector<Verb> verbs_;
 };
 
+/// A CLI11 check for a numeric flag: the value must be a finite number in [lo, hi] (open at lo when `lo_open`).
+/// NaN, ±inf and values beyond the bounds fail with "--flag: …", which the CLI reports as bad input (exit 1);
+/// text that is no number at all passes on to CLI11's conversion, a usage error (exit 2). CLI::Range and
+/// CLI::PositiveNumber let NaN through, so every numeric flag uses this instead.
+CLI::Validator numberIn(double lo, double hi, bool lo_open = false);
+/// numberIn(0, hi, true): a finite number > 0 and ≤ hi.
+inline CLI::Validator positiveUpTo(double hi) { return numberIn(0.0, hi, true); }
+
 /// A progress reporter for a verb: a bar on stderr when it is a terminal and --quiet is off, else silent.
 std::unique_ptr<Progress> makeProgress(const CommonOptions& options);
 

@@ -390,9 +390,11 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
                        [learn] { return runLearn(*learn); });
   v->add_option("--corpus", learn->corpus, "Corpus JSON (docs/formats.md)")->required();
   v->add_option("--out", learn->out, "Model JSON to write")->required();
-  v->add_option("--lambda", learn->irl.lambda, "L2 weight")->capture_default_str();
-  v->add_option("--max-iterations", learn->irl.max_iterations, "L-BFGS iterations")->capture_default_str();
-  v->add_option("--max-pairs", learn->max_pairs, "Most (feature, context) pairs (eq. 2.8/2.9)")->capture_default_str();
+  v->add_option("--lambda", learn->irl.lambda, "L2 weight")->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--max-iterations", learn->irl.max_iterations, "L-BFGS iterations")
+      ->check(numberIn(1, 1e6))->capture_default_str();
+  v->add_option("--max-pairs", learn->max_pairs, "Most (feature, context) pairs (eq. 2.8/2.9)")
+      ->check(numberIn(0, 100000))->capture_default_str();
   v->add_option("--split", learn->split, "Only descriptions of this split (train, test) or style (style:NAME)");
   v->add_option("--force-pairs", learn->force_pairs, "Also learn these FEATURE:CONTEXT pairs (e.g. street_name_refs:turn_angle)")
       ->delimiter(',');
@@ -405,7 +407,7 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--model", sample->model, "Model JSON");
   v->add_option("--style", sample->style, "Built-in style without --model")->capture_default_str();
   v->add_option("--routes", sample->routes, "Routes JSON {\"routes\": [{map, from, to}]}")->required();
-  v->add_option("--n", sample->n, "Descriptions per route")->check(CLI::PositiveNumber)->capture_default_str();
+  v->add_option("--n", sample->n, "Descriptions per route")->check(numberIn(1, 100000))->capture_default_str();
   v->add_option("--out", sample->out, "Corpus JSON to write")->required();
   CommandRegistry::addCommonOptions(v, sample->common, false, true);
 
@@ -425,8 +427,10 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--corpus", annotate->corpus, "Raw corpus JSON (descriptions with map, from, to, text)");
   v->add_option("--out", annotate->out, "Grounded corpus JSON to write");
   v->add_option("--pictures", annotate->pictures, "Directory for one PNG + SVG per description to check");
-  v->add_option("--warn-below", annotate->options.warn_below, "Flag descriptions below this confidence")->capture_default_str();
-  v->add_option("--max-group", annotate->options.grounding.max_group, "Most clauses per instruction")->capture_default_str();
+  v->add_option("--warn-below", annotate->options.warn_below, "Flag descriptions below this confidence")
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
+  v->add_option("--max-group", annotate->options.grounding.max_group, "Most clauses per instruction")
+      ->check(numberIn(1, 20))->capture_default_str();
   v->add_option("--text", annotate->text, "Ground one text on the route of --map/--from/--to instead");
   v->add_option("--map", annotate->route.map, "With --text: OSM extract");
   v->add_option("--from", annotate->route.from, "With --text: start LAT,LON");
@@ -439,10 +443,13 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
                        "hnav directions bench --map osm/monaco.osm.gz --out out/bench",
                        [bench] { return runBench(*bench); });
   v->add_option("--map", bench->map, "OSM extract (default: a generated street grid)");
-  v->add_option("--train-routes", bench->options.train_routes, "Training routes")->capture_default_str();
-  v->add_option("--test-routes", bench->options.test_routes, "Held-out routes")->capture_default_str();
-  v->add_option("--curve", bench->options.curve, "Numbers of demonstrations")->delimiter(',');
-  v->add_option("--lambda", bench->options.irl.lambda, "L2 weight")->capture_default_str();
+  v->add_option("--train-routes", bench->options.train_routes, "Training routes")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--test-routes", bench->options.test_routes, "Held-out routes")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--curve", bench->options.curve, "Numbers of demonstrations")->delimiter(',')
+      ->check(numberIn(1, 1e6));
+  v->add_option("--lambda", bench->options.irl.lambda, "L2 weight")->check(numberIn(0.0, 1e6))->capture_default_str();
   CommandRegistry::addCommonOptions(v, bench->common);
 }
 

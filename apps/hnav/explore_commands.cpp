@@ -38,29 +38,42 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f) {
   v->add_option("--graph", f.graph, "The user's topo-metric graph (YAML, docs/formats.md)")->required();
   v->add_flag("--no-return", f.no_return, "Do not return to the start (open tour, ch. 3.3.2)");
   v->add_flag("--no-replan", f.no_replan, "Do not re-plan when a graph edge is blocked (ch. 3.3.5)");
-  v->add_option("--robot-radius", f.simulator.robot_radius_m, "Robot radius, metres")->capture_default_str();
-  v->add_option("--beams", f.simulator.laser.beams, "Laser beams over 360°")->capture_default_str();
-  v->add_option("--max-range", f.simulator.laser.max_range_m, "Laser range, metres")->capture_default_str();
-  v->add_option("--speed", f.simulator.speed_mps, "Driving speed, metres per second")->capture_default_str();
-  v->add_option("--min-frontier", f.simulator.min_frontier_size_m, "Smallest frontier, metres")->capture_default_str();
+  v->add_option("--robot-radius", f.simulator.robot_radius_m, "Robot radius, metres")
+      ->check(numberIn(0.0, 10.0))->capture_default_str();
+  v->add_option("--beams", f.simulator.laser.beams, "Laser beams over 360°")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--max-range", f.simulator.laser.max_range_m, "Laser range, metres")
+      ->check(positiveUpTo(1000.0))->capture_default_str();
+  v->add_option("--speed", f.simulator.speed_mps, "Driving speed, metres per second")
+      ->check(positiveUpTo(100.0))->capture_default_str();
+  v->add_option("--min-frontier", f.simulator.min_frontier_size_m, "Smallest frontier, metres")
+      ->check(numberIn(0.0, 100.0))->capture_default_str();
   v->add_option("--progress-timeout", f.simulator.progress_timeout_s,
-                "Set a frontier aside after this many seconds without getting closer (0: never)")->capture_default_str();
+                "Set a frontier aside after this many seconds without getting closer (0: never)")
+      ->check(numberIn(0.0, 1e6))
+      ->capture_default_str();
   v->add_option("--observed-unknown-share", f.simulator.observed_max_unknown_share,
                 "Frontiers reached through observed space first: most unknown share of a 0.15 m cell (< 0: off)")
-      ->capture_default_str();
-  v->add_option("--alpha1", f.tour_guided.weights.alpha1, "Eq. 3.1: weight of the path distance")->capture_default_str();
-  v->add_option("--alpha2", f.tour_guided.weights.alpha2, "Eq. 3.1: weight of the orientation")->capture_default_str();
-  v->add_option("--alpha3", f.tour_guided.weights.alpha3, "Eq. 3.1: weight of the information gain")->capture_default_str();
-  v->add_option("--alpha4", f.tour_guided.weights.alpha4, "Weight of the tour distance d (eq. 3.3)")->capture_default_str();
+      ->check(numberIn(-1.0, 1.0))->capture_default_str();
+  v->add_option("--alpha1", f.tour_guided.weights.alpha1, "Eq. 3.1: weight of the path distance")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--alpha2", f.tour_guided.weights.alpha2, "Eq. 3.1: weight of the orientation")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--alpha3", f.tour_guided.weights.alpha3, "Eq. 3.1: weight of the information gain")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--alpha4", f.tour_guided.weights.alpha4, "Weight of the tour distance d (eq. 3.3)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_flag("--no-defer-overdue", f.no_defer_overdue,
               "A frontier whose node the tour passed for the last time is explored at once (eq. 3.3 literally), "
               "not when the tour comes closest again");
   v->add_option("--tour-direction", f.tour_direction,
                 "Way round the closed tour: solver, nearer-first or earlier-completion")->capture_default_str();
   v->add_option("--tsp-time-limit", f.tour_guided.tour.tsp.time_limit_s,
-                "Seconds the exact TSP may take per solve (then the best tour is used)")->capture_default_str();
+                "Seconds the exact TSP may take per solve (then the best tour is used)")
+      ->check(positiveUpTo(1e6))
+      ->capture_default_str();
   v->add_option("--assignment-resolution", f.tour_guided.assignment_resolution_m,
-                "Coarse grid of the frontier assignment, metres")->capture_default_str();
+                "Coarse grid of the frontier assignment, metres")->check(positiveUpTo(100.0))->capture_default_str();
 }
 
 void finishFlags(ExploreFlags& f) {
@@ -70,11 +83,11 @@ void finishFlags(ExploreFlags& f) {
   f.tour_guided.defer_overdue = !f.no_defer_overdue;
   try {
     f.tour_guided.tour.direction = parseTourDirection(f.tour_direction);
-  } catch (const std::invalid_argument& e) {
-    throw InputError("--tour-direction", e.what());
+  } catch (const InputError& e) {
+    throw InputError("--tour-direction", e.detail());
   }
-  std::string error;
-  if (!f.simulator.isValid(&error)) throw InputError("options", error);
+  requireValid(f.simulator, "options");
+  requireValid(f.tour_guided, "options");
 }
 
 FrontierCostWeights greedyWeights(const ExploreFlags& f) {
@@ -274,7 +287,9 @@ struct GraphArgs {
 // optionally a coordinate grid to read positions off.
 int runGraphCheck(const GraphArgs& a) {
   if (a.common.out.empty()) throw InputError("--out", "an output directory is required");
-  if (!(a.grid_m >= 0) || !std::isfinite(a.grid_m)) throw InputError("--grid", "must be a finite spacing ≥ 0");
+  if (!(a.grid_m >= 0) || !std::isfinite(a.grid_m) || (a.grid_m > 0 && a.grid_m < 0.01)) {
+    throw InputError("--grid", "must be 0 (no grid) or a finite spacing of at least 0.01 m");
+  }
   if (a.check.empty() == a.draft.empty()) throw InputError("explore graph", "give exactly one of --draft and --check");
   const OccupancyGrid map = loadMap(a.map);
   ensureDirectory(a.common.out);
@@ -337,12 +352,13 @@ void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
       "hnav explore run --map maps/map1.yaml --graph maps/map1.graph.yaml --start 2,2 --strategy tsp --out out/run",
       [run] { return runRun(*run); });
   addExploreFlags(v, run->flags);
-  v->add_option("--start", run->start, "Start x,y in metres (map frame)")->required()->delimiter(',')->expected(2);
+  v->add_option("--start", run->start, "Start x,y in metres (map frame)")
+      ->required()->delimiter(',')->expected(2)->check(numberIn(-1e7, 1e7));
   v->add_option("--strategy", run->strategy, "tsp | greedy")
       ->check(CLI::IsMember({"tsp", "greedy"}))
       ->capture_default_str();
   v->add_option("--frames", run->frames, "Write DIR/frames/frame_NNNNN.png every N decisions (0: none)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(numberIn(0, 1e6))
       ->capture_default_str();
   CommandRegistry::addCommonOptions(v, run->common);
 
@@ -352,9 +368,10 @@ void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
                        "hnav explore bench --map maps/map1.yaml --graph maps/map1.graph.yaml --starts 10 --out out/bench",
                        [bench] { return runBench(*bench); });
   addExploreFlags(v, bench->flags);
-  v->add_option("--starts", bench->starts, "Seeded random start positions")->check(CLI::PositiveNumber)->capture_default_str();
+  v->add_option("--starts", bench->starts, "Seeded random start positions")
+      ->check(numberIn(1, 100000))->capture_default_str();
   v->add_option("--noise", bench->noise, "Gaussian noise sigmas (metres) on node positions, e.g. 0,0.5,1,2")
-      ->delimiter(',');
+      ->delimiter(',')->check(numberIn(0.0, 1000.0));
   CommandRegistry::addCommonOptions(v, bench->common);
 
   auto graph = std::make_shared<GraphArgs>();
@@ -364,18 +381,20 @@ void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--map", graph->map, "map_server YAML file")->required();
   v->add_option("--check", graph->check, "Graph YAML to draw over the map");
   v->add_option("--draft", graph->draft, "Draft a graph into --out/NAME (e.g. intel.graph.yaml)");
-  v->add_option("--spacing", graph->options.spacing_m, "Draft: least distance between nodes, metres")->capture_default_str();
+  v->add_option("--spacing", graph->options.spacing_m, "Draft: least distance between nodes, metres")
+      ->check(numberIn(0.1, 1e4))->capture_default_str();
   v->add_option("--coverage", graph->options.coverage_m, "Draft: most path distance from any free cell to a node")
-      ->capture_default_str();
-  v->add_option("--grid", graph->grid_m, "Coordinate grid spacing in metres (0: none)")->capture_default_str();
+      ->check(numberIn(0.1, 1e4))->capture_default_str();
+  v->add_option("--grid", graph->grid_m, "Coordinate grid spacing in metres (0: none)")
+      ->check(numberIn(0.0, 1000.0))->capture_default_str();
   CommandRegistry::addCommonOptions(v, graph->common, true, false);
 
   auto gen = std::make_shared<GenerateArgs>();
   v = registry.addVerb(*explore, "generate", "Write artificial map 1–4 of Fig. 3.4 (seeded) with its graph",
                        "hnav explore generate --index 2 --seed 1 --out maps", [gen] { return runGenerate(*gen); });
   v->add_option("--index", gen->index, "Which map: 1 tree, 2 loops, 3 large rooms, 4 long building")
-      ->check(CLI::Range(1, 4))->capture_default_str();
-  v->add_option("--resolution", gen->resolution, "Metres per cell")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(numberIn(1, 4))->capture_default_str();
+  v->add_option("--resolution", gen->resolution, "Metres per cell")->check(numberIn(0.01, 0.15))->capture_default_str();
   CommandRegistry::addCommonOptions(v, gen->common);
 }
 

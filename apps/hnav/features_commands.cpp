@@ -30,10 +30,12 @@ void addFrameFlags(CLI::App* v, FrameFlags& f) {
   v->add_option("--rgb", f.rgb, "Colour PNG (repeat for several frames)");
   v->add_option("--depth", f.depth, "16-bit depth PNG of the frame given by the --rgb at the same position");
   v->add_option("--sequence", f.sequence, "TUM RGB-D sequence directory (rgb.txt, depth.txt), instead of --rgb/--depth");
-  v->add_option("--frames", f.frames, "Use the first N frames of --sequence (0: all)")->check(CLI::NonNegativeNumber);
+  v->add_option("--frames", f.frames, "Use the first N frames of --sequence (0: all)")
+      ->check(numberIn(0, 1e7));
   v->add_option("--camera", f.camera, "Camera YAML: fx fy cx cy depth_scale [width height]")->required();
   v->add_option("--descriptors", f.descriptors, "Comma-separated: ours, brand, orb, sift")->capture_default_str();
-  v->add_option("--features", f.features, "Keypoints per image (ORB/FAST detector)")->capture_default_str();
+  v->add_option("--features", f.features, "Keypoints per image (ORB/FAST detector)")
+      ->check(numberIn(1, 100000))->capture_default_str();
 }
 
 std::vector<FramePaths> framePaths(const FrameFlags& f) {
@@ -185,7 +187,7 @@ void registerFeaturesCommands(CLI::App& app, CommandRegistry& registry) {
       [eval] { return runEval(*eval); });
   addFrameFlags(v, eval->frames);
   v->add_option("--transform", eval->transform, "translate:PIXELS or rotate:DEGREES")->capture_default_str();
-  v->add_option("--ratio", eval->ratio, "Distance ratio r of eq. 4.5")->capture_default_str();
+  v->add_option("--ratio", eval->ratio, "Distance ratio r of eq. 4.5")->check(positiveUpTo(1.0))->capture_default_str();
   CommandRegistry::addCommonOptions(v, eval->common, true, false);
 
   auto bench = std::make_shared<BenchArgs>();
@@ -193,12 +195,15 @@ void registerFeaturesCommands(CLI::App& app, CommandRegistry& registry) {
                        "hnav features bench --rgb 1.png --depth 1_depth.png --camera camera.yaml --out out/bench",
                        [bench] { return runBench(*bench); });
   addFrameFlags(v, bench->frames);
-  v->add_option("--keypoints", bench->options.keypoints, "Keypoints described per run")->capture_default_str();
-  v->add_option("--repeats", bench->options.repeats, "Timed runs (median reported)")->capture_default_str();
-  v->add_option("--warmup", bench->options.warmup, "Untimed runs before each block of timed runs")->capture_default_str();
+  v->add_option("--keypoints", bench->options.keypoints, "Keypoints described per run")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--repeats", bench->options.repeats, "Timed runs (median reported)")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--warmup", bench->options.warmup, "Untimed runs before each block of timed runs")
+      ->check(numberIn(0, 100000))->capture_default_str();
   v->add_option("--runs-per-round", bench->options.runs_per_round,
                 "Timed runs of one descriptor in a row; rounds over all descriptors repeat until --repeats")
-      ->capture_default_str();
+      ->check(numberIn(1, 100000))->capture_default_str();
   v->add_flag("!--no-all-keypoints", bench->options.all_keypoints,
               "Skip the second timing on all detected keypoints (per-image work amortised)");
   CommandRegistry::addCommonOptions(v, bench->common, true, false);

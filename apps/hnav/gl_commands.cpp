@@ -43,7 +43,8 @@ void registerGlCommands(CLI::App& app, CommandRegistry& registry) {
                                         return 1;
                                       }
                                     });
-  verb->add_option("--device", info->device, "EGL device index (-1: first that works)");
+  verb->add_option("--device", info->device, "EGL device index (-1: first that works)")
+      ->check(numberIn(-1, 1024));
   CommandRegistry::addCommonOptions(verb, info->common, false, false);
 }
 

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ValidationError& e) {  // a value out of its range: bad input, not a usage error
+    std::cerr << "hnav: error: " << e.what() << "\n";
+    return 1;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints help/version (code 0) or the usage error
     return code == 0 ? 0 : 2;

@@ -61,8 +61,14 @@ struct RenderArgs {
 
 int runRender(RenderArgs& a) {
   if (a.common.out.empty()) throw InputError("--out", "an output directory is required");
-  ensureDirectory(a.common.out);
   const OccupancyGrid grid = loadMap(a.file);
+  const double w_px = std::ceil(grid.width() * a.scale), h_px = std::ceil(grid.height() * a.scale);
+  if (w_px > 32767 || h_px > 32767 || w_px * h_px > 268435456.0) {
+    throw InputError("--scale", "the picture would be " + std::to_string(std::lround(w_px)) + " x " +
+                                    std::to_string(std::lround(h_px)) +
+                                    " pixels; at most 32767 a side and 2^28 in all");
+  }
+  ensureDirectory(a.common.out);
   const MapPathPlanner planner(grid, a.path);
   MapPicture map(grid, a.scale);
   map.drawMask(planner.inflationBand(), Color{0.9, 0.3, 0.2, 0.45});
@@ -124,10 +130,9 @@ struct GenerateArgs {
 
 int runGenerate(GenerateArgs& a) {
   if (a.common.out.empty()) throw InputError("--out", "an output directory is required");
-  ensureDirectory(a.common.out);
   a.plan.seed = a.common.seed;
-  std::string error;
-  if (!a.plan.isValid(&error)) throw InputError("options", error);
+  requireValid(a.plan, "options");
+  ensureDirectory(a.common.out);
   const FloorPlan plan = generateFloorPlan(a.plan);
   const std::filesystem::path dir(a.common.out);
   const auto yaml = saveMap(plan.map, dir / "floorplan.yaml");
@@ -160,6 +165,7 @@ int runGenerate(GenerateArgs& a) {
 
 void addRobotRadius(CLI::App* verb, MapPathOptions& options) {
   verb->add_option("--robot-radius", options.robot_radius_m, "Robot radius in metres (obstacles are inflated by it)")
+      ->check(numberIn(0.0, 100.0))
       ->capture_default_str();
 }
 
@@ -181,7 +187,9 @@ void registerMapCommands(CLI::App& app, CommandRegistry& registry) {
                        [render] { return runRender(*render); });
   v->add_option("FILE", render->file, "map_server YAML file")->required();
   addRobotRadius(v, render->path);
-  v->add_option("--scale", render->scale, "Picture pixels per map cell")->capture_default_str();
+  v->add_option("--scale", render->scale, "Picture pixels per map cell")
+      ->check(positiveUpTo(64.0))
+      ->capture_default_str();
   CommandRegistry::addCommonOptions(v, render->common, true, false);
 
   auto path = std::make_shared<PathArgs>();
@@ -189,8 +197,10 @@ void registerMapCommands(CLI::App& app, CommandRegistry& registry) {
                        "hnav map path maps/intel.yaml --from 16.6,24.3 --to 30.2,10.5 --out out/path",
                        [path] { return runPath(*path); });
   v->add_option("FILE", path->file, "map_server YAML file")->required();
-  v->add_option("--from", path->from, "Start x,y in metres (map frame)")->required()->delimiter(',')->expected(2);
-  v->add_option("--to", path->to, "Goal x,y in metres (map frame)")->required()->delimiter(',')->expected(2);
+  v->add_option("--from", path->from, "Start x,y in metres (map frame)")
+      ->required()->delimiter(',')->expected(2)->check(numberIn(-1e7, 1e7));
+  v->add_option("--to", path->to, "Goal x,y in metres (map frame)")
+      ->required()->delimiter(',')->expected(2)->check(numberIn(-1e7, 1e7));
   addRobotRadius(v, path->path);
   v->add_flag("--unknown-is-free", path->path.unknown_is_free, "Plan through unknown cells");
   CommandRegistry::addCommonOptions(v, path->common, true, false);
@@ -199,12 +209,18 @@ void registerMapCommands(CLI::App& app, CommandRegistry& registry) {
   v = registry.addVerb(*map, "generate", "Generate a procedural floor plan (rooms, walls, doors) as a map",
                        "hnav map generate --seed 7 --width 30 --height 20 --out out/plan",
                        [gen] { return runGenerate(*gen); });
-  v->add_option("--width", gen->plan.width_m, "Building width in metres")->capture_default_str();
-  v->add_option("--height", gen->plan.height_m, "Building depth in metres")->capture_default_str();
-  v->add_option("--resolution", gen->plan.resolution, "Metres per cell")->capture_default_str();
-  v->add_option("--min-room", gen->plan.min_room_m, "Shortest room side in metres")->capture_default_str();
-  v->add_option("--max-room", gen->plan.max_room_m, "Rooms with a longer side are split")->capture_default_str();
+  v->add_option("--width", gen->plan.width_m, "Building width in metres")
+      ->check(positiveUpTo(1e4))->capture_default_str();
+  v->add_option("--height", gen->plan.height_m, "Building depth in metres")
+      ->check(positiveUpTo(1e4))->capture_default_str();
+  v->add_option("--resolution", gen->plan.resolution, "Metres per cell")
+      ->check(positiveUpTo(10.0))->capture_default_str();
+  v->add_option("--min-room", gen->plan.min_room_m, "Shortest room side in metres")
+      ->check(positiveUpTo(1e4))->capture_default_str();
+  v->add_option("--max-room", gen->plan.max_room_m, "Rooms with a longer side are split")
+      ->check(positiveUpTo(1e4))->capture_default_str();
   v->add_option("--extra-doors", gen->plan.extra_door_probability, "Probability of a second door (loops)")
+      ->check(numberIn(0.0, 1.0))
       ->capture_default_str();
   CommandRegistry::addCommonOptions(v, gen->common, true, true);
 }

@@ -172,8 +172,10 @@ void registerSceneCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--articulate", render->articulate, "NAME=P with P in [0,1] (repeatable; others stay at 0)");
   v->add_option("--what", render->what, "Comma list of colour,depth,normal,id");
   v->add_option("--renderer", render->renderer, "auto (GL, else ray cast), gl or raycast");
-  v->add_option("--width", render->width, "Image width for scene cameras, pixels");
-  v->add_option("--depth-scale", render->depth_scale, "Depth PNG value per metre (1000 = mm; TUM uses 5000)");
+  v->add_option("--width", render->width, "Image width for scene cameras, pixels")
+      ->check(numberIn(1, 16384));
+  v->add_option("--depth-scale", render->depth_scale, "Depth PNG value per metre (1000 = mm; TUM uses 5000)")
+      ->check(positiveUpTo(65535.0));
   CommandRegistry::addCommonOptions(v, render->common, true, false);
 
   auto generate = std::make_shared<GenerateArgs>();
@@ -193,16 +195,24 @@ void registerSceneCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("file", synth->file, "Scene file")->required();
   v->add_option("--trajectory", synth->trajectory, "TUM trajectory: timestamp tx ty tz qx qy qz qw (world <- camera)");
   v->add_option("--walk", synth->walk, "x,y;x,y;... floor polyline walked with a Nao's gait");
-  v->add_option("--speed", synth->gait.speed, "Walking speed, m/s");
-  v->add_option("--step-frequency", synth->gait.step_frequency, "Steps per second");
-  v->add_option("--camera-height", synth->gait.camera_height, "Camera height above the floor, m");
-  v->add_option("--pitch", synth->gait.camera_pitch_deg, "Optical axis below the horizontal, degrees");
-  v->add_option("--sway", synth->gait.sway, "Lateral sway amplitude, m");
-  v->add_option("--bounce", synth->gait.bounce, "Vertical bounce amplitude, m");
-  v->add_option("--rate", synth->rate, "Frames per second");
+  v->add_option("--speed", synth->gait.speed, "Walking speed, m/s")
+      ->check(positiveUpTo(10.0));
+  v->add_option("--step-frequency", synth->gait.step_frequency, "Steps per second")
+      ->check(positiveUpTo(20.0));
+  v->add_option("--camera-height", synth->gait.camera_height, "Camera height above the floor, m")
+      ->check(positiveUpTo(100.0));
+  v->add_option("--pitch", synth->gait.camera_pitch_deg, "Optical axis below the horizontal, degrees")
+      ->check(numberIn(-89.0, 89.0));
+  v->add_option("--sway", synth->gait.sway, "Lateral sway amplitude, m")
+      ->check(numberIn(0.0, 10.0));
+  v->add_option("--bounce", synth->gait.bounce, "Vertical bounce amplitude, m")
+      ->check(numberIn(0.0, 10.0));
+  v->add_option("--rate", synth->rate, "Frames per second")
+      ->check(positiveUpTo(1000.0));
   v->add_option("--intrinsics", synth->intrinsics, "fx,fy,cx,cy,w,h");
   v->add_option("--articulate", synth->articulate, "NAME=P for the whole sequence (repeatable)");
-  v->add_option("--blur", synth->blur, "Motion blur: colour averaged over this many poses in the exposure (1 = off)");
+  v->add_option("--blur", synth->blur, "Motion blur: colour averaged over this many poses in the exposure (1 = off)")
+      ->check(numberIn(1, 64));
   v->add_flag("--noise", synth->noise, "Kinect-like depth noise, quantisation and range limits");
   v->add_option("--renderer", synth->renderer, "auto, gl or raycast");
   CommandRegistry::addCommonOptions(v, synth->common, true, true);

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav {
 namespace {
 
@@ -109,7 +111,7 @@ Grid2D<float> euclideanDistanceTransform(const GridMask& obstacles) {
 
 GridMask inflateObstacles(const GridMask& obstacles, double radius_cells) {
   if (!(radius_cells >= 0.0)) {
-    throw std::invalid_argument("inflateObstacles: radius must be a non-negative number of cells");
+    throw InputError("inflateObstacles", "inflateObstacles: radius must be a non-negative number of cells");
   }
   const Grid2D<double> squared = squaredEuclideanDistanceTransform(obstacles);
   GridMask inflated(squared.width(), squared.height(), 0);

@@ -1,5 +1,8 @@
 #include "hnav/core/error.hpp"
 
+#include <cmath>
+#include <sstream>
+
 namespace hnav {
 namespace {
 
@@ -19,5 +22,16 @@ InputError::InputError(std::string source, std::string detail, int line)
       source_(std::move(source)),
       detail_(std::move(detail)),
       line_(line) {}
+
+bool checkRange(double value, double lo, double hi, const char* name, std::string* why, bool lo_open) {
+  const bool above = lo_open ? value > lo : value >= lo;
+  if (std::isfinite(value) && above && value <= hi) return true;
+  if (why != nullptr) {
+    std::ostringstream text;
+    text << name << " must be a finite number in " << (lo_open ? "(" : "[") << lo << ", " << hi << "], not " << value;
+    *why = text.str();
+  }
+  return false;
+}
 
 }  // namespace hnav

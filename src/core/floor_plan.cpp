@@ -5,6 +5,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav {
 
 bool FloorPlanOptions::isValid(std::string* error) const {
@@ -28,7 +30,11 @@ bool FloorPlanOptions::isValid(std::string* error) const {
   if (!(width_m >= min_room_m + 2.0 * wall_thickness_m) || !(height_m >= min_room_m + 2.0 * wall_thickness_m)) {
     return fail("the building must hold at least one room of min_room_m");
   }
-  if (width_m / resolution > 20000 || height_m / resolution > 20000) return fail("the map would exceed 20000 cells");
+  if (margin_m > 1000.0) return fail("margin_m must be at most 1000 m");
+  const double cells_x = (width_m + 2.0 * margin_m) / resolution, cells_y = (height_m + 2.0 * margin_m) / resolution;
+  if (cells_x > 20000 || cells_y > 20000 || cells_x * cells_y > 1e8) {
+    return fail("the map would exceed 20000 cells a side or 1e8 cells in all");
+  }
   if (extra_door_probability < 0 || extra_door_probability > 1 || furniture_probability < 0 ||
       furniture_probability > 1) {
     return fail("probabilities must lie in [0, 1]");
@@ -218,7 +224,7 @@ class Builder {
 
 FloorPlan generateFloorPlan(const FloorPlanOptions& options) {
   std::string error;
-  if (!options.isValid(&error)) throw std::invalid_argument("FloorPlanOptions: " + error);
+  requireValid(options, "FloorPlanOptions");
   return Builder(options).build();
 }
 

@@ -63,14 +63,14 @@ void runDijkstra(const Graph& graph, std::span<const int> sources, std::vector<d
 
 void checkNodeId(const Graph& graph, int v, const char* what) {
   if (!graph.isNode(v)) {
-    throw std::invalid_argument(std::string(what) + ": node " + std::to_string(v) + " is not in the graph (" +
+    throw std::logic_error(std::string(what) + ": node " + std::to_string(v) + " is not in the graph (" +
                                 std::to_string(graph.numNodes()) + " nodes)");
   }
 }
 
 void requireNonNegative(const Graph& graph, const char* what) {
   if (graph.hasNegativeWeights()) {
-    throw std::invalid_argument(std::string(what) + ": the graph has a negative edge weight");
+    throw InputError("graph", std::string(what) + ": the graph has a negative edge weight");
   }
 }
 
@@ -111,7 +111,7 @@ void bellmanFordPasses(const Graph& graph, std::vector<double>& distance, std::v
 // ---------------------------------------------------------------------------------------------------- Graph
 
 Graph::Graph(int num_nodes) {
-  if (num_nodes < 0) throw std::invalid_argument("Graph: negative node count " + std::to_string(num_nodes));
+  if (num_nodes < 0) throw std::logic_error("Graph: negative node count " + std::to_string(num_nodes));
   adjacency_.resize(static_cast<std::size_t>(num_nodes));
 }
 
@@ -126,7 +126,7 @@ void Graph::addEdge(int u, int v, double w) {
   checkNode(u, "Graph::addEdge");
   checkNode(v, "Graph::addEdge");
   if (!std::isfinite(w)) {
-    throw std::invalid_argument("Graph::addEdge: weight of edge " + std::to_string(u) + " -> " +
+    throw InputError("graph", "Graph::addEdge: weight of edge " + std::to_string(u) + " -> " +
                                 std::to_string(v) + " is not finite");
   }
   adjacency_[static_cast<std::size_t>(u)].push_back(Edge{v, w});
@@ -138,7 +138,7 @@ void Graph::addUndirectedEdge(int u, int v, double w) {
   // Validate both before adding either, so a failed call leaves the graph unchanged.
   checkNode(u, "Graph::addUndirectedEdge");
   checkNode(v, "Graph::addUndirectedEdge");
-  if (!std::isfinite(w)) throw std::invalid_argument("Graph::addUndirectedEdge: weight is not finite");
+  if (!std::isfinite(w)) throw InputError("graph", "Graph::addUndirectedEdge: weight is not finite");
   addEdge(u, v, w);
   addEdge(v, u, w);
 }
@@ -152,7 +152,7 @@ std::span<const Edge> Graph::neighbors(int u) const {
 
 bool ShortestPaths::reachable(int v) const {
   if (v < 0 || static_cast<std::size_t>(v) >= distance.size()) {
-    throw std::invalid_argument("ShortestPaths: node " + std::to_string(v) + " out of range");
+    throw std::logic_error("ShortestPaths: node " + std::to_string(v) + " out of range");
   }
   return distance[static_cast<std::size_t>(v)] < kInf;
 }
@@ -212,7 +212,7 @@ std::optional<GraphPath> aStar(const Graph& graph, int s, int t, const std::func
     if (hv < 0.0) {
       hv = heuristic ? heuristic(v) : 0.0;
       if (!(hv >= 0.0)) {
-        throw std::invalid_argument("aStar: heuristic of node " + std::to_string(v) + " is negative or NaN");
+        throw std::logic_error("aStar: heuristic of node " + std::to_string(v) + " is negative or NaN");
       }
     }
     return hv;
@@ -260,7 +260,7 @@ std::optional<GraphPath> aStar(const Graph& graph, int s, int t, const std::func
 std::vector<int> AllPairsShortestPaths::path(int u, int v) const {
   const auto n = static_cast<int>(distance.rows());
   if (u < 0 || v < 0 || u >= n || v >= n) {
-    throw std::invalid_argument("AllPairsShortestPaths::path: node out of range");
+    throw std::logic_error("AllPairsShortestPaths::path: node out of range");
   }
   if (!reachable(u, v)) return {};
   std::vector<int> nodes;

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav {
 namespace {
 
@@ -104,7 +106,7 @@ GridSearcher::GridSearcher(const GridMask& traversable)
     : width_(traversable.width()), height_(traversable.height()), stride_(std::int64_t{traversable.width()} + 2) {
   const std::int64_t padded = stride_ * (std::int64_t{height_} + 2);
   if (padded > (std::int64_t{1} << 31)) {
-    throw std::invalid_argument("GridSearcher: grid of " + std::to_string(width_) + " x " +
+    throw InputError("grid", "GridSearcher: grid of " + std::to_string(width_) + " x " +
                                 std::to_string(height_) + " cells is too large");
   }
   queue_ = std::make_unique<detail::RadixHeap>();
@@ -134,7 +136,7 @@ bool GridSearcher::traversable(Cell c) const noexcept {
 
 void GridSearcher::checkInside(Cell c, const char* what) const {
   if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) {
-    throw std::invalid_argument(std::string(what) + ": cell " + cellText(c) + " is outside the " +
+    throw std::logic_error(std::string(what) + ": cell " + cellText(c) + " is outside the " +
                                 std::to_string(width_) + " x " + std::to_string(height_) + " grid");
   }
 }
@@ -324,15 +326,15 @@ std::optional<GridPath> gridAStar(const GridMask& traversable, Cell start, Cell 
 std::optional<GridPath> descendDistanceField(const GridMask& traversable, const Grid2D<double>& distance,
                                              Cell from) {
   if (distance.width() != traversable.width() || distance.height() != traversable.height()) {
-    throw std::invalid_argument("descendDistanceField: distance field and mask differ in size");
+    throw std::logic_error("descendDistanceField: distance field and mask differ in size");
   }
   if (!traversable.inBounds(from)) {
-    throw std::invalid_argument("descendDistanceField: cell " + cellText(from) + " is outside the grid");
+    throw std::logic_error("descendDistanceField: cell " + cellText(from) + " is outside the grid");
   }
   if (!(distance[from] < kInf)) return std::nullopt;
   auto open = [&](int x, int y) { return traversable.inBounds(x, y) && traversable(x, y) != 0; };
   if (!open(from.x, from.y)) {
-    throw std::invalid_argument("descendDistanceField: finite distance on blocked cell " + cellText(from));
+    throw std::logic_error("descendDistanceField: finite distance on blocked cell " + cellText(from));
   }
   GridPath path;
   path.cells.push_back(from);
@@ -356,7 +358,7 @@ std::optional<GridPath> descendDistanceField(const GridMask& traversable, const 
       }
     }
     if (best == c || !(distance[best] < distance[c])) {
-      throw std::invalid_argument("descendDistanceField: the field does not decrease from " + cellText(c) +
+      throw std::logic_error("descendDistanceField: the field does not decrease from " + cellText(c) +
                                   "; it was not made by gridDijkstra on this mask");
     }
     path.length_cells += best_step;

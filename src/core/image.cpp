@@ -3,9 +3,12 @@
 #include <png.h>
 
 #include <cctype>
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
@@ -134,39 +137,115 @@ Image8 decodePgm(std::string_view bytes, const std::string& source) {
   return image;
 }
 
+namespace {
+
+// State of one PNG decode, on the heap: libpng reports errors by longjmp, so nothing that the jump could leave
+// half-updated lives in registers of the function that calls setjmp.
+struct PngDecode {
+  std::string_view bytes;
+  std::size_t pos = 0;
+  char message[200] = {};
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  png_uint_32 width = 0, height = 0;
+  int channels = 0, bit_depth = 0;
+  std::vector<std::uint8_t> raw;  // decoded rows as libpng gives them (16-bit samples big-endian)
+  std::vector<png_bytep> rows;
+
+  ~PngDecode() { png_destroy_read_struct(&png, &info, nullptr); }
+};
+
+void pngError(png_structp png, png_const_charp message) {
+  auto* d = static_cast<PngDecode*>(png_get_error_ptr(png));
+  std::snprintf(d->message, sizeof(d->message), "%s", message);
+  png_longjmp(png, 1);
+}
+
+void pngWarning(png_structp, png_const_charp) {}
+
+void pngRead(png_structp png, png_bytep out, png_size_t n) {
+  auto* d = static_cast<PngDecode*>(png_get_io_ptr(png));
+  if (n > d->bytes.size() - d->pos) png_error(png, "the file is truncated");
+  std::memcpy(out, d->bytes.data() + d->pos, n);
+  d->pos += n;
+}
+
+// Decodes into d with libpng's full API and no gamma handling (the samples as stored, as map_server reads them):
+// palettes become RGB(A), grey below 8 bits is scaled to 8 bits, tRNS becomes alpha. Returns false with
+// d.message set on an error; "too large" when the image exceeds kMaxImagePixels.
+bool decodePngRows(PngDecode& d) {
+  d.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &d, pngError, pngWarning);
+  if (d.png == nullptr) return false;
+  d.info = png_create_info_struct(d.png);
+  if (d.info == nullptr) return false;
+  if (setjmp(png_jmpbuf(d.png)) != 0) return false;
+  png_set_read_fn(d.png, &d, pngRead);
+  png_read_info(d.png, d.info);
+  d.width = png_get_image_width(d.png, d.info);
+  d.height = png_get_image_height(d.png, d.info);
+  if (d.width == 0 || d.height == 0 || std::uint64_t{d.width} * d.height > kMaxImagePixels) {
+    std::snprintf(d.message, sizeof(d.message), "too large");
+    return false;
+  }
+  const int color_type = png_get_color_type(d.png, d.info);
+  if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(d.png);
+  if (color_type == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(d.png, d.info) < 8) {
+    png_set_expand_gray_1_2_4_to_8(d.png);
+  }
+  if (png_get_valid(d.png, d.info, PNG_INFO_tRNS) != 0) png_set_tRNS_to_alpha(d.png);
+  png_set_interlace_handling(d.png);
+  png_read_update_info(d.png, d.info);
+  d.channels = png_get_channels(d.png, d.info);
+  d.bit_depth = png_get_bit_depth(d.png, d.info);
+  const std::size_t row_bytes = png_get_rowbytes(d.png, d.info);
+  // Deflate expands at most 1032:1, so a file far too small for its dimensions is rejected before allocating.
+  if (static_cast<double>(row_bytes + 1) * d.height > 1100.0 * static_cast<double>(d.bytes.size()) + 65536.0) {
+    std::snprintf(d.message, sizeof(d.message), "the file is too small for its %ux%u pixels",
+                  static_cast<unsigned>(d.width), static_cast<unsigned>(d.height));
+    return false;
+  }
+  d.raw.resize(row_bytes * d.height);
+  d.rows.resize(d.height);
+  for (png_uint_32 y = 0; y < d.height; ++y) d.rows[y] = d.raw.data() + row_bytes * y;
+  png_read_image(d.png, d.rows.data());
+  png_read_end(d.png, nullptr);
+  return true;
+}
+
+}  // namespace
+
 Image8 decodePng(std::string_view bytes, const std::string& source) {
   static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) {
     throw InputError(source, "not a PNG file (bad signature)");
   }
-  png_image png;
-  std::memset(&png, 0, sizeof(png));
-  png.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0) {
-    const std::string message = png.message;
-    png_image_free(&png);
-    throw InputError(source, "invalid PNG: " + message);
+  const auto d = std::make_unique<PngDecode>();
+  d->bytes = bytes;
+  if (!decodePngRows(*d)) {
+    if (std::strcmp(d->message, "too large") == 0) {
+      throw InputError(source, "PNG dimensions " + std::to_string(d->width) + "x" + std::to_string(d->height) +
+                                   " are out of range");
+    }
+    throw InputError(source, std::string("invalid or truncated PNG: ") + d->message);
   }
-  const bool color = (png.format & PNG_FORMAT_FLAG_COLOR) != 0;
-  const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
-  png.format = color ? (alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB) : (alpha ? PNG_FORMAT_GA : PNG_FORMAT_GRAY);
-  const std::uint64_t pixels = std::uint64_t{png.width} * png.height;
-  if (png.width == 0 || png.height == 0 || pixels > kMaxImagePixels) {
-    png_image_free(&png);
-    throw InputError(source, "PNG dimensions " + std::to_string(png.width) + "x" + std::to_string(png.height) +
-                                 " are out of range");
+  if (d->channels < 1 || d->channels > 4 || (d->bit_depth != 8 && d->bit_depth != 16)) {
+    throw InputError(source, "unsupported PNG layout: " + std::to_string(d->channels) + " channels of " +
+                                 std::to_string(d->bit_depth) + " bits");
   }
   Image8 image;
-  image.width = static_cast<int>(png.width);
-  image.height = static_cast<int>(png.height);
-  image.channels = static_cast<int>(PNG_IMAGE_SAMPLE_CHANNELS(png.format));
-  image.pixels.resize(PNG_IMAGE_SIZE(png));
-  if (png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr) == 0) {
-    const std::string message = png.message;
-    png_image_free(&png);
-    throw InputError(source, "invalid or truncated PNG: " + message);
+  image.width = static_cast<int>(d->width);
+  image.height = static_cast<int>(d->height);
+  image.channels = d->channels;
+  const std::size_t samples = std::size_t{d->width} * d->height * static_cast<std::size_t>(d->channels);
+  if (d->bit_depth == 8) {
+    image.pixels.assign(d->raw.begin(), d->raw.begin() + static_cast<std::ptrdiff_t>(samples));
+  } else {
+    image.pixels.resize(samples);
+    for (std::size_t i = 0; i < samples; ++i) {
+      const std::uint32_t v = (std::uint32_t{d->raw[2 * i]} << 8) | d->raw[2 * i + 1];
+      image.pixels[i] = static_cast<std::uint8_t>((v * 255 + 32767) / 65535);
+    }
   }
-  png_image_free(&png);
   return image;
 }
 
@@ -180,14 +259,14 @@ Image8 readImage(const std::filesystem::path& path) {
 }
 
 std::string encodePgm(const Image8& image) {
-  if (image.channels != 1) throw std::invalid_argument("encodePgm: image must have one channel");
+  if (image.channels != 1) throw std::logic_error("encodePgm: image must have one channel");
   std::string out = "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
   out.append(reinterpret_cast<const char*>(image.pixels.data()), image.pixels.size());
   return out;
 }
 
 std::string encodePng(const Image8& image) {
-  if (image.channels < 1 || image.channels > 4) throw std::invalid_argument("encodePng: 1 to 4 channels");
+  if (image.channels < 1 || image.channels > 4) throw std::logic_error("encodePng: 1 to 4 channels");
   png_image png;
   std::memset(&png, 0, sizeof(png));
   png.version = PNG_IMAGE_VERSION;

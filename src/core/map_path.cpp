@@ -11,17 +11,13 @@
 namespace hnav {
 
 bool MapPathOptions::isValid(std::string* error) const {
-  if (!std::isfinite(robot_radius_m) || robot_radius_m < 0.0) {
-    if (error != nullptr) *error = "robot_radius_m must be a finite number ≥ 0";
-    return false;
-  }
-  return true;
+  return checkRange(robot_radius_m, 0.0, 1e4, "robot_radius_m", error);
 }
 
 MapPathPlanner::MapPathPlanner(const OccupancyGrid& map, const MapPathOptions& options)
     : map_(map), options_(options) {
   std::string error;
-  if (!options.isValid(&error)) throw std::invalid_argument("MapPathOptions: " + error);
+  requireValid(options, "MapPathOptions");
   GridMask obstacles(map.width(), map.height(), 0);
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const std::int8_t v = map.cells()[i];

@@ -11,20 +11,41 @@ namespace fs = std::filesystem;
 
 namespace hnav {
 
+bool MapMetadata::isValid(std::string* why) const {
+  if (!checkRange(resolution, 0.0, 1e4, "resolution", why, true) || !checkRange(origin.x, -1e9, 1e9, "origin x", why) ||
+      !checkRange(origin.y, -1e9, 1e9, "origin y", why) || !checkRange(origin.theta, -1e9, 1e9, "origin yaw", why) ||
+      !checkRange(free_thresh, 0.0, 1.0, "free_thresh", why) ||
+      !checkRange(occupied_thresh, 0.0, 1.0, "occupied_thresh", why)) {
+    return false;
+  }
+  if (free_thresh < occupied_thresh) return true;
+  if (why != nullptr) *why = "free_thresh must be smaller than occupied_thresh";
+  return false;
+}
+
 OccupancyGrid::OccupancyGrid(int width, int height, const MapMetadata& metadata, std::int8_t value)
     : metadata_(metadata), cells_(width, height, value) {
-  if (!(metadata.resolution > 0.0) || !std::isfinite(metadata.resolution)) {
-    throw std::invalid_argument("OccupancyGrid: resolution must be positive and finite");
-  }
+  requireValid(metadata, "map");
 }
+
+namespace {
+
+// floor(v) as a cell index, saturated far outside any grid (a cast of a huge or NaN double is undefined).
+int cellIndex(double v) {
+  constexpr double kLimit = 1 << 30;
+  if (!(v > -kLimit)) return -(1 << 30);
+  if (!(v < kLimit)) return 1 << 30;
+  return static_cast<int>(std::floor(v));
+}
+
+}  // namespace
 
 Cell OccupancyGrid::worldToCellUnchecked(const Eigen::Vector2d& world) const {
   const Pose2& o = metadata_.origin;
   const double dx = world.x() - o.x, dy = world.y() - o.y;
   const double c = std::cos(o.theta), s = std::sin(o.theta);
   const double lx = c * dx + s * dy, ly = -s * dx + c * dy;  // into the map frame
-  return Cell{static_cast<int>(std::floor(lx / metadata_.resolution)),
-              static_cast<int>(std::floor(ly / metadata_.resolution))};
+  return Cell{cellIndex(lx / metadata_.resolution), cellIndex(ly / metadata_.resolution)};
 }
 
 std::optional<Cell> OccupancyGrid::worldToCell(const Eigen::Vector2d& world) const {
@@ -177,6 +198,8 @@ OccupancyGrid loadMap(const fs::path& yaml_path) {
                      doc["free_thresh"].Mark().line + 1);
   }
   meta.mode = readMode(doc, source);
+  std::string why;
+  if (!meta.isValid(&why)) throw InputError(source, why);
 
   fs::path image_path(image_name);
   if (image_path.is_relative()) image_path = yaml_path.parent_path() / image_path;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/occupancy_grid.hpp"
 
@@ -101,7 +102,7 @@ struct MapPicture::Impl {
   Impl(int width, int height) : width_px(width), height_px(height) {
     if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide ||
         static_cast<double>(width) * height > kMaxPixels) {
-      throw std::invalid_argument("MapPicture: image of " + std::to_string(width) + " x " + std::to_string(height) +
+      throw InputError("picture", "MapPicture: image of " + std::to_string(width) + " x " + std::to_string(height) +
                                   " pixels is out of range");
     }
     surface.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
@@ -152,7 +153,7 @@ struct MapPicture::Impl {
   void requireGridLayer(int w, int h, const char* what) const {
     if (!has_grid) throw std::logic_error(std::string("MapPicture::") + what + ": the picture has no grid");
     if (w != cells.width() || h != cells.height()) {
-      throw std::invalid_argument(std::string("MapPicture::") + what + ": layer is " + std::to_string(w) + " x " +
+      throw std::logic_error(std::string("MapPicture::") + what + ": layer is " + std::to_string(w) + " x " +
                                   std::to_string(h) + ", grid is " + std::to_string(cells.width()) + " x " +
                                   std::to_string(cells.height()));
     }
@@ -173,10 +174,10 @@ MapPicture& MapPicture::operator=(MapPicture&&) noexcept = default;
 
 MapPicture::MapPicture(const OccupancyGrid& grid, double pixels_per_cell) {
   if (!std::isfinite(pixels_per_cell) || pixels_per_cell <= 0.0) {
-    throw std::invalid_argument("MapPicture: pixels_per_cell must be positive and finite");
+    throw InputError("picture", "MapPicture: pixels_per_cell must be positive and finite");
   }
   const double w = std::ceil(grid.width() * pixels_per_cell), h = std::ceil(grid.height() * pixels_per_cell);
-  if (w > kMaxSide || h > kMaxSide) throw std::invalid_argument("MapPicture: image too large");
+  if (w > kMaxSide || h > kMaxSide) throw InputError("picture", "MapPicture: image too large");
   impl_ = std::make_unique<Impl>(std::max(1, static_cast<int>(w)), std::max(1, static_cast<int>(h)));
   impl_->has_grid = true;
   impl_->pixels_per_cell = pixels_per_cell;
@@ -189,7 +190,7 @@ MapPicture::MapPicture(const OccupancyGrid& grid, double pixels_per_cell) {
   m.col(0) = grid.cellToWorld(Cell{1, 0}) - w00;
   m.col(1) = grid.cellToWorld(Cell{0, 1}) - w00;
   if (!m.allFinite() || std::abs(m.determinant()) < 1e-300) {
-    throw std::invalid_argument("MapPicture: the grid's cell-to-world transform is degenerate");
+    throw InputError("picture", "MapPicture: the grid's cell-to-world transform is degenerate");
   }
   const Eigen::Matrix2d m_inv = m.inverse();
   // (u, v) = m_inv · (world − w00) + 0.5; pixel = (u · ppc, (height − v) · ppc).
@@ -207,11 +208,11 @@ MapPicture::MapPicture(const OccupancyGrid& grid, double pixels_per_cell) {
 
 MapPicture MapPicture::blank(const Eigen::AlignedBox2d& bounds, int size_px, int margin_px, const Color& background) {
   if (margin_px < 0 || size_px - 2 * margin_px < 1) {
-    throw std::invalid_argument("MapPicture::blank: size_px must exceed twice margin_px");
+    throw std::logic_error("MapPicture::blank: size_px must exceed twice margin_px");
   }
   Eigen::Vector2d lo = bounds.min(), hi = bounds.max();
   if (bounds.isEmpty()) lo = hi = Eigen::Vector2d::Zero();
-  if (!lo.allFinite() || !hi.allFinite()) throw std::invalid_argument("MapPicture::blank: non-finite bounds");
+  if (!lo.allFinite() || !hi.allFinite()) throw InputError("picture", "MapPicture::blank: non-finite bounds");
   Eigen::Vector2d extent = hi - lo;
   const double longest = extent.maxCoeff();
   const double fallback = longest > 0.0 ? longest : std::max(1.0, lo.cwiseAbs().maxCoeff() * 0.1);
@@ -254,7 +255,7 @@ Eigen::Vector2d MapPicture::pixelToWorld(const Eigen::Vector2d& pixel) const {
 void MapPicture::drawHeatmap(const Grid2D<float>& field, double vmin, double vmax, double alpha, bool keep_obstacles) {
   impl_->requireGridLayer(field.width(), field.height(), "drawHeatmap");
   if (!std::isfinite(vmin) || !std::isfinite(vmax) || !(vmax > vmin)) {
-    throw std::invalid_argument("MapPicture::drawHeatmap: need finite vmin < vmax");
+    throw std::logic_error("MapPicture::drawHeatmap: need finite vmin < vmax");
   }
   const double span = vmax - vmin;
   impl_->paintCellLayer(
@@ -329,7 +330,7 @@ void MapPicture::drawGraph(std::span<const Eigen::Vector2d> nodes, std::span<con
   const auto n = static_cast<long long>(nodes.size());
   for (const auto& [a, b] : edges) {
     if (a < 0 || b < 0 || a >= n || b >= n) {
-      throw std::invalid_argument("MapPicture::drawGraph: edge (" + std::to_string(a) + ", " + std::to_string(b) +
+      throw std::logic_error("MapPicture::drawGraph: edge (" + std::to_string(a) + ", " + std::to_string(b) +
                                   ") outside " + std::to_string(n) + " nodes");
     }
   }

@@ -14,7 +14,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void requireSize(std::size_t n, std::size_t expected, const char* what) {
   if (n != expected && n != 0) {
-    throw std::invalid_argument(std::string("Plot: ") + what + " has " + std::to_string(n) + " entries, expected " +
+    throw std::logic_error(std::string("Plot: ") + what + " has " + std::to_string(n) + " entries, expected " +
                                 std::to_string(expected));
   }
 }
@@ -84,17 +84,17 @@ std::string formatTick(double value, double step) {
 Plot::Plot(std::string title, int width_px, int height_px)
     : title_(std::move(title)), width_px_(width_px), height_px_(height_px) {
   if (width_px < 100 || height_px < 80 || width_px > 16384 || height_px > 16384) {
-    throw std::invalid_argument("Plot: size must be between 100 x 80 and 16384 x 16384 pixels");
+    throw std::logic_error("Plot: size must be between 100 x 80 and 16384 x 16384 pixels");
   }
 }
 
 void Plot::setYRange(double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) throw std::invalid_argument("Plot: need lo < hi");
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) throw std::logic_error("Plot: need lo < hi");
   y_range_ = AxisRange{lo, hi};
 }
 
 void Plot::setXRange(double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) throw std::invalid_argument("Plot: need lo < hi");
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) throw std::logic_error("Plot: need lo < hi");
   x_range_ = AxisRange{lo, hi};
 }
 
@@ -104,7 +104,7 @@ Color Plot::nextColor(const std::optional<Color>& color) const {
 
 void Plot::addLine(std::string name, std::span<const double> xs, std::span<const double> ys,
                    std::span<const double> y_errors, std::optional<Color> color, Marker marker) {
-  if (xs.size() != ys.size()) throw std::invalid_argument("Plot::addLine: xs and ys differ in size");
+  if (xs.size() != ys.size()) throw std::logic_error("Plot::addLine: xs and ys differ in size");
   requireSize(y_errors.size(), ys.size(), "addLine y_errors");
   LineSeries s{std::move(name), {xs.begin(), xs.end()}, {ys.begin(), ys.end()}, {}, nextColor(color), marker};
   s.errors.assign(y_errors.begin(), y_errors.end());
@@ -114,7 +114,7 @@ void Plot::addLine(std::string name, std::span<const double> xs, std::span<const
 
 void Plot::addBars(const std::vector<std::string>& categories, std::string series, std::span<const double> values,
                    std::span<const double> errors, std::optional<Color> color) {
-  if (categories.size() != values.size()) throw std::invalid_argument("Plot::addBars: categories and values differ");
+  if (categories.size() != values.size()) throw std::logic_error("Plot::addBars: categories and values differ");
   requireSize(errors.size(), values.size(), "addBars errors");
   BarSeries s{std::move(series), {}, {}, nextColor(color)};
   for (std::size_t i = 0; i < categories.size(); ++i) {

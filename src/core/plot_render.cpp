@@ -85,7 +85,7 @@ bool usableError(double e) { return std::isfinite(e) && e > 0.0; }
 class PlotRenderer {
  public:
   PlotRenderer(const Plot& plot, cairo_t* cr) : p_(plot), cr_(cr), xr_(plot.xRange()), yr_(plot.yRange()) {
-    if (p_.log_y_ && !(yr_.lo > 0.0)) throw std::invalid_argument("Plot: a log y axis needs a positive range");
+    if (p_.log_y_ && !(yr_.lo > 0.0)) throw std::logic_error("Plot: a log y axis needs a positive range");
   }
 
   void render() {

@@ -1,5 +1,6 @@
 #include "hnav/demo/demo.hpp"
 
+#include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 
 namespace hnav::demo {
@@ -17,7 +18,14 @@ FloorPlanOptions demoFloorPlanOptions(std::uint64_t seed) {
   return options;
 }
 
+bool DemoOptions::isValid(std::string* why) const {
+  if (!out.empty()) return true;
+  if (why != nullptr) *why = "out must name an output directory";
+  return false;
+}
+
 DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
+  requireValid(options, "demo options");
   Stopwatch watch;
   ensureDirectory(options.out);
   SilentProgress silent;

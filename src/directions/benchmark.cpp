@@ -1,6 +1,7 @@
 #include "hnav/directions/benchmark.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "hnav/core/error.hpp"
@@ -69,10 +70,19 @@ bool DirectionsBenchOptions::isValid(std::string* why) const {
     if (why != nullptr) *why = m;
     return false;
   };
-  if (train_routes < 1 || test_routes < 1) return fail("train_routes and test_routes must be >= 1");
-  if (curve.empty() || *std::min_element(curve.begin(), curve.end()) < 1) return fail("curve needs positive counts");
-  if (test_samples_per_route < 1) return fail("test_samples_per_route must be >= 1");
-  if (!(min_route_m > 0.0) || !(max_route_m > min_route_m)) return fail("need 0 < min_route_m < max_route_m");
+  if (train_routes < 1 || test_routes < 1 || train_routes > 100000 || test_routes > 100000) {
+    return fail("train_routes and test_routes must be in [1, 100000]");
+  }
+  if (curve.empty() || *std::min_element(curve.begin(), curve.end()) < 1 ||
+      *std::max_element(curve.begin(), curve.end()) > 1000000) {
+    return fail("curve needs counts in [1, 1000000]");
+  }
+  if (test_samples_per_route < 1 || test_samples_per_route > 100000) {
+    return fail("test_samples_per_route must be in [1, 100000]");
+  }
+  if (!(min_route_m > 0.0) || !(max_route_m > min_route_m) || !std::isfinite(max_route_m)) {
+    return fail("need 0 < min_route_m < max_route_m < inf");
+  }
   return irl.isValid(why);
 }
 

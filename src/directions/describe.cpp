@@ -36,6 +36,13 @@ nlohmann::json DirectionsModel::toJson() const {
           {"context_features", space.toJson()}, {"weights", weights}};
 }
 
+namespace {
+
+// Largest |θ_k| a model file may hold: learned weights are O(10); beyond this exp() of a reward overflows.
+constexpr double kMaxWeight = 1e6;
+
+}  // namespace
+
 DirectionsModel DirectionsModel::fromJson(const nlohmann::json& json, const std::string& source) {
   if (!json.is_object() || !json.contains("weights") || !json["weights"].is_array()) {
     throw InputError(source, "a directions model needs a 'weights' array");
@@ -44,7 +51,9 @@ DirectionsModel DirectionsModel::fromJson(const nlohmann::json& json, const std:
   if (json.contains("name") && json["name"].is_string()) m.name = json["name"];
   if (json.contains("context_features")) m.space = FeatureSpace::fromJson(json["context_features"], source);
   for (const auto& w : json["weights"]) {
-    if (!w.is_number() || !std::isfinite(w.get<double>())) throw InputError(source, "weights must be finite numbers");
+    if (!w.is_number() || !(std::abs(w.get<double>()) <= kMaxWeight)) {
+      throw InputError(source, "weights must be finite numbers within ±1e6");
+    }
     m.weights.push_back(w.get<double>());
   }
   if (static_cast<int>(m.weights.size()) != m.space.size()) {

@@ -22,9 +22,17 @@ bool InstructionMdpOptions::isValid(std::string* why) const {
     return fail("landmark and street limits must be >= 0");
   }
   if (max_counter < 1 || max_times < 2) return fail("max_counter must be >= 1 and max_times >= 2");
+  if (max_anchor_landmarks > 1000 || max_passing_landmarks > 1000 || max_heading_landmarks > 1000 ||
+      max_cross_streets > 1000 || max_counter > 1000 || max_times > 1000) {
+    return fail("landmark, street and counter limits must be at most 1000");
+  }
   if (!(head_towards_cone_deg > 0.0) || !(head_towards_max_m > 0.0) || !(destination_radius_m > 0.0) ||
       !(destination_max_m > 0.0) || !(street_destination_max_m >= 0.0)) {
     return fail("angles and distances must be positive");
+  }
+  for (const double x : {head_towards_cone_deg, head_towards_max_m, destination_radius_m, destination_max_m,
+                         street_destination_max_m}) {
+    if (!std::isfinite(x)) return fail("angles and distances must be finite");
   }
   return true;
 }

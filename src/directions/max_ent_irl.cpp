@@ -18,7 +18,7 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
 void checkTheta(const FeatureMdp& mdp, std::span<const double> theta) {
   if (static_cast<int>(theta.size()) != mdp.num_features) {
-    throw std::invalid_argument("theta has " + std::to_string(theta.size()) + " entries, the MDP " +
+    throw InputError("model", "theta has " + std::to_string(theta.size()) + " entries, the MDP " +
                                 std::to_string(mdp.num_features) + " features");
   }
 }
@@ -179,9 +179,13 @@ bool MaxEntIrl::Options::isValid(std::string* why) const {
     return false;
   };
   if (!(lambda >= 0.0) || !std::isfinite(lambda)) return fail("lambda must be a finite number >= 0");
-  if (max_iterations < 1) return fail("max_iterations must be at least 1");
-  if (!(gradient_tolerance > 0.0) || !(function_tolerance > 0.0)) return fail("tolerances must be positive");
-  if (lbfgs_rank < 1) return fail("lbfgs_rank must be at least 1");
+  if (!(lambda <= 1e6)) return fail("lambda must be at most 1e6");
+  if (max_iterations < 1 || max_iterations > 10000000) return fail("max_iterations must be in [1, 1e7]");
+  if (!(gradient_tolerance > 0.0) || !(function_tolerance > 0.0) || !std::isfinite(gradient_tolerance) ||
+      !std::isfinite(function_tolerance)) {
+    return fail("tolerances must be finite and positive");
+  }
+  if (lbfgs_rank < 1 || lbfgs_rank > 1000) return fail("lbfgs_rank must be in [1, 1000]");
   return true;
 }
 

@@ -16,9 +16,9 @@ bool StreetGridOptions::isValid(std::string* why) const {
     return false;
   };
   if (columns < 2 || rows < 2 || columns > 200 || rows > 200) return fail("columns and rows must be in 2 … 200");
-  if (!(spacing_m > 1.0)) return fail("spacing_m must exceed 1 m");
+  if (!(spacing_m > 1.0 && spacing_m <= 1e5)) return fail("spacing_m must be in (1, 100000] m");
   if (!(missing_fraction >= 0.0 && missing_fraction < 0.5)) return fail("missing_fraction must be in [0, 0.5)");
-  if (landmarks < 0) return fail("landmarks must be >= 0");
+  if (landmarks < 0 || landmarks > 100000) return fail("landmarks must be in [0, 100000]");
   return true;
 }
 

@@ -75,8 +75,8 @@ WalkingMap WalkingMap::fromParts(std::vector<Eigen::Vector2d> nodes, std::vector
   map.projection_ = projection;
   const int n = static_cast<int>(map.nodes_.size());
   for (StreetEdge& e : map.edges_) {
-    if (e.from < 0 || e.from >= n || e.to < 0 || e.to >= n) throw std::invalid_argument("edge with unknown node");
-    if (e.street >= static_cast<int>(map.streets_.size())) throw std::invalid_argument("edge with unknown street");
+    if (e.from < 0 || e.from >= n || e.to < 0 || e.to >= n) throw InputError("walking map", "edge with unknown node");
+    if (e.street >= static_cast<int>(map.streets_.size())) throw InputError("walking map", "edge with unknown street");
     if (e.polyline.size() < 2) e.polyline = {map.nodes_[e.from], map.nodes_[e.to]};
     if (e.length_m <= 0.0) {
       for (std::size_t k = 1; k < e.polyline.size(); ++k) e.length_m += (e.polyline[k] - e.polyline[k - 1]).norm();
@@ -118,7 +118,7 @@ std::string_view WalkingMap::streetName(int e) const {
 
 double edgeHeadingFrom(const WalkingMap& map, int e, int v, double lookahead_m) {
   const StreetEdge& edge = map.edges()[e];
-  if (edge.from != v && edge.to != v) throw std::invalid_argument("edgeHeadingFrom: node is not an end of the edge");
+  if (edge.from != v && edge.to != v) throw std::logic_error("edgeHeadingFrom: node is not an end of the edge");
   const auto& poly = edge.polyline;
   const bool forward = edge.from == v;
   const Eigen::Vector2d origin = forward ? poly.front() : poly.back();

@@ -13,6 +13,8 @@
 namespace hnav::explore {
 
 ArtificialMap makeArtificialMap(int index, std::uint64_t seed, double resolution) {
+  std::string why;
+  if (!checkRange(resolution, 0.01, 0.15, "resolution", &why)) throw InputError("artificial map", why);
   FloorPlanOptions o;
   o.resolution = resolution;
   o.seed = seed;
@@ -31,7 +33,7 @@ ArtificialMap makeArtificialMap(int index, std::uint64_t seed, double resolution
       o.width_m = 36.0, o.height_m = 10.0, o.min_room_m = 3.0, o.max_room_m = 6.0, o.extra_door_probability = 0.2;
       break;
     default:
-      throw std::invalid_argument("makeArtificialMap: index must be 1..4");
+      throw InputError("artificial map", "index must be 1..4, not " + std::to_string(index));
   }
   out.name = "map" + std::to_string(index);
   out.plan = generateFloorPlan(o);
@@ -115,9 +117,27 @@ nlohmann::json BenchmarkSummary::toJson() const {
           {"failures", failures}};
 }
 
+bool BenchmarkOptions::isValid(std::string* why) const {
+  std::string inner;
+  if (!simulator.isValid(&inner)) {
+    if (why != nullptr) *why = "simulator: " + inner;
+    return false;
+  }
+  if (!tour_guided.isValid(&inner)) {
+    if (why != nullptr) *why = "tour_guided: " + inner;
+    return false;
+  }
+  if (!greedy_weights.isValid(&inner)) {
+    if (why != nullptr) *why = "greedy_weights: " + inner;
+    return false;
+  }
+  return checkRange(starts, 1, 100000, "starts", why) &&
+         checkRange(node_noise_sigma_m, 0.0, 1e6, "node_noise_sigma_m", why);
+}
+
 BenchmarkSummary runBenchmark(const OccupancyGrid& truth, const TopoMetricGraph& graph,
                               const BenchmarkOptions& options, Progress* progress) {
-  if (options.starts < 1) throw InputError("--starts", "must be at least 1");
+  requireValid(options, "benchmark options");
   const std::vector<Eigen::Vector2d> starts =
       randomStarts(truth, graph, options.starts, options.seed, 0.5, options.simulator.robot_radius_m);
   BenchmarkSummary out;

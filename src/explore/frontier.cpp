@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "hnav/core/error.hpp"
 #include "hnav/core/grid_search.hpp"
 
 namespace hnav::explore {
@@ -33,7 +34,7 @@ std::vector<Frontier> detectFrontiers(const LogOddsMap& map, const FrontierAssig
   const GridMask cells = frontierCells(map);
   const bool split = assigner != nullptr;
   if (split && (assigner->fineWidth() != map.width() || assigner->fineHeight() != map.height())) {
-    throw std::invalid_argument("detectFrontiers: the assigner was built for another map size");
+    throw std::logic_error("detectFrontiers: the assigner was built for another map size");
   }
   GridMask seen(map.width(), map.height(), 0);
   const auto& md = map.geometry().metadata();
@@ -75,6 +76,11 @@ std::vector<Frontier> detectFrontiers(const LogOddsMap& map, const FrontierAssig
   return out;
 }
 
+bool FrontierCostWeights::isValid(std::string* why) const {
+  return checkRange(alpha1, 0.0, 1e9, "alpha1", why) && checkRange(alpha2, 0.0, 1e9, "alpha2", why) &&
+         checkRange(alpha3, 0.0, 1e9, "alpha3", why) && checkRange(alpha4, 0.0, 1e9, "alpha4", why);
+}
+
 double frontierCost(const FrontierCostWeights& w, double distance_m, double orientation_rad, double gain_m,
                     double tour_distance_m) {
   return w.alpha1 * distance_m + w.alpha2 * orientation_rad - w.alpha3 * gain_m + w.alpha4 * tour_distance_m;
@@ -94,7 +100,7 @@ FrontierAssigner::FrontierAssigner(int fine_width, int fine_height, double fine_
     : fine_w_(fine_width), fine_h_(fine_height), coarse_resolution_(coarse_resolution), origin_(origin),
       nodes_(std::move(nodes)) {
   if (fine_width <= 0 || fine_height <= 0 || !(fine_resolution > 0) || !(coarse_resolution > 0)) {
-    throw std::invalid_argument("FrontierAssigner: sizes and resolutions must be positive");
+    throw InputError("frontier assigner", "FrontierAssigner: sizes and resolutions must be positive");
   }
   factor_ = std::max(1, static_cast<int>(std::lround(coarse_resolution / fine_resolution)));
   coarse_resolution_ = factor_ * fine_resolution;
@@ -110,7 +116,7 @@ FrontierAssigner::FrontierAssigner(int fine_width, int fine_height, double fine_
 }
 
 GridMask FrontierAssigner::coarseTraversable(const LogOddsMap& map) const {
-  if (map.width() != fine_w_ || map.height() != fine_h_) throw std::invalid_argument("FrontierAssigner: map size");
+  if (map.width() != fine_w_ || map.height() != fine_h_) throw std::logic_error("FrontierAssigner: map size");
   GridMask open(coarse_w_, coarse_h_, 1);
   const auto [lo, hi] = map.touchedBounds();  // outside the touched box nothing is known occupied
   for (int y = std::max(lo.y, 0); y <= hi.y; ++y) {
@@ -125,7 +131,7 @@ void FrontierAssigner::update(const LogOddsMap& map) { update(coarseTraversable(
 
 void FrontierAssigner::update(const GridMask& coarse_traversable) {
   if (coarse_traversable.width() != coarse_w_ || coarse_traversable.height() != coarse_h_) {
-    throw std::invalid_argument("FrontierAssigner: coarse mask size");
+    throw std::logic_error("FrontierAssigner: coarse mask size");
   }
   // Open regions of the coarse grid and their sizes (4-connected). A node must start in a large one: a node
   // drawn on a wall, or inside a piece of furniture whose unseen interior is still unknown (and so open), would

@@ -12,16 +12,11 @@
 namespace hnav::explore {
 
 bool GraphDraftOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* why) {
-    if (error != nullptr) *error = why;
-    return false;
-  };
-  if (!(robot_radius_m >= 0) || !std::isfinite(robot_radius_m)) return fail("robot_radius_m must be ≥ 0");
-  if (!(spacing_m > 0) || !std::isfinite(spacing_m)) return fail("spacing_m must be > 0");
-  if (!(coverage_m > 0) || !std::isfinite(coverage_m)) return fail("coverage_m must be > 0");
-  if (!(min_clearance_m >= 0) || !std::isfinite(min_clearance_m)) return fail("min_clearance_m must be ≥ 0");
-  if (min_contact_cells < 1) return fail("min_contact_cells must be ≥ 1");
-  return true;
+  // Spacing and coverage below 0.1 m would put a node on nearly every cell: a room-scale graph is wanted.
+  return checkRange(robot_radius_m, 0.0, 100.0, "robot_radius_m", error) &&
+         checkRange(spacing_m, 0.1, 1e4, "spacing_m", error) && checkRange(coverage_m, 0.1, 1e4, "coverage_m", error) &&
+         checkRange(min_clearance_m, 0.0, 100.0, "min_clearance_m", error) &&
+         checkRange(min_contact_cells, 1, 1e6, "min_contact_cells", error);
 }
 
 TopoMetricGraph draftGraph(const OccupancyGrid& map, const GraphDraftOptions& options) {

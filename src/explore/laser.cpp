@@ -5,7 +5,14 @@
 #include <limits>
 #include <numbers>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav::explore {
+
+bool LaserOptions::isValid(std::string* why) const {
+  return checkRange(beams, 1, 100000, "laser.beams", why) &&
+         checkRange(max_range_m, 0.0, 1e4, "laser.max_range_m", why, true);
+}
 
 RayHit castRay(const GridMask& walls, double resolution, const Eigen::Vector2d& grid_origin,
                const Eigen::Vector2d& origin, double angle, double max_range_m) {

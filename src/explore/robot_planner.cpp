@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav::explore {
 
 RobotPlanner::RobotPlanner(int width, int height, double resolution, int factor)
@@ -14,7 +16,7 @@ RobotPlanner::RobotPlanner(int width, int height, double resolution, int factor)
       open_fine_((width + factor - 1) / factor, (height + factor - 1) / factor, 0),
       reach_stamp_((width + factor - 1) / factor, (height + factor - 1) / factor, 0) {
   if (width <= 0 || height <= 0 || !(resolution > 0) || factor < 1 || factor > 64) {
-    throw std::invalid_argument("RobotPlanner: sizes, resolution and factor (1..64) must be positive");
+    throw InputError("robot planner", "RobotPlanner: sizes, resolution and factor (1..64) must be positive");
   }
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) ++open_fine_(x / factor, y / factor);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hnav/core/color.hpp"
+#include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/picture.hpp"
 
@@ -41,7 +42,7 @@ void saveRunPicture(const SimulationSummary& run, const TopoMetricGraph& graph, 
 
 FrameRecorder::FrameRecorder(std::filesystem::path dir, int every, const TopoMetricGraph* graph)
     : dir_(std::move(dir)), every_(every), graph_(graph) {
-  if (every_ < 1) throw std::invalid_argument("FrameRecorder: every must be at least 1");
+  if (every_ < 1) throw InputError("frame recorder", "FrameRecorder: every must be at least 1");
   ensureDirectory(dir_);
 }
 

@@ -18,20 +18,21 @@ bool SimulatorOptions::isValid(std::string* error) const {
     if (error != nullptr) *error = why;
     return false;
   };
-  if (laser.beams < 1) return fail("laser.beams must be at least 1");
-  if (!(laser.max_range_m > 0) || !std::isfinite(laser.max_range_m)) return fail("laser.max_range_m must be > 0");
-  if (!(robot_radius_m >= 0) || !std::isfinite(robot_radius_m)) return fail("robot_radius_m must be ≥ 0");
-  if (!(speed_mps > 0) || !std::isfinite(speed_mps)) return fail("speed_mps must be > 0");
-  if (!(decision_period_s > 0) || !std::isfinite(decision_period_s)) return fail("decision_period_s must be > 0");
-  if (!(scan_rate_hz > 0) || !std::isfinite(scan_rate_hz)) return fail("scan_rate_hz must be > 0");
-  if (!(min_frontier_size_m >= 0) || !std::isfinite(min_frontier_size_m)) return fail("min_frontier_size_m must be ≥ 0");
-  if (!(field_resolution_m > 0) || !std::isfinite(field_resolution_m)) return fail("field_resolution_m must be > 0");
-  if (!(max_time_s > 0)) return fail("max_time_s must be > 0");
-  if (!(min_explored_fraction >= 0 && min_explored_fraction <= 1)) return fail("min_explored_fraction must be in [0, 1]");
+  if (!laser.isValid(error)) return false;
+  if (!checkRange(robot_radius_m, 0.0, 100.0, "robot_radius_m", error) ||
+      !checkRange(speed_mps, 0.0, 1000.0, "speed_mps", error, true) ||
+      !checkRange(decision_period_s, 0.0, 1e6, "decision_period_s", error, true) ||
+      !checkRange(scan_rate_hz, 0.0, 1e3, "scan_rate_hz", error, true) ||
+      !checkRange(min_frontier_size_m, 0.0, 1e4, "min_frontier_size_m", error) ||
+      !checkRange(field_resolution_m, 0.0, 100.0, "field_resolution_m", error, true) ||
+      !checkRange(max_time_s, 0.0, 1e9, "max_time_s", error, true) ||
+      !checkRange(min_explored_fraction, 0.0, 1.0, "min_explored_fraction", error) ||
+      !checkRange(progress_timeout_s, 0.0, 1e9, "progress_timeout_s", error)) {
+    return false;
+  }
   if (std::isnan(observed_max_unknown_share) || observed_max_unknown_share > 1) {
     return fail("observed_max_unknown_share must be ≤ 1 (< 0: off)");
   }
-  if (!(progress_timeout_s >= 0) || !std::isfinite(progress_timeout_s)) return fail("progress_timeout_s must be ≥ 0");
   return true;
 }
 

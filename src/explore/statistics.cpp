@@ -37,7 +37,7 @@ double betaContinuedFraction(double a, double b, double x) {
 }  // namespace
 
 double regularizedIncompleteBeta(double a, double b, double x) {
-  if (!(a > 0) || !(b > 0) || !(x >= 0 && x <= 1)) throw std::invalid_argument("regularizedIncompleteBeta: domain");
+  if (!(a > 0) || !(b > 0) || !(x >= 0 && x <= 1)) throw std::logic_error("regularizedIncompleteBeta: domain");
   if (x == 0.0 || x == 1.0) return x;
   const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
                            b * std::log1p(-x);
@@ -47,7 +47,7 @@ double regularizedIncompleteBeta(double a, double b, double x) {
 }
 
 double studentTCdf(double t, double dof) {
-  if (!(dof > 0)) throw std::invalid_argument("studentTCdf: dof must be > 0");
+  if (!(dof > 0)) throw std::logic_error("studentTCdf: dof must be > 0");
   if (std::isinf(t)) return t > 0 ? 1.0 : 0.0;
   const double tail = 0.5 * regularizedIncompleteBeta(0.5 * dof, 0.5, dof / (dof + t * t));
   return t > 0 ? 1.0 - tail : tail;
@@ -63,7 +63,7 @@ double studentT975(double dof) {
 }
 
 PairedTTest pairedTTest(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) throw std::invalid_argument("pairedTTest: samples differ in size");
+  if (a.size() != b.size()) throw std::logic_error("pairedTTest: samples differ in size");
   PairedTTest r;
   r.n = static_cast<int>(a.size());
   if (r.n == 0) return r;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "hnav/core/error.hpp"
 #include "hnav/core/grid_search.hpp"
 
 namespace hnav::explore {
@@ -14,6 +15,24 @@ namespace {
 double frontierGain(const Frontier& f, double resolution) { return static_cast<double>(f.cells.size()) * resolution; }
 
 }  // namespace
+
+GreedyFrontier::GreedyFrontier(const FrontierCostWeights& weights) : weights_(weights) {
+  requireValid(weights, "greedy weights");
+}
+
+bool TourGuidedOptions::isValid(std::string* why) const {
+  std::string inner;
+  if (!weights.isValid(&inner) || !tour.isValid(&inner)) {
+    if (why != nullptr) *why = inner;
+    return false;
+  }
+  return checkRange(assignment_resolution_m, 0.0, 100.0, "assignment_resolution_m", why, true) &&
+         checkRange(assignment_period_s, 0.0, 1e6, "assignment_period_s", why, true) &&
+         checkRange(blocked_check_period_s, 0.0, 1e6, "blocked_check_period_s", why, true) &&
+         checkRange(blocked_detour_factor, 1.0, 1e6, "blocked_detour_factor", why) &&
+         checkRange(blocked_detour_slack_m, 0.0, 1e6, "blocked_detour_slack_m", why) &&
+         checkRange(visit_radius_m, 0.0, 1e6, "visit_radius_m", why);
+}
 
 int GreedyFrontier::choose(const DecisionInput& input) {
   int best = -1;
@@ -34,6 +53,7 @@ int GreedyFrontier::choose(const DecisionInput& input) {
 
 TourGuided::TourGuided(TopoMetricGraph graph, const TourGuidedOptions& options)
     : graph_(std::move(graph)), options_(options) {
+  requireValid(options_, "tour-guided options");
   visited_.assign(static_cast<std::size_t>(graph_.numNodes()), false);
   frontier_count_.assign(static_cast<std::size_t>(graph_.numNodes()), 0);
 }

@@ -18,18 +18,18 @@ std::string toString(NodeLabel label) { return label == NodeLabel::kExplore ? "e
 
 int TopoMetricGraph::addNode(const GraphNode& node) {
   if (!std::isfinite(node.position.x()) || !std::isfinite(node.position.y())) {
-    throw std::invalid_argument("TopoMetricGraph::addNode: non-finite position");
+    throw InputError("graph", "TopoMetricGraph::addNode: non-finite position");
   }
-  if (indexOfId(node.id) >= 0) throw std::invalid_argument("TopoMetricGraph::addNode: duplicate id");
+  if (indexOfId(node.id) >= 0) throw InputError("graph", "TopoMetricGraph::addNode: duplicate id");
   nodes_.push_back(node);
   return numNodes() - 1;
 }
 
 void TopoMetricGraph::addEdge(int a, int b, double length_m) {
   if (a < 0 || b < 0 || a >= numNodes() || b >= numNodes()) {
-    throw std::invalid_argument("TopoMetricGraph::addEdge: unknown node index");
+    throw std::logic_error("TopoMetricGraph::addEdge: unknown node index");
   }
-  if (std::isnan(length_m)) throw std::invalid_argument("TopoMetricGraph::addEdge: NaN length");
+  if (std::isnan(length_m)) throw InputError("graph", "TopoMetricGraph::addEdge: NaN length");
   const double length = length_m < 0.0 ? (nodes_[a].position - nodes_[b].position).norm() : length_m;
   edges_.push_back({a, b, length});
 }
@@ -87,6 +87,9 @@ bool TopoMetricGraph::exploreNodesConnected() const {
 
 namespace {
 
+// Largest |x| or |y| of a node (metres): far beyond any building, small enough that lengths stay exact.
+constexpr double kMaxCoordinate = 1e7;
+
 // Reads the graph YAML with line numbers (yaml-cpp marks are 0-based).
 class GraphReader {
  public:
@@ -106,6 +109,9 @@ class GraphReader {
       node.position = {number(n, "x"), number(n, "y")};
       if (!std::isfinite(node.position.x()) || !std::isfinite(node.position.y())) {
         fail(n, "node " + std::to_string(node.id) + " has a non-finite coordinate");
+      }
+      if (node.position.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+        fail(n, "node " + std::to_string(node.id) + " lies more than 1e7 m from the origin");
       }
       if (graph.indexOfId(node.id) >= 0) fail(n, "duplicate node id " + std::to_string(node.id));
       const std::string label = n["label"] ? scalar(n, "label") : "explore";
@@ -133,8 +139,8 @@ class GraphReader {
         double length = -1.0;
         if (e["length"]) {
           length = number(e, "length");
-          if (std::isnan(length) || length < 0.0 || !std::isfinite(length)) {
-            fail(e["length"], "edge length must be a finite non-negative number, got " + scalar(e, "length"));
+          if (!(length >= 0.0 && length <= 4.0 * kMaxCoordinate)) {
+            fail(e["length"], "edge length must be a number in [0, 4e7] m, got " + scalar(e, "length"));
           }
         }
         graph.addEdge(a, b, length);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "hnav/core/error.hpp"
 #include "hnav/core/progress.hpp"
 
 namespace hnav::explore {
@@ -126,7 +127,16 @@ TourDirection parseTourDirection(const std::string& name) {
   if (name == "solver") return TourDirection::kAsSolved;
   if (name == "nearer-first") return TourDirection::kNearerFirst;
   if (name == "earlier-completion") return TourDirection::kEarlierCompletion;
-  throw std::invalid_argument("unknown tour direction '" + name + "' (solver, nearer-first, earlier-completion)");
+  throw InputError("tour direction", "unknown '" + name + "' (solver, nearer-first, earlier-completion)");
+}
+
+bool TourOptions::isValid(std::string* why) const {
+  std::string tsp_why;
+  if (!tsp.isValid(&tsp_why)) {
+    if (why != nullptr) *why = "tsp: " + tsp_why;
+    return false;
+  }
+  return checkRange(disconnected_penalty_m, 0.0, 1e9, "disconnected_penalty_m", why);
 }
 
 std::string tourDirectionName(TourDirection direction) {
@@ -158,7 +168,8 @@ nlohmann::json ExplorationTour::toJson() const {
 
 ExplorationTour planTour(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, int start,
                          std::vector<int> nodes, const TourOptions& options) {
-  if (start < 0 || start >= graph.numNodes()) throw std::invalid_argument("planTour: unknown start node");
+  requireValid(options, "tour options");
+  if (start < 0 || start >= graph.numNodes()) throw std::logic_error("planTour: unknown start node");
   return solveOver(graph, paths, withStartFirst(start, std::move(nodes)), -1, options);
 }
 
@@ -169,8 +180,9 @@ ExplorationTour planTour(const TopoMetricGraph& graph, int start, const TourOpti
 ExplorationTour replanTour(const TopoMetricGraph& graph, int current, int original_start,
                            const std::vector<int>& remaining, const TourOptions& options) {
   if (current < 0 || current >= graph.numNodes() || original_start < 0 || original_start >= graph.numNodes()) {
-    throw std::invalid_argument("replanTour: unknown node");
+    throw std::logic_error("replanTour: unknown node");
   }
+  requireValid(options, "tour options");
   const AllPairsShortestPaths paths = graph.completeToClique();
   std::vector<int> cities = withStartFirst(current, remaining);
   if (!options.return_to_start || original_start == current) {

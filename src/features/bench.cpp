@@ -80,7 +80,7 @@ nlohmann::json DescriptorBenchSummary::toJson() const {
 DescriptorBenchSummary benchmarkDescriptors(const RgbdFrame& frame, const std::vector<const Descriptor*>& descriptors,
                                             const DescriptorBenchOptions& options) {
   std::string why;
-  if (!options.isValid(&why)) throw std::invalid_argument("DescriptorBenchOptions: " + why);
+  requireValid(options, "DescriptorBenchOptions");
   const SingleThread single;
   DescriptorBenchOptions o = options;
   o.detector.features = std::max(o.detector.features, o.keypoints * 5);

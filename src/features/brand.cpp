@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "hnav/core/error.hpp"
 #include "hnav/features/keypoints.hpp"
 
 namespace hnav::features {
@@ -25,7 +26,7 @@ bool BrandOptions::isValid(std::string* why) const {
 
 BrandDescriptor::BrandDescriptor(BrandOptions options) : options_(options) {
   std::string why;
-  if (!options_.isValid(&why)) throw std::invalid_argument("BrandOptions: " + why);
+  requireValid(options_, "BrandOptions");
   pattern_ = gaussianPattern(256, options_.patch_px, options_.patch_px / 5.0, 1.0, options_.seed);
 }
 

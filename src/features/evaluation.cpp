@@ -170,7 +170,7 @@ EvaluationSummary evaluateDescriptors(int frame_count, const std::function<RgbdF
                                       const std::vector<const Descriptor*>& descriptors,
                                       const EvaluationOptions& options, Progress* progress) {
   std::string why;
-  if (!options.isValid(&why)) throw std::invalid_argument("EvaluationOptions: " + why);
+  requireValid(options, "EvaluationOptions");
   EvaluationSummary summary;
   summary.transform = options.transform.toString();
   summary.frames = frame_count;

@@ -10,10 +10,12 @@
 #include "features/haar_orientation.hpp"
 #include "features/lab.hpp"
 
+#include "hnav/core/error.hpp"
+
 namespace hnav::features {
 
 cv::Mat bgrToLab(const cv::Mat& bgr) {
-  if (bgr.type() != CV_8UC3) throw std::invalid_argument("bgrToLab: expected CV_8UC3");
+  if (bgr.type() != CV_8UC3) throw std::logic_error("bgrToLab: expected CV_8UC3");
   const LabTables& t = labTables();
   cv::Mat lab(bgr.size(), CV_32FC3);
   for (int y = 0; y < bgr.rows; ++y) {
@@ -68,7 +70,7 @@ LabPackedTables::LabPackedTables() {
 
 void IntegralImage::assign(const cv::Mat& values) {
   if (values.depth() != CV_32S || values.channels() < 1 || values.channels() > 4) {
-    throw std::invalid_argument("IntegralImage: expected CV_32S with 1 to 4 channels");
+    throw std::logic_error("IntegralImage: expected CV_32S with 1 to 4 channels");
   }
   width_ = values.cols, height_ = values.rows, channels_ = values.channels();
   // Eq. 4.2: S(x, y) = v + S(x−1, y) + S(x, y−1) − S(x−1, y−1), with S = 0 on the first row and column; here as
@@ -134,7 +136,7 @@ double haarOrientation(const IntegralImage& integral, int c, double x, double y,
 std::vector<PointPair> gaussianPattern(int pairs, double patch_px, double sigma_px, double min_separation_px,
                                        std::uint64_t seed) {
   if (pairs < 0 || !(patch_px > 0) || !(sigma_px > 0) || !(min_separation_px >= 0)) {
-    throw std::invalid_argument("gaussianPattern: invalid arguments");
+    throw InputError("gaussian pattern", "gaussianPattern: invalid arguments");
   }
   std::mt19937_64 rng(seed);
   // Box–Muller on 53-bit uniforms, so the pattern does not depend on the standard library's distributions.

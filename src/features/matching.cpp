@@ -7,6 +7,8 @@
 
 #include <immintrin.h>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav::features {
 namespace {
 
@@ -74,10 +76,10 @@ float l2(const float* a, const float* b, int n) {
 void checkPair(const cv::Mat& query, const cv::Mat& train) {
   if (query.empty() || train.empty()) return;
   if (query.type() != train.type() || query.cols != train.cols) {
-    throw std::invalid_argument("matching: query and train descriptors differ in type or width");
+    throw std::logic_error("matching: query and train descriptors differ in type or width");
   }
   if (query.type() != CV_8UC1 && query.type() != CV_32FC1) {
-    throw std::invalid_argument("matching: descriptors must be CV_8U (Hamming) or CV_32F (L2) rows");
+    throw std::logic_error("matching: descriptors must be CV_8U (Hamming) or CV_32F (L2) rows");
   }
 }
 
@@ -156,12 +158,12 @@ bool MatchFilterOptions::isValid(std::string* why) const {
 std::vector<cv::DMatch> filterMatches(const std::vector<NeighbourPair>& forward, const std::vector<int>& backward,
                                       const MatchFilterOptions& options) {
   std::string why;
-  if (!options.isValid(&why)) throw std::invalid_argument("MatchFilterOptions: " + why);
+  requireValid(options, "MatchFilterOptions");
   std::vector<cv::DMatch> out;
   for (const NeighbourPair& n : forward) {
     if (n.best < 0) continue;
     if (options.mutual) {
-      if (static_cast<std::size_t>(n.best) >= backward.size()) throw std::invalid_argument("filterMatches: backward too short");
+      if (static_cast<std::size_t>(n.best) >= backward.size()) throw std::logic_error("filterMatches: backward too short");
       if (backward[static_cast<std::size_t>(n.best)] != n.query) continue;
     }
     if (options.ratio < 1.0 && !(n.best_distance < options.ratio * n.second_distance)) continue;

@@ -33,7 +33,7 @@ cv::Mat greyImage(const RgbdFrame& frame) {
 
 std::vector<cv::KeyPoint> detectKeypoints(const RgbdFrame& frame, const DetectorOptions& options) {
   std::string why;
-  if (!options.isValid(&why)) throw std::invalid_argument("DetectorOptions: " + why);
+  requireValid(options, "DetectorOptions");
   auto orb = cv::ORB::create(options.features, options.scale_factor, options.levels, options.edge_threshold, 0, 2,
                              cv::ORB::HARRIS_SCORE, 31, options.fast_threshold);
   std::vector<cv::KeyPoint> keypoints;

@@ -11,6 +11,7 @@
 
 #include "features/haar_orientation.hpp"
 #include "features/rgbd_kernels.hpp"
+#include "hnav/core/error.hpp"
 #include "hnav/features/tiled_integral_image.hpp"
 
 namespace hnav::features {
@@ -87,7 +88,7 @@ nlohmann::json RgbdDescriptorTimings::toJson() const {
 
 RgbdDescriptor::RgbdDescriptor(RgbdDescriptorOptions options) : options_(options) {
   std::string why;
-  if (!options_.isValid(&why)) throw std::invalid_argument("RgbdDescriptorOptions: " + why);
+  requireValid(options_, "RgbdDescriptorOptions");
   const double patch = options_.max_patch_px;
   pattern_ = gaussianPattern(64, patch, options_.pattern_sigma * patch, options_.min_pair_separation * patch,
                              options_.seed);

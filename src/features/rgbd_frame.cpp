@@ -40,10 +40,10 @@ bool CameraIntrinsics::isValid(std::string* why) const {
     if (why != nullptr) *why = text;
     return false;
   };
-  if (!(std::isfinite(fx) && fx > 0)) return fail("fx must be a positive focal length in pixels");
-  if (!(std::isfinite(fy) && fy > 0)) return fail("fy must be a positive focal length in pixels");
-  if (!std::isfinite(cx) || !std::isfinite(cy)) return fail("cx and cy must be finite");
-  if (!(std::isfinite(depth_scale) && depth_scale > 0)) return fail("depth_scale must be positive (units per metre)");
+  if (!(fx > 0 && fx <= 1e6)) return fail("fx must be a positive focal length in pixels (at most 1e6)");
+  if (!(fy > 0 && fy <= 1e6)) return fail("fy must be a positive focal length in pixels (at most 1e6)");
+  if (!(std::abs(cx) <= 1e6) || !(std::abs(cy) <= 1e6)) return fail("cx and cy must be finite, within 1e6 pixels");
+  if (!(depth_scale > 0 && depth_scale <= 1e6)) return fail("depth_scale must be in (0, 1e6] units per metre");
   if (width < 0 || height < 0) return fail("width and height must not be negative");
   return true;
 }
@@ -120,6 +120,13 @@ cv::Mat decodeFramePng(std::string_view bytes, const std::string& source, bool e
   if (width == 0 || height == 0 || std::uint64_t{width} * height > (std::uint64_t{1} << 28)) {
     throw InputError(source, "PNG dimensions " + std::to_string(width) + "x" + std::to_string(height) +
                                  " are out of range");
+  }
+  // Deflate expands at most 1032:1: a file far too small for the dimensions it claims is refused before decoding.
+  const int channels = colour_type == 2 ? 3 : colour_type == 4 ? 2 : colour_type == 6 ? 4 : 1;
+  const double raw_bytes = (std::ceil(static_cast<double>(width) * channels * bit_depth / 8.0) + 1.0) * height;
+  if (raw_bytes > 1100.0 * static_cast<double>(bytes.size()) + 65536.0) {
+    throw InputError(source, "PNG of " + std::to_string(width) + "x" + std::to_string(height) +
+                                 " pixels in only " + std::to_string(bytes.size()) + " bytes (corrupt header)");
   }
   if (bytes.size() < 57 || std::memcmp(u + bytes.size() - 12, kIend, 12) != 0) {
     throw InputError(source, "truncated PNG (the file does not end with an IEND chunk)");

@@ -6,11 +6,13 @@
 
 #include <Eigen/SVD>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav::features {
 
 Eigen::Isometry3d fitRigid(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst) {
-  if (src.size() != dst.size()) throw std::invalid_argument("fitRigid: point counts differ");
-  if (src.size() < 3) throw std::invalid_argument("fitRigid: at least 3 pairs are needed");
+  if (src.size() != dst.size()) throw std::logic_error("fitRigid: point counts differ");
+  if (src.size() < 3) throw InputError("fitRigid", "fitRigid: at least 3 pairs are needed");
   const double n = static_cast<double>(src.size());
   Eigen::Vector3d ms = Eigen::Vector3d::Zero(), md = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < src.size(); ++i) ms += src[i], md += dst[i];
@@ -50,8 +52,8 @@ nlohmann::json RansacSummary::toJson() const {
 RansacSummary ransacRigid(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
                           const RansacOptions& options) {
   std::string why;
-  if (!options.isValid(&why)) throw std::invalid_argument("RansacOptions: " + why);
-  if (src.size() != dst.size()) throw std::invalid_argument("ransacRigid: point counts differ");
+  requireValid(options, "RansacOptions");
+  if (src.size() != dst.size()) throw std::logic_error("ransacRigid: point counts differ");
   RansacSummary summary;
   const int n = static_cast<int>(src.size());
   if (n < 3 || n < options.min_inliers) return summary;
@@ -112,7 +114,7 @@ void backProjectMatches(const RgbdFrame& frame1, const std::vector<cv::KeyPoint>
     const cv::DMatch& match = matches[m];
     if (match.queryIdx < 0 || match.trainIdx < 0 || static_cast<std::size_t>(match.queryIdx) >= keypoints1.size() ||
         static_cast<std::size_t>(match.trainIdx) >= keypoints2.size()) {
-      throw std::invalid_argument("backProjectMatches: match index out of range");
+      throw std::logic_error("backProjectMatches: match index out of range");
     }
     const cv::Point2f p1 = keypoints1[static_cast<std::size_t>(match.queryIdx)].pt;
     const cv::Point2f p2 = keypoints2[static_cast<std::size_t>(match.trainIdx)].pt;

@@ -5,10 +5,12 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "hnav/core/error.hpp"
+
 namespace hnav::features {
 
 RgbdFrame makeSyntheticFrame(int width, int height, std::uint64_t seed) {
-  if (width < 32 || height < 32) throw std::invalid_argument("makeSyntheticFrame: at least 32 × 32 pixels");
+  if (width < 32 || height < 32) throw InputError("synthetic frame", "makeSyntheticFrame: at least 32 × 32 pixels");
   std::mt19937_64 rng(seed);
   auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   cv::Mat bgr(height, width, CV_8UC3);

@@ -40,11 +40,11 @@ void integrateTile(const std::int32_t* values, std::uint32_t* s, std::size_t str
 
 void TiledIntegralImage::build(int width, int height, const std::vector<std::uint8_t>& marked,
                                const TileSource& values, const BandDone& band_done) {
-  if (width < 0 || height < 0) throw std::invalid_argument("TiledIntegralImage: negative size");
+  if (width < 0 || height < 0) throw std::logic_error("TiledIntegralImage: negative size");
   width_ = width, height_ = height;
   tiles_x_ = tilesAcross(width), tiles_y_ = tilesDown(height);
   if (marked.size() != static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>(tiles_y_)) {
-    throw std::invalid_argument("TiledIntegralImage: mask has the wrong size");
+    throw std::logic_error("TiledIntegralImage: mask has the wrong size");
   }
   marked_ = marked;
   marked_count_ = static_cast<int>(std::count_if(marked.begin(), marked.end(), [](std::uint8_t m) { return m != 0; }));

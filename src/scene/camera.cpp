@@ -16,13 +16,15 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t count, con
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
+    bool ok = false;
     try {
       std::size_t used = 0;
       values.push_back(std::stod(item, &used));
-      if (used != item.size() || !std::isfinite(values.back())) throw std::invalid_argument(item);
+      ok = used == item.size() && std::isfinite(values.back());
     } catch (const std::exception&) {
-      throw InputError(source, "'" + item + "' is not a number");
+      ok = false;
     }
+    if (!ok) throw InputError(source, "'" + item + "' is not a finite number");
   }
   if (values.size() != count) {
     throw InputError(source, "expected " + std::to_string(count) + " comma-separated numbers, got " +

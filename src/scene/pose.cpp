@@ -89,13 +89,15 @@ void ArticulationState::parseAndSet(const Scene& scene, const std::string& assig
   const auto eq = assignment.rfind('=');
   if (eq == std::string::npos || eq == 0) throw InputError("--articulate", "expected NAME=P, got '" + assignment + "'");
   double value = 0.0;
+  bool whole = false;
   try {
     std::size_t used = 0;
     value = std::stod(assignment.substr(eq + 1), &used);
-    if (used != assignment.size() - eq - 1) throw std::invalid_argument("trailing text");
+    whole = used == assignment.size() - eq - 1;
   } catch (const std::exception&) {
-    throw InputError("--articulate", "expected a number after '=' in '" + assignment + "'");
+    whole = false;
   }
+  if (!whole) throw InputError("--articulate", "expected a number after '=' in '" + assignment + "'");
   set(scene, assignment.substr(0, eq), value);
 }
 

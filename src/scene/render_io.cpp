@@ -42,7 +42,7 @@ RenderSelection RenderSelection::parse(const std::string& list, const std::strin
 
 std::string encodePng16(int width, int height, const std::vector<std::uint16_t>& pixels) {
   if (width < 1 || height < 1 || pixels.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("encodePng16: size does not match the pixels");
+    throw std::logic_error("encodePng16: size does not match the pixels");
   }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (png == nullptr) throw std::runtime_error("png_create_write_struct failed");

@@ -46,7 +46,7 @@ RenderImages AutoRenderer::render(const CameraModel& camera, const RenderSelecti
 bool RenderOptions::isValid(std::string* why) const {
   std::string reason;
   if (width < 1 || width > 16384) reason = "width must lie in 1..16384";
-  else if (!(depth_scale > 0.0)) reason = "depth_scale must be > 0";
+  else if (!(depth_scale > 0.0 && depth_scale <= 65535.0)) reason = "depth_scale must lie in (0, 65535]";
   else if (pose && !pose->isValid(&reason)) reason = "pose: " + reason;
   if (why != nullptr) *why = reason;
   return reason.empty();

@@ -51,8 +51,8 @@ std::vector<StampedPose> readTumTrajectory(const std::filesystem::path& path) {
     std::istringstream fields(line);
     double v[8];
     for (double& x : v) {
-      if (!(fields >> x) || !std::isfinite(x)) {
-        throw InputError(path.string(), "expected 'timestamp tx ty tz qx qy qz qw'", number);
+      if (!(fields >> x) || !(std::abs(x) <= 1e9)) {
+        throw InputError(path.string(), "expected 'timestamp tx ty tz qx qy qz qw' (finite, within ±1e9)", number);
       }
     }
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
@@ -72,9 +72,11 @@ bool GaitOptions::isValid(std::string* why) const {
   std::string reason;
   if (!(speed > 0.0 && speed < 10.0)) reason = "speed must lie in (0, 10) m/s";
   else if (!(step_frequency > 0.0 && step_frequency < 20.0)) reason = "step_frequency must lie in (0, 20) Hz";
-  else if (!(camera_height > 0.0)) reason = "camera_height must be > 0";
+  else if (!(camera_height > 0.0 && camera_height <= 100.0)) reason = "camera_height must lie in (0, 100] m";
   else if (!(std::abs(camera_pitch_deg) < 89.0)) reason = "camera_pitch_deg must lie in (-89, 89)";
-  else if (!(sway >= 0.0 && bounce >= 0.0 && roll_deg >= 0.0)) reason = "gait amplitudes must be >= 0";
+  else if (!(sway >= 0.0 && sway <= 10.0 && bounce >= 0.0 && bounce <= 10.0 && roll_deg >= 0.0 && roll_deg <= 90.0)) {
+    reason = "gait amplitudes must lie in [0, 10] m (roll_deg in [0, 90])";
+  }
   if (why != nullptr) *why = reason;
   return reason.empty();
 }
@@ -88,8 +90,8 @@ std::vector<Eigen::Vector2d> parseWaypoints(const std::string& text, const std::
     double y = 0.0;
     char comma = 0;
     std::istringstream p(item);
-    if (!(p >> x >> comma >> y) || comma != ',' || !std::isfinite(x) || !std::isfinite(y)) {
-      throw InputError(source, "expected x,y;x,y;… but got '" + item + "'");
+    if (!(p >> x >> comma >> y) || comma != ',' || !(std::abs(x) <= 1e6) || !(std::abs(y) <= 1e6)) {
+      throw InputError(source, "expected x,y;x,y;… in metres within ±1e6 but got '" + item + "'");
     }
     points.emplace_back(x, y);
   }
@@ -101,12 +103,13 @@ std::vector<StampedPose> walkTrajectory(const std::vector<Eigen::Vector2d>& wayp
                                         double rate, double t0) {
   std::string why;
   if (!gait.isValid(&why)) throw InputError("gait", why);
-  if (!(rate > 0.0)) throw InputError("--rate", "must be > 0");
+  if (!(rate > 0.0 && rate <= 1000.0)) throw InputError("--rate", "must be in (0, 1000] frames per second");
   double length = 0.0;
   for (std::size_t i = 1; i < waypoints.size(); ++i) length += (waypoints[i] - waypoints[i - 1]).norm();
   if (length < 1e-6) throw InputError("--walk", "the walk has zero length");
-  const auto frames = static_cast<std::size_t>(std::floor(length / gait.speed * rate)) + 1;
-  if (frames > 100000) throw InputError("--walk", "more than 100000 frames: shorten the walk or lower the rate");
+  const double count = std::floor(length / gait.speed * rate) + 1.0;  // compared as a double: length may be huge
+  if (!(count <= 100000.0)) throw InputError("--walk", "more than 100000 frames: shorten the walk or lower the rate");
+  const auto frames = static_cast<std::size_t>(count);
   const double pitch = gait.camera_pitch_deg * M_PI / 180.0;
   std::vector<StampedPose> out;
   for (std::size_t k = 0; k < frames; ++k) {

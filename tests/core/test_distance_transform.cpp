@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hnav/core/distance_transform.hpp"
+#include "hnav/core/error.hpp"
 
 namespace hnav {
 namespace {
@@ -130,8 +131,8 @@ TEST(DistanceTransform, InflationMatchesBruteForce) {
   };
   EXPECT_EQ(count(inflateObstacles(one, 1.0)), 5);  // the plus shape
   EXPECT_EQ(count(inflateObstacles(one, std::sqrt(2.0))), 9);
-  EXPECT_THROW(inflateObstacles(one, -1.0), std::invalid_argument);
-  EXPECT_THROW(inflateObstacles(one, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(inflateObstacles(one, -1.0), hnav::InputError);
+  EXPECT_THROW(inflateObstacles(one, std::nan("")), hnav::InputError);
 }
 
 }  // namespace

@@ -116,15 +116,15 @@ TEST(GraphBasics, CountsEdgesAndListsNeighbours) {
 
 TEST(GraphBasics, RejectsBadNodesAndWeights) {
   Graph graph(2);
-  EXPECT_THROW(graph.addEdge(0, 2, 1.0), std::invalid_argument);
-  EXPECT_THROW(graph.addEdge(-1, 0, 1.0), std::invalid_argument);
-  EXPECT_THROW(graph.addEdge(0, 1, std::nan("")), std::invalid_argument);
-  EXPECT_THROW(graph.addEdge(0, 1, kInf), std::invalid_argument);
-  EXPECT_THROW(graph.addUndirectedEdge(0, 5, 1.0), std::invalid_argument);
-  EXPECT_THROW(graph.addUndirectedEdge(0, 1, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(graph.addEdge(0, 2, 1.0), std::logic_error);
+  EXPECT_THROW(graph.addEdge(-1, 0, 1.0), std::logic_error);
+  EXPECT_THROW(graph.addEdge(0, 1, std::nan("")), hnav::InputError);
+  EXPECT_THROW(graph.addEdge(0, 1, kInf), hnav::InputError);
+  EXPECT_THROW(graph.addUndirectedEdge(0, 5, 1.0), std::logic_error);
+  EXPECT_THROW(graph.addUndirectedEdge(0, 1, std::nan("")), hnav::InputError);
   EXPECT_EQ(graph.numEdges(), 0U);  // failed calls add nothing
-  EXPECT_THROW(static_cast<void>(graph.neighbors(2)), std::invalid_argument);
-  EXPECT_THROW(Graph(-1), std::invalid_argument);
+  EXPECT_THROW(static_cast<void>(graph.neighbors(2)), std::logic_error);
+  EXPECT_THROW(Graph(-1), std::logic_error);
 }
 
 TEST(GraphDijkstra, SmallGraphByHand) {
@@ -144,17 +144,17 @@ TEST(GraphDijkstra, SmallGraphByHand) {
   EXPECT_TRUE(sp.pathTo(3).empty());
   EXPECT_EQ(sp.source[3], -1);
   EXPECT_EQ(sp.source[2], 0);
-  EXPECT_THROW(static_cast<void>(sp.pathTo(4)), std::invalid_argument);
+  EXPECT_THROW(static_cast<void>(sp.pathTo(4)), std::logic_error);
 }
 
 TEST(GraphDijkstra, RejectsNegativeWeightsAndUnknownSources) {
   Graph graph(2);
   graph.addEdge(0, 1, -0.5);
-  EXPECT_THROW(dijkstra(graph, 0), std::invalid_argument);
+  EXPECT_THROW(dijkstra(graph, 0), hnav::InputError);
   Graph ok(2);
-  EXPECT_THROW(dijkstra(ok, 2), std::invalid_argument);
+  EXPECT_THROW(dijkstra(ok, 2), std::logic_error);
   const std::vector<int> sources = {0, -1};
-  EXPECT_THROW(dijkstra(ok, sources), std::invalid_argument);
+  EXPECT_THROW(dijkstra(ok, sources), std::logic_error);
 }
 
 TEST(GraphDijkstra, MatchesFloydWarshallOnRandomGraphs) {
@@ -301,16 +301,16 @@ TEST(GraphAStar, EqualsDijkstraWithAdmissibleHeuristics) {
 TEST(GraphAStar, RejectsBadInput) {
   Graph graph(3);
   graph.addEdge(0, 1, 1.0);
-  EXPECT_THROW(aStar(graph, 0, 3, {}), std::invalid_argument);
-  EXPECT_THROW(aStar(graph, 0, 1, [](int) { return -1.0; }), std::invalid_argument);
-  EXPECT_THROW(aStar(graph, 0, 1, [](int) { return std::nan(""); }), std::invalid_argument);
+  EXPECT_THROW(aStar(graph, 0, 3, {}), std::logic_error);
+  EXPECT_THROW(aStar(graph, 0, 1, [](int) { return -1.0; }), std::logic_error);
+  EXPECT_THROW(aStar(graph, 0, 1, [](int) { return std::nan(""); }), std::logic_error);
   EXPECT_FALSE(aStar(graph, 0, 2, {}).has_value());
   const auto same = aStar(graph, 2, 2, {});
   ASSERT_TRUE(same.has_value());
   EXPECT_EQ(same->nodes, std::vector<int>{2});
   EXPECT_EQ(same->length, 0.0);
   graph.addEdge(1, 2, -1.0);
-  EXPECT_THROW(aStar(graph, 0, 2, {}), std::invalid_argument);
+  EXPECT_THROW(aStar(graph, 0, 2, {}), hnav::InputError);
 }
 
 void expectJohnsonMatches(const Graph& graph, const Matrix& reference) {

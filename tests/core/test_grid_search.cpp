@@ -140,7 +140,7 @@ TEST(GridSearch, BlockedSourcesAreIgnoredAndOutsideSourcesThrow) {
   EXPECT_DOUBLE_EQ(d(3, 0), 1.0);
   EXPECT_EQ(label(3, 0), 1);
   const std::vector<Cell> outside = {Cell{5, 0}};
-  EXPECT_THROW(gridDijkstra(mask, outside), std::invalid_argument);
+  EXPECT_THROW(gridDijkstra(mask, outside), std::logic_error);
   const Grid2D<double> none = gridDijkstra(mask, std::span<const Cell>{});
   for (std::size_t i = 0; i < none.size(); ++i) EXPECT_EQ(none[i], kInf);
 }
@@ -203,11 +203,11 @@ TEST(GridSearch, AStarEdgeCases) {
   EXPECT_EQ(same->length_cells, 0.0);
   EXPECT_FALSE(gridAStar(mask, Cell{0, 0}, Cell{3, 2}).has_value());  // blocked goal
   EXPECT_FALSE(gridAStar(mask, Cell{3, 2}, Cell{0, 0}).has_value());  // blocked start
-  EXPECT_THROW(gridAStar(mask, Cell{-1, 0}, Cell{0, 0}), std::invalid_argument);
-  EXPECT_THROW(gridAStar(mask, Cell{0, 0}, Cell{4, 0}), std::invalid_argument);
-  EXPECT_THROW(gridAStar(mask, Cell{0, 0}, Cell{0, 3}), std::invalid_argument);
+  EXPECT_THROW(gridAStar(mask, Cell{-1, 0}, Cell{0, 0}), std::logic_error);
+  EXPECT_THROW(gridAStar(mask, Cell{0, 0}, Cell{4, 0}), std::logic_error);
+  EXPECT_THROW(gridAStar(mask, Cell{0, 0}, Cell{0, 3}), std::logic_error);
   const GridMask empty;
-  EXPECT_THROW(gridAStar(empty, Cell{0, 0}, Cell{0, 0}), std::invalid_argument);
+  EXPECT_THROW(gridAStar(empty, Cell{0, 0}, Cell{0, 0}), std::logic_error);
   EXPECT_EQ(gridDijkstra(empty, std::span<const Cell>{}).size(), 0U);
 }
 
@@ -252,8 +252,8 @@ TEST(GridSearch, DescendingTheFieldGivesShortestPathsToTheNearestSource) {
     }
   }
   const GridMask mask(3, 3, 1);
-  EXPECT_THROW(descendDistanceField(mask, Grid2D<double>(2, 3, 0.0), Cell{0, 0}), std::invalid_argument);
-  EXPECT_THROW(descendDistanceField(mask, Grid2D<double>(3, 3, 1.0), Cell{0, 0}), std::invalid_argument);
+  EXPECT_THROW(descendDistanceField(mask, Grid2D<double>(2, 3, 0.0), Cell{0, 0}), std::logic_error);
+  EXPECT_THROW(descendDistanceField(mask, Grid2D<double>(3, 3, 1.0), Cell{0, 0}), std::logic_error);
 }
 
 }  // namespace

@@ -55,7 +55,7 @@ TEST(MapPath, RejectsEndsOutsideOrInObstacles) {
   EXPECT_THROW(planner.plan({std::nan(""), 0.5}, {1.0, 0.5}), InputError);
   MapPathOptions bad;
   bad.robot_radius_m = -1.0;
-  EXPECT_THROW(MapPathPlanner(grid, bad), std::invalid_argument);
+  EXPECT_THROW(MapPathPlanner(grid, bad), hnav::InputError);
 }
 
 TEST(MapPath, FloorPlanRoomsAreAllConnected) {

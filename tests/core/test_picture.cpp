@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "hnav/core/error.hpp"
 #include "hnav/core/image.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/occupancy_grid.hpp"
@@ -115,10 +116,10 @@ TEST(PictureMap, UpscaleRepeatsCellsAndDownscaleAverages) {
 
 TEST(PictureMap, RejectsBadScale) {
   const OccupancyGrid grid = makeGrid(3, 3, OccupancyGrid::kFree);
-  EXPECT_THROW(MapPicture(grid, 0.0), std::invalid_argument);
-  EXPECT_THROW(MapPicture(grid, -1.0), std::invalid_argument);
-  EXPECT_THROW(MapPicture(grid, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
-  EXPECT_THROW(MapPicture(makeGrid(5000, 5000, 0), 8.0), std::invalid_argument);  // 40000 px sides
+  EXPECT_THROW(MapPicture(grid, 0.0), hnav::InputError);
+  EXPECT_THROW(MapPicture(grid, -1.0), hnav::InputError);
+  EXPECT_THROW(MapPicture(grid, std::numeric_limits<double>::quiet_NaN()), hnav::InputError);
+  EXPECT_THROW(MapPicture(makeGrid(5000, 5000, 0), 8.0), hnav::InputError);  // 40000 px sides
 }
 
 TEST(PictureMap, EmptyGridGivesOneGreyPixel) {
@@ -189,7 +190,7 @@ TEST(PicturePath, FittedHandlesDegenerateAndNonFinitePoints) {
   const Image8 image = decode(picture.encodePng());
   EXPECT_TRUE(near(rgb(image, picture.worldToPixel({5.0, 5.0})), toRgb(colors::kGreen), 12));
   EXPECT_THROW(MapPicture::blank(Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)), 30, 20),
-               std::invalid_argument);
+               std::logic_error);
 }
 
 TEST(PictureGraph, DrawsEdgesAndNodesAndRejectsBadIndices) {
@@ -203,7 +204,7 @@ TEST(PictureGraph, DrawsEdgesAndNodesAndRejectsBadIndices) {
   EXPECT_TRUE(near(rgb(image, picture.worldToPixel({5, 5})), kWhiteRgb, 0));  // no edge 0–2
   EXPECT_TRUE(near(rgb(image, picture.worldToPixel({10, 10})), toRgb(colors::kVermillion), 12));
   const std::vector<std::pair<int, int>> bad{{0, 3}};
-  EXPECT_THROW(picture.drawGraph(nodes, bad, colors::kBlack, colors::kBlack), std::invalid_argument);
+  EXPECT_THROW(picture.drawGraph(nodes, bad, colors::kBlack, colors::kBlack), std::logic_error);
 }
 
 TEST(PictureLayers, MaskAndHeatmapPaintCells) {
@@ -228,8 +229,8 @@ TEST(PictureLayers, MaskAndHeatmapPaintCells) {
   EXPECT_TRUE(near(rgb(image, 0, 1), toRgb(colors::kGreen), 1));  // NaN leaves what was there
   EXPECT_TRUE(near(rgb(image, 3, 0), kBlackRgb, 0));
 
-  EXPECT_THROW(picture.drawMask(GridMask(3, 2, 0), colors::kGreen), std::invalid_argument);
-  EXPECT_THROW(picture.drawHeatmap(field, 1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(picture.drawMask(GridMask(3, 2, 0), colors::kGreen), std::logic_error);
+  EXPECT_THROW(picture.drawHeatmap(field, 1.0, 1.0), std::logic_error);
   MapPicture blank = MapPicture::blank(Eigen::AlignedBox2d(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)));
   EXPECT_THROW(blank.drawMask(mask, colors::kGreen), std::logic_error);
 }

@@ -128,20 +128,20 @@ TEST(PlotRanges, SkipNonFiniteAndIncludeErrors) {
   Plot fixed;
   fixed.setYRange(-2, 2);
   EXPECT_EQ(fixed.yRange().lo, -2.0);
-  EXPECT_THROW(fixed.setYRange(1, 1), std::invalid_argument);
+  EXPECT_THROW(fixed.setYRange(1, 1), std::logic_error);
 }
 
 TEST(PlotRanges, RejectsMismatchedSizes) {
   Plot plot;
   const std::vector<double> two{1, 2}, three{1, 2, 3};
-  EXPECT_THROW(plot.addLine("a", two, three), std::invalid_argument);
-  EXPECT_THROW(plot.addLine("a", two, two, three), std::invalid_argument);
-  EXPECT_THROW(plot.addBars({"x"}, "s", two), std::invalid_argument);
-  EXPECT_THROW(Plot("tiny", 10, 10), std::invalid_argument);
+  EXPECT_THROW(plot.addLine("a", two, three), std::logic_error);
+  EXPECT_THROW(plot.addLine("a", two, two, three), std::logic_error);
+  EXPECT_THROW(plot.addBars({"x"}, "s", two), std::logic_error);
+  EXPECT_THROW(Plot("tiny", 10, 10), std::logic_error);
   Plot log;
   log.setLogY(true);
   log.setYRange(-1.0, 1.0);
-  EXPECT_THROW(log.encodePng(), std::invalid_argument);
+  EXPECT_THROW(log.encodePng(), std::logic_error);
 }
 
 TEST(PlotSvg, IsSvgWithTitleAndLabels) {

@@ -34,7 +34,7 @@ TEST(Statistics, PairedTTest) {
   EXPECT_NEAR(r.p_value, 2.0 * (1.0 - studentTCdf(r.t, 4.0)), 1e-12);
   EXPECT_NEAR(r.p_value, 0.0046358394, 1e-8);  // numeric integration of the t density
   EXPECT_EQ(pairedTTest({1, 2}, {1, 2}).p_value, 1.0);
-  EXPECT_THROW(pairedTTest({1}, {1, 2}), std::invalid_argument);
+  EXPECT_THROW(pairedTTest({1}, {1, 2}), std::logic_error);
 }
 
 TEST(Benchmark, ArtificialMapsAndStarts) {

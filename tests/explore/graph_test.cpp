@@ -250,7 +250,7 @@ TEST(Tour, WalkingDirectionOfAClosedTour) {
   EXPECT_EQ(parseTourDirection("nearer-first"), TourDirection::kNearerFirst);
   EXPECT_EQ(parseTourDirection(tourDirectionName(TourDirection::kEarlierCompletion)),
             TourDirection::kEarlierCompletion);
-  EXPECT_THROW(parseTourDirection("clockwise"), std::invalid_argument);
+  EXPECT_THROW(parseTourDirection("clockwise"), hnav::InputError);
 }
 
 TEST(Tour, ExactOnTheShippedIntelGraph) {

@@ -8,6 +8,7 @@
 
 #include <opencv2/features2d.hpp>
 
+#include "hnav/core/error.hpp"
 #include "hnav/features/matching.hpp"
 #include "hnav/features/rigid_fit.hpp"
 
@@ -56,7 +57,7 @@ TEST(BruteForce, AgreesWithOpenCvsMatcher) {
     EXPECT_NEAR(l2[i].best_distance, l2_reference[i][0].distance, 1e-2);
     EXPECT_EQ(l2[i].best, l2_reference[i][0].trainIdx);
   }
-  EXPECT_THROW(knnMatch2(q, fq), std::invalid_argument);
+  EXPECT_THROW(knnMatch2(q, fq), std::logic_error);
 }
 
 TEST(Filters, MutualRatioAndThreshold) {
@@ -114,7 +115,7 @@ TEST(RigidFit, RecoversAKnownTransformFromNoisyCorrespondencesWithOutliers) {
   std::vector<Eigen::Vector3d> a(src.begin(), src.begin() + 5), b;
   for (const auto& p : a) b.push_back(truth * p);
   EXPECT_LT((fitRigid(a, b).matrix() - truth.matrix()).norm(), 1e-9);
-  EXPECT_THROW(fitRigid({a[0], a[1]}, {b[0], b[1]}), std::invalid_argument);
+  EXPECT_THROW(fitRigid({a[0], a[1]}, {b[0], b[1]}), hnav::InputError);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ Grid2D<double> squaredEuclideanDistanceTransform(const GridMask& obstacles);
 Grid2D<float> euclideanDistanceTransform(const GridMask& obstacles);
 
 /// Obstacles grown by a disc: 1 where the distance to the nearest obstacle cell centre is ≤ radius_cells, else 0
-/// (radius 0 gives the obstacles back). Throws std::invalid_argument for a negative or NaN radius.
+/// (radius 0 gives the obstacles back). Throws InputError for a negative or NaN radius.
 GridMask inflateObstacles(const GridMask& obstacles, double radius_cells);
 
 }  // namespace hnav

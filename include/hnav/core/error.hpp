@@ -27,4 +27,16 @@ class InputError : public std::runtime_error {
   int line_;
 };
 
+/// For Options::isValid(): true when `value` is finite and lo ≤ value ≤ hi (lo < value when `lo_open`);
+/// otherwise false with "<name> must be a finite number in [lo, hi]" in *why (when why is not null).
+bool checkRange(double value, double lo, double hi, const char* name, std::string* why, bool lo_open = false);
+
+/// Validates `options` once at a library entry point: throws InputError(source, reason) when
+/// !options.isValid(&reason). `source` names the options for the message ("simulator options", "--scale" …).
+template <class Options>
+void requireValid(const Options& options, const std::string& source) {
+  std::string why;
+  if (!options.isValid(&why)) throw InputError(source, why);
+}
+
 }  // namespace hnav

@@ -58,7 +58,7 @@ struct FloorPlan {
 };
 
 /// Generates a floor plan; the same options (seed included) give the same plan. Every room is reachable from
-/// every other through doors. Throws std::invalid_argument when !options.isValid().
+/// every other through doors. Throws InputError when !options.isValid().
 FloorPlan generateFloorPlan(const FloorPlanOptions& options);
 
 }  // namespace hnav

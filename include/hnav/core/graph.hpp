@@ -25,12 +25,12 @@ struct Edge {
 class Graph {
  public:
   Graph() = default;
-  /// A graph of `num_nodes` nodes and no edges. Throws std::invalid_argument for a negative count.
+  /// A graph of `num_nodes` nodes and no edges. Throws std::logic_error for a negative count.
   explicit Graph(int num_nodes);
 
   /// Adds one node without edges and returns its id.
   int addNode();
-  /// Adds the directed edge u → v of weight w. Throws std::invalid_argument for an unknown node or a
+  /// Adds the directed edge u → v of weight w. Throws std::logic_error for an unknown node, InputError for a
   /// non-finite weight (NaN, ±inf); negative weights are allowed (Dijkstra and A* reject them, Johnson does not).
   void addEdge(int u, int v, double w);
   /// Adds u → v and v → u, both of weight w (one call, two directed edges).
@@ -39,7 +39,7 @@ class Graph {
   int numNodes() const noexcept { return static_cast<int>(adjacency_.size()); }
   /// Number of directed edges (an undirected edge counts twice).
   std::size_t numEdges() const noexcept { return num_edges_; }
-  /// The outgoing edges of u. Throws std::invalid_argument for an unknown node.
+  /// The outgoing edges of u. Throws std::logic_error for an unknown node.
   std::span<const Edge> neighbors(int u) const;
   /// True when some edge has a negative weight.
   bool hasNegativeWeights() const noexcept { return min_weight_ < 0.0; }
@@ -64,14 +64,14 @@ struct ShortestPaths {
   std::vector<int> source;
 
   /// The nodes of the shortest path from source[v] to v, both included; empty when v is unreachable.
-  /// Throws std::invalid_argument for an out-of-range v.
+  /// Throws std::logic_error for an out-of-range v.
   std::vector<int> pathTo(int v) const;
-  /// True when some source reaches v. Throws std::invalid_argument for an out-of-range v.
+  /// True when some source reaches v. Throws std::logic_error for an out-of-range v.
   bool reachable(int v) const;
 };
 
-/// Dijkstra's algorithm from one source. Throws std::invalid_argument for an unknown source or when the graph
-/// has a negative edge weight.
+/// Dijkstra's algorithm from one source. Throws std::logic_error for an unknown source, InputError("graph", …) when
+/// the graph has a negative edge weight.
 ShortestPaths dijkstra(const Graph& graph, int source);
 /// Multi-source Dijkstra: every node gets its distance to the nearest of `sources` and, in `source`, which one
 /// (equal distances go to the source whose search reaches the node first, deterministically). Duplicate sources
@@ -79,7 +79,7 @@ ShortestPaths dijkstra(const Graph& graph, int source);
 ShortestPaths dijkstra(const Graph& graph, std::span<const int> sources);
 
 /// Bellman–Ford from one source; handles negative weights. Throws hnav::InputError("graph", "negative cycle …")
-/// when a negative cycle is reachable from the source, std::invalid_argument for an unknown source. O(V·E).
+/// when a negative cycle is reachable from the source, std::logic_error for an unknown source. O(V·E).
 ShortestPaths bellmanFord(const Graph& graph, int source);
 
 /// A path through a graph: its nodes in order, first to last, and its length (graph weight units).
@@ -90,8 +90,8 @@ struct GraphPath {
 
 /// A* from s to t. `heuristic(v)` must not overestimate the remaining distance from v to t (admissible) and must
 /// not be negative or NaN; the result is then a shortest path. An empty std::function means h ≡ 0 (Dijkstra).
-/// Returns nullopt when t cannot be reached. Throws std::invalid_argument for unknown nodes, negative edge weights
-/// or a negative/NaN heuristic value.
+/// Returns nullopt when t cannot be reached. Throws std::logic_error for unknown nodes or a negative/NaN heuristic
+/// value, InputError("graph", …) for negative edge weights.
 std::optional<GraphPath> aStar(const Graph& graph, int s, int t, const std::function<double(int)>& heuristic = {});
 
 /// All-pairs shortest paths: distance(u, v) from u to v (+inf when unreachable, 0 on the diagonal) and
@@ -101,7 +101,7 @@ struct AllPairsShortestPaths {
   Eigen::MatrixXi predecessor;
 
   /// Nodes of the shortest path from u to v, both included; {u} when u == v; empty when unreachable.
-  /// Throws std::invalid_argument for out-of-range nodes.
+  /// Throws std::logic_error for out-of-range nodes.
   std::vector<int> path(int u, int v) const;
   /// True when v can be reached from u.
   bool reachable(int u, int v) const { return distance(u, v) < std::numeric_limits<double>::infinity(); }

@@ -24,9 +24,9 @@ template <typename T>
 class Grid2D {
  public:
   Grid2D() = default;
-  /// A grid filled with `value`. Throws std::invalid_argument for negative sizes.
+  /// A grid filled with `value`. Throws std::logic_error for negative sizes.
   Grid2D(int width, int height, const T& value = T{}) : width_(width), height_(height) {
-    if (width < 0 || height < 0) throw std::invalid_argument("Grid2D: negative size");
+    if (width < 0 || height < 0) throw std::logic_error("Grid2D: negative size");
     data_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), value);
   }
 

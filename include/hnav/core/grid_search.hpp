@@ -41,7 +41,7 @@ double octileDistance(Cell a, Cell b) noexcept;
 /// functions below build a temporary one.
 class GridSearcher {
  public:
-  /// Copies `traversable` (1 = traversable). Throws std::invalid_argument for grids over 2^31 cells.
+  /// Copies `traversable` (1 = traversable). Throws InputError for grids over 2^31 cells.
   explicit GridSearcher(const GridMask& traversable);
   ~GridSearcher();
   GridSearcher(GridSearcher&&) noexcept;
@@ -52,12 +52,12 @@ class GridSearcher {
   /// True when c is inside the grid and traversable.
   bool traversable(Cell c) const noexcept;
   /// Changes one cell of the copied mask (for maps that grow while searching, e.g. newly seen walls). Throws
-  /// std::invalid_argument for a cell outside the grid. Invalidates the stored field.
+  /// std::logic_error for a cell outside the grid. Invalidates the stored field.
   void setTraversable(Cell c, bool open);
 
   /// Distance (cells) from every cell to the nearest traversable source, +inf where unreachable or blocked.
   /// When `nearest_source` is given it is overwritten with, per cell, the index into `sources` of that nearest
-  /// source (-1 where unreachable). Sources on blocked cells are ignored. Throws std::invalid_argument for a
+  /// source (-1 where unreachable). Sources on blocked cells are ignored. Throws std::logic_error for a
   /// source outside the grid.
   Grid2D<double> dijkstra(std::span<const Cell> sources, Grid2D<int>* nearest_source = nullptr);
 
@@ -72,7 +72,7 @@ class GridSearcher {
   std::optional<GridPath> fieldPath(Cell goal) const;
 
   /// Shortest path from start to goal by A* with the octile heuristic (exact: the heuristic is consistent).
-  /// nullopt when either end is blocked or no path exists. Throws std::invalid_argument for cells outside the grid.
+  /// nullopt when either end is blocked or no path exists. Throws std::logic_error for cells outside the grid.
   std::optional<GridPath> aStar(Cell start, Cell goal);
 
   /// Cells expanded (taken off the open list) by the last dijkstra() or aStar() call, for benchmarks.
@@ -113,7 +113,7 @@ std::optional<GridPath> gridAStar(const GridMask& traversable, Cell start, Cell 
 
 /// Follows a distance field made by gridDijkstra on the same mask downhill from `from` to its nearest source:
 /// a shortest path from `from` to that source (from first). nullopt when distance(from) is +inf. Throws
-/// std::invalid_argument when the sizes differ, `from` is outside the grid, or the field does not decrease
+/// std::logic_error when the sizes differ, `from` is outside the grid, or the field does not decrease
 /// along legal moves (it was not made by gridDijkstra on this mask).
 std::optional<GridPath> descendDistanceField(const GridMask& traversable, const Grid2D<double>& distance,
                                              Cell from);

@@ -31,14 +31,17 @@ struct Image8 {
 /// Largest image the readers accept, in pixels (2^28 ≈ 268 M).
 inline constexpr std::uint64_t kMaxImagePixels = std::uint64_t{1} << 28;
 
-/// Reads a PGM or PNG file, chosen by content (magic bytes), not by extension. 16-bit PGM samples are scaled to
-/// 8 bits (v · 255 / maxval, rounded).
+/// Reads a PGM or PNG file, chosen by content (magic bytes), not by extension. PGM samples are scaled to 8 bits
+/// (v · 255 / maxval, rounded); PNG samples are read as stored, without gamma conversion: 1-, 2- and 4-bit grey
+/// scaled to 8 bits, 16-bit samples to v · 255 / 65535 rounded, palettes expanded to RGB(A), tRNS to alpha.
 Image8 readImage(const std::filesystem::path& path);
 
 /// Decodes PGM bytes; `source` names the input in errors.
 Image8 decodePgm(std::string_view bytes, const std::string& source);
 
-/// Decodes PNG bytes; `source` names the input in errors.
+/// Decodes PNG bytes (any bit depth and colour type, samples as in readImage); `source` names the input in
+/// errors. Throws InputError for a bad signature, a corrupt or truncated stream, or dimensions over
+/// kMaxImagePixels or too large for the file's size.
 Image8 decodePng(std::string_view bytes, const std::string& source);
 
 /// Encodes a 1-channel image as binary PGM (P5, maxval 255).

@@ -17,7 +17,7 @@ namespace hnav {
 
 /// Options of MapPathPlanner.
 struct MapPathOptions {
-  double robot_radius_m = 0.2;    ///< obstacles are grown by this radius (metres, ≥ 0)
+  double robot_radius_m = 0.2;    ///< obstacles are grown by this radius (metres, in [0, 1e4])
   bool unknown_is_free = false;   ///< plan through unknown cells (as towards frontiers); false: unknown is a wall
 
   bool isValid(std::string* error) const;
@@ -34,7 +34,7 @@ struct MapPath {
 /// Plans shortest paths on one map; the inflated configuration space is built once and reused.
 class MapPathPlanner {
  public:
-  /// Throws std::invalid_argument when !options.isValid().
+  /// Throws InputError when !options.isValid().
   MapPathPlanner(const OccupancyGrid& map, const MapPathOptions& options);
 
   /// The path from `start` to `goal` (world metres), nullopt when the goal cannot be reached. Throws InputError

@@ -27,6 +27,10 @@ struct MapMetadata {
   double occupied_thresh = 0.65;  ///< occupancy probability above which a pixel is occupied
   double free_thresh = 0.196;     ///< occupancy probability below which a pixel is free
   MapMode mode = MapMode::kTrinary;
+
+  /// True for a resolution in (0, 1e4] m, a finite origin within 1e9 m of zero and thresholds with
+  /// 0 ≤ free_thresh < occupied_thresh ≤ 1; otherwise false with the reason in *why.
+  bool isValid(std::string* why) const;
 };
 
 /// An occupancy grid with its world frame. Cell (x, y): column x, row y, row 0 at the bottom of the map
@@ -38,7 +42,7 @@ class OccupancyGrid {
   static constexpr std::int8_t kOccupied = 100;
 
   OccupancyGrid() = default;
-  /// A grid of width × height cells, all `value`.
+  /// A grid of width × height cells, all `value`. Throws InputError("map", …) when !metadata.isValid().
   OccupancyGrid(int width, int height, const MapMetadata& metadata, std::int8_t value = kUnknown);
 
   int width() const noexcept { return cells_.width(); }

@@ -49,7 +49,7 @@ class MapPicture {
   /// Renders `grid` at `pixels_per_cell` (> 0; fractional values up- or downscale, e.g. 0.25 for a large map,
   /// 8 for a tiny one). Image size: ceil(width · ppc) × ceil(height · ppc) pixels, at least 1 × 1.
   /// Cells: free white, occupied black, unknown grey, graded values (1..99) in between.
-  /// Throws std::invalid_argument for a non-positive or non-finite scale, or an image over 32767 pixels a side or
+  /// Throws InputError for a non-positive or non-finite scale, or an image over 32767 pixels a side or
   /// 2^28 pixels in all.
   explicit MapPicture(const OccupancyGrid& grid, double pixels_per_cell = 1.0);
 
@@ -84,7 +84,7 @@ class MapPicture {
 
   /// Paints a scalar field over the grid's cells (same size as the grid), mapping [vmin, vmax] through viridis;
   /// non-finite values are left unpainted. With keep_obstacles, occupied cells are repainted black on top, so a
-  /// distance transform or cost map reads as an underlay of the map. Throws std::invalid_argument on a size
+  /// distance transform or cost map reads as an underlay of the map. Throws std::logic_error on a size
   /// mismatch or vmax ≤ vmin, std::logic_error for a blank picture.
   void drawHeatmap(const Grid2D<float>& field, double vmin, double vmax, double alpha = 1.0,
                    bool keep_obstacles = true);
@@ -104,7 +104,7 @@ class MapPicture {
                   const Color& outline = colors::kBlack.withAlpha(0.0));
 
   /// A graph: edges (index pairs into nodes) as straight lines under the nodes as dots. Throws
-  /// std::invalid_argument for an edge index outside nodes.
+  /// std::logic_error for an edge index outside nodes.
   void drawGraph(std::span<const Eigen::Vector2d> nodes, std::span<const std::pair<int, int>> edges,
                  const Color& node_color, const Color& edge_color, double node_radius_px = 3.0,
                  double edge_width_px = 1.0);

@@ -56,14 +56,14 @@ class Plot {
 
   /// A line series through (xs[i], ys[i]); y_errors (empty, or one per point) draws ± error bars. Points with a
   /// non-finite coordinate are skipped and break the line. Colour defaults to the next palette colour.
-  /// Throws std::invalid_argument when the sizes differ.
+  /// Throws std::logic_error when the sizes differ.
   void addLine(std::string name, std::span<const double> xs, std::span<const double> ys,
                std::span<const double> y_errors = {}, std::optional<Color> color = std::nullopt,
                Marker marker = Marker::kCircle);
 
   /// A bar series: values[i] for categories[i], errors (empty or one per value) as ± error bars. Several series
   /// are drawn as grouped bars; categories are merged by name in order of first appearance. Throws
-  /// std::invalid_argument when the sizes differ.
+  /// std::logic_error when the sizes differ.
   void addBars(const std::vector<std::string>& categories, std::string series, std::span<const double> values,
                std::span<const double> errors = {}, std::optional<Color> color = std::nullopt);
 

@@ -22,6 +22,9 @@ struct DemoOptions {
   std::filesystem::path out = "demo-out";  ///< output directory (created if missing)
   std::uint64_t seed = 1;                  ///< seed of every random choice
   bool use_data_dir = true;                ///< also show real data from $HNAV_DATA_DIR when present
+
+  /// True when `out` names a directory (non-empty); otherwise false with the reason in *why.
+  bool isValid(std::string* why) const;
 };
 
 /// What runDemo() did.

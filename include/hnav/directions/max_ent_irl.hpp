@@ -52,7 +52,7 @@ struct Visitation {
   double log_partition = 0.0;           ///< ln Z_0 = ln Σ_τ exp(θᵀ f(τ))
 };
 
-/// Algorithm 2.2 in log space. Throws std::invalid_argument when θ has the wrong size, InputError("mdp", …)
+/// Algorithm 2.2 in log space. Throws InputError("model", …) when θ has the wrong size, InputError("mdp", …)
 /// when the terminal state cannot be reached from the start.
 Visitation computeVisitation(const FeatureMdp& mdp, std::span<const double> theta);
 

@@ -118,7 +118,7 @@ class WalkingMap {
   static WalkingMap load(const std::filesystem::path& path, Progress* progress = nullptr);
 
   /// Builds a map from parts (tests, generated street grids): node positions, edges (polyline optional: empty
-  /// means straight), streets, landmarks. Throws std::invalid_argument for an edge with unknown nodes.
+  /// means straight), streets, landmarks. Throws InputError for an edge with unknown nodes.
   static WalkingMap fromParts(std::vector<Eigen::Vector2d> nodes, std::vector<StreetEdge> edges,
                               std::vector<Street> streets, std::vector<Landmark> landmarks,
                               LocalProjection projection = LocalProjection{});
@@ -151,7 +151,7 @@ class WalkingMap {
 };
 
 /// The heading (radians, east = 0, counter-clockwise) in which edge e leaves node v, measured to the polyline
-/// point `lookahead_m` along it (or its far end). Throws std::invalid_argument when v is not an end of e.
+/// point `lookahead_m` along it (or its far end). Throws std::logic_error when v is not an end of e.
 double edgeHeadingFrom(const WalkingMap& map, int e, int v, double lookahead_m = 15.0);
 
 /// The offline landmark saliency in [0, 1] (docs/architecture.md): 0.35 · famous (wikidata/wikipedia tag)

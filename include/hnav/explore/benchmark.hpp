@@ -27,7 +27,7 @@ struct PairedTTest {
   double p_value = 1.0;          ///< two-sided; 1 when n < 2, 0 when all differences are equal and non-zero
 };
 
-/// Paired t-test on equally long samples (throws std::invalid_argument when the sizes differ).
+/// Paired t-test on equally long samples (throws std::logic_error when the sizes differ).
 PairedTTest pairedTTest(const std::vector<double>& a, const std::vector<double>& b);
 
 /// Regularised incomplete beta function I_x(a, b) (continued fraction), for x in [0, 1], a, b > 0.
@@ -48,7 +48,7 @@ struct ArtificialMap {
 
 /// Map 1–4 of Fig. 3.4 (different connectedness), from generateFloorPlan: 1 a tree of small rooms, 2 small
 /// rooms with many loops, 3 few large rooms (nearly open space), 4 a long building with some loops.
-/// Throws std::invalid_argument for an index outside 1..4.
+/// Throws InputError for an index outside 1..4 or a resolution outside [0.01, 0.15] m (walls are 0.15 m thick).
 ArtificialMap makeArtificialMap(int index, std::uint64_t seed, double resolution = 0.05);
 
 /// `count` seeded start positions: free cells at least `clearance_m` from walls, in the connected free region
@@ -65,6 +65,10 @@ struct BenchmarkOptions {
   TourGuidedOptions tour_guided;
   FrontierCostWeights greedy_weights;
   double node_noise_sigma_m = 0.0; ///< Gaussian noise on node positions (Fig. 3.7); lengths become Euclidean
+
+  /// True for 1..100000 starts, valid simulator, strategy and greedy options and a sigma in [0, 1e6] m;
+  /// otherwise false with the reason in *why.
+  bool isValid(std::string* why) const;
 };
 
 /// One start of the benchmark: both runs.
@@ -90,7 +94,7 @@ struct BenchmarkSummary {
 /// Adds seeded Gaussian noise of sigma metres to every node position (edge lengths become Euclidean).
 TopoMetricGraph perturbGraph(const TopoMetricGraph& graph, double sigma_m, std::uint64_t seed);
 
-/// Runs both strategies from each start.
+/// Runs both strategies from each start. Throws InputError("benchmark options", …) when !options.isValid().
 BenchmarkSummary runBenchmark(const OccupancyGrid& truth, const TopoMetricGraph& graph,
                               const BenchmarkOptions& options, Progress* progress = nullptr);
 

@@ -39,6 +39,9 @@ struct FrontierCostWeights {
   double alpha2 = 0.3;    ///< per radian of orientation(r, f): |heading − bearing to f|
   double alpha3 = 0.0;    ///< per metre of information gain (frontier length); 0 as in ch. 3.4.6
   double alpha4 = 100.0;  ///< per metre of tour distance d to the node's last visit; dominates (eq. 3.3)
+
+  /// True when every weight is finite and in [0, 1e9]; otherwise false with the reason in *why.
+  bool isValid(std::string* why) const;
 };
 
 /// Eq. 3.1 + α4 · d: α1 · distance + α2 · orientation − α3 · gain + α4 · d. Orientation in radians [0, π].

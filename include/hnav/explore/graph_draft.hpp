@@ -20,7 +20,8 @@ struct GraphDraftOptions {
   double min_clearance_m = 0.35;  ///< clearance-maximum nodes need this distance to walls
   int min_contact_cells = 3;      ///< two regions touching along fewer cells get no edge (slits, noise)
 
-  /// True when the options are usable; otherwise false with the reason in *error.
+  /// True when the options are usable (spacing and coverage in [0.1, 1e4] m, radius and clearance in [0, 100] m,
+  /// min_contact_cells ≥ 1); otherwise false with the reason in *error.
   bool isValid(std::string* error) const;
 };
 

@@ -19,6 +19,9 @@ namespace hnav::explore {
 struct LaserOptions {
   int beams = 360;          ///< beams spread evenly over 360°
   double max_range_m = 8.0; ///< beams stop after this distance
+
+  /// True for 1..100000 beams and a range in (0, 10000] m; otherwise false with the reason in *why.
+  bool isValid(std::string* why) const;
 };
 
 /// What one beam found: the cells it crossed (free) and the wall cell that stopped it, if any within range.

@@ -53,7 +53,8 @@ class ExplorationStrategy {
 /// Nearest frontier by path length (α1 · distance + α2 · orientation − α3 · gain; α4 unused).
 class GreedyFrontier final : public ExplorationStrategy {
  public:
-  explicit GreedyFrontier(const FrontierCostWeights& weights = {}) : weights_(weights) {}
+  /// Throws InputError when !weights.isValid().
+  explicit GreedyFrontier(const FrontierCostWeights& weights = {});
   std::string name() const override { return "greedy"; }
   void begin(const DecisionInput&) override {}
   void prepare(const DecisionInput&) override {}
@@ -85,11 +86,16 @@ struct TourGuidedOptions {
   /// it than the graph-nearest node still ahead on the tour is, else it takes that node's d. false: d stays the
   /// past last visit, so the robot turns back at once (eq. 3.3 read literally).
   bool defer_overdue = true;
+
+  /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
+  /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
+  bool isValid(std::string* why) const;
 };
 
 /// The TSP-guided exploration of ch. 3.3: frontiers assigned to nodes, cost + α4 · d to the node's last visit.
 class TourGuided final : public ExplorationStrategy {
  public:
+  /// Throws InputError("tour-guided options", …) when !options.isValid().
   TourGuided(TopoMetricGraph graph, const TourGuidedOptions& options);
   std::string name() const override { return "tsp"; }
   void begin(const DecisionInput& input) override;

@@ -44,10 +44,10 @@ struct GraphEdge {
 /// A topo-metric graph: nodes with positions and labels, undirected edges with lengths (metres).
 class TopoMetricGraph {
  public:
-  /// Adds a node and returns its index. Throws std::invalid_argument for a duplicate id or non-finite position.
+  /// Adds a node and returns its index. Throws InputError for a duplicate id or non-finite position.
   int addNode(const GraphNode& node);
   /// Adds the undirected edge between node indices a and b; a negative length means the Euclidean distance.
-  /// Throws std::invalid_argument for unknown indices or a NaN length.
+  /// Throws std::logic_error for unknown indices, InputError for a NaN length.
   void addEdge(int a, int b, double length_m = -1.0);
   /// Removes every edge between a and b (both directions); returns how many were removed.
   int removeEdge(int a, int b);

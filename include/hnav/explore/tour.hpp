@@ -22,7 +22,7 @@ enum class TourDirection {
   kEarlierCompletion ///< the direction whose explore-nodes get their last visit earlier on average (sum of d)
 };
 
-/// Parses "solver", "nearer-first" or "earlier-completion"; throws std::invalid_argument otherwise.
+/// Parses "solver", "nearer-first" or "earlier-completion"; throws InputError("tour direction", …) otherwise.
 TourDirection parseTourDirection(const std::string& name);
 /// The name parseTourDirection() accepts.
 std::string tourDirectionName(TourDirection direction);
@@ -43,6 +43,9 @@ struct TourOptions {
   double disconnected_penalty_m = 1e4;
   /// Direction of a closed tour (open paths and fixed ends have only one).
   TourDirection direction = TourDirection::kAsSolved;
+
+  /// True when the TSP options are valid and the penalty is finite in [0, 1e9]; else false with the reason.
+  bool isValid(std::string* why) const;
 };
 
 /// A planned exploration tour.
@@ -63,7 +66,8 @@ struct ExplorationTour {
 
 /// Plans the tour over `nodes` (node indices; the start is added when missing) starting at node index `start`,
 /// on the clique completion `paths` of `graph`. Closed when options.return_to_start, else an open path
-/// (ch. 3.3.2: zero-cost edges back to the start). Throws std::invalid_argument for an unknown start node.
+/// (ch. 3.3.2: zero-cost edges back to the start). Throws InputError for invalid options, std::logic_error for
+/// an unknown start node.
 ExplorationTour planTour(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, int start,
                          std::vector<int> nodes, const TourOptions& options);
 

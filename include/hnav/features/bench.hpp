@@ -56,7 +56,7 @@ struct DescriptorBenchSummary {
 };
 
 /// Times each descriptor on the same keypoints of `frame` with OpenCV limited to one thread (restored after).
-/// Throws std::invalid_argument for invalid options, InputError when the frame has too few keypoints that every
+/// Throws InputError for invalid options and when the frame has too few keypoints that every
 /// descriptor can describe.
 DescriptorBenchSummary benchmarkDescriptors(const RgbdFrame& frame, const std::vector<const Descriptor*>& descriptors,
                                             const DescriptorBenchOptions& options = {});

@@ -24,7 +24,7 @@ struct DetectorOptions {
 };
 
 /// Detects keypoints on the frame's grey image. Each keypoint's class_id is set to its index in the result, so
-/// descriptors that drop keypoints can be traced back. Throws std::invalid_argument for invalid options.
+/// descriptors that drop keypoints can be traced back. Throws InputError for invalid options.
 std::vector<cv::KeyPoint> detectKeypoints(const RgbdFrame& frame, const DetectorOptions& options = {});
 
 /// The frame's colour image as 8-bit grey (OpenCV's BGR→grey weights).

@@ -32,7 +32,7 @@ struct NeighbourPair {
 };
 
 /// Brute-force 2-NN of every query row among the train rows: Hamming for CV_8U rows, L2 for CV_32F rows (same
-/// width in both). Ties keep the lower index. Throws std::invalid_argument for mismatched types or widths.
+/// width in both). Ties keep the lower index. Throws std::logic_error for mismatched types or widths.
 std::vector<NeighbourPair> knnMatch2(const cv::Mat& query, const cv::Mat& train);
 
 /// Brute-force 1-NN (index per query row, −1 when train is empty).

@@ -24,7 +24,7 @@ struct CameraIntrinsics {
   int width = 0;               ///< image width, pixels (0 in a file: take it from the images)
   int height = 0;              ///< image height, pixels
 
-  /// True when fx, fy, depth_scale are finite and positive and width, height are ≥ 0; else says why.
+  /// True when fx, fy, depth_scale are in (0, 1e6], |cx|, |cy| ≤ 1e6 and width, height ≥ 0; else says why.
   bool isValid(std::string* why) const;
   /// The 3D point (metres, camera frame: x right, y down, z forward) seen at pixel (u, v) at depth z metres.
   Eigen::Vector3d backProject(double u, double v, double z) const {

@@ -17,7 +17,7 @@
 namespace hnav::features {
 
 /// The rigid transform T (rotation + translation) minimising Σ‖T·src_i − dst_i‖² (Umeyama 1991 without
-/// scale; reflections excluded). Throws std::invalid_argument for fewer than 3 pairs or different counts.
+/// scale; reflections excluded). Throws InputError for fewer than 3 pairs, std::logic_error for different counts.
 Eigen::Isometry3d fitRigid(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst);
 
 /// Settings of RANSAC.
@@ -42,7 +42,7 @@ struct RansacSummary {
 };
 
 /// RANSAC: the hypothesis (from 3 random distinct pairs) with the most inliers, refitted on its inliers.
-/// Throws std::invalid_argument for invalid options or different counts.
+/// Throws InputError for invalid options, std::logic_error for different counts.
 RansacSummary ransacRigid(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
                           const RansacOptions& options = {});
 

@@ -43,11 +43,12 @@ struct GaitOptions {
 };
 
 /// Poses of a camera walking the polyline `waypoints` (x, y on the floor) at `rate` Hz with the gait, looking
-/// along the walking direction. Starts at time `t0`.
+/// along the walking direction. Starts at time `t0`. Throws InputError for an invalid gait, a rate outside
+/// (0, 1000] Hz or a walk of more than 100000 frames.
 std::vector<StampedPose> walkTrajectory(const std::vector<Eigen::Vector2d>& waypoints, const GaitOptions& gait,
                                         double rate, double t0 = 1.0);
 
-/// Parses "x,y;x,y;…" (at least two points); throws InputError naming `source`.
+/// Parses "x,y;x,y;…" (at least two points, metres within ±1e6); throws InputError naming `source`.
 std::vector<Eigen::Vector2d> parseWaypoints(const std::string& text, const std::string& source = "--walk");
 
 /// Options of synthesizeRgbd().
