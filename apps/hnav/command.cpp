@@ -7,6 +7,10 @@
 
 #include "hnav/core/error.hpp"
 
+#ifdef HNAV_HAVE_VIZ
+#include "hnav/viz/progress_bar.hpp"
+#endif
+
 namespace hnav::cli {
 
 CLI::App* CommandRegistry::addVerb(CLI::App& parent, const std::string& name, const std::string& description,
@@ -46,8 +50,13 @@ CLI::Validator numberIn(double lo, double hi, bool lo_open) {
 }
 
 std::unique_ptr<Progress> makeProgress(const CommonOptions& options) {
+#ifdef HNAV_HAVE_VIZ
   if (options.quiet || options.json || !isTerminal(stderr)) return std::make_unique<SilentProgress>();
   return std::make_unique<TerminalProgressBar>(stderr);
+#else
+  (void)options;  // no bar without hnav::viz
+  return std::make_unique<SilentProgress>();
+#endif
 }
 
 void printJson(const nlohmann::json& document) { std::cout << document.dump() << std::endl; }

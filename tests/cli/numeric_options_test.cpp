@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <future>
 #include <string>
 #include <vector>
@@ -46,7 +48,18 @@ int countLines(const std::string& s) {
   return n;
 }
 
-std::vector<Case> allCases(const std::string& map, const std::string& graph, const std::string& out) {
+// The systems this hnav was built with (modules can be left out), from the commands `hnav --help` lists.
+std::vector<std::string> builtSystems(const std::filesystem::path& scratch) {
+  const CliResult help = runCli("--help", scratch);
+  std::vector<std::string> systems;
+  for (const char* name : {"map", "explore", "features", "gl", "scene", "directions"}) {
+    if (help.out.find(std::string("\n  ") + name + " ") != std::string::npos) systems.push_back(name);
+  }
+  return systems;
+}
+
+std::vector<Case> allCases(const std::string& map, const std::string& graph, const std::string& out,
+                           const std::vector<std::string>& systems) {
   const std::string explore = "--map '" + map + "' --graph '" + graph + "' --out '" + out + "' --quiet";
   const std::vector<std::pair<std::string, const std::vector<std::string>*>> explore_flags = {
       {"--robot-radius", &kNonNegative}, {"--beams", &kCount},           {"--max-range", &kPositive},
@@ -89,6 +102,8 @@ std::vector<Case> allCases(const std::string& map, const std::string& graph, con
   };
   std::vector<Case> cases;
   for (const Sweep& s : sweeps) {
+    const std::string system = s.verb.substr(0, s.verb.find(' '));
+    if (std::find(systems.begin(), systems.end(), system) == systems.end()) continue;  // module not built
     for (const auto& [flag, values] : s.flags) {
       for (const std::string& v : *values) cases.push_back({s.verb + " " + flag + " '" + v + "'", flag});
     }
@@ -102,8 +117,9 @@ TEST(CliNumericOptions, OutOfRangeValuesExitOneNamingTheOption) {
   ASSERT_EQ(runCli("explore generate --index 1 --resolution 0.1 --out '" + (dir / "maps").string() + "' --quiet",
                    dir / "gen").exit_code, 0);
   const std::string map = (dir / "maps" / "map1.yaml").string(), graph = (dir / "maps" / "map1.graph.yaml").string();
-  const std::vector<Case> cases = allCases(map, graph, (dir / "out").string());
-  ASSERT_GT(cases.size(), 120u);
+  const std::vector<std::string> systems = builtSystems(dir / "help");
+  const std::vector<Case> cases = allCases(map, graph, (dir / "out").string(), systems);
+  ASSERT_GT(cases.size(), systems.size() == 6 ? 120u : 30u);
   // Four runs at a time: each is a process start and an option check.
   std::vector<CliResult> results(cases.size());
   for (std::size_t begin = 0; begin < cases.size(); begin += 4) {
