@@ -140,7 +140,7 @@ class GraphReader {
         if (e["length"]) {
           length = number(e, "length");
           if (!(length >= 0.0 && length <= 4.0 * kMaxCoordinate)) {
-            fail(e["length"], "edge length must be a number in [0, 4e7] m, got " + scalar(e, "length"));
+            fail(e["length"], "edge length must be a finite non-negative number (at most 4e7 m), got " + scalar(e, "length"));
           }
         }
         graph.addEdge(a, b, length);

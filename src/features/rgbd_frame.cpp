@@ -43,7 +43,7 @@ bool CameraIntrinsics::isValid(std::string* why) const {
   if (!(fx > 0 && fx <= 1e6)) return fail("fx must be a positive focal length in pixels (at most 1e6)");
   if (!(fy > 0 && fy <= 1e6)) return fail("fy must be a positive focal length in pixels (at most 1e6)");
   if (!(std::abs(cx) <= 1e6) || !(std::abs(cy) <= 1e6)) return fail("cx and cy must be finite, within 1e6 pixels");
-  if (!(depth_scale > 0 && depth_scale <= 1e6)) return fail("depth_scale must be in (0, 1e6] units per metre");
+  if (!(depth_scale > 0 && depth_scale <= 1e6)) return fail("depth_scale must be positive (units per metre), at most 1e6");
   if (width < 0 || height < 0) return fail("width and height must not be negative");
   return true;
 }
