@@ -5,6 +5,7 @@ target_compile_definitions(hnav_test_support INTERFACE HNAV_CLI_PATH="$<TARGET_F
 
 # One suite per module that is built (HNAV_HAVE_<MODULE>).
 hnav_test_suite(NAME core DEPS hnav::core)
+target_link_libraries(test_core PRIVATE PNG::PNG ZLIB::ZLIB)  # the PNG bit-depth test writes its own files
 if(HNAV_HAVE_VIZ)
   hnav_test_suite(NAME viz DEPS hnav::viz)
 endif()

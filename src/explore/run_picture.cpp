@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/viz/color.hpp"
 #include "hnav/viz/picture.hpp"
@@ -84,7 +85,7 @@ void saveGraphReviewPicture(const OccupancyGrid& map, const TopoMetricGraph& gra
 
 FrameRecorder::FrameRecorder(std::filesystem::path dir, int every, const TopoMetricGraph* graph)
     : dir_(std::move(dir)), every_(every), graph_(graph) {
-  if (every_ < 1) throw std::invalid_argument("FrameRecorder: every must be at least 1");
+  if (every_ < 1) throw InputError("frame recorder", "FrameRecorder: every must be at least 1");
   ensureDirectory(dir_);
 }
 
