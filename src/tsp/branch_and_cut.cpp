@@ -241,19 +241,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       continue;
     }
     const double* x = lp_.primalColumnSolution();
-    const int ncols = static_cast<int>(col_edge_.size());
-    int branch_col = -1;
-    double branch_score = -1.0;
-    for (int j = 0; j < ncols; ++j) {
-      const double f = std::min(x[j], 1.0 - x[j]);
-      if (f <= kIntTol) continue;
-      // Most fractional edge; ties go to the dearer edge.
-      const double score = f + 1e-9 * cost(col_edge_[j].first, col_edge_[j].second);
-      if (score > branch_score) {
-        branch_score = score;
-        branch_col = j;
-      }
-    }
+    const int branch_col = mostFractionalColumn(x);
     const double z = lp_.objectiveValue();
     if (z > last_bound + 1e-6 * std::max(1.0, std::abs(z))) {
       stalled = 0;
@@ -286,20 +274,41 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     }
     Branch branch{branch_col, -1};
     if (node.depth <= params_.strong_max_depth) branch = strongBranch(x, branch_col, z);
-    for (int value = 0; value <= 1; ++value) {  // the x = 1 (x(δ(S)) ≥ 4) child is processed first
-      SearchNode child;
-      child.bound = node.bound;
-      child.depth = node.depth + 1;
-      child.fixes = node.fixes;
-      child.set_fixes = node.set_fixes;
-      if (branch.row >= 0) {
-        child.set_fixes.emplace_back(branch.row, static_cast<char>(value));
-      } else {
-        child.fixes.emplace_back(branch.col, static_cast<char>(value));
-      }
-      children.push_back(std::move(child));
-    }
+    appendChildren(node, branch, children);
     return NodeResult::kBranched;
+  }
+}
+
+int BranchAndCut::mostFractionalColumn(const double* x) const {
+  const int ncols = static_cast<int>(col_edge_.size());
+  int branch_col = -1;
+  double branch_score = -1.0;
+  for (int j = 0; j < ncols; ++j) {
+    const double f = std::min(x[j], 1.0 - x[j]);
+    if (f <= kIntTol) continue;
+    // Most fractional edge; ties go to the dearer edge.
+    const double score = f + 1e-9 * cost(col_edge_[j].first, col_edge_[j].second);
+    if (score > branch_score) {
+      branch_score = score;
+      branch_col = j;
+    }
+  }
+  return branch_col;
+}
+
+void BranchAndCut::appendChildren(const SearchNode& node, const Branch& branch, std::vector<SearchNode>& children) {
+  for (int value = 0; value <= 1; ++value) {  // the x = 1 (x(δ(S)) ≥ 4) child is processed first
+    SearchNode child;
+    child.bound = node.bound;
+    child.depth = node.depth + 1;
+    child.fixes = node.fixes;
+    child.set_fixes = node.set_fixes;
+    if (branch.row >= 0) {
+      child.set_fixes.emplace_back(branch.row, static_cast<char>(value));
+    } else {
+      child.fixes.emplace_back(branch.col, static_cast<char>(value));
+    }
+    children.push_back(std::move(child));
   }
 }
 

@@ -65,6 +65,10 @@ class BranchAndCut {
   bool expandColumns();
   void fixByReducedCost();
   NodeResult processNode(SearchNode& node, std::vector<SearchNode>& children);
+  /// The LP column to branch on when no cut is found: the most fractional edge, or -1 if x is integral.
+  int mostFractionalColumn(const double* x) const;
+  /// The two children of a node branching on `branch` (the x = 1 / x(δ(S)) ≥ 4 child first when popped).
+  static void appendChildren(const SearchNode& node, const Branch& branch, std::vector<SearchNode>& children);
   bool acceptTour(const double* x);
   // strong_branching.cpp
   Branch strongBranch(const double* x, int fallback, double z);
