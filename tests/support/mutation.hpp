@@ -14,7 +14,6 @@
 #include <functional>
 #include <new>
 #include <random>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -46,6 +45,38 @@ inline const std::vector<std::string>& extremeNumbers() {
 
 /// Mutates `original` with a seeded generator: bit flips, truncation, a duplicated or deleted span, random bytes,
 /// or one number replaced by an extreme value.
+/// (start, length) of every decimal number in s, left to right, not overlapping: an optional sign directly before
+/// digits, digits, an optional fraction ('.' and digits) and an optional exponent (e or E, a sign, digits).
+inline std::vector<std::pair<std::size_t, std::size_t>> numberSpans(const std::string& s) {
+  const auto digit = [&](std::size_t k) { return k < s.size() && s[k] >= '0' && s[k] <= '9'; };
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const bool signed_number = (s[i] == '-' || s[i] == '+') && digit(i + 1);
+    if (!signed_number && !digit(i)) {
+      ++i;
+      continue;
+    }
+    const std::size_t start = i;
+    if (signed_number) ++i;
+    while (digit(i)) ++i;
+    if (i < s.size() && s[i] == '.') {
+      ++i;
+      while (digit(i)) ++i;
+    }
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+      std::size_t k = i + 1;
+      if (k < s.size() && (s[k] == '-' || s[k] == '+')) ++k;
+      if (digit(k)) {
+        i = k;
+        while (digit(i)) ++i;
+      }
+    }
+    spans.emplace_back(start, i - start);
+  }
+  return spans;
+}
+
 inline Mutant mutate(const std::string& original, std::mt19937_64& rng) {
   Mutant m{"", original};
   std::string& s = m.bytes;
@@ -87,11 +118,7 @@ inline Mutant mutate(const std::string& original, std::mt19937_64& rng) {
       break;
     }
     default: {  // one number replaced by an extreme value
-      static const std::regex number(R"([-+]?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)");
-      std::vector<std::pair<std::size_t, std::size_t>> spans;
-      for (auto it = std::sregex_iterator(s.begin(), s.end(), number); it != std::sregex_iterator(); ++it) {
-        spans.emplace_back(static_cast<std::size_t>(it->position()), static_cast<std::size_t>(it->length()));
-      }
+      const std::vector<std::pair<std::size_t, std::size_t>> spans = numberSpans(s);
       const std::string& value = extremeNumbers()[pick(extremeNumbers().size())];
       if (spans.empty()) {
         s += value;
