@@ -15,6 +15,7 @@
 #include <osmium/visitor.hpp>
 
 #include "directions/map_build.hpp"
+#include "directions/osm_text.hpp"
 #include "hnav/core/error.hpp"
 #include "hnav/directions/walking_map.hpp"
 
@@ -157,21 +158,6 @@ std::string describe(const std::exception& e) {
   return "not a readable OSM file (" + what + ")";
 }
 
-osmium::io::File openFile(const std::filesystem::path& path) {
-  const std::string name = path.filename().string();
-  auto ends = [&](const char* suffix) {
-    const std::size_t n = std::strlen(suffix);
-    return name.size() >= n && name.compare(name.size() - n, n, suffix) == 0;
-  };
-  if (ends(".osm") || ends(".osm.gz") || ends(".osm.bz2") || ends(".pbf") || ends(".osm.pbf") || ends(".o5m") ||
-      ends(".opl")) {
-    return osmium::io::File(path.string());
-  }
-  if (ends(".gz")) return osmium::io::File(path.string(), "osm.gz");
-  if (ends(".bz2")) return osmium::io::File(path.string(), "osm.bz2");
-  return osmium::io::File(path.string(), "osm");
-}
-
 // zlib reads non-gzip bytes through unchanged, so a .gz that is not gzip must be caught here.
 void checkCompression(const std::filesystem::path& path) {
   const std::string name = path.filename().string();
@@ -203,7 +189,17 @@ WalkingMap WalkingMap::load(const std::filesystem::path& path, Progress* progres
 
   Collector collector;
   try {
-    osmium::io::Reader reader(openFile(path), osmium::osm_entity_bits::node | osmium::osm_entity_bits::way);
+    // Text formats are read and their coordinates checked here first (osm_text.hpp says why).
+    const OsmStorage storage = osmStorageOf(path);
+    std::string text;
+    if (storage != OsmStorage::kBinary) {
+      text = readOsmText(path, storage);
+      checkOsmTextCoordinates(text, storage == OsmStorage::kOpl, source);
+    }
+    osmium::io::File file = storage == OsmStorage::kBinary
+                                ? osmium::io::File(source)
+                                : osmium::io::File(text.data(), text.size(), storage == OsmStorage::kOpl ? "opl" : "osm");
+    osmium::io::Reader reader(file, osmium::osm_entity_bits::node | osmium::osm_entity_bits::way);
     osmium::apply(reader, collector);
     reader.close();
   } catch (const InputError&) {

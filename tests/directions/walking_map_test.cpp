@@ -5,8 +5,10 @@
 #include <osmium/io/any_input.hpp>
 #include <osmium/io/any_output.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <zlib.h>
 #include <string>
 
 #include "hnav/core/error.hpp"
@@ -182,6 +184,41 @@ TEST(WalkingMap, ReadsBzip2AndWarnsAboutBoundaryNodes) {
   const WalkingMap map = WalkingMap::load(path);
   EXPECT_GT(map.summary().missing_node_refs, 0);  // route relations' member ways cut at the extract boundary
   EXPECT_GT(map.edges().size(), 100u);
+}
+
+TEST(WalkingMap, CoordinatesLibosmiumCannotParseSafelyAreRejectedWithTheirLine) {
+  // libosmium's own parser overflows a 64-bit integer on "1e308" (undefined behaviour); the reader checks every
+  // coordinate string first, in plain XML and in gzip XML alike, and names the line.
+  testing::TempDir dir;
+  std::string bad = crossXml();
+  const std::size_t at = bad.find("lat=\"48.0010\"");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, 13, "lat=\"1e308\"");
+  const int line = 1 + static_cast<int>(std::count(bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  const std::filesystem::path xml = writeText(dir, "bad.osm", bad);
+  const std::filesystem::path gz = dir / "bad.osm.gz";
+  {
+    // gzip the same bytes (zlib), so the compressed path is checked too
+    gzFile out = gzopen(gz.string().c_str(), "wb");
+    ASSERT_NE(out, nullptr);
+    ASSERT_EQ(gzwrite(out, bad.data(), static_cast<unsigned>(bad.size())), static_cast<int>(bad.size()));
+    gzclose(out);
+  }
+  for (const std::filesystem::path& path : {xml, gz}) {
+    try {
+      (void)WalkingMap::load(path);
+      ADD_FAILURE() << path << " loaded";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find("1e308"), std::string::npos) << e.what();
+    }
+  }
+  // Tag values that merely contain "lat" or "lon" words are not coordinates.
+  std::string fine = crossXml();
+  const std::size_t tag = fine.find("<tag k=\"name\" v=\"Café Central\"/>");
+  ASSERT_NE(tag, std::string::npos);
+  fine.insert(tag, "<tag k=\"note\" v=\"flat lon = 'x'\"/>");
+  EXPECT_NO_THROW((void)WalkingMap::load(writeText(dir, "fine.osm", fine)));
 }
 
 }  // namespace
