@@ -14,6 +14,7 @@
 #include "hnav/directions/corpus.hpp"
 #include "hnav/directions/corpus_eval.hpp"
 #include "hnav/directions/describe.hpp"
+#include "hnav/directions/follower_report.hpp"
 #include "hnav/directions/route_picture.hpp"
 #include "hnav/directions/street_grid.hpp"
 #include "hnav/directions/training.hpp"
@@ -325,6 +326,56 @@ int runBench(BenchArgs a) {
   return result.passed ? 0 : 4;
 }
 
+struct FollowArgs {
+  std::vector<std::string> maps, models;
+  bool baseline = true;
+  FollowerReportOptions options;
+  CommonOptions common;
+};
+
+int runFollow(FollowArgs a) {
+  a.options.seed = a.common.seed;
+  std::vector<std::shared_ptr<const WalkingMap>> loaded;
+  std::vector<std::pair<std::string, const WalkingMap*>> maps;
+  for (const std::string& m : a.maps) {
+    loaded.push_back(loadMap(m, a.common.quiet));
+    maps.emplace_back(std::filesystem::path(m).filename().string(), loaded.back().get());
+  }
+  if (maps.empty()) {
+    StreetGridOptions grid;
+    grid.columns = grid.rows = 16;
+    grid.landmarks = 60;
+    grid.seed = a.common.seed;
+    loaded.push_back(std::make_shared<const WalkingMap>(makeStreetGrid(grid)));
+    maps.emplace_back("generated street grid (16 x 16)", loaded.back().get());
+  }
+  std::vector<DirectionsModel> models;
+  if (a.baseline) models.push_back(DirectionsModel::turnByTurnBaseline());
+  for (const std::string& m : a.models) models.push_back(DirectionsModel::load(m));
+  auto progress = makeProgress(a.common);
+  const FollowerReport report = runFollowerReport(maps, models, a.options, progress.get());
+  if (!a.common.out.empty()) {
+    ensureDirectory(a.common.out);
+    writeJsonAtomic(std::filesystem::path(a.common.out) / "follow.json", report.toJson());
+  }
+  if (a.common.json) {
+    printJson(report.toJson());
+  } else if (!a.common.quiet) {
+    std::printf("%d routes (mean %.0f m) on %zu maps, strict follower (%.0f s)\n", report.routes, report.mean_route_m,
+                report.maps.size(), report.seconds);
+    std::printf("%-24s %9s %14s %12s %10s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks");
+    for (const ModelFollowStats& s : report.models) {
+      std::printf("%-24s %8.1f%% %13.1f%% %12d %10d\n", s.model.c_str(), s.reachedPercent(), s.nearCuePercent(),
+                  s.turn_onto_current, s.fallback_routes);
+      for (const auto& [why, n] : s.failures) std::printf("    %4d x %s\n", n, why.c_str());
+    }
+    std::printf("identical texts: %d of %d model pairs\n", report.duplicate_pairs, report.compared_pairs);
+  }
+  bool all = report.duplicate_pairs == 0;
+  for (const ModelFollowStats& s : report.models) all = all && s.reached == s.descriptions;
+  return all ? 0 : 4;
+}
+
 }  // namespace
 
 void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
@@ -417,6 +468,23 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1e6));
   v->add_option("--lambda", bench->options.irl.lambda, "L2 weight")->check(numberIn(0.0, 1e6))->capture_default_str();
   CommandRegistry::addCommonOptions(v, bench->common);
+
+  auto follow = std::make_shared<FollowArgs>();
+  v = registry.addVerb(*dir, "follow",
+                       "Strict follower over seeded random routes: who reaches the goal (exit 4: not all, or twins)",
+                       "hnav directions follow --map osm/monaco.osm.gz --model data/models/style-landmark.json",
+                       [follow] { return runFollow(*follow); });
+  v->add_option("--map", follow->maps, "OSM extracts (repeatable; default: a generated street grid)");
+  v->add_option("--model", follow->models, "Model files to describe with (repeatable)");
+  v->add_flag("!--no-baseline", follow->baseline, "Leave out the fixed turn-by-turn baseline");
+  v->add_option("--routes", follow->options.routes_per_map, "Random routes per map")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--min-m", follow->options.min_route_m, "Shortest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
+  v->add_option("--max-m", follow->options.max_route_m, "Longest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
+  v->add_option("--describe-seed", follow->options.describe_seed, "Seed of every description")->capture_default_str();
+  v->add_option("--examples", follow->options.examples, "Failed descriptions kept per model")
+      ->check(numberIn(0, 1000))->capture_default_str();
+  CommandRegistry::addCommonOptions(v, follow->common);
 }
 
 }  // namespace hnav::cli

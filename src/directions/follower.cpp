@@ -17,6 +17,7 @@ struct Walker {
   const Route& route;
   const Instruction& in;
   int goal_edge;
+  const RecipientOptions& recipient;
   std::string reason;
 
   double arrivalHeading(int v, int e) const { return normalizeAngle(edgeHeadingFrom(map, e, v) + kPi); }
@@ -25,7 +26,7 @@ struct Walker {
   int chooseTurn(int v, int e) {
     const double h = arrivalHeading(v, e);
     if (in.turn == TurnDirection::kStraight && in.turn_frame == TurnFrame::kEgocentric && !in.name_out) {
-      const int s = straightContinuation(map, v, e);
+      const int s = straightContinuation(map, v, e, 15.0, recipient);
       // "Straight on onto the <category>" where straight on alone is unclear: the straight branch of that category.
       if (s >= 0 && (!in.category_out || map.edges()[s].category == in.out_category)) return s;
       if (!in.category_out) {
@@ -86,6 +87,10 @@ struct Walker {
         continue;
       }
       if (b == continuation) continue;
+      if (recipient.ignore_minor_branches && isMinorCategory(map.edges()[b].category) &&
+          !isMinorCategory(map.edges()[e].category)) {
+        continue;  // not noticed, not counted
+      }
       const double angle = angleDifference(h, edgeHeadingFrom(map, b, v));
       if (classifyTurn(angle) != TurnDirection::kStraight && (angle > 0) == isLeft(in.turn)) ++n;
     }
@@ -121,13 +126,13 @@ struct Walker {
         reason = "reached a dead end";
         return {-1, -1};
       }
-      ++intersections;
-      const int straight = straightContinuation(map, v, e);
+      if (perceivedJunction(map, v, e, -1, recipient)) ++intersections;
+      const int straight = straightContinuation(map, v, e, 15.0, recipient);
       bool here = false;
       const bool to_goal = in.to + 1 == static_cast<int>(route.points.size());
       switch (to_goal ? Anchor::kGoal : in.anchor) {  // towards the goal the anchor describes the goal itself
-        case Anchor::kNext: here = intersections == 1; break;
-        case Anchor::kCounter: here = intersections == in.counter; break;
+        case Anchor::kNext: here = intersections == 1 && perceivedJunction(map, v, e, -1, recipient); break;
+        case Anchor::kCounter: here = intersections == in.counter && perceivedJunction(map, v, e, -1, recipient); break;
         case Anchor::kSideCounter: {
           const int m = sideBranches(v, e, straight);
           if (side_count + m >= in.counter) {
@@ -141,15 +146,11 @@ struct Walker {
           break;
         }
         case Anchor::kLandmark: {
-          const Landmark& l = map.landmarks()[in.anchor_landmark];
-          const double d = (l.position - map.nodes()[v]).norm();
-          if (d <= l.visibility_m) {
-            here = true;
-            if (straight >= 0) {
-              const StreetWalk next = walkToIntersection(map, v, straight);
-              if ((l.position - map.nodes()[next.node]).norm() < d - 10.0) here = false;
-            }
-          }
+          // Near the intersection and not beyond it.
+          const Eigen::Vector2d d = map.landmarks()[in.anchor_landmark].position - map.nodes()[v];
+          const double h = arrivalHeading(v, e);
+          here = d.norm() <= recipient.landmark_cue_m &&
+                 d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) <= recipient.landmark_beyond_m;
           break;
         }
         case Anchor::kMetric: {
@@ -265,7 +266,8 @@ bool destinationEnd(const WalkingMap& map, const Route& route, const Instruction
 
 }  // namespace
 
-FollowResult followInstruction(const WalkingMap& map, const Route& route, const Instruction& in) {
+FollowResult followInstruction(const WalkingMap& map, const Route& route, const Instruction& in,
+                               const RecipientOptions& recipient) {
   FollowResult result;
   const int n = static_cast<int>(route.points.size());
   if (in.from < 0 || in.to <= in.from || in.to >= n) {
@@ -273,7 +275,7 @@ FollowResult followInstruction(const WalkingMap& map, const Route& route, const 
     return result;
   }
   const bool to_goal = in.to == n - 1;
-  Walker walker{map, route, in, route.points.back().edge_in, {}};
+  Walker walker{map, route, in, route.points.back().edge_in, recipient, {}};
   WalkStart start;
   if (in.from == 0) {
     if (!startWalk(map, route, in, result, start)) return result;
@@ -315,7 +317,8 @@ FollowResult followInstruction(const WalkingMap& map, const Route& route, const 
   return result;
 }
 
-FollowResult followDescription(const WalkingMap& map, const Route& route, std::span<const Instruction> description) {
+FollowResult followDescription(const WalkingMap& map, const Route& route, std::span<const Instruction> description,
+                               const RecipientOptions& recipient) {
   FollowResult result;
   int at = 0;
   for (std::size_t k = 0; k < description.size(); ++k) {
@@ -324,7 +327,7 @@ FollowResult followDescription(const WalkingMap& map, const Route& route, std::s
       result.reason = "instructions do not chain";
       return result;
     }
-    FollowResult r = followInstruction(map, route, description[k]);
+    FollowResult r = followInstruction(map, route, description[k], recipient);
     if (!r.ok) {
       r.failed_instruction = static_cast<int>(k);
       return r;

@@ -38,49 +38,51 @@ std::vector<AnchorChoice> AnchorFinder::find(int i, int j, bool chunk_ok, bool f
     landmarkAnchors(i, j, level, out);
     metricAnchor(i, j, level, out);
     if (!isGoal(j)) crossStreetAnchors(i, j, level, out);
+    // A destination is walked to along the current street: in sight, or where that street ends.
+    const bool in_sight = route_.points[j].along_m - route_.points[i].along_m <= options_.recipient.visible_target_m;
+    if (in_sight || (!isGoal(j) && !analysis_.points[j].has_next_straight)) destinationAnchors(i, j, far_destinations, out);
   }
   timesAnchor(i, j, out);
-  destinationAnchors(i, j, far_destinations, out);
   return out;
 }
 
-// The goal, "the next intersection", "the k-th intersection", "the k-th street on the left/right".
+// The goal, "the next intersection", "the k-th intersection", "the k-th street on the left/right": counting only
+// the junctions (and side streets) a stranger perceives, up to the recipient's max_count.
 void AnchorFinder::positionAnchors(int i, int j, Abstraction level, std::vector<AnchorChoice>& out) const {
   const PointAnalysis& end = analysis_.points[j];
+  const int max_count = std::min(options_.max_counter, options_.recipient.max_count);
   if (isGoal(j)) out.push_back({Anchor::kGoal, level});
-  if (!isGoal(j) && j == i + 1) out.push_back({Anchor::kNext, level});
-  if (!isGoal(j) && j - i >= 2 && j - i <= options_.max_counter) {
-    out.push_back({Anchor::kCounter, level, j - i});
-  }
-  if (!isGoal(j) && end.route_alone_on_side && !end.continues) {
+  if (isGoal(j) || !end.perceived) return;
+  int junctions = 1;
+  for (int k = i + 1; k < j; ++k) junctions += analysis_.points[k].perceived ? 1 : 0;
+  if (junctions == 1) out.push_back({Anchor::kNext, level});
+  if (junctions >= 2 && junctions <= max_count) out.push_back({Anchor::kCounter, level, junctions});
+  const RecipientOptions& r = options_.recipient;
+  const bool route_noticed = !r.ignore_minor_branches || !isMinorCategory(route_.points[j].category_out) ||
+                             isMinorCategory(route_.points[j].category_in);
+  if (end.route_alone_on_side && !end.continues && route_noticed) {
     const bool left = isLeft(end.turn);
     int count = 1;
     for (int k = i + 1; k < j; ++k) count += left ? analysis_.points[k].left_branches : analysis_.points[k].right_branches;
-    if (count <= options_.max_counter) out.push_back({Anchor::kSideCounter, level, count});
+    if (count <= max_count) out.push_back({Anchor::kSideCounter, level, count});
   }
 }
 
-// "At <landmark>": visible landmarks that mark j and no point before it.
+// "At <landmark>": landmarks that cue j (near it, on or before it) and no decision point before it.
 void AnchorFinder::landmarkAnchors(int i, int j, Abstraction level, std::vector<AnchorChoice>& out) const {
   const PointAnalysis& end = analysis_.points[j];
   const auto& pts = route_.points;
+  const RecipientOptions& r = options_.recipient;
   int used = 0;
   for (const int l : end.visible_landmarks) {
     if (used >= options_.max_anchor_landmarks) break;
     const Eigen::Vector2d& lp = map_.landmarks()[l].position;
-    if (!nearestIsEnd(i, j, lp)) continue;
-    // On the way, wherever it is visible, the next intersection must bring the recipient closer to it.
+    if (!landmarkCues(pts[j], lp, r) || !nearestIsEnd(i, j, lp)) continue;
     bool early = false;
-    for (int k = i + 1; k < j && !early; ++k) {
-      const double dk = (pts[k].position - lp).norm();
-      early = dk <= map_.landmarks()[l].visibility_m && (pts[k + 1].position - lp).norm() >= dk - 10.0;
-    }
+    for (int k = i + 1; k < j && !early; ++k) early = landmarkCues(pts[k], lp, r);
     if (early) continue;
-    // Someone going straight on would see the next intersection closer to it: not the place to turn.
-    if (!isGoal(j) && end.has_next_straight &&
-        (end.next_straight - lp).norm() < (pts[j].position - lp).norm() - 10.0) {
-      continue;
-    }
+    // Someone going straight on would find it near the next intersection too: not the place to turn.
+    if (!isGoal(j) && end.has_next_straight && (end.next_straight - lp).norm() <= r.landmark_cue_m) continue;
     AnchorChoice c{Anchor::kLandmark, level};
     c.landmark = l;
     out.push_back(c);
@@ -142,7 +144,7 @@ void AnchorFinder::timesAnchor(int i, int j, std::vector<AnchorChoice>& out) con
   bool same = true;
   for (int k = i + 1; k <= j && same; ++k) {
     const PointAnalysis& p = analysis_.points[k];
-    same = p.turn != TurnDirection::kStraight && p.egocentric_ok && isLeft(p.turn) == isLeft(end.turn);
+    same = p.turn != TurnDirection::kStraight && p.egocentric_ok && p.perceived && isLeft(p.turn) == isLeft(end.turn);
   }
   if (same) out.push_back({Anchor::kTimes, Abstraction::kChunked, j - i});
 }
@@ -157,6 +159,8 @@ void AnchorFinder::destinationAnchors(int i, int j, bool far_destinations, std::
       const Landmark& lm = map_.landmarks()[l];
       if (lm.saliency < options_.destination_min_saliency) continue;
       if ((lm.position - pts[j].position).norm() > options_.destination_radius_m) continue;
+      const double cue = isGoal(j) ? options_.recipient.goal_landmark_m : options_.recipient.landmark_cue_m;
+      if ((lm.position - pts[j].position).norm() > cue || (!isGoal(j) && !landmarkCues(pts[j], lm.position, options_.recipient))) continue;
       if (!nearestIsEnd(i, j, lm.position)) continue;
       if (!isGoal(j) && nearestIntersection(l) != pts[j].node) continue;  // found by other means: must be here
       AnchorChoice c{Anchor::kDestination, Abstraction::kDestination};

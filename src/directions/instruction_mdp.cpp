@@ -34,7 +34,7 @@ bool InstructionMdpOptions::isValid(std::string* why) const {
                          street_destination_max_m}) {
     if (!std::isfinite(x)) return fail("angles and distances must be finite");
   }
-  return true;
+  return recipient.isValid(why);
 }
 
 nlohmann::json InstructionMdpSummary::toJson() const {
@@ -127,7 +127,8 @@ class MdpBuilder {
     const PointAnalysis& end = analysis_.points[j];
     const DecisionPoint& pj = route_.points[j];
     std::vector<std::pair<bool, bool>> naming = {{false, false}};
-    if (!isGoal(j) && !(a.anchor == Anchor::kDestination && a.street >= 0)) {
+    // "Turn right twice onto …" would name the street at every turn: the times chunk names none.
+    if (!isGoal(j) && !(a.anchor == Anchor::kDestination && a.street >= 0) && a.anchor != Anchor::kTimes) {
       // Naming the street only when it changes or the route turns ("onto Main Street" while on it says nothing).
       const bool news = pj.street_out != pj.street_in || end.turn != TurnDirection::kStraight;
       if (pj.street_out >= 0 && news) naming.push_back({true, false});
@@ -167,7 +168,9 @@ class MdpBuilder {
     if (s.cardinal >= 0) starts.push_back({StartFrame::kCardinal, -1, -1});
     for (const int l : s.heading_landmarks) starts.push_back({StartFrame::kLandmark, l, -1});
     // The street alone gives no direction: only with a landmark ahead to walk to.
-    const bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination);
+    const bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination) &&
+                          (map_.landmarks()[a.landmark].position - route_.start).norm() <=
+                              options_.recipient.visible_target_m;
     if (route_.points[0].street_out >= 0 && directed) {
       starts.push_back({StartFrame::kStreet, -1, route_.points[0].street_out});
     }

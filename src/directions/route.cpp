@@ -92,17 +92,43 @@ EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query) {
   return best;
 }
 
-int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m) {
-  const double heading_in = normalizeAngle(edgeHeadingFrom(map, arrival_edge, node, lookahead_m) + kPi);
-  const int street = map.edges()[arrival_edge].street;
-  int best = -1, same_name = -1, same_name_count = 0;
-  double best_abs = 1e9, second_abs = 1e9, same_name_abs = 1e9;
+namespace {
+
+// Whether a stranger arriving on `arrival_edge` notices branch `b` at all: minor branches (footways, driveways)
+// off a bigger street are not noticed.
+bool noticed(const WalkingMap& map, int arrival_edge, int b, const RecipientOptions& r) {
+  return !r.ignore_minor_branches || !isMinorCategory(map.edges()[b].category) ||
+         isMinorCategory(map.edges()[arrival_edge].category);
+}
+
+// The branches at `node` other than the arrival (a loop edge appears twice; the arrival is skipped once).
+std::vector<int> otherBranches(const WalkingMap& map, int node, int arrival_edge) {
+  std::vector<int> out;
   bool skipped = false;
   for (const int e : map.incident(node)) {
     if (e == arrival_edge && !skipped) {
       skipped = true;
       continue;
     }
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace
+
+int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m,
+                         const RecipientOptions& recipient) {
+  const double heading_in = normalizeAngle(edgeHeadingFrom(map, arrival_edge, node, lookahead_m) + kPi);
+  const int street = map.edges()[arrival_edge].street;
+  std::vector<int> candidates;
+  for (const int e : otherBranches(map, node, arrival_edge)) {
+    if (noticed(map, arrival_edge, e, recipient)) candidates.push_back(e);
+  }
+  if (candidates.empty()) candidates = otherBranches(map, node, arrival_edge);
+  int best = -1, same_name = -1, same_name_count = 0;
+  double best_abs = 1e9, second_abs = 1e9, same_name_abs = 1e9;
+  for (const int e : candidates) {
     const double a = std::abs(angleDifference(heading_in, edgeHeadingFrom(map, e, node, lookahead_m)));
     if (a < best_abs) {
       second_abs = best_abs;
@@ -113,9 +139,25 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
     if (street >= 0 && map.edges()[e].street == street) ++same_name_count, same_name = e, same_name_abs = a;
   }
   constexpr double kDeg = kPi / 180.0;
-  if (best >= 0 && best_abs < 35.0 * kDeg && second_abs >= best_abs + 20.0 * kDeg) return best;
-  if (same_name_count == 1 && same_name_abs < 70.0 * kDeg) return same_name;
+  if (same_name_count == 1 && same_name_abs < recipient.same_name_max_bend_deg * kDeg) return same_name;
+  if (best >= 0 && best_abs < recipient.straight_max_bend_deg * kDeg &&
+      second_abs >= best_abs + recipient.straight_margin_deg * kDeg) {
+    return best;
+  }
   return -1;
+}
+
+bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int taken_edge,
+                       const RecipientOptions& recipient) {
+  int seen = 0;
+  for (const int e : otherBranches(map, node, arrival_edge)) {
+    if (noticed(map, arrival_edge, e, recipient)) {
+      ++seen;
+    } else if (e == taken_edge) {
+      return true;  // the route takes a minor branch here: the instruction makes it a junction
+    }
+  }
+  return seen >= 2;
 }
 
 int nearestStreetNode(const WalkingMap& map, int street, const Eigen::Vector2d& p, double margin_m) {

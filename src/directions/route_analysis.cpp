@@ -89,7 +89,8 @@ void findLandmarks(const std::vector<Landmark>& landmarks, const DecisionPoint& 
 
 // An intersection on the way: turn class, which instructions pick the route's branch alone, side streets, cross
 // streets, the straight continuation, cardinal direction and complexity.
-void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, PointAnalysis& p) {
+void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const RecipientOptions& recipient,
+                         PointAnalysis& p) {
   p.turn = classifyTurn(d.turn_angle);
   const bool left = d.turn_angle > 0;
   bool class_clash = false, name_clash = false, category_clash = false;
@@ -105,7 +106,9 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, PointAna
     }
     if (std::abs(angleDifference(d.turn_angle, b.angle)) < 40.0 * kDeg) close_branch = true;
     const TurnDirection bc = classifyTurn(b.angle);
-    if (bc != TurnDirection::kStraight) (b.angle > 0 ? p.left_branches : p.right_branches) += 1;
+    const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
+                         isMinorCategory(d.category_in);
+    if (bc != TurnDirection::kStraight && noticed) (b.angle > 0 ? p.left_branches : p.right_branches) += 1;
     if (b.street >= 0 && b.street != d.street_in &&
         std::find(p.cross_streets.begin(), p.cross_streets.end(), b.street) == p.cross_streets.end()) {
       p.cross_streets.push_back(b.street);
@@ -119,8 +122,9 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, PointAna
     p.cross_streets.push_back(d.street_out);
   }
   const bool straight_route = p.turn == TurnDirection::kStraight;
-  const int straight = straightContinuation(map, d.node, d.edge_in);
+  const int straight = straightContinuation(map, d.node, d.edge_in, 15.0, recipient);
   p.continues = straight == d.edge_out;
+  p.perceived = perceivedJunction(map, d.node, d.edge_in, -1, recipient);
   if (straight >= 0) {
     const StreetWalk w = walkToIntersection(map, d.node, straight);
     if (map.degree(w.node) >= 3) {
@@ -129,12 +133,15 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, PointAna
       p.next_straight_m = w.length_m;
     }
   }
-  p.egocentric_ok = straight_route ? p.continues : !class_clash;
+  // A branch the stranger does not notice (a footway off a road) must be named to be taken.
+  const bool out_noticed = !recipient.ignore_minor_branches || !isMinorCategory(d.category_out) ||
+                           isMinorCategory(d.category_in);
+  p.egocentric_ok = out_noticed && (straight_route ? p.continues : !class_clash);
   p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
   p.egocentric_with_category = !p.egocentric_ok && !category_clash;
   const int same_side = left ? p.left_branches : p.right_branches;
   p.route_alone_on_side = !straight_route && same_side == 0;
-  p.cardinal = unambiguousCardinal(d.heading_out, other_headings);
+  p.cardinal = out_noticed ? unambiguousCardinal(d.heading_out, other_headings) : -1;
   p.complexity = std::clamp(1 + (d.degree >= 4 ? 1 : 0) + ((d.degree >= 5 || close_branch) ? 1 : 0) +
                                 ((d.street_in != d.street_out || d.street_in < 0) ? 1 : 0),
                             1, 4);
@@ -169,7 +176,34 @@ std::vector<RouteLandmark> landmarksAlong(const std::vector<Landmark>& landmarks
   return along;
 }
 
+// "Head towards" targets stay only when in sight along the current street: within visible_target_m, with the
+// route passing within line_of_sight_m of them before it next turns.
+void keepTargetsInSight(const Route& route, RouteAnalysis& a, const RecipientOptions& r) {
+  const int n = static_cast<int>(route.points.size());
+  for (int k = 0; k + 1 < n; ++k) {
+    int turn = k + 1;
+    while (turn + 1 < n && a.points[turn].continues) ++turn;
+    const double lo = route.points[k].along_m, hi = route.points[turn].along_m;
+    auto& targets = a.points[k].heading_landmarks;
+    std::erase_if(targets, [&](int l) {
+      const RouteLandmark* pass = nullptr;
+      for (const RouteLandmark& rl : a.along) {
+        if (rl.landmark == l) pass = &rl;
+      }
+      return pass == nullptr || pass->lateral_m > r.line_of_sight_m || pass->along_m < lo || pass->along_m > hi ||
+             pass->along_m - lo > r.visible_target_m;
+    });
+  }
+}
+
 }  // namespace
+
+bool landmarkCues(const DecisionPoint& d, const Eigen::Vector2d& l, const RecipientOptions& r) {
+  const Eigen::Vector2d v = l - d.position;
+  if (v.norm() > r.landmark_cue_m) return false;
+  const double h = d.node < 0 && d.along_m == 0.0 ? d.heading_out : d.heading_in;
+  return v.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) <= r.landmark_beyond_m;
+}
 
 RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options) {
   RouteAnalysis out;
@@ -183,10 +217,11 @@ RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const Inst
       // At the start only the opposite direction competes: the nearest of the eight directions is always clear.
       p.cardinal = static_cast<int>(std::lround(compassBearing(d.heading_out) / 45.0)) % 8;
     } else if (k < n - 1) {
-      analyseIntersection(map, d, p);
+      analyseIntersection(map, d, options.recipient, p);
     }
   }
   out.along = landmarksAlong(map.landmarks(), route);
+  keepTargetsInSight(route, out, options.recipient);
   if (!route.edges.empty()) {
     const StreetEdge& e = map.edges()[route.edges.front()];
     out.start_dead_end = map.degree(e.from) == 1 || map.degree(e.to) == 1;

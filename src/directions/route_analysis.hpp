@@ -20,18 +20,19 @@ double compassBearing(double heading);
 struct PointAnalysis {
   TurnDirection turn = TurnDirection::kStraight;
   bool continues = false;      ///< the route goes on "straight" here without an instruction
+  bool perceived = false;      ///< a stranger notices (and counts) a junction here (perceivedJunction, taken = −1)
   bool egocentric_ok = false;  ///< "turn <direction>" picks the route's branch alone
   bool egocentric_with_name = false;  ///< … or does so once the outgoing street is named
   bool egocentric_with_category = false;  ///< … or once its category is ("make a hard right onto the main road")
   int cardinal = -1;           ///< 0 … 7 when "turn/head <cardinal>" is unambiguous, else −1
-  int left_branches = 0, right_branches = 0;  ///< side streets (non-route branches) on each side
+  int left_branches = 0, right_branches = 0;  ///< noticed side streets (non-route branches) on each side
   bool route_alone_on_side = false;           ///< no other branch on the side the route turns to
   std::vector<int> visible_landmarks;         ///< within their visibility radius, most salient first
   double best_saliency = 0.0;
   int complexity = 1;                         ///< 1 (simple) … 4 (difficult)
   std::vector<int> cross_streets;             ///< names of branches other than the arrival street
   std::vector<StreetCategory> cross_categories;
-  std::vector<int> heading_landmarks;         ///< "head towards" candidates when leaving here
+  std::vector<int> heading_landmarks;         ///< "head towards" candidates in sight when leaving here
   bool has_next_straight = false;             ///< going on straight here reaches another intersection …
   Eigen::Vector2d next_straight{0.0, 0.0};    ///< … at this position
   double next_straight_m = 0.0;               ///< … this far away
@@ -49,6 +50,10 @@ struct RouteAnalysis {
   std::vector<RouteLandmark> along;  ///< visible from the route, by along_m
   bool start_dead_end = false;       ///< the start edge ends in a dead end
 };
+
+/// Whether landmark position `l` cues decision point `d` for `r`: within landmark_cue_m of it and at most
+/// landmark_beyond_m beyond it in the direction of arrival (the start: of departure).
+bool landmarkCues(const DecisionPoint& d, const Eigen::Vector2d& l, const RecipientOptions& r);
 
 RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options);
 

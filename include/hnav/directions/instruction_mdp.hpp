@@ -17,6 +17,7 @@
 
 #include "hnav/directions/instruction.hpp"
 #include "hnav/directions/max_ent_irl.hpp"
+#include "hnav/directions/recipient.hpp"
 #include "hnav/directions/route.hpp"
 #include "hnav/directions/walking_map.hpp"
 
@@ -61,13 +62,16 @@ int contextValueCount(int context);
 /// A value's label ("90° turn", "+2" …).
 std::string contextValueLabel(int context, int value);
 
-/// Limits of MDP construction.
+/// Limits of MDP construction. Actions are valid only for the stranger `recipient`: landmark cues near and on or
+/// before their decision point, "head towards / walk to" targets in sight, counts of perceived junctions up to
+/// recipient.max_count, a turn named wherever the default continuation goes elsewhere.
 struct InstructionMdpOptions {
+  RecipientOptions recipient;       ///< who follows the descriptions (recipient.hpp)
   int max_anchor_landmarks = 3;     ///< turn-anchor landmarks tried per end point (most salient first)
   int max_passing_landmarks = 2;    ///< "pass …" landmarks per instruction
   int max_heading_landmarks = 2;    ///< "head towards …" landmarks per decision point
   int max_cross_streets = 2;        ///< crossing street names tried per end point
-  int max_counter = 5;              ///< largest "n-th intersection / street" counted
+  int max_counter = 5;              ///< largest "n-th intersection / street" counted (also ≤ recipient.max_count)
   int max_times = 3;                ///< largest n in "turn right n times"
   double head_towards_cone_deg = 20.0;   ///< a "head towards" landmark lies this close to the heading
   double head_towards_max_m = 600.0;     ///< and at most this far

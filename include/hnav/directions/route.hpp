@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "hnav/directions/recipient.hpp"
 #include "hnav/directions/walking_map.hpp"
 
 namespace hnav::directions {
@@ -79,11 +80,19 @@ struct EdgeSnap {
 };
 EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query);
 
-/// Where someone who arrived at `node` on `arrival_edge` goes on without being told (the "straight on" rule
-/// shared by the MDP and the instruction follower): the branch closest to straight ahead if it is within 35° and
-/// every other branch is at least 20° further off; else the one branch carrying the same street name, if it bends
-/// less than 70°. −1 when neither exists (an instruction is needed).
-int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m = 15.0);
+/// Where someone who arrived at `node` on `arrival_edge` goes on without being told (the default of the stranger
+/// recipient, shared by the MDP and the instruction follower): among the branches it notices (RecipientOptions::
+/// ignore_minor_branches), the one branch carrying the same street name if it bends less than
+/// same_name_max_bend_deg; else the branch closest to straight ahead if it bends less than straight_max_bend_deg
+/// and every other one at least straight_margin_deg more. −1 when neither exists (an instruction is needed).
+int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m = 15.0,
+                         const RecipientOptions& recipient = {});
+
+/// Whether a stranger arriving at `node` on `arrival_edge` perceives a junction there (and counts it): it notices
+/// at least two branches besides the arrival, or the route takes (`taken_edge`) a branch it would not notice.
+/// `taken_edge` = −1 when unknown.
+bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int taken_edge = -1,
+                       const RecipientOptions& recipient = {});
 
 /// The node of `street` (an end of one of its edges) nearest to `p`, when every other node of it is at least
 /// `margin_m` farther: where someone told "walk to <street>" reaches it. −1 when ambiguous or the street has no edge.

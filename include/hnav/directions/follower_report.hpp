@@ -1,0 +1,74 @@
+#pragma once
+/// @file
+/// `hnav directions follow`: how strangers fare with the descriptions of each model. Seeded random routes on
+/// several maps are described by every model (sampled, one seed per route) and walked by the strict follower;
+/// the report gives per model the share that reaches the goal (with the reasons of the failures), the share of
+/// landmark cues within the recipient's cue distance of their decision point, the sentences that say "onto"
+/// the street one is already on, and the routes on which two models give word-for-word the same text.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hnav/core/progress.hpp"
+#include "hnav/directions/describe.hpp"
+#include "hnav/directions/recipient.hpp"
+
+namespace hnav::directions {
+
+/// Settings of the report.
+struct FollowerReportOptions {
+  int routes_per_map = 100;        ///< random routes per map
+  double min_route_m = 300.0;      ///< route lengths (metres)
+  double max_route_m = 2000.0;
+  std::uint64_t seed = 1;          ///< route seed (map k uses seed + k)
+  std::uint64_t describe_seed = 1; ///< describeRoute seed of every description
+  RecipientOptions recipient;      ///< the MDP's and the follower's stranger
+  int examples = 3;                ///< failed descriptions kept per model (text and reason)
+  bool isValid(std::string* why) const;
+};
+
+/// One model's figures.
+struct ModelFollowStats {
+  std::string model;
+  int descriptions = 0;
+  int reached = 0;                        ///< strict follower arrived
+  std::map<std::string, int> failures;    ///< reason → count
+  int landmark_cues = 0;                  ///< instructions ending at a landmark (not the goal)
+  int landmark_cues_near = 0;             ///< … within landmark_cue_m of their decision point
+  int turn_onto_current = 0;              ///< sentences saying "onto/into <the street one is on>"
+  int fallback_routes = 0;                ///< routes whose MDP needed an ambiguous fallback action
+  std::vector<nlohmann::json> examples;   ///< failed descriptions: map, route, text, reason
+  double reachedPercent() const { return descriptions > 0 ? 100.0 * reached / descriptions : 0.0; }
+  double nearCuePercent() const { return landmark_cues > 0 ? 100.0 * landmark_cues_near / landmark_cues : 100.0; }
+  nlohmann::json toJson() const;
+};
+
+/// The whole report.
+struct FollowerReport {
+  std::vector<std::string> maps;
+  int routes = 0;
+  double mean_route_m = 0.0;
+  std::vector<ModelFollowStats> models;
+  int duplicate_pairs = 0;   ///< (route, model pair) with identical texts
+  int compared_pairs = 0;    ///< (route, model pair) compared
+  std::vector<nlohmann::json> duplicate_examples;
+  double seconds = 0.0;
+  nlohmann::json toJson() const;
+};
+
+/// Runs the report over `maps` (name, map) and `models`. Throws InputError("follower report", …) for invalid
+/// options and InputError("map", …) when a map has too few routes of the requested length.
+FollowerReport runFollowerReport(const std::vector<std::pair<std::string, const WalkingMap*>>& maps,
+                                 const std::vector<DirectionsModel>& models, const FollowerReportOptions& options,
+                                 Progress* progress = nullptr);
+
+/// Sentences of `description` that name as the street turned onto the street the route is already on there
+/// ("… onto Main Street" while on Main Street).
+int countTurnsOntoCurrentStreet(const WalkingMap& map, const Route& route, const Description& description);
+
+}  // namespace hnav::directions

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The recipient the descriptions are written for (ch. 2.3.1 assumes it executes them correctly): a pedestrian
+/// who does not know the town. It knows only what it can see or read where it stands — landmarks near the
+/// decision point, targets in sight along the street, street signs at junctions — goes on along the most
+/// natural continuation where it is told nothing, and counts only the junctions it perceives. The instruction
+/// MDP offers only actions such a pedestrian can execute, and the strict follower (strict_follower.hpp) walks
+/// descriptions under the same rules with its own implementation.
+
+#include <string>
+
+#include "hnav/directions/walking_map.hpp"
+
+namespace hnav::directions {
+
+/// The rules of the stranger recipient; every distance in metres, every angle in degrees.
+struct RecipientOptions {
+  /// A landmark cues a decision point ("turn left at the church") only within this distance of it …
+  double landmark_cue_m = 25.0;
+  /// … and on or before it: at most this far beyond the decision point in the direction of arrival.
+  double landmark_beyond_m = 5.0;
+  /// "Head towards / walk to" a target only when it is in sight: within this distance …
+  double visible_target_m = 150.0;
+  /// … with the route along the current street passing within this distance of it (a line of sight along the
+  /// street); a target at the end of the current street is in sight at any distance.
+  double line_of_sight_m = 25.0;
+  /// Counting ("the third intersection", "the second street on the left") goes up to this number.
+  int max_count = 3;
+  /// The goal is named by a landmark or named building within this distance; else it is placed by side and
+  /// distance.
+  double goal_landmark_m = 30.0;
+  /// Where nothing is said, the recipient keeps to the branch with the same street name if it bends less than
+  /// this …
+  double same_name_max_bend_deg = 70.0;
+  /// … else to the straightest branch if it bends less than this …
+  double straight_max_bend_deg = 35.0;
+  /// … and every other branch bends at least this much more; otherwise it is lost (an instruction is needed).
+  double straight_margin_deg = 20.0;
+  /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
+  /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.
+  bool ignore_minor_branches = true;
+
+  bool isValid(std::string* why) const;
+  /// Throws InputError(source, …) when not valid.
+  void requireValid(const std::string& source) const;
+};
+
+/// Footways/paths and service roads: the branches a pedestrian on a bigger street does not count.
+bool isMinorCategory(StreetCategory category);
+
+}  // namespace hnav::directions
