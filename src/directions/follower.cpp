@@ -69,11 +69,46 @@ struct Walker {
       }
       return chosen;
     }
+    if (count != 1 && (in.turn == TurnDirection::kSlightLeft || in.turn == TurnDirection::kSlightRight)) {
+      const int fork = outermostAhead(v, e);
+      if (fork >= 0) return fork;
+    }
     if (count != 1) {
       reason = count == 0 ? "no street in the direction told" : "several streets in the direction told";
       return -1;
     }
     return chosen;
+  }
+
+  // "Keep left / right" at a fork: the outermost noticed branch within 60° of straight on, clear by 15°.
+  int outermostAhead(int v, int e) const {
+    const double h = arrivalHeading(v, e);
+    const bool left = isLeft(in.turn);
+    int best = -1;
+    double best_angle = 0.0, next_angle = 0.0;
+    int ahead = 0;
+    bool skipped = false;
+    for (const int b : map.incident(v)) {
+      if (b == e && !skipped) {
+        skipped = true;
+        continue;
+      }
+      const bool minor_branch = isMinorCategory(map.edges()[b].category) && !isMinorCategory(map.edges()[e].category);
+      if (recipient.ignore_minor_branches && minor_branch) continue;
+      const double a = (left ? 1.0 : -1.0) * angleDifference(h, edgeHeadingFrom(map, b, v));
+      if (std::abs(a) >= 60.0 * kDeg) continue;
+      ++ahead;
+      if (best < 0 || a > best_angle) {
+        next_angle = best < 0 ? -1e9 : best_angle;
+        best = b, best_angle = a;
+      } else {
+        next_angle = std::max(next_angle, a);
+      }
+    }
+    if (ahead < 2 || best_angle < next_angle + 15.0 * kDeg) return -1;
+    if (in.name_out && map.edges()[best].street != in.out_street) return -1;
+    if (in.category_out && map.edges()[best].category != in.out_category) return -1;
+    return best;
   }
 
   // Branches on the turn side at v other than the arrival and the continuation.

@@ -98,7 +98,8 @@ void AnchorFinder::metricAnchor(int i, int j, Abstraction level, std::vector<Anc
   const double said = roundedDistance(dist);
   double gap = j > i + 1 ? pts[j].along_m - pts[j - 1].along_m : dist;
   if (!isGoal(j) && end.has_next_straight) gap = std::min(gap, end.next_straight_m);
-  if (said >= 30.0 && std::abs(said - dist) < 0.4 * gap) {
+  // A stranger judges distances roughly: the neighbouring junctions must be clearly nearer or farther.
+  if (std::abs(said - dist) < 0.4 * gap && gap >= std::max(20.0, 0.25 * dist)) {
     AnchorChoice c{Anchor::kMetric, level};
     c.metric = said;
     out.push_back(c);
@@ -137,14 +138,15 @@ void AnchorFinder::crossStreetAnchors(int i, int j, Abstraction level, std::vect
   }
 }
 
-// "Turn right twice": every decision point in (i, j] turns the same unambiguous way.
+// "Turn right twice": every decision point in (i, j] is a junction where the route turns the same unambiguous way
+// (the same turn class: "turn left twice" does not cover a bear left).
 void AnchorFinder::timesAnchor(int i, int j, std::vector<AnchorChoice>& out) const {
   const PointAnalysis& end = analysis_.points[j];
   if (isGoal(j) || j - i < 2 || j - i > options_.max_times) return;
   bool same = true;
   for (int k = i + 1; k <= j && same; ++k) {
     const PointAnalysis& p = analysis_.points[k];
-    same = p.turn != TurnDirection::kStraight && p.egocentric_ok && p.perceived && isLeft(p.turn) == isLeft(end.turn);
+    same = p.turn != TurnDirection::kStraight && p.egocentric_ok && p.perceived && p.turn == end.turn;
   }
   if (same) out.push_back({Anchor::kTimes, Abstraction::kChunked, j - i});
 }

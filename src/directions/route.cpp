@@ -59,6 +59,15 @@ int edgeBetween(const WalkingMap& map, int u, int v) {
   return best;
 }
 
+// Distance along the route from the start to its first graph node.
+double alongOfFirstNode(const Route& r, const WalkingMap& map) {
+  const Eigen::Vector2d& n = map.nodes()[r.nodes.front()];
+  for (std::size_t k = 0; k < r.polyline.size(); ++k) {
+    if ((r.polyline[k] - n).norm() < 1e-6) return r.polyline_along[k];
+  }
+  return (n - r.start).norm();
+}
+
 }  // namespace
 
 bool RouteOptions::isValid(std::string* why) const {
@@ -352,7 +361,10 @@ Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen:
 
   // Decision points: start, intersections of ≥ 3 streets, goal.
   const double look = options.heading_lookahead_m;
-  r.points.push_back(endPoint(map, r.start, 0.0, polylineHeading(r, 0.0, look), s.edge));
+  // The start heading is that of the start edge itself: looking past a junction just ahead would take in the
+  // street turned into there.
+  const double first_node_m = r.nodes.empty() ? look : std::max(1.0, std::min(look, alongOfFirstNode(r, map)));
+  r.points.push_back(endPoint(map, r.start, 0.0, polylineHeading(r, 0.0, first_node_m), s.edge));
   std::size_t cursor = 0;  // nodes are polyline points, in order
   for (std::size_t k = 0; k < r.nodes.size(); ++k) {
     const int v = r.nodes[k];

@@ -9,6 +9,8 @@ namespace hnav::directions {
 namespace {
 
 constexpr double kDeg = kPi / 180.0;
+constexpr double kForkDeg = 60.0;        // branches this close to straight on are "ahead" at a fork
+constexpr double kForkMarginDeg = 15.0;  // the outermost one is clear by this much
 
 bool sameClass(TurnDirection a, TurnDirection b) { return a == b; }
 
@@ -46,8 +48,7 @@ double compassBearing(double heading) {
 }
 
 double roundedDistance(double metres) {
-  if (metres < 100.0) return 10.0 * std::round(metres / 10.0);
-  if (metres < 500.0) return 50.0 * std::round(metres / 50.0);
+  if (metres < 275.0) return std::max(50.0, 50.0 * std::round(metres / 50.0));
   return 100.0 * std::round(metres / 100.0);
 }
 
@@ -85,6 +86,29 @@ void findLandmarks(const std::vector<Landmark>& landmarks, const DecisionPoint& 
   if (p.heading_landmarks.size() > static_cast<std::size_t>(options.max_heading_landmarks)) {
     p.heading_landmarks.resize(options.max_heading_landmarks);
   }
+}
+
+// +1 (−1) when the route's branch is the leftmost (rightmost) of the noticed branches ahead (within kForkDeg of
+// straight on) by at least kForkMarginDeg, with another one ahead; 0 when it is not a fork or not clearly outermost.
+int forkSide(const DecisionPoint& d, const RecipientOptions& recipient) {
+  double route = 0.0, max_other = -1e9, min_other = 1e9;
+  int ahead = 0;
+  for (const Branch& b : d.branches) {
+    const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
+                         isMinorCategory(d.category_in);
+    if (std::abs(b.angle) >= kForkDeg * kDeg || (!noticed && !b.on_route)) continue;
+    if (b.on_route) {
+      route = b.angle;
+    } else {
+      max_other = std::max(max_other, b.angle);
+      min_other = std::min(min_other, b.angle);
+      ++ahead;
+    }
+  }
+  if (ahead == 0 || std::abs(d.turn_angle) >= kForkDeg * kDeg) return 0;
+  if (route >= max_other + kForkMarginDeg * kDeg) return 1;
+  if (route <= min_other - kForkMarginDeg * kDeg) return -1;
+  return 0;
 }
 
 // An intersection on the way: turn class, which instructions pick the route's branch alone, side streets, cross
@@ -137,6 +161,15 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   const bool out_noticed = !recipient.ignore_minor_branches || !isMinorCategory(d.category_out) ||
                            isMinorCategory(d.category_in);
   p.egocentric_ok = out_noticed && (straight_route ? p.continues : !class_clash);
+  // A fork: "keep left / right" takes the outermost of the branches ahead on that side.
+  if (!p.egocentric_ok && out_noticed && p.turn != TurnDirection::kLeft && p.turn != TurnDirection::kRight &&
+      p.turn != TurnDirection::kSharpLeft && p.turn != TurnDirection::kSharpRight) {
+    const int side = forkSide(d, recipient);
+    if (side != 0) {
+      p.turn = side > 0 ? TurnDirection::kSlightLeft : TurnDirection::kSlightRight;
+      p.egocentric_ok = true;
+    }
+  }
   p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
   p.egocentric_with_category = !p.egocentric_ok && !category_clash;
   const int same_side = left ? p.left_branches : p.right_branches;

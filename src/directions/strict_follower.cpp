@@ -169,6 +169,26 @@ class Stranger {
     return true;
   }
 
+  // At a fork, "keep left/right": the noticed branch ahead (bending < 60°) farthest to that side, when another
+  // one is ahead and it is outermost by 15° or more; −1 otherwise.
+  int forkBranch(int node, int arrival, bool left) const {
+    std::vector<double> bends;
+    int best = -1;
+    double best_bend = -1e9;
+    for (const int b : branches(node, arrival)) {
+      if (!notices(arrival, b)) continue;
+      const double t = (left ? 1.0 : -1.0) * bend(node, arrival, b);
+      if (std::abs(t) >= 60.0 * kPerDegree) continue;
+      bends.push_back(t);
+      if (t > best_bend) best_bend = t, best = b;
+    }
+    if (bends.size() < 2) return -1;
+    for (const double t : bends) {
+      if (t != best_bend && t > best_bend - 15.0 * kPerDegree) return -1;
+    }
+    return best;
+  }
+
   bool execute();
   bool startDirection(int& edge_end, double& first_m);
   bool atAnchor(int& side_seen, int& junctions, int& turns);
@@ -323,6 +343,13 @@ int Stranger::chooseTurn() {
     if (tight) ++exact_fits, exact = b;
   }
   if (fits > 1 && exact_fits == 1) fits = 1, chosen = exact;
+  const bool keep = in.turn == TurnDirection::kSlightLeft || in.turn == TurnDirection::kSlightRight;
+  if (fits != 1 && keep && in.turn_frame == TurnFrame::kEgocentric) {
+    const int fork = forkBranch(v, a, isLeft(in.turn));
+    const bool named_ok = fork >= 0 && (!in.name_out || map_.edges()[fork].street == in.out_street) &&
+                          (!in.category_out || map_.edges()[fork].category == in.out_category);
+    if (named_ok) fits = 1, chosen = fork;
+  }
   fits_ = fits;
   return fits == 1 ? chosen : -1;
 }

@@ -127,11 +127,12 @@ double edgeHeadingFrom(const WalkingMap& map, int e, int v, double lookahead_m) 
   for (std::size_t k = 1; k < poly.size(); ++k) {
     const Eigen::Vector2d& a = forward ? poly[k - 1] : poly[poly.size() - k];
     const Eigen::Vector2d& b = forward ? poly[k] : poly[poly.size() - 1 - k];
-    walked += (b - a).norm();
-    if (walked >= lookahead_m) {
-      target = b;
+    const double len = (b - a).norm();
+    if (walked + len >= lookahead_m && len > 0.0) {
+      target = a + (b - a) * ((lookahead_m - walked) / len);  // the point exactly lookahead_m along the street
       break;
     }
+    walked += len;
   }
   const Eigen::Vector2d d = target - origin;
   return std::atan2(d.y(), d.x());
