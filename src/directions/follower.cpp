@@ -80,7 +80,7 @@ struct Walker {
     return chosen;
   }
 
-  // "Keep left / right" at a fork: the outermost noticed branch within 60° of straight on, clear by 15°.
+  // "Keep left / right" at a fork: the outermost noticed branch within 60° of straight on, clear by 10°.
   int outermostAhead(int v, int e) const {
     const double h = arrivalHeading(v, e);
     const bool left = isLeft(in.turn);
@@ -105,7 +105,7 @@ struct Walker {
         next_angle = std::max(next_angle, a);
       }
     }
-    if (ahead < 2 || best_angle < next_angle + 15.0 * kDeg) return -1;
+    if (ahead < 2 || best_angle < next_angle + 10.0 * kDeg) return -1;
     if (in.name_out && map.edges()[best].street != in.out_street) return -1;
     if (in.category_out && map.edges()[best].category != in.out_category) return -1;
     return best;

@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kDeg = kPi / 180.0;
 constexpr double kForkDeg = 60.0;        // branches this close to straight on are "ahead" at a fork
-constexpr double kForkMarginDeg = 15.0;  // the outermost one is clear by this much
+constexpr double kForkMarginDeg = 10.0;  // the outermost one is clear by this much
 
 bool sameClass(TurnDirection a, TurnDirection b) { return a == b; }
 

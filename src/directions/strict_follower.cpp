@@ -170,7 +170,7 @@ class Stranger {
   }
 
   // At a fork, "keep left/right": the noticed branch ahead (bending < 60°) farthest to that side, when another
-  // one is ahead and it is outermost by 15° or more; −1 otherwise.
+  // one is ahead and it is outermost by 10° or more; −1 otherwise.
   int forkBranch(int node, int arrival, bool left) const {
     std::vector<double> bends;
     int best = -1;
@@ -184,7 +184,7 @@ class Stranger {
     }
     if (bends.size() < 2) return -1;
     for (const double t : bends) {
-      if (t != best_bend && t > best_bend - 15.0 * kPerDegree) return -1;
+      if (t != best_bend && t > best_bend - 10.0 * kPerDegree) return -1;
     }
     return best;
   }
@@ -282,6 +282,7 @@ bool Stranger::atAnchor(int& side_seen, int& junctions, int& turns) {
       const int straight = natural(v, a);
       if (straight < 0) return true;
       const StreetWalk ahead = walkToIntersection(map_, v, straight);
+      if (map_.degree(ahead.node) == 1) return true;  // the way on ends: this is the place
       return std::abs(walked_ - in.metric_m) <= std::abs(walked_ + ahead.length_m - in.metric_m);
     }
     case Anchor::kCrossStreet:
