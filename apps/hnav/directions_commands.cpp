@@ -369,7 +369,8 @@ int runFollow(FollowArgs a) {
                   s.turn_onto_current, s.fallback_routes);
       for (const auto& [why, n] : s.failures) std::printf("    %4d x %s\n", n, why.c_str());
     }
-    std::printf("identical texts: %d of %d model pairs\n", report.duplicate_pairs, report.compared_pairs);
+    std::printf("identical texts: %d of %d model pairs (the same instructions: %d)\n", report.duplicate_pairs,
+                report.compared_pairs, report.same_instruction_pairs);
   }
   bool all = report.duplicate_pairs == 0;
   for (const ModelFollowStats& s : report.models) all = all && s.reached == s.descriptions;

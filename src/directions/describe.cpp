@@ -251,10 +251,17 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   std::mt19937_64 rng(seed);
   d.actions = mode == DescribeMode::kSample ? sampleTrajectory(fm, v, rng) : mostLikelyTrajectory(fm, model.weights);
   if (mode == DescribeMode::kSample && filter_repeats) d.actions = mergeRepeatedStraights(mdp, std::move(d.actions));
-  if (filter_repeats) d.actions = avoidRepeatedLandmarks(map, mdp, fm, model.weights, std::move(d.actions));
+  if (filter_repeats) {
+    d.actions = avoidRepeatedLandmarks(map, mdp, fm, model.weights, std::move(d.actions));
+    d.actions = avoidRepeatedStreetNames(mdp, std::move(d.actions));
+  }
   d.log_likelihood = logLikelihood(fm, v, model.weights, d.actions);
   for (const int a : d.actions) d.instructions.push_back(mdp.actions()[a].instruction);
-  renderDescription(map, mdp.route(), d, seed ^ 0x9e3779b97f4a7c15ULL);
+  // Each model phrases with its own template draws (FNV-1a of its name), so two styles that pick the same
+  // instructions still read as two authors.
+  std::uint64_t name_hash = 1469598103934665603ULL;
+  for (const char c : model.name) name_hash = (name_hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  renderDescription(map, mdp.route(), d, seed ^ 0x9e3779b97f4a7c15ULL ^ name_hash);
   return d;
 }
 

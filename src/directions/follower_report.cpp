@@ -45,6 +45,7 @@ nlohmann::json FollowerReport::toJson() const {
           {"mean_route_m", mean_route_m},
           {"models", m},
           {"duplicate_pairs", duplicate_pairs},
+          {"same_instruction_pairs", same_instruction_pairs},
           {"compared_pairs", compared_pairs},
           {"duplicate_examples", duplicate_examples},
           {"seconds", seconds}};
@@ -125,14 +126,17 @@ FollowerReport runFollowerReport(const std::vector<std::pair<std::string, const 
       }
       const InstructionMdp mdp = InstructionMdp::build(*map, routes[r], mdp_options);
       std::vector<std::string> texts;
+      std::vector<std::vector<int>> chosen;
       for (std::size_t m = 0; m < models.size(); ++m) {
         const Description d = describeRoute(*map, mdp, models[m], DescribeMode::kSample, options.describe_seed);
         account(*map, name, static_cast<int>(r), mdp, d, options, report.models[m]);
         texts.push_back(d.text());
+        chosen.push_back(d.actions);
       }
       for (std::size_t a = 0; a < texts.size(); ++a) {
         for (std::size_t b = a + 1; b < texts.size(); ++b) {
           ++report.compared_pairs;
+          if (chosen[a] == chosen[b]) ++report.same_instruction_pairs;
           if (texts[a] != texts[b]) continue;
           ++report.duplicate_pairs;
           if (static_cast<int>(report.duplicate_examples.size()) < options.examples) {

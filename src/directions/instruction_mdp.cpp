@@ -164,13 +164,18 @@ class MdpBuilder {
       starts.push_back({StartFrame::kNone, -1, -1});
       return starts;
     }
+    // By a landmark in sight or the street; a cardinal direction only where no landmark is in sight.
     const PointAnalysis& s = analysis_.points[0];
-    if (s.cardinal >= 0) starts.push_back({StartFrame::kCardinal, -1, -1});
     for (const int l : s.heading_landmarks) starts.push_back({StartFrame::kLandmark, l, -1});
-    // The street alone gives no direction: only with a landmark ahead to walk to.
-    const bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination) &&
-                          (map_.landmarks()[a.landmark].position - route_.start).norm() <=
-                              options_.recipient.visible_target_m;
+    if (s.cardinal >= 0 && s.heading_landmarks.empty()) starts.push_back({StartFrame::kCardinal, -1, -1});
+    // The street alone gives no direction: only with the landmark walked to in sight, ahead along it.
+    bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination);
+    if (directed) {
+      const Eigen::Vector2d v = map_.landmarks()[a.landmark].position - route_.start;
+      const double h = route_.points[0].heading_out;
+      directed = v.norm() <= options_.recipient.visible_target_m &&
+                 v.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) >= 0.7 * v.norm();
+    }
     if (route_.points[0].street_out >= 0 && directed) {
       starts.push_back({StartFrame::kStreet, -1, route_.points[0].street_out});
     }

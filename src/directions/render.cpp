@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "directions/route_analysis.hpp"
 #include "hnav/directions/describe.hpp"
+#include "hnav/directions/recipient.hpp"
 
 namespace hnav::directions {
 namespace {
@@ -33,6 +35,8 @@ constexpr Template kTemplates[] = {
   {"start_street", "Set off along {S}."}, {"start_street", "Walk along {S} to begin with."},
   {"start_street", "Start by following {S}."}, {"start_street", "Your walk begins on {S}."},
   {"start_cardinal", "Go {dir} first."}, {"start_landmark", "Start out towards {L}."},
+  {"start_street_cardinal", "Start on {S}, heading {dir}."}, {"start_street_cardinal", "Set off {dir} along {S}."},
+  {"start_street_cardinal", "Begin by walking {dir} on {S}."}, {"start_street_cardinal", "Head {dir} on {S}."},
   // Following a street, heading towards a landmark, passing one.
   {"along", "Follow {S}."}, {"along", "Stay on {S}."}, {"along", "Walk along {S}."}, {"along", "Keep to {S}."},
   {"along", "Carry on along {S}."}, {"along", "Go along {S}."}, {"along", "Stick to {S}."},
@@ -107,10 +111,16 @@ constexpr Template kTemplates[] = {
   {"destination_street", "Find your way to {S}; there, {turn}."}, {"destination_street", "Get to {S} and {turn}."},
   {"destination_street", "Walk over to {S}, then {turn}."}, {"destination_street", "Head for {S} and {turn} when you reach it."},
   // Arriving.
-  {"goal", "Go on until you reach your destination."}, {"goal", "Keep going and you will arrive at your destination."},
-  {"goal", "Your destination is just ahead."}, {"goal", "Walk on a little and you are there."},
-  {"goal", "Carry on, and you will reach your destination."}, {"goal", "Follow the street to your destination."},
-  {"goal", "Go on a bit further and you have arrived."}, {"goal", "From there it is only a short way to your destination."},
+  {"goal", "After about {d}, your destination is on your {side}."}, {"goal", "Your destination is on the {side} in about {d}."},
+  {"goal", "Go on for about {d}; your destination is on your {side}."}, {"goal", "About {d} further on, the destination is on the {side}."},
+  {"goal_near", "Your destination is just ahead on the {side}."}, {"goal_near", "Walk on a little: the destination is on your {side}."},
+  {"goal_near", "Go on a bit further; your destination is on the {side}."},
+  {"goal_ahead", "After about {d} you reach your destination."}, {"goal_ahead", "Your destination is about {d} ahead."},
+  {"goal_ahead", "Go on for about {d} to your destination."},
+  {"goal_ahead_near", "Your destination is just ahead."}, {"goal_ahead_near", "Walk on a little and you are there."},
+  {"goal_ahead_near", "Go on a bit further and you have arrived."},
+  {"goal_named", "Your destination is by {L}."}, {"goal_named", "You will find your destination next to {L}."},
+  {"goal_named", "The destination is right by {L}."},
   {"goal_landmark", "Your destination is at {L}."}, {"goal_landmark", "You will find your destination next to {L}."},
   {"goal_landmark", "Walk on until {L}: you have arrived."}, {"goal_landmark", "You are at your target when you reach {L}."},
   {"goal_landmark", "Your destination is right by {L}."}, {"goal_landmark", "Go on to {L}; your destination is there."},
@@ -130,6 +140,7 @@ constexpr Template kTemplates[] = {
   // Naming the street or category turned into.
   {"onto_street", "onto {S}"}, {"onto_street", "into {S}"}, {"onto_street", "on to {S}"},
   {"onto_category", "onto the {C}"}, {"onto_category", "into the {C}"}, {"onto_category", "on to the {C}"},
+  {"stay_on_street", "to stay on {S}"}, {"stay_on_street", "to keep to {S}"}, {"stay_on_street", "staying on {S}"},
 };
 // clang-format on
 
@@ -152,7 +163,7 @@ void replaceAll(std::string& s, const std::string& from, const std::string& to) 
 
 class Renderer {
  public:
-  Renderer(const WalkingMap& map, std::uint64_t seed) : map_(map), rng_(seed) {
+  Renderer(const WalkingMap& map, const Route& route, std::uint64_t seed) : map_(map), route_(route), rng_(seed) {
     for (int t = 0; t < static_cast<int>(std::size(kTemplates)); ++t) by_key_[kTemplates[t].key].push_back(t);
   }
 
@@ -197,7 +208,11 @@ class Renderer {
 
   std::string render(const Instruction& in, bool to_goal, std::vector<int>& used) {
     std::vector<std::string> parts;
-    if (in.start_frame == StartFrame::kCardinal) {
+    const int start_street = route_.points.front().street_out;
+    if (in.start_frame == StartFrame::kCardinal && start_street >= 0) {
+      parts.push_back(simple("start_street_cardinal", "{dir}", std::string(cardinalName(in.start_cardinal)), used,
+                             "{S}", map_.streets()[start_street].name));
+    } else if (in.start_frame == StartFrame::kCardinal) {
       parts.push_back(simple("start_cardinal", "{dir}", std::string(cardinalName(in.start_cardinal)), used));
     } else if (in.start_frame == StartFrame::kLandmark) {
       parts.push_back(simple("start_landmark", "{L}", map_.landmarks()[in.start_landmark].name, used));
@@ -210,7 +225,10 @@ class Renderer {
       parts.push_back(simple("passing", "{L}", map_.landmarks()[in.passing_landmark].name, used, "{side}",
                              in.passing_side > 0 ? "left" : "right"));
     }
-    // The turn phrase, with the street or category turned into.
+    // The turn phrase, with the street or category turned into ("to stay on" the street one is on).
+    const bool stays = !to_goal && in.name_out && in.out_street >= 0 && in.out_street == route_.points[in.to].street_in;
+    const std::string into_word = stays ? ", staying on " : ", into ";
+    const std::string onto_word = stays ? ", staying on " : ", onto ";
     std::string turn;
     const bool straight = in.turn == TurnDirection::kStraight;
     if (!to_goal) {
@@ -221,7 +239,7 @@ class Renderer {
       replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
       replaceAll(turn, "{side}", isLeft(in.turn) ? "left" : "right");
       if (in.name_out && in.out_street >= 0) {
-        std::string onto = kTemplates[pick("onto_street", used)].text;
+        std::string onto = kTemplates[pick(stays ? "stay_on_street" : "onto_street", used)].text;
         replaceAll(onto, "{S}", map_.streets()[in.out_street].name);
         turn += " " + onto;
       } else if (in.category_out) {
@@ -241,7 +259,7 @@ class Renderer {
       case Anchor::kMetric: key = to_goal ? "goal_metric" : straight_said ? "metric_straight" : "metric"; break;
       case Anchor::kCrossStreet: key = straight_said ? "cross_street_straight" : "cross_street"; break;
       case Anchor::kCrossCategory: key = straight_said ? "cross_category_straight" : "cross_category"; break;
-      case Anchor::kGoal: key = "goal"; break;
+      case Anchor::kGoal: key = goalKey(in); break;
       case Anchor::kTimes: key = in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times"; break;
       case Anchor::kDestination:
         key = in.anchor_street >= 0 ? "destination_street" : to_goal ? "destination_goal" : "destination";
@@ -249,16 +267,17 @@ class Renderer {
     }
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
     std::string core = capitalize(fill(pick(key, used), in, turn));
+    if (in.anchor == Anchor::kGoal) placeGoal(in, core);
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();
-      core += in.name_out && in.out_street >= 0 ? ", into " + map_.streets()[in.out_street].name + "."
+      core += in.name_out && in.out_street >= 0 ? into_word + map_.streets()[in.out_street].name + "."
                                                 : ", into the " + std::string(streetCategoryPhrase(in.out_category)) + ".";
     }
     if (straight_said && !to_goal && (in.name_out || in.category_out) &&
         (key == "next_straight" || key == "counter_straight" || key.ends_with("_straight"))) {
       core.pop_back();  // drop the full stop: ", staying on …"
-      core += in.name_out && in.out_street >= 0 ? ", onto " + map_.streets()[in.out_street].name + "."
+      core += in.name_out && in.out_street >= 0 ? onto_word + map_.streets()[in.out_street].name + "."
                                                 : ", onto the " + std::string(streetCategoryPhrase(in.out_category)) + ".";
     }
     parts.push_back(core);
@@ -267,8 +286,47 @@ class Renderer {
     return text;
   }
 
+  // The closing sentence for a goal no landmark marks yet: the landmark or named building within the recipient's
+  // goal distance, if any ("Your destination is by the town hall.").
+  std::string goalName(const Instruction& last, std::vector<int>& used) {
+    if (last.anchor_landmark >= 0 && (last.anchor == Anchor::kLandmark || last.anchor == Anchor::kDestination)) return "";
+    const double radius = RecipientOptions{}.goal_landmark_m;
+    int best = -1;
+    for (int l = 0; l < static_cast<int>(map_.landmarks().size()); ++l) {
+      const double d = (map_.landmarks()[l].position - route_.goal).norm();
+      if (d <= radius && (best < 0 || d < (map_.landmarks()[best].position - route_.goal).norm())) best = l;
+    }
+    return best < 0 ? "" : simple("goal_named", "{L}", map_.landmarks()[best].name, used);
+  }
+
  private:
+  // Remaining metres from the instruction's start to the goal.
+  double toGoal(const Instruction& in) const { return route_.length_m - route_.points[in.from].along_m; }
+  // +1 when the requested goal lies left of the street at the end, −1 right, 0 on it (snapped less than 3 m).
+  int goalSide() const {
+    if (route_.goal_snap_m < 3.0) return 0;
+    const Eigen::Vector2d to = map_.projection().toLocal(route_.to);
+    const double h = route_.points.back().heading_in;
+    const Eigen::Vector2d ahead(std::cos(h), std::sin(h)), off = to - route_.goal;
+    return ahead.x() * off.y() - ahead.y() * off.x() > 0.0 ? 1 : -1;
+  }
+  // Goal sentences place the goal by side and distance; "a little" and "just ahead" only under 100 m.
+  std::string goalKey(const Instruction& in) const {
+    const bool near = toGoal(in) < 100.0;
+    if (goalSide() == 0) return near ? "goal_ahead_near" : "goal_ahead";
+    return near ? "goal_near" : "goal";
+  }
+  void placeGoal(const Instruction& in, std::string& s) const {
+    replaceAll(s, "{d}", distanceText(roundedDistance(toGoal(in))));
+    if (goalSide() != 0) {
+      const std::string wrong = isLeft(in.turn) ? "left" : "right", side = goalSide() > 0 ? "left" : "right";
+      replaceAll(s, "your " + wrong, "your " + side);
+      replaceAll(s, "the " + wrong, "the " + side);
+    }
+  }
+
   const WalkingMap& map_;
+  const Route& route_;
   std::mt19937_64 rng_;
   std::map<std::string, std::vector<int>> by_key_;
   std::map<std::string, int> last_;
@@ -279,13 +337,17 @@ class Renderer {
 int templateCount() { return static_cast<int>(std::size(kTemplates)); }
 
 void renderDescription(const WalkingMap& map, const Route& route, Description& description, std::uint64_t seed) {
-  Renderer renderer(map, seed);
+  Renderer renderer(map, route, seed);
   description.sentences.clear();
   description.templates.clear();
   const int goal = static_cast<int>(route.points.size()) - 1;
   for (const Instruction& in : description.instructions) {
     std::vector<int> used;
     description.sentences.push_back(renderer.render(in, in.to == goal, used));
+    if (in.to == goal) {
+      const std::string name = renderer.goalName(in, used);
+      if (!name.empty()) description.sentences.back() += " " + name;
+    }
     description.templates.push_back(std::move(used));
   }
 }

@@ -68,8 +68,13 @@ std::vector<int> avoidRepeatedLandmarks(const WalkingMap& map, const Instruction
                                         std::span<const double> theta, std::vector<int> actions,
                                         int* unresolved = nullptr);
 
+/// No street named twice in consecutive sentences, nor twice in one ("Follow X" right after a sentence naming X,
+/// or in the sentence that turns onto X; "onto X" where the anchor is X): the instruction is replaced by the MDP's
+/// twin without the redundant mention where one exists; the result is still a trajectory of `mdp`.
+std::vector<int> avoidRepeatedStreetNames(const InstructionMdp& mdp, std::vector<int> actions);
+
 /// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, every description
-/// through avoidRepeatedLandmarks; log_likelihood is that of the final actions). Throws InputError("model", …)
+/// through avoidRepeatedLandmarks and avoidRepeatedStreetNames; log_likelihood is that of the final actions). Throws InputError("model", …)
 /// when the model's weights do not fit.
 /// `filter_repeats` = false keeps samples exactly as drawn from the policy (demonstrations with a known reward).
 Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, const DirectionsModel& model,

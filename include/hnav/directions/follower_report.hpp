@@ -55,6 +55,7 @@ struct FollowerReport {
   double mean_route_m = 0.0;
   std::vector<ModelFollowStats> models;
   int duplicate_pairs = 0;   ///< (route, model pair) with identical texts
+  int same_instruction_pairs = 0;  ///< (route, model pair) choosing the same instructions (worded apart or not)
   int compared_pairs = 0;    ///< (route, model pair) compared
   std::vector<nlohmann::json> duplicate_examples;
   double seconds = 0.0;
