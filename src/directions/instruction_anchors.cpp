@@ -143,10 +143,12 @@ void AnchorFinder::crossStreetAnchors(int i, int j, Abstraction level, std::vect
 void AnchorFinder::timesAnchor(int i, int j, std::vector<AnchorChoice>& out) const {
   const PointAnalysis& end = analysis_.points[j];
   if (isGoal(j) || j - i < 2 || j - i > options_.max_times) return;
+  // The turn told at k: its class where that picks the route's branch, else "keep left / right" at a fork.
+  auto told = [](const PointAnalysis& p) { return p.egocentric_ok ? p.turn : p.fork_turn; };
   bool same = true;
   for (int k = i + 1; k <= j && same; ++k) {
     const PointAnalysis& p = analysis_.points[k];
-    same = p.turn != TurnDirection::kStraight && p.egocentric_ok && p.perceived && p.turn == end.turn;
+    same = told(p) != TurnDirection::kStraight && p.perceived && told(p) == told(end);
   }
   if (same) out.push_back({Anchor::kTimes, Abstraction::kChunked, j - i});
 }

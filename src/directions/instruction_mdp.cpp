@@ -92,6 +92,7 @@ class MdpBuilder {
     TurnFrame frame;
     int cardinal;
     bool needs_name, needs_category;  // the direction picks the route's street only with its name / category
+    TurnDirection fork = TurnDirection::kStraight;  // "keep left / right" at a fork instead of the turn class
   };
   // A landmark on the way: passed (with its side) or headed towards.
   struct Extra {
@@ -116,6 +117,9 @@ class MdpBuilder {
       } else {
         if (end.egocentric_with_name) frames.push_back({TurnFrame::kEgocentric, -1, true, false});
         if (end.egocentric_with_category) frames.push_back({TurnFrame::kEgocentric, -1, false, true});
+        if (end.fork_turn != TurnDirection::kStraight) {
+          frames.push_back({TurnFrame::kEgocentric, -1, false, false, end.fork_turn});
+        }
       }
       if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
     }
@@ -196,7 +200,9 @@ class MdpBuilder {
     in.anchor_street = a.street;
     in.anchor_category = a.category;
     in.turn_frame = f.frame;
-    in.turn = isGoal(j) ? TurnDirection::kStraight : analysis_.points[j].turn;
+    in.turn = isGoal(j) ? TurnDirection::kStraight
+              : f.fork != TurnDirection::kStraight ? f.fork
+                                                    : analysis_.points[j].turn;
     in.cardinal = f.frame == TurnFrame::kCardinal ? f.cardinal : -1;
     in.start_frame = s.frame;
     in.start_landmark = s.landmark;

@@ -35,8 +35,6 @@ constexpr Template kTemplates[] = {
   {"start_street", "Set off along {S}."}, {"start_street", "Walk along {S} to begin with."},
   {"start_street", "Start by following {S}."}, {"start_street", "Your walk begins on {S}."},
   {"start_cardinal", "Go {dir} first."}, {"start_landmark", "Start out towards {L}."},
-  {"start_street_cardinal", "Start on {S}, heading {dir}."}, {"start_street_cardinal", "Set off {dir} along {S}."},
-  {"start_street_cardinal", "Begin by walking {dir} on {S}."}, {"start_street_cardinal", "Head {dir} on {S}."},
   // Following a street, heading towards a landmark, passing one.
   {"along", "Follow {S}."}, {"along", "Stay on {S}."}, {"along", "Walk along {S}."}, {"along", "Keep to {S}."},
   {"along", "Carry on along {S}."}, {"along", "Go along {S}."}, {"along", "Stick to {S}."},
@@ -208,11 +206,7 @@ class Renderer {
 
   std::string render(const Instruction& in, bool to_goal, std::vector<int>& used) {
     std::vector<std::string> parts;
-    const int start_street = route_.points.front().street_out;
-    if (in.start_frame == StartFrame::kCardinal && start_street >= 0) {
-      parts.push_back(simple("start_street_cardinal", "{dir}", std::string(cardinalName(in.start_cardinal)), used,
-                             "{S}", map_.streets()[start_street].name));
-    } else if (in.start_frame == StartFrame::kCardinal) {
+    if (in.start_frame == StartFrame::kCardinal) {
       parts.push_back(simple("start_cardinal", "{dir}", std::string(cardinalName(in.start_cardinal)), used));
     } else if (in.start_frame == StartFrame::kLandmark) {
       parts.push_back(simple("start_landmark", "{L}", map_.landmarks()[in.start_landmark].name, used));
@@ -266,8 +260,7 @@ class Renderer {
         break;
     }
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
-    std::string core = capitalize(fill(pick(key, used), in, turn));
-    if (in.anchor == Anchor::kGoal) placeGoal(in, core);
+    std::string core = capitalize(fill(pick(key, used), in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();
@@ -288,13 +281,20 @@ class Renderer {
 
   // The closing sentence for a goal no landmark marks yet: the landmark or named building within the recipient's
   // goal distance, if any ("Your destination is by the town hall.").
-  std::string goalName(const Instruction& last, std::vector<int>& used) {
+  std::string goalName(const Instruction& last, const Instruction* before, std::vector<int>& used) {
     if (last.anchor_landmark >= 0 && (last.anchor == Anchor::kLandmark || last.anchor == Anchor::kDestination)) return "";
     const double radius = RecipientOptions{}.goal_landmark_m;
     int best = -1;
     for (int l = 0; l < static_cast<int>(map_.landmarks().size()); ++l) {
       const double d = (map_.landmarks()[l].position - route_.goal).norm();
       if (d <= radius && (best < 0 || d < (map_.landmarks()[best].position - route_.goal).norm())) best = l;
+    }
+    // Not a landmark this or the previous sentence names already (no name twice in a row).
+    for (const Instruction* in : {&last, before}) {
+      if (in == nullptr || best < 0) continue;
+      for (const int l : {in->anchor_landmark, in->passing_landmark, in->heading_landmark, in->start_landmark}) {
+        if (l >= 0 && map_.landmarks()[l].name == map_.landmarks()[best].name) return "";
+      }
     }
     return best < 0 ? "" : simple("goal_named", "{L}", map_.landmarks()[best].name, used);
   }
@@ -316,13 +316,12 @@ class Renderer {
     if (goalSide() == 0) return near ? "goal_ahead_near" : "goal_ahead";
     return near ? "goal_near" : "goal";
   }
-  void placeGoal(const Instruction& in, std::string& s) const {
-    replaceAll(s, "{d}", distanceText(roundedDistance(toGoal(in))));
-    if (goalSide() != 0) {
-      const std::string wrong = isLeft(in.turn) ? "left" : "right", side = goalSide() > 0 ? "left" : "right";
-      replaceAll(s, "your " + wrong, "your " + side);
-      replaceAll(s, "the " + wrong, "the " + side);
-    }
+  // The goal's distance and side as the slots the templates fill ({d}, {side}).
+  Instruction goalSlots(const Instruction& in) const {
+    Instruction g = in;
+    g.metric_m = roundedDistance(toGoal(in));
+    g.turn = goalSide() > 0 ? TurnDirection::kLeft : TurnDirection::kRight;
+    return g;
   }
 
   const WalkingMap& map_;
@@ -341,11 +340,13 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
   description.sentences.clear();
   description.templates.clear();
   const int goal = static_cast<int>(route.points.size()) - 1;
-  for (const Instruction& in : description.instructions) {
+  const auto& ins = description.instructions;
+  for (std::size_t k = 0; k < ins.size(); ++k) {
+    const Instruction& in = ins[k];
     std::vector<int> used;
     description.sentences.push_back(renderer.render(in, in.to == goal, used));
     if (in.to == goal) {
-      const std::string name = renderer.goalName(in, used);
+      const std::string name = renderer.goalName(in, k > 0 ? &ins[k - 1] : nullptr, used);
       if (!name.empty()) description.sentences.back() += " " + name;
     }
     description.templates.push_back(std::move(used));

@@ -165,10 +165,7 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   if (!p.egocentric_ok && out_noticed && p.turn != TurnDirection::kLeft && p.turn != TurnDirection::kRight &&
       p.turn != TurnDirection::kSharpLeft && p.turn != TurnDirection::kSharpRight) {
     const int side = forkSide(d, recipient);
-    if (side != 0) {
-      p.turn = side > 0 ? TurnDirection::kSlightLeft : TurnDirection::kSlightRight;
-      p.egocentric_ok = true;
-    }
+    if (side != 0) p.fork_turn = side > 0 ? TurnDirection::kSlightLeft : TurnDirection::kSlightRight;
   }
   p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
   p.egocentric_with_category = !p.egocentric_ok && !category_clash;

@@ -22,6 +22,9 @@ struct PointAnalysis {
   bool continues = false;      ///< the route goes on "straight" here without an instruction
   bool perceived = false;      ///< a stranger notices (and counts) a junction here (perceivedJunction, taken = −1)
   bool egocentric_ok = false;  ///< "turn <direction>" picks the route's branch alone
+  /// At a fork where "turn <direction>" does not pick it: kSlightLeft / kSlightRight when "keep left / right"
+  /// takes the route's branch (the outermost ahead on that side), else kStraight.
+  TurnDirection fork_turn = TurnDirection::kStraight;
   bool egocentric_with_name = false;  ///< … or does so once the outgoing street is named
   bool egocentric_with_category = false;  ///< … or once its category is ("make a hard right onto the main road")
   int cardinal = -1;           ///< 0 … 7 when "turn/head <cardinal>" is unambiguous, else −1

@@ -66,6 +66,14 @@ class MentionFinder : public text::MentionPatterns {
     for (std::size_t i = 0; i < tokens_.size(); ++i) {
       if (!used_[i]) findAt(i);
     }
+    // "Your destination is on your left" places the goal: that side is no turn and no landmark passed.
+    std::set<int> goal_clauses;
+    for (const Mention& m : out_.mentions) {
+      if (m.kind == MentionKind::kGoal) goal_clauses.insert(m.segment);
+    }
+    std::erase_if(out_.mentions, [&](const Mention& m) {
+      return (m.kind == MentionKind::kSide || m.kind == MentionKind::kTurn) && goal_clauses.count(m.segment) > 0;
+    });
     std::stable_sort(out_.mentions.begin(), out_.mentions.end(),
                      [](const Mention& a, const Mention& b) { return a.begin < b.begin; });
     return std::move(out_);

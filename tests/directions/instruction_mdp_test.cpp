@@ -19,8 +19,8 @@
 namespace hnav::directions {
 namespace {
 
-// A full 6 × 4 grid (90 m blocks) with one church at the corner (4, 0).
-WalkingMap churchGrid() {
+// A full 6 × 4 grid (90 m blocks) with one church at the corner (4, 0), `beyond_m` past it (walking east).
+WalkingMap churchGrid(double beyond_m = -8.0) {
   StreetGridOptions o;
   o.columns = 6;
   o.rows = 4;
@@ -30,7 +30,7 @@ WalkingMap churchGrid() {
   std::vector<Landmark> landmarks(1);
   landmarks[0].name = "St. Mary's Church";
   landmarks[0].category = "amenity=place_of_worship";
-  landmarks[0].position = Eigen::Vector2d(4 * 90.0 + 10.0, -12.0);
+  landmarks[0].position = Eigen::Vector2d(4 * 90.0 + beyond_m, -12.0);
   landmarks[0].saliency = 0.6;
   return WalkingMap::fromParts(grid.nodes(), grid.edges(), grid.streets(), landmarks, grid.projection());
 }
@@ -50,26 +50,30 @@ TEST(InstructionMdp, CountersAndLandmarksOnAHandCheckedRoute) {
   EXPECT_EQ(mdp.numStates(), 6);
   // The left turn at (4,0) is at the 4th intersection from the start and the first street on the left (the
   // intersections on the way are T-junctions with streets to the left only… Oak Street is the grid's south edge).
+  // A stranger counts up to three: "the third intersection" from (1,0), nothing counted from the start.
   EXPECT_TRUE(hasAction(mdp, [](const Instruction& in) {
-    return in.from == 0 && in.to == 4 && in.anchor == Anchor::kCounter && in.counter == 4;
+    return in.from == 1 && in.to == 4 && in.anchor == Anchor::kCounter && in.counter == 3;
+  }));
+  EXPECT_FALSE(hasAction(mdp, [](const Instruction& in) {
+    return (in.anchor == Anchor::kCounter || in.anchor == Anchor::kSideCounter) && in.counter > 3;
   }));
   EXPECT_FALSE(hasAction(mdp, [](const Instruction& in) {
     return in.to == 4 && in.anchor == Anchor::kCounter && in.counter != 4 - in.from;
   }));
-  // Side streets to the left at (1,0), (2,0), (3,0): the turn is onto the 4th street on the left from the start.
+  // Side streets to the left at (1,0), (2,0), (3,0): from (1,0) the turn is onto the 3rd street on the left.
   EXPECT_TRUE(hasAction(mdp, [](const Instruction& in) {
-    return in.from == 0 && in.to == 4 && in.anchor == Anchor::kSideCounter && in.counter == 4;
+    return in.from == 1 && in.to == 4 && in.anchor == Anchor::kSideCounter && in.counter == 3;
   }));
   EXPECT_TRUE(hasAction(mdp, [](const Instruction& in) {
     return in.from == 2 && in.to == 4 && in.anchor == Anchor::kSideCounter && in.counter == 2;
   }));
-  // The church is visible at (4,0) and nearest to it: a turn anchor for every instruction ending there.
+  // The church stands 14 m from (4,0), before it: a turn anchor for every instruction ending there.
   for (int from = 0; from < 4; ++from) {
     EXPECT_TRUE(hasAction(mdp, [&](const Instruction& in) {
       return in.from == from && in.to == 4 && in.anchor == Anchor::kLandmark && in.anchor_landmark == 0;
     })) << from;
   }
-  // …but it is not visible from (1,0) (300 m away, visibility 40 + 160 · 0.6 = 136 m).
+  // …but it cues no other intersection (more than 25 m away).
   EXPECT_FALSE(hasAction(mdp, [](const Instruction& in) { return in.to == 1 && in.anchor == Anchor::kLandmark; }));
   // Turning left onto 5th Avenue can be said with the cross street name, which no earlier intersection has.
   EXPECT_TRUE(hasAction(mdp, [&](const Instruction& in) {
@@ -86,6 +90,18 @@ TEST(InstructionMdp, CountersAndLandmarksOnAHandCheckedRoute) {
     }
   }
   EXPECT_EQ(mdp.summary().fallback_actions, 0);
+}
+
+// A landmark 10 m past the corner (on the far side of the street turned into) cues no turn there: a stranger
+// arriving would have to walk past the turn to find it. 4 m past still counts as "at" the corner.
+TEST(InstructionMdp, LandmarkCuesOnlyOnOrBeforeTheDecisionPoint) {
+  for (const auto& [beyond, cues] : {std::pair{10.0, false}, std::pair{4.0, true}, std::pair{-20.0, true},
+                                     std::pair{-30.0, false}}) {
+    const WalkingMap map = churchGrid(beyond);
+    const InstructionMdp mdp = InstructionMdp::build(map, planRoute(map, Eigen::Vector2d(5.0, 0.0), Eigen::Vector2d(360.0, 60.0)));
+    EXPECT_EQ(hasAction(mdp, [](const Instruction& in) { return in.to == 4 && in.anchor == Anchor::kLandmark; }), cues)
+        << beyond;
+  }
 }
 
 TEST(InstructionMdp, FeatureSpaceExpandsContextDependentFeatures) {
