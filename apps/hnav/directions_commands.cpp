@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "command.hpp"
 #include "hnav/core/error.hpp"
@@ -129,6 +130,7 @@ struct LearnArgs {
   std::string corpus, out, split;
   std::vector<std::string> force_pairs;
   int max_pairs = 24;
+  bool turn_by_turn_only = false;
   MaxEntIrl::Options irl;
   CommonOptions common;
 };
@@ -139,6 +141,7 @@ int runLearn(const LearnArgs& a) {
   options.name = std::filesystem::path(a.out).stem().string();
   options.max_pairs = a.max_pairs;
   options.irl = a.irl;
+  options.turn_by_turn_only = a.turn_by_turn_only;
   for (const std::string& p : a.force_pairs) options.force_pairs.push_back(parseFeatureContext(p, "--force-pairs"));
   auto progress = makeProgress(a.common);
   const TrainedModel trained = trainDirectionsModel(g, options, progress.get());
@@ -170,7 +173,7 @@ int runSample(const SampleArgs& a) {
 }
 
 struct EvalArgs {
-  std::string model, corpus, split;
+  std::string model, corpus, split, baseline;
   CommonOptions common;
 };
 
@@ -184,19 +187,24 @@ int runEval(const EvalArgs& a) {
   const DirectionsModel model = DirectionsModel::load(a.model);
   const GroundedCorpus g = groundSplit(a.corpus, a.split);
   const CorpusEvaluationReport report = evaluateOnCorpus(g, model, a.split);
+  std::optional<CorpusModelEvaluation> fitted;
+  if (!a.baseline.empty()) fitted = evaluateModel(g, DirectionsModel::load(a.baseline));
   if (a.common.json) {
-    printJson(report.toJson());
+    nlohmann::json j = report.toJson();
+    if (fitted) j["fitted_turn_by_turn"] = fitted->toJson();
+    printJson(j);
     return 0;
   }
   std::printf("%zu descriptions of %zu routes%s\n", report.descriptions, report.routes,
               a.split.empty() ? "" : (" (split " + a.split + ")").c_str());
   std::printf("%-22s %10s %10s %8s %8s %9s %8s %7s\n", "", "mean NLL", "|E[f]-f~|", "instr", "lm/km", "streets",
               "counters", "metric");
-  printStats("human descriptions", -1, -1, report.human);
+  printStats("corpus descriptions", -1, -1, report.human);
   printStats(("learned: " + model.name).c_str(), report.learned.mean_nll, report.learned.base_feature_difference,
              report.learned.expected);
-  printStats("turn-by-turn baseline", report.turn_by_turn.mean_nll, report.turn_by_turn.base_feature_difference,
+  printStats("turn-by-turn (fixed)", report.turn_by_turn.mean_nll, report.turn_by_turn.base_feature_difference,
              report.turn_by_turn.expected);
+  if (fitted) printStats("turn-by-turn (fitted)", fitted->mean_nll, fitted->base_feature_difference, fitted->expected);
   printStats("uniform (theta = 0)", report.uniform.mean_nll, report.uniform.base_feature_difference,
              report.uniform.expected);
   // Table 2.3: street-name weights by context where the model has them (all context features with --json).
@@ -413,7 +421,10 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1e6))->capture_default_str();
   v->add_option("--max-pairs", learn->max_pairs, "Most (feature, context) pairs (eq. 2.8/2.9)")
       ->check(numberIn(0, 100000))->capture_default_str();
-  v->add_option("--split", learn->split, "Only descriptions of this split (train, test) or style (style:NAME)");
+  v->add_option("--split", learn->split,
+                "Only descriptions of this split (train, test) or style (style:NAME); comma-joined: all of them");
+  v->add_flag("--turn-by-turn-only", learn->turn_by_turn_only,
+              "Fit only the turn-by-turn features (the fitted baseline beside the fixed one)");
   v->add_option("--force-pairs", learn->force_pairs, "Also learn these FEATURE:CONTEXT pairs (e.g. street_name_refs:turn_angle)")
       ->delimiter(',');
   CommandRegistry::addCommonOptions(v, learn->common, false, false);
@@ -435,7 +446,9 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
                        [eval] { return runEval(*eval); });
   v->add_option("--model", eval->model, "Model JSON")->required();
   v->add_option("--corpus", eval->corpus, "Corpus JSON")->required();
-  v->add_option("--split", eval->split, "Only descriptions of this split (train, test) or style (style:NAME)");
+  v->add_option("--split", eval->split,
+                "Only descriptions of this split (train, test) or style (style:NAME); comma-joined: all of them");
+  v->add_option("--baseline", eval->baseline, "A fitted baseline model (learn --turn-by-turn-only) to report too");
   CommandRegistry::addCommonOptions(v, eval->common, false, false);
 
   auto annotate = std::make_shared<AnnotateArgs>();

@@ -86,6 +86,10 @@ void Corpus::save(const std::filesystem::path& path) const { writeJsonAtomic(pat
 
 Corpus Corpus::subset(const std::string& name) const {
   if (name.empty()) return *this;
+  // "a,b": the entries in every one of the comma-separated subsets.
+  if (const std::size_t comma = name.find(','); comma != std::string::npos) {
+    return subset(name.substr(0, comma)).subset(name.substr(comma + 1));
+  }
   Corpus out;
   const bool by_style = name.starts_with("style:");
   const std::string want = by_style ? name.substr(6) : name;

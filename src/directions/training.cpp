@@ -22,15 +22,39 @@ nlohmann::json TrainedModel::toJson() const {
   return result;
 }
 
+std::span<const int> turnByTurnFeatures() {
+  using namespace feature;
+  static constexpr int kFeatures[] = {kInstructions,   kTurnByTurn,      kSegmentLengthKm, kIntersections,
+                                      kStreetNameRefs, kStreetNameSaliency, kAnchorNext,   kAnchorMetric,
+                                      kAnchorGoal,     kAnchorCrossStreet, kMetricShort,   kMetricMedium,
+                                      kMetricLong,     kTurnEgocentric,  kStartCardinal,   kStartStreet};
+  return kFeatures;
+}
+
 TrainedModel trainDirectionsModel(const GroundedCorpus& corpus, const TrainingOptions& options, Progress* progress) {
   TrainedModel out;
   out.model.name = options.name;
-  out.model.space = FeatureSpace::select(corpus.mdps, corpus.demonstrations, options.max_pairs);
+  if (options.turn_by_turn_only) {
+    out.model.space.pairs = {{feature::kInstructions, static_cast<int>(Context::kIsTurn)}};
+  } else {
+    out.model.space = FeatureSpace::select(corpus.mdps, corpus.demonstrations, options.max_pairs);
+  }
   std::vector<std::pair<int, int>>& pairs = out.model.space.pairs;
   for (const auto& pair : options.force_pairs) {
     if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
   }
-  const std::vector<FeatureMdp> mdps = featureMdps(out.model.space, corpus.mdps);
+  std::vector<FeatureMdp> mdps = featureMdps(out.model.space, corpus.mdps);
+  if (options.turn_by_turn_only) {
+    // Only the turn-by-turn features (and the context copies of instructions) are seen: the rest read as 0.
+    std::vector<bool> keep(out.model.space.size(), false);
+    for (const int f : turnByTurnFeatures()) keep[f] = true;
+    for (int k = feature::kCount; k < out.model.space.size(); ++k) keep[k] = true;
+    for (FeatureMdp& m : mdps) {
+      for (std::size_t k = 0; k < m.feature_index.size(); ++k) {
+        if (!keep[m.feature_index[k]]) m.feature_value[k] = 0.0;
+      }
+    }
+  }
   out.model.weights = MaxEntIrl::learn(mdps, corpus.demonstrations, options.irl, &out.summary, {}, progress);
   out.demonstrations = corpus.demonstrations.size();
   out.routes = corpus.mdps.size();

@@ -45,7 +45,8 @@ struct Corpus {
   /// Throws InputError(path, …) for a malformed file.
   static Corpus load(const std::filesystem::path& path);
   void save(const std::filesystem::path& path) const;
-  /// The entries whose split (or, for a name starting with "style:", whose style) is `name`; all for "".
+  /// The entries whose split (or, for a name starting with "style:", whose style) is `name`; all for "". Names
+  /// joined by commas ("test,style:street") select the entries in all of them.
   Corpus subset(const std::string& name) const;
 };
 

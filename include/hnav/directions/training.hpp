@@ -6,6 +6,7 @@
 /// model; and a corpus sampled from a known reward.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,7 +27,15 @@ struct TrainingOptions {
   int max_pairs = 24;                             ///< most (feature, context) pairs chosen by MI (eq. 2.8/2.9)
   std::vector<std::pair<int, int>> force_pairs;   ///< (base feature, context) pairs learned whether chosen or not
   MaxEntIrl::Options irl;                         ///< the L-BFGS fit
+  /// Fit only the turn-by-turn features (turnByTurnFeatures(), plus instructions | is_turn) and no MI pairs: the
+  /// baseline "fitted on the same data" next to the fixed turnByTurnBaseline(); every other weight stays 0.
+  bool turn_by_turn_only = false;
 };
+
+/// The base features a web routing service uses: instructions, turn-by-turn level, length and intersections,
+/// street names, next/metric/goal/cross-street anchors, distance classes, egocentric turns, cardinal and street
+/// starts.
+std::span<const int> turnByTurnFeatures();
 
 /// A learned model with how the fit went and what it was learned from.
 struct TrainedModel {
