@@ -146,7 +146,14 @@ TEST(Describe, NoLandmarkOrTemplateRepeatedInConsecutiveSentences) {
   for (const auto& [from, to] : {std::pair{Eigen::Vector2d(5, 3), Eigen::Vector2d(620, 600)},
                                  std::pair{Eigen::Vector2d(600, 10), Eigen::Vector2d(10, 560)}}) {
     const Route route = planRoute(map, from, to);
-    const InstructionMdp mdp = InstructionMdp::build(map, route);
+    // A recipient who sees far (landmark cues up to 120 m, targets up to 600 m): the stranger's 25 m cues
+    // leave consecutive sentences little chance to share a landmark, this one plenty.
+    InstructionMdpOptions far_sighted;
+    far_sighted.recipient.landmark_cue_m = 120.0;
+    far_sighted.recipient.landmark_beyond_m = 60.0;
+    far_sighted.recipient.visible_target_m = 600.0;
+    far_sighted.recipient.line_of_sight_m = 120.0;
+    const InstructionMdp mdp = InstructionMdp::build(map, route, far_sighted);
     for (const DirectionsModel& model : {keen, baseUniform()}) {
       for (std::uint64_t s = 0; s < 60; ++s) {
         const Description raw = describeRoute(map, mdp, model, DescribeMode::kSample, s, false);
@@ -154,7 +161,7 @@ TEST(Describe, NoLandmarkOrTemplateRepeatedInConsecutiveSentences) {
           raw_repeats += sharedLandmark(raw.instructions[k - 1], raw.instructions[k]) >= 0;
         }
         const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, s);
-        ASSERT_TRUE(followDescription(map, route, d.instructions).ok) << d.text();
+        ASSERT_TRUE(followDescription(map, route, d.instructions, far_sighted.recipient).ok) << d.text();
         for (std::size_t k = 1; k < d.instructions.size(); ++k) {
           ++sentences;
           const int l = sharedLandmark(d.instructions[k - 1], d.instructions[k]);
