@@ -287,9 +287,25 @@ int runAnnotate(AnnotateArgs a) {
   return 0;
 }
 
+// The strict-follower table of `follow` and `bench`.
+void printFollowerReport(const FollowerReport& report) {
+  std::printf("%d routes (mean %.0f m) on %zu maps, strict follower (%.0f s)\n", report.routes, report.mean_route_m,
+              report.maps.size(), report.seconds);
+  std::printf("%-24s %9s %14s %12s %10s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks");
+  for (const ModelFollowStats& s : report.models) {
+    std::printf("%-24s %8.1f%% %13.1f%% %12d %10d\n", s.model.c_str(), s.reachedPercent(), s.nearCuePercent(),
+                s.turn_onto_current, s.fallback_routes);
+    for (const auto& [why, n] : s.failures) std::printf("    %4d x %s\n", n, why.c_str());
+  }
+  std::printf("identical texts: %d of %d model pairs (the same instructions: %d)\n", report.duplicate_pairs,
+              report.compared_pairs, report.same_instruction_pairs);
+}
+
 struct BenchArgs {
   std::string map;
   DirectionsBenchOptions options;
+  int follow_routes = 30;
+  std::vector<std::string> models;
   CommonOptions common;
 };
 
@@ -309,10 +325,24 @@ int runBench(BenchArgs a) {
   }
   auto progress = makeProgress(a.common);
   const DirectionsBenchResult result = runDirectionsBench(*map, name, a.options, progress.get());
-  if (!a.common.out.empty()) writeJsonAtomic(std::filesystem::path(a.common.out) / "directions_bench.json", result.toJson());
+  // The strict follower on routes of the same map, for the fixed styles and the given models.
+  nlohmann::json json = result.toJson();
+  std::optional<FollowerReport> follow;
+  if (a.follow_routes > 0) {
+    std::vector<DirectionsModel> models = {DirectionsModel::turnByTurnBaseline(), DirectionsModel::landmarkTeacher(),
+                                           DirectionsModel::streetTeacher()};
+    for (const std::string& m : a.models) models.push_back(DirectionsModel::load(m));
+    FollowerReportOptions fo;
+    fo.routes_per_map = a.follow_routes;
+    fo.seed = a.common.seed;
+    follow = runFollowerReport({{name, map.get()}}, models, fo);
+    json["follower"] = follow->toJson();
+  }
+  if (!a.common.out.empty()) writeJsonAtomic(std::filesystem::path(a.common.out) / "directions_bench.json", json);
   if (a.common.json) {
-    printJson(result.toJson());
+    printJson(json);
   } else if (!a.common.quiet) {
+    if (follow) printFollowerReport(*follow);
     std::printf("%s: routes %.0f m, %.1f decision points, %.0f actions on average\n", name.c_str(), result.mean_route_m,
                 result.mean_decision_points, result.mean_actions);
     std::printf("%8s %12s %12s %8s %12s\n", "demos", "learned NLL", "teacher NLL", "ratio", "|f~-E[f]|");
@@ -369,16 +399,7 @@ int runFollow(FollowArgs a) {
   if (a.common.json) {
     printJson(report.toJson());
   } else if (!a.common.quiet) {
-    std::printf("%d routes (mean %.0f m) on %zu maps, strict follower (%.0f s)\n", report.routes, report.mean_route_m,
-                report.maps.size(), report.seconds);
-    std::printf("%-24s %9s %14s %12s %10s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks");
-    for (const ModelFollowStats& s : report.models) {
-      std::printf("%-24s %8.1f%% %13.1f%% %12d %10d\n", s.model.c_str(), s.reachedPercent(), s.nearCuePercent(),
-                  s.turn_onto_current, s.fallback_routes);
-      for (const auto& [why, n] : s.failures) std::printf("    %4d x %s\n", n, why.c_str());
-    }
-    std::printf("identical texts: %d of %d model pairs (the same instructions: %d)\n", report.duplicate_pairs,
-                report.compared_pairs, report.same_instruction_pairs);
+    printFollowerReport(report);
   }
   bool all = report.duplicate_pairs == 0;
   for (const ModelFollowStats& s : report.models) all = all && s.reached == s.descriptions;
@@ -481,6 +502,9 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--curve", bench->options.curve, "Numbers of demonstrations")->delimiter(',')
       ->check(numberIn(1, 1e6));
   v->add_option("--lambda", bench->options.irl.lambda, "L2 weight")->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--follow-routes", bench->follow_routes, "Random routes for the strict follower (0: none)")
+      ->check(numberIn(0, 100000))->capture_default_str();
+  v->add_option("--model", bench->models, "Model files the strict follower also walks (repeatable)");
   CommandRegistry::addCommonOptions(v, bench->common);
 
   auto follow = std::make_shared<FollowArgs>();

@@ -40,7 +40,7 @@ std::vector<AnchorChoice> AnchorFinder::find(int i, int j, bool chunk_ok, bool f
     if (!isGoal(j)) crossStreetAnchors(i, j, level, out);
     // A destination is walked to along the current street: in sight, or where that street ends.
     const bool in_sight = route_.points[j].along_m - route_.points[i].along_m <= options_.recipient.visible_target_m;
-    if (in_sight || (!isGoal(j) && !analysis_.points[j].has_next_straight)) destinationAnchors(i, j, far_destinations, out);
+    if (in_sight || (!isGoal(j) && analysis_.points[j].street_ends)) destinationAnchors(i, j, far_destinations, out);
   }
   timesAnchor(i, j, out);
   return out;

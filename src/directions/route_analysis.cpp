@@ -148,6 +148,7 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   const bool straight_route = p.turn == TurnDirection::kStraight;
   const int straight = straightContinuation(map, d.node, d.edge_in, 15.0, recipient);
   p.continues = straight == d.edge_out;
+  p.street_ends = straight < 0;
   p.perceived = perceivedJunction(map, d.node, d.edge_in, -1, recipient);
   if (straight >= 0) {
     const StreetWalk w = walkToIntersection(map, d.node, straight);

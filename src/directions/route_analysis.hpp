@@ -36,6 +36,7 @@ struct PointAnalysis {
   std::vector<int> cross_streets;             ///< names of branches other than the arrival street
   std::vector<StreetCategory> cross_categories;
   std::vector<int> heading_landmarks;         ///< "head towards" candidates in sight when leaving here
+  bool street_ends = false;                   ///< no way on without an instruction (the current street ends)
   bool has_next_straight = false;             ///< going on straight here reaches another intersection …
   Eigen::Vector2d next_straight{0.0, 0.0};    ///< … at this position
   double next_straight_m = 0.0;               ///< … this far away
