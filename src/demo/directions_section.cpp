@@ -128,7 +128,7 @@ nlohmann::json addDirectionsSection(HtmlReport& report, const DemoOptions& optio
       section.paragraph("Monaco (OpenStreetMap, " + std::to_string(map.edges().size()) + " street pieces, " +
                         std::to_string(map.landmarks().size()) + " landmarks): from the Casino to the Prince's "
                         "Palace, described " + (shipped ? "with the two shipped models learned from the written "
-                        "corpus of human-style descriptions (data/models/style-*.json)." :
+                        "corpus, one author imitating four styles (data/models/style-*.json)." :
                         "with the same two learned models."));
       describeThreeWays(section, map, route, shipped ? shipped->first : landmark, shipped ? shipped->second : street,
                         dir / "monaco",
