@@ -26,7 +26,8 @@ struct StrictFollowResult {
   std::string reason;             ///< why, in words ("no natural way on at a fork", …); empty when reached
   int left_route_at = -1;         ///< the node where it first left the route, −1 when it never did
   Eigen::Vector2d stopped_at{0.0, 0.0};  ///< where it stopped (metres)
-  int turn_onto_current = 0;      ///< instructions that say "onto" the street the follower is already on
+  int turn_onto_current = 0;      ///< instructions whose "onto <street>" is the street the follower is already on
+                                  ///< (rendered "to stay on <street>"; the report counts the text separately)
   nlohmann::json toJson() const;
 };
 
