@@ -153,7 +153,15 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
       second_abs >= best_abs + recipient.straight_margin_deg * kDeg) {
     return best;
   }
-  return -1;
+  // Two ways almost equally straight: the one of the same kind (the footpath, not the driveway beside it).
+  int same_kind = -1, same_kind_count = 0;
+  for (const int e : candidates) {
+    const double a = std::abs(angleDifference(heading_in, edgeHeadingFrom(map, e, node, lookahead_m)));
+    if (a < recipient.straight_max_bend_deg * kDeg) {
+      if (map.edges()[e].category == map.edges()[arrival_edge].category) ++same_kind_count, same_kind = e;
+    }
+  }
+  return same_kind_count == 1 ? same_kind : -1;
 }
 
 bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int taken_edge,

@@ -112,7 +112,8 @@ class Stranger {
     for (const int b : branches(node, arrival)) seen += notices(arrival, b) ? 1 : 0;
     return seen >= 2;
   }
-  // The branch taken without an instruction: same name, else straightest; −1 when neither is clear.
+  // The branch taken without an instruction: same name, else straightest, else the straight one of the same kind;
+  // −1 when none is clear.
   int natural(int node, int arrival) const {
     std::vector<int> options;
     for (const int b : branches(node, arrival)) {
@@ -137,7 +138,13 @@ class Stranger {
         next_bend >= best_bend + o_.straight_margin_deg * kPerDegree) {
       return best;
     }
-    return -1;
+    // Nearly as straight as each other: keep to the same kind of way, if only one is.
+    int kind = -1, kinds = 0;
+    for (const int b : options) {
+      if (std::abs(bend(node, arrival, b)) >= o_.straight_max_bend_deg * kPerDegree) continue;
+      if (map_.edges()[b].category == map_.edges()[arrival].category) ++kinds, kind = b;
+    }
+    return kinds == 1 ? kind : -1;
   }
 
   // Walks from node along edge to the next node where the way forks or ends; false when it enters the goal edge.

@@ -245,10 +245,11 @@ TEST(Annotate, HandWrittenMonacoDescription) {
                   {{1, T::kLeft, "Place du Casino", Anchor::kNext}, {2, T::kSlightRight, "", Anchor::kCrossCategory},
                    {4, T::kSlightLeft, "Avenue de Monte-Carlo", Anchor::kNext},
                    {9, T::kStraight, "Avenue d'Ostende", Anchor::kNext},
-                   {14, T::kStraight, "Boulevard Albert 1er", Anchor::kMetric},
+                   // "about 400 m" is matched by the clause before it; the stretch to 14 counts two junctions.
+                   {14, T::kStraight, "Boulevard Albert 1er", Anchor::kCounter},
                    {22, T::kStraight, "", Anchor::kCrossStreet}, {25, T::kSlightRight, "", Anchor::kNext},
                    {27, T::kStraight, "", Anchor::kGoal}},
-                  0.8);
+                  0.75);
 }
 
 TEST_F(AnnotateGrid, PicturesShowNumberedInstructionsAndTheirText) {

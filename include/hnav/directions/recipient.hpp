@@ -34,7 +34,9 @@ struct RecipientOptions {
   double same_name_max_bend_deg = 70.0;
   /// … else to the straightest branch if it bends less than this …
   double straight_max_bend_deg = 35.0;
-  /// … and every other branch bends at least this much more; otherwise it is lost (an instruction is needed).
+  /// … and every other branch bends at least this much more; where two are about as straight, it keeps to the one
+  /// of the kind it walks on (footway, residential street …) if only one is; otherwise it is lost (an
+  /// instruction is needed).
   double straight_margin_deg = 20.0;
   /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
   /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.

@@ -84,7 +84,9 @@ EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query);
 /// recipient, shared by the MDP and the instruction follower): among the branches it notices (RecipientOptions::
 /// ignore_minor_branches), the one branch carrying the same street name if it bends less than
 /// same_name_max_bend_deg; else the branch closest to straight ahead if it bends less than straight_max_bend_deg
-/// and every other one at least straight_margin_deg more. −1 when neither exists (an instruction is needed).
+/// and every other one at least straight_margin_deg more; else, among the branches bending less than
+/// straight_max_bend_deg, the one of the arrival's category if it is the only one. −1 when none of these exists
+/// (an instruction is needed).
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m = 15.0,
                          const RecipientOptions& recipient = {});
 
