@@ -406,6 +406,26 @@ int runFollow(FollowArgs a) {
   return all ? 0 : 4;
 }
 
+// `hnav directions follow`.
+void registerFollowVerb(CLI::App& dir, CommandRegistry& registry) {
+  auto follow = std::make_shared<FollowArgs>();
+  CLI::App* v = registry.addVerb(dir, "follow",
+                       "Strict follower over seeded random routes: who reaches the goal (exit 4: not all, or twins)",
+                       "hnav directions follow --map osm/monaco.osm.gz --model data/models/style-landmark.json",
+                       [follow] { return runFollow(*follow); });
+  v->add_option("--map", follow->maps, "OSM extracts (repeatable; default: a generated street grid)");
+  v->add_option("--model", follow->models, "Model files to describe with (repeatable)");
+  v->add_flag("!--no-baseline", follow->baseline, "Leave out the fixed turn-by-turn baseline");
+  v->add_option("--routes", follow->options.routes_per_map, "Random routes per map")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--min-m", follow->options.min_route_m, "Shortest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
+  v->add_option("--max-m", follow->options.max_route_m, "Longest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
+  v->add_option("--describe-seed", follow->options.describe_seed, "Seed of every description")->capture_default_str();
+  v->add_option("--examples", follow->options.examples, "Failed descriptions kept per model")
+      ->check(numberIn(0, 1000))->capture_default_str();
+  CommandRegistry::addCommonOptions(v, follow->common);
+}
+
 }  // namespace
 
 void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
@@ -507,22 +527,7 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--model", bench->models, "Model files the strict follower also walks (repeatable)");
   CommandRegistry::addCommonOptions(v, bench->common);
 
-  auto follow = std::make_shared<FollowArgs>();
-  v = registry.addVerb(*dir, "follow",
-                       "Strict follower over seeded random routes: who reaches the goal (exit 4: not all, or twins)",
-                       "hnav directions follow --map osm/monaco.osm.gz --model data/models/style-landmark.json",
-                       [follow] { return runFollow(*follow); });
-  v->add_option("--map", follow->maps, "OSM extracts (repeatable; default: a generated street grid)");
-  v->add_option("--model", follow->models, "Model files to describe with (repeatable)");
-  v->add_flag("!--no-baseline", follow->baseline, "Leave out the fixed turn-by-turn baseline");
-  v->add_option("--routes", follow->options.routes_per_map, "Random routes per map")
-      ->check(numberIn(1, 100000))->capture_default_str();
-  v->add_option("--min-m", follow->options.min_route_m, "Shortest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
-  v->add_option("--max-m", follow->options.max_route_m, "Longest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
-  v->add_option("--describe-seed", follow->options.describe_seed, "Seed of every description")->capture_default_str();
-  v->add_option("--examples", follow->options.examples, "Failed descriptions kept per model")
-      ->check(numberIn(0, 1000))->capture_default_str();
-  CommandRegistry::addCommonOptions(v, follow->common);
+  registerFollowVerb(*dir, registry);
 }
 
 }  // namespace hnav::cli
