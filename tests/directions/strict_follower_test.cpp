@@ -1,7 +1,7 @@
 // The strict follower (an independent stranger): every description of the shipped models reaches the goal on
 // generated street grids; wrong instructions are caught with a reason; the stranger's rules (unnoticed
 // footways, counting up to three, landmark cues) hold in the MDP; and, with the shared data, the report over
-// random routes in Monaco, Berlin and Freiburg.
+// random routes in Monaco and Berlin.
 
 #include <gtest/gtest.h>
 
@@ -158,8 +158,9 @@ TEST(StrictFollower, RejectsBadOptions) {
   EXPECT_FALSE(fo.isValid(&why));
 }
 
-// The report on the shared extracts, a quick slice (the full 300-route report is `hnav directions follow`).
-TEST(StrictFollower, DataReportOnThreeTowns) {
+// The report on two shared extracts, a quick slice (the 300-route report on three towns is `hnav directions
+// follow`, docs/benchmarks.md).
+TEST(StrictFollower, DataReportOnMonacoAndBerlin) {
   HNAV_REQUIRE_DATA(monaco, "osm/monaco.osm.gz");
   HNAV_REQUIRE_DATA(berlin, "osm/berlin-siegessaeule.osm.gz");
   const WalkingMap mc = WalkingMap::load(monaco), be = WalkingMap::load(berlin);
