@@ -6,6 +6,7 @@ int Instruction::slots() const {
   int n = 1;  // the movement itself
   if (anchor != Anchor::kNext && anchor != Anchor::kGoal) ++n;
   n += static_cast<int>(name_out) + static_cast<int>(category_out) + static_cast<int>(name_along);
+  n += static_cast<int>(side_pick != 0);
   n += static_cast<int>(passing_landmark >= 0) + static_cast<int>(heading_landmark >= 0);
   n += static_cast<int>(start_frame != StartFrame::kNone);
   return n;
@@ -71,6 +72,7 @@ nlohmann::json Instruction::toJson() const {
   if (start_street >= 0) j["start_street"] = start_street;
   if (passing_landmark >= 0) j["passing_landmark"] = passing_landmark, j["passing_side"] = passing_side;
   if (heading_landmark >= 0) j["heading_landmark"] = heading_landmark;
+  if (side_pick != 0) j["side_pick"] = side_pick > 0 ? "sharpest" : "least_sharp";
   return j;
 }
 

@@ -93,6 +93,7 @@ class MdpBuilder {
     int cardinal;
     bool needs_name, needs_category;  // the direction picks the route's street only with its name / category
     TurnDirection fork = TurnDirection::kStraight;  // "keep left / right" at a fork instead of the turn class
+    int side_pick = 0;  // "the sharpest / gentlest turning to the <side>"
   };
   // A landmark on the way: passed (with its side) or headed towards.
   struct Extra {
@@ -119,6 +120,9 @@ class MdpBuilder {
         if (end.egocentric_with_category) frames.push_back({TurnFrame::kEgocentric, -1, false, true});
         if (end.fork_turn != TurnDirection::kStraight) {
           frames.push_back({TurnFrame::kEgocentric, -1, false, false, end.fork_turn});
+        }
+        if (end.side_pick != 0) {
+          frames.push_back({TurnFrame::kEgocentric, -1, false, false, TurnDirection::kStraight, end.side_pick});
         }
       }
       if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
@@ -208,6 +212,7 @@ class MdpBuilder {
     in.start_landmark = s.landmark;
     in.start_street = s.street;
     if (s.frame == StartFrame::kCardinal) in.start_cardinal = analysis_.points[0].cardinal;
+    in.side_pick = f.side_pick;
     in.name_out = name;
     in.category_out = category;
     in.name_along = along;

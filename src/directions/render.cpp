@@ -135,6 +135,8 @@ constexpr Template kTemplates[] = {
   {"turn_straight", "go straight on"}, {"turn_straight", "continue straight ahead"}, {"turn_straight", "keep straight on"}, {"turn_straight", "carry straight on"},
   {"turn_cardinal", "turn {dir}"}, {"turn_cardinal", "head {dir}"}, {"turn_cardinal", "go {dir}"},
   {"turn_counter", "turn {side}"}, {"turn_counter", "go {side}"},
+  {"turn_sharpest", "take the sharpest turning to the {side}"}, {"turn_sharpest", "take the sharpest way off to the {side}"},
+  {"turn_gentlest", "take the gentlest turning to the {side}"}, {"turn_gentlest", "take the gentlest way off to the {side}"},
   // Naming the street or category turned into.
   {"onto_street", "onto {S}"}, {"onto_street", "into {S}"}, {"onto_street", "on to {S}"},
   {"onto_category", "onto the {C}"}, {"onto_category", "into the {C}"}, {"onto_category", "on to the {C}"},
@@ -229,6 +231,7 @@ class Renderer {
       std::string key = in.turn_frame == TurnFrame::kCardinal ? "turn_cardinal"
                         : in.turn_frame == TurnFrame::kCounter ? "turn_counter"
                                                                : "turn_" + std::string(turnDirectionName(in.turn));
+      if (in.side_pick != 0) key = in.side_pick > 0 ? "turn_sharpest" : "turn_gentlest";
       turn = kTemplates[pick(key, used)].text;
       replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
       replaceAll(turn, "{side}", isLeft(in.turn) ? "left" : "right");

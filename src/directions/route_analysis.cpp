@@ -10,7 +10,6 @@ namespace {
 
 constexpr double kDeg = kPi / 180.0;
 constexpr double kForkDeg = 60.0;        // branches this close to straight on are "ahead" at a fork
-constexpr double kForkMarginDeg = 10.0;  // the outermost one is clear by this much
 
 bool sameClass(TurnDirection a, TurnDirection b) { return a == b; }
 
@@ -88,26 +87,93 @@ void findLandmarks(const std::vector<Landmark>& landmarks, const DecisionPoint& 
   }
 }
 
+// The heading from node v towards the point `view_m` along edge e and the ways it runs on through bends
+// (degree-2 nodes); the next junction or dead end when that is nearer.
+double viewHeading(const WalkingMap& map, int v, int e, double view_m) {
+  const Eigen::Vector2d origin = map.nodes()[v];
+  double left = view_m;
+  for (std::size_t guard = 0; guard <= map.edges().size(); ++guard) {
+    const StreetEdge& se = map.edges()[e];
+    std::vector<Eigen::Vector2d> line = se.polyline;
+    if (line.size() < 2) line = {map.nodes()[se.from], map.nodes()[se.to]};
+    if (se.from != v) std::reverse(line.begin(), line.end());
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const double len = (line[k] - line[k - 1]).norm();
+      if (left <= len && len > 0.0) {
+        const Eigen::Vector2d p = line[k - 1] + (line[k] - line[k - 1]) * (left / len) - origin;
+        return std::atan2(p.y(), p.x());
+      }
+      left -= len;
+    }
+    const int w = se.from == v ? se.to : se.from;
+    if (map.degree(w) != 2) {
+      const Eigen::Vector2d p = map.nodes()[w] - origin;
+      return p.norm() > 0.0 ? std::atan2(p.y(), p.x()) : edgeHeadingFrom(map, e, v);
+    }
+    e = map.incident(w)[0] == e ? map.incident(w)[1] : map.incident(w)[0];
+    v = w;
+  }
+  return edgeHeadingFrom(map, e, v);
+}
+
 // +1 (−1) when the route's branch is the leftmost (rightmost) of the noticed branches ahead (within kForkDeg of
-// straight on) by at least kForkMarginDeg, with another one ahead; 0 when it is not a fork or not clearly outermost.
-int forkSide(const DecisionPoint& d, const RecipientOptions& recipient) {
-  double route = 0.0, max_other = -1e9, min_other = 1e9;
-  int ahead = 0;
+// straight on), with another one ahead: outermost both 15 m out and fork_view_m along the branches, and clear of
+// the next one by fork_margin_deg in one of the two views; 0 when it is not a fork or not clearly outermost.
+int forkSide(const WalkingMap& map, const DecisionPoint& d, const RecipientOptions& recipient) {
+  struct Ahead {
+    double near, far;
+  };
+  Ahead route{0.0, 0.0};
+  std::vector<Ahead> others;
   for (const Branch& b : d.branches) {
     const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
                          isMinorCategory(d.category_in);
     if (std::abs(b.angle) >= kForkDeg * kDeg || (!noticed && !b.on_route)) continue;
+    const Ahead a{b.angle, angleDifference(d.heading_in, viewHeading(map, d.node, b.edge, recipient.fork_view_m))};
     if (b.on_route) {
-      route = b.angle;
+      route = a;
     } else {
-      max_other = std::max(max_other, b.angle);
-      min_other = std::min(min_other, b.angle);
-      ++ahead;
+      others.push_back(a);
     }
   }
-  if (ahead == 0 || std::abs(d.turn_angle) >= kForkDeg * kDeg) return 0;
-  if (route >= max_other + kForkMarginDeg * kDeg) return 1;
-  if (route <= min_other - kForkMarginDeg * kDeg) return -1;
+  if (others.empty() || std::abs(d.turn_angle) >= kForkDeg * kDeg) return 0;
+  for (const int side : {1, -1}) {
+    double near_gap = 1e9, far_gap = 1e9;
+    for (const Ahead& o : others) {
+      near_gap = std::min(near_gap, side * (route.near - o.near));
+      far_gap = std::min(far_gap, side * (route.far - o.far));
+    }
+    const double margin = recipient.fork_margin_deg * kDeg;
+    if (near_gap >= margin || (near_gap > 0.0 && far_gap >= margin)) return side;
+  }
+  return 0;
+}
+
+// "Take the sharpest / gentlest turning to the <side>": +1 (−1) when the route's branch bends more (less) than every
+// other noticed branch on its side bending at least kSideTurnDeg (a stranger's slack below the 25° of a turn),
+// clear by fork_margin_deg 15 m out, or in the same order and clear by it fork_view_m along the branches.
+constexpr double kSideTurnDeg = 15.0;
+int sidePick(const WalkingMap& map, const DecisionPoint& d, const RecipientOptions& recipient) {
+  const double side = d.turn_angle > 0 ? 1.0 : -1.0;
+  const double route_near = side * d.turn_angle;
+  const double route_far = side * angleDifference(d.heading_in, viewHeading(map, d.node, d.edge_out, recipient.fork_view_m));
+  double out_near = 1e9, out_far = 1e9, in_near = 1e9, in_far = 1e9;
+  int others = 0;
+  for (const Branch& b : d.branches) {
+    const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
+                         isMinorCategory(d.category_in);
+    if (b.on_route || !noticed || side * b.angle < kSideTurnDeg * kDeg) continue;
+    const double near = side * b.angle;
+    const double far = side * angleDifference(d.heading_in, viewHeading(map, d.node, b.edge, recipient.fork_view_m));
+    out_near = std::min(out_near, route_near - near), out_far = std::min(out_far, route_far - far);
+    in_near = std::min(in_near, near - route_near), in_far = std::min(in_far, far - route_far);
+    ++others;
+  }
+  const double margin = recipient.fork_margin_deg * kDeg;
+  auto clear = [&](double near_gap, double far_gap) { return near_gap >= margin || (near_gap > 0.0 && far_gap >= margin); };
+  if (others == 0) return 0;
+  if (clear(out_near, out_far)) return 1;
+  if (clear(in_near, in_far)) return -1;
   return 0;
 }
 
@@ -165,8 +231,11 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   // A fork: "keep left / right" takes the outermost of the branches ahead on that side.
   if (!p.egocentric_ok && out_noticed && p.turn != TurnDirection::kLeft && p.turn != TurnDirection::kRight &&
       p.turn != TurnDirection::kSharpLeft && p.turn != TurnDirection::kSharpRight) {
-    const int side = forkSide(d, recipient);
+    const int side = forkSide(map, d, recipient);
     if (side != 0) p.fork_turn = side > 0 ? TurnDirection::kSlightLeft : TurnDirection::kSlightRight;
+  }
+  if (!p.egocentric_ok && out_noticed && p.turn != TurnDirection::kStraight && p.fork_turn == TurnDirection::kStraight) {
+    p.side_pick = sidePick(map, d, recipient);
   }
   p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
   p.egocentric_with_category = !p.egocentric_ok && !category_clash;

@@ -25,6 +25,10 @@ struct PointAnalysis {
   /// At a fork where "turn <direction>" does not pick it: kSlightLeft / kSlightRight when "keep left / right"
   /// takes the route's branch (the outermost ahead on that side), else kStraight.
   TurnDirection fork_turn = TurnDirection::kStraight;
+  /// Where other branches fit the route's turn class on its side (with the follower's 10° slack): +1 when the
+  /// route's branch is the sharpest of them, −1 the least sharp, clear by fork_margin_deg (15 m out, or with the
+  /// same order at fork_view_m); 0 otherwise.
+  int side_pick = 0;
   bool egocentric_with_name = false;  ///< … or does so once the outgoing street is named
   bool egocentric_with_category = false;  ///< … or once its category is ("make a hard right onto the main road")
   int cardinal = -1;           ///< 0 … 7 when "turn/head <cardinal>" is unambiguous, else −1

@@ -176,24 +176,91 @@ class Stranger {
     return true;
   }
 
+  // The direction in which the way along `edge` lies `view_m` ahead of `node`, seen from the node: the walker
+  // looks along the branch, round its bends, as far as the next junction.
+  double lookingAlong(int node, int edge, double view_m) const {
+    const Eigen::Vector2d eye = map_.nodes()[node];
+    double rest = view_m;
+    int v = node, e = edge, reached = node;
+    for (std::size_t guard = 0; guard <= map_.edges().size(); ++guard) {
+      const StreetEdge& se = map_.edges()[e];
+      std::vector<Eigen::Vector2d> line = se.polyline;
+      if (line.size() < 2) line = {map_.nodes()[se.from], map_.nodes()[se.to]};
+      if (se.to == v && se.from != v) std::reverse(line.begin(), line.end());
+      double len = 0.0;
+      for (std::size_t k = 1; k < line.size(); ++k) len += (line[k] - line[k - 1]).norm();
+      if (rest <= len) return headingOf(pointAlong(line, rest) - eye);
+      rest -= len;
+      const int w = se.from == v ? se.to : se.from;
+      reached = w;
+      if (map_.degree(w) != 2) break;
+      const auto& inc = map_.incident(w);
+      e = inc[0] == e ? inc[1] : inc[0];
+      v = w;
+    }
+    const Eigen::Vector2d end = map_.nodes()[reached];
+    return (end - eye).norm() > 0.0 ? headingOf(end - eye) : leaving(node, edge);
+  }
+
   // At a fork, "keep left/right": the noticed branch ahead (bending < 60°) farthest to that side, when another
-  // one is ahead and it is outermost by 10° or more; −1 otherwise.
+  // one is ahead and it is outermost both 15 m out and fork_view_m along the branches, clear of every other one
+  // by fork_margin_deg in one of the two views; −1 otherwise.
   int forkBranch(int node, int arrival, bool left) const {
-    std::vector<double> bends;
-    int best = -1;
-    double best_bend = -1e9;
+    struct Seen {
+      int branch;
+      double near, far;
+    };
+    std::vector<Seen> ahead;
+    const double sign = left ? 1.0 : -1.0;
     for (const int b : branches(node, arrival)) {
       if (!notices(arrival, b)) continue;
-      const double t = (left ? 1.0 : -1.0) * bend(node, arrival, b);
+      const double t = sign * bend(node, arrival, b);
       if (std::abs(t) >= 60.0 * kPerDegree) continue;
-      bends.push_back(t);
-      if (t > best_bend) best_bend = t, best = b;
+      ahead.push_back({b, t, sign * wrap(lookingAlong(node, b, o_.fork_view_m) - arriving(node, arrival))});
     }
-    if (bends.size() < 2) return -1;
-    for (const double t : bends) {
-      if (t != best_bend && t > best_bend - 10.0 * kPerDegree) return -1;
+    if (ahead.size() < 2) return -1;
+    const auto outer = std::max_element(ahead.begin(), ahead.end(),
+                                        [](const Seen& x, const Seen& y) { return x.near < y.near; });
+    double near_gap = 1e9, far_gap = 1e9;
+    for (const Seen& s : ahead) {
+      if (&s == &*outer) continue;
+      near_gap = std::min(near_gap, outer->near - s.near);
+      far_gap = std::min(far_gap, outer->far - s.far);
     }
-    return best;
+    const double margin = o_.fork_margin_deg * kPerDegree;
+    const bool clear = near_gap >= margin || (near_gap > 0.0 && far_gap >= margin);
+    return clear ? outer->branch : -1;
+  }
+
+  // "Take the sharpest (gentlest) turning to the left/right": of the noticed branches bending to that side by 15°
+  // or more (a turning, allowing a stranger's 10° slack below 25°), the one bending most (least), when it is clear
+  // of the next by fork_margin_deg where they leave, or in the same order and clear by it fork_view_m along; −1
+  // otherwise (none, or too close to tell).
+  int turningPicked(int node, int arrival, bool left, bool sharpest) const {
+    const double sign = left ? 1.0 : -1.0, order = sharpest ? 1.0 : -1.0;
+    struct Seen {
+      int branch;
+      double near, far;
+    };
+    std::vector<Seen> side;
+    for (const int b : branches(node, arrival)) {
+      if (!notices(arrival, b)) continue;
+      const double t = sign * bend(node, arrival, b);
+      if (t < 15.0 * kPerDegree) continue;
+      const double far = sign * wrap(lookingAlong(node, b, o_.fork_view_m) - arriving(node, arrival));
+      side.push_back({b, order * t, order * far});
+    }
+    if (side.empty()) return -1;
+    const auto pick = std::max_element(side.begin(), side.end(),
+                                       [](const Seen& x, const Seen& y) { return x.near < y.near; });
+    double near_gap = 1e9, far_gap = 1e9;
+    for (const Seen& s : side) {
+      if (&s == &*pick) continue;
+      near_gap = std::min(near_gap, pick->near - s.near);
+      far_gap = std::min(far_gap, pick->far - s.far);
+    }
+    const double margin = o_.fork_margin_deg * kPerDegree;
+    return near_gap >= margin || (near_gap > 0.0 && far_gap >= margin) ? pick->branch : -1;
   }
 
   bool execute();
@@ -320,6 +387,13 @@ int Stranger::chooseTurn() {
     const int n = natural(v, a);
     fits_ = n >= 0 ? 1 : 0;
     return n;
+  }
+  if (in.side_pick != 0 && in.turn_frame == TurnFrame::kEgocentric) {
+    const int pick = turningPicked(v, a, isLeft(in.turn), in.side_pick > 0);
+    const bool named_ok = pick >= 0 && (!in.name_out || map_.edges()[pick].street == in.out_street) &&
+                          (!in.category_out || map_.edges()[pick].category == in.out_category);
+    fits_ = pick < 0 ? 2 : named_ok ? 1 : 0;
+    return named_ok ? pick : -1;
   }
   // A branch fits the turn told when its angle is in that turn's class, or within kSlack of it: a stranger
   // cannot tell 24° from 26°. Where several fit loosely, the one that fits exactly is taken.

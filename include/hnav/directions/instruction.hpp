@@ -67,6 +67,9 @@ struct Instruction {
   StartFrame start_frame = StartFrame::kNone;
   int start_landmark = -1;     ///< start frame kLandmark: "head towards"
   int start_street = -1;       ///< start frame kStreet
+  /// Where several branches fit the turn told at `to`: +1 the sharpest of them, −1 the least sharp ("turn right,
+  /// taking the sharper of the ways to the right"); 0 when the turn alone picks the branch.
+  int side_pick = 0;
   bool name_out = false;       ///< "onto <street>" at `to`
   bool category_out = false;   ///< "onto the <category>" at `to`
   bool name_along = false;     ///< "follow <street>" from `from`

@@ -38,6 +38,13 @@ struct RecipientOptions {
   /// of the kind it walks on (footway, residential street …) if only one is; otherwise it is lost (an
   /// instruction is needed).
   double straight_margin_deg = 20.0;
+  /// At a fork ("keep left / right") the stranger sees the branches ahead this far along them (through bends, up
+  /// to the next junction): where two branches leave within a few degrees of each other but part within this
+  /// distance, their left-to-right order is still plain to see.
+  double fork_view_m = 50.0;
+  /// … and the branch taken must be outermost on its side both where the branches leave (15 m out) and at
+  /// fork_view_m, clear of the next branch by at least this angle in one of the two views.
+  double fork_margin_deg = 10.0;
   /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
   /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.
   bool ignore_minor_branches = true;
