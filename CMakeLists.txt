@@ -15,7 +15,7 @@ option(HNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
-set(HNAV_OPTIONAL_MODULES viz tsp explore features gl scene directions demo)
+set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions demo)
 foreach(module IN LISTS HNAV_OPTIONAL_MODULES)
   string(TOUPPER ${module} upper)
   option(HNAV_WITH_${upper} "Build the hnav::${module} module (when its dependencies are found)" ON)
@@ -56,9 +56,12 @@ if(HNAV_WITH_SCENE)
   find_package(assimp 5 QUIET)
   find_package(embree 3 QUIET)
 endif()
-if(HNAV_WITH_DIRECTIONS)
-  # Ceres (L-BFGS) and libosmium (header-only; Debian ships no FindOsmium.cmake, so its parts are linked here).
+if(HNAV_WITH_DIRECTIONS OR HNAV_WITH_SLAM)
+  # Ceres: L-BFGS for directions, pose refinement for slam.
   find_package(Ceres QUIET)
+endif()
+if(HNAV_WITH_DIRECTIONS)
+  # libosmium (header-only; Debian ships no FindOsmium.cmake, so its parts are linked here).
   find_path(OSMIUM_INCLUDE_DIR osmium/osm.hpp)
   find_package(EXPAT QUIET)
   find_package(ZLIB QUIET)
@@ -75,6 +78,8 @@ hnav_decide(viz PACKAGES CAIRO_FOUND:cairo)
 hnav_decide(tsp PACKAGES CLP_FOUND:clp)
 hnav_decide(explore MODULES tsp viz)
 hnav_decide(features MODULES viz PACKAGES OpenCV_FOUND:OpenCV)
+# slam builds on features (frames, descriptors, matching, RANSAC) and viz, never on scene's GL/Embree stack.
+hnav_decide(slam MODULES features viz PACKAGES Ceres_FOUND:Ceres)
 hnav_decide(gl PACKAGES EGL_FOUND:egl GLESV2_FOUND:glesv2)
 hnav_decide(scene MODULES gl PACKAGES URDFDOM_FOUND:urdfdom assimp_FOUND:assimp embree_FOUND:embree)
 hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR:libosmium EXPAT_FOUND:expat

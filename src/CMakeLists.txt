@@ -21,6 +21,10 @@ if(HNAV_HAVE_FEATURES)
   # Every vector path of the L*a*b* channels gives the same bits only without fused multiply-adds.
   set_source_files_properties(features/lab_channels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 endif()
+if(HNAV_HAVE_SLAM)
+  # RGB-D SLAM and the TUM benchmark's error measures (ch. 4.4–4.5).
+  hnav_module(NAME slam DEPS hnav::core hnav::features hnav::viz PRIVATE_DEPS Ceres::ceres opencv_calib3d)
+endif()
 if(HNAV_HAVE_GL)
   hnav_module(NAME gl DEPS hnav::core PkgConfig::GLESV2 PRIVATE_DEPS PkgConfig::EGL)
 endif()

@@ -3,7 +3,7 @@
 set(cli_sources main.cpp command.cpp)
 set(cli_deps hnav::core)
 # verb file → the modules it needs
-set(cli_verbs "map_commands:viz" "tsp_commands:tsp" "explore_commands:explore" "features_commands:features"
+set(cli_verbs "map_commands:viz" "tsp_commands:tsp" "explore_commands:explore" "features_commands:features" "slam_commands:slam"
               "gl_commands:gl" "scene_commands:scene" "directions_commands:directions" "demo_command:demo")
 foreach(entry IN LISTS cli_verbs)
   string(REPLACE ":" ";" parts "${entry}")

@@ -61,6 +61,7 @@ void registerMapCommands(CLI::App& app, CommandRegistry& registry);
 void registerTspCommands(CLI::App& app, CommandRegistry& registry);
 void registerExploreCommands(CLI::App& app, CommandRegistry& registry);
 void registerFeaturesCommands(CLI::App& app, CommandRegistry& registry);
+void registerSlamCommands(CLI::App& app, CommandRegistry& registry);
 void registerGlCommands(CLI::App& app, CommandRegistry& registry);
 void registerSceneCommands(CLI::App& app, CommandRegistry& registry);
 void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry);

@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"hnav — robot navigation in human environments: route directions, TSP-guided exploration, RGB-D "
-               "descriptors, articulated 3D scenes and their headless rendering",
+               "descriptors, RGB-D SLAM, articulated 3D scenes and their headless rendering",
                "hnav"};
   app.set_version_flag("--version", std::string("hnav ") + HNAV_VERSION);
   app.require_subcommand(1);
@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
 #endif
 #ifdef HNAV_HAVE_FEATURES
   hnav::cli::registerFeaturesCommands(app, registry);
+#endif
+#ifdef HNAV_HAVE_SLAM
+  hnav::cli::registerSlamCommands(app, registry);
 #endif
 #ifdef HNAV_HAVE_GL
   hnav::cli::registerGlCommands(app, registry);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <vector>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -45,7 +46,26 @@ bool CameraIntrinsics::isValid(std::string* why) const {
   if (!(std::abs(cx) <= 1e6) || !(std::abs(cy) <= 1e6)) return fail("cx and cy must be finite, within 1e6 pixels");
   if (!(depth_scale > 0 && depth_scale <= 1e6)) return fail("depth_scale must be positive (units per metre), at most 1e6");
   if (width < 0 || height < 0) return fail("width and height must not be negative");
+  for (const double k : distortion) {
+    if (!(std::abs(k) <= 1000.0)) return fail("distortion k1 k2 p1 p2 k3 must be finite, within ±1000");
+  }
   return true;
+}
+
+bool CameraIntrinsics::hasDistortion() const {
+  for (const double k : distortion) {
+    if (k != 0.0) return true;
+  }
+  return false;
+}
+
+std::vector<cv::Point2f> undistortPixels(const CameraIntrinsics& camera, const std::vector<cv::Point2f>& pixels) {
+  if (!camera.hasDistortion() || pixels.empty()) return pixels;
+  const cv::Matx33d k(camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0);
+  const cv::Mat coefficients(1, 5, CV_64F, const_cast<double*>(camera.distortion.data()));
+  std::vector<cv::Point2f> out;
+  cv::undistortPoints(pixels, out, k, coefficients, cv::noArray(), k);
+  return out;
 }
 
 CameraIntrinsics loadCameraIntrinsics(const std::filesystem::path& path) {
@@ -65,6 +85,8 @@ CameraIntrinsics loadCameraIntrinsics(const std::filesystem::path& path) {
   }
   c.width = static_cast<int>(w);
   c.height = static_cast<int>(h);
+  const char* keys[5] = {"k1", "k2", "p1", "p2", "k3"};
+  for (std::size_t i = 0; i < 5; ++i) c.distortion[i] = cameraNumber(root, keys[i], source, false);
   std::string why;
   if (!c.isValid(&why)) throw InputError(source, why);
   return c;

@@ -110,6 +110,8 @@ void backProjectMatches(const RgbdFrame& frame1, const std::vector<cv::KeyPoint>
     if (x < 0 || y < 0 || x >= f.width() || y >= f.height()) return 0.0f;
     return f.depth_m.at<float>(y, x);
   };
+  std::vector<cv::Point2f> pixels1, pixels2;
+  std::vector<float> depths1, depths2;
   for (std::size_t m = 0; m < matches.size(); ++m) {
     const cv::DMatch& match = matches[m];
     if (match.queryIdx < 0 || match.trainIdx < 0 || static_cast<std::size_t>(match.queryIdx) >= keypoints1.size() ||
@@ -118,11 +120,20 @@ void backProjectMatches(const RgbdFrame& frame1, const std::vector<cv::KeyPoint>
     }
     const cv::Point2f p1 = keypoints1[static_cast<std::size_t>(match.queryIdx)].pt;
     const cv::Point2f p2 = keypoints2[static_cast<std::size_t>(match.trainIdx)].pt;
+    // Depth is read where the (distorted) image saw the keypoint; the ray through it needs the ideal pixel.
     const float z1 = depthAt(frame1, p1), z2 = depthAt(frame2, p2);
     if (!(z1 > 0.0f) || !(z2 > 0.0f)) continue;
-    points1.push_back(frame1.camera.backProject(p1.x, p1.y, z1));
-    points2.push_back(frame2.camera.backProject(p2.x, p2.y, z2));
+    pixels1.push_back(p1);
+    pixels2.push_back(p2);
+    depths1.push_back(z1);
+    depths2.push_back(z2);
     kept.push_back(static_cast<int>(m));
+  }
+  pixels1 = undistortPixels(frame1.camera, pixels1);
+  pixels2 = undistortPixels(frame2.camera, pixels2);
+  for (std::size_t i = 0; i < pixels1.size(); ++i) {
+    points1.push_back(frame1.camera.backProject(pixels1[i].x, pixels1[i].y, depths1[i]));
+    points2.push_back(frame2.camera.backProject(pixels2[i].x, pixels2[i].y, depths2[i]));
   }
 }
 

@@ -1,6 +1,7 @@
 // TUM RGB-D sequence lists (rgb.txt, depth.txt) and the association of colour and depth by timestamp.
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -14,6 +15,7 @@ namespace {
 struct Stamped {
   double t;
   std::filesystem::path file;
+  int line;
 };
 
 std::vector<Stamped> readList(const std::filesystem::path& dir, const char* name) {
@@ -28,10 +30,13 @@ std::vector<Stamped> readList(const std::filesystem::path& dir, const char* name
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     std::istringstream fields(line);
-    Stamped s;
-    std::string file;
-    if (!(fields >> s.t >> file) || !std::isfinite(s.t)) {
-      throw InputError(path.string(), "expected 'timestamp file'", number);
+    Stamped s{0.0, {}, number};
+    std::string stamp, file;
+    fields >> stamp >> file;
+    const char* end = stamp.data() + stamp.size();
+    const auto parsed = std::from_chars(stamp.data(), end, s.t);
+    if (file.empty() || parsed.ec != std::errc() || parsed.ptr != end || !std::isfinite(s.t)) {
+      throw InputError(path.string(), "expected 'timestamp file' (a numeric timestamp, then the image file)", number);
     }
     s.file = dir / file;
     out.push_back(s);
@@ -51,7 +56,7 @@ std::vector<FramePaths> readTumSequence(const std::filesystem::path& dir, double
     const Stamped* best = nullptr;
     if (it != depth.end()) best = &*it;
     if (it != depth.begin() && (best == nullptr || c.t - std::prev(it)->t < best->t - c.t)) best = &*std::prev(it);
-    if (best != nullptr && std::abs(best->t - c.t) <= max_dt_s) frames.push_back({c.file, best->file, c.t});
+    if (best != nullptr && std::abs(best->t - c.t) <= max_dt_s) frames.push_back({c.file, best->file, c.t, c.line, best->line});
   }
   if (frames.empty()) {
     throw InputError((dir / "depth.txt").string(), "no depth image within " + std::to_string(max_dt_s) +

@@ -39,35 +39,6 @@ Eigen::Isometry3d poseAt(const std::vector<StampedPose>& trajectory, double t) {
 
 }  // namespace
 
-std::vector<StampedPose> readTumTrajectory(const std::filesystem::path& path) {
-  const std::string text = readFile(path);
-  std::istringstream in(text);
-  std::string line;
-  std::vector<StampedPose> out;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::istringstream fields(line);
-    double v[8];
-    for (double& x : v) {
-      if (!(fields >> x) || !(std::abs(x) <= 1e9)) {
-        throw InputError(path.string(), "expected 'timestamp tx ty tz qx qy qz qw' (finite, within ±1e9)", number);
-      }
-    }
-    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    if (q.norm() < 1e-9) throw InputError(path.string(), "zero quaternion", number);
-    StampedPose pose;
-    pose.time = v[0];
-    pose.pose.linear() = q.normalized().toRotationMatrix();
-    pose.pose.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
-    if (!out.empty() && pose.time <= out.back().time) throw InputError(path.string(), "timestamps must increase", number);
-    out.push_back(pose);
-  }
-  if (out.empty()) throw InputError(path.string(), "no poses");
-  return out;
-}
-
 bool GaitOptions::isValid(std::string* why) const {
   std::string reason;
   if (!(speed > 0.0 && speed < 10.0)) reason = "speed must lie in (0, 10) m/s";

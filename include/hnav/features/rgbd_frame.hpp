@@ -2,8 +2,10 @@
 /// @file
 /// RGB-D frames (ch. 4): an 8-bit colour image, a depth image in metres and the pinhole camera that took them.
 /// Frames are read from an 8-bit colour PNG, a 16-bit depth PNG (value / depth_scale = metres, 0 = no reading) and
-/// a camera YAML file (`fx fy cx cy depth_scale width height`, docs/formats.md).
+/// a camera YAML file (`fx fy cx cy depth_scale width height`, optionally the lens distortion `k1 k2 p1 p2 k3`,
+/// docs/formats.md).
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -23,18 +25,27 @@ struct CameraIntrinsics {
   double depth_scale = 0.0;    ///< depth PNG units per metre (TUM: 5000)
   int width = 0;               ///< image width, pixels (0 in a file: take it from the images)
   int height = 0;              ///< image height, pixels
+  /// Lens distortion k1 k2 p1 p2 k3 (OpenCV's radial-tangential model, its order); all 0: an ideal pinhole.
+  std::array<double, 5> distortion{};
 
-  /// True when fx, fy, depth_scale are in (0, 1e6], |cx|, |cy| ≤ 1e6 and width, height ≥ 0; else says why.
+  /// True when fx, fy, depth_scale are in (0, 1e6], |cx|, |cy| ≤ 1e6, width, height ≥ 0 and every distortion
+  /// coefficient is finite with magnitude ≤ 1000; else says why.
   bool isValid(std::string* why) const;
+  /// Whether any distortion coefficient is non-zero.
+  bool hasDistortion() const;
   /// The 3D point (metres, camera frame: x right, y down, z forward) seen at pixel (u, v) at depth z metres.
   Eigen::Vector3d backProject(double u, double v, double z) const {
     return {(u - cx) * z / fx, (v - cy) * z / fy, z};
   }
 };
 
-/// Reads camera intrinsics from YAML. Throws InputError for a missing file, a missing or non-numeric key, or
-/// zero / negative fx, fy, depth_scale.
+/// Reads camera intrinsics from YAML (k1 k2 p1 p2 k3 optional, 0 when absent). Throws InputError for a missing
+/// file, a missing or non-numeric key, or zero / negative fx, fy, depth_scale.
 CameraIntrinsics loadCameraIntrinsics(const std::filesystem::path& path);
+
+/// The ideal pinhole pixel coordinates of distorted image pixels (cv::undistortPoints, iterative, projected
+/// back with the same fx fy cx cy). Returned unchanged when the camera has no distortion.
+std::vector<cv::Point2f> undistortPixels(const CameraIntrinsics& camera, const std::vector<cv::Point2f>& pixels);
 
 /// One RGB-D frame: colour (CV_8UC3, OpenCV's BGR order) and depth (CV_32FC1, metres, 0 = no reading) of the
 /// same size, with the camera.
@@ -76,11 +87,14 @@ struct FramePaths {
   std::filesystem::path rgb;
   std::filesystem::path depth;
   double timestamp = 0.0;  ///< of the colour image, seconds
+  int rgb_line = 0;        ///< line of rgb.txt that lists the colour image (0: not from a list)
+  int depth_line = 0;      ///< line of depth.txt that lists the depth image
 };
 
 /// The frames of a TUM RGB-D sequence directory (rgb.txt, depth.txt: `timestamp file` lines, '#' comments):
 /// each colour image with the depth image nearest in time, if within max_dt_s. Throws InputError for missing or
-/// malformed lists, or when no colour image has a depth image close enough.
+/// malformed lists (a line without a numeric timestamp and a file name), or when no colour image has a depth
+/// image close enough. Image files are not opened here.
 std::vector<FramePaths> readTumSequence(const std::filesystem::path& dir, double max_dt_s = 0.02);
 
 }  // namespace hnav::features

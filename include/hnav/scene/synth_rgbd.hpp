@@ -16,18 +16,14 @@
 #include <nlohmann/json.hpp>
 
 #include "hnav/core/progress.hpp"
+#include "hnav/core/trajectory.hpp"
 #include "hnav/scene/render_job.hpp"
 
 namespace hnav::scene {
 
-/// One timestamped camera pose (world ← camera, OpenCV axes), as in TUM's groundtruth.txt.
-struct StampedPose {
-  double time = 0.0;  ///< seconds
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-};
-
-/// Reads "timestamp tx ty tz qx qy qz qw" lines ('#' comments); throws InputError with the line.
-std::vector<StampedPose> readTumTrajectory(const std::filesystem::path& path);
+// TUM trajectory I/O lives in hnav::core (core/trajectory.hpp), shared with hnav::slam.
+using hnav::StampedPose;
+using hnav::readTumTrajectory;
 
 /// The walking humanoid's gait (a Nao walks at ≈ 0.1 m/s with ≈ 2 steps/s).
 struct GaitOptions {

@@ -1,0 +1,115 @@
+// `hnav slam eval` (the TUM benchmark's ATE/RPE of two trajectory files) and `hnav slam run` (RGB-D tracking of
+// ch. 4.4.1 on a TUM sequence). Flags map onto hnav::slam options; the library does the work.
+
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "hnav/core/error.hpp"
+#include "hnav/features/rgbd_frame.hpp"
+#include "hnav/slam/evaluation.hpp"
+#include "hnav/slam/sequence.hpp"
+
+namespace hnav::cli {
+namespace {
+
+using namespace hnav::slam;
+
+struct EvalArgs {
+  CommonOptions common;
+  std::string groundtruth, estimate;
+  TrajectoryEvalOptions options;
+};
+
+int runEval(EvalArgs& a) {
+  const nlohmann::json result = evaluateTrajectoryFiles(a.groundtruth, a.estimate, a.options, a.common.out);
+  if (a.common.json) {
+    printJson(result);
+  } else if (!a.common.quiet) {
+    const auto& ate = result["ate"];
+    const auto& t = ate["translation_m"];
+    std::printf("compared_pose_pairs %d pairs\n", ate["compared_pose_pairs"].get<int>());
+    for (const char* key : {"rmse", "mean", "median", "std", "min", "max"}) {
+      std::printf("absolute_translational_error.%s %f m\n", key, t[key].get<double>());
+    }
+    for (const char* rpe : {"rpe_per_frame", "rpe_per_second"}) {
+      if (!result.contains(rpe) || result[rpe]["compared_pose_pairs"].get<int>() == 0) continue;
+      const auto& r = result[rpe];
+      std::printf("%s: %d pairs, translation rmse %f m mean %f m, rotation rmse %f deg mean %f deg\n", rpe,
+                  r["compared_pose_pairs"].get<int>(), r["translation_m"]["rmse"].get<double>(),
+                  r["translation_m"]["mean"].get<double>(), r["rotation_deg"]["rmse"].get<double>(),
+                  r["rotation_deg"]["mean"].get<double>());
+    }
+  }
+  return 0;
+}
+
+struct RunArgs {
+  CommonOptions common;
+  std::string sequence, camera, motion_model = "none";
+  SequenceOptions options;
+  int frames = 0;
+};
+
+int runRun(RunArgs& a) {
+  a.options.tracker.motion_model = parseMotionModel(a.motion_model);
+  a.options.max_frames = static_cast<std::size_t>(a.frames);
+  a.options.tracker.ransac.seed = a.common.seed;
+  requireValid(a.options, "options");
+  const features::CameraIntrinsics camera = features::loadCameraIntrinsics(a.camera);
+  auto progress = makeProgress(a.common);
+  const SequenceSummary summary = runSequence(a.sequence, camera, a.options, a.common.out, progress.get());
+  progress->finish();
+  if (a.common.json) {
+    printJson(summary.toJson());
+  } else if (!a.common.quiet) {
+    std::printf("%zu frames: %zu tracked, %zu skipped, %.1f frames/s (%dx%d)\n", summary.frames, summary.tracked,
+                summary.skipped, summary.fps, summary.width, summary.height);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
+  CLI::App* slam = app.add_subcommand("slam", "RGB-D SLAM (ch. 4.4) and the TUM benchmark's error measures (4.5.3)");
+  slam->require_subcommand(1);
+
+  auto eval = std::make_shared<EvalArgs>();
+  CLI::App* v = registry.addVerb(
+      *slam, "eval",
+      "ATE (and RPE) of an estimated trajectory against ground truth, as the TUM benchmark's evaluate_ate.py / "
+      "evaluate_rpe.py compute them",
+      "hnav slam eval --groundtruth groundtruth.txt --estimate trajectory.txt --rpe --out out/eval",
+      [eval] { return runEval(*eval); });
+  v->add_option("--groundtruth", eval->groundtruth, "Ground-truth trajectory (TUM format)")->required();
+  v->add_option("--estimate", eval->estimate, "Estimated trajectory (TUM format)")->required();
+  v->add_flag("--rpe", eval->options.rpe, "Also the relative pose error per frame and per second");
+  v->add_option("--max-difference", eval->options.ate.max_difference,
+                "Largest time difference of associated poses, seconds (strictly below)")
+      ->check(numberIn(0.0, 1.0, true))->capture_default_str();
+  v->add_option("--offset", eval->options.ate.offset, "Seconds added to the estimate's timestamps")
+      ->check(numberIn(-1e6, 1e6))->capture_default_str();
+  v->add_option("--scale", eval->options.ate.scale, "Factor on the estimate's positions")
+      ->check(positiveUpTo(1e6))->capture_default_str();
+  CommandRegistry::addCommonOptions(v, eval->common, true, false);
+
+  auto run = std::make_shared<RunArgs>();
+  v = registry.addVerb(*slam, "run", "Track an RGB-D sequence frame to frame (4.4.1) and write its trajectory",
+                       "hnav slam run rgbd-seq/freiburg1_rpy --camera camera.yaml --descriptor ours --out out/rpy",
+                       [run] { return runRun(*run); });
+  v->add_option("sequence", run->sequence, "TUM RGB-D sequence directory (rgb.txt, depth.txt)")->required();
+  v->add_option("--camera", run->camera, "Camera YAML: fx fy cx cy depth_scale [width height] [k1 k2 p1 p2 k3]")
+      ->required();
+  v->add_option("--descriptor", run->options.descriptor, "Binary descriptor: ours or orb")->capture_default_str();
+  v->add_option("--motion-model", run->motion_model, "none (match every pair) or constant (velocity prediction)")
+      ->capture_default_str();
+  v->add_option("--max-depth", run->options.tracker.max_depth_m, "Depth readings beyond this are invalid, metres")
+      ->check(positiveUpTo(1e3))->capture_default_str();
+  v->add_option("--features", run->options.tracker.detector.features, "Keypoints per frame")
+      ->check(numberIn(10, 100000))->capture_default_str();
+  v->add_option("--frames", run->frames, "Use the first N frames (0: all)")->check(numberIn(0, 1e7));
+  CommandRegistry::addCommonOptions(v, run->common, true, true);
+}
+
+}  // namespace hnav::cli

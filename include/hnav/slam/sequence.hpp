@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// `hnav slam run`: tracking (tracker.hpp) over a TUM RGB-D sequence directory, with the trajectory in TUM
+/// format (one pose per tracked frame, colour timestamps), a per-frame log, the speed, and a top-view picture.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hnav/core/progress.hpp"
+#include "hnav/core/trajectory.hpp"
+#include "hnav/slam/tracker.hpp"
+
+namespace hnav::slam {
+
+/// Options of runSequence.
+struct SequenceOptions {
+  TrackerOptions tracker;
+  std::string descriptor = "ours";   ///< "ours" or "orb" (features::makeDescriptor)
+  std::size_t max_frames = 0;        ///< use the first N frames (0: all)
+  double association_s = 0.02;       ///< colour–depth pairing by nearest timestamp within this, seconds
+  bool isValid(std::string* why) const;
+};
+
+/// What runSequence did.
+struct SequenceSummary {
+  std::size_t frames = 0;                 ///< frames read
+  std::size_t tracked = 0;                ///< frames with a pose (the first included)
+  std::size_t skipped = 0;                ///< frames without one
+  double seconds = 0.0;                   ///< wall time of tracking (image decoding included), seconds
+  double fps = 0.0;                       ///< frames / seconds
+  int width = 0, height = 0;              ///< image size, pixels
+  std::vector<StampedPose> trajectory;    ///< world ← camera of each tracked frame
+  std::vector<nlohmann::json> log;        ///< one entry per frame: time, TrackResult
+  nlohmann::json toJson() const;          ///< counts, speed, options echo and the skipped frames' reasons
+};
+
+/// Tracks every frame of the sequence in `dir` (rgb.txt, depth.txt). Every listed image's existence is checked
+/// before the run; a missing image, an undecodable one or a depth image of another size throws InputError naming
+/// the list file and line (nothing is written then). With a non-empty `out_dir`, writes trajectory.txt, summary.json, frames.json and
+/// trajectory_top_view.{png,svg} there.
+SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
+                            const SequenceOptions& options, const std::filesystem::path& out_dir,
+                            Progress* progress = nullptr);
+
+}  // namespace hnav::slam

@@ -1,0 +1,116 @@
+#pragma once
+/// @file
+/// Pose tracking of ch. 4.4.1: every frame's keypoints (ORB's extended FAST) are described (our RGB-D descriptor
+/// or ORB) and matched to the previous good frame by brute force — mutual best match, then the ratio test of
+/// eq. 4.5 — with no motion model; RANSAC on the back-projected 3D points rejects inconsistent pairs; the pose is
+/// refined on the inliers by minimising their reprojection error with the reference frame's points fixed (Ceres,
+/// Huber loss). When no transform is found, earlier good frames (up to 5) are tried, newest first; failing that
+/// the frame is skipped with a reason. A constant-velocity model (ORB-SLAM's, predicting the pose and matching
+/// in a window around each predicted keypoint) is available for comparison.
+
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "hnav/features/descriptor.hpp"
+#include "hnav/features/keypoints.hpp"
+#include "hnav/features/matching.hpp"
+#include "hnav/features/rgbd_frame.hpp"
+#include "hnav/features/rigid_fit.hpp"
+
+namespace hnav::slam {
+
+/// How the tracker predicts the pose of a new frame.
+enum class MotionModel {
+  kNone,      ///< no prediction: brute-force matching to the previous good frame (the thesis's choice)
+  kConstant,  ///< constant velocity: the last motion repeated, matching in a window around the prediction
+};
+
+/// "none" or "constant"; throws InputError naming `source` otherwise.
+MotionModel parseMotionModel(std::string_view name, const std::string& source = "--motion-model");
+/// The name parseMotionModel accepts.
+std::string motionModelName(MotionModel model);
+
+/// Settings of the tracker.
+struct TrackerOptions {
+  features::DetectorOptions detector;        ///< keypoints per frame (500, OpenCV's ORB detector)
+  features::MatchFilterOptions matching;     ///< mutual + ratio r = 0.8 (eq. 4.5)
+  features::RansacOptions ransac;            ///< 3-point SVD hypotheses, inlier threshold 3 cm
+  int min_inliers = 15;                      ///< fewer RANSAC inliers: no transform to that reference
+  int history = 5;                           ///< good frames kept to fall back on
+  MotionModel motion_model = MotionModel::kNone;
+  double max_depth_m = 8.0;                  ///< depth readings beyond this are invalid, metres
+  bool refine = true;                        ///< Ceres pose refinement on the inliers
+  double huber_px = 2.0;                     ///< Huber loss scale of the reprojection error, pixels
+  int refine_iterations = 20;                ///< Levenberg–Marquardt iterations at most
+  double window_px = 24.0;                   ///< kConstant: search radius around a predicted keypoint, pixels
+  bool isValid(std::string* why) const;
+};
+
+/// The reprojection-error refinement of a relative pose: T (current ← reference) minimising
+/// Σ ρ(‖π(T·X_i) − u_i‖²) over the reference points X_i (metres, fixed) and the current frame's ideal pixels u_i,
+/// ρ the Huber loss with scale huber_px. Returns `initial` when fewer than 3 points are given.
+Eigen::Isometry3d refinePose(const std::vector<Eigen::Vector3d>& reference_points,
+                             const std::vector<Eigen::Vector2d>& pixels, const features::CameraIntrinsics& camera,
+                             const Eigen::Isometry3d& initial, double huber_px, int iterations);
+
+/// A frame as the tracker keeps it: keypoints, their descriptors, ideal (undistorted) pixels and 3D points.
+struct FrameFeatures {
+  double time = 0.0;                          ///< seconds
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;                        ///< one row per keypoint
+  std::vector<Eigen::Vector2d> pixels;        ///< undistorted keypoint positions, pixels
+  std::vector<Eigen::Vector3d> points;        ///< camera frame, metres (meaningful where has_depth)
+  std::vector<char> has_depth;                ///< a depth reading in (0, max_depth] at the keypoint
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world ← camera (set once tracked)
+};
+
+/// Keypoints, descriptors and 3D points of a frame (depth beyond max_depth_m counts as no reading).
+FrameFeatures extractFeatures(const features::RgbdFrame& frame, double time, const features::Descriptor& descriptor,
+                              const TrackerOptions& options);
+
+/// What happened to one frame.
+struct TrackResult {
+  bool tracked = false;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world ← camera when tracked
+  int reference_age = -1;       ///< 0: matched to the previous good frame, k: to the k-th before it
+  bool predicted = false;       ///< the constant-velocity window matching gave the transform
+  int keypoints = 0;            ///< described keypoints of the frame
+  int matches = 0;              ///< pairs after the filters (with depth at both ends)
+  int inliers = 0;              ///< RANSAC inliers
+  double rms_m = 0.0;           ///< RANSAC inlier RMS, metres
+  std::string reason;           ///< why the frame was skipped (empty when tracked)
+  nlohmann::json toJson() const;
+};
+
+/// The tracker: feed frames in time order. The first frame with enough described keypoints defines the world
+/// frame (its camera pose is the identity).
+class RgbdTracker {
+ public:
+  /// Throws InputError for invalid options or a descriptor that is not binary (Hamming).
+  RgbdTracker(std::shared_ptr<const features::Descriptor> descriptor, const TrackerOptions& options);
+  /// Tracks one frame taken at `time` seconds.
+  TrackResult track(const features::RgbdFrame& frame, double time);
+  /// The good frames kept to match against, newest first.
+  const std::deque<FrameFeatures>& history() const { return history_; }
+
+ private:
+  TrackResult trackAgainst(const FrameFeatures& current, const FrameFeatures& reference,
+                           const Eigen::Isometry3d* predicted_cur_ref) const;
+  std::shared_ptr<const features::Descriptor> descriptor_;
+  TrackerOptions options_;
+  std::deque<FrameFeatures> history_;
+  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< previous ← current of the last two tracked
+  bool has_velocity_ = false;
+  int skipped_ = 0;                      ///< frames skipped since the last tracked one
+  features::CameraIntrinsics camera_;    ///< of the frame being tracked
+};
+
+}  // namespace hnav::slam

@@ -1,0 +1,113 @@
+// `hnav slam run`: the tracker over a TUM sequence, its trajectory, log, speed and top view.
+
+#include "hnav/slam/sequence.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "hnav/core/error.hpp"
+#include "hnav/core/io.hpp"
+#include "hnav/slam/evaluation.hpp"
+
+namespace hnav::slam {
+namespace {
+
+// The list file and line that named the image an error is about.
+[[noreturn]] void rethrowAtListLine(const InputError& e, const std::filesystem::path& dir, const features::FramePaths& p) {
+  const bool depth = e.source() == p.depth.string();
+  const std::filesystem::path list = dir / (depth ? "depth.txt" : "rgb.txt");
+  const std::filesystem::path& image = depth ? p.depth : p.rgb;
+  throw InputError(list.string(), image.filename().string() + ": " + e.detail(), depth ? p.depth_line : p.rgb_line);
+}
+
+}  // namespace
+
+bool SequenceOptions::isValid(std::string* why) const {
+  if (!tracker.isValid(why)) return false;
+  if (descriptor != "ours" && descriptor != "orb") {
+    if (why != nullptr) *why = "descriptor must be 'ours' or 'orb'";
+    return false;
+  }
+  return checkRange(association_s, 0.0, 1.0, "association_s", why, true);
+}
+
+nlohmann::json SequenceSummary::toJson() const {
+  nlohmann::json skipped_frames = nlohmann::json::array();
+  for (const nlohmann::json& entry : log) {
+    if (!entry["tracked"].get<bool>()) skipped_frames.push_back({{"time", entry["time"]}, {"reason", entry["reason"]}});
+  }
+  return {{"frames", frames},   {"tracked", tracked}, {"skipped", skipped},
+          {"seconds", seconds}, {"fps", fps},         {"image_size", {width, height}},
+          {"skipped_frames", skipped_frames}};
+}
+
+SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
+                            const SequenceOptions& options, const std::filesystem::path& out_dir,
+                            Progress* progress) {
+  requireValid(options, "slam options");
+  std::vector<features::FramePaths> paths = features::readTumSequence(dir, options.association_s);
+  if (options.max_frames > 0 && paths.size() > options.max_frames) paths.resize(options.max_frames);
+  for (const features::FramePaths& p : paths) {
+    if (!std::filesystem::is_regular_file(p.rgb)) {
+      throw InputError((dir / "rgb.txt").string(), p.rgb.string() + ": image file not found", p.rgb_line);
+    }
+    if (!std::filesystem::is_regular_file(p.depth)) {
+      throw InputError((dir / "depth.txt").string(), p.depth.string() + ": image file not found", p.depth_line);
+    }
+  }
+  std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
+  RgbdTracker tracker(descriptor, options.tracker);
+  SequenceSummary summary;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const features::FramePaths& p = paths[i];
+    features::RgbdFrame frame;
+    try {
+      frame = features::loadRgbdFrame(p.rgb, p.depth, camera);
+    } catch (const InputError& e) {
+      rethrowAtListLine(e, dir, p);
+    }
+    if (i == 0) {
+      summary.width = frame.width();
+      summary.height = frame.height();
+    } else if (frame.width() != summary.width || frame.height() != summary.height) {
+      throw InputError((dir / "rgb.txt").string(), p.rgb.filename().string() + ": image size differs from the first frame's",
+                       p.rgb_line);
+    }
+    const TrackResult result = tracker.track(frame, p.timestamp);
+    nlohmann::json entry = result.toJson();
+    entry["time"] = p.timestamp;
+    summary.log.push_back(entry);
+    if (result.tracked) {
+      summary.trajectory.push_back({p.timestamp, result.pose});
+      ++summary.tracked;
+    } else {
+      ++summary.skipped;
+    }
+    if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(paths.size()), "tracking");
+  }
+  summary.frames = paths.size();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.fps = summary.seconds > 0.0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
+  if (out_dir.empty()) return summary;
+  ensureDirectory(out_dir);
+  writeTumTrajectory(out_dir / "trajectory.txt", summary.trajectory,
+                     "hnav slam run " + dir.filename().string() + " (" + options.descriptor + ", motion model " +
+                         motionModelName(options.tracker.motion_model) + ")");
+  nlohmann::json document = summary.toJson();
+  document["sequence"] = dir.string();
+  document["descriptor"] = options.descriptor;
+  document["motion_model"] = motionModelName(options.tracker.motion_model);
+  document["max_depth_m"] = options.tracker.max_depth_m;
+  writeJsonAtomic(out_dir / "summary.json", document);
+  writeJsonAtomic(out_dir / "frames.json", summary.log);
+  TopViewLine line{"estimate", {}};
+  for (const StampedPose& pose : summary.trajectory) line.points.push_back(pose.pose.translation());
+  char title[96];
+  std::snprintf(title, sizeof title, "Estimated trajectory (x-z, first camera's frame), %zu of %zu frames tracked",
+                summary.tracked, summary.frames);
+  writeTopView(out_dir / "trajectory_top_view.png", title, {line}, {}, 2);
+  return summary;
+}
+
+}  // namespace hnav::slam

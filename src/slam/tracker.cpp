@@ -1,0 +1,284 @@
+// Frame-to-frame RGB-D tracking (ch. 4.4.1): brute-force filtered matching or constant-velocity window matching,
+// RANSAC on 3D points, Ceres reprojection refinement, a history of good frames to fall back on.
+
+#include "hnav/slam/tracker.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+
+#include "hnav/core/error.hpp"
+
+namespace hnav::slam {
+namespace {
+
+using features::CameraIntrinsics;
+
+// Reprojection residual of one fixed reference point in the current frame; parameters: angle-axis, translation
+// of current ← reference.
+struct ReprojectionError {
+  ReprojectionError(const Eigen::Vector3d& point, const Eigen::Vector2d& pixel, const CameraIntrinsics& camera)
+      : x(point), u(pixel), fx(camera.fx), fy(camera.fy), cx(camera.cx), cy(camera.cy) {}
+
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    const T point[3] = {T(x.x()), T(x.y()), T(x.z())};
+    T p[3];
+    ceres::AngleAxisRotatePoint(pose, point, p);
+    p[0] += pose[3];
+    p[1] += pose[4];
+    p[2] += pose[5];
+    if (!(p[2] > T(1e-6))) return false;  // behind the camera: this step is rejected
+    residual[0] = T(fx) * p[0] / p[2] + T(cx) - T(u.x());
+    residual[1] = T(fy) * p[1] / p[2] + T(cy) - T(u.y());
+    return true;
+  }
+
+  Eigen::Vector3d x;
+  Eigen::Vector2d u;
+  double fx, fy, cx, cy;
+};
+
+// The reference keypoint whose projection lands within the window of a current keypoint with the smallest
+// Hamming distance (ratio test against the second smallest) — ORB-SLAM's search by projection.
+std::vector<cv::DMatch> matchInWindows(const FrameFeatures& current, const FrameFeatures& reference,
+                                       const Eigen::Isometry3d& cur_ref, const CameraIntrinsics& camera,
+                                       const TrackerOptions& options) {
+  const double r2 = options.window_px * options.window_px;
+  const int bytes = current.descriptors.cols;
+  std::vector<Eigen::Vector2d> projected(reference.points.size());
+  std::vector<char> visible(reference.points.size(), 0);
+  for (std::size_t j = 0; j < reference.points.size(); ++j) {
+    if (!reference.has_depth[j]) continue;
+    const Eigen::Vector3d p = cur_ref * reference.points[j];
+    if (p.z() <= 1e-6) continue;
+    projected[j] = {camera.fx * p.x() / p.z() + camera.cx, camera.fy * p.y() / p.z() + camera.cy};
+    visible[j] = 1;
+  }
+  std::vector<cv::DMatch> out;
+  std::vector<int> taken(reference.points.size(), -1);
+  for (std::size_t i = 0; i < current.pixels.size(); ++i) {
+    if (!current.has_depth[i]) continue;
+    int best = -1, best_d = std::numeric_limits<int>::max(), second_d = std::numeric_limits<int>::max();
+    for (std::size_t j = 0; j < projected.size(); ++j) {
+      if (!visible[j] || (projected[j] - current.pixels[i]).squaredNorm() > r2) continue;
+      const int d = features::hammingDistance(current.descriptors.ptr<std::uint8_t>(static_cast<int>(i)),
+                                              reference.descriptors.ptr<std::uint8_t>(static_cast<int>(j)), bytes);
+      if (d < best_d) {
+        second_d = best_d;
+        best_d = d;
+        best = static_cast<int>(j);
+      } else if (d < second_d) {
+        second_d = d;
+      }
+    }
+    if (best < 0) continue;
+    if (second_d != std::numeric_limits<int>::max() && !(best_d < options.matching.ratio * second_d)) continue;
+    if (taken[static_cast<std::size_t>(best)] >= 0) continue;  // one current keypoint per reference keypoint
+    taken[static_cast<std::size_t>(best)] = static_cast<int>(i);
+    out.emplace_back(static_cast<int>(i), best, static_cast<float>(best_d));
+  }
+  return out;
+}
+
+}  // namespace
+
+MotionModel parseMotionModel(std::string_view name, const std::string& source) {
+  if (name == "none") return MotionModel::kNone;
+  if (name == "constant") return MotionModel::kConstant;
+  throw InputError(source, "unknown motion model '" + std::string(name) + "' (none, constant)");
+}
+
+std::string motionModelName(MotionModel model) { return model == MotionModel::kNone ? "none" : "constant"; }
+
+bool TrackerOptions::isValid(std::string* why) const {
+  if (!detector.isValid(why) || !matching.isValid(why) || !ransac.isValid(why)) return false;
+  return checkRange(min_inliers, 3, 1e6, "min_inliers", why) && checkRange(history, 1, 100, "history", why) &&
+         checkRange(max_depth_m, 0.0, 1e3, "max_depth_m", why, true) &&
+         checkRange(huber_px, 0.0, 1e3, "huber_px", why, true) &&
+         checkRange(refine_iterations, 1, 1000, "refine_iterations", why) &&
+         checkRange(window_px, 0.0, 1e4, "window_px", why, true);
+}
+
+Eigen::Isometry3d refinePose(const std::vector<Eigen::Vector3d>& reference_points,
+                             const std::vector<Eigen::Vector2d>& pixels, const CameraIntrinsics& camera,
+                             const Eigen::Isometry3d& initial, double huber_px, int iterations) {
+  if (reference_points.size() != pixels.size()) throw std::logic_error("refinePose: different counts");
+  if (reference_points.size() < 3) return initial;
+  double pose[6];
+  const Eigen::Matrix3d rotation = initial.linear();
+  ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(rotation.data()), pose);
+  for (int k = 0; k < 3; ++k) pose[3 + k] = initial.translation()[k];
+  ceres::Problem problem;
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    auto* cost = new ceres::AutoDiffCostFunction<ReprojectionError, 2, 6>(
+        new ReprojectionError(reference_points[i], pixels[i], camera));
+    problem.AddResidualBlock(cost, new ceres::HuberLoss(huber_px), pose);
+  }
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = iterations;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return initial;
+  Eigen::Matrix3d refined;
+  ceres::AngleAxisToRotationMatrix(pose, ceres::ColumnMajorAdapter3x3(refined.data()));
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = refined;
+  out.translation() = Eigen::Vector3d(pose[3], pose[4], pose[5]);
+  return out;
+}
+
+FrameFeatures extractFeatures(const features::RgbdFrame& frame, double time, const features::Descriptor& descriptor,
+                              const TrackerOptions& options) {
+  features::RgbdFrame clipped = frame;
+  clipped.depth_m = frame.depth_m.clone();
+  clipped.depth_m.setTo(0.0f, frame.depth_m > static_cast<float>(options.max_depth_m));
+  FrameFeatures out;
+  out.time = time;
+  out.keypoints = features::detectKeypoints(clipped, options.detector);
+  out.descriptors = descriptor.compute(clipped, out.keypoints);
+  std::vector<cv::Point2f> raw;
+  for (const cv::KeyPoint& k : out.keypoints) raw.push_back(k.pt);
+  const std::vector<cv::Point2f> ideal = features::undistortPixels(clipped.camera, raw);
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const int x = static_cast<int>(std::lround(raw[i].x)), y = static_cast<int>(std::lround(raw[i].y));
+    float z = 0.0f;
+    if (x >= 0 && y >= 0 && x < clipped.width() && y < clipped.height()) z = clipped.depth_m.at<float>(y, x);
+    out.pixels.emplace_back(ideal[i].x, ideal[i].y);
+    out.has_depth.push_back(z > 0.0f ? 1 : 0);
+    out.points.push_back(clipped.camera.backProject(ideal[i].x, ideal[i].y, z));
+  }
+  return out;
+}
+
+nlohmann::json TrackResult::toJson() const {
+  nlohmann::json out = {{"tracked", tracked}, {"keypoints", keypoints}, {"matches", matches}, {"inliers", inliers}};
+  if (tracked) {
+    out["reference_age"] = reference_age;
+    out["predicted"] = predicted;
+    out["rms_m"] = rms_m;
+  } else {
+    out["reason"] = reason;
+  }
+  return out;
+}
+
+RgbdTracker::RgbdTracker(std::shared_ptr<const features::Descriptor> descriptor, const TrackerOptions& options)
+    : descriptor_(std::move(descriptor)), options_(options) {
+  requireValid(options_, "tracker options");
+  if (descriptor_ == nullptr || descriptor_->norm() != features::DescriptorNorm::kHamming) {
+    throw InputError("--descriptor", "tracking needs a binary descriptor compared by Hamming distance (ours, orb)");
+  }
+}
+
+TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameFeatures& reference,
+                                      const Eigen::Isometry3d* predicted_cur_ref) const {
+  TrackResult result;
+  std::vector<cv::DMatch> matches;
+  if (predicted_cur_ref != nullptr) {
+    matches = matchInWindows(current, reference, *predicted_cur_ref, camera_, options_);
+  } else if (!current.descriptors.empty() && !reference.descriptors.empty()) {
+    matches = features::matchDescriptors(current.descriptors, reference.descriptors, options_.matching);
+  }
+  std::vector<Eigen::Vector3d> cur_points, ref_points;
+  std::vector<Eigen::Vector2d> cur_pixels;
+  for (const cv::DMatch& m : matches) {
+    const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
+    if (!current.has_depth[q] || !reference.has_depth[t]) continue;
+    cur_points.push_back(current.points[q]);
+    ref_points.push_back(reference.points[t]);
+    cur_pixels.push_back(current.pixels[q]);
+  }
+  result.matches = static_cast<int>(cur_points.size());
+  if (result.matches < options_.min_inliers) {
+    result.reason = std::to_string(result.matches) + " matches with depth, fewer than " +
+                    std::to_string(options_.min_inliers);
+    return result;
+  }
+  features::RansacOptions ransac = options_.ransac;
+  ransac.min_inliers = options_.min_inliers;
+  // RANSAC on the reference points mapped into the current frame: transform = current ← reference.
+  const features::RansacSummary fit = features::ransacRigid(ref_points, cur_points, ransac);
+  result.inliers = static_cast<int>(fit.inliers.size());
+  if (!fit.success) {
+    result.reason = "RANSAC found " + std::to_string(result.inliers) + " inliers among " +
+                    std::to_string(result.matches) + " matches, fewer than " + std::to_string(options_.min_inliers);
+    return result;
+  }
+  Eigen::Isometry3d cur_ref = fit.transform;
+  if (options_.refine) {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<Eigen::Vector2d> pixels;
+    for (const int i : fit.inliers) {
+      points.push_back(ref_points[static_cast<std::size_t>(i)]);
+      pixels.push_back(cur_pixels[static_cast<std::size_t>(i)]);
+    }
+    cur_ref = refinePose(points, pixels, camera_, cur_ref, options_.huber_px, options_.refine_iterations);
+  }
+  result.tracked = true;
+  result.rms_m = fit.rms_m;
+  result.pose = reference.pose * cur_ref.inverse();
+  return result;
+}
+
+TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
+  camera_ = frame.camera;
+  FrameFeatures current = extractFeatures(frame, time, *descriptor_, options_);
+  const int keypoints = static_cast<int>(current.keypoints.size());
+  TrackResult result;
+  if (history_.empty()) {
+    if (keypoints < options_.min_inliers) {
+      result.keypoints = keypoints;
+      result.reason = "first frame: " + std::to_string(keypoints) + " described keypoints, too few to start";
+      return result;
+    }
+    result.tracked = true;
+    result.reference_age = 0;
+    result.keypoints = keypoints;
+    history_.push_front(std::move(current));
+    return result;
+  }
+  std::string reasons;
+  const bool consecutive = skipped_ == 0;
+  for (std::size_t age = 0; age < history_.size(); ++age) {
+    const FrameFeatures& reference = history_[age];
+    if (age == 0 && options_.motion_model == MotionModel::kConstant && has_velocity_ && consecutive) {
+      const Eigen::Isometry3d predicted_world_cur = reference.pose * velocity_;
+      const Eigen::Isometry3d predicted_cur_ref = predicted_world_cur.inverse() * reference.pose;
+      result = trackAgainst(current, reference, &predicted_cur_ref);
+      if (result.tracked) {
+        result.predicted = true;
+        result.reference_age = 0;
+        break;
+      }
+      reasons += "motion model: " + result.reason + "; ";
+    }
+    result = trackAgainst(current, reference, nullptr);
+    if (result.tracked) {
+      result.reference_age = static_cast<int>(age);
+      break;
+    }
+    reasons += "frame -" + std::to_string(age + 1) + ": " + result.reason + "; ";
+  }
+  result.keypoints = keypoints;
+  if (!result.tracked) {
+    result.reason = reasons.substr(0, reasons.size() - 2);
+    ++skipped_;
+    return result;
+  }
+  current.pose = result.pose;
+  // The velocity is one frame's motion only when no frame was skipped in between.
+  velocity_ = history_.front().pose.inverse() * current.pose;
+  has_velocity_ = consecutive;
+  skipped_ = 0;
+  history_.push_front(std::move(current));
+  while (history_.size() > static_cast<std::size_t>(options_.history)) history_.pop_back();
+  return result;
+}
+
+}  // namespace hnav::slam
