@@ -16,11 +16,14 @@ namespace {
 
 using features::CameraIntrinsics;
 
-// Reprojection residual of one fixed reference point in the current frame; parameters: angle-axis, translation
-// of current ← reference.
+// Reprojection residual of one fixed reference point in the current frame, as ORB-SLAM2's RGB-D pose
+// optimisation: the pixel (u, v) and the virtual stereo disparity b·fx / z (pixels) of the measured depth, so
+// the depth of a match constrains the pose as well. Parameters: angle-axis, translation of current ← reference.
 struct ReprojectionError {
-  ReprojectionError(const Eigen::Vector3d& point, const Eigen::Vector2d& pixel, const CameraIntrinsics& camera)
-      : x(point), u(pixel), fx(camera.fx), fy(camera.fy), cx(camera.cx), cy(camera.cy) {}
+  ReprojectionError(const Eigen::Vector3d& point, const Eigen::Vector3d& observed, const CameraIntrinsics& camera,
+                    double baseline_m)
+      : x(point), u(observed.head<2>()), disparity(baseline_m * camera.fx / observed.z()), bf(baseline_m * camera.fx),
+        fx(camera.fx), fy(camera.fy), cx(camera.cx), cy(camera.cy) {}
 
   template <typename T>
   bool operator()(const T* const pose, T* residual) const {
@@ -33,12 +36,13 @@ struct ReprojectionError {
     if (!(p[2] > T(1e-6))) return false;  // behind the camera: this step is rejected
     residual[0] = T(fx) * p[0] / p[2] + T(cx) - T(u.x());
     residual[1] = T(fy) * p[1] / p[2] + T(cy) - T(u.y());
+    residual[2] = T(bf) / p[2] - T(disparity);
     return true;
   }
 
   Eigen::Vector3d x;
   Eigen::Vector2d u;
-  double fx, fy, cx, cy;
+  double disparity, bf, fx, fy, cx, cy;
 };
 
 // The reference keypoint whose projection lands within the window of a current keypoint with the smallest
@@ -98,23 +102,27 @@ bool TrackerOptions::isValid(std::string* why) const {
   return checkRange(min_inliers, 3, 1e6, "min_inliers", why) && checkRange(history, 1, 100, "history", why) &&
          checkRange(max_depth_m, 0.0, 1e3, "max_depth_m", why, true) &&
          checkRange(huber_px, 0.0, 1e3, "huber_px", why, true) &&
+         checkRange(baseline_m, 0.0, 10.0, "baseline_m", why, true) &&
          checkRange(refine_iterations, 1, 1000, "refine_iterations", why) &&
          checkRange(window_px, 0.0, 1e4, "window_px", why, true);
 }
 
 Eigen::Isometry3d refinePose(const std::vector<Eigen::Vector3d>& reference_points,
-                             const std::vector<Eigen::Vector2d>& pixels, const CameraIntrinsics& camera,
-                             const Eigen::Isometry3d& initial, double huber_px, int iterations) {
-  if (reference_points.size() != pixels.size()) throw std::logic_error("refinePose: different counts");
+                             const std::vector<Eigen::Vector3d>& observations, const CameraIntrinsics& camera,
+                             const Eigen::Isometry3d& initial, double huber_px, int iterations, double baseline_m) {
+  if (reference_points.size() != observations.size()) throw std::logic_error("refinePose: different counts");
   if (reference_points.size() < 3) return initial;
+  for (const Eigen::Vector3d& o : observations) {
+    if (!(o.z() > 0.0)) throw std::logic_error("refinePose: observation without depth");
+  }
   double pose[6];
   const Eigen::Matrix3d rotation = initial.linear();
   ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(rotation.data()), pose);
   for (int k = 0; k < 3; ++k) pose[3 + k] = initial.translation()[k];
   ceres::Problem problem;
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    auto* cost = new ceres::AutoDiffCostFunction<ReprojectionError, 2, 6>(
-        new ReprojectionError(reference_points[i], pixels[i], camera));
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    auto* cost = new ceres::AutoDiffCostFunction<ReprojectionError, 3, 6>(
+        new ReprojectionError(reference_points[i], observations[i], camera, baseline_m));
     problem.AddResidualBlock(cost, new ceres::HuberLoss(huber_px), pose);
   }
   ceres::Solver::Options solver;
@@ -185,14 +193,13 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
   } else if (!current.descriptors.empty() && !reference.descriptors.empty()) {
     matches = features::matchDescriptors(current.descriptors, reference.descriptors, options_.matching);
   }
-  std::vector<Eigen::Vector3d> cur_points, ref_points;
-  std::vector<Eigen::Vector2d> cur_pixels;
+  std::vector<Eigen::Vector3d> cur_points, ref_points, cur_observations;
   for (const cv::DMatch& m : matches) {
     const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
     if (!current.has_depth[q] || !reference.has_depth[t]) continue;
     cur_points.push_back(current.points[q]);
     ref_points.push_back(reference.points[t]);
-    cur_pixels.push_back(current.pixels[q]);
+    cur_observations.emplace_back(current.pixels[q].x(), current.pixels[q].y(), current.points[q].z());
   }
   result.matches = static_cast<int>(cur_points.size());
   if (result.matches < options_.min_inliers) {
@@ -212,13 +219,13 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
   }
   Eigen::Isometry3d cur_ref = fit.transform;
   if (options_.refine) {
-    std::vector<Eigen::Vector3d> points;
-    std::vector<Eigen::Vector2d> pixels;
+    std::vector<Eigen::Vector3d> points, observations;
     for (const int i : fit.inliers) {
       points.push_back(ref_points[static_cast<std::size_t>(i)]);
-      pixels.push_back(cur_pixels[static_cast<std::size_t>(i)]);
+      observations.push_back(cur_observations[static_cast<std::size_t>(i)]);
     }
-    cur_ref = refinePose(points, pixels, camera_, cur_ref, options_.huber_px, options_.refine_iterations);
+    cur_ref = refinePose(points, observations, camera_, cur_ref, options_.huber_px, options_.refine_iterations,
+                         options_.baseline_m);
   }
   result.tracked = true;
   result.rms_m = fit.rms_m;

@@ -13,7 +13,7 @@
 
 namespace hnav::slam::testing {
 
-inline features::CameraIntrinsics roomCamera(int width = 320, int height = 240) {
+inline features::CameraIntrinsics roomCamera(int width = 640, int height = 480) {
   features::CameraIntrinsics c;
   c.fx = c.fy = 0.8 * width;
   c.cx = 0.5 * width - 0.5;
@@ -25,15 +25,14 @@ inline features::CameraIntrinsics roomCamera(int width = 320, int height = 240) 
 }
 
 // A colour for a 2D cell of a plane: a hash of the cell and the plane.
-inline cv::Vec3b blockColour(int plane, double a, double b) {
+inline cv::Vec3d blockColour(int plane, double a, double b) {
   const auto i = static_cast<std::int64_t>(std::floor(a / 0.07)), j = static_cast<std::int64_t>(std::floor(b / 0.07));
   std::uint64_t h = static_cast<std::uint64_t>(i * 73856093) ^ static_cast<std::uint64_t>(j * 19349663) ^
                     static_cast<std::uint64_t>(plane * 83492791);
   h ^= h >> 13;
   h *= 0x9E3779B97F4A7C15ull;
   h ^= h >> 29;
-  return {static_cast<std::uint8_t>(h & 0xFF), static_cast<std::uint8_t>((h >> 8) & 0xFF),
-          static_cast<std::uint8_t>((h >> 16) & 0xFF)};
+  return {static_cast<double>(h & 0xFF), static_cast<double>((h >> 8) & 0xFF), static_cast<double>((h >> 16) & 0xFF)};
 }
 
 // The frame seen from `world_camera` (world ← camera, x right, y down, z forward); the first camera looks along +z.
@@ -43,28 +42,40 @@ inline features::RgbdFrame renderRoom(const Eigen::Isometry3d& world_camera,
   cv::Mat depth(camera.height, camera.width, CV_32FC1, cv::Scalar(0.0f));
   const Eigen::Matrix3d r = world_camera.linear();
   const Eigen::Vector3d o = world_camera.translation();
+  // Colour: the mean of 3 × 3 rays per pixel (block edges fall between pixels as in a real camera); depth: the
+  // ray through the pixel centre.
+  const auto cast = [&](double u, double v, cv::Vec3d& colour) {
+    const Eigen::Vector3d ray_cam((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);
+    const Eigen::Vector3d d = r * ray_cam;
+    double best = 1e9;
+    const auto hit = [&](int plane, int axis, double value) {
+      if (std::abs(d[axis]) < 1e-9) return;
+      const double t = (value - o[axis]) / d[axis];
+      if (t <= 0.0 || t >= best) return;
+      const Eigen::Vector3d p = o + t * d;
+      best = t;
+      colour = blockColour(plane, p[(axis + 1) % 3], p[(axis + 2) % 3]);
+    };
+    hit(0, 2, 3.0);    // back wall
+    hit(1, 1, 1.0);    // floor (y down)
+    hit(2, 0, -1.6);   // left wall
+    hit(3, 0, 1.6);    // right wall
+    return best;       // ray_cam has z = 1: t is the depth
+  };
   for (int v = 0; v < camera.height; ++v) {
     for (int u = 0; u < camera.width; ++u) {
-      const Eigen::Vector3d ray_cam((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);
-      const Eigen::Vector3d d = r * ray_cam;
-      double best = 1e9;
-      cv::Vec3b colour;
-      const auto hit = [&](int plane, int axis, double value) {
-        if (std::abs(d[axis]) < 1e-9) return;
-        const double t = (value - o[axis]) / d[axis];
-        if (t <= 0.0 || t >= best) return;
-        const Eigen::Vector3d p = o + t * d;
-        best = t;
-        colour = blockColour(plane, p[(axis + 1) % 3], p[(axis + 2) % 3]);
-      };
-      hit(0, 2, 3.0);    // back wall
-      hit(1, 1, 1.0);    // floor (y down)
-      hit(2, 0, -1.6);   // left wall
-      hit(3, 0, 1.6);    // right wall
-      if (best < 1e9) {
-        bgr.at<cv::Vec3b>(v, u) = colour;
-        depth.at<float>(v, u) = static_cast<float>(best);  // ray_cam has z = 1: t is the depth
+      cv::Vec3d sum(0, 0, 0), sample;
+      for (int i = -1; i <= 1; ++i) {
+        for (int j = -1; j <= 1; ++j) {
+          sample = cv::Vec3d(0, 0, 0);
+          cast(u + i / 3.0, v + j / 3.0, sample);
+          sum += sample;
+        }
       }
+      bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(static_cast<std::uint8_t>(sum[0] / 9 + 0.5), static_cast<std::uint8_t>(sum[1] / 9 + 0.5),
+                                          static_cast<std::uint8_t>(sum[2] / 9 + 0.5));
+      const double z = cast(u, v, sample);
+      if (z < 1e9) depth.at<float>(v, u) = static_cast<float>(z);
     }
   }
   return features::makeRgbdFrame(bgr, depth, camera, "synthetic room");

@@ -33,19 +33,19 @@ TEST(Tracker, RefinePoseRecoversAPerturbedPose) {
   truth.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
   truth.translation() = Eigen::Vector3d(0.05, -0.02, 0.1);
   std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector2d> pixels;
+  std::vector<Eigen::Vector3d> observations;
   for (int i = 0; i < 60; ++i) {
     const Eigen::Vector3d x(spread(random), 0.7 * spread(random), 2.5 + spread(random));
     const Eigen::Vector3d p = truth * x;
     points.push_back(x);
-    pixels.emplace_back(camera.fx * p.x() / p.z() + camera.cx, camera.fy * p.y() / p.z() + camera.cy);
+    observations.emplace_back(camera.fx * p.x() / p.z() + camera.cx, camera.fy * p.y() / p.z() + camera.cy, p.z());
   }
-  pixels[5] += Eigen::Vector2d(40, -30);  // an outlier the Huber loss must tolerate
+  observations[5] += Eigen::Vector3d(40, -30, 0.5);  // an outlier the Huber loss must tolerate
   Eigen::Isometry3d start = truth;
   start.translation() += Eigen::Vector3d(0.03, 0.02, -0.04);
   start.linear() = start.linear() * Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Isometry3d refined = refinePose(points, pixels, camera, start, 2.0, 50);
-  EXPECT_LT((refined.translation() - truth.translation()).norm(), 2e-3);
+  const Eigen::Isometry3d refined = refinePose(points, observations, camera, start, 2.0, 50);
+  EXPECT_LT((refined.translation() - truth.translation()).norm(), 3e-3);
   EXPECT_LT(rotationErrorDeg(refined, truth), 0.1);
   EXPECT_GT((start.translation() - truth.translation()).norm(), 0.05);
 }

@@ -49,17 +49,20 @@ struct TrackerOptions {
   double max_depth_m = 8.0;                  ///< depth readings beyond this are invalid, metres
   bool refine = true;                        ///< Ceres pose refinement on the inliers
   double huber_px = 2.0;                     ///< Huber loss scale of the reprojection error, pixels
+  double baseline_m = 0.08;                  ///< virtual stereo baseline of the depth term (Kinect ≈ 8 cm), metres
   int refine_iterations = 20;                ///< Levenberg–Marquardt iterations at most
   double window_px = 24.0;                   ///< kConstant: search radius around a predicted keypoint, pixels
   bool isValid(std::string* why) const;
 };
 
-/// The reprojection-error refinement of a relative pose: T (current ← reference) minimising
-/// Σ ρ(‖π(T·X_i) − u_i‖²) over the reference points X_i (metres, fixed) and the current frame's ideal pixels u_i,
-/// ρ the Huber loss with scale huber_px. Returns `initial` when fewer than 3 points are given.
+/// The reprojection-error refinement of a relative pose with the points fixed: T (current ← reference)
+/// minimising Σ ρ(‖r_i‖²) over the reference points X_i (metres) and the current frame's observations
+/// o_i = (u, v, depth) (ideal pixels, metres), r_i = (π(T·X_i) − (u, v), b·fx / (T·X_i).z − b·fx / depth) — the
+/// pixel error and ORB-SLAM2's RGB-D virtual-stereo disparity error, both in pixels, with baseline b — and ρ the
+/// Huber loss with scale huber_px. Returns `initial` when fewer than 3 points are given.
 Eigen::Isometry3d refinePose(const std::vector<Eigen::Vector3d>& reference_points,
-                             const std::vector<Eigen::Vector2d>& pixels, const features::CameraIntrinsics& camera,
-                             const Eigen::Isometry3d& initial, double huber_px, int iterations);
+                             const std::vector<Eigen::Vector3d>& observations, const features::CameraIntrinsics& camera,
+                             const Eigen::Isometry3d& initial, double huber_px, int iterations, double baseline_m = 0.08);
 
 /// A frame as the tracker keeps it: keypoints, their descriptors, ideal (undistorted) pixels and 3D points.
 struct FrameFeatures {
