@@ -48,12 +48,15 @@ struct RunArgs {
   CommonOptions common;
   std::string sequence, camera, motion_model = "none";
   SequenceOptions options;
-  int frames = 0;
+  int frames = 0, start = 0;
+  bool no_refine = false;
 };
 
 int runRun(RunArgs& a) {
   a.options.tracker.motion_model = parseMotionModel(a.motion_model);
   a.options.max_frames = static_cast<std::size_t>(a.frames);
+  a.options.first_frame = static_cast<std::size_t>(a.start);
+  a.options.tracker.refine = !a.no_refine;
   a.options.tracker.ransac.seed = a.common.seed;
   requireValid(a.options, "options");
   const features::CameraIntrinsics camera = features::loadCameraIntrinsics(a.camera);
@@ -108,7 +111,20 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(positiveUpTo(1e3))->capture_default_str();
   v->add_option("--features", run->options.tracker.detector.features, "Keypoints per frame")
       ->check(numberIn(10, 100000))->capture_default_str();
-  v->add_option("--frames", run->frames, "Use the first N frames (0: all)")->check(numberIn(0, 1e7));
+  v->add_option("--start", run->start, "Skip the first N frames of the sequence")->check(numberIn(0, 1e7));
+  v->add_option("--frames", run->frames, "Then use at most N frames (0: all)")->check(numberIn(0, 1e7));
+  v->add_option("--ransac-threshold", run->options.tracker.ransac.inlier_threshold_m,
+                "RANSAC inlier distance, metres")->check(positiveUpTo(1.0))->capture_default_str();
+  v->add_option("--min-inliers", run->options.tracker.min_inliers, "Fewer RANSAC inliers: no transform")
+      ->check(numberIn(3, 100000))->capture_default_str();
+  v->add_option("--ratio", run->options.tracker.matching.ratio, "Distance ratio r of eq. 4.5")
+      ->check(positiveUpTo(1.0))->capture_default_str();
+  v->add_option("--huber", run->options.tracker.huber_px, "Huber loss scale of the refinement, pixels")
+      ->check(positiveUpTo(1000.0))->capture_default_str();
+  v->add_flag("--no-refine", run->no_refine, "Keep the RANSAC transform (no Ceres refinement)");
+  v->add_option("--local-map", run->options.tracker.local_map_frames,
+                "Refine each pose on the points of this many kept frames (1: the reference frame only)")
+      ->check(numberIn(1, 100))->capture_default_str();
   CommandRegistry::addCommonOptions(v, run->common, true, true);
 }
 

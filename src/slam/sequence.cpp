@@ -46,6 +46,11 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
                             Progress* progress) {
   requireValid(options, "slam options");
   std::vector<features::FramePaths> paths = features::readTumSequence(dir, options.association_s);
+  if (options.first_frame >= paths.size()) {
+    throw InputError((dir / "rgb.txt").string(), "the sequence has " + std::to_string(paths.size()) +
+                                                     " frames, none after skipping " + std::to_string(options.first_frame));
+  }
+  paths.erase(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(options.first_frame));
   if (options.max_frames > 0 && paths.size() > options.max_frames) paths.resize(options.max_frames);
   for (const features::FramePaths& p : paths) {
     if (!std::filesystem::is_regular_file(p.rgb)) {

@@ -3,6 +3,7 @@
 
 #include "hnav/slam/tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -103,6 +104,7 @@ bool TrackerOptions::isValid(std::string* why) const {
          checkRange(max_depth_m, 0.0, 1e3, "max_depth_m", why, true) &&
          checkRange(huber_px, 0.0, 1e3, "huber_px", why, true) &&
          checkRange(baseline_m, 0.0, 10.0, "baseline_m", why, true) &&
+         checkRange(local_map_frames, 1, 100, "local_map_frames", why) &&
          checkRange(refine_iterations, 1, 1000, "refine_iterations", why) &&
          checkRange(window_px, 0.0, 1e4, "window_px", why, true);
 }
@@ -170,6 +172,7 @@ nlohmann::json TrackResult::toJson() const {
     out["reference_age"] = reference_age;
     out["predicted"] = predicted;
     out["rms_m"] = rms_m;
+    out["local_map_points"] = local_map_points;
   } else {
     out["reason"] = reason;
   }
@@ -233,6 +236,32 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
   return result;
 }
 
+int RgbdTracker::refineOnLocalMap(const FrameFeatures& current, TrackResult& result) const {
+  // Points of every kept frame that match the current frame and agree with its tracked pose, in world
+  // coordinates; the current pose is then refined on all of them at once.
+  const Eigen::Isometry3d cur_world = result.pose.inverse();
+  const double gate = options_.ransac.inlier_threshold_m;
+  std::vector<Eigen::Vector3d> points, observations;
+  const std::size_t frames = std::min(history_.size(), static_cast<std::size_t>(options_.local_map_frames));
+  for (std::size_t h = 0; h < frames; ++h) {
+    const FrameFeatures& other = history_[h];
+    if (other.descriptors.empty() || current.descriptors.empty()) continue;
+    for (const cv::DMatch& m : features::matchDescriptors(current.descriptors, other.descriptors, options_.matching)) {
+      const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
+      if (!current.has_depth[q] || !other.has_depth[t]) continue;
+      const Eigen::Vector3d world = other.pose * other.points[t];
+      if ((cur_world * world - current.points[q]).norm() > gate) continue;
+      points.push_back(world);
+      observations.emplace_back(current.pixels[q].x(), current.pixels[q].y(), current.points[q].z());
+    }
+  }
+  if (static_cast<int>(points.size()) < options_.min_inliers) return static_cast<int>(points.size());
+  result.pose = refinePose(points, observations, camera_, cur_world, options_.huber_px, options_.refine_iterations,
+                           options_.baseline_m)
+                    .inverse();
+  return static_cast<int>(points.size());
+}
+
 TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
   camera_ = frame.camera;
   FrameFeatures current = extractFeatures(frame, time, *descriptor_, options_);
@@ -278,6 +307,7 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
     ++skipped_;
     return result;
   }
+  if (options_.refine && options_.local_map_frames > 1) result.local_map_points = refineOnLocalMap(current, result);
   current.pose = result.pose;
   // The velocity is one frame's motion only when no frame was skipped in between.
   velocity_ = history_.front().pose.inverse() * current.pose;

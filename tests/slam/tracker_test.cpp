@@ -67,6 +67,22 @@ TEST(Tracker, FollowsASyntheticRoomWithOurDescriptor) {
   EXPECT_EQ(tracker.history().size(), 5u);
 }
 
+TEST(Tracker, LocalMapRefinementUsesEveryKeptFrame) {
+  TrackerOptions options;
+  options.local_map_frames = 5;
+  RgbdTracker tracker(descriptor("ours"), options);
+  for (int k = 0; k < 4; ++k) {
+    const TrackResult r = tracker.track(renderRoom(roomPose(k)), k / 30.0);
+    ASSERT_TRUE(r.tracked) << r.reason;
+    const Eigen::Isometry3d truth = roomPose(0).inverse() * roomPose(k);
+    EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.01) << "frame " << k;
+    // From the third frame on, points of more than one kept frame enter the refinement.
+    if (k >= 2) {
+      EXPECT_GT(r.local_map_points, r.inliers);
+    }
+  }
+}
+
 TEST(Tracker, SkipsABlankFrameAndFallsBackToEarlierFrames) {
   TrackerOptions options;
   options.motion_model = MotionModel::kConstant;

@@ -20,7 +20,8 @@ namespace hnav::slam {
 struct SequenceOptions {
   TrackerOptions tracker;
   std::string descriptor = "ours";   ///< "ours" or "orb" (features::makeDescriptor)
-  std::size_t max_frames = 0;        ///< use the first N frames (0: all)
+  std::size_t first_frame = 0;       ///< skip the first N frames of the sequence
+  std::size_t max_frames = 0;        ///< then use at most N frames (0: all)
   double association_s = 0.02;       ///< colour–depth pairing by nearest timestamp within this, seconds
   bool isValid(std::string* why) const;
 };

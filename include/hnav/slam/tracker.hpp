@@ -40,7 +40,7 @@ std::string motionModelName(MotionModel model);
 
 /// Settings of the tracker.
 struct TrackerOptions {
-  features::DetectorOptions detector;        ///< keypoints per frame (500, OpenCV's ORB detector)
+  features::DetectorOptions detector{.features = 1000};  ///< keypoints per frame (OpenCV's ORB detector)
   features::MatchFilterOptions matching;     ///< mutual + ratio r = 0.8 (eq. 4.5)
   features::RansacOptions ransac;            ///< 3-point SVD hypotheses, inlier threshold 3 cm
   int min_inliers = 15;                      ///< fewer RANSAC inliers: no transform to that reference
@@ -50,6 +50,9 @@ struct TrackerOptions {
   bool refine = true;                        ///< Ceres pose refinement on the inliers
   double huber_px = 2.0;                     ///< Huber loss scale of the reprojection error, pixels
   double baseline_m = 0.08;                  ///< virtual stereo baseline of the depth term (Kinect ≈ 8 cm), metres
+  /// With refine: the pose is refined again on the matching points of this many kept frames (the local map,
+  /// points fixed in world coordinates); 1 = the reference frame's inliers only.
+  int local_map_frames = 1;
   int refine_iterations = 20;                ///< Levenberg–Marquardt iterations at most
   double window_px = 24.0;                   ///< kConstant: search radius around a predicted keypoint, pixels
   bool isValid(std::string* why) const;
@@ -89,6 +92,7 @@ struct TrackResult {
   int matches = 0;              ///< pairs after the filters (with depth at both ends)
   int inliers = 0;              ///< RANSAC inliers
   double rms_m = 0.0;           ///< RANSAC inlier RMS, metres
+  int local_map_points = 0;     ///< points of the local map the final refinement used (0: none)
   std::string reason;           ///< why the frame was skipped (empty when tracked)
   nlohmann::json toJson() const;
 };
@@ -107,6 +111,8 @@ class RgbdTracker {
  private:
   TrackResult trackAgainst(const FrameFeatures& current, const FrameFeatures& reference,
                            const Eigen::Isometry3d* predicted_cur_ref) const;
+  /// Refines result.pose on the kept frames' matching points; returns how many were used.
+  int refineOnLocalMap(const FrameFeatures& current, TrackResult& result) const;
   std::shared_ptr<const features::Descriptor> descriptor_;
   TrackerOptions options_;
   std::deque<FrameFeatures> history_;
