@@ -9,6 +9,7 @@
 #include "hnav/features/rgbd_frame.hpp"
 #include "hnav/slam/evaluation.hpp"
 #include "hnav/slam/sequence.hpp"
+#include "hnav/slam/vocabulary.hpp"
 
 namespace hnav::cli {
 namespace {
@@ -72,6 +73,46 @@ int runRun(RunArgs& a) {
   return 0;
 }
 
+struct VocabTrainArgs {
+  CommonOptions common;
+  std::vector<std::string> sequences;
+  std::string out_file;
+  VocabularyOptions options;
+  VocabularyTrainingData data;
+};
+
+int runVocabTrain(VocabTrainArgs& a) {
+  a.options.seed = a.common.seed;
+  requireValid(a.options, "options");
+  requireValid(a.data, "options");
+  std::vector<std::filesystem::path> dirs(a.sequences.begin(), a.sequences.end());
+  const cv::Mat descriptors = collectTrainingDescriptors(dirs, a.data);
+  const BinaryVocabulary vocabulary = BinaryVocabulary::train(descriptors, a.options, a.data.descriptor);
+  vocabulary.save(a.out_file);
+  if (a.common.json) {
+    printJson(vocabulary.info());
+  } else if (!a.common.quiet) {
+    std::printf("%d words (%zu nodes) from %d descriptors -> %s\n", vocabulary.words(), vocabulary.nodes().size(),
+                descriptors.rows, a.out_file.c_str());
+  }
+  return 0;
+}
+
+struct VocabInfoArgs {
+  CommonOptions common;
+  std::string file;
+};
+
+int runVocabInfo(VocabInfoArgs& a) {
+  const nlohmann::json info = BinaryVocabulary::load(a.file).info();
+  if (a.common.json) {
+    printJson(info);
+  } else {
+    std::cout << info.dump(2) << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
@@ -126,6 +167,31 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
                 "Refine each pose on the points of this many kept frames (1: the reference frame only)")
       ->check(numberIn(1, 100))->capture_default_str();
   CommandRegistry::addCommonOptions(v, run->common, true, true);
+
+  CLI::App* vocab = slam->add_subcommand("vocab", "The binary vocabulary of place recognition (4.4.3)");
+  vocab->require_subcommand(1);
+  auto train = std::make_shared<VocabTrainArgs>();
+  v = registry.addVerb(*vocab, "train",
+                       "Hierarchical k-majority clustering (Hamming) of the descriptors of RGB-D sequences",
+                       "hnav slam vocab train seq1 seq2 --descriptor ours --out vocabulary.bin",
+                       [train] { return runVocabTrain(*train); });
+  v->add_option("sequences", train->sequences, "TUM RGB-D sequence directories (with camera.yaml)")->required();
+  v->add_option("--out", train->out_file, "Vocabulary file to write")->required();
+  v->add_option("--descriptor", train->data.descriptor, "Binary descriptor: ours or orb")->capture_default_str();
+  v->add_option("--every", train->data.every, "Use every N-th frame")->check(numberIn(1, 1e6))->capture_default_str();
+  v->add_option("--features", train->data.features, "Keypoints per frame")
+      ->check(numberIn(10, 100000))->capture_default_str();
+  v->add_option("--branching", train->options.branching, "Children per node (k)")
+      ->check(numberIn(2, 1000))->capture_default_str();
+  v->add_option("--depth", train->options.depth, "Levels of the tree")->check(numberIn(1, 20))->capture_default_str();
+  v->add_option("--iterations", train->options.iterations, "k-majority iterations per node at most")
+      ->check(numberIn(1, 1000))->capture_default_str();
+  CommandRegistry::addCommonOptions(v, train->common, false, true);
+  auto info = std::make_shared<VocabInfoArgs>();
+  v = registry.addVerb(*vocab, "info", "Size and shape of a vocabulary file", "hnav slam vocab info vocabulary.bin",
+                       [info] { return runVocabInfo(*info); });
+  v->add_option("file", info->file, "Vocabulary file")->required();
+  CommandRegistry::addCommonOptions(v, info->common, false, false);
 }
 
 }  // namespace hnav::cli

@@ -8,6 +8,7 @@
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/slam/evaluation.hpp"
+#include "hnav/slam/vocabulary.hpp"
 
 namespace hnav::slam {
 namespace {
@@ -113,6 +114,41 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
                 summary.tracked, summary.frames);
   writeTopView(out_dir / "trajectory_top_view.png", title, {line}, {}, 2);
   return summary;
+}
+
+bool VocabularyTrainingData::isValid(std::string* why) const {
+  if (descriptor != "ours" && descriptor != "orb") {
+    if (why != nullptr) *why = "descriptor must be 'ours' or 'orb'";
+    return false;
+  }
+  return checkRange(every, 1, 1e6, "every", why) && checkRange(features, 10, 100000, "features", why) &&
+         checkRange(max_depth_m, 0.0, 1e3, "max_depth_m", why, true);
+}
+
+cv::Mat collectTrainingDescriptors(const std::vector<std::filesystem::path>& sequences,
+                                   const VocabularyTrainingData& data) {
+  requireValid(data, "vocabulary training");
+  if (sequences.empty()) throw InputError("sequences", "give at least one sequence directory");
+  const auto descriptor = features::makeDescriptor(data.descriptor, "--descriptor");
+  TrackerOptions options;
+  options.detector.features = data.features;
+  options.max_depth_m = data.max_depth_m;
+  cv::Mat all;
+  for (const std::filesystem::path& dir : sequences) {
+    const features::CameraIntrinsics camera = features::loadCameraIntrinsics(dir / "camera.yaml");
+    const std::vector<features::FramePaths> paths = features::readTumSequence(dir);
+    for (std::size_t i = 0; i < paths.size(); i += static_cast<std::size_t>(data.every)) {
+      features::RgbdFrame frame;
+      try {
+        frame = features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
+      } catch (const InputError& e) {
+        rethrowAtListLine(e, dir, paths[i]);
+      }
+      const FrameFeatures f = extractFeatures(frame, paths[i].timestamp, *descriptor, options);
+      if (!f.descriptors.empty()) all.push_back(f.descriptors);
+    }
+  }
+  return all;
 }
 
 }  // namespace hnav::slam

@@ -31,8 +31,8 @@ cv::Point2f distortedPixel(const CameraIntrinsics& c, const Eigen::Vector3d& p) 
   const cv::Matx33d k(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
   std::vector<cv::Point3d> object{{p.x(), p.y(), p.z()}};
   std::vector<cv::Point2d> image;
-  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), k, std::vector<double>(c.distortion.begin(), c.distortion.end()),
-                    image);
+  const std::vector<double> coefficients(c.distortion.begin(), c.distortion.end());
+  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), k, coefficients, image);
   return cv::Point2f(static_cast<float>(image[0].x), static_cast<float>(image[0].y));
 }
 
@@ -62,10 +62,8 @@ TEST(Distortion, UndistortedPixelsAreTheIdealProjection) {
   const CameraIntrinsics c = fr1(dir);
   std::vector<cv::Point2f> distorted;
   std::vector<Eigen::Vector3d> points;
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(0.5, 0.35, 1.0), Eigen::Vector3d(-0.4, 0.1, 1.2), Eigen::Vector3d(0, 0, 2)}) {
-    points.push_back(p);
-    distorted.push_back(distortedPixel(c, p));
-  }
+  points = {Eigen::Vector3d(0.5, 0.35, 1.0), Eigen::Vector3d(-0.4, 0.1, 1.2), Eigen::Vector3d(0, 0, 2)};
+  for (const Eigen::Vector3d& p : points) distorted.push_back(distortedPixel(c, p));
   const std::vector<cv::Point2f> ideal = undistortPixels(c, distorted);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& p = points[i];
