@@ -166,6 +166,10 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--local-map", run->options.tracker.local_map_frames,
                 "Refine each pose on the points of this many kept frames (1: the reference frame only)")
       ->check(numberIn(1, 100))->capture_default_str();
+  v->add_option("--keyframe-inliers", run->options.tracker.keyframe_min_inliers,
+                "Match to the reference keyframe first and keep it while it has this many inliers (0: frame to "
+                "frame only)")
+      ->check(numberIn(0, 1e6))->capture_default_str();
   CommandRegistry::addCommonOptions(v, run->common, true, true);
 
   CLI::App* vocab = slam->add_subcommand("vocab", "The binary vocabulary of place recognition (4.4.3)");

@@ -105,6 +105,7 @@ bool TrackerOptions::isValid(std::string* why) const {
          checkRange(huber_px, 0.0, 1e3, "huber_px", why, true) &&
          checkRange(baseline_m, 0.0, 10.0, "baseline_m", why, true) &&
          checkRange(local_map_frames, 1, 100, "local_map_frames", why) &&
+         checkRange(keyframe_min_inliers, 0, 1e6, "keyframe_min_inliers", why) &&
          checkRange(refine_iterations, 1, 1000, "refine_iterations", why) &&
          checkRange(window_px, 0.0, 1e4, "window_px", why, true);
 }
@@ -173,6 +174,7 @@ nlohmann::json TrackResult::toJson() const {
     out["predicted"] = predicted;
     out["rms_m"] = rms_m;
     out["local_map_points"] = local_map_points;
+    out["keyframe_reference"] = keyframe_reference;
   } else {
     out["reason"] = reason;
   }
@@ -276,12 +278,22 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
     result.tracked = true;
     result.reference_age = 0;
     result.keypoints = keypoints;
+    if (options_.keyframe_min_inliers > 0) keyframe_ = current;
     history_.push_front(std::move(current));
     return result;
   }
   std::string reasons;
   const bool consecutive = skipped_ == 0;
-  for (std::size_t age = 0; age < history_.size(); ++age) {
+  bool from_keyframe = false;
+  if (options_.keyframe_min_inliers > 0 && keyframe_) {
+    result = trackAgainst(current, *keyframe_, nullptr);
+    from_keyframe = result.tracked && result.inliers >= options_.keyframe_min_inliers;
+    if (from_keyframe) {
+      result.keyframe_reference = true;
+      result.reference_age = 0;
+    }
+  }
+  for (std::size_t age = 0; age < history_.size() && !from_keyframe; ++age) {
     const FrameFeatures& reference = history_[age];
     if (age == 0 && options_.motion_model == MotionModel::kConstant && has_velocity_ && consecutive) {
       const Eigen::Isometry3d predicted_world_cur = reference.pose * velocity_;
@@ -309,6 +321,7 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
   }
   if (options_.refine && options_.local_map_frames > 1) result.local_map_points = refineOnLocalMap(current, result);
   current.pose = result.pose;
+  if (options_.keyframe_min_inliers > 0 && !from_keyframe) keyframe_ = current;  // the reference keyframe moves on
   // The velocity is one frame's motion only when no frame was skipped in between.
   velocity_ = history_.front().pose.inverse() * current.pose;
   has_velocity_ = consecutive;

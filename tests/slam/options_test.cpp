@@ -37,6 +37,7 @@ TEST(SlamOptions, TrackerAndSequenceOptions) {
   expectRejected<TrackerOptions>([](TrackerOptions& o) { o.refine_iterations = 0; }, "refine_iterations");
   expectRejected<TrackerOptions>([](TrackerOptions& o) { o.window_px = 0.0; }, "window_px");
   expectRejected<TrackerOptions>([](TrackerOptions& o) { o.local_map_frames = 0; }, "local_map_frames");
+  expectRejected<TrackerOptions>([](TrackerOptions& o) { o.keyframe_min_inliers = -1; }, "keyframe_min_inliers");
   expectRejected<TrackerOptions>([](TrackerOptions& o) { o.matching.ratio = kNaN; }, "ratio");
   expectRejected<TrackerOptions>([](TrackerOptions& o) { o.detector.features = 0; }, "features");
   expectRejected<SequenceOptions>([](SequenceOptions& o) { o.descriptor = "sift"; }, "descriptor");

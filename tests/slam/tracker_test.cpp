@@ -83,6 +83,21 @@ TEST(Tracker, LocalMapRefinementUsesEveryKeptFrame) {
   }
 }
 
+TEST(Tracker, ReferenceKeyframeIsKeptWhileItHasEnoughInliers) {
+  TrackerOptions options;
+  options.keyframe_min_inliers = 40;
+  RgbdTracker tracker(descriptor("ours"), options);
+  int from_keyframe = 0;
+  for (int k = 0; k < 4; ++k) {
+    const TrackResult r = tracker.track(renderRoom(roomPose(k)), k / 30.0);
+    ASSERT_TRUE(r.tracked) << r.reason;
+    from_keyframe += r.keyframe_reference ? 1 : 0;
+    const Eigen::Isometry3d truth = roomPose(0).inverse() * roomPose(k);
+    EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.01) << "frame " << k;
+  }
+  EXPECT_GE(from_keyframe, 2);  // the small motion keeps frame 0 (or 1) as the reference
+}
+
 TEST(Tracker, SkipsABlankFrameAndFallsBackToEarlierFrames) {
   TrackerOptions options;
   options.motion_model = MotionModel::kConstant;

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,6 +54,11 @@ struct TrackerOptions {
   /// With refine: the pose is refined again on the matching points of this many kept frames (the local map,
   /// points fixed in world coordinates); 1 = the reference frame's inliers only.
   int local_map_frames = 1;
+  /// > 0: each frame is first matched to the reference keyframe and keeps that transform when it has at least
+  /// this many RANSAC inliers; otherwise it is tracked frame to frame as above and becomes the new reference
+  /// keyframe (ORB-SLAM's reference keyframe; less drift while the camera stays near a place). 0: frame to frame
+  /// only (the thesis's 4.4.1).
+  int keyframe_min_inliers = 0;
   int refine_iterations = 20;                ///< Levenberg–Marquardt iterations at most
   double window_px = 24.0;                   ///< kConstant: search radius around a predicted keypoint, pixels
   bool isValid(std::string* why) const;
@@ -93,6 +99,7 @@ struct TrackResult {
   int inliers = 0;              ///< RANSAC inliers
   double rms_m = 0.0;           ///< RANSAC inlier RMS, metres
   int local_map_points = 0;     ///< points of the local map the final refinement used (0: none)
+  bool keyframe_reference = false;  ///< the transform is to the reference keyframe
   std::string reason;           ///< why the frame was skipped (empty when tracked)
   nlohmann::json toJson() const;
 };
@@ -119,6 +126,7 @@ class RgbdTracker {
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< previous ← current of the last two tracked
   bool has_velocity_ = false;
   int skipped_ = 0;                      ///< frames skipped since the last tracked one
+  std::optional<FrameFeatures> keyframe_;  ///< the reference keyframe (keyframe_min_inliers > 0)
   features::CameraIntrinsics camera_;    ///< of the frame being tracked
 };
 
