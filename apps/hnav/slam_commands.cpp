@@ -162,6 +162,9 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(positiveUpTo(1.0))->capture_default_str();
   v->add_option("--huber", run->options.tracker.huber_px, "Huber loss scale of the refinement, pixels")
       ->check(positiveUpTo(1000.0))->capture_default_str();
+  v->add_option("--baseline", run->options.tracker.baseline_m,
+                "Virtual stereo baseline of the refinement's depth residual, metres (larger: depth weighs more)")
+      ->check(positiveUpTo(10.0))->capture_default_str();
   v->add_flag("--no-refine", run->no_refine, "Keep the RANSAC transform (no Ceres refinement)");
   v->add_option("--local-map", run->options.tracker.local_map_frames,
                 "Refine each pose on the points of this many kept frames (1: the reference frame only)")

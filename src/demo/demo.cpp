@@ -53,6 +53,9 @@ DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
 #ifdef HNAV_HAVE_FEATURES
       {"features", &addFeaturesSection, 0.15},
 #endif
+#ifdef HNAV_HAVE_SLAM
+      {"slam", &addSlamSection, 0.1},
+#endif
 #ifdef HNAV_HAVE_SCENE
       {"scene", &addSceneSection, 0.15},
 #endif

@@ -143,6 +143,9 @@ nlohmann::json expectedSections() {
 #ifdef HNAV_HAVE_FEATURES
   s.push_back("features");
 #endif
+#ifdef HNAV_HAVE_SLAM
+  s.push_back("slam");
+#endif
 #ifdef HNAV_HAVE_SCENE
   s.push_back("scene");
 #endif
@@ -206,6 +209,15 @@ void checkFeatures(const nlohmann::json& f) {
   EXPECT_GT(f["synthetic"]["translate:10"]["ours"]["final_precision"].get<double>(), 0.9);
 }
 
+void checkSlam(const nlohmann::json& slam) {
+  const nlohmann::json& g = slam["generated"];
+  EXPECT_EQ(g["pairs"], 200);
+  EXPECT_GT(g["ate_rmse_m"].get<double>(), 0.01);  // the heading drift leaves an error the alignment cannot remove
+  EXPECT_LT(g["ate_rmse_m"].get<double>(), 0.5);
+  EXPECT_GT(g["rpe_per_frame_m"].get<double>(), 0.0);
+  EXPECT_FALSE(slam.contains("fr3_tracking"));  // no data: no real part
+}
+
 void checkScene(const nlohmann::json& scene) {
   const nlohmann::json& kitchen = scene["kitchen"];
   EXPECT_GE(kitchen["articulations"].get<int>(), 1);
@@ -224,6 +236,7 @@ void checkNumbers(const nlohmann::json& n) {
     if (section == "tsp") checkTsp(numbers);
     if (section == "explore") checkExplore(numbers);
     if (section == "features") checkFeatures(numbers);
+    if (section == "slam") checkSlam(numbers);
     if (section == "scene") checkScene(numbers);
     if (section == "directions") checkDirections(numbers);
   }

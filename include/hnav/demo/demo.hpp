@@ -45,6 +45,10 @@ nlohmann::json addExploreSection(HtmlReport& report, const DemoOptions& options,
 /// 100 descriptors) on a generated frame and on the TUM fr2/desk frames when present. Side files under
 /// options.out / "features".
 nlohmann::json addFeaturesSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+/// The slam section: ATE/RPE of a generated walk with a drifting estimate, and when present the tracker on the
+/// 16 fr3 frames and RGBD-SLAM's fr1_xyz estimate. Side files under options.out / "slam".
+nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+
 /// The scene section: the cupboard (when present) and a generated kitchen, doors closed and open, rendered with
 /// GLES 3.2 and compared with the ray caster (ray caster only when EGL is unavailable). Side files under
 /// options.out / "scene".
@@ -56,7 +60,7 @@ nlohmann::json addDirectionsSection(HtmlReport& report, const DemoOptions& optio
 /// The floor plan every section of the demo shares (30 m × 20 m office floor, wide margin for legends).
 FloorPlanOptions demoFloorPlanOptions(std::uint64_t seed);
 
-/// Runs the section of every system that is built (core always; tsp, explore, features, scene and directions
+/// Runs the section of every system that is built (core always; tsp, explore, features, slam, scene and directions
 /// when their modules are, HNAV_WITH_<MODULE>; only those add*Section functions exist) and writes DIR/index.html
 /// (atomically). Throws InputError when out is not a directory.
 DemoSummary runDemo(const DemoOptions& options, Progress* progress = nullptr);
