@@ -131,7 +131,7 @@ cv::Mat decodeFramePng(std::string_view bytes, const std::string& source, bool e
   static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static constexpr unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
   if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) {
-    throw InputError(source, "not a PNG file (bad signature)");
+    throw InputError(source, "not a PNG file (bad signature)" + std::string(expect_16bit_grey ? "" : " nor a JPEG"));
   }
   const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() < 33 || std::memcmp(u + 12, "IHDR", 4) != 0 || readBigEndian32(u + 8) != 13) {
@@ -176,9 +176,29 @@ cv::Mat decodeFramePng(std::string_view bytes, const std::string& source, bool e
   return image;
 }
 
+cv::Mat decodeColourImage(std::string_view bytes, const std::string& source) {
+  const auto* u = reinterpret_cast<const unsigned char*>(bytes.data());
+  if (bytes.size() < 3 || u[0] != 0xFF || u[1] != 0xD8 || u[2] != 0xFF) return decodeFramePng(bytes, source, false);
+  // JPEG: a complete file ends with the EOI marker (some writers pad it with zero bytes).
+  std::size_t end = bytes.size();
+  while (end > 0 && u[end - 1] == 0) --end;
+  if (end < 4 || u[end - 2] != 0xFF || u[end - 1] != 0xD9) {
+    throw InputError(source, "truncated JPEG (the file does not end with an EOI marker)");
+  }
+  const std::vector<unsigned char> buffer(u, u + bytes.size());
+  cv::Mat image;
+  try {
+    image = cv::imdecode(buffer, cv::IMREAD_COLOR);
+  } catch (const cv::Exception& e) {
+    throw InputError(source, std::string("corrupt JPEG: ") + e.what());
+  }
+  if (image.empty() || image.type() != CV_8UC3) throw InputError(source, "corrupt JPEG (image data could not be decoded)");
+  return image;
+}
+
 RgbdFrame loadRgbdFrame(const std::filesystem::path& rgb_png, const std::filesystem::path& depth_png,
                         const CameraIntrinsics& camera) {
-  const cv::Mat bgr = decodeFramePng(readFile(rgb_png, std::uint64_t{1} << 30), rgb_png.string(), false);
+  const cv::Mat bgr = decodeColourImage(readFile(rgb_png, std::uint64_t{1} << 30), rgb_png.string());
   const cv::Mat depth = decodeFramePng(readFile(depth_png, std::uint64_t{1} << 30), depth_png.string(), true);
   if (depth.size() != bgr.size()) {
     throw InputError(depth_png.string(), "depth is " + std::to_string(depth.cols) + "x" + std::to_string(depth.rows) +

@@ -67,11 +67,15 @@ struct RgbdFrame {
 RgbdFrame makeRgbdFrame(const cv::Mat& bgr, const cv::Mat& depth, const CameraIntrinsics& camera,
                         const std::string& source);
 
-/// Reads a frame: colour PNG (8-bit grey, RGB or RGBA), depth PNG (16-bit single channel), camera. Throws
-/// InputError for a file that is not a PNG, a truncated or corrupt PNG, an 8-bit depth image, a colour image that
-/// is not 8-bit, or images of different sizes. A depth image without any reading is valid.
+/// Reads a frame: colour PNG (8-bit grey, RGB or RGBA) or JPEG, depth PNG (16-bit single channel), camera.
+/// Throws InputError for a file that is neither, a truncated or corrupt PNG or JPEG, an 8-bit depth image, a
+/// colour image that is not 8-bit, or images of different sizes. A depth image without any reading is valid.
 RgbdFrame loadRgbdFrame(const std::filesystem::path& rgb_png, const std::filesystem::path& depth_png,
                         const CameraIntrinsics& camera);
+
+/// Decodes a colour image: a JPEG (signature FF D8 FF; refused when it does not end with the EOI marker or does
+/// not decode) or else a PNG as decodeFramePng. Throws InputError naming `source`.
+cv::Mat decodeColourImage(std::string_view bytes, const std::string& source);
 
 /// Decodes PNG bytes with OpenCV after checking the signature, the IHDR header and the IEND trailer (so a
 /// truncated file is reported as such). `expect_16bit_grey` selects the depth checks. Throws InputError naming
