@@ -5,6 +5,9 @@
 
 #include "hnav/core/error.hpp"
 #include "hnav/slam/place_recognition.hpp"
+#include "hnav/slam/tracker.hpp"
+#include "hnav/slam/vocabulary.hpp"
+#include "test_support.hpp"
 
 namespace hnav::slam {
 namespace {
@@ -42,6 +45,43 @@ TEST(BowRecognizer, RepeatedWordsWeighByTermFrequency) {
   EXPECT_NEAR(a[0].score, 1.0, 1e-12);
   EXPECT_EQ(a[1].place, 20);
   EXPECT_NEAR(a[1].score, 0.5, 1e-12);  // shares 1/4 + 1/4 of the normalised mass: ½ (2·¼ + 2·¼)
+}
+
+TEST(BowRecognizer, RecognisesTheSameViewAmongRealFrames) {
+  HNAV_REQUIRE_DATA(list, "rgbd-seq/freiburg3_long_office_household_first16/rgb.txt");
+  const auto dir = list.parent_path();
+  const auto frames = features::readTumSequence(dir);
+  const auto camera = features::loadCameraIntrinsics(dir / "camera.yaml");
+  const auto orb = features::makeDescriptor("orb");
+  const TrackerOptions options;
+  std::vector<FrameFeatures> described;
+  cv::Mat all;
+  for (const std::size_t i : {std::size_t{0}, std::size_t{15}}) {
+    described.push_back(extractFeatures(features::loadRgbdFrame(frames[i].rgb, frames[i].depth, camera), 0.0, *orb,
+                                        options));
+    all.push_back(described.back().descriptors);
+  }
+  VocabularyOptions vocabulary_options;
+  vocabulary_options.branching = 8;
+  vocabulary_options.depth = 3;
+  const BinaryVocabulary vocabulary = BinaryVocabulary::train(all, vocabulary_options, "orb");
+  // Two places: frame 0 and a different-looking one (frame 0 mirrored left-right: ORB is not mirror invariant).
+  BowRecognizer bow;
+  bow.add(0, vocabulary.wordsOf(described[0].descriptors));
+  const auto mirrored_frame = [&] {
+    features::RgbdFrame f = features::loadRgbdFrame(frames[0].rgb, frames[0].depth, camera);
+    cv::flip(f.bgr, f.bgr, 1);
+    cv::flip(f.depth_m, f.depth_m, 1);
+    return f;
+  }();
+  bow.add(1, vocabulary.wordsOf(extractFeatures(mirrored_frame, 0.0, *orb, options).descriptors));
+  // Frame 15 (0.5 s later, 2 cm away) is recognised as place 0.
+  const auto matches = bow.query(vocabulary.wordsOf(described[1].descriptors), 2);
+  ASSERT_FALSE(matches.empty());
+  EXPECT_EQ(matches[0].place, 0);
+  if (matches.size() > 1) {
+    EXPECT_GT(matches[0].score, 2.0 * matches[1].score);  // 0.69 against 0.18 when written
+  }
 }
 
 TEST(BowRecognizer, FactoryKnowsBow) {
