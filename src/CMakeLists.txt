@@ -23,7 +23,7 @@ if(HNAV_HAVE_FEATURES)
 endif()
 if(HNAV_HAVE_SLAM)
   # RGB-D SLAM and the TUM benchmark's error measures (ch. 4.4–4.5).
-  hnav_module(NAME slam DEPS hnav::core hnav::features hnav::viz PRIVATE_DEPS Ceres::ceres opencv_calib3d)
+  hnav_module(NAME slam DEPS hnav::core hnav::features hnav::viz PRIVATE_DEPS Ceres::ceres opencv_calib3d Threads::Threads)
 endif()
 if(HNAV_HAVE_GL)
   hnav_module(NAME gl DEPS hnav::core PkgConfig::GLESV2 PRIVATE_DEPS PkgConfig::EGL)

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <future>
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
@@ -65,14 +66,23 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   RgbdTracker tracker(descriptor, options.tracker);
   SequenceSummary summary;
   const auto start = std::chrono::steady_clock::now();
+  // The next frame is decoded on a second thread while this one is tracked (PNG decoding costs about as much
+  // as tracking); the results do not depend on it.
+  const auto load = [&](std::size_t i) {
+    return std::async(std::launch::async, [&paths, &camera, i] {
+      return features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
+    });
+  };
+  std::future<features::RgbdFrame> next = load(0);
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const features::FramePaths& p = paths[i];
     features::RgbdFrame frame;
     try {
-      frame = features::loadRgbdFrame(p.rgb, p.depth, camera);
+      frame = next.get();
     } catch (const InputError& e) {
       rethrowAtListLine(e, dir, p);
     }
+    if (i + 1 < paths.size()) next = load(i + 1);
     if (i == 0) {
       summary.width = frame.width();
       summary.height = frame.height();

@@ -80,7 +80,7 @@ TEST(BowRecognizer, RecognisesTheSameViewAmongRealFrames) {
   ASSERT_FALSE(matches.empty());
   EXPECT_EQ(matches[0].place, 0);
   if (matches.size() > 1) {
-    EXPECT_GT(matches[0].score, 2.0 * matches[1].score);  // 0.69 against 0.18 when written
+    EXPECT_GT(matches[0].score, 2.0 * matches[1].score);  // 0.69 against 0.18 on these frames
   }
 }
 

@@ -31,7 +31,7 @@ struct SequenceSummary {
   std::size_t frames = 0;                 ///< frames read
   std::size_t tracked = 0;                ///< frames with a pose (the first included)
   std::size_t skipped = 0;                ///< frames without one
-  double seconds = 0.0;                   ///< wall time of tracking (image decoding included), seconds
+  double seconds = 0.0;                   ///< wall time of decoding (on a second thread, overlapped) and tracking, seconds
   double fps = 0.0;                       ///< frames / seconds
   int width = 0, height = 0;              ///< image size, pixels
   std::vector<StampedPose> trajectory;    ///< world ← camera of each tracked frame
