@@ -2,7 +2,9 @@
 
 #include "hnav/slam/sequence.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <future>
 
@@ -20,6 +22,29 @@ namespace {
   const std::filesystem::path list = dir / (depth ? "depth.txt" : "rgb.txt");
   const std::filesystem::path& image = depth ? p.depth : p.rgb;
   throw InputError(list.string(), image.filename().string() + ": " + e.detail(), depth ? p.depth_line : p.rgb_line);
+}
+
+// The keypoints with depth of a tracked frame, in world coordinates, coloured from the frame: "x y z r g b".
+void appendCloud(const FrameFeatures& f, const features::RgbdFrame& frame, std::string& cloud) {
+  char line[96];
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    if (!f.has_depth[i]) continue;
+    const Eigen::Vector3d w = f.pose * f.points[i];
+    const int x = std::clamp(static_cast<int>(std::lround(f.keypoints[i].pt.x)), 0, frame.width() - 1);
+    const int y = std::clamp(static_cast<int>(std::lround(f.keypoints[i].pt.y)), 0, frame.height() - 1);
+    const cv::Vec3b bgr = frame.bgr.at<cv::Vec3b>(y, x);
+    std::snprintf(line, sizeof line, "%.4f %.4f %.4f %d %d %d\n", w.x(), w.y(), w.z(), bgr[2], bgr[1], bgr[0]);
+    cloud += line;
+  }
+}
+
+// An ASCII PLY of the points appendCloud collected.
+void writeCloud(const std::filesystem::path& path, const std::string& cloud) {
+  const auto vertices = std::count(cloud.begin(), cloud.end(), '\n');
+  writeFileAtomic(path, "ply\nformat ascii 1.0\ncomment hnav slam run: keypoints of the tracked frames, world frame, "
+                        "metres\nelement vertex " + std::to_string(vertices) +
+                            "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+                            "property uchar green\nproperty uchar blue\nend_header\n" + cloud);
 }
 
 }  // namespace
@@ -65,6 +90,7 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
   RgbdTracker tracker(descriptor, options.tracker);
   SequenceSummary summary;
+  std::string cloud;
   const auto start = std::chrono::steady_clock::now();
   // The next frame is decoded on a second thread while this one is tracked (PNG decoding costs about as much
   // as tracking); the results do not depend on it.
@@ -97,6 +123,7 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
     if (result.tracked) {
       summary.trajectory.push_back({p.timestamp, result.pose});
       ++summary.tracked;
+      if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
     } else {
       ++summary.skipped;
     }
@@ -117,6 +144,7 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   document["max_depth_m"] = options.tracker.max_depth_m;
   writeJsonAtomic(out_dir / "summary.json", document);
   writeJsonAtomic(out_dir / "frames.json", summary.log);
+  writeCloud(out_dir / "points.ply", cloud);
   TopViewLine line{"estimate", {}};
   for (const StampedPose& pose : summary.trajectory) line.points.push_back(pose.pose.translation());
   char title[96];

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -122,6 +123,22 @@ TEST(SlamCli, RunTracksASyntheticSequence) {
   const Eigen::Isometry3d truth = testing::roomPose(0).inverse() * testing::roomPose(3);
   EXPECT_LT((trajectory[3].pose.translation() - truth.translation()).norm(), 0.01);
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "trajectory_top_view.png"), 1000u);
+  // The point cloud: a PLY header with the vertex count, then that many points, all inside the room.
+  std::istringstream ply(readFile(dir / "out" / "points.ply"));
+  std::string line;
+  long vertices = -1;
+  while (std::getline(ply, line) && line != "end_header") {
+    if (line.rfind("element vertex ", 0) == 0) vertices = std::stol(line.substr(15));
+  }
+  ASSERT_GT(vertices, 100);
+  long read = 0;
+  double x, y, z;
+  int red, green, blue;
+  while (ply >> x >> y >> z >> red >> green >> blue) {
+    ++read;
+    EXPECT_TRUE(std::abs(x) < 1.7 && y < 1.1 && z < 3.2 && z > 0.0) << x << " " << y << " " << z;
+  }
+  EXPECT_EQ(read, vertices);
 }
 
 TEST(SlamCli, RunMalformedSequencesNameFileAndLine) {

@@ -41,7 +41,8 @@ struct SequenceSummary {
 
 /// Tracks every frame of the sequence in `dir` (rgb.txt, depth.txt). Every listed image's existence is checked
 /// before the run; a missing image, an undecodable one or a depth image of another size throws InputError naming
-/// the list file and line (nothing is written then). With a non-empty `out_dir`, writes trajectory.txt, summary.json, frames.json and
+/// the list file and line (nothing is written then). With a non-empty `out_dir`, writes trajectory.txt,
+/// summary.json, frames.json, points.ply (every tracked frame's keypoints with depth, world frame, coloured) and
 /// trajectory_top_view.{png,svg} there.
 SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
                             const SequenceOptions& options, const std::filesystem::path& out_dir,
