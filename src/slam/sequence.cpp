@@ -1,0 +1,192 @@
+// `hnav slam run`: the tracker over a TUM sequence, its trajectory, log, speed and top view.
+
+#include "hnav/slam/sequence.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <future>
+
+#include "hnav/core/error.hpp"
+#include "hnav/core/io.hpp"
+#include "hnav/slam/evaluation.hpp"
+#include "hnav/slam/vocabulary.hpp"
+
+namespace hnav::slam {
+namespace {
+
+// The list file and line that named the image an error is about.
+[[noreturn]] void rethrowAtListLine(const InputError& e, const std::filesystem::path& dir, const features::FramePaths& p) {
+  const bool depth = e.source() == p.depth.string();
+  const std::filesystem::path list = dir / (depth ? "depth.txt" : "rgb.txt");
+  const std::filesystem::path& image = depth ? p.depth : p.rgb;
+  throw InputError(list.string(), image.filename().string() + ": " + e.detail(), depth ? p.depth_line : p.rgb_line);
+}
+
+// The keypoints with depth of a tracked frame, in world coordinates, coloured from the frame: "x y z r g b".
+void appendCloud(const FrameFeatures& f, const features::RgbdFrame& frame, std::string& cloud) {
+  char line[96];
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    if (!f.has_depth[i]) continue;
+    const Eigen::Vector3d w = f.pose * f.points[i];
+    const int x = std::clamp(static_cast<int>(std::lround(f.keypoints[i].pt.x)), 0, frame.width() - 1);
+    const int y = std::clamp(static_cast<int>(std::lround(f.keypoints[i].pt.y)), 0, frame.height() - 1);
+    const cv::Vec3b bgr = frame.bgr.at<cv::Vec3b>(y, x);
+    std::snprintf(line, sizeof line, "%.4f %.4f %.4f %d %d %d\n", w.x(), w.y(), w.z(), bgr[2], bgr[1], bgr[0]);
+    cloud += line;
+  }
+}
+
+// An ASCII PLY of the points appendCloud collected.
+void writeCloud(const std::filesystem::path& path, const std::string& cloud) {
+  const auto vertices = std::count(cloud.begin(), cloud.end(), '\n');
+  writeFileAtomic(path, "ply\nformat ascii 1.0\ncomment hnav slam run: keypoints of the tracked frames, world frame, "
+                        "metres\nelement vertex " + std::to_string(vertices) +
+                            "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+                            "property uchar green\nproperty uchar blue\nend_header\n" + cloud);
+}
+
+}  // namespace
+
+bool SequenceOptions::isValid(std::string* why) const {
+  if (!tracker.isValid(why)) return false;
+  if (descriptor != "ours" && descriptor != "orb") {
+    if (why != nullptr) *why = "descriptor must be 'ours' or 'orb'";
+    return false;
+  }
+  return checkRange(association_s, 0.0, 1.0, "association_s", why, true);
+}
+
+nlohmann::json SequenceSummary::toJson() const {
+  nlohmann::json skipped_frames = nlohmann::json::array();
+  for (const nlohmann::json& entry : log) {
+    if (!entry["tracked"].get<bool>()) skipped_frames.push_back({{"time", entry["time"]}, {"reason", entry["reason"]}});
+  }
+  return {{"frames", frames},   {"tracked", tracked}, {"skipped", skipped},
+          {"seconds", seconds}, {"fps", fps},         {"image_size", {width, height}},
+          {"skipped_frames", skipped_frames}};
+}
+
+SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
+                            const SequenceOptions& options, const std::filesystem::path& out_dir,
+                            Progress* progress) {
+  requireValid(options, "slam options");
+  std::vector<features::FramePaths> paths = features::readTumSequence(dir, options.association_s);
+  if (options.first_frame >= paths.size()) {
+    throw InputError((dir / "rgb.txt").string(), "the sequence has " + std::to_string(paths.size()) +
+                                                     " frames, none after skipping " + std::to_string(options.first_frame));
+  }
+  paths.erase(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(options.first_frame));
+  if (options.max_frames > 0 && paths.size() > options.max_frames) paths.resize(options.max_frames);
+  for (const features::FramePaths& p : paths) {
+    if (!std::filesystem::is_regular_file(p.rgb)) {
+      throw InputError((dir / "rgb.txt").string(), p.rgb.string() + ": image file not found", p.rgb_line);
+    }
+    if (!std::filesystem::is_regular_file(p.depth)) {
+      throw InputError((dir / "depth.txt").string(), p.depth.string() + ": image file not found", p.depth_line);
+    }
+  }
+  std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
+  RgbdTracker tracker(descriptor, options.tracker);
+  SequenceSummary summary;
+  std::string cloud;
+  const auto start = std::chrono::steady_clock::now();
+  // The next frame is decoded on a second thread while this one is tracked (PNG decoding costs about as much
+  // as tracking); the results do not depend on it.
+  const auto load = [&](std::size_t i) {
+    return std::async(std::launch::async, [&paths, &camera, i] {
+      return features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
+    });
+  };
+  std::future<features::RgbdFrame> next = load(0);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const features::FramePaths& p = paths[i];
+    features::RgbdFrame frame;
+    try {
+      frame = next.get();
+    } catch (const InputError& e) {
+      rethrowAtListLine(e, dir, p);
+    }
+    if (i + 1 < paths.size()) next = load(i + 1);
+    if (i == 0) {
+      summary.width = frame.width();
+      summary.height = frame.height();
+    } else if (frame.width() != summary.width || frame.height() != summary.height) {
+      throw InputError((dir / "rgb.txt").string(), p.rgb.filename().string() + ": image size differs from the first frame's",
+                       p.rgb_line);
+    }
+    const TrackResult result = tracker.track(frame, p.timestamp);
+    nlohmann::json entry = result.toJson();
+    entry["time"] = p.timestamp;
+    summary.log.push_back(entry);
+    if (result.tracked) {
+      summary.trajectory.push_back({p.timestamp, result.pose});
+      ++summary.tracked;
+      if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
+    } else {
+      ++summary.skipped;
+    }
+    if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(paths.size()), "tracking");
+  }
+  summary.frames = paths.size();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.fps = summary.seconds > 0.0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
+  if (out_dir.empty()) return summary;
+  ensureDirectory(out_dir);
+  writeTumTrajectory(out_dir / "trajectory.txt", summary.trajectory,
+                     "hnav slam run " + dir.filename().string() + " (" + options.descriptor + ", motion model " +
+                         motionModelName(options.tracker.motion_model) + ")");
+  nlohmann::json document = summary.toJson();
+  document["sequence"] = dir.string();
+  document["descriptor"] = options.descriptor;
+  document["motion_model"] = motionModelName(options.tracker.motion_model);
+  document["max_depth_m"] = options.tracker.max_depth_m;
+  writeJsonAtomic(out_dir / "summary.json", document);
+  writeJsonAtomic(out_dir / "frames.json", summary.log);
+  writeCloud(out_dir / "points.ply", cloud);
+  TopViewLine line{"estimate", {}};
+  for (const StampedPose& pose : summary.trajectory) line.points.push_back(pose.pose.translation());
+  char title[96];
+  std::snprintf(title, sizeof title, "Estimated trajectory (x-z, first camera's frame), %zu of %zu frames tracked",
+                summary.tracked, summary.frames);
+  writeTopView(out_dir / "trajectory_top_view.png", title, {line}, {}, 2);
+  return summary;
+}
+
+bool VocabularyTrainingData::isValid(std::string* why) const {
+  if (descriptor != "ours" && descriptor != "orb") {
+    if (why != nullptr) *why = "descriptor must be 'ours' or 'orb'";
+    return false;
+  }
+  return checkRange(every, 1, 1e6, "every", why) && checkRange(features, 10, 100000, "features", why) &&
+         checkRange(max_depth_m, 0.0, 1e3, "max_depth_m", why, true);
+}
+
+cv::Mat collectTrainingDescriptors(const std::vector<std::filesystem::path>& sequences,
+                                   const VocabularyTrainingData& data) {
+  requireValid(data, "vocabulary training");
+  if (sequences.empty()) throw InputError("sequences", "give at least one sequence directory");
+  const auto descriptor = features::makeDescriptor(data.descriptor, "--descriptor");
+  TrackerOptions options;
+  options.detector.features = data.features;
+  options.max_depth_m = data.max_depth_m;
+  cv::Mat all;
+  for (const std::filesystem::path& dir : sequences) {
+    const features::CameraIntrinsics camera = features::loadCameraIntrinsics(dir / "camera.yaml");
+    const std::vector<features::FramePaths> paths = features::readTumSequence(dir);
+    for (std::size_t i = 0; i < paths.size(); i += static_cast<std::size_t>(data.every)) {
+      features::RgbdFrame frame;
+      try {
+        frame = features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
+      } catch (const InputError& e) {
+        rethrowAtListLine(e, dir, paths[i]);
+      }
+      const FrameFeatures f = extractFeatures(frame, paths[i].timestamp, *descriptor, options);
+      if (!f.descriptors.empty()) all.push_back(f.descriptors);
+    }
+  }
+  return all;
+}
+
+}  // namespace hnav::slam
