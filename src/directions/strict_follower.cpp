@@ -7,33 +7,13 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "directions/strict_follower_sight.hpp"
 #include "hnav/core/error.hpp"
 
 namespace hnav::directions {
 namespace {
 
-constexpr double kHalfTurn = 3.14159265358979323846;
-constexpr double kPerDegree = kHalfTurn / 180.0;
-
-// An angle folded into (−π, π].
-double wrap(double a) {
-  while (a > kHalfTurn) a -= 2.0 * kHalfTurn;
-  while (a <= -kHalfTurn) a += 2.0 * kHalfTurn;
-  return a;
-}
-
-double headingOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
-
-// The point `s` metres along a polyline (clamped to its ends).
-Eigen::Vector2d pointAlong(const std::vector<Eigen::Vector2d>& line, double s) {
-  if (s <= 0.0) return line.front();
-  for (std::size_t k = 1; k < line.size(); ++k) {
-    const double len = (line[k] - line[k - 1]).norm();
-    if (s <= len && len > 0.0) return line[k - 1] + (line[k] - line[k - 1]) * (s / len);
-    s -= len;
-  }
-  return line.back();
-}
+using namespace strict;
 
 // Where the walker stands: at `node`, having arrived on `edge` (the start: node −1 on the start edge).
 struct Stand {
@@ -41,10 +21,10 @@ struct Stand {
   int edge = -1;
 };
 
-class Stranger {
+class Stranger : StrangerSight {
  public:
   Stranger(const WalkingMap& map, const Route& route, const RecipientOptions& o)
-      : map_(map), route_(route), o_(o), goal_edge_(route.points.back().edge_in),
+      : StrangerSight(map, o), route_(route), goal_edge_(route.points.back().edge_in),
         route_edges_(route.edges.begin(), route.edges.end()) {
     const EdgeSnap g = snapToEdge(map, route.goal);
     goal_along_ = g.edge == goal_edge_ ? g.along_m : 0.0;
@@ -79,34 +59,6 @@ class Stranger {
     return false;
   }
 
-  // Heading leaving `node` along `edge`, 15 m out.
-  double leaving(int node, int edge) const {
-    const StreetEdge& e = map_.edges()[edge];
-    std::vector<Eigen::Vector2d> line = e.polyline;
-    if (line.size() < 2) line = {map_.nodes()[e.from], map_.nodes()[e.to]};
-    if (e.to == node && e.from != node) std::reverse(line.begin(), line.end());
-    return headingOf(pointAlong(line, 15.0) - line.front());
-  }
-  double arriving(int node, int edge) const { return wrap(leaving(node, edge) + kHalfTurn); }
-  // Relative angle of branch b at node for someone who arrived on a (positive = left).
-  double bend(int node, int a, int b) const { return wrap(leaving(node, b) - arriving(node, a)); }
-
-  std::vector<int> branches(int node, int arrival) const {
-    std::vector<int> out;
-    bool skipped = false;
-    for (const int b : map_.incident(node)) {
-      if (b == arrival && !skipped) {
-        skipped = true;
-        continue;
-      }
-      out.push_back(b);
-    }
-    return out;
-  }
-  bool notices(int arrival, int b) const {
-    const auto minor = [](StreetCategory c) { return c == StreetCategory::kFootway || c == StreetCategory::kService; };
-    return !o_.ignore_minor_branches || !minor(map_.edges()[b].category) || minor(map_.edges()[arrival].category);
-  }
   bool isJunction(int node, int arrival) const {
     int seen = 0;
     for (const int b : branches(node, arrival)) seen += notices(arrival, b) ? 1 : 0;
@@ -176,93 +128,6 @@ class Stranger {
     return true;
   }
 
-  // The direction in which the way along `edge` lies `view_m` ahead of `node`, seen from the node: the walker
-  // looks along the branch, round its bends, as far as the next junction.
-  double lookingAlong(int node, int edge, double view_m) const {
-    const Eigen::Vector2d eye = map_.nodes()[node];
-    double rest = view_m;
-    int v = node, e = edge, reached = node;
-    for (std::size_t guard = 0; guard <= map_.edges().size(); ++guard) {
-      const StreetEdge& se = map_.edges()[e];
-      std::vector<Eigen::Vector2d> line = se.polyline;
-      if (line.size() < 2) line = {map_.nodes()[se.from], map_.nodes()[se.to]};
-      if (se.to == v && se.from != v) std::reverse(line.begin(), line.end());
-      double len = 0.0;
-      for (std::size_t k = 1; k < line.size(); ++k) len += (line[k] - line[k - 1]).norm();
-      if (rest <= len) return headingOf(pointAlong(line, rest) - eye);
-      rest -= len;
-      const int w = se.from == v ? se.to : se.from;
-      reached = w;
-      if (map_.degree(w) != 2) break;
-      const auto& inc = map_.incident(w);
-      e = inc[0] == e ? inc[1] : inc[0];
-      v = w;
-    }
-    const Eigen::Vector2d end = map_.nodes()[reached];
-    return (end - eye).norm() > 0.0 ? headingOf(end - eye) : leaving(node, edge);
-  }
-
-  // At a fork, "keep left/right": the noticed branch ahead (bending < 60°) farthest to that side, when another
-  // one is ahead and it is outermost both 15 m out and fork_view_m along the branches, clear of every other one
-  // by fork_margin_deg in one of the two views; −1 otherwise.
-  int forkBranch(int node, int arrival, bool left) const {
-    struct Seen {
-      int branch;
-      double near, far;
-    };
-    std::vector<Seen> ahead;
-    const double sign = left ? 1.0 : -1.0;
-    for (const int b : branches(node, arrival)) {
-      if (!notices(arrival, b)) continue;
-      const double t = sign * bend(node, arrival, b);
-      if (std::abs(t) >= 60.0 * kPerDegree) continue;
-      ahead.push_back({b, t, sign * wrap(lookingAlong(node, b, o_.fork_view_m) - arriving(node, arrival))});
-    }
-    if (ahead.size() < 2) return -1;
-    const auto outer = std::max_element(ahead.begin(), ahead.end(),
-                                        [](const Seen& x, const Seen& y) { return x.near < y.near; });
-    double near_gap = 1e9, far_gap = 1e9;
-    for (const Seen& s : ahead) {
-      if (&s == &*outer) continue;
-      near_gap = std::min(near_gap, outer->near - s.near);
-      far_gap = std::min(far_gap, outer->far - s.far);
-    }
-    const double margin = o_.fork_margin_deg * kPerDegree;
-    const bool clear = near_gap >= margin || (near_gap > 0.0 && far_gap >= margin);
-    return clear ? outer->branch : -1;
-  }
-
-  // "Take the sharpest (gentlest) turning to the left/right": of the noticed branches bending to that side by 15°
-  // or more (a turning, allowing a stranger's 10° slack below 25°), the one bending most (least), when it is clear
-  // of the next by fork_margin_deg where they leave, or in the same order and clear by it fork_view_m along; −1
-  // otherwise (none, or too close to tell).
-  int turningPicked(int node, int arrival, bool left, bool sharpest) const {
-    const double sign = left ? 1.0 : -1.0, order = sharpest ? 1.0 : -1.0;
-    struct Seen {
-      int branch;
-      double near, far;
-    };
-    std::vector<Seen> side;
-    for (const int b : branches(node, arrival)) {
-      if (!notices(arrival, b)) continue;
-      const double t = sign * bend(node, arrival, b);
-      if (t < 15.0 * kPerDegree) continue;
-      const double far = sign * wrap(lookingAlong(node, b, o_.fork_view_m) - arriving(node, arrival));
-      side.push_back({b, order * t, order * far});
-    }
-    if (side.empty()) return -1;
-    const auto pick = std::max_element(side.begin(), side.end(),
-                                       [](const Seen& x, const Seen& y) { return x.near < y.near; });
-    double near_gap = 1e9, far_gap = 1e9;
-    for (const Seen& s : side) {
-      if (&s == &*pick) continue;
-      near_gap = std::min(near_gap, pick->near - s.near);
-      far_gap = std::min(far_gap, pick->far - s.far);
-    }
-    const double margin = o_.fork_margin_deg * kPerDegree;
-    return near_gap >= margin || (near_gap > 0.0 && far_gap >= margin) ? pick->branch : -1;
-  }
-
   bool execute();
   bool startDirection(int& edge_end, double& first_m);
   bool atAnchor(int& side_seen, int& junctions, int& turns);
@@ -277,9 +142,7 @@ class Stranger {
     return d.norm() <= o_.landmark_cue_m && d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) <= o_.landmark_beyond_m;
   }
 
-  const WalkingMap& map_;
   const Route& route_;
-  const RecipientOptions& o_;
   int goal_edge_;
   double goal_along_ = 0.0;  // where the goal lies on its edge, metres from the edge's `from` node
   std::unordered_set<int> route_edges_;
