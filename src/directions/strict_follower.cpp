@@ -7,33 +7,13 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "directions/strict_follower_sight.hpp"
 #include "hnav/core/error.hpp"
 
 namespace hnav::directions {
 namespace {
 
-constexpr double kHalfTurn = 3.14159265358979323846;
-constexpr double kPerDegree = kHalfTurn / 180.0;
-
-// An angle folded into (−π, π].
-double wrap(double a) {
-  while (a > kHalfTurn) a -= 2.0 * kHalfTurn;
-  while (a <= -kHalfTurn) a += 2.0 * kHalfTurn;
-  return a;
-}
-
-double headingOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
-
-// The point `s` metres along a polyline (clamped to its ends).
-Eigen::Vector2d pointAlong(const std::vector<Eigen::Vector2d>& line, double s) {
-  if (s <= 0.0) return line.front();
-  for (std::size_t k = 1; k < line.size(); ++k) {
-    const double len = (line[k] - line[k - 1]).norm();
-    if (s <= len && len > 0.0) return line[k - 1] + (line[k] - line[k - 1]) * (s / len);
-    s -= len;
-  }
-  return line.back();
-}
+using namespace strict;
 
 // Where the walker stands: at `node`, having arrived on `edge` (the start: node −1 on the start edge).
 struct Stand {
@@ -41,10 +21,10 @@ struct Stand {
   int edge = -1;
 };
 
-class Stranger {
+class Stranger : StrangerSight {
  public:
   Stranger(const WalkingMap& map, const Route& route, const RecipientOptions& o)
-      : map_(map), route_(route), o_(o), goal_edge_(route.points.back().edge_in),
+      : StrangerSight(map, o), route_(route), goal_edge_(route.points.back().edge_in),
         route_edges_(route.edges.begin(), route.edges.end()) {
     const EdgeSnap g = snapToEdge(map, route.goal);
     goal_along_ = g.edge == goal_edge_ ? g.along_m : 0.0;
@@ -79,34 +59,6 @@ class Stranger {
     return false;
   }
 
-  // Heading leaving `node` along `edge`, 15 m out.
-  double leaving(int node, int edge) const {
-    const StreetEdge& e = map_.edges()[edge];
-    std::vector<Eigen::Vector2d> line = e.polyline;
-    if (line.size() < 2) line = {map_.nodes()[e.from], map_.nodes()[e.to]};
-    if (e.to == node && e.from != node) std::reverse(line.begin(), line.end());
-    return headingOf(pointAlong(line, 15.0) - line.front());
-  }
-  double arriving(int node, int edge) const { return wrap(leaving(node, edge) + kHalfTurn); }
-  // Relative angle of branch b at node for someone who arrived on a (positive = left).
-  double bend(int node, int a, int b) const { return wrap(leaving(node, b) - arriving(node, a)); }
-
-  std::vector<int> branches(int node, int arrival) const {
-    std::vector<int> out;
-    bool skipped = false;
-    for (const int b : map_.incident(node)) {
-      if (b == arrival && !skipped) {
-        skipped = true;
-        continue;
-      }
-      out.push_back(b);
-    }
-    return out;
-  }
-  bool notices(int arrival, int b) const {
-    const auto minor = [](StreetCategory c) { return c == StreetCategory::kFootway || c == StreetCategory::kService; };
-    return !o_.ignore_minor_branches || !minor(map_.edges()[b].category) || minor(map_.edges()[arrival].category);
-  }
   bool isJunction(int node, int arrival) const {
     int seen = 0;
     for (const int b : branches(node, arrival)) seen += notices(arrival, b) ? 1 : 0;
@@ -176,26 +128,6 @@ class Stranger {
     return true;
   }
 
-  // At a fork, "keep left/right": the noticed branch ahead (bending < 60°) farthest to that side, when another
-  // one is ahead and it is outermost by 10° or more; −1 otherwise.
-  int forkBranch(int node, int arrival, bool left) const {
-    std::vector<double> bends;
-    int best = -1;
-    double best_bend = -1e9;
-    for (const int b : branches(node, arrival)) {
-      if (!notices(arrival, b)) continue;
-      const double t = (left ? 1.0 : -1.0) * bend(node, arrival, b);
-      if (std::abs(t) >= 60.0 * kPerDegree) continue;
-      bends.push_back(t);
-      if (t > best_bend) best_bend = t, best = b;
-    }
-    if (bends.size() < 2) return -1;
-    for (const double t : bends) {
-      if (t != best_bend && t > best_bend - 10.0 * kPerDegree) return -1;
-    }
-    return best;
-  }
-
   bool execute();
   bool startDirection(int& edge_end, double& first_m);
   bool atAnchor(int& side_seen, int& junctions, int& turns);
@@ -210,9 +142,7 @@ class Stranger {
     return d.norm() <= o_.landmark_cue_m && d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) <= o_.landmark_beyond_m;
   }
 
-  const WalkingMap& map_;
   const Route& route_;
-  const RecipientOptions& o_;
   int goal_edge_;
   double goal_along_ = 0.0;  // where the goal lies on its edge, metres from the edge's `from` node
   std::unordered_set<int> route_edges_;
@@ -320,6 +250,13 @@ int Stranger::chooseTurn() {
     const int n = natural(v, a);
     fits_ = n >= 0 ? 1 : 0;
     return n;
+  }
+  if (in.side_pick != 0 && in.turn_frame == TurnFrame::kEgocentric) {
+    const int pick = turningPicked(v, a, isLeft(in.turn), in.side_pick > 0);
+    const bool named_ok = pick >= 0 && (!in.name_out || map_.edges()[pick].street == in.out_street) &&
+                          (!in.category_out || map_.edges()[pick].category == in.out_category);
+    fits_ = pick < 0 ? 2 : named_ok ? 1 : 0;
+    return named_ok ? pick : -1;
   }
   // A branch fits the turn told when its angle is in that turn's class, or within kSlack of it: a stranger
   // cannot tell 24° from 26°. Where several fit loosely, the one that fits exactly is taken.
