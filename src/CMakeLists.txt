@@ -13,7 +13,7 @@ if(HNAV_HAVE_TSP)
   hnav_module(NAME tsp DEPS hnav::core PRIVATE_DEPS PkgConfig::CLP Threads::Threads DRAWING tour_picture)
 endif()
 if(HNAV_HAVE_EXPLORE)
-  hnav_module(NAME explore DEPS hnav::core hnav::tsp hnav::viz)
+  hnav_module(NAME explore DEPS hnav::core hnav::tsp hnav::viz PRIVATE_DEPS Threads::Threads)
 endif()
 if(HNAV_HAVE_FEATURES)
   hnav_module(NAME features DEPS hnav::core hnav::viz opencv_core opencv_imgproc opencv_features2d opencv_calib3d

@@ -1,5 +1,6 @@
 // `hnav explore …`: exploration guided by a user's topo-metric graph (ch. 3) against the greedy baseline.
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "hnav/explore/run_picture.hpp"
 #include "hnav/explore/simulator.hpp"
 #include "hnav/explore/strategy.hpp"
+#include "hnav/explore/suite.hpp"
 #include "hnav/explore/topo_metric_graph.hpp"
 
 namespace hnav::cli {
@@ -32,9 +34,11 @@ struct ExploreFlags {
   TourGuidedOptions tour_guided;
 };
 
-void addExploreFlags(CLI::App* v, ExploreFlags& f) {
-  v->add_option("--map", f.map, "Ground-truth map (map_server YAML); only free pixels are free")->required();
-  v->add_option("--graph", f.graph, "The user's topo-metric graph (YAML, docs/formats.md)")->required();
+void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
+  if (map_and_graph) {
+    v->add_option("--map", f.map, "Ground-truth map (map_server YAML); only free pixels are free")->required();
+    v->add_option("--graph", f.graph, "The user's topo-metric graph (YAML, docs/formats.md)")->required();
+  }
   v->add_flag("--no-return", f.no_return, "Do not return to the start (open tour, ch. 3.3.2)");
   v->add_flag("--no-replan", f.no_replan, "Do not re-plan when a graph edge is blocked (ch. 3.3.5)");
   v->add_option("--robot-radius", f.simulator.robot_radius_m, "Robot radius, metres")
@@ -200,6 +204,69 @@ int runBench(BenchArgs& a) {
   return main.failures == 0 ? 0 : 4;
 }
 
+struct SuiteArgs {
+  CommonOptions common;
+  ExploreFlags flags;
+  int buildings = 3;
+  int starts = 10;
+  int threads = 1;
+  double sigma = 0.0;
+  double resolution = 0.05;
+  SketchOptions sketch;
+  std::vector<std::string> real_maps, real_graphs;
+};
+
+int runSuiteCommand(SuiteArgs& a) {
+  finishFlags(a.flags);
+  if (a.real_maps.size() != a.real_graphs.size()) {
+    throw InputError("--real-graph", "give one --real-graph for each --real-map");
+  }
+  requireValid(a.sketch, "options");
+  SuiteOptions options;
+  options.threads = a.threads;
+  options.bench.starts = a.starts;
+  options.bench.seed = a.common.seed;
+  options.bench.simulator = a.flags.simulator;
+  options.bench.tour_guided = a.flags.tour_guided;
+  options.bench.greedy_weights = greedyWeights(a.flags);
+  options.bench.node_noise_sigma_m = a.sigma;
+  requireValid(options, "options");
+  std::vector<SuiteCase> cases;
+  for (int i = 0; i < a.buildings; ++i) {
+    cases.push_back(makeBuildingCase(a.common.seed + static_cast<std::uint64_t>(i), a.sketch, a.resolution));
+  }
+  for (std::size_t i = 0; i < a.real_maps.size(); ++i) {
+    OccupancyGrid map = loadMap(a.real_maps[i]);
+    const TopoMetricGraph graph = loadTopoMetricGraph(a.real_graphs[i], &map);
+    cases.push_back(makeRealCase(std::filesystem::path(a.real_maps[i]).stem().string(), std::move(map), graph, a.sketch,
+                                 a.common.seed + 1000003u * (i + 1)));
+  }
+  if (cases.empty()) throw InputError("--buildings", "nothing to run: no building and no --real-map");
+  auto progress = makeProgress(a.common);
+  const SuiteSummary suite = runSuite(cases, options, progress.get());
+  nlohmann::json result = suite.toJson();
+  result["first_building_seed"] = a.common.seed;
+  result["starts"] = a.starts;
+  result["sigma_m"] = a.sigma;
+  result["return_to_start"] = !a.flags.no_return;
+  if (!a.common.out.empty()) {
+    ensureDirectory(a.common.out);
+    const std::filesystem::path dir(a.common.out);
+    for (const SuiteCase& c : cases) {
+      std::string stem = c.name;
+      std::replace(stem.begin(), stem.end(), ' ', '_');
+      saveMap(c.map, dir / (stem + ".yaml"));
+      saveTopoMetricGraph(c.graph, dir / (stem + ".graph.yaml"));
+      saveGraphPicture(c.map, c.graph, dir / (stem + ".png"));
+    }
+    writeJsonAtomic(dir / "suite.json", result);
+    writeFileAtomic(dir / "suite.md", suite.toMarkdown());
+  }
+  if (a.common.json) printJson(result);
+  else if (!a.common.quiet) std::cout << suite.toMarkdown();
+  return suite.pooled.failures == 0 ? 0 : 4;
+}
+
 struct GenerateArgs {
   CommonOptions common;
   int index = 1;
@@ -293,6 +360,33 @@ void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--noise", bench->noise, "Gaussian noise sigmas (metres) on node positions, e.g. 0,0.5,1,2")
       ->delimiter(',')->check(numberIn(0.0, 1000.0));
   CommandRegistry::addCommonOptions(v, bench->common);
+
+  auto suite = std::make_shared<SuiteArgs>();
+  v = registry.addVerb(*explore, "bench-suite",
+                       "Both strategies on a seeded family of buildings with person-sketched graphs (and real maps): "
+                       "Table 3.1 per map and a pooled paired test (exit 4: failures)",
+                       "hnav explore bench-suite --buildings 20 --seed 1 --starts 10 --threads 2 --out suite",
+                       [suite] { return runSuiteCommand(*suite); });
+  addExploreFlags(v, suite->flags, false);
+  v->add_option("--buildings", suite->buildings, "Buildings of the family, seeds --seed, --seed + 1, …")
+      ->check(numberIn(0, 100000))->capture_default_str();
+  v->add_option("--starts", suite->starts, "Seeded random start positions per map")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--threads", suite->threads, "Worker threads (results do not depend on it)")
+      ->check(numberIn(1, 256))->capture_default_str();
+  v->add_option("--sigma", suite->sigma, "Extra Gaussian noise (metres) on the sketched node positions per run")
+      ->check(numberIn(0.0, 100.0))->capture_default_str();
+  v->add_option("--resolution", suite->resolution, "Metres per cell of the generated buildings")
+      ->check(numberIn(0.01, 0.1))->capture_default_str();
+  v->add_option("--sketch-sigma", suite->sketch.position_sigma_m, "The person's node placement error, metres")
+      ->check(numberIn(0.0, 100.0))->capture_default_str();
+  v->add_option("--sketch-missing", suite->sketch.missing_edge_probability, "Chance that a line is forgotten")
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
+  v->add_option("--sketch-extra", suite->sketch.extra_edge_probability, "Chance of an extra line at a node")
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
+  v->add_option("--real-map", suite->real_maps, "A real map (map_server YAML) to add, sketched from --real-graph");
+  v->add_option("--real-graph", suite->real_graphs, "The hand-made graph of the --real-map at the same position");
+  CommandRegistry::addCommonOptions(v, suite->common);
 
   auto graph = std::make_shared<GraphArgs>();
   v = registry.addVerb(*explore, "graph", "Draft a graph from a map (--draft) or draw one over its map for review (--check)",

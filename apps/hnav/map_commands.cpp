@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "hnav/core/distance_transform.hpp"
 #include "hnav/core/error.hpp"
+#include "hnav/core/building_family.hpp"
 #include "hnav/core/floor_plan.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/core/map_path.hpp"
@@ -110,26 +111,37 @@ int runPath(const PathArgs& a) {
 struct GenerateArgs {
   CommonOptions common;
   FloorPlanOptions plan;
+  std::string kind = "rooms";
 };
 
 int runGenerate(GenerateArgs& a) {
   if (a.common.out.empty()) throw InputError("--out", "an output directory is required");
   a.plan.seed = a.common.seed;
-  requireValid(a.plan, "options");
+  FloorPlan plan;
+  if (a.kind == "rooms") {
+    requireValid(a.plan, "options");
+    plan = generateFloorPlan(a.plan);
+  } else {
+    BuildingOptions b;
+    b.seed = a.common.seed;
+    b.kind = a.kind == "family" ? buildingKindOfSeed(b.seed) : parseBuildingKind(a.kind);
+    b.resolution = a.plan.resolution;
+    requireValid(b, "options");
+    plan = generateBuilding(b);
+  }
   ensureDirectory(a.common.out);
-  const FloorPlan plan = generateFloorPlan(a.plan);
   const std::filesystem::path dir(a.common.out);
   const auto yaml = saveMap(plan.map, dir / "floorplan.yaml");
   nlohmann::json rooms = nlohmann::json::array(), anchors = nlohmann::json::array(), doors = nlohmann::json::array();
   for (const FloorPlanRoom& r : plan.rooms) {
     rooms.push_back({{"id", r.id}, {"name", r.name}, {"min", {r.bounds.min().x(), r.bounds.min().y()}},
-                     {"max", {r.bounds.max().x(), r.bounds.max().y()}}});
+                     {"max", {r.bounds.max().x(), r.bounds.max().y()}}, {"corridor", r.corridor}});
     anchors.push_back({r.anchor().x(), r.anchor().y()});
   }
   for (const FloorPlanDoor& d : plan.doors) {
     doors.push_back({{"rooms", {d.room_a, d.room_b}}, {"position", {d.position.x(), d.position.y()}}});
   }
-  writeJsonAtomic(dir / "floorplan.json", {{"seed", a.plan.seed}, {"rooms", rooms}, {"doors", doors}});
+  writeJsonAtomic(dir / "floorplan.json", {{"seed", a.plan.seed}, {"kind", a.kind}, {"rooms", rooms}, {"doors", doors}});
   saveFloorPlanPicture(plan, dir / "floorplan.png");
   const nlohmann::json result = {{"map", yaml.string()},           {"width", plan.map.width()},
                                  {"height", plan.map.height()},    {"rooms", plan.rooms.size()},
@@ -198,6 +210,12 @@ void registerMapCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(positiveUpTo(1e4))->capture_default_str();
   v->add_option("--extra-doors", gen->plan.extra_door_probability, "Probability of a second door (loops)")
       ->check(numberIn(0.0, 1.0))
+      ->capture_default_str();
+  v->add_option("--kind", gen->kind,
+                "rooms (split rectangle; --width/--height/--min-room/--max-room/--extra-doors apply) or a building "
+                "of the family: corridor, ring, hall, wings (sizes drawn from --seed), or family (the kind of "
+                "`explore bench-suite`'s building --seed)")
+      ->check(CLI::IsMember({"rooms", "corridor", "ring", "hall", "wings", "family"}))
       ->capture_default_str();
   CommandRegistry::addCommonOptions(v, gen->common, true, true);
 }

@@ -124,7 +124,7 @@ class Builder {
     const double res = options_.resolution;
     const Eigen::Vector2d lo = plan_.map.cellToWorld({r.x0, r.y0}) - Eigen::Vector2d::Constant(0.5 * res);
     const Eigen::Vector2d hi = plan_.map.cellToWorld({r.x1 - 1, r.y1 - 1}) + Eigen::Vector2d::Constant(0.5 * res);
-    plan_.rooms.push_back({id, "room " + std::to_string(id), Eigen::AlignedBox2d(lo, hi)});
+    plan_.rooms.push_back({id, "room " + std::to_string(id), Eigen::AlignedBox2d(lo, hi), false});
   }
 
   int leafAt(int x, int y) const {

@@ -135,47 +135,65 @@ bool BenchmarkOptions::isValid(std::string* why) const {
          checkRange(node_noise_sigma_m, 0.0, 1e6, "node_noise_sigma_m", why);
 }
 
-BenchmarkSummary runBenchmark(const OccupancyGrid& truth, const TopoMetricGraph& graph,
-                              const BenchmarkOptions& options, Progress* progress) {
-  requireValid(options, "benchmark options");
-  const std::vector<Eigen::Vector2d> starts =
-      randomStarts(truth, graph, options.starts, options.seed, 0.5, options.simulator.robot_radius_m);
-  BenchmarkSummary out;
+std::vector<Eigen::Vector2d> benchmarkStarts(const OccupancyGrid& truth, const TopoMetricGraph& graph,
+                                             const BenchmarkOptions& options) {
+  return randomStarts(truth, graph, options.starts, options.seed, 0.5, options.simulator.robot_radius_m);
+}
+
+BenchmarkRun runBenchmarkStart(const OccupancyGrid& truth, const TopoMetricGraph& graph,
+                               const BenchmarkOptions& options, const Eigen::Vector2d& start, int k) {
   TourGuidedOptions tour = options.tour_guided;
   tour.tour.return_to_start = options.simulator.return_to_start;
+  BenchmarkRun run;
+  run.start = start;
+  GreedyFrontier greedy(options.greedy_weights);
+  run.greedy = simulateExploration(truth, start, greedy, options.simulator);
+  TourGuided guided(perturbGraph(graph, options.node_noise_sigma_m, options.seed * 1000003u + static_cast<unsigned>(k)),
+                    tour);
+  run.tsp = simulateExploration(truth, start, guided, options.simulator);
+  return run;
+}
+
+BenchmarkSummary summarizeBenchmark(std::vector<BenchmarkRun> runs) {
+  BenchmarkSummary out;
   std::vector<double> greedy_m, tsp_m, relative;
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    if (progress != nullptr) progress->update(static_cast<double>(k) / starts.size(), "exploring");
-    BenchmarkRun run;
-    run.start = starts[k];
-    GreedyFrontier greedy(options.greedy_weights);
-    run.greedy = simulateExploration(truth, starts[k], greedy, options.simulator);
-    TourGuided guided(perturbGraph(graph, options.node_noise_sigma_m, options.seed * 1000003u + k), tour);
-    run.tsp = simulateExploration(truth, starts[k], guided, options.simulator);
+  const double n = static_cast<double>(runs.size());
+  for (const BenchmarkRun& run : runs) {
     greedy_m.push_back(run.greedy.travelled_m);
     tsp_m.push_back(run.tsp.travelled_m);
     relative.push_back(100.0 * run.tsp.travelled_m / std::max(1e-9, run.greedy.travelled_m));
     out.explored_fraction_min =
         std::min({out.explored_fraction_min, run.greedy.explored_fraction, run.tsp.explored_fraction});
     out.failures += (run.greedy.success ? 0 : 1) + (run.tsp.success ? 0 : 1);
-    out.tsp_seconds += guided.tspSeconds() / static_cast<double>(starts.size());
-    out.runs.push_back(std::move(run));
+    if (run.tsp.strategy_details.is_object()) out.tsp_seconds += run.tsp.strategy_details.value("tsp_seconds", 0.0) / n;
   }
-  const double n = static_cast<double>(starts.size());
-  for (std::size_t k = 0; k < starts.size(); ++k) {
+  out.runs = std::move(runs);
+  for (std::size_t k = 0; k < out.runs.size(); ++k) {
     out.mean_greedy_m += greedy_m[k] / n;
     out.mean_tsp_m += tsp_m[k] / n;
     out.tsp_relative_mean += relative[k] / n;
   }
   out.test = pairedTTest(greedy_m, tsp_m);
   out.gain_percent = out.mean_greedy_m > 0 ? 100.0 * out.test.mean_difference / out.mean_greedy_m : 0.0;
-  if (starts.size() > 1) {
+  if (out.runs.size() > 1) {
     double ss = 0.0;
     for (const double r : relative) ss += (r - out.tsp_relative_mean) * (r - out.tsp_relative_mean);
     out.tsp_relative_ci95 = studentT975(n - 1.0) * std::sqrt(ss / (n - 1.0)) / std::sqrt(n);
   }
-  if (progress != nullptr) progress->finish();
   return out;
+}
+
+BenchmarkSummary runBenchmark(const OccupancyGrid& truth, const TopoMetricGraph& graph,
+                              const BenchmarkOptions& options, Progress* progress) {
+  requireValid(options, "benchmark options");
+  const std::vector<Eigen::Vector2d> starts = benchmarkStarts(truth, graph, options);
+  std::vector<BenchmarkRun> runs;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    if (progress != nullptr) progress->update(static_cast<double>(k) / starts.size(), "exploring");
+    runs.push_back(runBenchmarkStart(truth, graph, options, starts[k], static_cast<int>(k)));
+  }
+  if (progress != nullptr) progress->finish();
+  return summarizeBenchmark(std::move(runs));
 }
 
 nlohmann::json NoiseRun::toJson() const {

@@ -194,3 +194,36 @@ TEST(CliExplore, RunWritesResultPictureAndFrames) {
 
 }  // namespace
 }  // namespace hnav
+
+namespace hnav {
+namespace {
+
+// The three-building smoke run of `explore bench-suite`: one row per building, pooled statistics, the maps and
+// sketched graphs written for review; bad options are one-line errors.
+TEST(CliExplore, BenchSuiteSmokeRun) {
+  const hnav::testing::TempDir dir;
+  const std::string out = (dir.path() / "suite").string();
+  const hnav::testing::CliResult run = hnav::testing::runCli(
+      "explore bench-suite --buildings 3 --seed 1 --starts 1 --threads 2 --resolution 0.1 --json --out '" + out + "'",
+      dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  ASSERT_EQ(result.at("maps").size(), 3u);
+  EXPECT_EQ(result.at("maps")[0].at("kind"), "corridor");
+  EXPECT_EQ(result.at("maps")[1].at("kind"), "ring");
+  EXPECT_EQ(result.at("maps")[2].at("kind"), "hall");
+  EXPECT_EQ(result.at("pooled").at("runs"), 3);
+  EXPECT_GE(result.at("pooled").at("explored_fraction_min").get<double>(), 0.99);
+  EXPECT_TRUE(result.at("targets").contains("maps_better_share"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "suite" / "suite.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "suite" / "building_2.graph.yaml"));
+  const hnav::testing::CliResult bad = hnav::testing::runCli("explore bench-suite --threads 0", dir.path());
+  EXPECT_NE(bad.exit_code, 0);
+  const hnav::testing::CliResult unpaired = hnav::testing::runCli(
+      "explore bench-suite --buildings 0 --real-map x.yaml", dir.path());
+  EXPECT_EQ(unpaired.exit_code, 1);
+  EXPECT_NE(unpaired.err.find("--real-graph"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hnav

@@ -37,6 +37,8 @@ struct FloorPlanRoom {
   int id = 0;
   std::string name;
   Eigen::AlignedBox2d bounds;  ///< interior (free) rectangle in world metres
+  /// A corridor or open hall (generateBuilding): people mark the places in front of its doors, not its centre.
+  bool corridor = false;
   Eigen::Vector2d center() const { return bounds.center(); }
   /// A free point 0.5 m inside the room's lower-left corner: never covered by furniture (which keeps 1 m from
   /// the walls), so robots of radius < 0.5 m can start or stop there.

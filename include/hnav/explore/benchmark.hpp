@@ -73,7 +73,7 @@ struct BenchmarkOptions {
 
 /// One start of the benchmark: both runs.
 struct BenchmarkRun {
-  Eigen::Vector2d start;
+  Eigen::Vector2d start{0.0, 0.0};  ///< metres
   SimulationSummary greedy, tsp;
 };
 
@@ -93,6 +93,18 @@ struct BenchmarkSummary {
 
 /// Adds seeded Gaussian noise of sigma metres to every node position (edge lengths become Euclidean).
 TopoMetricGraph perturbGraph(const TopoMetricGraph& graph, double sigma_m, std::uint64_t seed);
+
+/// The seeded starts of a benchmark (randomStarts with options.starts and options.seed, 0.5 m clearance).
+std::vector<Eigen::Vector2d> benchmarkStarts(const OccupancyGrid& truth, const TopoMetricGraph& graph,
+                                             const BenchmarkOptions& options);
+
+/// Both strategies from start number k (its noisy graph is seeded by options.seed and k). Independent of every
+/// other start, so starts may run in parallel. Options are not validated here.
+BenchmarkRun runBenchmarkStart(const OccupancyGrid& truth, const TopoMetricGraph& graph,
+                               const BenchmarkOptions& options, const Eigen::Vector2d& start, int k);
+
+/// Table 3.1 statistics of the runs (in their order).
+BenchmarkSummary summarizeBenchmark(std::vector<BenchmarkRun> runs);
 
 /// Runs both strategies from each start. Throws InputError("benchmark options", …) when !options.isValid().
 BenchmarkSummary runBenchmark(const OccupancyGrid& truth, const TopoMetricGraph& graph,
