@@ -4,12 +4,12 @@
 #include <cstdint>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
 #include "hnav/core/distance_transform.hpp"
 #include "hnav/core/error.hpp"
 #include "hnav/core/grid_search.hpp"
+#include "hnav/explore/path_smoothing.hpp"
 
 namespace hnav::explore {
 
@@ -27,7 +27,8 @@ bool SimulatorOptions::isValid(std::string* error) const {
       !checkRange(field_resolution_m, 0.0, 100.0, "field_resolution_m", error, true) ||
       !checkRange(max_time_s, 0.0, 1e9, "max_time_s", error, true) ||
       !checkRange(min_explored_fraction, 0.0, 1.0, "min_explored_fraction", error) ||
-      !checkRange(progress_timeout_s, 0.0, 1e9, "progress_timeout_s", error)) {
+      !checkRange(progress_timeout_s, 0.0, 1e9, "progress_timeout_s", error) ||
+      !checkRange(smoothing_lookahead_m, 0.0, 1e4, "smoothing_lookahead_m", error)) {
     return false;
   }
   if (std::isnan(observed_max_unknown_share) || observed_max_unknown_share > 1) {
@@ -130,14 +131,20 @@ class Robot {
   Eigen::Vector2d position() const { return world_.truth().cellToWorld(cell_); }
   double heading() const { return heading_; }
 
-  /// Drives along `path` (from the robot's cell) for at most budget_m metres; returns the metres driven.
-  /// Stops early before a cell the current map blocks, or that the ground truth forbids (a bumper stop).
-  double drive(const std::vector<Cell>& path, double budget_m) {
+  /// Drives along the grid `path` (from the robot's cell; string-pulled unless smoothing is off) for at most
+  /// budget_m metres; returns the metres driven. Stops early before a cell the current map blocks, or that the
+  /// ground truth forbids (a bumper stop).
+  double drive(const std::vector<Cell>& grid_path, double budget_m) {
     const double res = world_.truth().resolution();
     const double scan_spacing_m = options_.speed_mps / options_.scan_rate_hz;
+    const auto lookahead = static_cast<std::size_t>(std::floor(options_.smoothing_lookahead_m / res));
+    const DrivePath path =
+        lookahead < 2 ? gridDrivePath(grid_path)
+                      : smoothPath(grid_path, [&](Cell c) { return world_.planner().traversable(c) && !world_.map().isUnknown(c); },
+                                   lookahead, budget_m / res + 1.0);
     double driven = 0.0;
-    for (std::size_t i = 1; i < path.size() && driven < budget_m; ++i) {
-      const Cell next = path[i];
+    for (std::size_t i = 1; i < path.cells.size() && driven < budget_m; ++i) {
+      const Cell next = path.cells[i];
       if (!world_.planner().traversable(next)) break;
       if (world_.truthInflated(next)) {
         world_.forbid(next);
@@ -145,7 +152,7 @@ class Robot {
         break;
       }
       const int dx = next.x - cell_.x, dy = next.y - cell_.y;
-      const double step = (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0) * res;
+      const double step = path.step_cells[i] * res;
       heading_ = std::atan2(dy, dx);
       cell_ = next;
       driven += step;

@@ -9,6 +9,7 @@
 #include "hnav/core/error.hpp"
 #include "hnav/core/floor_plan.hpp"
 #include "hnav/core/graph.hpp"
+#include "hnav/explore/path_smoothing.hpp"
 #include "hnav/explore/simulator.hpp"
 #include "hnav/explore/strategy.hpp"
 
@@ -262,6 +263,74 @@ TEST(Simulator, ProgressTimeoutAndObservedShareAreValidated) {
   o.observed_max_unknown_share = -1.0;  // off
   EXPECT_TRUE(o.isValid(&why));
   EXPECT_EQ(o.observedMaxUnknownCells(9), -1);
+}
+
+}  // namespace
+}  // namespace hnav::explore
+
+namespace hnav::explore {
+namespace {
+
+// String pulling: on an open grid the driven length is the straight line, never more than the grid path, and no
+// driven cell is one the clear-test refuses (a wall in the way keeps the path around it).
+TEST(PathSmoothing, StraightWhereClearAndNeverThroughWalls) {
+  std::vector<Cell> grid_path;
+  Cell c{2, 3};
+  grid_path.push_back(c);
+  const Cell goal{102, 40};
+  while (!(c == goal)) {  // an 8-connected path: diagonal first, then straight (the octile zigzag)
+    c.x += c.x < goal.x ? 1 : 0;
+    c.y += c.y < goal.y ? 1 : 0;
+    grid_path.push_back(c);
+  }
+  const double grid_length = gridDrivePath(grid_path).lengthCells();
+  const DrivePath open = smoothPath(grid_path, [](Cell) { return true; }, 100000);
+  EXPECT_NEAR(open.lengthCells(), std::hypot(100.0, 37.0), 1e-6);
+  EXPECT_LT(open.lengthCells(), grid_length - 8.0);
+  EXPECT_EQ(open.cells.back(), goal);
+  for (std::size_t i = 1; i < open.cells.size(); ++i) {  // 8-connected steps
+    EXPECT_LE(std::abs(open.cells[i].x - open.cells[i - 1].x), 1);
+    EXPECT_LE(std::abs(open.cells[i].y - open.cells[i - 1].y), 1);
+  }
+  // A wall across the straight line (cells with x = 60 and y < 30) is not cut through; the grid path passes it
+  // above (its diagonal part reaches y = 37 by x = 39).
+  auto clear = [](Cell q) { return !(q.x == 60 && q.y < 30); };
+  const DrivePath walled = smoothPath(grid_path, clear, 100000);
+  for (const Cell& q : walled.cells) EXPECT_TRUE(clear(q)) << q.x << "," << q.y;
+  EXPECT_LE(walled.lengthCells(), grid_length + 1e-9);
+  EXPECT_GE(walled.lengthCells(), open.lengthCells() - 1e-9);
+  // The budget stops the work early; the lookahead bounds each straight line.
+  EXPECT_LT(smoothPath(grid_path, clear, 100000, 5.0).cells.size(), walled.cells.size());
+  const double windowed = smoothPath(grid_path, [](Cell) { return true; }, 50).lengthCells();
+  EXPECT_GT(windowed, open.lengthCells() + 1.0);
+  EXPECT_LT(windowed, grid_length - 1.0);
+}
+
+// The odometer counts the string-pulled length: with smoothing, less than the trajectory's cells taken as grid
+// steps (1 or √2 cells); without, exactly that. Every driven cell is free in the ground truth.
+TEST(PathSmoothing, SimulatorOdometerCountsTheSmoothedPath) {
+  OccupancyGrid truth(300, 300, MapMetadata{}, OccupancyGrid::kOccupied);  // a 14 × 14 m hall with a pillar
+  for (int y = 10; y < 290; ++y) {
+    for (int x = 10; x < 290; ++x) truth.cells()(x, y) = (x / 40 == 3 && y / 40 == 3) ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+  }
+  SimulatorOptions o;
+  o.return_to_start = true;
+  GreedyFrontier greedy;
+  const SimulationSummary smooth = simulateExploration(truth, truth.cellToWorld({20, 20}), greedy, o);
+  o.smoothing_lookahead_m = 0.0;
+  const SimulationSummary grid = simulateExploration(truth, truth.cellToWorld({20, 20}), greedy, o);
+  ASSERT_TRUE(smooth.success && grid.success);
+  auto grid_steps_m = [&](const SimulationSummary& s) {
+    std::vector<Cell> cells;
+    for (const Eigen::Vector2d& p : s.trajectory) cells.push_back(*truth.worldToCell(p));
+    return gridDrivePath(cells).lengthCells() * truth.resolution();
+  };
+  EXPECT_LT(smooth.travelled_m, grid_steps_m(smooth) - 0.5);
+  EXPECT_NEAR(grid.travelled_m, grid_steps_m(grid), 1e-6);
+  for (const Eigen::Vector2d& p : smooth.trajectory) EXPECT_TRUE(truth.isFree(*truth.worldToCell(p)));
+  SimulatorOptions bad;
+  bad.smoothing_lookahead_m = -1.0;
+  EXPECT_FALSE(bad.isValid(nullptr));
 }
 
 }  // namespace

@@ -43,6 +43,10 @@ struct SimulatorOptions {
   /// seconds) without getting closer than before is set aside, and only tried again once no other frontier is
   /// left (then without a timeout, so a run still never stops early). 0 turns it off.
   double progress_timeout_s = 30.0;
+  /// The driven path is string-pulled over the known free cells (path_smoothing.hpp), as a robot's local
+  /// planner drives straight where it sees free space; a straight line reaches at most this far ahead along the
+  /// grid path. 0: drive the 8-connected grid path as it is (steps of 1 or √2 cells).
+  double smoothing_lookahead_m = 10.0;
 
   /// True when every field is in range; otherwise false with the reason in *error.
   bool isValid(std::string* error) const;
