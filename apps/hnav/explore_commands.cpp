@@ -29,6 +29,7 @@ struct ExploreFlags {
   bool no_return = false;
   bool no_replan = false;
   bool no_defer_overdue = false;
+  bool refresh_edges = false;
   std::string tour_direction = "solver";
   SimulatorOptions simulator;
   TourGuidedOptions tour_guided;
@@ -71,6 +72,11 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
               "not when the tour comes closest again");
   v->add_option("--tour-direction", f.tour_direction,
                 "Way round the closed tour: solver, nearer-first or earlier-completion")->capture_default_str();
+  v->add_flag("--refresh-edges", f.refresh_edges,
+              "Before a re-plan, every edge gets its path length on the map known so far (unknown as free)");
+  v->add_option("--replan-margin", f.tour_guided.replan_margin,
+                "A re-planned tour is taken only when shorter than going on with the current order by this fraction")
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
   v->add_option("--tsp-time-limit", f.tour_guided.tour.tsp.time_limit_s,
                 "Seconds the exact TSP may take per solve (then the best tour is used)")
       ->check(positiveUpTo(1e6))
@@ -84,6 +90,7 @@ void finishFlags(ExploreFlags& f) {
   f.tour_guided.tour.return_to_start = !f.no_return;
   f.tour_guided.replan = !f.no_replan;
   f.tour_guided.defer_overdue = !f.no_defer_overdue;
+  f.tour_guided.refresh_edge_lengths = f.refresh_edges;
   try {
     f.tour_guided.tour.direction = parseTourDirection(f.tour_direction);
   } catch (const InputError& e) {

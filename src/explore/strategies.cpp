@@ -31,7 +31,8 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(blocked_check_period_s, 0.0, 1e6, "blocked_check_period_s", why, true) &&
          checkRange(blocked_detour_factor, 1.0, 1e6, "blocked_detour_factor", why) &&
          checkRange(blocked_detour_slack_m, 0.0, 1e6, "blocked_detour_slack_m", why) &&
-         checkRange(visit_radius_m, 0.0, 1e6, "visit_radius_m", why);
+         checkRange(visit_radius_m, 0.0, 1e6, "visit_radius_m", why) &&
+         checkRange(replan_margin, 0.0, 1.0, "replan_margin", why);
 }
 
 int GreedyFrontier::choose(const DecisionInput& input) {
@@ -148,6 +149,14 @@ bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
       found = true;
     }
   }
+  if (found && options_.refresh_edge_lengths) {
+    for (const GraphEdge& e : std::vector<GraphEdge>(graph_.edges())) {
+      const auto path = searcher.aStar(cells[e.a], cells[e.b]);
+      if (!path) continue;
+      graph_.removeEdge(e.a, e.b);
+      graph_.addEdge(e.a, e.b, path->length_cells * res);
+    }
+  }
   return found;
 }
 
@@ -162,6 +171,14 @@ void TourGuided::replan(const DecisionInput& input) {
     if (!seenWithoutFrontiers(v, input.map)) remaining.push_back(v);
   }
   ExplorationTour tour = replanTour(graph_, current, start_node_, remaining, options_.tour);
+  if (options_.replan_margin > 0.0) {
+    ExplorationTour kept = continueTour(graph_, current, start_node_, tour_.order, remaining, options_.tour);
+    if (tour.length_m >= (1.0 - options_.replan_margin) * kept.length_m) {
+      kept.tsp_seconds = tour.tsp_seconds;
+      tour = std::move(kept);
+      ++replans_kept_;
+    }
+  }
   setTour(std::move(tour), graph_.completeToClique());
   ++replans_;
 }
@@ -230,6 +247,7 @@ nlohmann::json TourGuided::toJson() const {
           {"initial_tour", initial_tour_.toJson()},
           {"tour", tour_.toJson()},
           {"replans", replans_},
+          {"replans_kept_order", replans_kept_},
           {"blocked_edges", blocked},
           {"lengthened_edges", corrected},
           {"tsp_seconds", tsp_seconds_}};

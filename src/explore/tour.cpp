@@ -48,6 +48,19 @@ double sumOfLastVisits(const AllPairsShortestPaths& paths, const std::vector<int
   return sum;
 }
 
+// Fills tour->walk and tour->length_m from tour->order and tour->closed. The length is what the robot would
+// drive: a jump between parts the blocked edges disconnected counts with its straight-line distance, not with
+// the penalty that only steers the TSP.
+void expandTour(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, const TourOptions& options,
+                ExplorationTour* tour) {
+  tour->walk = expandOrder(paths, tour->order, tour->closed);
+  tour->length_m = 0.0;
+  for (std::size_t i = 1; i < tour->walk.size(); ++i) {
+    tour->length_m += cliqueCost(graph, paths, tour->walk[i - 1], tour->walk[i], options);
+    if (!paths.reachable(tour->walk[i - 1], tour->walk[i])) tour->length_m -= options.disconnected_penalty_m;
+  }
+}
+
 // Picks the walking direction of a closed tour over `order` (order[0] = start) per `direction`.
 bool walkReversed(const TopoMetricGraph& graph, const AllPairsShortestPaths& paths, const std::vector<int>& order,
                   const TourOptions& options) {
@@ -103,13 +116,7 @@ ExplorationTour solveOver(const TopoMetricGraph& graph, const AllPairsShortestPa
   tour.optimal = summary.optimal;
   for (const int c : summary.tour) tour.order.push_back(cities[c]);
   if (tour.closed && walkReversed(graph, paths, tour.order, options)) std::reverse(tour.order.begin() + 1, tour.order.end());
-  tour.walk = expandOrder(paths, tour.order, tour.closed);
-  // The length the robot would drive: a jump between parts the blocked edges disconnected counts with its
-  // straight-line distance, not with the penalty that only steers the TSP.
-  for (std::size_t i = 1; i < tour.walk.size(); ++i) {
-    tour.length_m += cliqueCost(graph, paths, tour.walk[i - 1], tour.walk[i], options);
-    if (!paths.reachable(tour.walk[i - 1], tour.walk[i])) tour.length_m -= options.disconnected_penalty_m;
-  }
+  expandTour(graph, paths, options, &tour);
   return tour;
 }
 
@@ -194,6 +201,34 @@ ExplorationTour replanTour(const TopoMetricGraph& graph, int current, int origin
   cities.push_back(original_start);
   ExplorationTour tour = solveOver(graph, paths, cities, static_cast<int>(cities.size()) - 1, options);
   tour.closed = false;
+  return tour;
+}
+
+ExplorationTour continueTour(const TopoMetricGraph& graph, int current, int original_start,
+                             const std::vector<int>& previous_order, const std::vector<int>& remaining,
+                             const TourOptions& options) {
+  if (current < 0 || current >= graph.numNodes() || original_start < 0 || original_start >= graph.numNodes()) {
+    throw std::logic_error("continueTour: unknown node");
+  }
+  const AllPairsShortestPaths paths = graph.completeToClique();
+  const bool back = options.return_to_start && original_start != current;
+  ExplorationTour tour;
+  tour.order.push_back(current);
+  auto wanted = [&](int v) {
+    return v != current && !(back && v == original_start) &&
+           std::find(remaining.begin(), remaining.end(), v) != remaining.end() &&
+           std::find(tour.order.begin(), tour.order.end(), v) == tour.order.end();
+  };
+  for (const int v : previous_order) {
+    if (wanted(v)) tour.order.push_back(v);
+  }
+  for (const int v : remaining) {  // nodes the previous order did not hold go last
+    if (wanted(v)) tour.order.push_back(v);
+  }
+  if (back) tour.order.push_back(original_start);
+  tour.closed = options.return_to_start && !back;
+  tour.optimal = false;
+  expandTour(graph, paths, options, &tour);
   return tour;
 }
 

@@ -191,6 +191,28 @@ TEST(Tour, ReplanningVariants) {
   EXPECT_NEAR(open.length_m, 12 + 3 + 4, 1e-9);
 }
 
+// The alternative to a re-plan (TourGuidedOptions::replan_margin): the previous order goes on from the current
+// node over the remaining nodes, measured on the corrected graph, back to the start or open.
+TEST(Tour, ContinueTourKeepsThePreviousOrder) {
+  const TopoMetricGraph g = corridor();  // 0 - 1 - 2 - 3 on a line (4 m apart), 4 above 1, 5 below 2
+  TourOptions o;
+  const std::vector<int> previous = {0, 4, 1, 5, 2, 3};
+  const ExplorationTour back = continueTour(g, 1, 0, previous, {3, 5, 2}, o);
+  EXPECT_EQ(back.order, (std::vector<int>{1, 5, 2, 3, 0}));
+  EXPECT_FALSE(back.closed);
+  EXPECT_EQ(back.walk.back(), 0);
+  // 1 → 2 → 5 (4 + 3), 5 → 2 (3), 2 → 3 (4), 3 → 0 (12).
+  EXPECT_NEAR(back.length_m, 4 + 3 + 3 + 4 + 12, 1e-9);
+  o.return_to_start = false;
+  const ExplorationTour open = continueTour(g, 1, 0, previous, {3, 5, 2}, o);
+  EXPECT_EQ(open.order, (std::vector<int>{1, 5, 2, 3}));
+  EXPECT_NEAR(open.length_m, 4 + 3 + 3 + 4, 1e-9);
+  // A remaining node the previous order lacks goes last.
+  const ExplorationTour extra = continueTour(g, 1, 0, {0, 1, 2}, {3, 2}, o);
+  EXPECT_EQ(extra.order, (std::vector<int>{1, 2, 3}));
+  EXPECT_THROW(continueTour(g, 9, 0, previous, {2}, o), std::logic_error);
+}
+
 TEST(Tour, JumpAcrossADisconnectedGraphCountsItsStraightLine) {
   TopoMetricGraph g = corridor();
   ASSERT_EQ(g.removeEdge(1, 2), 1);  // {0, 1, 4} and {2, 3, 5} no longer meet in the graph

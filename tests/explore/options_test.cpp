@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -20,6 +21,14 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using hnav::testing::expectRejected;
+
+TEST(ExploreOptions, ReplanMarginAndSmoothing) {
+  for (const double bad : {-0.1, 1.5, kNan, kInf}) {
+    expectRejected<TourGuidedOptions>([bad](auto& o) { o.replan_margin = bad; }, "replan_margin");
+    expectRejected<SimulatorOptions>([bad](auto& o) { o.smoothing_lookahead_m = bad < 0 || std::isnan(bad) ? bad : 1e9; },
+                                     "smoothing_lookahead_m");
+  }
+}
 
 TEST(ExploreOptions, FrontierWeightsAndLaser) {
   for (const double bad : {-1.0, kNan, kInf, 1e12}) {

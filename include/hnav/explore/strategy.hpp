@@ -86,6 +86,15 @@ struct TourGuidedOptions {
   /// it than the graph-nearest node still ahead on the tour is, else it takes that node's d. false: d stays the
   /// past last visit, so the robot turns back at once (eq. 3.3 read literally).
   bool defer_overdue = true;
+  /// After the graph was corrected, the re-planned tour replaces the current order only when it is shorter than
+  /// continuing that order on the corrected graph by this fraction of the latter (so a small gain never turns
+  /// the robot round); otherwise the current order goes on with the corrected distances. 0: always the new
+  /// tour (ch. 3.3.5 as written).
+  double replan_margin = 0.0;
+  /// When a re-plan is due, every edge first gets the length of its path on the map as known so far (A* on
+  /// the assignment grid, unknown cells free, known walls blocked) instead of the sketch's straight line, so
+  /// the new tour is solved on the walks the robot will drive.
+  bool refresh_edge_lengths = false;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
   /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -146,6 +155,7 @@ class TourGuided final : public ExplorationStrategy {
   std::vector<int> frontier_count_;   // frontiers per node at the last decision
   int start_node_ = -1;
   int replans_ = 0;
+  int replans_kept_ = 0;              // re-plans that kept the current order (replan_margin)
   double tsp_seconds_ = 0.0;
   double last_assignment_s_ = -1e300, last_check_s_ = 0.0;
 };

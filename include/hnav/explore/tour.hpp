@@ -81,4 +81,11 @@ ExplorationTour planTour(const TopoMetricGraph& graph, int start, const TourOpti
 ExplorationTour replanTour(const TopoMetricGraph& graph, int current, int original_start,
                            const std::vector<int>& remaining, const TourOptions& options);
 
+/// The alternative to re-planning: the remaining nodes in the order of the previous tour, from `current`,
+/// ending at `original_start` when options.return_to_start (nodes of `remaining` that the previous order lacks
+/// go last), expanded and measured on the corrected `graph`. No TSP is solved (tsp_seconds 0, optimal false).
+ExplorationTour continueTour(const TopoMetricGraph& graph, int current, int original_start,
+                             const std::vector<int>& previous_order, const std::vector<int>& remaining,
+                             const TourOptions& options);
+
 }  // namespace hnav::explore
