@@ -21,6 +21,7 @@
 #include "hnav/core/io.hpp"
 #include "hnav/explore/frontier.hpp"
 #include "hnav/explore/laser.hpp"
+#include "hnav/explore/path_smoothing.hpp"
 #include "hnav/explore/robot_planner.hpp"
 #include "hnav/explore/simulator.hpp"
 #include "hnav/explore/strategy.hpp"
@@ -201,6 +202,36 @@ void BM_DecisionCycle(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DecisionCycle)->Unit(benchmark::kMillisecond);
+
+// What follows the choice: the exact A* path to the farthest reachable frontier goal and its string pulling for
+// the next second of driving (SimulatorOptions::smoothing_lookahead_m), timed apart.
+void BM_DecisionPathAndSmoothing(benchmark::State& state) {
+  Scene& s = scene();
+  const GridMask blacklist(s.map.width(), s.map.height(), 0);
+  DecisionInput in = s.input();
+  const std::vector<Frontier> frontiers = reachableFrontiers(s.map, *s.strategy, *s.planner, in.robot_cell, blacklist, 5);
+  const Frontier* far = nullptr;
+  for (const Frontier& f : frontiers) {
+    if ((far == nullptr || f.distance_m > far->distance_m) && s.planner->path(in.robot_cell, f.goal)) far = &f;
+  }
+  if (far == nullptr) {
+    state.SkipWithError("no frontier with a path");
+    return;
+  }
+  const double res = s.truth.resolution();
+  const auto lookahead = static_cast<std::size_t>(SimulatorOptions{}.smoothing_lookahead_m / res);
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    const auto path = s.planner->path(in.robot_cell, far->goal);
+    if (!path) break;
+    const DrivePath drive = smoothPath(path->cells, [&](Cell c) { return s.planner->traversable(c) && !s.map.isUnknown(c); },
+                                       lookahead, 0.5 / res + 1.0);
+    cells = path->cells.size();
+    benchmark::DoNotOptimize(drive.cells.size());
+  }
+  state.counters["path_cells"] = static_cast<double>(cells);
+}
+BENCHMARK(BM_DecisionPathAndSmoothing)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hnav::explore
