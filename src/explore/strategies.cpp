@@ -32,7 +32,8 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(blocked_detour_factor, 1.0, 1e6, "blocked_detour_factor", why) &&
          checkRange(blocked_detour_slack_m, 0.0, 1e6, "blocked_detour_slack_m", why) &&
          checkRange(visit_radius_m, 0.0, 1e6, "visit_radius_m", why) &&
-         checkRange(replan_margin, 0.0, 1.0, "replan_margin", why);
+         checkRange(replan_margin, 0.0, 1.0, "replan_margin", why) &&
+         checkRange(replan_period_s, 0.0, 1e6, "replan_period_s", why);
 }
 
 int GreedyFrontier::choose(const DecisionInput& input) {
@@ -115,10 +116,11 @@ void TourGuided::begin(const DecisionInput& input) {
       if (d < best) best = d, start_node_ = v;
     }
   }
-  const AllPairsShortestPaths paths = graph_.completeToClique();
-  setTour(planTour(graph_, paths, start_node_, graph_.exploreNodes(), options_.tour), paths);
+  const TopoMetricGraph planning = planningGraph(input);
+  const AllPairsShortestPaths paths = planning.completeToClique();
+  setTour(planTour(planning, paths, start_node_, planning.exploreNodes(), options_.tour), paths);
   initial_tour_ = tour_;
-  last_check_s_ = input.time_s;
+  last_check_s_ = last_replan_s_ = input.time_s;
 }
 
 bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
@@ -170,24 +172,63 @@ void TourGuided::replan(const DecisionInput& input) {
   for (const int v : graph_.exploreNodes()) {
     if (!seenWithoutFrontiers(v, input.map)) remaining.push_back(v);
   }
-  ExplorationTour tour = replanTour(graph_, current, start_node_, remaining, options_.tour);
+  const TopoMetricGraph planning = planningGraph(input);
+  ExplorationTour tour = replanTour(planning, current, start_node_, remaining, options_.tour);
   if (options_.replan_margin > 0.0) {
-    ExplorationTour kept = continueTour(graph_, current, start_node_, tour_.order, remaining, options_.tour);
+    ExplorationTour kept = continueTour(planning, current, start_node_, tour_.order, remaining, options_.tour);
     if (tour.length_m >= (1.0 - options_.replan_margin) * kept.length_m) {
       kept.tsp_seconds = tour.tsp_seconds;
       tour = std::move(kept);
       ++replans_kept_;
     }
   }
-  setTour(std::move(tour), graph_.completeToClique());
+  setTour(std::move(tour), planning.completeToClique());
   ++replans_;
+}
+
+TopoMetricGraph TourGuided::planningGraph(const DecisionInput& input) const {
+  if (!options_.map_shortcuts) return graph_;
+  // Coarse cells with no occupied fine cell and at least one observed one (a laser ray crossed them; at 8 m
+  // the rays of a 360-beam scan are 0.14 m apart, so most fine cells in between stay unknown): known free.
+  GridMask open = assigner_->coarseTraversable(input.map);
+  const int f = std::max(1, static_cast<int>(std::lround(assigner_->coarseResolution() / input.map.geometry().resolution())));
+  for (int cy = 0; cy < open.height(); ++cy) {
+    for (int cx = 0; cx < open.width(); ++cx) {
+      bool seen = false;
+      for (int y = cy * f; y < std::min(input.map.height(), cy * f + f) && !seen; ++y) {
+        for (int x = cx * f; x < std::min(input.map.width(), cx * f + f) && !seen; ++x) seen = !input.map.isUnknown({x, y});
+      }
+      if (!seen) open(cx, cy) = 0;
+    }
+  }
+  TopoMetricGraph out = graph_;
+  const AllPairsShortestPaths sketch = graph_.completeToClique();
+  GridSearcher searcher(open);
+  const std::vector<Cell>& cells = assigner_->nodeCells();
+  const double res = assigner_->coarseResolution();
+  for (int a = 0; a < graph_.numNodes(); ++a) {
+    if (!searcher.traversable(cells[a])) continue;
+    const Cell source[1] = {cells[a]};
+    searcher.computeField(source);
+    for (int b = a + 1; b < graph_.numNodes(); ++b) {
+      const double known = searcher.fieldDistance(cells[b]) * res;
+      if (std::isfinite(known) && (!sketch.reachable(a, b) || known < sketch.distance(a, b))) out.addEdge(a, b, known);
+    }
+  }
+  return out;
 }
 
 void TourGuided::prepare(const DecisionInput& input) {
   if (input.time_s - last_assignment_s_ >= options_.assignment_period_s - 1e-9) updateAssignment(input);
+  bool due = false;
   if (options_.replan && input.time_s - last_check_s_ >= options_.blocked_check_period_s) {
     last_check_s_ = input.time_s;
-    if (checkBlockedEdges(input)) replan(input);
+    due = checkBlockedEdges(input);
+  }
+  if (options_.replan_period_s > 0.0 && input.time_s - last_replan_s_ >= options_.replan_period_s) due = true;
+  if (due) {
+    last_replan_s_ = input.time_s;
+    replan(input);
   }
 }
 

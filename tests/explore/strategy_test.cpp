@@ -129,3 +129,46 @@ TEST(TourGuided, LongEdgesAreLengthenedAndBlockedOnesRemoved) {
 
 }  // namespace
 }  // namespace hnav::explore
+
+namespace hnav::explore {
+namespace {
+
+// A person's zigzag of lines across an open hall (top and bottom nodes joined alternately): on the sketch alone
+// the closed tour walks the zigzag there and back (50 m); with map_shortcuts, once the hall is seen, the tour
+// crosses the observed free space straight (20 m round the six nodes). A periodic re-plan counts as a re-plan.
+TEST(TourGuided, MapShortcutsCrossObservedFreeSpace) {
+  MapMetadata md;
+  md.resolution = 0.1;
+  OccupancyGrid truth(90, 70, md, OccupancyGrid::kFree);
+  for (int x = 0; x < 90; ++x) truth.cells()(x, 0) = truth.cells()(x, 69) = OccupancyGrid::kOccupied;
+  for (int y = 0; y < 70; ++y) truth.cells()(0, y) = truth.cells()(89, y) = OccupancyGrid::kOccupied;
+  LogOddsMap map(truth);
+  for (const double x : {2.0, 4.5, 7.0}) map.integrateScan(truth.obstacleMask(), {x, 3.5}, LaserOptions{});
+  TopoMetricGraph zigzag;
+  const double xs[3] = {1.5, 4.5, 7.5};
+  for (int i = 0; i < 3; ++i) {
+    zigzag.addNode({2 * i, {xs[i], 5.5}, NodeLabel::kExplore, ""});
+    zigzag.addNode({2 * i + 1, {xs[i], 1.5}, NodeLabel::kExplore, ""});
+  }
+  for (int v = 1; v < 6; ++v) zigzag.addEdge(v - 1, v);  // T0 B0 T1 B1 T2 B2: each line 4 or 5 m
+  const DecisionInput input{map, {1.5, 1.5}, *truth.worldToCell({1.5, 1.5}), 0.0, 0.0, nullptr};
+  TourGuidedOptions options;
+  TourGuided sketch_only(zigzag, options);
+  sketch_only.begin(input);
+  EXPECT_NEAR(sketch_only.initialTour().length_m, 2 * (4 + 5 + 4 + 5 + 4), 1e-6);
+  options.map_shortcuts = true;
+  options.replan_period_s = 10.0;
+  TourGuided shortcuts(zigzag, options);
+  shortcuts.begin(input);
+  EXPECT_LT(shortcuts.initialTour().length_m, 21.5);  // 3 + 3 + 4 + 3 + 3 + 4 = 20 m, on a 0.15 m grid
+  EXPECT_GE(shortcuts.initialTour().length_m, 20.0 - 1e-6);
+  DecisionInput later = input;
+  later.time_s = 10.0;
+  shortcuts.prepare(later);
+  EXPECT_EQ(shortcuts.toJson().at("replans"), 1);
+  options.replan_period_s = -1.0;
+  EXPECT_FALSE(options.isValid(nullptr));
+}
+
+}  // namespace
+}  // namespace hnav::explore

@@ -95,6 +95,14 @@ struct TourGuidedOptions {
   /// the assignment grid, unknown cells free, known walls blocked) instead of the sketch's straight line, so
   /// the new tour is solved on the walks the robot will drive.
   bool refresh_edge_lengths = false;
+  /// The tour (at the start and at every re-plan) is solved on the sketch's graph plus, between any two nodes
+  /// joined by a path through space the robot has already observed to be free, that path's length when it is
+  /// shorter: the map where it is known, the sketch where it is not (an open hall is crossed straight, however
+  /// the person drew its lines).
+  bool map_shortcuts = false;
+  /// Besides the re-plans for blocked edges, re-plan at this period (simulated seconds) on what the map shows
+  /// by then (with map_shortcuts), taking the new tour under the replan_margin rule. 0: never.
+  double replan_period_s = 0.0;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
   /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -132,6 +140,7 @@ class TourGuided final : public ExplorationStrategy {
   void updateAssignment(const DecisionInput& input);
   bool checkBlockedEdges(const DecisionInput& input);
   void replan(const DecisionInput& input);
+  TopoMetricGraph planningGraph(const DecisionInput& input) const;
   void setTour(ExplorationTour tour, const AllPairsShortestPaths& paths);
   double effectiveTourDistance(const Frontier& f);
   bool seenWithoutFrontiers(int node, const LogOddsMap& map) const;
@@ -157,7 +166,7 @@ class TourGuided final : public ExplorationStrategy {
   int replans_ = 0;
   int replans_kept_ = 0;              // re-plans that kept the current order (replan_margin)
   double tsp_seconds_ = 0.0;
-  double last_assignment_s_ = -1e300, last_check_s_ = 0.0;
+  double last_assignment_s_ = -1e300, last_check_s_ = 0.0, last_replan_s_ = 0.0;
 };
 
 }  // namespace hnav::explore
