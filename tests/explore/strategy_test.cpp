@@ -153,6 +153,8 @@ TEST(TourGuided, MapShortcutsCrossObservedFreeSpace) {
   for (int v = 1; v < 6; ++v) zigzag.addEdge(v - 1, v);  // T0 B0 T1 B1 T2 B2: each line 4 or 5 m
   const DecisionInput input{map, {1.5, 1.5}, *truth.worldToCell({1.5, 1.5}), 0.0, 0.0, nullptr};
   TourGuidedOptions options;
+  options.map_shortcuts = false;
+  options.replan_period_s = 0.0;
   TourGuided sketch_only(zigzag, options);
   sketch_only.begin(input);
   EXPECT_NEAR(sketch_only.initialTour().length_m, 2 * (4 + 5 + 4 + 5 + 4), 1e-6);

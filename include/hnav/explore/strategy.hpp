@@ -99,10 +99,10 @@ struct TourGuidedOptions {
   /// joined by a path through space the robot has already observed to be free, that path's length when it is
   /// shorter: the map where it is known, the sketch where it is not (an open hall is crossed straight, however
   /// the person drew its lines).
-  bool map_shortcuts = false;
+  bool map_shortcuts = true;
   /// Besides the re-plans for blocked edges, re-plan at this period (simulated seconds) on what the map shows
   /// by then (with map_shortcuts), taking the new tour under the replan_margin rule. 0: never.
-  double replan_period_s = 0.0;
+  double replan_period_s = 10.0;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
   /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
