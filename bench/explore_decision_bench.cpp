@@ -203,6 +203,17 @@ void BM_DecisionCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_DecisionCycle)->Unit(benchmark::kMillisecond);
 
+// The periodic re-plan (TourGuidedOptions::replan_period_s, every 10 s by default) on the half-explored map: the
+// shortcuts through observed free space (one coarse Dijkstra per node) and the exact TSP over the remaining nodes.
+void BM_DecisionPeriodicReplan(benchmark::State& state) {
+  Scene& s = scene();
+  for (auto _ : state) {
+    s.time_s += TourGuidedOptions{}.replan_period_s;
+    s.strategy->prepare(s.input());
+  }
+}
+BENCHMARK(BM_DecisionPeriodicReplan)->Unit(benchmark::kMillisecond)->Iterations(5);
+
 // What follows the choice: the exact A* path to the farthest reachable frontier goal and its string pulling for
 // the next second of driving (SimulatorOptions::smoothing_lookahead_m), timed apart.
 void BM_DecisionPathAndSmoothing(benchmark::State& state) {
