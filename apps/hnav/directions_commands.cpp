@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "command.hpp"
 #include "hnav/core/error.hpp"
@@ -14,6 +15,7 @@
 #include "hnav/directions/corpus.hpp"
 #include "hnav/directions/corpus_eval.hpp"
 #include "hnav/directions/describe.hpp"
+#include "hnav/directions/follower_report.hpp"
 #include "hnav/directions/route_picture.hpp"
 #include "hnav/directions/street_grid.hpp"
 #include "hnav/directions/training.hpp"
@@ -128,6 +130,7 @@ struct LearnArgs {
   std::string corpus, out, split;
   std::vector<std::string> force_pairs;
   int max_pairs = 24;
+  bool turn_by_turn_only = false;
   MaxEntIrl::Options irl;
   CommonOptions common;
 };
@@ -138,6 +141,7 @@ int runLearn(const LearnArgs& a) {
   options.name = std::filesystem::path(a.out).stem().string();
   options.max_pairs = a.max_pairs;
   options.irl = a.irl;
+  options.turn_by_turn_only = a.turn_by_turn_only;
   for (const std::string& p : a.force_pairs) options.force_pairs.push_back(parseFeatureContext(p, "--force-pairs"));
   auto progress = makeProgress(a.common);
   const TrainedModel trained = trainDirectionsModel(g, options, progress.get());
@@ -169,7 +173,7 @@ int runSample(const SampleArgs& a) {
 }
 
 struct EvalArgs {
-  std::string model, corpus, split;
+  std::string model, corpus, split, baseline;
   CommonOptions common;
 };
 
@@ -183,19 +187,24 @@ int runEval(const EvalArgs& a) {
   const DirectionsModel model = DirectionsModel::load(a.model);
   const GroundedCorpus g = groundSplit(a.corpus, a.split);
   const CorpusEvaluationReport report = evaluateOnCorpus(g, model, a.split);
+  std::optional<CorpusModelEvaluation> fitted;
+  if (!a.baseline.empty()) fitted = evaluateModel(g, DirectionsModel::load(a.baseline));
   if (a.common.json) {
-    printJson(report.toJson());
+    nlohmann::json j = report.toJson();
+    if (fitted) j["fitted_turn_by_turn"] = fitted->toJson();
+    printJson(j);
     return 0;
   }
   std::printf("%zu descriptions of %zu routes%s\n", report.descriptions, report.routes,
               a.split.empty() ? "" : (" (split " + a.split + ")").c_str());
   std::printf("%-22s %10s %10s %8s %8s %9s %8s %7s\n", "", "mean NLL", "|E[f]-f~|", "instr", "lm/km", "streets",
               "counters", "metric");
-  printStats("human descriptions", -1, -1, report.human);
+  printStats("corpus descriptions", -1, -1, report.human);
   printStats(("learned: " + model.name).c_str(), report.learned.mean_nll, report.learned.base_feature_difference,
              report.learned.expected);
-  printStats("turn-by-turn baseline", report.turn_by_turn.mean_nll, report.turn_by_turn.base_feature_difference,
+  printStats("turn-by-turn (fixed)", report.turn_by_turn.mean_nll, report.turn_by_turn.base_feature_difference,
              report.turn_by_turn.expected);
+  if (fitted) printStats("turn-by-turn (fitted)", fitted->mean_nll, fitted->base_feature_difference, fitted->expected);
   printStats("uniform (theta = 0)", report.uniform.mean_nll, report.uniform.base_feature_difference,
              report.uniform.expected);
   // Table 2.3: street-name weights by context where the model has them (all context features with --json).
@@ -278,9 +287,25 @@ int runAnnotate(AnnotateArgs a) {
   return 0;
 }
 
+// The strict-follower table of `follow` and `bench`.
+void printFollowerReport(const FollowerReport& report) {
+  std::printf("%d routes (mean %.0f m) on %zu maps, strict follower (%.0f s)\n", report.routes, report.mean_route_m,
+              report.maps.size(), report.seconds);
+  std::printf("%-24s %9s %14s %12s %10s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks");
+  for (const ModelFollowStats& s : report.models) {
+    std::printf("%-24s %8.1f%% %13.1f%% %12d %10d\n", s.model.c_str(), s.reachedPercent(), s.nearCuePercent(),
+                s.turn_onto_current, s.fallback_routes);
+    for (const auto& [why, n] : s.failures) std::printf("    %4d x %s\n", n, why.c_str());
+  }
+  std::printf("identical texts: %d of %d model pairs (the same instructions: %d)\n", report.duplicate_pairs,
+              report.compared_pairs, report.same_instruction_pairs);
+}
+
 struct BenchArgs {
   std::string map;
   DirectionsBenchOptions options;
+  int follow_routes = 30;
+  std::vector<std::string> models;
   CommonOptions common;
 };
 
@@ -300,10 +325,24 @@ int runBench(BenchArgs a) {
   }
   auto progress = makeProgress(a.common);
   const DirectionsBenchResult result = runDirectionsBench(*map, name, a.options, progress.get());
-  if (!a.common.out.empty()) writeJsonAtomic(std::filesystem::path(a.common.out) / "directions_bench.json", result.toJson());
+  // The strict follower on routes of the same map, for the fixed styles and the given models.
+  nlohmann::json json = result.toJson();
+  std::optional<FollowerReport> follow;
+  if (a.follow_routes > 0) {
+    std::vector<DirectionsModel> models = {DirectionsModel::turnByTurnBaseline(), DirectionsModel::landmarkTeacher(),
+                                           DirectionsModel::streetTeacher()};
+    for (const std::string& m : a.models) models.push_back(DirectionsModel::load(m));
+    FollowerReportOptions fo;
+    fo.routes_per_map = a.follow_routes;
+    fo.seed = a.common.seed;
+    follow = runFollowerReport({{name, map.get()}}, models, fo);
+    json["follower"] = follow->toJson();
+  }
+  if (!a.common.out.empty()) writeJsonAtomic(std::filesystem::path(a.common.out) / "directions_bench.json", json);
   if (a.common.json) {
-    printJson(result.toJson());
+    printJson(json);
   } else if (!a.common.quiet) {
+    if (follow) printFollowerReport(*follow);
     std::printf("%s: routes %.0f m, %.1f decision points, %.0f actions on average\n", name.c_str(), result.mean_route_m,
                 result.mean_decision_points, result.mean_actions);
     std::printf("%8s %12s %12s %8s %12s\n", "demos", "learned NLL", "teacher NLL", "ratio", "|f~-E[f]|");
@@ -323,6 +362,68 @@ int runBench(BenchArgs a) {
     std::printf("%s (%.1f s)\n", result.passed ? "passed: held-out NLL within 5 % of the teacher's" : "FAILED", result.seconds);
   }
   return result.passed ? 0 : 4;
+}
+
+struct FollowArgs {
+  std::vector<std::string> maps, models;
+  bool baseline = true;
+  FollowerReportOptions options;
+  CommonOptions common;
+};
+
+int runFollow(FollowArgs a) {
+  a.options.seed = a.common.seed;
+  std::vector<std::shared_ptr<const WalkingMap>> loaded;
+  std::vector<std::pair<std::string, const WalkingMap*>> maps;
+  for (const std::string& m : a.maps) {
+    loaded.push_back(loadMap(m, a.common.quiet));
+    maps.emplace_back(std::filesystem::path(m).filename().string(), loaded.back().get());
+  }
+  if (maps.empty()) {
+    StreetGridOptions grid;
+    grid.columns = grid.rows = 16;
+    grid.landmarks = 60;
+    grid.seed = a.common.seed;
+    loaded.push_back(std::make_shared<const WalkingMap>(makeStreetGrid(grid)));
+    maps.emplace_back("generated street grid (16 x 16)", loaded.back().get());
+  }
+  std::vector<DirectionsModel> models;
+  if (a.baseline) models.push_back(DirectionsModel::turnByTurnBaseline());
+  for (const std::string& m : a.models) models.push_back(DirectionsModel::load(m));
+  auto progress = makeProgress(a.common);
+  const FollowerReport report = runFollowerReport(maps, models, a.options, progress.get());
+  if (!a.common.out.empty()) {
+    ensureDirectory(a.common.out);
+    writeJsonAtomic(std::filesystem::path(a.common.out) / "follow.json", report.toJson());
+  }
+  if (a.common.json) {
+    printJson(report.toJson());
+  } else if (!a.common.quiet) {
+    printFollowerReport(report);
+  }
+  bool all = report.duplicate_pairs == 0;
+  for (const ModelFollowStats& s : report.models) all = all && s.reached == s.descriptions;
+  return all ? 0 : 4;
+}
+
+// `hnav directions follow`.
+void registerFollowVerb(CLI::App& dir, CommandRegistry& registry) {
+  auto follow = std::make_shared<FollowArgs>();
+  CLI::App* v = registry.addVerb(dir, "follow",
+                       "Strict follower over seeded random routes: who reaches the goal (exit 4: not all, or twins)",
+                       "hnav directions follow --map osm/monaco.osm.gz --model data/models/style-landmark.json",
+                       [follow] { return runFollow(*follow); });
+  v->add_option("--map", follow->maps, "OSM extracts (repeatable; default: a generated street grid)");
+  v->add_option("--model", follow->models, "Model files to describe with (repeatable)");
+  v->add_flag("!--no-baseline", follow->baseline, "Leave out the fixed turn-by-turn baseline");
+  v->add_option("--routes", follow->options.routes_per_map, "Random routes per map")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  v->add_option("--min-m", follow->options.min_route_m, "Shortest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
+  v->add_option("--max-m", follow->options.max_route_m, "Longest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
+  v->add_option("--describe-seed", follow->options.describe_seed, "Seed of every description")->capture_default_str();
+  v->add_option("--examples", follow->options.examples, "Failed descriptions kept per model")
+      ->check(numberIn(0, 1000))->capture_default_str();
+  CommandRegistry::addCommonOptions(v, follow->common);
 }
 
 }  // namespace
@@ -361,7 +462,10 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1e6))->capture_default_str();
   v->add_option("--max-pairs", learn->max_pairs, "Most (feature, context) pairs (eq. 2.8/2.9)")
       ->check(numberIn(0, 100000))->capture_default_str();
-  v->add_option("--split", learn->split, "Only descriptions of this split (train, test) or style (style:NAME)");
+  v->add_option("--split", learn->split,
+                "Only descriptions of this split (train, test) or style (style:NAME); comma-joined: all of them");
+  v->add_flag("--turn-by-turn-only", learn->turn_by_turn_only,
+              "Fit only the turn-by-turn features (the fitted baseline beside the fixed one)");
   v->add_option("--force-pairs", learn->force_pairs, "Also learn these FEATURE:CONTEXT pairs (e.g. street_name_refs:turn_angle)")
       ->delimiter(',');
   CommandRegistry::addCommonOptions(v, learn->common, false, false);
@@ -383,7 +487,9 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
                        [eval] { return runEval(*eval); });
   v->add_option("--model", eval->model, "Model JSON")->required();
   v->add_option("--corpus", eval->corpus, "Corpus JSON")->required();
-  v->add_option("--split", eval->split, "Only descriptions of this split (train, test) or style (style:NAME)");
+  v->add_option("--split", eval->split,
+                "Only descriptions of this split (train, test) or style (style:NAME); comma-joined: all of them");
+  v->add_option("--baseline", eval->baseline, "A fitted baseline model (learn --turn-by-turn-only) to report too");
   CommandRegistry::addCommonOptions(v, eval->common, false, false);
 
   auto annotate = std::make_shared<AnnotateArgs>();
@@ -416,7 +522,12 @@ void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--curve", bench->options.curve, "Numbers of demonstrations")->delimiter(',')
       ->check(numberIn(1, 1e6));
   v->add_option("--lambda", bench->options.irl.lambda, "L2 weight")->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--follow-routes", bench->follow_routes, "Random routes for the strict follower (0: none)")
+      ->check(numberIn(0, 100000))->capture_default_str();
+  v->add_option("--model", bench->models, "Model files the strict follower also walks (repeatable)");
   CommandRegistry::addCommonOptions(v, bench->common);
+
+  registerFollowVerb(*dir, registry);
 }
 
 }  // namespace hnav::cli

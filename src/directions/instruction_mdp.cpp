@@ -34,7 +34,7 @@ bool InstructionMdpOptions::isValid(std::string* why) const {
                          street_destination_max_m}) {
     if (!std::isfinite(x)) return fail("angles and distances must be finite");
   }
-  return true;
+  return recipient.isValid(why);
 }
 
 nlohmann::json InstructionMdpSummary::toJson() const {
@@ -92,6 +92,7 @@ class MdpBuilder {
     TurnFrame frame;
     int cardinal;
     bool needs_name, needs_category;  // the direction picks the route's street only with its name / category
+    TurnDirection fork = TurnDirection::kStraight;  // "keep left / right" at a fork instead of the turn class
   };
   // A landmark on the way: passed (with its side) or headed towards.
   struct Extra {
@@ -116,6 +117,9 @@ class MdpBuilder {
       } else {
         if (end.egocentric_with_name) frames.push_back({TurnFrame::kEgocentric, -1, true, false});
         if (end.egocentric_with_category) frames.push_back({TurnFrame::kEgocentric, -1, false, true});
+        if (end.fork_turn != TurnDirection::kStraight) {
+          frames.push_back({TurnFrame::kEgocentric, -1, false, false, end.fork_turn});
+        }
       }
       if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
     }
@@ -127,7 +131,8 @@ class MdpBuilder {
     const PointAnalysis& end = analysis_.points[j];
     const DecisionPoint& pj = route_.points[j];
     std::vector<std::pair<bool, bool>> naming = {{false, false}};
-    if (!isGoal(j) && !(a.anchor == Anchor::kDestination && a.street >= 0)) {
+    // "Turn right twice onto …" would name the street at every turn: the times chunk names none.
+    if (!isGoal(j) && !(a.anchor == Anchor::kDestination && a.street >= 0) && a.anchor != Anchor::kTimes) {
       // Naming the street only when it changes or the route turns ("onto Main Street" while on it says nothing).
       const bool news = pj.street_out != pj.street_in || end.turn != TurnDirection::kStraight;
       if (pj.street_out >= 0 && news) naming.push_back({true, false});
@@ -163,11 +168,18 @@ class MdpBuilder {
       starts.push_back({StartFrame::kNone, -1, -1});
       return starts;
     }
+    // By a landmark in sight or the street; a cardinal direction only where no landmark is in sight.
     const PointAnalysis& s = analysis_.points[0];
-    if (s.cardinal >= 0) starts.push_back({StartFrame::kCardinal, -1, -1});
     for (const int l : s.heading_landmarks) starts.push_back({StartFrame::kLandmark, l, -1});
-    // The street alone gives no direction: only with a landmark ahead to walk to.
-    const bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination);
+    if (s.cardinal >= 0 && s.heading_landmarks.empty()) starts.push_back({StartFrame::kCardinal, -1, -1});
+    // The street alone gives no direction: only with the landmark walked to in sight, ahead along it.
+    bool directed = a.landmark >= 0 && (a.anchor == Anchor::kLandmark || a.anchor == Anchor::kDestination);
+    if (directed) {
+      const Eigen::Vector2d v = map_.landmarks()[a.landmark].position - route_.start;
+      const double h = route_.points[0].heading_out;
+      directed = v.norm() <= options_.recipient.visible_target_m &&
+                 v.dot(Eigen::Vector2d(std::cos(h), std::sin(h))) >= 0.7 * v.norm();
+    }
     if (route_.points[0].street_out >= 0 && directed) {
       starts.push_back({StartFrame::kStreet, -1, route_.points[0].street_out});
     }
@@ -188,7 +200,9 @@ class MdpBuilder {
     in.anchor_street = a.street;
     in.anchor_category = a.category;
     in.turn_frame = f.frame;
-    in.turn = isGoal(j) ? TurnDirection::kStraight : analysis_.points[j].turn;
+    in.turn = isGoal(j) ? TurnDirection::kStraight
+              : f.fork != TurnDirection::kStraight ? f.fork
+                                                    : analysis_.points[j].turn;
     in.cardinal = f.frame == TurnFrame::kCardinal ? f.cardinal : -1;
     in.start_frame = s.frame;
     in.start_landmark = s.landmark;
