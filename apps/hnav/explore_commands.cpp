@@ -30,7 +30,7 @@ struct ExploreFlags {
   bool no_replan = false;
   bool no_defer_overdue = false;
   bool refresh_edges = false;
-  bool no_map_shortcuts = false;
+  bool map_shortcuts = false;
   std::string tour_direction = "solver";
   SimulatorOptions simulator;
   TourGuidedOptions tour_guided;
@@ -75,8 +75,8 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
                 "Way round the closed tour: solver, nearer-first or earlier-completion")->capture_default_str();
   v->add_flag("--refresh-edges", f.refresh_edges,
               "Before a re-plan, every edge gets its path length on the map known so far (unknown as free)");
-  v->add_flag("--no-map-shortcuts", f.no_map_shortcuts,
-              "Solve the tour on the sketched graph alone, not also on the paths through space already seen free");
+  v->add_flag("--map-shortcuts", f.map_shortcuts,
+              "Solve the tour on the sketched graph and also on the paths through space already seen free");
   v->add_option("--replan-period", f.tour_guided.replan_period_s,
                 "Also re-plan at this period (simulated seconds) on the map known by then (0: never)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
@@ -97,7 +97,7 @@ void finishFlags(ExploreFlags& f) {
   f.tour_guided.replan = !f.no_replan;
   f.tour_guided.defer_overdue = !f.no_defer_overdue;
   f.tour_guided.refresh_edge_lengths = f.refresh_edges;
-  f.tour_guided.map_shortcuts = !f.no_map_shortcuts;
+  f.tour_guided.map_shortcuts = f.map_shortcuts;
   try {
     f.tour_guided.tour.direction = parseTourDirection(f.tour_direction);
   } catch (const InputError& e) {

@@ -98,11 +98,13 @@ struct TourGuidedOptions {
   /// The tour (at the start and at every re-plan) is solved on the sketch's graph plus, between any two nodes
   /// joined by a path through space the robot has already observed to be free, that path's length when it is
   /// shorter: the map where it is known, the sketch where it is not (an open hall is crossed straight, however
-  /// the person drew its lines).
-  bool map_shortcuts = true;
+  /// the person drew its lines). Off by default: with the periodic re-plan it let some runs re-plan without end
+  /// (docs/benchmarks.md, explore bench-suite).
+  bool map_shortcuts = false;
   /// Besides the re-plans for blocked edges, re-plan at this period (simulated seconds) on what the map shows
-  /// by then (with map_shortcuts), taking the new tour under the replan_margin rule. 0: never.
-  double replan_period_s = 10.0;
+  /// by then (with map_shortcuts), taking the new tour under the replan_margin rule. 0: never (the default, see
+  /// map_shortcuts).
+  double replan_period_s = 0.0;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
   /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
