@@ -23,7 +23,7 @@ struct Slot {
   SlotKind kind;
   int id = -1;          // street / landmark
   int value = 0;        // counter n, cardinal, category, side
-  int detail = 0;       // counter kind (1 intersections, 2 side streets), turn degree class
+  int detail = 0;       // counter kind (1 intersections, 2 side streets, 3 ways counted), turn degree class
   double metres = 0.0;  // metric / length
   bool informative = true;  // costs unsupported_penalty when the text does not mention it
 };
@@ -54,6 +54,8 @@ std::vector<Slot> slotsOf(const InstructionMdp& mdp, const Instruction& in) {
     case Anchor::kNext: s.push_back({SlotKind::kNext, -1, 1, 0, 0.0, false}); break;
     case Anchor::kGoal: break;
   }
+  // "The second way from the left" counts too: a text that does not count ways does not support it.
+  if (in.ordinal != 0) s.push_back({SlotKind::kCounter, -1, std::abs(in.ordinal), 3});
   if (in.category_out) s.push_back({SlotKind::kCategoryOut, -1, static_cast<int>(in.out_category)});
   if (in.turn_frame == TurnFrame::kCardinal) s.push_back({SlotKind::kTurnCardinal, -1, in.cardinal});
   if (!goal && in.turn != TurnDirection::kStraight) {

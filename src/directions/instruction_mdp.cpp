@@ -94,6 +94,7 @@ class MdpBuilder {
     bool needs_name, needs_category;  // the direction picks the route's street only with its name / category
     TurnDirection fork = TurnDirection::kStraight;  // "keep left / right" at a fork instead of the turn class
     int side_pick = 0;  // "the sharpest / gentlest turning to the <side>"
+    int ordinal = 0;    // "the k-th way from the left (+k) / right (−k)"
   };
   // A landmark on the way: passed (with its side) or headed towards.
   struct Extra {
@@ -123,6 +124,9 @@ class MdpBuilder {
         }
         if (end.side_pick != 0) {
           frames.push_back({TurnFrame::kEgocentric, -1, false, false, TurnDirection::kStraight, end.side_pick});
+        }
+        if (end.ordinal != 0) {
+          frames.push_back({TurnFrame::kEgocentric, -1, false, false, TurnDirection::kStraight, 0, end.ordinal});
         }
       }
       if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
@@ -213,6 +217,7 @@ class MdpBuilder {
     in.start_street = s.street;
     if (s.frame == StartFrame::kCardinal) in.start_cardinal = analysis_.points[0].cardinal;
     in.side_pick = f.side_pick;
+    in.ordinal = f.ordinal;
     in.name_out = name;
     in.category_out = category;
     in.name_along = along;
@@ -249,7 +254,8 @@ class MdpBuilder {
     }
   }
 
-  // Keeps the goal reachable where every instruction would be ambiguous: "turn <direction> onto <street>".
+  // Keeps the goal reachable where every instruction would be ambiguous: "take the second of the ways side by side
+  // from the left" where the ways keep one order, else "turn <direction> onto <street>".
   void addFallback(int i) {
     Instruction in;
     in.from = i;
@@ -259,6 +265,12 @@ class MdpBuilder {
     in.turn_frame = goal ? TurnFrame::kNone : TurnFrame::kEgocentric;
     in.turn = goal ? TurnDirection::kStraight : analysis_.points[i + 1].turn;
     in.name_out = !goal && route_.points[i + 1].street_out >= 0;
+    if (!goal && analysis_.points[i + 1].ordinal_close != 0) {
+      // Ways side by side, still in one order: count them, saying they are side by side.
+      in.ordinal = analysis_.points[i + 1].ordinal_close;
+      in.ways_side_by_side = true;
+      in.name_out = false;
+    }
     in.out_street = goal ? -1 : route_.points[i + 1].street_out;
     in.out_category = route_.points[i + 1].category_out;
     if (i == 0) {

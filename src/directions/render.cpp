@@ -137,6 +137,8 @@ constexpr Template kTemplates[] = {
   {"turn_counter", "turn {side}"}, {"turn_counter", "go {side}"},
   {"turn_sharpest", "take the sharpest turning to the {side}"}, {"turn_sharpest", "take the sharpest way off to the {side}"},
   {"turn_gentlest", "take the gentlest turning to the {side}"}, {"turn_gentlest", "take the gentlest way off to the {side}"},
+  {"turn_ordinal", "take the {nth} way from the {side}"}, {"turn_ordinal", "take the {nth} way counting from the {side}"},
+  {"turn_side_by_side", "take the {nth} of the paths side by side, counting from the {side}"},
   // Naming the street or category turned into.
   {"onto_street", "onto {S}"}, {"onto_street", "into {S}"}, {"onto_street", "on to {S}"},
   {"onto_category", "onto the {C}"}, {"onto_category", "into the {C}"}, {"onto_category", "on to the {C}"},
@@ -226,15 +228,17 @@ class Renderer {
     const std::string into_word = stays ? ", staying on " : ", into ";
     const std::string onto_word = stays ? ", staying on " : ", onto ";
     std::string turn;
-    const bool straight = in.turn == TurnDirection::kStraight;
+    const bool straight = in.turn == TurnDirection::kStraight && in.ordinal == 0;
     if (!to_goal) {
       std::string key = in.turn_frame == TurnFrame::kCardinal ? "turn_cardinal"
                         : in.turn_frame == TurnFrame::kCounter ? "turn_counter"
                                                                : "turn_" + std::string(turnDirectionName(in.turn));
       if (in.side_pick != 0) key = in.side_pick > 0 ? "turn_sharpest" : "turn_gentlest";
+      if (in.ordinal != 0) key = in.ways_side_by_side ? "turn_side_by_side" : "turn_ordinal";
       turn = kTemplates[pick(key, used)].text;
       replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
-      replaceAll(turn, "{side}", isLeft(in.turn) ? "left" : "right");
+      replaceAll(turn, "{nth}", std::string(ordinal(std::abs(in.ordinal))));
+      replaceAll(turn, "{side}", in.ordinal != 0 ? (in.ordinal > 0 ? "left" : "right") : isLeft(in.turn) ? "left" : "right");
       if (in.name_out && in.out_street >= 0) {
         std::string onto = kTemplates[pick(stays ? "stay_on_street" : "onto_street", used)].text;
         replaceAll(onto, "{S}", map_.streets()[in.out_street].name);

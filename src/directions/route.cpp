@@ -110,7 +110,8 @@ bool noticed(const WalkingMap& map, int arrival_edge, int b, const RecipientOpti
          isMinorCategory(map.edges()[arrival_edge].category);
 }
 
-// The branches at `node` other than the arrival (a loop edge appears twice; the arrival is skipped once).
+// The ways at `node` other than the arrival (a loop edge appears twice; the arrival is skipped once), one of each
+// group of twin ways (twinWays), none that is the arrival's twin.
 std::vector<int> otherBranches(const WalkingMap& map, int node, int arrival_edge) {
   std::vector<int> out;
   bool skipped = false;
@@ -119,12 +120,25 @@ std::vector<int> otherBranches(const WalkingMap& map, int node, int arrival_edge
       skipped = true;
       continue;
     }
-    out.push_back(e);
+    const bool twin = (e != arrival_edge && twinWays(map, node, e, arrival_edge)) ||
+                      std::any_of(out.begin(), out.end(), [&](int o) { return twinWays(map, node, e, o); });
+    if (!twin) out.push_back(e);
   }
   return out;
 }
 
 }  // namespace
+
+bool twinWays(const WalkingMap& map, int node, int a, int b) {
+  if (a == b) return false;
+  const StreetWalk wa = walkToIntersection(map, node, a), wb = walkToIntersection(map, node, b);
+  if (wa.node != wb.node || wa.node == node || map.edges()[a].category != map.edges()[b].category) return false;
+  constexpr double kTwin = 10.0 * kPi / 180.0;
+  const auto close = [&](int ea, int va, int eb, int vb) {
+    return std::abs(angleDifference(edgeHeadingFrom(map, ea, va, 15.0), edgeHeadingFrom(map, eb, vb, 15.0))) < kTwin;
+  };
+  return close(a, node, b, node) && close(wa.arrival_edge, wa.node, wb.arrival_edge, wb.node);
+}
 
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m,
                          const RecipientOptions& recipient) {
@@ -344,6 +358,10 @@ DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, d
     b.street = map.edges()[e].street;
     b.category = map.edges()[e].category;
     b.on_route = e == out;
+    b.twin = !b.on_route && (twinWays(map, v, e, in) || twinWays(map, v, e, out) ||
+                             std::any_of(d.branches.begin(), d.branches.end(), [&](const Branch& o) {
+                               return !o.twin && twinWays(map, v, e, o.edge);
+                             }));
     d.branches.push_back(b);
   }
   return d;

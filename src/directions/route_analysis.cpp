@@ -58,35 +58,6 @@ int landmarkDirection(const Eigen::Vector2d& from, double heading, const Eigen::
   return a < 60.0 ? 0 : a <= 120.0 ? 1 : 2;
 }
 
-namespace {
-
-// Landmarks seen from decision point d: every visible one and the "head towards" candidates, most salient first.
-void findLandmarks(const std::vector<Landmark>& landmarks, const DecisionPoint& d, const InstructionMdpOptions& options,
-                   PointAnalysis& p) {
-  for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
-    if ((landmarks[l].position - d.position).norm() <= landmarks[l].visibility_m) p.visible_landmarks.push_back(l);
-  }
-  std::stable_sort(p.visible_landmarks.begin(), p.visible_landmarks.end(),
-                   [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
-  if (!p.visible_landmarks.empty()) p.best_saliency = landmarks[p.visible_landmarks.front()].saliency;
-  // "Head towards" candidates: salient landmarks close to the departure heading, not too far.
-  for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
-    const Eigen::Vector2d v = landmarks[l].position - d.position;
-    const double dist = v.norm();
-    if (dist < 30.0 || dist > options.head_towards_max_m) continue;
-    if (landmarks[l].saliency < options.head_towards_min_saliency) continue;
-    if (std::abs(angleDifference(d.heading_out, std::atan2(v.y(), v.x()))) > options.head_towards_cone_deg * kDeg) {
-      continue;
-    }
-    p.heading_landmarks.push_back(l);
-  }
-  std::stable_sort(p.heading_landmarks.begin(), p.heading_landmarks.end(),
-                   [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
-  if (p.heading_landmarks.size() > static_cast<std::size_t>(options.max_heading_landmarks)) {
-    p.heading_landmarks.resize(options.max_heading_landmarks);
-  }
-}
-
 // The heading from node v towards the point `view_m` along edge e and the ways it runs on through bends
 // (degree-2 nodes); the next junction or dead end when that is nearer.
 double viewHeading(const WalkingMap& map, int v, int e, double view_m) {
@@ -116,6 +87,35 @@ double viewHeading(const WalkingMap& map, int v, int e, double view_m) {
   return edgeHeadingFrom(map, e, v);
 }
 
+namespace {
+
+// Landmarks seen from decision point d: every visible one and the "head towards" candidates, most salient first.
+void findLandmarks(const std::vector<Landmark>& landmarks, const DecisionPoint& d, const InstructionMdpOptions& options,
+                   PointAnalysis& p) {
+  for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
+    if ((landmarks[l].position - d.position).norm() <= landmarks[l].visibility_m) p.visible_landmarks.push_back(l);
+  }
+  std::stable_sort(p.visible_landmarks.begin(), p.visible_landmarks.end(),
+                   [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
+  if (!p.visible_landmarks.empty()) p.best_saliency = landmarks[p.visible_landmarks.front()].saliency;
+  // "Head towards" candidates: salient landmarks close to the departure heading, not too far.
+  for (int l = 0; l < static_cast<int>(landmarks.size()); ++l) {
+    const Eigen::Vector2d v = landmarks[l].position - d.position;
+    const double dist = v.norm();
+    if (dist < 30.0 || dist > options.head_towards_max_m) continue;
+    if (landmarks[l].saliency < options.head_towards_min_saliency) continue;
+    if (std::abs(angleDifference(d.heading_out, std::atan2(v.y(), v.x()))) > options.head_towards_cone_deg * kDeg) {
+      continue;
+    }
+    p.heading_landmarks.push_back(l);
+  }
+  std::stable_sort(p.heading_landmarks.begin(), p.heading_landmarks.end(),
+                   [&](int a, int b) { return landmarks[a].saliency > landmarks[b].saliency; });
+  if (p.heading_landmarks.size() > static_cast<std::size_t>(options.max_heading_landmarks)) {
+    p.heading_landmarks.resize(options.max_heading_landmarks);
+  }
+}
+
 // +1 (−1) when the route's branch is the leftmost (rightmost) of the noticed branches ahead (within kForkDeg of
 // straight on), with another one ahead: outermost both 15 m out and fork_view_m along the branches, and clear of
 // the next one by fork_margin_deg in one of the two views; 0 when it is not a fork or not clearly outermost.
@@ -126,6 +126,7 @@ int forkSide(const WalkingMap& map, const DecisionPoint& d, const RecipientOptio
   Ahead route{0.0, 0.0};
   std::vector<Ahead> others;
   for (const Branch& b : d.branches) {
+    if (b.twin) continue;
     const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
                          isMinorCategory(d.category_in);
     if (std::abs(b.angle) >= kForkDeg * kDeg || (!noticed && !b.on_route)) continue;
@@ -160,6 +161,7 @@ int sidePick(const WalkingMap& map, const DecisionPoint& d, const RecipientOptio
   double out_near = 1e9, out_far = 1e9, in_near = 1e9, in_far = 1e9;
   int others = 0;
   for (const Branch& b : d.branches) {
+    if (b.twin) continue;
     const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
                          isMinorCategory(d.category_in);
     if (b.on_route || !noticed || side * b.angle < kSideTurnDeg * kDeg) continue;
@@ -177,6 +179,45 @@ int sidePick(const WalkingMap& map, const DecisionPoint& d, const RecipientOptio
   return 0;
 }
 
+// "The k-th way from the left / right" (PointAnalysis::ordinal): the ways ordered from left to right 15 m out and
+// fork_view_m along them; the route's way must have the same place in both orders and be clear of each neighbour
+// by margin_deg 15 m out, or on the same side of it and clear by that fork_view_m along (margin 0: on the same
+// side of each neighbour in both views, for ways side by side).
+int ordinalPlace(const WalkingMap& map, const DecisionPoint& d, const RecipientOptions& recipient, double margin_deg) {
+  struct Way {
+    double near, far;
+    bool route;
+  };
+  std::vector<Way> ways;
+  for (const Branch& b : d.branches) {
+    if (b.twin) continue;
+    ways.push_back({b.angle, angleDifference(d.heading_in, viewHeading(map, d.node, b.edge, recipient.fork_view_m)),
+                    b.on_route});
+  }
+  const int n = static_cast<int>(ways.size());
+  if (n < 2) return 0;
+  std::vector<Way> by_far = ways;
+  std::sort(ways.begin(), ways.end(), [](const Way& a, const Way& b) { return a.near > b.near; });
+  std::sort(by_far.begin(), by_far.end(), [](const Way& a, const Way& b) { return a.far > b.far; });
+  const int place = static_cast<int>(std::find_if(ways.begin(), ways.end(), [](const Way& w) { return w.route; }) - ways.begin());
+  const int place_far = static_cast<int>(std::find_if(by_far.begin(), by_far.end(), [](const Way& w) { return w.route; }) - by_far.begin());
+  if (place >= n || place != place_far) return 0;
+  const double margin = margin_deg * kDeg;
+  const Way& r = ways[place];
+  for (const int k : {place - 1, place + 1}) {
+    if (k < 0 || k >= n) continue;
+    const double sign = k < place ? 1.0 : -1.0;  // the neighbour on the left lies at larger angles
+    const double near_gap = sign * (ways[k].near - r.near), far_gap = sign * (ways[k].far - r.far);
+    const bool clear = margin > 0.0 ? near_gap >= margin || (near_gap > 0.0 && far_gap >= margin)
+                                    : near_gap > 0.0 && far_gap > 0.0;
+    if (!clear) return 0;
+  }
+  const int from_left = place + 1, from_right = n - place;
+  if (from_left <= from_right && from_left <= recipient.max_count) return from_left;
+  if (from_right <= recipient.max_count) return -from_right;
+  return 0;
+}
+
 // An intersection on the way: turn class, which instructions pick the route's branch alone, side streets, cross
 // streets, the straight continuation, cardinal direction and complexity.
 void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const RecipientOptions& recipient,
@@ -187,6 +228,7 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   bool close_branch = false;
   std::vector<double> other_headings;
   for (const Branch& b : d.branches) {
+    if (b.twin) continue;
     if (b.on_route) continue;
     other_headings.push_back(d.heading_in + b.angle);
     if (sameClass(classifyTurn(b.angle), p.turn)) {
@@ -213,7 +255,7 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   }
   const bool straight_route = p.turn == TurnDirection::kStraight;
   const int straight = straightContinuation(map, d.node, d.edge_in, 15.0, recipient);
-  p.continues = straight == d.edge_out;
+  p.continues = straight == d.edge_out || (straight >= 0 && twinWays(map, d.node, straight, d.edge_out));
   p.street_ends = straight < 0;
   p.perceived = perceivedJunction(map, d.node, d.edge_in, -1, recipient);
   if (straight >= 0) {
@@ -236,6 +278,10 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   }
   if (!p.egocentric_ok && out_noticed && p.turn != TurnDirection::kStraight && p.fork_turn == TurnDirection::kStraight) {
     p.side_pick = sidePick(map, d, recipient);
+  }
+  if (!p.egocentric_ok && p.fork_turn == TurnDirection::kStraight && p.side_pick == 0) {
+    p.ordinal = ordinalPlace(map, d, recipient, recipient.ordinal_margin_deg);
+    if (p.ordinal == 0 && !p.egocentric_with_name) p.ordinal_close = ordinalPlace(map, d, recipient, 0.0);
   }
   p.egocentric_with_name = !p.egocentric_ok && d.street_out >= 0 && !name_clash;
   p.egocentric_with_category = !p.egocentric_ok && !category_clash;

@@ -29,6 +29,13 @@ struct PointAnalysis {
   /// route's branch is the sharpest of them, −1 the least sharp, clear by fork_margin_deg (15 m out, or with the
   /// same order at fork_view_m); 0 otherwise.
   int side_pick = 0;
+  /// Where neither the turn, a fork nor a side pick singles the route's way out: +k when it is the k-th way
+  /// counted from the left, −k from the right (every way but the arrival, k ≤ max_count, the smaller count;
+  /// RecipientOptions::ordinal_margin_deg); 0 when the order does not single it out.
+  int ordinal = 0;
+  /// Where not even that singles it out: the same count for ways side by side (the same order in both views,
+  /// however close), said only by the fallback ("the second of the ways side by side"); 0 otherwise.
+  int ordinal_close = 0;
   bool egocentric_with_name = false;  ///< … or does so once the outgoing street is named
   bool egocentric_with_category = false;  ///< … or once its category is ("make a hard right onto the main road")
   int cardinal = -1;           ///< 0 … 7 when "turn/head <cardinal>" is unambiguous, else −1
@@ -67,6 +74,10 @@ RouteAnalysis analyseRoute(const WalkingMap& map, const Route& route, const Inst
 
 /// Rounds a distance the way people say it: to 10 m below 100 m, 50 m below 500 m, 100 m beyond.
 double roundedDistance(double metres);
+
+/// The heading (radians) from node v towards the point `view_m` metres along edge e and the ways it runs on
+/// through bends (degree-2 nodes); towards the next junction or dead end when that is nearer.
+double viewHeading(const WalkingMap& map, int v, int e, double view_m);
 
 /// Landmark direction seen from a point with a heading: 0 ahead (< 60°), 1 side, 2 behind (> 120°).
 int landmarkDirection(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& landmark);

@@ -246,10 +246,17 @@ int Stranger::chooseTurn() {
   const Instruction& in = *in_;
   const int v = here_.node, a = here_.edge;
   const bool filtered = in.name_out || in.category_out;
-  if (in.turn_frame == TurnFrame::kEgocentric && in.turn == TurnDirection::kStraight && !filtered) {
+  if (in.turn_frame == TurnFrame::kEgocentric && in.turn == TurnDirection::kStraight && !filtered && in.ordinal == 0) {
     const int n = natural(v, a);
     fits_ = n >= 0 ? 1 : 0;
     return n;
+  }
+  if (in.ordinal != 0 && in.turn_frame == TurnFrame::kEgocentric) {
+    const int way = countedWay(v, a, in.ordinal, in.ways_side_by_side);
+    const bool named_ok = way >= 0 && (!in.name_out || map_.edges()[way].street == in.out_street) &&
+                          (!in.category_out || map_.edges()[way].category == in.out_category);
+    fits_ = way < 0 ? 2 : named_ok ? 1 : 0;
+    return named_ok ? way : -1;
   }
   if (in.side_pick != 0 && in.turn_frame == TurnFrame::kEgocentric) {
     const int pick = turningPicked(v, a, isLeft(in.turn), in.side_pick > 0);

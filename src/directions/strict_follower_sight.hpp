@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -55,6 +56,9 @@ class StrangerSight {
   // Relative angle of branch b at node for someone who arrived on a (positive = left).
   double bend(int node, int a, int b) const { return wrap(leaving(node, b) - arriving(node, a)); }
 
+  // The ways the walker can choose at `node`: every edge but the arrival; where two of one kind lead to the same
+  // next junction, leaving and arriving within 10° of each other (round a small island, drawn twice), only the
+  // first — they are one way to it — and none that is such a twin of the arrival.
   std::vector<int> branches(int node, int arrival) const {
     std::vector<int> out;
     bool skipped = false;
@@ -63,9 +67,33 @@ class StrangerSight {
         skipped = true;
         continue;
       }
-      out.push_back(b);
+      bool one_way = b != arrival && sameWay(node, b, arrival);
+      for (const int o : out) one_way = one_way || sameWay(node, b, o);
+      if (!one_way) out.push_back(b);
     }
     return out;
+  }
+  // The junction (or dead end) the way along `edge` from `node` reaches first, through bends, and the edge it
+  // arrives there on.
+  std::pair<int, int> junctionAhead(int node, int edge) const {
+    int v = node, e = edge;
+    for (std::size_t guard = 0; guard <= map_.edges().size(); ++guard) {
+      const StreetEdge& se = map_.edges()[e];
+      const int w = se.from == v ? se.to : se.from;
+      if (map_.degree(w) != 2) return {w, e};
+      const auto& inc = map_.incident(w);
+      e = inc[0] == e ? inc[1] : inc[0];
+      v = w;
+    }
+    return {v, e};
+  }
+  bool sameWay(int node, int a, int b) const {
+    if (a == b || map_.edges()[a].category != map_.edges()[b].category) return false;
+    const auto [end_a, in_a] = junctionAhead(node, a);
+    const auto [end_b, in_b] = junctionAhead(node, b);
+    const double twin = 10.0 * kPerDegree;
+    return end_a != node && end_a == end_b && std::abs(wrap(leaving(node, a) - leaving(node, b))) < twin &&
+           std::abs(wrap(arriving(end_a, in_a) - arriving(end_a, in_b))) < twin;
   }
   bool notices(int arrival, int b) const {
     const auto minor = [](StreetCategory c) { return c == StreetCategory::kFootway || c == StreetCategory::kService; };
@@ -157,6 +185,40 @@ class StrangerSight {
     }
     const double margin = o_.fork_margin_deg * kPerDegree;
     return near_gap >= margin || (near_gap > 0.0 && far_gap >= margin) ? pick->branch : -1;
+  }
+
+  // "Take the k-th way from the left (k > 0) / right (k < 0)": every way but the arrival, counted in the order the
+  // walker sees them where they leave; the way must keep its place when it looks fork_view_m along them and
+  // stand clear of the ways beside it by ordinal_margin_deg in one of the two views (told the ways are side by
+  // side: on its side of each neighbour in both views, however close). −1 when it cannot tell.
+  int countedWay(int node, int arrival, int k, bool side_by_side) const {
+    struct Seen {
+      int branch;
+      double near, far;
+    };
+    std::vector<Seen> ways;
+    const double back = arriving(node, arrival);
+    for (const int b : branches(node, arrival)) {
+      ways.push_back({b, bend(node, arrival, b), wrap(lookingAlong(node, b, o_.fork_view_m) - back)});
+    }
+    const int n = static_cast<int>(ways.size());
+    const int at = k > 0 ? k - 1 : n + k;  // index from the left
+    if (k == 0 || at < 0 || at >= n) return -1;
+    // Ordered from the left: larger angles first.
+    std::sort(ways.begin(), ways.end(), [](const Seen& x, const Seen& y) { return x.near > y.near; });
+    const Seen chosen = ways[at];
+    int far_rank = 0;
+    for (const Seen& s : ways) far_rank += s.branch != chosen.branch && s.far > chosen.far ? 1 : 0;
+    if (far_rank != at) return -1;
+    const double margin = o_.ordinal_margin_deg * kPerDegree;
+    for (const int j : {at - 1, at + 1}) {
+      if (j < 0 || j >= n) continue;
+      const double dir = j < at ? 1.0 : -1.0;
+      const double near_gap = dir * (ways[j].near - chosen.near), far_gap = dir * (ways[j].far - chosen.far);
+      const bool apart = side_by_side ? near_gap > 0.0 && far_gap > 0.0 : near_gap >= margin || (near_gap > 0.0 && far_gap >= margin);
+      if (!apart) return -1;
+    }
+    return chosen.branch;
   }
 
   const WalkingMap& map_;

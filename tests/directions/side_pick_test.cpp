@@ -10,15 +10,13 @@
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/instruction_mdp.hpp"
 #include "hnav/directions/strict_follower.hpp"
+#include "junction_maps.hpp"
 
 namespace hnav::directions {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-Eigen::Vector2d towards(double heading_deg, double metres) {
-  return metres * Eigen::Vector2d(std::cos(heading_deg * kDeg), std::sin(heading_deg * kDeg));
-}
+using test::toGoal;
+using test::towards;
 
 StreetEdge edge(int from, int to, int street, std::vector<Eigen::Vector2d> polyline = {}) {
   StreetEdge e;
@@ -56,13 +54,6 @@ const Instruction* pickingInstruction(const InstructionMdp& mdp, int to) {
     if (in.to == to && (in.side_pick != 0 || in.turn == TurnDirection::kSlightLeft)) return &in;
   }
   return nullptr;
-}
-
-Instruction toGoal(int from) {
-  Instruction in;
-  in.from = from, in.to = from + 1;
-  in.anchor = Anchor::kGoal;
-  return in;
 }
 
 TEST(SidePick, SharpestAndGentlestTurningOfOneStreet) {
@@ -119,13 +110,26 @@ TEST(SidePick, ForkOrderedByHowTheBranchesRunOn) {
   Instruction told = *keep;
   told.start_frame = StartFrame::kCardinal, told.start_cardinal = 0;
   EXPECT_TRUE(followStrictly(map, route, std::vector<Instruction>{told, toGoal(1)}).reached);
-  // Judged 15 m out only (8° apart) the fork is too narrow: the MDP falls back and the follower is lost.
+  // Judged 15 m out only (8° apart) the fork is too narrow for "keep left": the follower is lost with it, and the
+  // MDP counts the ways instead ("the first way from the left", 8° is clear of the 5° a count needs).
   RecipientOptions near_only;
   near_only.fork_view_m = 15.0;
   InstructionMdpOptions o;
   o.recipient = near_only;
-  EXPECT_GT(InstructionMdp::build(map, route, o).summary().fallback_actions, 0);
+  const InstructionMdp near_mdp = InstructionMdp::build(map, route, o);
+  EXPECT_EQ(near_mdp.summary().fallback_actions, 0);
+  EXPECT_EQ(pickingInstruction(near_mdp, 1), nullptr);
   EXPECT_FALSE(followStrictly(map, route, std::vector<Instruction>{told, toGoal(1)}, near_only).reached);
+  bool counted = false;
+  for (const MdpAction& a : near_mdp.actions()) {
+    if (a.instruction.to != 1 || a.instruction.ordinal == 0) continue;
+    counted = true;
+    EXPECT_EQ(a.instruction.ordinal, 1);
+    Instruction count = a.instruction;
+    count.start_frame = StartFrame::kCardinal, count.start_cardinal = 0;
+    EXPECT_TRUE(followStrictly(map, route, std::vector<Instruction>{count, toGoal(1)}, near_only).reached);
+  }
+  EXPECT_TRUE(counted);
 }
 
 }  // namespace

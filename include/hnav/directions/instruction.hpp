@@ -70,6 +70,12 @@ struct Instruction {
   /// Where several branches fit the turn told at `to`: +1 the sharpest of them, −1 the least sharp ("turn right,
   /// taking the sharper of the ways to the right"); 0 when the turn alone picks the branch.
   int side_pick = 0;
+  /// Where nothing else singles the branch out: +k "take the k-th way from the left", −k "… from the right"
+  /// (every way leaving `to` but the arrival is counted); 0 otherwise.
+  int ordinal = 0;
+  /// The ordinal counts ways side by side that are too close to be told apart at a glance (the fallback, where
+  /// nothing else singles the way out): the stranger is told so and keeps them in order.
+  bool ways_side_by_side = false;
   bool name_out = false;       ///< "onto <street>" at `to`
   bool category_out = false;   ///< "onto the <category>" at `to`
   bool name_along = false;     ///< "follow <street>" from `from`

@@ -45,6 +45,11 @@ struct RecipientOptions {
   /// … and the branch taken must be outermost on its side both where the branches leave (15 m out) and at
   /// fork_view_m, clear of the next branch by at least this angle in one of the two views.
   double fork_margin_deg = 10.0;
+  /// "Take the second way from the left": every way leaving the junction is counted (footways too), from the
+  /// left or from the right up to max_count, when the route's way holds its place in the order both where the
+  /// ways leave (15 m out) and fork_view_m along them, and is clear of its neighbours by at least this angle in
+  /// one of the two views. Used where neither the turn, a fork nor a side pick singles the way out.
+  double ordinal_margin_deg = 5.0;
   /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
   /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.
   bool ignore_minor_branches = true;

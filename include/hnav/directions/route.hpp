@@ -21,6 +21,9 @@ struct Branch {
   int street = -1;     ///< street index, -1 unnamed
   StreetCategory category = StreetCategory::kFootway;
   bool on_route = false;  ///< the street the route continues on
+  /// The same way to a stranger as the arrival, the route's branch or a branch listed before it (twinWays):
+  /// not a way of its own (not counted, no choice).
+  bool twin = false;
 };
 
 /// One decision point of a route.
@@ -89,6 +92,11 @@ EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query);
 /// (an instruction is needed).
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m = 15.0,
                          const RecipientOptions& recipient = {});
+
+/// Whether ways `a` and `b` leaving `node` are one way to a stranger: both lead to the same next junction (not
+/// back to `node`) and leave within 10° of each other 15 m out — a path split round a small island, a way mapped
+/// twice. Either one takes the walker to the same place.
+bool twinWays(const WalkingMap& map, int node, int a, int b);
 
 /// Whether a stranger arriving at `node` on `arrival_edge` perceives a junction there (and counts it): it notices
 /// at least two branches besides the arrival, or the route takes (`taken_edge`) a branch it would not notice.
