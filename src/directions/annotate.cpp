@@ -16,7 +16,7 @@ enum class SlotKind : std::uint8_t {
   kOutStreet, kAlongStreet, kStartStreet, kCrossStreet, kDestinationStreet, kAnchorLandmark, kDestinationLandmark,
   kPassing, kHeading,
   kCounter, kNext, kMetric, kTimes, kCategoryOut, kCrossCategory, kStartCardinal, kTurnCardinal, kTurn,
-  kStraightEnd, kGoal, kLength
+  kStraightEnd, kGoal, kLength, kSidePick
 };
 
 struct Slot {
@@ -54,8 +54,10 @@ std::vector<Slot> slotsOf(const InstructionMdp& mdp, const Instruction& in) {
     case Anchor::kNext: s.push_back({SlotKind::kNext, -1, 1, 0, 0.0, false}); break;
     case Anchor::kGoal: break;
   }
-  // "The second way from the left" counts too: a text that does not count ways does not support it.
+  // "The second way from the left" counts too: a text that does not count ways does not support it; no mention
+  // supports "the sharpest turning" (the texts do not say it), so a text naming the way grounds on the name.
   if (in.ordinal != 0) s.push_back({SlotKind::kCounter, -1, std::abs(in.ordinal), 3});
+  if (in.side_pick != 0) s.push_back({SlotKind::kSidePick, -1, in.side_pick});
   if (in.category_out) s.push_back({SlotKind::kCategoryOut, -1, static_cast<int>(in.out_category)});
   if (in.turn_frame == TurnFrame::kCardinal) s.push_back({SlotKind::kTurnCardinal, -1, in.cardinal});
   if (!goal && in.turn != TurnDirection::kStraight) {
