@@ -23,11 +23,15 @@ using namespace hnav::directions;
 void printFollowerReport(const FollowerReport& report) {
   std::printf("%d routes (mean %.0f m) on %zu maps, strict follower (%.0f s)\n", report.routes, report.mean_route_m,
               report.maps.size(), report.seconds);
-  std::printf("%-24s %9s %14s %12s %10s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks");
+  std::printf("%-24s %9s %14s %12s %10s %11s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks",
+              "text rules");
   for (const ModelFollowStats& s : report.models) {
-    std::printf("%-24s %8.1f%% %13.1f%% %12d %10d\n", s.model.c_str(), s.reachedPercent(), s.nearCuePercent(),
-                s.turn_onto_current, s.fallback_routes);
+    std::printf("%-24s %8.1f%% %13.1f%% %12d %10d %11d\n", s.model.c_str(), s.reachedPercent(), s.nearCuePercent(),
+                s.turn_onto_current, s.fallback_routes, s.text_rules.total());
     for (const auto& [why, n] : s.failures) std::printf("    %4d x %s\n", n, why.c_str());
+    for (const auto& [rule, n] : s.text_rules.counts) {
+      std::printf("    %4d x text: %s (\"%s\")\n", n, rule.c_str(), s.text_rules.examples.at(rule).c_str());
+    }
   }
   std::printf("identical texts: %d of %d model pairs (the same instructions: %d)\n", report.duplicate_pairs,
               report.compared_pairs, report.same_instruction_pairs);

@@ -34,6 +34,7 @@ nlohmann::json ModelFollowStats::toJson() const {
           {"landmark_cues_near_percent", nearCuePercent()},
           {"turn_onto_current", turn_onto_current},
           {"fallback_routes", fallback_routes},
+          {"text_rules", text_rules.toJson()},
           {"examples", examples}};
 }
 
@@ -96,6 +97,7 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
     if (dist <= o.recipient.landmark_cue_m) ++s.landmark_cues_near;
   }
   s.turn_onto_current += countTurnsOntoCurrentStreet(map, route, d);
+  s.text_rules.add(checkTextRules(map, mdp, d, o.recipient.goal_landmark_m));
   if (mdp.summary().fallback_actions > 0) ++s.fallback_routes;
 }
 

@@ -33,29 +33,42 @@ bool sameButNaming(const Instruction& a, const Instruction& b) {
   return x.toJson() == y.toJson();
 }
 
+// The twin of action `a` (same slots, same end) with the "follow" / "onto" naming given, or −1.
+int twinNaming(const InstructionMdp& mdp, int a, bool along, bool out) {
+  const Instruction& in = mdp.actions()[a].instruction;
+  const auto [begin, end] = mdp.actionsFrom(in.from);
+  for (int c = begin; c < end; ++c) {
+    const Instruction& t = mdp.actions()[c].instruction;
+    if (t.to == in.to && t.name_along == along && t.name_out == out && sameButNaming(t, in)) return c;
+  }
+  return -1;
+}
+
 }  // namespace
 
 std::vector<int> avoidRepeatedStreetNames(const InstructionMdp& mdp, std::vector<int> actions) {
   std::vector<int> previous;
-  for (int& a : actions) {
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    int& a = actions[k];
     const Instruction& in = mdp.actions()[a].instruction;
     // "Follow X" right after naming X, or in the sentence that also turns onto X at its end; "onto X" in the
-    // sentence whose anchor is X already ("turn left onto X when you reach X").
+    // sentence whose anchor is X already ("turn left onto X when you reach X") or right after naming X.
     const bool drop_along = in.name_along && (names(previous, in.along_street) ||
                                               (in.name_out && in.out_street == in.along_street));
-    const bool drop_out = in.name_out && (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
-                          in.anchor_street == in.out_street;
+    const bool drop_out = in.name_out && (((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
+                                           in.anchor_street == in.out_street) ||
+                                          names(previous, in.out_street));
     if (drop_along || drop_out) {
-      const auto [begin, end] = mdp.actionsFrom(in.from);
-      for (int c = begin; c < end; ++c) {
-        const Instruction& t = mdp.actions()[c].instruction;
-        if (t.to != in.to || t.name_along != (in.name_along && !drop_along) || t.name_out != (in.name_out && !drop_out)) {
-          continue;
-        }
-        if (sameButNaming(t, in)) {
-          a = c;
-          break;
-        }
+      const int twin = twinNaming(mdp, a, in.name_along && !drop_along, in.name_out && !drop_out);
+      if (twin >= 0) {
+        a = twin;
+      } else if (k > 0 && drop_out && names(previous, in.out_street)) {
+        // The turn needs the name: the earlier sentence drops it instead, where it can.
+        const Instruction& p = mdp.actions()[actions[k - 1]].instruction;
+        const bool p_along = p.name_along && p.along_street != in.out_street;
+        const bool p_out = p.name_out && p.out_street != in.out_street;
+        const int earlier = twinNaming(mdp, actions[k - 1], p_along, p_out);
+        if (earlier >= 0) actions[k - 1] = earlier;
       }
     }
     previous = namedStreets(mdp.actions()[a].instruction);

@@ -17,6 +17,7 @@
 #include "hnav/core/progress.hpp"
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/recipient.hpp"
+#include "hnav/directions/text_rules.hpp"
 
 namespace hnav::directions {
 
@@ -42,6 +43,7 @@ struct ModelFollowStats {
   int landmark_cues_near = 0;             ///< … within landmark_cue_m of their decision point
   int turn_onto_current = 0;              ///< sentences saying "onto/into <the street one is on>"
   int fallback_routes = 0;                ///< routes whose MDP needed an ambiguous fallback action
+  TextRuleViolations text_rules;          ///< the text rules broken (checkTextRules), summed over descriptions
   std::vector<nlohmann::json> examples;   ///< failed descriptions: map, route, text, reason
   double reachedPercent() const { return descriptions > 0 ? 100.0 * reached / descriptions : 0.0; }
   double nearCuePercent() const { return landmark_cues > 0 ? 100.0 * landmark_cues_near / landmark_cues : 100.0; }

@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// An automatic check of the text rules of issue 16 on one generated description: distances rounded as people
+/// round them (50 m steps below 300 m, 100 m steps from there on), "a little" / "a bit further" / "just ahead"
+/// only for stretches under 100 m, a closing sentence that names or places the goal, a cardinal start only where
+/// the MDP offers no start by a landmark or street, and no street named in two consecutive sentences.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hnav/directions/describe.hpp"
+
+namespace hnav::directions {
+
+/// Violations found in one or more descriptions (rule name → count), with one example sentence per rule.
+struct TextRuleViolations {
+  std::map<std::string, int> counts;
+  std::map<std::string, std::string> examples;
+  int total() const;
+  /// Adds the violations of another check.
+  void add(const TextRuleViolations& other);
+  nlohmann::json toJson() const;
+};
+
+/// Checks `description` of `mdp`'s route on `map` against the text rules; `goal_landmark_m` is the recipient's
+/// distance within which a landmark names the goal (RecipientOptions::goal_landmark_m).
+TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& mdp, const Description& description,
+                                  double goal_landmark_m = 30.0);
+
+}  // namespace hnav::directions

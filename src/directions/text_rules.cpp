@@ -1,0 +1,128 @@
+// The text-rule check (text_rules.hpp): reads the rendered sentences, compares them with the instructions and
+// the map, and counts what breaks a rule.
+
+#include "hnav/directions/text_rules.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace hnav::directions {
+namespace {
+
+// Every "<number> m" said in a sentence, in metres.
+std::vector<int> distancesSaid(const std::string& s) {
+  std::vector<int> out;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (!std::isdigit(static_cast<unsigned char>(s[k])) || (k > 0 && std::isalnum(static_cast<unsigned char>(s[k - 1])))) {
+      continue;
+    }
+    std::size_t e = k;
+    int value = 0;
+    while (e < s.size() && std::isdigit(static_cast<unsigned char>(s[e]))) value = value * 10 + (s[e++] - '0');
+    if (s.compare(e, 2, " m") == 0 && (e + 2 == s.size() || !std::isalpha(static_cast<unsigned char>(s[e + 2])))) {
+      out.push_back(value);
+    }
+    k = e;
+  }
+  return out;
+}
+
+bool says(const std::string& s, const char* phrase) { return s.find(phrase) != std::string::npos; }
+
+// Street names a sentence says: those of the streets any instruction of the description refers to.
+std::vector<std::string> streetsSaid(const WalkingMap& map, const std::vector<int>& streets, const std::string& s) {
+  std::vector<std::string> out;
+  for (const int street : streets) {
+    const std::string& name = map.streets()[street].name;
+    if (!name.empty() && says(s, name.c_str())) out.push_back(name);
+  }
+  return out;
+}
+
+}  // namespace
+
+int TextRuleViolations::total() const {
+  int n = 0;
+  for (const auto& [rule, count] : counts) n += count;
+  return n;
+}
+
+void TextRuleViolations::add(const TextRuleViolations& other) {
+  for (const auto& [rule, count] : other.counts) counts[rule] += count;
+  for (const auto& [rule, text] : other.examples) examples.emplace(rule, text);
+}
+
+nlohmann::json TextRuleViolations::toJson() const { return {{"counts", counts}, {"examples", examples}}; }
+
+TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& mdp, const Description& description,
+                                  double goal_landmark_m) {
+  TextRuleViolations v;
+  auto flag = [&](const char* rule, const std::string& sentence) {
+    ++v.counts[rule];
+    v.examples.emplace(rule, sentence);
+  };
+  const Route& route = mdp.route();
+  const auto& sentences = description.sentences;
+  const auto& ins = description.instructions;
+  std::vector<int> streets;
+  for (const Instruction& in : ins) {
+    for (const int s : {in.out_street, in.along_street, in.start_street, in.anchor_street}) {
+      if (s >= 0) streets.push_back(s);
+    }
+  }
+  for (const DecisionPoint& d : route.points) {
+    for (const int s : {d.street_in, d.street_out}) {
+      if (s >= 0) streets.push_back(s);
+    }
+  }
+  std::sort(streets.begin(), streets.end());
+  streets.erase(std::unique(streets.begin(), streets.end()), streets.end());
+  std::vector<std::string> before;
+  for (std::size_t k = 0; k < sentences.size() && k < ins.size(); ++k) {
+    const std::string& s = sentences[k];
+    const Instruction& in = ins[k];
+    for (const int m : distancesSaid(s)) {
+      if (m < 300 ? m % 50 != 0 || m == 0 : m % 100 != 0) flag("distance not rounded", s);
+    }
+    const double stretch = route.points[in.to].along_m - route.points[in.from].along_m;
+    if ((says(s, "a little") || says(s, "a bit further") || says(s, "just ahead")) && stretch >= 100.0) {
+      flag("'a little' for 100 m or more", s);
+    }
+    const std::vector<std::string> now = streetsSaid(map, streets, s);
+    for (const std::string& name : now) {
+      bool twice = false;
+      for (const std::string& b : before) twice = twice || b == name;
+      if (twice) {
+        flag("street named in consecutive sentences", s);
+        break;
+      }
+    }
+    before = now;
+  }
+  // The closing sentence names the goal (a landmark within goal_landmark_m) or places it (a side, a distance).
+  if (!sentences.empty()) {
+    const std::string& last = sentences.back();
+    bool placed = says(last, " left") || says(last, " right") || !distancesSaid(last).empty() ||
+                  says(last, "just ahead") || says(last, "a little") || says(last, "a bit further");
+    for (const Landmark& l : map.landmarks()) {
+      if ((l.position - route.goal).norm() <= goal_landmark_m && says(last, l.name.c_str())) placed = true;
+    }
+    if (!placed) flag("closing sentence neither names nor places the goal", last);
+  }
+  // A cardinal start only where no start by a landmark or street was on offer (by any first instruction).
+  if (!ins.empty() && ins.front().start_frame == StartFrame::kCardinal) {
+    bool landmark = false, street = false;
+    const auto [begin, end] = mdp.actionsFrom(0);
+    for (int a = begin; a < end; ++a) {
+      const StartFrame f = mdp.actions()[a].instruction.start_frame;
+      landmark = landmark || f == StartFrame::kLandmark;
+      street = street || f == StartFrame::kStreet;
+    }
+    if (landmark) flag("cardinal start with a landmark start on offer", sentences.front());
+    if (street && !landmark) flag("cardinal start with a street start on offer", sentences.front());
+  }
+  return v;
+}
+
+}  // namespace hnav::directions
