@@ -25,4 +25,4 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hnav-config.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/hnav-config-version.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/hnav-config.cmake ${PROJECT_BINARY_DIR}/hnav-config-version.cmake
         DESTINATION ${HNAV_INSTALL_CMAKEDIR})
-install(TARGETS hnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS hnav ${HNAV_SYSTEM_EXECUTABLES} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,29 +1,57 @@
 # The thin CLI: parses arguments (CLI11) and calls the libraries. One file per system; a system's verbs are
-# compiled and registered only when its module is built (HNAV_HAVE_<MODULE>, see main.cpp).
-set(cli_sources main.cpp command.cpp)
-set(cli_deps hnav::core)
-# verb file → the modules it needs
-set(cli_verbs "map_commands:viz" "tsp_commands:tsp" "explore_commands:explore" "features_commands:features" "slam_commands:slam"
-              "gl_commands:gl" "scene_commands:scene" "directions_commands:directions"
-              "directions_bench_commands:directions" "demo_command:demo")
-foreach(entry IN LISTS cli_verbs)
-  string(REPLACE ":" ";" parts "${entry}")
-  list(GET parts 0 file)
-  list(GET parts 1 module)
-  string(TOUPPER ${module} upper)
-  if(HNAV_HAVE_${upper})
-    list(APPEND cli_sources ${file}.cpp)
-    list(APPEND cli_deps hnav::${module})
-  endif()
-endforeach()
+# compiled only when its module is built (HNAV_HAVE_<MODULE>). The front-end `hnav` holds the tsp verbs and starts
+# `hnav-<system>` for every other system (systems.hpp), so each executable links only its own module's libraries.
+
+# The plumbing every executable shares: verb registry, numeric flag checks, progress, the parse-and-run entry point.
+add_library(hnav_cli STATIC command.cpp run.cpp)
+target_link_libraries(hnav_cli PUBLIC hnav::core CLI11::CLI11 nlohmann_json::nlohmann_json hnav_options)
 if(HNAV_HAVE_VIZ)
-  list(APPEND cli_deps hnav::viz)  # the terminal progress bar and the tour picture of `tsp solve`
+  target_link_libraries(hnav_cli PUBLIC hnav::viz)  # the terminal progress bar
 endif()
-list(REMOVE_DUPLICATES cli_deps)
-add_executable(hnav ${cli_sources})
-target_link_libraries(hnav PRIVATE ${cli_deps} CLI11::CLI11 hnav_options)
-target_compile_definitions(hnav PRIVATE HNAV_VERSION="${PROJECT_VERSION}")
-hnav_have_definitions(hnav PRIVATE)
+target_include_directories(hnav_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hnav_cli PRIVATE HNAV_VERSION="${PROJECT_VERSION}")
+hnav_have_definitions(hnav_cli PUBLIC)
+
+# system → "module;register function;verb files"
+set(cli_systems
+  "map|viz|registerMapCommands|map_commands"
+  "explore|explore|registerExploreCommands|explore_commands"
+  "features|features|registerFeaturesCommands|features_commands"
+  "slam|slam|registerSlamCommands|slam_commands"
+  "gl|gl|registerGlCommands|gl_commands"
+  "scene|scene|registerSceneCommands|scene_commands"
+  "directions|directions|registerDirectionsCommands|directions_commands,directions_bench_commands"
+  "demo|demo|registerDemoCommand|demo_command")
+set(HNAV_SYSTEM_EXECUTABLES "")
+foreach(entry IN LISTS cli_systems)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 system)
+  list(GET parts 1 module)
+  list(GET parts 2 register)
+  list(GET parts 3 files)
+  string(REPLACE "," ";" files "${files}")
+  string(TOUPPER ${module} upper)
+  if(NOT HNAV_HAVE_${upper})
+    continue()
+  endif()
+  configure_file(system_main.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/hnav_${system}_main.cpp @ONLY)
+  list(TRANSFORM files APPEND .cpp)
+  add_executable(hnav-${system} ${CMAKE_CURRENT_BINARY_DIR}/hnav_${system}_main.cpp ${files})
+  target_link_libraries(hnav-${system} PRIVATE hnav_cli hnav::${module})
+  set_target_properties(hnav-${system} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  list(APPEND HNAV_SYSTEM_EXECUTABLES hnav-${system})
+endforeach()
+set(HNAV_SYSTEM_EXECUTABLES ${HNAV_SYSTEM_EXECUTABLES} PARENT_SCOPE)
+
+set(front_sources main.cpp)
+set(front_deps hnav_cli)
+if(HNAV_HAVE_TSP)
+  list(APPEND front_sources tsp_commands.cpp)
+  list(APPEND front_deps hnav::tsp)
+endif()
+add_executable(hnav ${front_sources})
+target_link_libraries(hnav PRIVATE ${front_deps})
 set_target_properties(hnav PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-# Every verb file includes CLI11 and nlohmann/json: parsed once (CI builds the CLI twice, Release and ASan).
-target_precompile_headers(hnav PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <string> <vector> <functional>)
+if(HNAV_SYSTEM_EXECUTABLES)
+  add_dependencies(hnav ${HNAV_SYSTEM_EXECUTABLES})  # building `hnav` builds every system it can start
+endif()

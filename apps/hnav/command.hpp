@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hnav/core/progress.hpp"
+#include "systems.hpp"
 
 namespace hnav::cli {
 
@@ -55,16 +56,5 @@ std::unique_ptr<Progress> makeProgress(const CommonOptions& options);
 
 /// Prints one JSON document on stdout (compact, one line).
 void printJson(const nlohmann::json& document);
-
-/// Each system's verbs (one file per system under apps/hnav/).
-void registerMapCommands(CLI::App& app, CommandRegistry& registry);
-void registerTspCommands(CLI::App& app, CommandRegistry& registry);
-void registerExploreCommands(CLI::App& app, CommandRegistry& registry);
-void registerFeaturesCommands(CLI::App& app, CommandRegistry& registry);
-void registerSlamCommands(CLI::App& app, CommandRegistry& registry);
-void registerGlCommands(CLI::App& app, CommandRegistry& registry);
-void registerSceneCommands(CLI::App& app, CommandRegistry& registry);
-void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry);
-void registerDemoCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace hnav::cli

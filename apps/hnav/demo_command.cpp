@@ -29,7 +29,7 @@ int runDemoVerb(const DemoArgs& a) {
 
 void registerDemoCommand(CLI::App& app, CommandRegistry& registry) {
   auto args = std::make_shared<DemoArgs>();
-  CLI::App* v = registry.addVerb(app, "demo", "Run a small instance of every system and write DIR/index.html",
+  CLI::App* v = registry.addVerb(app, "demo", std::string(systemSummary("demo")),
                                  "hnav demo --out demo-out", [args] { return runDemoVerb(*args); });
   v->add_flag("--no-data", args->no_data, "Do not show real data from $HNAV_DATA_DIR even when present");
   CommandRegistry::addCommonOptions(v, args->common, true, true);

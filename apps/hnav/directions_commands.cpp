@@ -293,7 +293,7 @@ int runAnnotate(AnnotateArgs a) {
 }  // namespace
 
 void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* dir = app.add_subcommand("directions", "Route directions learned from human demonstrations (ch. 2)");
+  CLI::App* dir = app.add_subcommand("directions", std::string(systemSummary("directions")));
   dir->require_subcommand(1);
   const std::string example_route = "--map osm/monaco.osm.gz --from 43.7396,7.4277 --to 43.7314,7.4198";
 

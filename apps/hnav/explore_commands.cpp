@@ -344,7 +344,7 @@ int runGraphCheck(const GraphArgs& a) {
 }  // namespace
 
 void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* explore = app.add_subcommand("explore", "Exploration guided by a user's topo-metric graph (ch. 3)");
+  CLI::App* explore = app.add_subcommand("explore", std::string(systemSummary("explore")));
   explore->require_subcommand(1);
 
   auto run = std::make_shared<RunArgs>();

@@ -165,7 +165,7 @@ int runBench(BenchArgs& a) {
 }  // namespace
 
 void registerFeaturesCommands(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* features = app.add_subcommand("features", "RGB-D feature descriptors (ch. 4.3) and their evaluation (4.5)");
+  CLI::App* features = app.add_subcommand("features", std::string(systemSummary("features")));
   features->require_subcommand(1);
 
   auto eval = std::make_shared<EvalArgs>();

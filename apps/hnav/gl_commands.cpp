@@ -31,7 +31,7 @@ int runInfo(const InfoArgs& a) {
 }  // namespace
 
 void registerGlCommands(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* gl = app.add_subcommand("gl", "Headless OpenGL ES 3.2 (EGL device or Mesa surfaceless)");
+  CLI::App* gl = app.add_subcommand("gl", std::string(systemSummary("gl")));
   gl->require_subcommand(1);
   auto info = std::make_shared<InfoArgs>();
   CLI::App* verb = registry.addVerb(*gl, "info", "Show the EGL platform, GL renderer and feature probes",

@@ -161,7 +161,7 @@ void addRobotRadius(CLI::App* verb, MapPathOptions& options) {
 }  // namespace
 
 void registerMapCommands(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* map = app.add_subcommand("map", "Occupancy grids (ROS map_server YAML + PGM/PNG)");
+  CLI::App* map = app.add_subcommand("map", std::string(systemSummary("map")));
   map->require_subcommand(1);
 
   auto info = std::make_shared<InfoArgs>();

@@ -151,7 +151,7 @@ int runSynth(const SynthArgs& a) {
 }  // namespace
 
 void registerSceneCommands(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* scene = app.add_subcommand("scene", "Articulated 3D scenes: inspect, render, generate");
+  CLI::App* scene = app.add_subcommand("scene", std::string(systemSummary("scene")));
   scene->require_subcommand(1);
 
   auto info = std::make_shared<InfoArgs>();

@@ -116,7 +116,7 @@ int runVocabInfo(VocabInfoArgs& a) {
 }  // namespace
 
 void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* slam = app.add_subcommand("slam", "RGB-D SLAM (ch. 4.4) and the TUM benchmark's error measures (4.5.3)");
+  CLI::App* slam = app.add_subcommand("slam", std::string(systemSummary("slam")));
   slam->require_subcommand(1);
 
   auto eval = std::make_shared<EvalArgs>();

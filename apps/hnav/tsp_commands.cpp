@@ -141,7 +141,7 @@ int runBench(const BenchArgs& a) {
 }  // namespace
 
 void registerTspCommands(CLI::App& app, CommandRegistry& registry) {
-  auto* tsp = app.add_subcommand("tsp", "Exact (branch-and-cut) and Lin-Kernighan TSP solving of TSPLIB instances");
+  auto* tsp = app.add_subcommand("tsp", std::string(systemSummary("tsp")));
   tsp->require_subcommand(1);
 
   auto solve = std::make_shared<SolveArgs>();

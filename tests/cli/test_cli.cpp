@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +37,34 @@ TEST(Cli, VersionAndHelp) {
   const CliResult verb_help = runCli("map info --help", dir.path());
   EXPECT_EQ(verb_help.exit_code, 0);
   EXPECT_NE(verb_help.out.find("Example:"), std::string::npos);
+}
+
+// The front-end runs the tsp verbs itself and starts `hnav-<system>` next to it for every other system: a front-end
+// without its siblings still solves, and names the missing executable (exit 3) instead of failing obscurely.
+TEST(Cli, FrontEndStartsEachSystemFromTheExecutableNextToIt) {
+  TempDir dir;
+  const std::filesystem::path lone = dir / "lone" / "hnav";
+  std::filesystem::create_directories(lone.parent_path());
+  std::filesystem::copy_file(HNAV_CLI_PATH, lone);
+  const auto run = [&](const std::string& args) {
+    const std::string command = "'" + lone.string() + "' " + args + " </dev/null >'" + (dir / "out.txt").string() +
+                                "' 2>'" + (dir / "err.txt").string() + "'";
+    const int status = std::system(command.c_str());
+    return CliResult{WIFEXITED(status) ? WEXITSTATUS(status) : -1, hnav::testing::slurp(dir / "out.txt"),
+                     hnav::testing::slurp(dir / "err.txt")};
+  };
+  const CliResult tsp = run("tsp solve --help");
+  EXPECT_EQ(tsp.exit_code, 0) << tsp.err;
+  const CliResult map = run("map info --help");
+  EXPECT_EQ(map.exit_code, 3);
+  EXPECT_EQ(countLines(map.err), 1) << map.err;
+  EXPECT_NE(map.err.find((lone.parent_path() / "hnav-map").string() + ": cannot start the map system"),
+            std::string::npos)
+      << map.err;
+  // Next to its siblings the same verb runs: `hnav map` is served by hnav-map.
+  const CliResult served = runCli("map info --help", dir.path());
+  EXPECT_EQ(served.exit_code, 0) << served.err;
+  EXPECT_NE(served.out.find("Usage: hnav map info"), std::string::npos) << served.out;
 }
 
 TEST(Cli, UsageErrorsExitTwo) {
