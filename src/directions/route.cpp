@@ -76,6 +76,7 @@ bool RouteOptions::isValid(std::string* why) const {
     return false;
   };
   if (!(max_snap_m > 0.0) || !std::isfinite(max_snap_m)) return fail("max_snap_m must be a positive number of metres");
+  if (!(short_way_m >= 0.0 && short_way_m <= 100.0)) return fail("short_way_m must be in [0, 100]");
   if (!(heading_lookahead_m > 0.0) || !std::isfinite(heading_lookahead_m)) {
     return fail("heading_lookahead_m must be positive");
   }
@@ -142,7 +143,7 @@ bool twinWays(const WalkingMap& map, int node, int a, int b) {
 
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m,
                          const RecipientOptions& recipient) {
-  const double heading_in = normalizeAngle(edgeHeadingFrom(map, arrival_edge, node, lookahead_m) + kPi);
+  const double heading_in = normalizeAngle(wayHeadingFrom(map, arrival_edge, node, lookahead_m, recipient.short_way_m) + kPi);
   const int street = map.edges()[arrival_edge].street;
   std::vector<int> candidates;
   for (const int e : otherBranches(map, node, arrival_edge)) {
@@ -152,7 +153,7 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
   int best = -1, same_name = -1, same_name_count = 0;
   double best_abs = 1e9, second_abs = 1e9, same_name_abs = 1e9;
   for (const int e : candidates) {
-    const double a = std::abs(angleDifference(heading_in, edgeHeadingFrom(map, e, node, lookahead_m)));
+    const double a = std::abs(angleDifference(heading_in, wayHeadingFrom(map, e, node, lookahead_m, recipient.short_way_m)));
     if (a < best_abs) {
       second_abs = best_abs;
       best_abs = a, best = e;
@@ -170,7 +171,7 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
   // Two ways almost equally straight: the one of the same kind (the footpath, not the driveway beside it).
   int same_kind = -1, same_kind_count = 0;
   for (const int e : candidates) {
-    const double a = std::abs(angleDifference(heading_in, edgeHeadingFrom(map, e, node, lookahead_m)));
+    const double a = std::abs(angleDifference(heading_in, wayHeadingFrom(map, e, node, lookahead_m, recipient.short_way_m)));
     if (a < recipient.straight_max_bend_deg * kDeg) {
       if (map.edges()[e].category == map.edges()[arrival_edge].category) ++same_kind_count, same_kind = e;
     }
@@ -331,13 +332,14 @@ DecisionPoint endPoint(const WalkingMap& map, const Eigen::Vector2d& position, d
 }
 
 // The decision point at intersection v, reached by edge `in` and left by edge `out`, with every other branch.
-DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, double along_m, double look) {
+DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, double along_m, double look,
+                                double short_way_m) {
   DecisionPoint d;
   d.position = map.nodes()[v];
   d.node = v;
   d.along_m = along_m;
-  d.heading_in = normalizeAngle(edgeHeadingFrom(map, in, v, look) + kPi);
-  d.heading_out = edgeHeadingFrom(map, out, v, look);
+  d.heading_in = normalizeAngle(wayHeadingFrom(map, in, v, look, short_way_m) + kPi);
+  d.heading_out = wayHeadingFrom(map, out, v, look, short_way_m);
   d.turn_angle = angleDifference(d.heading_in, d.heading_out);
   d.edge_in = in;
   d.edge_out = out;
@@ -354,7 +356,7 @@ DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, d
     }
     Branch b;
     b.edge = e;
-    b.angle = angleDifference(d.heading_in, edgeHeadingFrom(map, e, v, look));
+    b.angle = angleDifference(d.heading_in, wayHeadingFrom(map, e, v, look, short_way_m));
     b.street = map.edges()[e].street;
     b.category = map.edges()[e].category;
     b.on_route = e == out;
@@ -396,7 +398,8 @@ Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen:
     const int v = r.nodes[k];
     while (cursor + 1 < r.polyline.size() && (r.polyline[cursor] - map.nodes()[v]).norm() > 1e-6) ++cursor;
     if (map.degree(v) < 3) continue;
-    r.points.push_back(intersectionPoint(map, v, r.edges[k], r.edges[k + 1], r.polyline_along[cursor], look));
+    r.points.push_back(intersectionPoint(map, v, r.edges[k], r.edges[k + 1], r.polyline_along[cursor], look,
+                                           options.short_way_m));
   }
   r.points.push_back(endPoint(map, r.goal, r.length_m, polylineHeading(r, r.length_m, -look), g.edge));
   return r;

@@ -1,5 +1,5 @@
 #pragma once
-// What the strict follower's stranger (strict_follower.cpp) sees at a junction: headings 15 m out, bends, the
+// What the strict follower's stranger (strict_follower.cpp) sees at a junction: headings 15 m out (short ways: towards the junction they reach), bends, the
 // branches it notices, how far along it can see them, and which branch "keep left / right" or "the sharpest /
 // gentlest turning" picks. Its own geometry, shared with nothing of the instruction MDP.
 
@@ -44,13 +44,38 @@ class StrangerSight {
   StrangerSight(const WalkingMap& map, const RecipientOptions& o) : map_(map), o_(o) {}
 
  protected:
-  // Heading leaving `node` along `edge`, 15 m out.
+  // Heading leaving `node` along `edge`: 15 m out along the edge, except where the walk along the way, round its
+  // bends, meets a junction (or dead end) within short_way_m lying more than 90° off that: towards that junction
+  // (a short way that hooks back points where it leads).
   double leaving(int node, int edge) const {
+    const auto [end, in] = junctionAhead(node, edge);
+    const Eigen::Vector2d to_end = map_.nodes()[end] - map_.nodes()[node];
+    const double own = edgeLeaving(node, edge);
+    if (walkLength(node, edge) > o_.short_way_m || to_end.norm() == 0.0) return own;
+    const double towards = headingOf(to_end);
+    return std::abs(wrap(towards - own)) > kHalfTurn / 2.0 ? towards : own;
+  }
+  // Heading of the edge alone, 15 m along it (or at its far end).
+  double edgeLeaving(int node, int edge) const {
     const StreetEdge& e = map_.edges()[edge];
     std::vector<Eigen::Vector2d> line = e.polyline;
     if (line.size() < 2) line = {map_.nodes()[e.from], map_.nodes()[e.to]};
     if (e.to == node && e.from != node) std::reverse(line.begin(), line.end());
     return headingOf(pointAlong(line, 15.0) - line.front());
+  }
+  // Metres walked from `node` along `edge`, round bends, to the junction or dead end reached first.
+  double walkLength(int node, int edge) const {
+    double metres = 0.0;
+    int v = node, e = edge;
+    for (std::size_t guard = 0; guard <= map_.edges().size(); ++guard) {
+      metres += map_.edges()[e].length_m;
+      const int w = map_.edges()[e].from == v ? map_.edges()[e].to : map_.edges()[e].from;
+      if (map_.degree(w) != 2 || metres > o_.short_way_m) break;
+      const auto& inc = map_.incident(w);
+      e = inc[0] == e ? inc[1] : inc[0];
+      v = w;
+    }
+    return metres;
   }
   double arriving(int node, int edge) const { return wrap(leaving(node, edge) + kHalfTurn); }
   // Relative angle of branch b at node for someone who arrived on a (positive = left).
@@ -92,8 +117,9 @@ class StrangerSight {
     const auto [end_a, in_a] = junctionAhead(node, a);
     const auto [end_b, in_b] = junctionAhead(node, b);
     const double twin = 10.0 * kPerDegree;
-    return end_a != node && end_a == end_b && std::abs(wrap(leaving(node, a) - leaving(node, b))) < twin &&
-           std::abs(wrap(arriving(end_a, in_a) - arriving(end_a, in_b))) < twin;
+    const auto back = [&](int v, int e) { return wrap(edgeLeaving(v, e) + kHalfTurn); };
+    return end_a != node && end_a == end_b && std::abs(wrap(edgeLeaving(node, a) - edgeLeaving(node, b))) < twin &&
+           std::abs(wrap(back(end_a, in_a) - back(end_a, in_b))) < twin;
   }
   bool notices(int arrival, int b) const {
     const auto minor = [](StreetCategory c) { return c == StreetCategory::kFootway || c == StreetCategory::kService; };
@@ -123,7 +149,7 @@ class StrangerSight {
       v = w;
     }
     const Eigen::Vector2d end = map_.nodes()[reached];
-    return (end - eye).norm() > 0.0 ? headingOf(end - eye) : leaving(node, edge);
+    return (end - eye).norm() > 0.0 ? headingOf(end - eye) : edgeLeaving(node, edge);
   }
 
   // At a fork, "keep left/right": the noticed branch ahead (bending < 60°) farthest to that side, when another

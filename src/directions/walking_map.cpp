@@ -138,6 +138,29 @@ double edgeHeadingFrom(const WalkingMap& map, int e, int v, double lookahead_m) 
   return std::atan2(d.y(), d.x());
 }
 
+double wayHeadingFrom(const WalkingMap& map, int e, int v, double lookahead_m, double short_way_m) {
+  const StreetEdge& start = map.edges()[e];
+  if (start.from != v && start.to != v) throw std::logic_error("wayHeadingFrom: node is not an end of the edge");
+  const double along_edge = edgeHeadingFrom(map, e, v, lookahead_m);
+  double walked = 0.0;
+  int node = v, edge = e;
+  for (std::size_t guard = 0; guard <= map.edges().size(); ++guard) {
+    const StreetEdge& se = map.edges()[edge];
+    walked += se.length_m;
+    const int w = se.from == node ? se.to : se.from;
+    if (walked > short_way_m) break;
+    if (map.degree(w) != 2) {
+      const Eigen::Vector2d p = map.nodes()[w] - map.nodes()[v];
+      if (p.norm() == 0.0) break;
+      const double towards = std::atan2(p.y(), p.x());
+      return std::abs(angleDifference(along_edge, towards)) > kPi / 2.0 ? towards : along_edge;
+    }
+    edge = map.incident(w)[0] == edge ? map.incident(w)[1] : map.incident(w)[0];
+    node = w;
+  }
+  return along_edge;
+}
+
 double landmarkSaliency(bool famous, double prominence, double rarity, int same_name_nearby) {
   const double s = 0.35 * (famous ? 1.0 : 0.0) + 0.25 * std::clamp(prominence, 0.0, 1.0) +
                    0.2 * std::clamp(rarity, 0.0, 1.0) + 0.2 / std::max(1, same_name_nearby);

@@ -50,6 +50,11 @@ struct RecipientOptions {
   /// ways leave (15 m out) and fork_view_m along them, and is clear of its neighbours by at least this angle in
   /// one of the two views. Used where neither the turn, a fork nor a side pick singles the way out.
   double ordinal_margin_deg = 5.0;
+  /// A way that reaches the next junction (through bends, nodes where only two ways meet) within this walk, with
+  /// that junction more than 90° off the way's heading 15 m out (it hooks back), is seen as leading there: its
+  /// direction is that of the junction, not of its first metres. RouteOptions::short_way_m is the route's
+  /// counterpart (same default).
+  double short_way_m = 20.0;
   /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
   /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.
   bool ignore_minor_branches = true;

@@ -44,7 +44,12 @@ struct DecisionPoint {
 /// Routing limits.
 struct RouteOptions {
   double max_snap_m = 200.0;         ///< start/goal farther than this from any walkable edge are rejected
-  double heading_lookahead_m = 15.0; ///< street headings are measured this far from an intersection
+  /// Street headings are measured this far from an intersection along the edge (edgeHeadingFrom) …
+  double heading_lookahead_m = 15.0;
+  /// … except for a way that reaches the next junction within this walk (through bends) and hooks back to it
+  /// (more than 90° off that heading): it points to that junction (wayHeadingFrom). RecipientOptions::short_way_m is the strict follower's and the straight
+  /// continuation's counterpart, with the same default.
+  double short_way_m = 20.0;
   bool isValid(std::string* why) const;
 };
 

@@ -154,6 +154,13 @@ class WalkingMap {
 /// point `lookahead_m` along it (or its far end). Throws std::logic_error when v is not an end of e.
 double edgeHeadingFrom(const WalkingMap& map, int e, int v, double lookahead_m = 15.0);
 
+/// The heading (radians) in which the way along edge e leaves node v as a walker sees it: edgeHeadingFrom(map, e, v,
+/// lookahead_m), except where the walk along it, through bends (nodes where only two ways meet), reaches the next
+/// junction or dead end within `short_way_m` metres and that junction lies more than 90° off that heading: a short
+/// way that hooks back to a junction beside v points where it leads (the junction's direction), not where its
+/// first metres point. Throws std::logic_error when v is not an end of e.
+double wayHeadingFrom(const WalkingMap& map, int e, int v, double lookahead_m, double short_way_m);
+
 /// The offline landmark saliency in [0, 1] (docs/architecture.md): 0.35 · famous (wikidata/wikipedia tag)
 /// + 0.25 · prominence of the category (1 historic/attraction/museum/worship…, 0.5 other tourism/leisure, 0 else)
 /// + 0.2 · rarity (1 − ln(1 + n_category) / ln(1 + n_most_common_category)) + 0.2 / (number of same-named or
