@@ -31,6 +31,7 @@ struct ExploreFlags {
   bool no_defer_overdue = false;
   bool refresh_edges = false;
   bool map_shortcuts = false;
+  bool no_commit_target = false;
   std::string tour_direction = "solver";
   SimulatorOptions simulator;
   TourGuidedOptions tour_guided;
@@ -80,6 +81,8 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
   v->add_option("--replan-period", f.tour_guided.replan_period_s,
                 "Also re-plan at this period (simulated seconds) on the map known by then (0: never)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_flag("--no-commit-target", f.no_commit_target,
+              "A re-plan may reorder every remaining node, the one the robot is heading for included");
   v->add_option("--replan-margin", f.tour_guided.replan_margin,
                 "A re-planned tour is taken only when shorter than going on with the current order by this fraction")
       ->check(numberIn(0.0, 1.0))->capture_default_str();
@@ -98,6 +101,7 @@ void finishFlags(ExploreFlags& f) {
   f.tour_guided.defer_overdue = !f.no_defer_overdue;
   f.tour_guided.refresh_edge_lengths = f.refresh_edges;
   f.tour_guided.map_shortcuts = f.map_shortcuts;
+  f.tour_guided.commit_to_target = !f.no_commit_target;
   try {
     f.tour_guided.tour.direction = parseTourDirection(f.tour_direction);
   } catch (const InputError& e) {

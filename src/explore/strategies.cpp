@@ -173,7 +173,8 @@ void TourGuided::replan(const DecisionInput& input) {
     if (!seenWithoutFrontiers(v, input.map)) remaining.push_back(v);
   }
   const TopoMetricGraph planning = planningGraph(input);
-  ExplorationTour tour = replanTour(planning, current, start_node_, remaining, options_.tour);
+  ExplorationTour tour = replanTourVia(planning, current, committedTarget(current, remaining), start_node_,
+                                       remaining, options_.tour);
   if (options_.replan_margin > 0.0) {
     ExplorationTour kept = continueTour(planning, current, start_node_, tour_.order, remaining, options_.tour);
     if (tour.length_m >= (1.0 - options_.replan_margin) * kept.length_m) {
@@ -184,6 +185,17 @@ void TourGuided::replan(const DecisionInput& input) {
   }
   setTour(std::move(tour), planning.completeToClique());
   ++replans_;
+}
+
+int TourGuided::committedTarget(int current, const std::vector<int>& remaining) const {
+  if (!options_.commit_to_target || progress_m_ < 0.0) return -1;
+  int target = -1;
+  for (int v = 0; v < graph_.numNodes(); ++v) {
+    if (v == current || completed_[v] || tour_distance_[v] < 0.0) continue;
+    if (target < 0 || tour_distance_[v] < tour_distance_[target]) target = v;
+  }
+  if (target < 0 || std::find(remaining.begin(), remaining.end(), target) == remaining.end()) return -1;
+  return target;
 }
 
 TopoMetricGraph TourGuided::planningGraph(const DecisionInput& input) const {

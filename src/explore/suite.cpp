@@ -152,6 +152,18 @@ std::string SuiteSummary::toMarkdown() const {
     << "); TSP-guided shorter on " << p.maps_better << " of " << p.maps << " maps (significantly on "
     << p.maps_significant << "), worst map " << fixed(p.worst_map_gain_percent, 1) << " %, explored ≥ "
     << fixed(100.0 * p.explored_fraction_min, 2) << " %, failures " << p.failures << ".\n";
+  // Every failed run by name, so a run that hit the time limit (a strategy driving on without end) is never
+  // hidden in a mean.
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    for (std::size_t k = 0; k < maps[i].runs.size(); ++k) {
+      for (const SimulationSummary* r : {&maps[i].runs[k].greedy, &maps[i].runs[k].tsp}) {
+        if (r->success) continue;
+        s << "\nFailed: " << names[i] << ", start " << k << ", " << r->strategy << ": " << r->termination << " after "
+          << fixed(r->simulated_s, 0) << " s, " << fixed(r->travelled_m, 1) << " m, "
+          << fixed(100.0 * r->explored_fraction, 2) << " % explored.\n";
+      }
+    }
+  }
   return s.str();
 }
 

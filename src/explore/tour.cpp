@@ -204,6 +204,28 @@ ExplorationTour replanTour(const TopoMetricGraph& graph, int current, int origin
   return tour;
 }
 
+ExplorationTour replanTourVia(const TopoMetricGraph& graph, int current, int first, int original_start,
+                              const std::vector<int>& remaining, const TourOptions& options) {
+  if (first < 0 || first == current || first == original_start) {
+    return replanTour(graph, current, original_start, remaining, options);
+  }
+  if (current < 0 || current >= graph.numNodes() || first >= graph.numNodes()) {
+    throw std::logic_error("replanTourVia: unknown node");
+  }
+  std::vector<int> rest = remaining;
+  std::erase(rest, current);
+  ExplorationTour from_first = replanTour(graph, first, original_start, rest, options);
+  const AllPairsShortestPaths paths = graph.completeToClique();
+  ExplorationTour tour;
+  tour.order = from_first.order;
+  tour.order.insert(tour.order.begin(), current);
+  tour.closed = false;  // from `first` the path ends at the original start (4a) or anywhere (4b), never at `current`
+  tour.tsp_seconds = from_first.tsp_seconds;
+  tour.optimal = false;
+  expandTour(graph, paths, options, &tour);
+  return tour;
+}
+
 ExplorationTour continueTour(const TopoMetricGraph& graph, int current, int original_start,
                              const std::vector<int>& previous_order, const std::vector<int>& remaining,
                              const TourOptions& options) {

@@ -213,6 +213,32 @@ TEST(Tour, ContinueTourKeepsThePreviousOrder) {
   EXPECT_THROW(continueTour(g, 9, 0, previous, {2}, o), std::logic_error);
 }
 
+TEST(Tour, ReplanViaACommittedTargetGoesThereFirst) {
+  const TopoMetricGraph g = corridor();  // 0 - 1 - 2 - 3 on a line (4 m apart), 4 above 1, 5 below 2
+  TourOptions o;
+  o.return_to_start = false;
+  // Free, the open path from 2 takes 5 and 3 before turning back to 4; committed to 4 it goes there first.
+  const ExplorationTour free = replanTour(g, 2, 0, {3, 4, 5}, o);
+  EXPECT_NE(free.order.at(1), 4);
+  const ExplorationTour via = replanTourVia(g, 2, 4, 0, {3, 4, 5}, o);
+  EXPECT_EQ(via.order.front(), 2);
+  EXPECT_EQ(via.order.at(1), 4);
+  EXPECT_EQ(std::vector<int>(via.order.begin() + 2, via.order.end()), (std::vector<int>{5, 3}));
+  EXPECT_FALSE(via.closed);
+  // 2 → 1 → 4 (4 + 3), 4 → 1 → 2 → 5 (3 + 4 + 3), 5 → 2 → 3 (3 + 4).
+  EXPECT_NEAR(via.length_m, 7 + 10 + 7, 1e-9);
+  EXPECT_GT(via.length_m, free.length_m);
+  // Returning: the path still ends at the original start 0.
+  o.return_to_start = true;
+  const ExplorationTour back = replanTourVia(g, 2, 4, 0, {3, 4, 5}, o);
+  EXPECT_EQ(back.order.at(1), 4);
+  EXPECT_EQ(back.order.back(), 0);
+  // No target, the current node or the original start as target: the order is free.
+  EXPECT_EQ(replanTourVia(g, 2, -1, 0, {3, 4, 5}, o).order, replanTour(g, 2, 0, {3, 4, 5}, o).order);
+  EXPECT_EQ(replanTourVia(g, 2, 0, 0, {3, 4, 5}, o).order, replanTour(g, 2, 0, {3, 4, 5}, o).order);
+  EXPECT_THROW(replanTourVia(g, 2, 9, 0, {3}, o), std::logic_error);
+}
+
 TEST(Tour, JumpAcrossADisconnectedGraphCountsItsStraightLine) {
   TopoMetricGraph g = corridor();
   ASSERT_EQ(g.removeEdge(1, 2), 1);  // {0, 1, 4} and {2, 3, 5} no longer meet in the graph

@@ -120,5 +120,23 @@ TEST(Suite, PooledStatistics) {
   EXPECT_EQ(p.failures, 0);
 }
 
+// A run that hit the time limit is counted and named in the markdown, not only folded into the means.
+TEST(Suite, FailedRunsAreNamed) {
+  BenchmarkRun r;
+  r.greedy.strategy = "greedy", r.tsp.strategy = "tsp";
+  r.greedy.travelled_m = 100, r.tsp.travelled_m = 5000;
+  r.greedy.success = true, r.greedy.explored_fraction = 1.0, r.greedy.termination = "no_frontiers";
+  r.tsp.success = false, r.tsp.explored_fraction = 0.9, r.tsp.termination = "time_limit", r.tsp.simulated_s = 20000;
+  SuiteSummary s;
+  s.names = {"building 9"}, s.kinds = {"ring"}, s.nodes = {5}, s.edges = {4};
+  s.maps = {summarizeBenchmark({r})};
+  s.pooled = poolSuite(s.maps);
+  EXPECT_EQ(s.pooled.failures, 1);
+  const std::string md = s.toMarkdown();
+  EXPECT_NE(md.find("Failed: building 9, start 0, tsp: time_limit after 20000 s, 5000.0 m, 90.00 % explored."),
+            std::string::npos) << md;
+  EXPECT_EQ(md.find("greedy: "), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hnav::explore

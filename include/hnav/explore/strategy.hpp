@@ -105,6 +105,12 @@ struct TourGuidedOptions {
   /// by then (with map_shortcuts), taking the new tour under the replan_margin rule. 0: never (the default, see
   /// map_shortcuts).
   double replan_period_s = 0.0;
+  /// A re-planned tour first goes to the node the robot is working towards (the first node of the current tour
+  /// not yet visited or seen with no frontier left) and orders only the rest anew, so the robot keeps its target
+  /// until it is done instead of turning round whenever the region it stands in, and with it the tour's start,
+  /// changes. false: each re-plan orders every remaining node from the current one (ch. 3.3.5 as written),
+  /// which can flip between two near-equal tours without end.
+  bool commit_to_target = true;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
   /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -147,6 +153,7 @@ class TourGuided final : public ExplorationStrategy {
   double effectiveTourDistance(const Frontier& f);
   bool seenWithoutFrontiers(int node, const LogOddsMap& map) const;
   void updateProgress(const DecisionInput& input);
+  int committedTarget(int current, const std::vector<int>& remaining) const;
 
   TopoMetricGraph graph_;
   TourGuidedOptions options_;

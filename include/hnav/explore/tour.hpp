@@ -81,6 +81,12 @@ ExplorationTour planTour(const TopoMetricGraph& graph, int start, const TourOpti
 ExplorationTour replanTour(const TopoMetricGraph& graph, int current, int original_start,
                            const std::vector<int>& remaining, const TourOptions& options);
 
+/// replanTour() whose path must go from `current` to `first` before any other node (the target the robot is
+/// committed to), the rest ordered by the TSP from there. `first` < 0, equal to `current` or to
+/// `original_start` (whose visit is the return) leaves the order free, as replanTour().
+ExplorationTour replanTourVia(const TopoMetricGraph& graph, int current, int first, int original_start,
+                              const std::vector<int>& remaining, const TourOptions& options);
+
 /// The alternative to re-planning: the remaining nodes in the order of the previous tour, from `current`,
 /// ending at `original_start` when options.return_to_start (nodes of `remaining` that the previous order lacks
 /// go last), expanded and measured on the corrected `graph`. No TSP is solved (tsp_seconds 0, optimal false).
