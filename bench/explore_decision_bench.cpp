@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -19,6 +20,7 @@
 #include "hnav/core/floor_plan.hpp"
 #include "hnav/core/grid_search.hpp"
 #include "hnav/core/io.hpp"
+#include "hnav/core/progress.hpp"
 #include "hnav/explore/frontier.hpp"
 #include "hnav/explore/laser.hpp"
 #include "hnav/explore/path_smoothing.hpp"
@@ -181,38 +183,84 @@ void BM_DecisionRobotFieldFineHeap(benchmark::State& state) {
 }
 BENCHMARK(BM_DecisionRobotFieldFineHeap)->Unit(benchmark::kMillisecond);
 
-// Scan, assignment, frontiers, distance field and goal choice: what the simulator does once per second.
+// CPU time of the calling thread (a background re-plan's worker is not the decision cycle's).
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Scan, assignment, frontiers, distance field and goal choice: what the simulator does once per second. Arg 0:
+// the default TourGuidedOptions; Arg 1: map_shortcuts with the 10 s re-plan (one cycle in ten starts a re-plan,
+// solved on a worker thread and taken at the next cycle; the others search a slice of the shortcuts); Arg 2: the
+// same with the re-plan solved in the cycle (replan_in_background off). Counter max_cycle_ms: the most
+// expensive cycle, CPU time of the decision thread (the Time column includes waiting for the worker, which a
+// robot deciding once per second never does).
 void BM_DecisionCycle(benchmark::State& state) {
   Scene& s = scene();
-  LogOddsMap& map = s.map;
+  LogOddsMap map = s.map;
   const GridMask blacklist(map.width(), map.height(), 0);
   const int min_cells = 5;
   // The simulator's default preference for frontiers reached through observed space (3 of a coarse cell's 9
   // fine cells may be unknown), so the cycle includes its flood fill.
   const int observed_max_unknown = SimulatorOptions{}.observedMaxUnknownCells(s.planner->factor() * s.planner->factor());
+  TourGuidedOptions o;
+  if (state.range(0) != 0) o.map_shortcuts = true, o.replan_period_s = 10.0;
+  o.replan_in_background = state.range(0) != 2;
+  TourGuided strategy(s.graph, o);
+  double time_s = s.time_s;
+  auto input = [&] { return DecisionInput{map, s.robot, *s.truth.worldToCell(s.robot), 0.0, time_s, nullptr}; };
+  strategy.begin(input());
+  for (int i = 0; i < 12; ++i, time_s += 1.0) strategy.prepare(input());  // past the first edge checks
+  double worst_s = 0.0;
   for (auto _ : state) {
+    const double start_s = threadCpuSeconds();
     map.integrateScan(s.walls, s.robot, {});
-    s.time_s += 1.0;
-    DecisionInput in = s.input();
-    s.strategy->prepare(in);
-    const std::vector<Frontier> frontiers = reachableFrontiers(map, *s.strategy, *s.planner, in.robot_cell,
+    time_s += 1.0;
+    DecisionInput in = input();
+    strategy.prepare(in);
+    const std::vector<Frontier> frontiers = reachableFrontiers(map, strategy, *s.planner, in.robot_cell,
                                                                blacklist, min_cells, observed_max_unknown);
     in.frontiers = &frontiers;
-    benchmark::DoNotOptimize(s.strategy->choose(in));
+    benchmark::DoNotOptimize(strategy.choose(in));
+    worst_s = std::max(worst_s, threadCpuSeconds() - start_s);
   }
+  state.counters["max_cycle_ms"] = 1e3 * worst_s;
 }
-BENCHMARK(BM_DecisionCycle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecisionCycle)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(50);
 
-// The periodic re-plan (TourGuidedOptions::replan_period_s, every 10 s by default) on the half-explored map: the
-// shortcuts through observed free space (one coarse Dijkstra per node) and the exact TSP over the remaining nodes.
+// The periodic re-plan of issue 15's report runs (map_shortcuts, replan_period_s 10 s) on the half-explored map.
+// Baseline (Arg 0, the code before the spread refresh): one re-plan that searches every node's shortcuts (one
+// 0.15 m Dijkstra per node through observed free space) and solves the exact TSP over the remaining nodes, all
+// in one decision. Arg 1: one period of ten 1 s decisions as prepare() runs them now, the searches spread over
+// the nine decisions between two re-plans; counter max_decision_ms is its most expensive decision (what adds to
+// that cycle), mean_decision_ms the average (CPU time of the decision thread; the re-plan solved on a worker).
 void BM_DecisionPeriodicReplan(benchmark::State& state) {
   Scene& s = scene();
+  const bool spread = state.range(0) != 0;
+  TourGuidedOptions o;
+  o.map_shortcuts = true;
+  o.replan_period_s = spread ? 10.0 : 0.0;
+  TourGuided strategy(s.graph, o);
+  double time_s = s.time_s;
+  auto in = [&] { return DecisionInput{s.map, s.robot, *s.truth.worldToCell(s.robot), 0.0, time_s, nullptr}; };
+  strategy.begin(in());
+  double worst_s = 0.0, total_s = 0.0;
+  int decisions = 0;
   for (auto _ : state) {
-    s.time_s += TourGuidedOptions{}.replan_period_s;
-    s.strategy->prepare(s.input());
+    for (int k = 0; k < (spread ? 10 : 1); ++k) {
+      time_s += 1.0;
+      const double start_s = threadCpuSeconds();
+      if (spread) strategy.prepare(in());
+      else strategy.replan(in());
+      const double took = threadCpuSeconds() - start_s;
+      worst_s = std::max(worst_s, took), total_s += took, ++decisions;
+    }
   }
+  state.counters["max_decision_ms"] = 1e3 * worst_s;
+  state.counters["mean_decision_ms"] = 1e3 * total_s / std::max(1, decisions);
 }
-BENCHMARK(BM_DecisionPeriodicReplan)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_DecisionPeriodicReplan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // What follows the choice: the exact A* path to the farthest reachable frontier goal and its string pulling for
 // the next second of driving (SimulatorOptions::smoothing_lookahead_m), timed apart.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <future>
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/grid_search.hpp"
@@ -116,7 +117,12 @@ void TourGuided::begin(const DecisionInput& input) {
       if (d < best) best = d, start_node_ = v;
     }
   }
-  const TopoMetricGraph planning = planningGraph(input);
+  if (options_.map_shortcuts) {
+    known_path_m_ = Eigen::MatrixXd::Constant(graph_.numNodes(), graph_.numNodes(), std::numeric_limits<double>::infinity());
+    GridSearcher searcher = observedFreeSearcher(input.map);
+    refreshShortcuts(searcher, 0, graph_.numNodes());
+  }
+  const TopoMetricGraph planning = planningGraph();
   const AllPairsShortestPaths paths = planning.completeToClique();
   setTour(planTour(planning, paths, start_node_, planning.exploreNodes(), options_.tour), paths);
   initial_tour_ = tour_;
@@ -162,7 +168,7 @@ bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
   return found;
 }
 
-void TourGuided::replan(const DecisionInput& input) {
+void TourGuided::replan(const DecisionInput& input, bool background) {
   // Step 3: keep explore-nodes not yet visited or still holding frontiers; v_r is the robot's current node.
   int current = assigner_->nodeOf(input.robot_cell);
   if (current < 0) current = start_node_;
@@ -172,18 +178,34 @@ void TourGuided::replan(const DecisionInput& input) {
   for (const int v : graph_.exploreNodes()) {
     if (!seenWithoutFrontiers(v, input.map)) remaining.push_back(v);
   }
-  const TopoMetricGraph planning = planningGraph(input);
-  ExplorationTour tour = replanTourVia(planning, current, committedTarget(current, remaining), start_node_,
-                                       remaining, options_.tour);
-  if (options_.replan_margin > 0.0) {
-    ExplorationTour kept = continueTour(planning, current, start_node_, tour_.order, remaining, options_.tour);
-    if (tour.length_m >= (1.0 - options_.replan_margin) * kept.length_m) {
-      kept.tsp_seconds = tour.tsp_seconds;
-      tour = std::move(kept);
-      ++replans_kept_;
-    }
+  // Without a period, re-plans are rare (blocked edges): every shortcut is searched now, on today's map.
+  if (options_.map_shortcuts && options_.replan_period_s <= 0.0) {
+    GridSearcher searcher = observedFreeSearcher(input.map);
+    refreshShortcuts(searcher, 0, graph_.numNodes());
   }
-  setTour(std::move(tour), planning.completeToClique());
+  // Everything the solve needs is copied, so it may run on a worker thread while the robot goes on.
+  auto solve = [planning = planningGraph(), current, target = committedTarget(current, remaining),
+                start = start_node_, remaining, previous = tour_.order, options = options_]() {
+    PendingReplan out;
+    out.tour = replanTourVia(planning, current, target, start, remaining, options.tour);
+    if (options.replan_margin > 0.0) {
+      ExplorationTour kept = continueTour(planning, current, start, previous, remaining, options.tour);
+      if (out.tour.length_m >= (1.0 - options.replan_margin) * kept.length_m) {
+        kept.tsp_seconds = out.tour.tsp_seconds;
+        out.tour = std::move(kept);
+        out.kept_order = true;
+      }
+    }
+    out.paths = planning.completeToClique();
+    return out;
+  };
+  if (background) pending_ = std::async(std::launch::async, std::move(solve));
+  else adopt(solve());
+}
+
+void TourGuided::adopt(PendingReplan replanned) {
+  replans_kept_ += replanned.kept_order ? 1 : 0;
+  setTour(std::move(replanned.tour), replanned.paths);
   ++replans_;
 }
 
@@ -198,32 +220,57 @@ int TourGuided::committedTarget(int current, const std::vector<int>& remaining) 
   return target;
 }
 
-TopoMetricGraph TourGuided::planningGraph(const DecisionInput& input) const {
-  if (!options_.map_shortcuts) return graph_;
+GridSearcher TourGuided::observedFreeSearcher(const LogOddsMap& map) const {
   // Coarse cells with no occupied fine cell and at least one observed one (a laser ray crossed them; at 8 m
   // the rays of a 360-beam scan are 0.14 m apart, so most fine cells in between stay unknown): known free.
-  GridMask open = assigner_->coarseTraversable(input.map);
-  const int f = std::max(1, static_cast<int>(std::lround(assigner_->coarseResolution() / input.map.geometry().resolution())));
+  GridMask open = assigner_->coarseTraversable(map);
+  const int f = std::max(1, static_cast<int>(std::lround(assigner_->coarseResolution() / map.geometry().resolution())));
   for (int cy = 0; cy < open.height(); ++cy) {
     for (int cx = 0; cx < open.width(); ++cx) {
       bool seen = false;
-      for (int y = cy * f; y < std::min(input.map.height(), cy * f + f) && !seen; ++y) {
-        for (int x = cx * f; x < std::min(input.map.width(), cx * f + f) && !seen; ++x) seen = !input.map.isUnknown({x, y});
+      for (int y = cy * f; y < std::min(map.height(), cy * f + f) && !seen; ++y) {
+        for (int x = cx * f; x < std::min(map.width(), cx * f + f) && !seen; ++x) seen = !map.isUnknown({x, y});
       }
       if (!seen) open(cx, cy) = 0;
     }
   }
-  TopoMetricGraph out = graph_;
-  const AllPairsShortestPaths sketch = graph_.completeToClique();
-  GridSearcher searcher(open);
+  return GridSearcher(open);
+}
+
+void TourGuided::refreshShortcuts(GridSearcher& searcher, int first, int count) {
   const std::vector<Cell>& cells = assigner_->nodeCells();
   const double res = assigner_->coarseResolution();
-  for (int a = 0; a < graph_.numNodes(); ++a) {
+  const int n = graph_.numNodes();
+  for (int i = 0; i < count; ++i) {
+    const int a = first + i;
+    known_path_m_.row(a).setConstant(std::numeric_limits<double>::infinity());
     if (!searcher.traversable(cells[a])) continue;
     const Cell source[1] = {cells[a]};
     searcher.computeField(source);
+    for (int b = 0; b < n; ++b) known_path_m_(a, b) = searcher.fieldDistance(cells[b]) * res;
+  }
+}
+
+void TourGuided::spreadShortcutRefresh(const DecisionInput& input) {
+  // One slice of nodes per decision between two re-plans (decisions come every assignment_period_s or more
+  // often), so that every node's search was redone within the period.
+  const int n = graph_.numNodes();
+  const int decisions = std::max(1, static_cast<int>(std::floor(options_.replan_period_s / options_.assignment_period_s)) - 1);
+  const int slice = std::min(n, (n + decisions - 1) / decisions);
+  if (next_shortcut_node_ == 0 || !round_searcher_) round_searcher_.emplace(observedFreeSearcher(input.map));
+  const int count = std::min(slice, n - next_shortcut_node_);
+  refreshShortcuts(*round_searcher_, next_shortcut_node_, count);
+  next_shortcut_node_ = (next_shortcut_node_ + count) % n;
+}
+
+TopoMetricGraph TourGuided::planningGraph() const {
+  if (!options_.map_shortcuts) return graph_;
+  TopoMetricGraph out = graph_;
+  const AllPairsShortestPaths sketch = graph_.completeToClique();
+  for (int a = 0; a < graph_.numNodes(); ++a) {
     for (int b = a + 1; b < graph_.numNodes(); ++b) {
-      const double known = searcher.fieldDistance(cells[b]) * res;
+      // Rows searched at different times: the later search saw more free space, so the shorter one holds.
+      const double known = std::min(known_path_m_(a, b), known_path_m_(b, a));
       if (std::isfinite(known) && (!sketch.reachable(a, b) || known < sketch.distance(a, b))) out.addEdge(a, b, known);
     }
   }
@@ -231,16 +278,23 @@ TopoMetricGraph TourGuided::planningGraph(const DecisionInput& input) const {
 }
 
 void TourGuided::prepare(const DecisionInput& input) {
+  // The decision after a background re-plan takes its tour, whatever time the solve took: the same run whatever
+  // the machine's load.
+  if (pending_.valid()) adopt(pending_.get());
   if (input.time_s - last_assignment_s_ >= options_.assignment_period_s - 1e-9) updateAssignment(input);
-  bool due = false;
+  bool corrected = false;
   if (options_.replan && input.time_s - last_check_s_ >= options_.blocked_check_period_s) {
     last_check_s_ = input.time_s;
-    due = checkBlockedEdges(input);
+    corrected = checkBlockedEdges(input);
   }
+  bool due = corrected;
   if (options_.replan_period_s > 0.0 && input.time_s - last_replan_s_ >= options_.replan_period_s) due = true;
   if (due) {
     last_replan_s_ = input.time_s;
-    replan(input);
+    // A periodic re-plan is solved in the background and taken at the next decision; a graph correction at once.
+    replan(input, options_.replan_in_background && !corrected);
+  } else if (options_.map_shortcuts && options_.replan_period_s > 0.0) {
+    spreadShortcutRefresh(input);
   }
 }
 

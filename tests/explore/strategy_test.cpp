@@ -167,7 +167,17 @@ TEST(TourGuided, MapShortcutsCrossObservedFreeSpace) {
   DecisionInput later = input;
   later.time_s = 10.0;
   shortcuts.prepare(later);
-  EXPECT_EQ(shortcuts.toJson().at("replans"), 1);
+  EXPECT_EQ(shortcuts.toJson().at("replans"), 0);  // solved in the background (replan_in_background) …
+  later.time_s = 11.0;
+  shortcuts.prepare(later);
+  EXPECT_EQ(shortcuts.toJson().at("replans"), 1);  // … and taken at the next decision
+  options.replan_in_background = false;
+  TourGuided at_once(zigzag, options);
+  at_once.begin(input);
+  later.time_s = 10.0;
+  at_once.prepare(later);
+  EXPECT_EQ(at_once.toJson().at("replans"), 1);
+  EXPECT_EQ(at_once.tour().order, shortcuts.tour().order);
   options.replan_period_s = -1.0;
   EXPECT_FALSE(options.isValid(nullptr));
 }

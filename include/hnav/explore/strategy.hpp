@@ -5,13 +5,16 @@
 /// picks the next frontier. GreedyFrontier is the ROS exploration stack's nearest-frontier baseline (eq. 3.1
 /// without information gain); TourGuided is the TSP-guided strategy of ch. 3.3.
 
+#include <future>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "hnav/core/grid_search.hpp"
 #include "hnav/explore/frontier.hpp"
 #include "hnav/explore/laser.hpp"
 #include "hnav/explore/topo_metric_graph.hpp"
@@ -103,7 +106,10 @@ struct TourGuidedOptions {
   bool map_shortcuts = false;
   /// Besides the re-plans for blocked edges, re-plan at this period (simulated seconds) on what the map shows
   /// by then (with map_shortcuts), taking the new tour under the replan_margin rule. 0: never (the default, see
-  /// map_shortcuts).
+  /// map_shortcuts). With a period, the shortcuts' path searches (one per node) are spread over the decisions
+  /// between two re-plans, a slice of nodes each, on the free space observed when that round began, so no
+  /// decision does them all; each is at most two periods old when the tour is solved (the known free space only
+  /// grows, so an old one is at worst a little long).
   double replan_period_s = 0.0;
   /// A re-planned tour first goes to the node the robot is working towards (the first node of the current tour
   /// not yet visited or seen with no frontier left) and orders only the rest anew, so the robot keeps its target
@@ -111,6 +117,10 @@ struct TourGuidedOptions {
   /// changes. false: each re-plan orders every remaining node from the current one (ch. 3.3.5 as written),
   /// which can flip between two near-equal tours without end.
   bool commit_to_target = true;
+  /// A periodic re-plan's TSP is solved on a worker thread from a copy of what it needs and its tour taken at
+  /// the next decision (so the run does not depend on how long the solve took), keeping the exact solve of up
+  /// to some 50 nodes off the decision cycle. Re-plans for blocked or lengthened edges are solved at once.
+  bool replan_in_background = true;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
   /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -130,6 +140,9 @@ class TourGuided final : public ExplorationStrategy {
   int choose(const DecisionInput& input) override;
   nlohmann::json toJson() const override;
 
+  /// Re-plans now (ch. 3.3.5 steps 3–6 on the graph as corrected so far), as prepare() does when an edge was
+  /// found blocked or the period is due; with map_shortcuts and no period every shortcut is searched first.
+  void replan(const DecisionInput& input) { replan(input, false); }
   /// The tour being followed (after re-planning: the latest one).
   const ExplorationTour& tour() const noexcept { return tour_; }
   /// The first tour, planned at the start.
@@ -147,13 +160,22 @@ class TourGuided final : public ExplorationStrategy {
  private:
   void updateAssignment(const DecisionInput& input);
   bool checkBlockedEdges(const DecisionInput& input);
-  void replan(const DecisionInput& input);
-  TopoMetricGraph planningGraph(const DecisionInput& input) const;
+  TopoMetricGraph planningGraph() const;
+  GridSearcher observedFreeSearcher(const LogOddsMap& map) const;
+  void refreshShortcuts(GridSearcher& searcher, int first, int count);
+  void spreadShortcutRefresh(const DecisionInput& input);
   void setTour(ExplorationTour tour, const AllPairsShortestPaths& paths);
   double effectiveTourDistance(const Frontier& f);
   bool seenWithoutFrontiers(int node, const LogOddsMap& map) const;
   void updateProgress(const DecisionInput& input);
   int committedTarget(int current, const std::vector<int>& remaining) const;
+  struct PendingReplan {
+    ExplorationTour tour;
+    AllPairsShortestPaths paths;  // clique completion of the graph it was planned on
+    bool kept_order = false;      // replan_margin kept the current order
+  };
+  void replan(const DecisionInput& input, bool background);
+  void adopt(PendingReplan replanned);
 
   TopoMetricGraph graph_;
   TourGuidedOptions options_;
@@ -176,6 +198,10 @@ class TourGuided final : public ExplorationStrategy {
   int replans_kept_ = 0;              // re-plans that kept the current order (replan_margin)
   double tsp_seconds_ = 0.0;
   double last_assignment_s_ = -1e300, last_check_s_ = 0.0, last_replan_s_ = 0.0;
+  Eigen::MatrixXd known_path_m_;      // map_shortcuts: path through observed free space from row to column node
+  int next_shortcut_node_ = 0;        // the node whose shortcut search comes next (spread refresh)
+  std::optional<GridSearcher> round_searcher_;
+  std::future<PendingReplan> pending_;  // a periodic re-plan being solved on a worker thread (replan_in_background)  // observed free space at the start of the refresh round
 };
 
 }  // namespace hnav::explore
