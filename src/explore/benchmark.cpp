@@ -100,6 +100,8 @@ nlohmann::json BenchmarkSummary::toJson() const {
                     {"tsp_explored_fraction", r.tsp.explored_fraction},
                     {"greedy_success", r.greedy.success},
                     {"tsp_success", r.tsp.success},
+                    {"greedy_termination", r.greedy.termination},
+                    {"tsp_termination", r.tsp.termination},
                     {"tsp_seconds", r.tsp.strategy_details.value("tsp_seconds", 0.0)},
                     {"replans", r.tsp.strategy_details.value("replans", 0)}});
   }
