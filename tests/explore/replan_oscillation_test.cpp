@@ -42,7 +42,7 @@ TEST(ReplanOscillation, CommittedTargetEndsTheRun) {
 TEST(ReplanOscillation, FlippingTourIsReportedAsHittingTheTimeLimit) {
   const Case c;
   SimulatorOptions sim;
-  sim.max_time_s = 700.0;  // the committed run above ends by about 480 s
+  sim.max_time_s = 600.0;  // the committed run above ends by about 480 s
   TourGuided guided(c.building.graph, replanning(false));
   const SimulationSummary s = simulateExploration(c.building.map, c.start, guided, sim);
   EXPECT_EQ(s.termination, "time_limit");
