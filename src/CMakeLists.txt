@@ -35,6 +35,11 @@ if(HNAV_HAVE_DIRECTIONS)
   hnav_module(NAME directions DEPS hnav::core hnav::viz
     PRIVATE_DEPS $<BUILD_INTERFACE:hnav_osmium> EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Ceres::ceres)
 endif()
+if(HNAV_HAVE_COVERAGE)
+  # Covering a known scene with a humanoid's head camera (ch. 5): robot model (KDL, FCL), postures, costs.
+  hnav_module(NAME coverage DEPS hnav::core PRIVATE_DEPS $<BUILD_INTERFACE:hnav_kdl> ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} fcl
+                 PkgConfig::URDFDOM)
+endif()
 if(HNAV_HAVE_DEMO)
   # The demo page composes a section per system that is built; nothing depends on it but the CLI.
   set(demo_deps hnav::core hnav::viz)

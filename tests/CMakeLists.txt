@@ -51,3 +51,6 @@ if(HNAV_HAVE_DIRECTIONS)
   hnav_test_suite(NAME directions DEPS hnav::directions hnav_osmium)  # libosmium writes the PBF a test reads
   target_compile_definitions(test_directions PRIVATE HNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+if(HNAV_HAVE_COVERAGE)
+  hnav_test_suite(NAME coverage DEPS hnav::coverage)
+endif()
