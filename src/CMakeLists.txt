@@ -36,9 +36,9 @@ if(HNAV_HAVE_DIRECTIONS)
     PRIVATE_DEPS $<BUILD_INTERFACE:hnav_osmium> EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Ceres::ceres)
 endif()
 if(HNAV_HAVE_COVERAGE)
-  # Covering a known scene with a humanoid's head camera (ch. 5): robot model (KDL, FCL), postures, costs.
+  # Covering a known scene with a humanoid's head camera (ch. 5): robot model (KDL, FCL), postures, costs, IRM.
   hnav_module(NAME coverage DEPS hnav::core PRIVATE_DEPS $<BUILD_INTERFACE:hnav_kdl> ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} fcl
-                 PkgConfig::URDFDOM)
+                 PkgConfig::URDFDOM SQLite::SQLite3)
 endif()
 if(HNAV_HAVE_DEMO)
   # The demo page composes a section per system that is built; nothing depends on it but the CLI.
