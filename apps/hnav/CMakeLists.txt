@@ -21,6 +21,7 @@ set(cli_systems
   "gl|gl|registerGlCommands|gl_commands"
   "scene|scene|registerSceneCommands|scene_commands"
   "directions|directions|registerDirectionsCommands|directions_commands,directions_bench_commands"
+  "coverage|coverage|registerCoverageCommands|coverage_commands"
   "demo|demo|registerDemoCommand|demo_command")
 set(HNAV_SYSTEM_EXECUTABLES "")
 foreach(entry IN LISTS cli_systems)

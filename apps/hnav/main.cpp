@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
 #ifdef HNAV_HAVE_DIRECTIONS
       {"directions"},
 #endif
+#ifdef HNAV_HAVE_COVERAGE
+      {"coverage"},
+#endif
 #ifdef HNAV_HAVE_DEMO
       {"demo"},
 #endif

@@ -26,6 +26,7 @@ constexpr SystemInfo kSystems[] = {
     {"gl", "Headless OpenGL ES 3.2 (EGL device or Mesa surfaceless)"},
     {"scene", "Articulated 3D scenes: inspect, render, generate"},
     {"directions", "Route directions learned from human demonstrations (ch. 2)"},
+    {"coverage", "Humanoid camera coverage (ch. 5): robot model, postures, inverse reachability maps"},
     {"demo", "Run a small instance of every system and write DIR/index.html"},
 };
 

@@ -53,6 +53,7 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry);
 void registerGlCommands(CLI::App& app, CommandRegistry& registry);
 void registerSceneCommands(CLI::App& app, CommandRegistry& registry);
 void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry);
+void registerCoverageCommands(CLI::App& app, CommandRegistry& registry);
 void registerDemoCommand(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace hnav::cli

@@ -63,7 +63,7 @@ Eigen::Isometry3d fromXyzRpy(const std::array<double, 6>& v) {
 void InverseReachabilityMap::save(const std::string& path) const {
   const std::string temporary = path + ".tmp";
   std::filesystem::remove(temporary);
-  {
+  try {
     Db db = open(temporary, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
     exec(db.get(), temporary,
          "BEGIN; CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
@@ -97,8 +97,17 @@ void InverseReachabilityMap::save(const std::string& path) const {
       }
     }
     exec(db.get(), temporary, "COMMIT;");
+  } catch (const InputError& e) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw InputError(path, "cannot write the IRM: " + e.detail());
   }
-  std::filesystem::rename(temporary, path);
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw InputError(path, "cannot write the IRM: the file cannot be replaced");
+  }
 }
 
 InverseReachabilityMap InverseReachabilityMap::load(const std::string& path) {

@@ -52,7 +52,7 @@ int countLines(const std::string& s) {
 std::vector<std::string> builtSystems(const std::filesystem::path& scratch) {
   const CliResult help = runCli("--help", scratch);
   std::vector<std::string> systems;
-  for (const char* name : {"map", "explore", "features", "gl", "scene", "directions"}) {
+  for (const char* name : {"map", "explore", "features", "gl", "scene", "directions", "coverage"}) {
     if (help.out.find(std::string("\n  ") + name + " ") != std::string::npos) systems.push_back(name);
   }
   return systems;
@@ -92,6 +92,7 @@ std::vector<Case> allCases(const std::string& map, const std::string& graph, con
         {"--pitch", &kSigned}, {"--sway", &kNonNegative}, {"--bounce", &kNonNegative}, {"--rate", &kPositive},
         {"--blur", &kCount}}},
       {"gl info", {{"--device", &kSigned}}},
+      {"coverage irm build --urdf u.urdf --out '" + out + "/irm.sqlite'", {{"--samples", &kCount}}},
       {"directions learn --corpus c.json --out '" + out + "/w.json'",
        {{"--lambda", &kNonNegative}, {"--max-iterations", &kCount}, {"--max-pairs", &kCountOrZero}}},
       {"directions sample --routes r.json --out '" + out + "/c.json'", {{"--n", &kCount}}},
@@ -119,7 +120,7 @@ TEST(CliNumericOptions, OutOfRangeValuesExitOneNamingTheOption) {
   const std::string map = (dir / "maps" / "map1.yaml").string(), graph = (dir / "maps" / "map1.graph.yaml").string();
   const std::vector<std::string> systems = builtSystems(dir / "help");
   const std::vector<Case> cases = allCases(map, graph, (dir / "out").string(), systems);
-  ASSERT_GT(cases.size(), systems.size() == 6 ? 120u : 30u);
+  ASSERT_GT(cases.size(), systems.size() >= 6 ? 120u : 30u);
   // Four runs at a time: each is a process start and an option check.
   std::vector<CliResult> results(cases.size());
   for (std::size_t begin = 0; begin < cases.size(); begin += 4) {
