@@ -15,7 +15,7 @@ option(HNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
-set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions demo)
+set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions coverage demo)
 foreach(module IN LISTS HNAV_OPTIONAL_MODULES)
   string(TOUPPER ${module} upper)
   option(HNAV_WITH_${upper} "Build the hnav::${module} module (when its dependencies are found)" ON)
@@ -47,6 +47,24 @@ if(PKG_CONFIG_FOUND)
   endif()
   if(HNAV_WITH_SCENE)
     pkg_check_modules(URDFDOM QUIET IMPORTED_TARGET urdfdom)
+  endif()
+endif()
+if(HNAV_WITH_COVERAGE)
+  # KDL chains and solvers, kdl_parser (URDF → KDL tree; Debian ships a catkin-style config, so the library is
+  # looked up directly) and FCL for self-collision checks.
+  find_package(orocos_kdl QUIET)
+  find_package(fcl QUIET)
+  find_package(SQLite3 QUIET)  # the inverse reachability map's store
+  find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
+  find_library(KDL_PARSER_LIBRARY kdl_parser)
+  if(PKG_CONFIG_FOUND AND NOT URDFDOM_FOUND)
+    pkg_check_modules(URDFDOM QUIET IMPORTED_TARGET urdfdom)
+  endif()
+  if(orocos_kdl_FOUND AND KDL_PARSER_INCLUDE_DIR AND KDL_PARSER_LIBRARY)
+    add_library(hnav_kdl INTERFACE)
+    target_include_directories(hnav_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS} ${KDL_PARSER_INCLUDE_DIR})
+    target_link_libraries(hnav_kdl INTERFACE ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES})
+    set(HNAV_KDL_FOUND ON)
   endif()
 endif()
 if(HNAV_WITH_FEATURES)
@@ -84,6 +102,9 @@ hnav_decide(gl PACKAGES EGL_FOUND:egl GLESV2_FOUND:glesv2)
 hnav_decide(scene MODULES gl PACKAGES URDFDOM_FOUND:urdfdom assimp_FOUND:assimp embree_FOUND:embree)
 hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR:libosmium EXPAT_FOUND:expat
                                             ZLIB_FOUND:zlib BZIP2_FOUND:bzip2)
+# coverage (ch. 5): robot model, postures and their costs, the inverse reachability map; no other module yet.
+hnav_decide(coverage PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl URDFDOM_FOUND:urdfdom
+                          SQLite3_FOUND:sqlite3)
 hnav_decide(demo MODULES viz)
 
 add_subdirectory(src)
