@@ -84,6 +84,9 @@ int runRender(const RenderArgs& a) {
 
 struct GenerateArgs {
   std::string kind = "kitchen";
+  int rooms = 3;
+  bool closed = false;
+  bool no_textures = false;
   std::string file;
   CommonOptions common;
 };
@@ -93,6 +96,9 @@ int runGenerate(const GenerateArgs& a) {
   scene::GeneratorOptions options;
   options.kind = scene::GeneratorOptions::parseKind(a.kind);
   options.seed = a.common.seed;
+  options.rooms = a.rooms;
+  options.closed = a.closed;
+  options.textures = !a.no_textures;
   const scene::Scene s = scene::generateScene(options);
   scene::exportScene(s, a.file);
   if (a.common.json) {
@@ -111,6 +117,7 @@ struct SynthArgs {
   std::string file;
   std::string trajectory;
   std::string walk;
+  int laps = 1;
   scene::GaitOptions gait;
   double rate = 30.0;
   std::string intrinsics = "525,525,319.5,239.5,640,480";
@@ -126,7 +133,7 @@ int runSynth(const SynthArgs& a) {
   if (a.trajectory.empty() == a.walk.empty()) throw InputError("--trajectory", "give exactly one of --trajectory and --walk");
   const scene::Scene s = scene::loadScene(a.file);
   const std::vector<scene::StampedPose> trajectory =
-      a.trajectory.empty() ? scene::walkTrajectory(scene::parseWaypoints(a.walk), a.gait, a.rate)
+      a.trajectory.empty() ? scene::walkTrajectory(scene::repeatWalk(scene::parseWaypoints(a.walk), a.laps), a.gait, a.rate)
                            : scene::readTumTrajectory(a.trajectory);
   scene::SynthRgbdOptions options;
   options.camera = scene::parseCamera("0,0,0,0,0,0,1", a.intrinsics);
@@ -185,6 +192,9 @@ void registerSceneCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--kind", generate->kind, "kitchen or apartment");
   v->add_option("--out", generate->file, "Output scene file (.glb glTF 2 or .dae Collada)")->required();
   v->add_option("--seed", generate->common.seed, "Seed of every random choice");
+  v->add_option("--rooms", generate->rooms, "Apartment: rooms in a row (1..10)")->check(numberIn(1, 10));
+  v->add_flag("--closed", generate->closed, "Apartment: a front wall, posters and bookcases on the walls, a rug");
+  v->add_flag("--no-textures", generate->no_textures, "Plain colours instead of the seeded procedural textures");
   v->add_flag("--json", generate->common.json, "Print the scene summary as JSON");
   v->add_flag("--quiet", generate->common.quiet, "No human summary");
 
@@ -195,6 +205,10 @@ void registerSceneCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("file", synth->file, "Scene file")->required();
   v->add_option("--trajectory", synth->trajectory, "TUM trajectory: timestamp tx ty tz qx qy qz qw (world <- camera)");
   v->add_option("--walk", synth->walk, "x,y;x,y;... floor polyline walked with a Nao's gait");
+  v->add_option("--laps", synth->laps, "Walk the polyline this many times round (closed back to its start): loops")
+      ->check(numberIn(1, 100));
+  v->add_option("--corner-radius", synth->gait.corner_radius, "Corners of the walk rounded with this radius, m")
+      ->check(numberIn(0.0, 10.0));
   v->add_option("--speed", synth->gait.speed, "Walking speed, m/s")
       ->check(positiveUpTo(10.0));
   v->add_option("--step-frequency", synth->gait.step_frequency, "Steps per second")

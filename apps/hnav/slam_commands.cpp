@@ -9,6 +9,7 @@
 #include "hnav/features/rgbd_frame.hpp"
 #include "hnav/slam/evaluation.hpp"
 #include "hnav/slam/sequence.hpp"
+#include "hnav/slam/fabmap.hpp"
 #include "hnav/slam/vocabulary.hpp"
 
 namespace hnav::cli {
@@ -47,7 +48,7 @@ int runEval(EvalArgs& a) {
 
 struct RunArgs {
   CommonOptions common;
-  std::string sequence, camera, motion_model = "none";
+  std::string sequence, camera, motion_model = "none", vocabulary, fabmap;
   SequenceOptions options;
   int frames = 0, start = 0;
   bool no_refine = false;
@@ -59,6 +60,9 @@ int runRun(RunArgs& a) {
   a.options.first_frame = static_cast<std::size_t>(a.start);
   a.options.tracker.refine = !a.no_refine;
   a.options.tracker.ransac.seed = a.common.seed;
+  a.options.loops.ransac.seed = a.common.seed;
+  a.options.vocabulary = a.vocabulary;
+  a.options.fabmap_model = a.fabmap;
   requireValid(a.options, "options");
   const features::CameraIntrinsics camera = features::loadCameraIntrinsics(a.camera);
   auto progress = makeProgress(a.common);
@@ -67,8 +71,9 @@ int runRun(RunArgs& a) {
   if (a.common.json) {
     printJson(summary.toJson());
   } else if (!a.common.quiet) {
-    std::printf("%zu frames: %zu tracked, %zu skipped, %.1f frames/s (%dx%d)\n", summary.frames, summary.tracked,
-                summary.skipped, summary.fps, summary.width, summary.height);
+    std::printf("%zu frames: %zu tracked, %zu skipped, %.1f frames/s (%dx%d), %zu loops accepted of %zu candidates\n",
+                summary.frames, summary.tracked, summary.skipped, summary.fps, summary.width, summary.height,
+                summary.loops_accepted, summary.loop_candidates);
   }
   return 0;
 }
@@ -94,6 +99,31 @@ int runVocabTrain(VocabTrainArgs& a) {
   } else if (!a.common.quiet) {
     std::printf("%d words (%zu nodes) from %d descriptors -> %s\n", vocabulary.words(), vocabulary.nodes().size(),
                 descriptors.rows, a.out_file.c_str());
+  }
+  return 0;
+}
+
+struct FabMapTrainArgs {
+  CommonOptions common;
+  std::vector<std::string> sequences;
+  std::string vocabulary, out_file;
+  VocabularyTrainingData data;
+  int samples = 500;
+};
+
+int runFabMapTrain(FabMapTrainArgs& a) {
+  requireValid(a.data, "options");
+  const BinaryVocabulary vocabulary = BinaryVocabulary::load(a.vocabulary);
+  a.data.descriptor = vocabulary.descriptorName();
+  std::vector<std::filesystem::path> dirs(a.sequences.begin(), a.sequences.end());
+  std::vector<std::vector<int>> words;
+  for (const cv::Mat& frame : collectTrainingFrames(dirs, a.data)) words.push_back(vocabulary.wordsOf(frame));
+  const FabMapModel model = FabMapModel::learn(words, vocabulary.words(), vocabulary.descriptorName(),
+                                               static_cast<std::size_t>(a.samples));
+  model.save(a.out_file);
+  if (!a.common.quiet) {
+    std::printf("Chow-Liu tree over %d words from %zu frames, %zu new-place samples -> %s\n", vocabulary.words(),
+                words.size(), model.samples.size(), a.out_file.c_str());
   }
   return 0;
 }
@@ -174,6 +204,36 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
                 "frame only)")
       ->check(numberIn(0, 1e6))->capture_default_str();
   CommandRegistry::addCommonOptions(v, run->common, true, true);
+
+  v->add_option("--vocab", run->vocabulary, "Binary vocabulary (slam vocab train): detect and close loops");
+  v->add_option("--recognizer", run->options.recognizer, "Place recogniser: fabmap or bow")->capture_default_str();
+  v->add_option("--fabmap", run->fabmap, "FAB-MAP model (slam fabmap train) for --recognizer fabmap");
+  v->add_option("--min-probability", run->options.loops.min_probability, "FAB-MAP: candidate posterior at least")
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
+  v->add_option("--min-bow-score", run->options.loops.min_bow_score, "Bag of words: candidate score at least")
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
+  v->add_option("--loop-inliers", run->options.loops.min_inliers, "Loop verification: RANSAC inliers at least")
+      ->check(numberIn(3, 1e6))->capture_default_str();
+  v->add_option("--place-every", run->options.loops.place_every, "A place enters the database >= N frames after the last")
+      ->check(numberIn(1, 1e6))->capture_default_str();
+  v->add_option("--loop-min-age", run->options.loops.min_age_frames, "Places are queried once N frames old")
+      ->check(numberIn(0, 1e9))->capture_default_str();
+
+  CLI::App* fabmap = slam->add_subcommand("fabmap", "FAB-MAP's Chow-Liu tree of word co-occurrence (4.4.3)");
+  fabmap->require_subcommand(1);
+  auto fabmap_train = std::make_shared<FabMapTrainArgs>();
+  v = registry.addVerb(*fabmap, "train", "Learn the Chow-Liu tree and new-place samples from RGB-D sequences",
+                       "hnav slam fabmap train seq1 seq2 --vocab vocabulary.bin --out fabmap.json",
+                       [fabmap_train] { return runFabMapTrain(*fabmap_train); });
+  v->add_option("sequences", fabmap_train->sequences, "TUM RGB-D sequence directories (with camera.yaml)")->required();
+  v->add_option("--vocab", fabmap_train->vocabulary, "Binary vocabulary")->required();
+  v->add_option("--out", fabmap_train->out_file, "FAB-MAP model file to write (JSON)")->required();
+  v->add_option("--every", fabmap_train->data.every, "Use every N-th frame")->check(numberIn(1, 1e6))->capture_default_str();
+  v->add_option("--features", fabmap_train->data.features, "Keypoints per frame")
+      ->check(numberIn(10, 100000))->capture_default_str();
+  v->add_option("--samples", fabmap_train->samples, "Training frames kept as new-place samples")
+      ->check(numberIn(1, 100000))->capture_default_str();
+  CommandRegistry::addCommonOptions(v, fabmap_train->common, false, true);
 
   CLI::App* vocab = slam->add_subcommand("vocab", "The binary vocabulary of place recognition (4.4.3)");
   vocab->require_subcommand(1);

@@ -7,10 +7,12 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include <nlohmann/json.hpp>
 
 #include "hnav/core/error.hpp"
+#include "hnav/core/image.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/scene/load.hpp"
 #include "hnav/scene/pose.hpp"
@@ -29,6 +31,10 @@ aiMatrix4x4 toAssimp(const Eigen::Matrix4d& m) {
 
 aiVector3D toAssimp(const Eigen::Vector3d& v) {
   return aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()), static_cast<ai_real>(v.z()));
+}
+
+std::string encodeTexturePng(const Texture& texture) {
+  return encodePng(Image8{texture.width, texture.height, 3, texture.rgb});
 }
 
 aiNode* buildNode(const Scene& scene, int index) {
@@ -62,6 +68,11 @@ aiMesh* buildMesh(const Scene& scene, const Mesh& mesh) {
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     out->mVertices[i] = toAssimp(Eigen::Vector3d(mesh.positions[i].cast<double>()));
     out->mNormals[i] = toAssimp(Eigen::Vector3d(mesh.normals[i].cast<double>()));
+  }
+  if (!mesh.uvs.empty()) {
+    out->mNumUVComponents[0] = 2;
+    out->mTextureCoords[0] = new aiVector3D[mesh.positions.size()];
+    for (std::size_t i = 0; i < mesh.uvs.size(); ++i) out->mTextureCoords[0][i] = aiVector3D(mesh.uvs[i].x(), mesh.uvs[i].y(), 0.0f);
   }
   out->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
   out->mFaces = new aiFace[mesh.triangles.size()];
@@ -203,16 +214,42 @@ void exportScene(const Scene& scene, const std::filesystem::path& path) {
   out.mNumMeshes = static_cast<unsigned>(scene.meshes.size());
   out.mMeshes = new aiMesh*[scene.meshes.size()];
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) out.mMeshes[m] = buildMesh(scene, scene.meshes[m]);
+  const bool embed = extension == ".glb";
+  std::vector<std::string> side_textures;
+  for (std::size_t t = 0; !embed && t < scene.textures.size(); ++t) {
+    side_textures.push_back(path.stem().string() + "_texture" + std::to_string(t) + ".png");
+  }
+  if (embed && !scene.textures.empty()) {
+    out.mNumTextures = static_cast<unsigned>(scene.textures.size());
+    out.mTextures = new aiTexture*[scene.textures.size()];
+    for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+      const Texture& texture = scene.textures[t];
+      const std::string png = encodeTexturePng(texture);
+      auto* at = new aiTexture();
+      at->mWidth = static_cast<unsigned>(png.size());
+      at->mHeight = 0;
+      at->pcData = new aiTexel[(png.size() + sizeof(aiTexel) - 1) / sizeof(aiTexel)];
+      std::memcpy(at->pcData, png.data(), png.size());
+      std::strcpy(at->achFormatHint, "png");
+      at->mFilename = texture.name + ".png";
+      out.mTextures[t] = at;
+    }
+  }
   const std::size_t materials = std::max<std::size_t>(scene.materials.size(), 1);
   out.mNumMaterials = static_cast<unsigned>(materials);
   out.mMaterials = new aiMaterial*[materials];
   for (std::size_t m = 0; m < materials; ++m) {
     auto* material = new aiMaterial();
-    const Material source = m < scene.materials.size() ? scene.materials[m] : Material{"default", {0.8f, 0.8f, 0.8f}};
+    const Material source = m < scene.materials.size() ? scene.materials[m] : Material{"default", {0.8f, 0.8f, 0.8f}, -1};
     aiString name(source.name);
     material->AddProperty(&name, AI_MATKEY_NAME);
     aiColor4D diffuse(source.diffuse.x(), source.diffuse.y(), source.diffuse.z(), 1.0f);
     material->AddProperty(&diffuse, 1, AI_MATKEY_COLOR_DIFFUSE);
+    if (source.texture >= 0) {  // glTF: embedded image N, named "*N"; Collada: a PNG file beside the document
+      aiString texture(embed ? "*" + std::to_string(source.texture)
+                             : side_textures[static_cast<std::size_t>(source.texture)]);
+      material->AddProperty(&texture, AI_MATKEY_TEXTURE_DIFFUSE(0));
+    }
     out.mMaterials[m] = material;
   }
   if (!scene.cameras.empty()) {
@@ -260,6 +297,9 @@ void exportScene(const Scene& scene, const std::filesystem::path& path) {
   if (blob == nullptr) throw InputError(path.string(), std::string("Assimp export failed: ") + exporter.GetErrorString());
   if (blob->next != nullptr) throw InputError(path.string(), "Assimp wrote side files; use .glb or .dae");
   std::string bytes(static_cast<const char*>(blob->data), blob->size);
+  for (std::size_t t = 0; t < side_textures.size(); ++t) {
+    writeFileAtomic(path.parent_path() / side_textures[t], encodeTexturePng(scene.textures[t]));
+  }
   if (extension == ".glb") bytes = addGlbCameras(bytes, scene, path.string());
   writeFileAtomic(path, bytes);
 }

@@ -1,5 +1,8 @@
 // Colour, metric depth, normal and object-id renders with OpenGL ES 3.2 into one multi-target FBO.
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <optional>
 
 #include "hnav/core/error.hpp"
@@ -15,11 +18,13 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 colour;
 layout(location = 3) in uint object_id;
+layout(location = 4) in vec2 uv;
 uniform mat4 view;        // camera <- world, OpenCV axes
 uniform mat4 projection;  // camera -> clip, NDC y down the image
 out vec3 v_camera;
 out vec3 v_normal;
 out vec3 v_colour;
+out vec2 v_uv;
 flat out uint v_id;
 void main() {
   vec4 c = view * vec4(position, 1.0);
@@ -27,6 +32,7 @@ void main() {
   v_normal = normal;
   v_colour = colour;
   v_id = object_id;
+  v_uv = uv;
   gl_Position = projection * c;
 })";
 
@@ -35,9 +41,12 @@ precision highp float;
 precision highp int;
 uniform mat4 view;
 uniform float ambient;
+uniform bool textured;      // the draw's triangles are textured: colour × texel
+uniform sampler2D surface;  // GL_LINEAR, GL_REPEAT, image row 0 uploaded first (so t = 1 - v)
 in vec3 v_camera;
 in vec3 v_normal;
 in vec3 v_colour;
+in vec2 v_uv;
 flat in uint v_id;
 layout(location = 0) out vec4 out_colour;
 layout(location = 1) out float out_depth;   // metres along the optical axis
@@ -46,7 +55,9 @@ layout(location = 3) out uint out_id;
 void main() {
   vec3 n = normalize(v_normal);
   float s = ambient + (1.0 - ambient) * abs(dot(mat3(view) * n, normalize(v_camera)));
-  out_colour = vec4(clamp(v_colour * s, 0.0, 1.0), 1.0);
+  vec3 base = v_colour;
+  if (textured) base *= texture(surface, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
+  out_colour = vec4(clamp(base * s, 0.0, 1.0), 1.0);
   out_depth = v_camera.z;
   out_normal = vec4(n, 0.0);
   out_id = v_id;
@@ -84,6 +95,14 @@ struct GlRenderer::Impl {
   gl::Buffer vertices;
   gl::Buffer indices;
   GLsizei index_count = 0;
+  struct Draw {           // a run of triangles with one texture (-1: none) in the index buffer
+    int texture = -1;
+    GLsizei first = 0;    // index offset
+    GLsizei count = 0;    // indices
+  };
+  std::vector<Draw> draws;
+  std::vector<gl::Texture> textures;
+  GLint textured_location;
   int width = 0;
   int height = 0;
   std::optional<gl::Framebuffer> fbo;
@@ -100,7 +119,9 @@ struct GlRenderer::Impl {
         program(gl::Program::graphics(kVertexShader, kFragmentShader, "scene/gl_renderer.cpp (render shaders)")) {
     view_location = program.uniform("view");
     projection_location = program.uniform("projection");
+    textured_location = program.uniform("textured");
     program.use();
+    glUniform1i(program.uniform("surface"), 0);
     glUniform1f(program.uniform("ambient"), detail::kAmbient);
   }
 
@@ -148,6 +169,7 @@ void GlRenderer::setGeometry(const PosedGeometry& geometry) {
     float n[3];
     float c[3];
     std::uint32_t id;
+    float uv[2];
   };
   std::vector<Vertex> data(geometry.positions.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
@@ -157,6 +179,8 @@ void GlRenderer::setGeometry(const PosedGeometry& geometry) {
       data[i].c[k] = geometry.colours[i][k];
     }
     data[i].id = geometry.object_ids[i];
+    data[i].uv[0] = geometry.uvs[i].x();
+    data[i].uv[1] = geometry.uvs[i].y();
   }
   impl_->vao.bind();
   impl_->vertices.data(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(Vertex)), data.data());
@@ -169,10 +193,36 @@ void GlRenderer::setGeometry(const PosedGeometry& geometry) {
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, c)));
   glEnableVertexAttribArray(3);
   glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(offsetof(Vertex, id)));
-  impl_->indices.data(GL_ELEMENT_ARRAY_BUFFER,
-                      static_cast<GLsizeiptr>(geometry.triangles.size() * sizeof(geometry.triangles[0])),
-                      geometry.triangles.data());
-  impl_->index_count = static_cast<GLsizei>(3 * geometry.triangles.size());
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, uv)));
+  // Triangles grouped by texture (stable, so untextured scenes draw in their own order): one draw per group.
+  std::vector<std::array<std::uint32_t, 3>> sorted = geometry.triangles;
+  std::stable_sort(sorted.begin(), sorted.end(), [&](const auto& a, const auto& b) {
+    return geometry.texture_ids[a[0]] < geometry.texture_ids[b[0]];
+  });
+  impl_->draws.clear();
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const int texture = geometry.texture_ids[sorted[i][0]];
+    if (impl_->draws.empty() || impl_->draws.back().texture != texture) {
+      impl_->draws.push_back({texture, static_cast<GLsizei>(3 * i), 0});
+    }
+    impl_->draws.back().count += 3;
+  }
+  impl_->indices.data(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(sorted.size() * sizeof(sorted[0])),
+                      sorted.data());
+  impl_->index_count = static_cast<GLsizei>(3 * sorted.size());
+  impl_->textures.clear();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (const Texture& texture : geometry.textures) {
+    impl_->textures.emplace_back();
+    gl::Texture& t = impl_->textures.back();
+    t.storage2D(GL_RGB8, texture.width, texture.height);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, texture.width, texture.height, GL_RGB, GL_UNSIGNED_BYTE, texture.rgb.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  }
   gl::checkError("GlRenderer::setGeometry");
 }
 
@@ -206,7 +256,13 @@ RenderImages GlRenderer::render(const CameraModel& camera, const RenderSelection
   glUniformMatrix4fv(impl_->view_location, 1, GL_FALSE, view.data());  // Eigen is column-major like GL
   glUniformMatrix4fv(impl_->projection_location, 1, GL_FALSE, projection.data());
   impl_->vao.bind();
-  if (impl_->index_count > 0) glDrawElements(GL_TRIANGLES, impl_->index_count, GL_UNSIGNED_INT, nullptr);
+  glActiveTexture(GL_TEXTURE0);
+  for (const auto& draw : impl_->draws) {
+    glUniform1i(impl_->textured_location, draw.texture >= 0 ? 1 : 0);
+    if (draw.texture >= 0) glBindTexture(GL_TEXTURE_2D, impl_->textures[static_cast<std::size_t>(draw.texture)].id());
+    glDrawElements(GL_TRIANGLES, draw.count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(draw.first) * sizeof(std::uint32_t)));
+  }
   gl::checkError("glDrawElements (scene)");
 
   RenderImages out;

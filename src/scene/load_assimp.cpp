@@ -13,6 +13,8 @@
 #include <set>
 
 #include "hnav/core/error.hpp"
+#include "hnav/core/image.hpp"
+#include "hnav/core/io.hpp"
 #include "hnav/scene/load.hpp"
 
 namespace hnav::scene {
@@ -46,6 +48,10 @@ Mesh convertMesh(const aiMesh* source, const std::map<std::string, int>& by_name
   for (unsigned v = 0; v < source->mNumVertices; ++v) {
     const aiVector3D& p = source->mVertices[v];
     mesh.positions.emplace_back(p.x, p.y, p.z);
+    if (source->HasTextureCoords(0)) {
+      const aiVector3D& uv = source->mTextureCoords[0][v];
+      mesh.uvs.emplace_back(uv.x, uv.y);
+    }
     if (source->mNormals != nullptr) {
       const aiVector3D& n = source->mNormals[v];
       mesh.normals.emplace_back(n.x, n.y, n.z);
@@ -186,6 +192,65 @@ void addCamerasAndLights(const aiScene* source, const std::map<std::string, int>
   }
 }
 
+Texture decodeTexture(std::string_view bytes, const std::string& name, const std::string& source) {
+  const Image8 image = decodePng(bytes, source);
+  Texture texture;
+  texture.name = name;
+  texture.width = image.width;
+  texture.height = image.height;
+  texture.rgb.resize(3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::size_t at = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x));
+      for (int k = 0; k < 3; ++k) {
+        const int channel = image.channels >= 3 ? k : 0;  // grey (+ alpha) spreads to RGB
+        texture.rgb[at + static_cast<std::size_t>(k)] = image.at(x, y, channel);
+      }
+    }
+  }
+  return texture;
+}
+
+// The material's first diffuse (or glTF base colour) texture as an index into scene.textures, or -1. Embedded
+// images ("*N") and PNG files beside the scene are decoded; a file that is missing or not PNG leaves the
+// material untextured with a note, a corrupt PNG is an InputError.
+int materialTexture(const aiScene* source, const aiMaterial* material, const std::filesystem::path& scene_file,
+                    Scene& scene, std::map<std::string, int>& loaded) {
+  aiString path;
+  if (material->GetTexture(aiTextureType_DIFFUSE, 0, &path) != aiReturn_SUCCESS &&
+      material->GetTexture(aiTextureType_BASE_COLOR, 0, &path) != aiReturn_SUCCESS) {
+    return -1;
+  }
+  const std::string name = path.C_Str();
+  if (const auto it = loaded.find(name); it != loaded.end()) return it->second;
+  int index = -1;
+  if (const aiTexture* embedded = source->GetEmbeddedTexture(path.C_Str()); embedded != nullptr) {
+    if (embedded->mHeight == 0 && embedded->CheckFormat("png")) {
+      const std::string_view bytes(reinterpret_cast<const char*>(embedded->pcData), embedded->mWidth);
+      scene.textures.push_back(decodeTexture(bytes, name, scene_file.string() + " (embedded texture " + name + ")"));
+      index = static_cast<int>(scene.textures.size()) - 1;
+    } else {
+      scene.texture_notes.push_back(name + ": embedded image is not PNG");
+    }
+  } else {
+    const std::filesystem::path file = scene_file.parent_path() / name;
+    std::error_code error;
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (!std::filesystem::is_regular_file(file, error)) {
+      scene.texture_notes.push_back(name + ": not found");
+    } else if (extension != ".png") {
+      scene.texture_notes.push_back(name + ": only PNG textures are read");
+    } else {
+      scene.textures.push_back(decodeTexture(readFile(file), name, file.string()));
+      index = static_cast<int>(scene.textures.size()) - 1;
+    }
+  }
+  loaded.emplace(name, index);
+  return index;
+}
+
 }  // namespace
 
 bool LoadOptions::isValid(std::string* why) const {
@@ -222,8 +287,10 @@ Scene loadScene(const std::filesystem::path& path, const LoadOptions& options) {
   std::map<std::string, int> by_name;
   addNodes(source->mRootNode, -1, scene, by_name);
   for (unsigned m = 0; m < source->mNumMeshes; ++m) scene.meshes.push_back(convertMesh(source->mMeshes[m], by_name, file));
+  std::map<std::string, int> loaded_textures;
   for (unsigned m = 0; m < source->mNumMaterials; ++m) {
     Material material;
+    material.texture = materialTexture(source, source->mMaterials[m], path, scene, loaded_textures);
     aiString name;
     if (source->mMaterials[m]->Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS) material.name = name.C_Str();
     aiColor4D colour;

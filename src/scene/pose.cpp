@@ -139,14 +139,15 @@ std::vector<Eigen::Affine3d> nodeWorldTransforms(const Scene& scene, const Artic
 PosedGeometry poseScene(const Scene& scene, const ArticulationState& state) {
   const std::vector<Eigen::Affine3d> world = nodeWorldTransforms(scene, state);
   PosedGeometry out;
+  out.textures = scene.textures;
   for (std::size_t n = 0; n < scene.nodes.size(); ++n) {
     const Node& node = scene.nodes[n];
     for (int m : node.meshes) {
       const Mesh& mesh = scene.meshes[static_cast<std::size_t>(m)];
       const auto base = static_cast<std::uint32_t>(out.positions.size());
-      const Eigen::Vector3f colour = mesh.material >= 0
-                                         ? scene.materials[static_cast<std::size_t>(mesh.material)].diffuse
-                                         : Eigen::Vector3f(0.8f, 0.8f, 0.8f);
+      const Material material = mesh.material >= 0 ? scene.materials[static_cast<std::size_t>(mesh.material)] : Material{};
+      const Eigen::Vector3f colour = material.diffuse;
+      const bool textured = material.texture >= 0 && mesh.uvs.size() == mesh.positions.size();
       // Per-vertex blend of bone transforms (world ← mesh); vertices without weights follow the mesh's node.
       std::vector<Eigen::Matrix4d> blend;
       std::vector<double> weight_sum;
@@ -172,6 +173,8 @@ PosedGeometry poseScene(const Scene& scene, const ArticulationState& state) {
         out.normals.push_back(normal.cast<float>());
         out.colours.push_back(colour);
         out.object_ids.push_back(node.object_id);
+        out.uvs.push_back(textured ? mesh.uvs[v] : Eigen::Vector2f::Zero());
+        out.texture_ids.push_back(textured ? material.texture : -1);
       }
       for (const auto& t : mesh.triangles) out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
     }

@@ -15,7 +15,8 @@ std::uint32_t addVertex(Mesh& mesh, const Eigen::Affine3d& pose, const Eigen::Ve
 
 }  // namespace
 
-void appendBox(Mesh& mesh, const Eigen::Affine3d& pose, const Eigen::Vector3d& half) {
+void appendBox(Mesh& mesh, const Eigen::Affine3d& pose, const Eigen::Vector3d& half, const BoxUv& uv) {
+  const bool with_uv = uv.fit || uv.metres_per_repeat > 0.0;
   for (int axis = 0; axis < 3; ++axis) {
     for (int side = -1; side <= 1; side += 2) {
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -31,6 +32,14 @@ void appendBox(Mesh& mesh, const Eigen::Affine3d& pose, const Eigen::Vector3d& h
         p[u] = su[k] * half[u];
         p[v] = sv[k] * half[v];
         corner[k] = addVertex(mesh, pose, p, n);
+        if (with_uv) {
+          // Mirrored on the negative side so a texture reads the same way from outside on both faces; repeating
+          // coordinates follow the mesh frame, so neighbouring boxes continue each other's pattern.
+          const double a = side * su[k];
+          mesh.uvs.push_back(uv.fit ? Eigen::Vector2f(static_cast<float>(0.5 * (a + 1.0)), static_cast<float>(0.5 * (sv[k] + 1.0)))
+                                    : Eigen::Vector2f(side * mesh.positions.back()[u], mesh.positions.back()[v]) /
+                                          static_cast<float>(uv.metres_per_repeat));
+        }
       }
       // counter-clockwise seen from outside
       if (side > 0) {

@@ -7,8 +7,16 @@
 
 namespace hnav::scene::detail {
 
-/// Appends a box with half extents `half`, placed by `pose`, to `mesh` (24 vertices with face normals).
-void appendBox(Mesh& mesh, const Eigen::Affine3d& pose, const Eigen::Vector3d& half);
+/// Texture coordinates of a box's faces: planar per face, in metres of the box frame / `metres_per_repeat`
+/// (a texture repeating every so many metres), or, with `fit`, the whole texture once across each face.
+struct BoxUv {
+  double metres_per_repeat = 0.0;  ///< > 0: repeat; 0 with fit = false: no coordinates
+  bool fit = false;
+};
+
+/// Appends a box with half extents `half`, placed by `pose`, to `mesh` (24 vertices with face normals); with
+/// `uv` set, texture coordinates too (the mesh must then have coordinates for all its earlier vertices).
+void appendBox(Mesh& mesh, const Eigen::Affine3d& pose, const Eigen::Vector3d& half, const BoxUv& uv = {});
 
 /// Appends a closed cylinder along the local z axis (centred), placed by `pose`.
 void appendCylinder(Mesh& mesh, const Eigen::Affine3d& pose, double radius, double length, int segments = 24);

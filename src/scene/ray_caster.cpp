@@ -102,7 +102,12 @@ RenderImages RayCaster::render(const CameraModel& camera, const RenderSelection&
         }
         if (what.object_id) out.object_id[pixel] = g.object_ids[t[0]];
         if (what.colour) {
-          const Eigen::Vector3f base = b0 * g.colours[t[0]] + b1 * g.colours[t[1]] + b2 * g.colours[t[2]];
+          Eigen::Vector3f base = b0 * g.colours[t[0]] + b1 * g.colours[t[1]] + b2 * g.colours[t[2]];
+          const std::int32_t texture = g.texture_ids[t[0]];
+          if (texture >= 0) {
+            const Eigen::Vector2f uv = b0 * g.uvs[t[0]] + b1 * g.uvs[t[1]] + b2 * g.uvs[t[2]];
+            base = base.cwiseProduct(sampleTexture(g.textures[static_cast<std::size_t>(texture)], uv));
+          }
           const Eigen::Vector3f c = detail::shade(base, normal, direction.normalized().cast<float>());
           for (int k = 0; k < 3; ++k) out.colour[3 * pixel + static_cast<std::size_t>(k)] = detail::toByte(c[k]);
         }

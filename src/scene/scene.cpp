@@ -100,6 +100,12 @@ void Scene::validate() const {
       if (!p.allFinite()) fail("mesh '" + mesh.name + "' has a non-finite vertex");
     }
     if (mesh.material >= static_cast<int>(materials.size())) fail("mesh '" + mesh.name + "' names a missing material");
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()) {
+      fail("mesh '" + mesh.name + "' has texture coordinates for only some vertices");
+    }
+    for (const auto& uv : mesh.uvs) {
+      if (!uv.allFinite()) fail("mesh '" + mesh.name + "' has a non-finite texture coordinate");
+    }
     for (const Bone& bone : mesh.bones) {
       if (bone.node < 0 || bone.node >= node_count) fail("mesh '" + mesh.name + "' has a bone without a node");
       for (const auto& [v, w] : bone.weights) {
@@ -109,6 +115,12 @@ void Scene::validate() const {
     triangles += mesh.triangles.size();
   }
   if (triangles == 0) fail("contains no triangles");
+  for (const Material& material : materials) {
+    if (material.texture >= static_cast<int>(textures.size())) fail("material '" + material.name + "' names a missing texture");
+  }
+  for (const Texture& texture : textures) {
+    if (!texture.isValid()) fail("texture '" + texture.name + "' has a bad size");
+  }
   for (const Camera& camera : cameras) {
     if (camera.node < 0 || camera.node >= node_count) fail("camera '" + camera.name + "' has no node");
     if (!(camera.horizontal_fov > 0.0 && camera.horizontal_fov < M_PI) || !(camera.aspect > 0.0)) {
@@ -161,12 +173,23 @@ nlohmann::json Scene::infoJson() const {
   for (const Light& light : lights) light_list.push_back({{"name", light.name}, {"type", light.type}});
   nlohmann::json material_list = nlohmann::json::array();
   for (const Material& material : materials) material_list.push_back(material.name);
+  nlohmann::json texture_list = nlohmann::json::array();
+  for (const Texture& texture : textures) {
+    texture_list.push_back({{"name", texture.name}, {"width", texture.width}, {"height", texture.height}});
+  }
+  std::size_t textured_meshes = 0;
+  for (const Mesh& mesh : meshes) {
+    if (!mesh.uvs.empty()) ++textured_meshes;
+  }
   return {{"source", source},
           {"nodes", node_list},
           {"meshes", meshes.size()},
           {"vertices", vertices},
           {"triangles", triangles},
           {"bones", bones},
+          {"meshes_with_texture_coordinates", textured_meshes},
+          {"textures", texture_list},
+          {"texture_notes", texture_notes},
           {"materials", material_list},
           {"cameras", camera_list},
           {"lights", light_list},

@@ -37,7 +37,43 @@ Eigen::Isometry3d poseAt(const std::vector<StampedPose>& trajectory, double t) {
   return out;
 }
 
+// Each interior corner replaced by a quadratic Bézier arc between the points `radius` before and after it (at
+// most half of either leg), so the walking direction turns over ≈ 2 radius of path instead of at once.
+std::vector<Eigen::Vector2d> roundCorners(const std::vector<Eigen::Vector2d>& points, double radius) {
+  if (radius <= 0.0 || points.size() < 3) return points;
+  std::vector<Eigen::Vector2d> out{points.front()};
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    const Eigen::Vector2d in = points[i] - points[i - 1];
+    const Eigen::Vector2d next = points[i + 1] - points[i];
+    const double t_in = std::min(radius, 0.5 * in.norm());
+    const double t_out = std::min(radius, 0.5 * next.norm());
+    if (t_in < 1e-9 || t_out < 1e-9) {
+      out.push_back(points[i]);
+      continue;
+    }
+    const Eigen::Vector2d a = points[i] - t_in * in.normalized();
+    const Eigen::Vector2d c = points[i] + t_out * next.normalized();
+    const int samples = 24;
+    for (int k = 0; k <= samples; ++k) {
+      const double s = static_cast<double>(k) / samples;
+      out.push_back((1.0 - s) * (1.0 - s) * a + 2.0 * s * (1.0 - s) * points[i] + s * s * c);
+    }
+  }
+  out.push_back(points.back());
+  return out;
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector2d> repeatWalk(const std::vector<Eigen::Vector2d>& waypoints, int laps) {
+  if (laps < 1 || laps > 100) throw InputError("--laps", "must lie in 1..100");
+  if (waypoints.size() < 2) throw InputError("--walk", "a walk needs at least two points");
+  std::vector<Eigen::Vector2d> lap = waypoints;
+  if ((lap.back() - lap.front()).norm() > 1e-9) lap.push_back(lap.front());
+  std::vector<Eigen::Vector2d> out = lap;
+  for (int k = 1; k < laps; ++k) out.insert(out.end(), lap.begin() + 1, lap.end());
+  return out;
+}
 
 bool GaitOptions::isValid(std::string* why) const {
   std::string reason;
@@ -47,6 +83,8 @@ bool GaitOptions::isValid(std::string* why) const {
   else if (!(std::abs(camera_pitch_deg) < 89.0)) reason = "camera_pitch_deg must lie in (-89, 89)";
   else if (!(sway >= 0.0 && sway <= 10.0 && bounce >= 0.0 && bounce <= 10.0 && roll_deg >= 0.0 && roll_deg <= 90.0)) {
     reason = "gait amplitudes must lie in [0, 10] m (roll_deg in [0, 90])";
+  } else if (!(corner_radius >= 0.0 && corner_radius <= 10.0)) {
+    reason = "corner_radius must lie in [0, 10] m";
   }
   if (why != nullptr) *why = reason;
   return reason.empty();
@@ -70,10 +108,11 @@ std::vector<Eigen::Vector2d> parseWaypoints(const std::string& text, const std::
   return points;
 }
 
-std::vector<StampedPose> walkTrajectory(const std::vector<Eigen::Vector2d>& waypoints, const GaitOptions& gait,
+std::vector<StampedPose> walkTrajectory(const std::vector<Eigen::Vector2d>& corners, const GaitOptions& gait,
                                         double rate, double t0) {
   std::string why;
   if (!gait.isValid(&why)) throw InputError("gait", why);
+  const std::vector<Eigen::Vector2d> waypoints = roundCorners(corners, gait.corner_radius);
   if (!(rate > 0.0 && rate <= 1000.0)) throw InputError("--rate", "must be in (0, 1000] frames per second");
   double length = 0.0;
   for (std::size_t i = 1; i < waypoints.size(); ++i) length += (waypoints[i] - waypoints[i - 1]).norm();

@@ -47,6 +47,46 @@ void writeCloud(const std::filesystem::path& path, const std::string& cloud) {
                             "property uchar green\nproperty uchar blue\nend_header\n" + cloud);
 }
 
+// The loop detector of a run with a vocabulary (nullptr without one); the vocabulary and the FAB-MAP model must
+// have been trained on the run's descriptor.
+std::unique_ptr<LoopDetector> makeLoopDetector(const SequenceOptions& options) {
+  if (options.vocabulary.empty()) return nullptr;
+  auto vocabulary = std::make_shared<const BinaryVocabulary>(BinaryVocabulary::load(options.vocabulary));
+  if (vocabulary->descriptorName() != options.descriptor) {
+    throw InputError(options.vocabulary.string(), "vocabulary of '" + vocabulary->descriptorName() +
+                                                      "' descriptors, the run uses '" + options.descriptor + "'");
+  }
+  std::unique_ptr<PlaceRecognizer> recognizer;
+  if (options.recognizer == "fabmap") {
+    FabMapModel model = FabMapModel::load(options.fabmap_model);
+    if (model.vocabulary_words != vocabulary->words() || model.descriptor != options.descriptor) {
+      throw InputError(options.fabmap_model.string(), "FAB-MAP model of another vocabulary or descriptor");
+    }
+    recognizer = std::make_unique<FabMapRecognizer>(std::move(model), options.fabmap);
+  } else {
+    recognizer = std::make_unique<BowRecognizer>();
+  }
+  return std::make_unique<LoopDetector>(vocabulary, std::move(recognizer), options.loops);
+}
+
+// The pose graph of the run: odometry between consecutive tracked frames plus the accepted loops; the
+// optimised poses replace the trajectory.
+void closeLoops(const LoopDetector& loops, const PoseGraphOptions& graph_options, SequenceSummary& summary) {
+  std::vector<Eigen::Isometry3d> poses;
+  for (const StampedPose& p : summary.trajectory) poses.push_back(p.pose);
+  std::vector<PoseGraphEdge> edges = odometryEdges(poses);
+  for (const LoopCandidate& c : loops.candidates()) {
+    ++summary.loop_candidates;
+    if (!c.accepted) continue;
+    ++summary.loops_accepted;
+    edges.push_back({c.match_frame, c.query_frame, c.match_from_query, true});
+  }
+  summary.loops = loops.toJson();
+  if (summary.loops_accepted == 0) return;
+  const std::vector<Eigen::Isometry3d> optimised = optimizePoseGraph(poses, edges, graph_options, &summary.pose_graph);
+  for (std::size_t i = 0; i < poses.size(); ++i) summary.trajectory[i].pose = optimised[i];
+}
+
 }  // namespace
 
 bool SequenceOptions::isValid(std::string* why) const {
@@ -55,7 +95,16 @@ bool SequenceOptions::isValid(std::string* why) const {
     if (why != nullptr) *why = "descriptor must be 'ours' or 'orb'";
     return false;
   }
-  return checkRange(association_s, 0.0, 1.0, "association_s", why, true);
+  if (recognizer != "fabmap" && recognizer != "bow") {
+    if (why != nullptr) *why = "recognizer must be 'fabmap' or 'bow'";
+    return false;
+  }
+  if (!vocabulary.empty() && recognizer == "fabmap" && fabmap_model.empty()) {
+    if (why != nullptr) *why = "the fabmap recognizer needs a FAB-MAP model (--fabmap)";
+    return false;
+  }
+  return checkRange(association_s, 0.0, 1.0, "association_s", why, true) && loops.isValid(why) &&
+         fabmap.isValid(why) && pose_graph.isValid(why);
 }
 
 nlohmann::json SequenceSummary::toJson() const {
@@ -65,7 +114,8 @@ nlohmann::json SequenceSummary::toJson() const {
   }
   return {{"frames", frames},   {"tracked", tracked}, {"skipped", skipped},
           {"seconds", seconds}, {"fps", fps},         {"image_size", {width, height}},
-          {"skipped_frames", skipped_frames}};
+          {"skipped_frames", skipped_frames}, {"loops_accepted", loops_accepted},
+          {"loop_candidates", loop_candidates}, {"pose_graph", pose_graph.toJson()}};
 }
 
 SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
@@ -89,6 +139,7 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   }
   std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
   RgbdTracker tracker(descriptor, options.tracker);
+  std::unique_ptr<LoopDetector> loops = makeLoopDetector(options);
   SequenceSummary summary;
   std::string cloud;
   const auto start = std::chrono::steady_clock::now();
@@ -124,12 +175,15 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       summary.trajectory.push_back({p.timestamp, result.pose});
       ++summary.tracked;
       if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
+      if (loops) loops->process(tracker.history().front(), static_cast<int>(summary.trajectory.size()) - 1);
     } else {
       ++summary.skipped;
     }
     if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(paths.size()), "tracking");
   }
   summary.frames = paths.size();
+  summary.odometry = summary.trajectory;
+  if (loops) closeLoops(*loops, options.pose_graph, summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.fps = summary.seconds > 0.0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
   if (out_dir.empty()) return summary;
@@ -142,8 +196,13 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   document["descriptor"] = options.descriptor;
   document["motion_model"] = motionModelName(options.tracker.motion_model);
   document["max_depth_m"] = options.tracker.max_depth_m;
+  document["recognizer"] = options.vocabulary.empty() ? "" : options.recognizer;
   writeJsonAtomic(out_dir / "summary.json", document);
   writeJsonAtomic(out_dir / "frames.json", summary.log);
+  if (!summary.loops.is_null()) {
+    writeJsonAtomic(out_dir / "loops.json", summary.loops);
+    writeTumTrajectory(out_dir / "trajectory_odometry.txt", summary.odometry, "hnav slam run: before loop closing");
+  }
   writeCloud(out_dir / "points.ply", cloud);
   TopViewLine line{"estimate", {}};
   for (const StampedPose& pose : summary.trajectory) line.points.push_back(pose.pose.translation());
@@ -163,15 +222,15 @@ bool VocabularyTrainingData::isValid(std::string* why) const {
          checkRange(max_depth_m, 0.0, 1e3, "max_depth_m", why, true);
 }
 
-cv::Mat collectTrainingDescriptors(const std::vector<std::filesystem::path>& sequences,
-                                   const VocabularyTrainingData& data) {
+std::vector<cv::Mat> collectTrainingFrames(const std::vector<std::filesystem::path>& sequences,
+                                           const VocabularyTrainingData& data) {
   requireValid(data, "vocabulary training");
   if (sequences.empty()) throw InputError("sequences", "give at least one sequence directory");
   const auto descriptor = features::makeDescriptor(data.descriptor, "--descriptor");
   TrackerOptions options;
   options.detector.features = data.features;
   options.max_depth_m = data.max_depth_m;
-  cv::Mat all;
+  std::vector<cv::Mat> frames;
   for (const std::filesystem::path& dir : sequences) {
     const features::CameraIntrinsics camera = features::loadCameraIntrinsics(dir / "camera.yaml");
     const std::vector<features::FramePaths> paths = features::readTumSequence(dir);
@@ -183,9 +242,16 @@ cv::Mat collectTrainingDescriptors(const std::vector<std::filesystem::path>& seq
         rethrowAtListLine(e, dir, paths[i]);
       }
       const FrameFeatures f = extractFeatures(frame, paths[i].timestamp, *descriptor, options);
-      if (!f.descriptors.empty()) all.push_back(f.descriptors);
+      if (!f.descriptors.empty()) frames.push_back(f.descriptors);
     }
   }
+  return frames;
+}
+
+cv::Mat collectTrainingDescriptors(const std::vector<std::filesystem::path>& sequences,
+                                   const VocabularyTrainingData& data) {
+  cv::Mat all;
+  for (const cv::Mat& frame : collectTrainingFrames(sequences, data)) all.push_back(frame);
   return all;
 }
 

@@ -25,6 +25,10 @@ struct GeneratorOptions {
   int max_cupboards = 6;           ///< kitchen: counter cupboards, at most
   int rooms = 3;                   ///< apartment: rooms in a row
   double door_angle_deg = 100.0;   ///< opening angle of hinged doors at p = 1
+  bool textures = true;            ///< seeded procedural textures: wood furniture, tiled floor (and, closed, more)
+  int texture_size = 256;          ///< pixels per side of each procedural texture
+  bool closed = false;             ///< apartment: a front wall too, posters and low bookcases on the walls, a rug
+                                   ///< (for walks inside; the overview camera then looks at the front wall)
 
   bool isValid(std::string* why) const;
   /// "kitchen" or "apartment"; throws InputError otherwise.

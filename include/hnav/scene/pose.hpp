@@ -25,12 +25,16 @@ struct ArticulationState {
   void parseAndSet(const Scene& scene, const std::string& assignment);
 };
 
-/// World-space triangles of a posed scene with per-vertex normals, colours and object ids.
+/// World-space triangles of a posed scene with per-vertex normals, colours, object ids and texture coordinates;
+/// a surface's colour is colours × sampleTexture(textures[texture_id], uv) where the vertex has a texture.
 struct PosedGeometry {
   std::vector<Eigen::Vector3f> positions;               ///< world, metres
   std::vector<Eigen::Vector3f> normals;                 ///< world, unit
   std::vector<Eigen::Vector3f> colours;                 ///< diffuse colour of the vertex's material
   std::vector<std::uint32_t> object_ids;                ///< object id of the vertex's node
+  std::vector<Eigen::Vector2f> uvs;                     ///< texture coordinates of the vertex's mesh, (0, 0) without
+  std::vector<std::int32_t> texture_ids;                ///< index into `textures` of the vertex's material, -1 = none
+  std::vector<Texture> textures;                        ///< the scene's textures
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< indices into the arrays above
 
   /// Axis-aligned bounds (min, max); both zero when empty.

@@ -14,12 +14,15 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "hnav/scene/texture.hpp"
+
 namespace hnav::scene {
 
-/// A surface colour (linear RGB in [0, 1]).
+/// A surface colour (linear RGB in [0, 1]), optionally modulated by a texture: colour = diffuse × texel.
 struct Material {
   std::string name;
   Eigen::Vector3f diffuse{0.8f, 0.8f, 0.8f};
+  int texture = -1;  ///< index into Scene::textures, -1 = untextured (meshes without texture coordinates ignore it)
 };
 
 /// A bone of a skinned mesh: vertices follow node `node` with the given weights.
@@ -37,6 +40,7 @@ struct Mesh {
   std::vector<std::array<std::uint32_t, 3>> triangles; ///< indices into positions
   int material = -1;                                   ///< index into Scene::materials, -1 = default grey
   std::vector<Bone> bones;                             ///< empty for rigid meshes
+  std::vector<Eigen::Vector2f> uvs;                    ///< texture coordinates, one per position, or empty
 };
 
 /// A node of the hierarchy.
@@ -120,6 +124,8 @@ struct Scene {
   std::vector<Node> nodes;  ///< nodes[0] is the root; parents come before children
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
+  std::vector<Texture> textures;             ///< images the materials name
+  std::vector<std::string> texture_notes;    ///< textures a file names but that could not be used, and why
   std::vector<Camera> cameras;
   std::vector<Light> lights;
   std::vector<Articulation> articulations;

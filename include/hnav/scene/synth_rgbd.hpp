@@ -34,6 +34,7 @@ struct GaitOptions {
   double sway = 0.02;               ///< lateral sway amplitude, metres (period: two steps)
   double bounce = 0.006;            ///< vertical bounce amplitude, metres (period: one step)
   double roll_deg = 2.0;            ///< roll amplitude in phase with the sway, degrees
+  double corner_radius = 0.3;       ///< corners of the walk are rounded so the heading turns gradually, metres (0: sharp)
 
   bool isValid(std::string* why) const;
 };
@@ -43,6 +44,11 @@ struct GaitOptions {
 /// (0, 1000] Hz or a walk of more than 100000 frames.
 std::vector<StampedPose> walkTrajectory(const std::vector<Eigen::Vector2d>& waypoints, const GaitOptions& gait,
                                         double rate, double t0 = 1.0);
+
+/// The walk `waypoints` walked `laps` times round: closed back to its first point (when it does not end there),
+/// then repeated, so every lap after the first revisits the places of the first. Throws InputError for laps
+/// outside 1..100.
+std::vector<Eigen::Vector2d> repeatWalk(const std::vector<Eigen::Vector2d>& waypoints, int laps);
 
 /// Parses "x,y;x,y;…" (at least two points, metres within ±1e6); throws InputError naming `source`.
 std::vector<Eigen::Vector2d> parseWaypoints(const std::string& text, const std::string& source = "--walk");

@@ -12,6 +12,9 @@
 
 #include "hnav/core/progress.hpp"
 #include "hnav/core/trajectory.hpp"
+#include "hnav/slam/fabmap.hpp"
+#include "hnav/slam/loop_closing.hpp"
+#include "hnav/slam/pose_graph.hpp"
 #include "hnav/slam/tracker.hpp"
 
 namespace hnav::slam {
@@ -23,6 +26,12 @@ struct SequenceOptions {
   std::size_t first_frame = 0;       ///< skip the first N frames of the sequence
   std::size_t max_frames = 0;        ///< then use at most N frames (0: all)
   double association_s = 0.02;       ///< colour–depth pairing by nearest timestamp within this, seconds
+  std::filesystem::path vocabulary;  ///< binary vocabulary: set, loops are detected and closed
+  std::string recognizer = "fabmap"; ///< "fabmap" (needs fabmap_model) or "bow"
+  std::filesystem::path fabmap_model;  ///< FAB-MAP model (hnav slam fabmap train)
+  LoopOptions loops;
+  FabMapOptions fabmap;
+  PoseGraphOptions pose_graph;
   bool isValid(std::string* why) const;
 };
 
@@ -34,7 +43,12 @@ struct SequenceSummary {
   double seconds = 0.0;                   ///< wall time of decoding (on a second thread, overlapped) and tracking, seconds
   double fps = 0.0;                       ///< frames / seconds
   int width = 0, height = 0;              ///< image size, pixels
-  std::vector<StampedPose> trajectory;    ///< world ← camera of each tracked frame
+  std::vector<StampedPose> trajectory;    ///< world ← camera of each tracked frame (after loop closing)
+  std::vector<StampedPose> odometry;      ///< the same before the pose graph (equal without loops)
+  nlohmann::json loops;                   ///< loops.json: accepted and rejected candidates (null without vocabulary)
+  std::size_t loops_accepted = 0;
+  std::size_t loop_candidates = 0;
+  PoseGraphSummary pose_graph;
   std::vector<nlohmann::json> log;        ///< one entry per frame: time, TrackResult
   nlohmann::json toJson() const;          ///< counts, speed, options echo and the skipped frames' reasons
 };
@@ -42,7 +56,7 @@ struct SequenceSummary {
 /// Tracks every frame of the sequence in `dir` (rgb.txt, depth.txt). Every listed image's existence is checked
 /// before the run; a missing image, an undecodable one or a depth image of another size throws InputError naming
 /// the list file and line (nothing is written then). With a non-empty `out_dir`, writes trajectory.txt,
-/// summary.json, frames.json, points.ply (every tracked frame's keypoints with depth, world frame, coloured) and
+/// summary.json, frames.json, loops.json and trajectory_odometry.txt (with a vocabulary), points.ply (every tracked frame's keypoints with depth, world frame, coloured) and
 /// trajectory_top_view.{png,svg} there.
 SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
                             const SequenceOptions& options, const std::filesystem::path& out_dir,

@@ -82,6 +82,10 @@ struct VocabularyTrainingData {
 cv::Mat collectTrainingDescriptors(const std::vector<std::filesystem::path>& sequences,
                                    const VocabularyTrainingData& data);
 
+/// The same descriptors, one matrix per used frame (FAB-MAP learns word co-occurrence per frame).
+std::vector<cv::Mat> collectTrainingFrames(const std::vector<std::filesystem::path>& sequences,
+                                           const VocabularyTrainingData& data);
+
 /// The bit-wise majority vote of the rows `members` of `descriptors` (a bit is 1 when more than half the members
 /// have it; ties give 0).
 std::vector<std::uint8_t> majorityCentre(const cv::Mat& descriptors, const std::vector<int>& members);

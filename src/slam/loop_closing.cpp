@@ -1,0 +1,104 @@
+// Loop detection: places every ≥ 10 frames, recogniser queries, RANSAC verification.
+
+#include "hnav/slam/loop_closing.hpp"
+
+#include <optional>
+
+#include "hnav/core/error.hpp"
+
+namespace hnav::slam {
+
+bool LoopOptions::isValid(std::string* why) const {
+  return checkRange(place_every, 1, 1e6, "place_every", why) && checkRange(min_age_frames, 0, 1e9, "min_age_frames", why) &&
+         checkRange(min_probability, 0.0, 1.0, "min_probability", why) &&
+         checkRange(min_bow_score, 0.0, 1.0, "min_bow_score", why) && checkRange(min_inliers, 3, 1e6, "min_inliers", why) &&
+         checkRange(ransac.inlier_threshold_m, 0.0, 1.0, "ransac.inlier_threshold_m", why, true) &&
+         checkRange(ransac.iterations, 1, 1e6, "ransac.iterations", why);
+}
+
+nlohmann::json LoopCandidate::toJson() const {
+  nlohmann::json j{{"query_time", query_time}, {"match_time", match_time}, {"inliers", inliers},
+                   {"probability", probability}, {"matches", matches}, {"query_frame", query_frame},
+                   {"match_frame", match_frame}};
+  if (!accepted) j["reason"] = reason;
+  return j;
+}
+
+LoopCandidate verifyFramePair(const FrameFeatures& query, const FrameFeatures& match, const LoopOptions& options) {
+  LoopCandidate c;
+  c.query_time = query.time;
+  c.match_time = match.time;
+  std::vector<cv::DMatch> pairs;
+  if (!query.descriptors.empty() && !match.descriptors.empty()) {
+    pairs = features::matchDescriptors(query.descriptors, match.descriptors, options.matching);
+  }
+  std::vector<Eigen::Vector3d> from, to;
+  for (const cv::DMatch& m : pairs) {
+    const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
+    if (!query.has_depth[q] || !match.has_depth[t]) continue;
+    from.push_back(query.points[q]);
+    to.push_back(match.points[t]);
+  }
+  c.matches = static_cast<int>(from.size());
+  if (c.matches < options.min_inliers) {
+    c.reason = std::to_string(c.matches) + " matches with depth, fewer than " + std::to_string(options.min_inliers);
+    return c;
+  }
+  features::RansacOptions ransac = options.ransac;
+  ransac.min_inliers = options.min_inliers;
+  const features::RansacSummary fit = features::ransacRigid(from, to, ransac);
+  c.inliers = static_cast<int>(fit.inliers.size());
+  if (!fit.success) {
+    c.reason = "RANSAC found " + std::to_string(c.inliers) + " inliers, fewer than " + std::to_string(options.min_inliers);
+    return c;
+  }
+  c.accepted = true;
+  c.match_from_query = fit.transform;
+  return c;
+}
+
+LoopDetector::LoopDetector(std::shared_ptr<const BinaryVocabulary> vocabulary,
+                           std::unique_ptr<PlaceRecognizer> recognizer, const LoopOptions& options)
+    : vocabulary_(std::move(vocabulary)), recognizer_(std::move(recognizer)), options_(options) {
+  requireValid(options_, "loop options");
+  if (!vocabulary_ || !recognizer_) throw InputError("loop detection", "needs a vocabulary and a recogniser");
+}
+
+LoopCandidate LoopDetector::verify(const FrameFeatures& query, int frame, const Place& place, double probability) const {
+  LoopCandidate c = verifyFramePair(query, place.features, options_);
+  c.query_frame = frame;
+  c.match_frame = place.frame;
+  c.probability = probability;
+  return c;
+}
+
+std::optional<LoopCandidate> LoopDetector::process(const FrameFeatures& keyframe, int frame) {
+  while (queryable_ < places_.size() && frame - places_[queryable_].frame >= options_.min_age_frames) {
+    recognizer_->add(static_cast<int>(queryable_), places_[queryable_].words);
+    ++queryable_;
+  }
+  const std::vector<int> words = keyframe.descriptors.empty() ? std::vector<int>{} : vocabulary_->wordsOf(keyframe.descriptors);
+  std::optional<LoopCandidate> out;
+  if (recognizer_->size() > 0 && !words.empty()) {
+    const std::vector<PlaceMatch> best = recognizer_->query(words, 1);
+    const double threshold = recognizer_->name() == "fabmap" ? options_.min_probability : options_.min_bow_score;
+    if (!best.empty() && best.front().score >= threshold) {
+      out = verify(keyframe, frame, places_[static_cast<std::size_t>(best.front().place)], best.front().score);
+      candidates_.push_back(*out);
+    }
+  }
+  if (frame - last_place_frame_ >= options_.place_every) {
+    places_.push_back({frame, words, keyframe});
+    last_place_frame_ = frame;
+  }
+  return out;
+}
+
+nlohmann::json LoopDetector::toJson() const {
+  nlohmann::json accepted = nlohmann::json::array();
+  nlohmann::json rejected = nlohmann::json::array();
+  for (const LoopCandidate& c : candidates_) (c.accepted ? accepted : rejected).push_back(c.toJson());
+  return {{"recognizer", recognizer_->name()}, {"places", places_.size()}, {"accepted", accepted}, {"rejected", rejected}};
+}
+
+}  // namespace hnav::slam
