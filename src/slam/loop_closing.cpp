@@ -13,7 +13,10 @@ bool LoopOptions::isValid(std::string* why) const {
          checkRange(min_probability, 0.0, 1.0, "min_probability", why) &&
          checkRange(min_bow_score, 0.0, 1.0, "min_bow_score", why) && checkRange(min_inliers, 3, 1e6, "min_inliers", why) &&
          checkRange(ransac.inlier_threshold_m, 0.0, 1.0, "ransac.inlier_threshold_m", why, true) &&
-         checkRange(ransac.iterations, 1, 1e6, "ransac.iterations", why);
+         checkRange(ransac.iterations, 1, 1e6, "ransac.iterations", why) &&
+         checkRange(consistency_frames, 0, 1e6, "consistency_frames", why) &&
+         checkRange(consistency_m, 0.0, 100.0, "consistency_m", why, true) &&
+         checkRange(consistency_deg, 0.0, 180.0, "consistency_deg", why, true);
 }
 
 nlohmann::json LoopCandidate::toJson() const {
@@ -21,6 +24,11 @@ nlohmann::json LoopCandidate::toJson() const {
                    {"probability", probability}, {"matches", matches}, {"query_frame", query_frame},
                    {"match_frame", match_frame}};
   if (!accepted) j["reason"] = reason;
+  if (verified) {
+    const Eigen::Quaterniond q(match_from_query.linear());
+    const Eigen::Vector3d t = match_from_query.translation();
+    j["match_from_query"] = {{"translation", {t.x(), t.y(), t.z()}}, {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
+  }
   return j;
 }
 
@@ -52,7 +60,7 @@ LoopCandidate verifyFramePair(const FrameFeatures& query, const FrameFeatures& m
     c.reason = "RANSAC found " + std::to_string(c.inliers) + " inliers, fewer than " + std::to_string(options.min_inliers);
     return c;
   }
-  c.accepted = true;
+  c.verified = true;
   c.match_from_query = fit.transform;
   return c;
 }
@@ -69,7 +77,30 @@ LoopCandidate LoopDetector::verify(const FrameFeatures& query, int frame, const 
   c.query_frame = frame;
   c.match_frame = place.frame;
   c.probability = probability;
+  if (c.verified) c.correction = place.features.pose * c.match_from_query * query.pose.inverse();
   return c;
+}
+
+void LoopDetector::confirm(LoopCandidate& current) {
+  if (!current.verified) return;
+  if (options_.consistency_frames == 0) {
+    current.accepted = true;
+    return;
+  }
+  for (auto it = candidates_.rbegin(); it != candidates_.rend(); ++it) {
+    if (current.query_frame - it->query_frame > options_.consistency_frames) break;
+    if (!it->verified) continue;
+    const Eigen::Isometry3d change = it->correction.inverse() * current.correction;
+    const double angle = Eigen::AngleAxisd(change.linear()).angle() * 180.0 / M_PI;
+    if (change.translation().norm() <= options_.consistency_m && angle <= options_.consistency_deg) {
+      current.accepted = true;
+      if (!it->accepted) {
+        it->accepted = true;
+        it->reason.clear();
+      }
+    }
+  }
+  if (!current.accepted) current.reason = "verified, but no consistent loop in the last frames (yet)";
 }
 
 std::optional<LoopCandidate> LoopDetector::process(const FrameFeatures& keyframe, int frame) {
@@ -84,6 +115,7 @@ std::optional<LoopCandidate> LoopDetector::process(const FrameFeatures& keyframe
     const double threshold = recognizer_->name() == "fabmap" ? options_.min_probability : options_.min_bow_score;
     if (!best.empty() && best.front().score >= threshold) {
       out = verify(keyframe, frame, places_[static_cast<std::size_t>(best.front().place)], best.front().score);
+      confirm(*out);
       candidates_.push_back(*out);
     }
   }

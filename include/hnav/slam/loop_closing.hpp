@@ -5,7 +5,8 @@
 /// queryable only once `min_age_frames` frames old (younger ones show the present place). Each keyframe's words
 /// query the database; the best place is a candidate when its FAB-MAP posterior is ≥ 0.98 (or its bag-of-words
 /// score reaches min_bow_score); a candidate is accepted when RANSAC finds a rigid transform between the two
-/// frames' matched 3D points with at least `min_inliers` inliers. Accepted loops become pose-graph edges.
+/// frames' matched 3D points with at least `min_inliers` inliers and a second verified candidate of the last few
+/// frames agrees with it (consistency). Accepted loops become pose-graph edges.
 
 #include <memory>
 #include <optional>
@@ -28,6 +29,13 @@ struct LoopOptions {
   double min_probability = 0.98;   ///< FAB-MAP: candidate when the place's posterior is at least this
   double min_bow_score = 0.3;      ///< bag of words: candidate when the L1 score is at least this
   int min_inliers = 40;            ///< geometric verification: RANSAC inliers at least
+  /// Consistency: a verified candidate is accepted only when another one verified within the last
+  /// `consistency_frames` frames implies the same map correction C = T_match · M · T_query⁻¹ (M the verified
+  /// transform, T the tracked poses) within these tolerances; repeated textures can fool one verification, but
+  /// not two in a row into the same correction (ORB-SLAM's consistency check, on corrections).
+  int consistency_frames = 5;
+  double consistency_m = 0.1;        ///< metres
+  double consistency_deg = 5.0;      ///< degrees
   features::RansacOptions ransac;  ///< 3-point SVD hypotheses, 3 cm
   features::MatchFilterOptions matching;  ///< mutual + ratio 0.8
   bool isValid(std::string* why) const;
@@ -45,6 +53,8 @@ struct LoopCandidate {
   bool accepted = false;
   std::string reason;               ///< why rejected
   Eigen::Isometry3d match_from_query = Eigen::Isometry3d::Identity();  ///< T_match⁻¹ T_query (camera frames)
+  bool verified = false;            ///< RANSAC found the transform (accepted once consistent)
+  Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  ///< T_match · M · T_query⁻¹ (tracked poses)
   nlohmann::json toJson() const;
 };
 
@@ -55,7 +65,8 @@ class LoopDetector {
   LoopDetector(std::shared_ptr<const BinaryVocabulary> vocabulary, std::unique_ptr<PlaceRecognizer> recognizer,
                const LoopOptions& options);
   /// Handles tracked keyframe number `frame` (0, 1, … in order): queries, verifies, then files it as a place
-  /// when due. Returns the candidate when the recogniser gave one (accepted or rejected).
+  /// when due. Returns the candidate when the recogniser gave one (accepted or rejected; a verified candidate
+  /// confirmed by a later one is accepted retroactively, so read candidates() at the end).
   std::optional<LoopCandidate> process(const FrameFeatures& keyframe, int frame);
   const std::vector<LoopCandidate>& candidates() const { return candidates_; }
   /// {"accepted": […], "rejected": […]} (loops.json).
@@ -69,6 +80,8 @@ class LoopDetector {
     FrameFeatures features;
   };
   LoopCandidate verify(const FrameFeatures& query, int frame, const Place& place, double probability) const;
+  /// Accepts a verified candidate that agrees with one of the last consistency_frames frames (and that one).
+  void confirm(LoopCandidate& current);
   std::shared_ptr<const BinaryVocabulary> vocabulary_;
   std::unique_ptr<PlaceRecognizer> recognizer_;
   LoopOptions options_;
