@@ -9,6 +9,7 @@
 #include "hnav/features/rgbd_frame.hpp"
 #include "hnav/slam/evaluation.hpp"
 #include "hnav/slam/sequence.hpp"
+#include "hnav/core/io.hpp"
 #include "hnav/slam/fabmap.hpp"
 #include "hnav/slam/vocabulary.hpp"
 
@@ -19,12 +20,23 @@ using namespace hnav::slam;
 
 struct EvalArgs {
   CommonOptions common;
-  std::string groundtruth, estimate;
+  std::string groundtruth, estimate, loops;
   TrajectoryEvalOptions options;
 };
 
 int runEval(EvalArgs& a) {
-  const nlohmann::json result = evaluateTrajectoryFiles(a.groundtruth, a.estimate, a.options, a.common.out);
+  nlohmann::json result = evaluateTrajectoryFiles(a.groundtruth, a.estimate, a.options, a.common.out);
+  if (!a.loops.empty()) {
+    result["loops"] = evaluateLoops(a.groundtruth, a.loops);
+    if (!a.common.out.empty()) writeJsonAtomic(std::filesystem::path(a.common.out) / "loops_eval.json", result["loops"]);
+    if (!a.common.json && !a.common.quiet) {
+      const auto& l = result["loops"];
+      std::printf("loop candidates %zu (%zu at the same place), accepted %zu (%zu correct, %zu false)\n",
+                  l["candidates"].get<std::size_t>(), l["candidates_correct"].get<std::size_t>(),
+                  l["accepted"].get<std::size_t>(), l["accepted_correct"].get<std::size_t>(),
+                  l["false_loops"].get<std::size_t>());
+    }
+  }
   if (a.common.json) {
     printJson(result);
   } else if (!a.common.quiet) {
@@ -159,6 +171,7 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--groundtruth", eval->groundtruth, "Ground-truth trajectory (TUM format)")->required();
   v->add_option("--estimate", eval->estimate, "Estimated trajectory (TUM format)")->required();
   v->add_flag("--rpe", eval->options.rpe, "Also the relative pose error per frame and per second");
+  v->add_option("--loops", eval->loops, "loops.json of slam run: judge its candidates with the ground truth");
   v->add_option("--max-difference", eval->options.ate.max_difference,
                 "Largest time difference of associated poses, seconds (strictly below)")
       ->check(numberIn(0.0, 1.0, true))->capture_default_str();

@@ -142,4 +142,68 @@ nlohmann::json evaluateTrajectoryFiles(const std::filesystem::path& groundtruth,
   return out;
 }
 
+bool LoopEvalOptions::isValid(std::string* why) const {
+  return checkRange(max_distance_m, 0.0, 1e3, "max_distance_m", why, true) &&
+         checkRange(max_angle_deg, 0.0, 180.0, "max_angle_deg", why, true) &&
+         checkRange(max_error_m, 0.0, 1e3, "max_error_m", why, true) &&
+         checkRange(max_error_deg, 0.0, 180.0, "max_error_deg", why, true) &&
+         checkRange(max_difference_s, 0.0, 10.0, "max_difference_s", why, true);
+}
+
+nlohmann::json evaluateLoops(const std::filesystem::path& groundtruth, const std::filesystem::path& loops,
+                             const LoopEvalOptions& options) {
+  requireValid(options, "loop evaluation options");
+  const auto truth = readTumTrajectory(groundtruth, TumReadMode::kBenchmark);
+  const auto at = [&](double t) {
+    const StampedPose* best = nullptr;
+    for (const StampedPose& p : truth) {
+      if (best == nullptr || std::abs(p.time - t) < std::abs(best->time - t)) best = &p;
+    }
+    if (best == nullptr || std::abs(best->time - t) > options.max_difference_s) {
+      throw InputError(groundtruth.string(), "no pose within " + std::to_string(options.max_difference_s) + " s of " +
+                                                 std::to_string(t));
+    }
+    return best->pose;
+  };
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(readFile(loops));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(loops.string(), std::string("not JSON: ") + e.what());
+  }
+  std::size_t candidates = 0, correct = 0, accepted = 0, accepted_correct = 0, false_loops = 0;
+  double max_error = 0.0;
+  try {
+    for (const char* kind : {"accepted", "rejected"}) {
+      for (const nlohmann::json& c : document.at(kind)) {
+        const Eigen::Isometry3d query = at(c.at("query_time").get<double>());
+        const Eigen::Isometry3d match = at(c.at("match_time").get<double>());
+        const Eigen::Isometry3d truth_mq = match.inverse() * query;
+        const double angle = Eigen::AngleAxisd(truth_mq.linear()).angle() * 180.0 / M_PI;
+        const bool same_place = truth_mq.translation().norm() <= options.max_distance_m && angle <= options.max_angle_deg;
+        ++candidates;
+        correct += same_place ? 1 : 0;
+        if (std::string(kind) != "accepted") continue;
+        ++accepted;
+        const nlohmann::json& m = c.at("match_from_query");
+        Eigen::Isometry3d measured = Eigen::Isometry3d::Identity();
+        measured.translation() = Eigen::Vector3d(m.at("translation")[0], m.at("translation")[1], m.at("translation")[2]);
+        const auto& q = m.at("quaternion_xyzw");
+        measured.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+        const Eigen::Isometry3d error = truth_mq.inverse() * measured;
+        max_error = std::max(max_error, error.translation().norm());
+        const bool right = error.translation().norm() <= options.max_error_m &&
+                           Eigen::AngleAxisd(error.linear()).angle() * 180.0 / M_PI <= options.max_error_deg;
+        accepted_correct += right ? 1 : 0;
+        false_loops += right ? 0 : 1;
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(loops.string(), std::string("bad loops file: ") + e.what());
+  }
+  return {{"candidates", candidates},      {"candidates_correct", correct}, {"accepted", accepted},
+          {"accepted_correct", accepted_correct}, {"false_loops", false_loops}, {"max_error_m", max_error},
+          {"recognizer", document.value("recognizer", "")}};
+}
+
 }  // namespace hnav::slam

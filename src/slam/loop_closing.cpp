@@ -2,6 +2,7 @@
 
 #include "hnav/slam/loop_closing.hpp"
 
+#include <cstdio>
 #include <optional>
 
 #include "hnav/core/error.hpp"
@@ -16,7 +17,10 @@ bool LoopOptions::isValid(std::string* why) const {
          checkRange(ransac.iterations, 1, 1e6, "ransac.iterations", why) &&
          checkRange(consistency_frames, 0, 1e6, "consistency_frames", why) &&
          checkRange(consistency_m, 0.0, 100.0, "consistency_m", why, true) &&
-         checkRange(consistency_deg, 0.0, 180.0, "consistency_deg", why, true);
+         checkRange(consistency_deg, 0.0, 180.0, "consistency_deg", why, true) &&
+         checkRange(drift_base_m, 0.0, 1e3, "drift_base_m", why) && checkRange(drift_per_m, 0.0, 10.0, "drift_per_m", why) &&
+         checkRange(drift_base_deg, 0.0, 180.0, "drift_base_deg", why) &&
+         checkRange(drift_deg_per_m, 0.0, 180.0, "drift_deg_per_m", why);
 }
 
 nlohmann::json LoopCandidate::toJson() const {
@@ -77,7 +81,20 @@ LoopCandidate LoopDetector::verify(const FrameFeatures& query, int frame, const 
   c.query_frame = frame;
   c.match_frame = place.frame;
   c.probability = probability;
-  if (c.verified) c.correction = place.features.pose * c.match_from_query * query.pose.inverse();
+  if (!c.verified) return c;
+  c.correction = place.features.pose * c.match_from_query * query.pose.inverse();
+  const double travelled = path_m_ - place.path_m;
+  const Eigen::Isometry3d error = (place.features.pose.inverse() * query.pose).inverse() * c.match_from_query;
+  const double error_deg = Eigen::AngleAxisd(error.linear()).angle() * 180.0 / M_PI;
+  const double allowed_m = options_.drift_base_m + options_.drift_per_m * travelled;
+  const double allowed_deg = options_.drift_base_deg + options_.drift_deg_per_m * travelled;
+  if (error.translation().norm() > allowed_m || error_deg > allowed_deg) {
+    c.verified = false;
+    char why[200];
+    std::snprintf(why, sizeof why, "transform %.2f m / %.1f deg off the tracked one, more than %.2f m / %.1f deg of drift "
+                  "over %.1f m", error.translation().norm(), error_deg, allowed_m, allowed_deg, travelled);
+    c.reason = why;
+  }
   return c;
 }
 
@@ -104,6 +121,8 @@ void LoopDetector::confirm(LoopCandidate& current) {
 }
 
 std::optional<LoopCandidate> LoopDetector::process(const FrameFeatures& keyframe, int frame) {
+  if (last_position_) path_m_ += (keyframe.pose.translation() - *last_position_).norm();
+  last_position_ = keyframe.pose.translation();
   while (queryable_ < places_.size() && frame - places_[queryable_].frame >= options_.min_age_frames) {
     recognizer_->add(static_cast<int>(queryable_), places_[queryable_].words);
     ++queryable_;
@@ -120,7 +139,7 @@ std::optional<LoopCandidate> LoopDetector::process(const FrameFeatures& keyframe
     }
   }
   if (frame - last_place_frame_ >= options_.place_every) {
-    places_.push_back({frame, words, keyframe});
+    places_.push_back({frame, words, keyframe, path_m_});
     last_place_frame_ = frame;
   }
   return out;

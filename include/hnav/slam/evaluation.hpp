@@ -28,6 +28,22 @@ struct TrajectoryEvalOptions {
 nlohmann::json evaluateTrajectoryFiles(const std::filesystem::path& groundtruth, const std::filesystem::path& estimate,
                                        const TrajectoryEvalOptions& options, const std::filesystem::path& out_dir);
 
+/// How loop candidates are judged against the ground truth (Table 4.1's "correct").
+struct LoopEvalOptions {
+  double max_distance_m = 1.5;     ///< a candidate is the same place when the true camera centres are this close
+  double max_angle_deg = 30.0;     ///< … and the true optical axes this close
+  double max_error_m = 0.1;        ///< an accepted loop is false when its transform is off the truth by more
+  double max_error_deg = 5.0;      ///< … or rotated by more, degrees
+  double max_difference_s = 0.02;  ///< ground truth this near in time to a candidate's timestamps
+  bool isValid(std::string* why) const;
+};
+
+/// Judges every candidate of a loops.json (slam run) with the ground truth: {candidates, candidates_correct,
+/// accepted, accepted_correct, false_loops (accepted whose transform is off the truth), max_error_m}. Throws
+/// InputError naming a file that is malformed or a timestamp without ground truth.
+nlohmann::json evaluateLoops(const std::filesystem::path& groundtruth, const std::filesystem::path& loops,
+                             const LoopEvalOptions& options = {});
+
 /// One polyline of a top-view picture (x, y of each point; z is ignored), metres.
 struct TopViewLine {
   std::string name;

@@ -5,8 +5,9 @@
 /// queryable only once `min_age_frames` frames old (younger ones show the present place). Each keyframe's words
 /// query the database; the best place is a candidate when its FAB-MAP posterior is ≥ 0.98 (or its bag-of-words
 /// score reaches min_bow_score); a candidate is accepted when RANSAC finds a rigid transform between the two
-/// frames' matched 3D points with at least `min_inliers` inliers and a second verified candidate of the last few
-/// frames agrees with it (consistency). Accepted loops become pose-graph edges.
+/// frames' matched 3D points with at least `min_inliers` inliers, that transform lies within the drift the
+/// tracking can have accumulated since the place, and a second verified candidate of the last few frames agrees
+/// with it (consistency). Accepted loops become pose-graph edges.
 
 #include <memory>
 #include <optional>
@@ -36,6 +37,14 @@ struct LoopOptions {
   int consistency_frames = 5;
   double consistency_m = 0.1;        ///< metres
   double consistency_deg = 5.0;      ///< degrees
+  /// Drift gate: the verified transform may differ from the tracked relative pose of the two frames by at most
+  /// drift_base_m + drift_per_m · d (translation) and drift_base_deg + drift_deg_per_m · d (rotation), d the
+  /// path length tracked between them — tracking drifts far less (≈ 0.5 % on the tuning walks), while a
+  /// symmetric or repeated object seen from elsewhere gives a transform that is off by metres or a half turn.
+  double drift_base_m = 0.3;
+  double drift_per_m = 0.1;
+  double drift_base_deg = 10.0;
+  double drift_deg_per_m = 5.0;
   features::RansacOptions ransac;  ///< 3-point SVD hypotheses, 3 cm
   features::MatchFilterOptions matching;  ///< mutual + ratio 0.8
   bool isValid(std::string* why) const;
@@ -78,6 +87,7 @@ class LoopDetector {
     int frame;
     std::vector<int> words;
     FrameFeatures features;
+    double path_m;  ///< path length tracked up to the place's frame, metres
   };
   LoopCandidate verify(const FrameFeatures& query, int frame, const Place& place, double probability) const;
   /// Accepts a verified candidate that agrees with one of the last consistency_frames frames (and that one).
@@ -88,6 +98,8 @@ class LoopDetector {
   std::vector<Place> places_;       ///< every place, in order (index = place id)
   std::size_t queryable_ = 0;       ///< places_[0, queryable_) are in the recogniser
   int last_place_frame_ = -1000000;
+  double path_m_ = 0.0;             ///< path length tracked so far, metres
+  std::optional<Eigen::Vector3d> last_position_;
   std::vector<LoopCandidate> candidates_;
 };
 
