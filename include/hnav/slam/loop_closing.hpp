@@ -39,7 +39,7 @@ struct LoopOptions {
   double consistency_deg = 5.0;      ///< degrees
   /// Drift gate: the verified transform may differ from the tracked relative pose of the two frames by at most
   /// drift_base_m + drift_per_m · d (translation) and drift_base_deg + drift_deg_per_m · d (rotation), d the
-  /// path length tracked between them — tracking drifts far less (≈ 0.5 % on the tuning walks), while a
+  /// path length tracked between them — tracking drifts far less (under 1 % of the path on the tuning walks), while a
   /// symmetric or repeated object seen from elsewhere gives a transform that is off by metres or a half turn.
   double drift_base_m = 0.3;
   double drift_per_m = 0.1;
