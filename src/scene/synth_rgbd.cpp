@@ -68,6 +68,7 @@ std::vector<Eigen::Vector2d> roundCorners(const std::vector<Eigen::Vector2d>& po
 std::vector<Eigen::Vector2d> repeatWalk(const std::vector<Eigen::Vector2d>& waypoints, int laps) {
   if (laps < 1 || laps > 100) throw InputError("--laps", "must lie in 1..100");
   if (waypoints.size() < 2) throw InputError("--walk", "a walk needs at least two points");
+  if (laps == 1) return waypoints;  // one lap: the walk as given, open or closed
   std::vector<Eigen::Vector2d> lap = waypoints;
   if ((lap.back() - lap.front()).norm() > 1e-9) lap.push_back(lap.front());
   std::vector<Eigen::Vector2d> out = lap;

@@ -160,6 +160,7 @@ TEST(SynthRgbd, RepeatedWalksCloseTheLoopAndRoundTheirCorners) {
   ASSERT_EQ(laps.size(), 9u);  // closed (5 points), then 4 more
   EXPECT_TRUE(laps.back().isApprox(square.front()));
   EXPECT_TRUE(laps[4].isApprox(square.front()));
+  EXPECT_EQ(repeatWalk(square, 1).size(), square.size());  // one lap: the walk as given
   EXPECT_THROW(repeatWalk(square, 0), InputError);
   GaitOptions gait;
   gait.speed = 0.5;

@@ -45,8 +45,9 @@ struct GaitOptions {
 std::vector<StampedPose> walkTrajectory(const std::vector<Eigen::Vector2d>& waypoints, const GaitOptions& gait,
                                         double rate, double t0 = 1.0);
 
-/// The walk `waypoints` walked `laps` times round: closed back to its first point (when it does not end there),
-/// then repeated, so every lap after the first revisits the places of the first. Throws InputError for laps
+/// The walk `waypoints` walked `laps` times round: for laps > 1 closed back to its first point (when it does not
+/// end there), then repeated, so every lap after the first revisits the places of the first; laps = 1 returns the
+/// walk unchanged. Throws InputError for laps
 /// outside 1..100.
 std::vector<Eigen::Vector2d> repeatWalk(const std::vector<Eigen::Vector2d>& waypoints, int laps);
 
