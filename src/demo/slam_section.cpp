@@ -74,7 +74,9 @@ nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Pr
       "Absolute trajectory error (ATE: positions after a least-squares rigid alignment, associated one-to-one within "
       "0.02 s as the benchmark's associate.py) and relative pose error per frame (evaluate_rpe.py --fixed_delta), "
       "computed as the TUM RGB-D benchmark's scripts do; they reproduce the official ATE of the shared trajectory "
-      "pairs to six decimals. Mapping, place recognition and loop closing are not built yet.");
+      "pairs to six decimals. Loop closing (FAB-MAP or bag of words on the binary vocabulary, RANSAC verification, "
+      "SE(3) pose graph) runs with `hnav slam run --vocab`; its Table 4.1 on synthetic loop walks is in "
+      "docs/benchmarks.md, not in this page. Local bundle adjustment and map save/load are not built yet.");
   std::vector<std::vector<std::string>> rows;
   nlohmann::json numbers;
   p->update(0.0, "slam: generated walk");
