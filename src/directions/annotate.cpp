@@ -16,7 +16,8 @@ enum class SlotKind : std::uint8_t {
   kOutStreet, kAlongStreet, kStartStreet, kCrossStreet, kDestinationStreet, kAnchorLandmark, kDestinationLandmark,
   kPassing, kHeading,
   kCounter, kNext, kMetric, kTimes, kCategoryOut, kCrossCategory, kStartCardinal, kTurnCardinal, kTurn,
-  kStraightEnd, kGoal, kLength, kSidePick
+  kStraightEnd, kGoal, kLength, kSidePick,
+  kStartOn  // the street a cardinal start stands on ("Start on X, heading north."): said or not, never missing
 };
 
 struct Slot {
@@ -36,7 +37,10 @@ std::vector<Slot> slotsOf(const InstructionMdp& mdp, const Instruction& in) {
   if (in.name_along && in.along_street >= 0) s.push_back({SlotKind::kAlongStreet, in.along_street});
   if (in.start_frame == StartFrame::kStreet) s.push_back({SlotKind::kStartStreet, in.start_street});
   if (in.start_frame == StartFrame::kLandmark) s.push_back({SlotKind::kHeading, in.start_landmark});
-  if (in.start_frame == StartFrame::kCardinal) s.push_back({SlotKind::kStartCardinal, -1, in.start_cardinal});
+  if (in.start_frame == StartFrame::kCardinal) {
+    s.push_back({SlotKind::kStartCardinal, -1, in.start_cardinal});
+    if (pts[0].street_out >= 0) s.push_back({SlotKind::kStartOn, pts[0].street_out, 0, 0, 0.0, false});
+  }
   if (in.heading_landmark >= 0) s.push_back({SlotKind::kHeading, in.heading_landmark});
   if (in.passing_landmark >= 0) s.push_back({SlotKind::kPassing, in.passing_landmark, in.passing_side});
   switch (in.anchor) {
@@ -78,6 +82,7 @@ double roleFit(NameRole role, SlotKind slot) {
     case SlotKind::kOutStreet: return role == NameRole::kOnto ? 1.0 : role == NameRole::kAt ? 0.55 : 0.5;
     case SlotKind::kAlongStreet: return role == NameRole::kAlong ? 1.0 : role == NameRole::kStart ? 0.8 : 0.5;
     case SlotKind::kStartStreet: return role == NameRole::kStart || role == NameRole::kAlong ? 1.0 : 0.6;
+    case SlotKind::kStartOn: return role == NameRole::kStart ? 1.0 : 0.0;
     case SlotKind::kCrossStreet: return role == NameRole::kAt ? 1.0 : 0.5;
     case SlotKind::kDestinationStreet:
       return role == NameRole::kTo ? 1.0 : role == NameRole::kAt ? 0.8 : role == NameRole::kOnto ? 0.7 : 0.55;
@@ -91,7 +96,7 @@ double roleFit(NameRole role, SlotKind slot) {
 
 bool isStreetSlot(SlotKind k) {
   return k == SlotKind::kOutStreet || k == SlotKind::kAlongStreet || k == SlotKind::kStartStreet ||
-         k == SlotKind::kCrossStreet || k == SlotKind::kDestinationStreet;
+         k == SlotKind::kStartOn || k == SlotKind::kCrossStreet || k == SlotKind::kDestinationStreet;
 }
 bool isLandmarkSlot(SlotKind k) {
   return k == SlotKind::kAnchorLandmark || k == SlotKind::kDestinationLandmark || k == SlotKind::kPassing ||

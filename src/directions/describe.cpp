@@ -253,7 +253,7 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   if (mode == DescribeMode::kSample && filter_repeats) d.actions = mergeRepeatedStraights(mdp, std::move(d.actions));
   if (filter_repeats) {
     d.actions = avoidRepeatedLandmarks(map, mdp, fm, model.weights, std::move(d.actions));
-    d.actions = avoidRepeatedStreetNames(mdp, std::move(d.actions));
+    d.actions = avoidRepeatedStreetNames(map, mdp, std::move(d.actions));
   }
   d.log_likelihood = logLikelihood(fm, v, model.weights, d.actions);
   for (const int a : d.actions) d.instructions.push_back(mdp.actions()[a].instruction);

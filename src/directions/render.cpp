@@ -143,6 +143,12 @@ constexpr Template kTemplates[] = {
   {"onto_street", "onto {S}"}, {"onto_street", "into {S}"}, {"onto_street", "on to {S}"},
   {"onto_category", "onto the {C}"}, {"onto_category", "into the {C}"}, {"onto_category", "on to the {C}"},
   {"stay_on_street", "to stay on {S}"}, {"stay_on_street", "to keep to {S}"}, {"stay_on_street", "staying on {S}"},
+  // A cardinal start on a named street: the street one stands on (its sign is there) with the direction along it.
+  {"start_cardinal_street", "Start on {S}, heading {dir}."}, {"start_cardinal_street", "You start on {S}: head {dir}."},
+  {"start_cardinal_street", "Begin on {S} and walk {dir}."}, {"start_cardinal_street", "Your walk begins on {S}; set off {dir}."},
+  // Turning onto the street the sentence's anchor names already ("When you reach Oak Street, turn left onto it.").
+  {"onto_it", "onto it"}, {"onto_it", "into it"},
+  {"stay_on_it", "to stay on it"}, {"stay_on_it", "staying on it"},
 };
 // clang-format on
 
@@ -169,9 +175,19 @@ class Renderer {
     for (int t = 0; t < static_cast<int>(std::size(kTemplates)); ++t) by_key_[kTemplates[t].key].push_back(t);
   }
 
-  // A template of `key`, never the one this key used last.
-  int pick(const std::string& key, std::vector<int>& used) {
-    const std::vector<int>& options = by_key_.at(key);
+  // A template of `key`, never the one this key used last; with `street_first`, only those naming the street
+  // before the turn phrase (so that "it" can refer back to it).
+  int pick(const std::string& key, std::vector<int>& used, bool street_first = false) {
+    std::vector<int> options = by_key_.at(key);
+    if (street_first) {
+      std::vector<int> first = options;
+      std::erase_if(first, [](int t) {
+        const std::string_view text = kTemplates[t].text;
+        const std::size_t turn = std::min(text.find("{turn}"), text.find("{Turn}"));
+        return text.find("{S}") > turn || text.find(" it") != std::string_view::npos;
+      });
+      if (!first.empty()) options = first;
+    }
     const auto last = last_.find(key);
     std::vector<int> fresh;
     for (const int t : options) {
@@ -208,10 +224,14 @@ class Renderer {
     return capitalize(s);
   }
 
-  std::string render(const Instruction& in, bool to_goal, std::vector<int>& used) {
+  // One instruction's sentence; `next` (or null) is the instruction after it, whose names this one does not repeat.
+  std::string render(const Instruction& in, const Instruction* next, bool to_goal, std::vector<int>& used) {
     std::vector<std::string> parts;
     if (in.start_frame == StartFrame::kCardinal) {
-      parts.push_back(simple("start_cardinal", "{dir}", std::string(cardinalName(in.start_cardinal)), used));
+      const std::string dir(cardinalName(in.start_cardinal));
+      const int on = startStreetToName(in, next);
+      parts.push_back(on < 0 ? simple("start_cardinal", "{dir}", dir, used)
+                             : simple("start_cardinal_street", "{dir}", dir, used, "{S}", map_.streets()[on].name));
     } else if (in.start_frame == StartFrame::kLandmark) {
       parts.push_back(simple("start_landmark", "{L}", map_.landmarks()[in.start_landmark].name, used));
     } else if (in.start_frame == StartFrame::kStreet) {
@@ -227,6 +247,13 @@ class Renderer {
     const bool stays = !to_goal && in.name_out && in.out_street >= 0 && in.out_street == route_.points[in.to].street_in;
     const std::string into_word = stays ? ", staying on " : ", into ";
     const std::string onto_word = stays ? ", staying on " : ", onto ";
+    // The anchor names the street turned into: the turn phrase refers back to it ("… onto it").
+    auto same_name = [&](int a, int b) { return a >= 0 && b >= 0 && map_.streets()[a].name == map_.streets()[b].name; };
+    const bool anchor_names_out = !to_goal && !stays && in.name_out && in.out_street >= 0 &&
+                                  (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
+                                  same_name(in.anchor_street, in.out_street);
+    // Staying on the street this sentence follows by name already: "… left, to stay on it".
+    const bool along_names_out = !to_goal && stays && in.name_out && in.name_along && same_name(in.along_street, in.out_street);
     std::string turn;
     const bool straight = in.turn == TurnDirection::kStraight && in.ordinal == 0;
     if (!to_goal) {
@@ -239,7 +266,9 @@ class Renderer {
       replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
       replaceAll(turn, "{nth}", std::string(ordinal(std::abs(in.ordinal))));
       replaceAll(turn, "{side}", in.ordinal != 0 ? (in.ordinal > 0 ? "left" : "right") : isLeft(in.turn) ? "left" : "right");
-      if (in.name_out && in.out_street >= 0) {
+      if (anchor_names_out || along_names_out) {
+        turn += " " + std::string(kTemplates[pick(anchor_names_out ? "onto_it" : "stay_on_it", used)].text);
+      } else if (in.name_out && in.out_street >= 0) {
         std::string onto = kTemplates[pick(stays ? "stay_on_street" : "onto_street", used)].text;
         replaceAll(onto, "{S}", map_.streets()[in.out_street].name);
         turn += " " + onto;
@@ -267,7 +296,7 @@ class Renderer {
         break;
     }
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
-    std::string core = capitalize(fill(pick(key, used), in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
+    std::string core = capitalize(fill(pick(key, used, anchor_names_out), in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();
@@ -277,7 +306,9 @@ class Renderer {
     if (straight_said && !to_goal && (in.name_out || in.category_out) &&
         (key == "next_straight" || key == "counter_straight" || key.ends_with("_straight"))) {
       core.pop_back();  // drop the full stop: ", staying on …"
-      core += in.name_out && in.out_street >= 0 ? onto_word + map_.streets()[in.out_street].name + "."
+      core += anchor_names_out                      ? ", onto it."
+              : along_names_out                     ? ", staying on it."
+              : in.name_out && in.out_street >= 0 ? onto_word + map_.streets()[in.out_street].name + "."
                                                 : ", onto the " + std::string(streetCategoryPhrase(in.out_category)) + ".";
     }
     parts.push_back(core);
@@ -307,6 +338,19 @@ class Renderer {
   }
 
  private:
+  // The named street the route starts on, for a cardinal start to name, or -1: none, or this or the next
+  // instruction names a street of that name anyway (no name twice in a sentence or in consecutive ones).
+  int startStreetToName(const Instruction& in, const Instruction* next) const {
+    const int on = route_.points[0].street_out;
+    if (on < 0 || map_.streets()[on].name.empty()) return -1;
+    const std::string& name = map_.streets()[on].name;
+    auto same = [&](bool said, int street) { return said && street >= 0 && map_.streets()[street].name == name; };
+    for (const Instruction* i : {&in, next}) {
+      if (i == nullptr) continue;
+      if (same(i->name_along, i->along_street) || same(i->name_out, i->out_street) || same(true, i->anchor_street)) return -1;
+    }
+    return on;
+  }
   // Remaining metres from the instruction's start to the goal.
   double toGoal(const Instruction& in) const { return route_.length_m - route_.points[in.from].along_m; }
   // +1 when the requested goal lies left of the street at the end, −1 right, 0 on it (snapped less than 3 m).
@@ -351,7 +395,7 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
   for (std::size_t k = 0; k < ins.size(); ++k) {
     const Instruction& in = ins[k];
     std::vector<int> used;
-    description.sentences.push_back(renderer.render(in, in.to == goal, used));
+    description.sentences.push_back(renderer.render(in, k + 1 < ins.size() ? &ins[k + 1] : nullptr, in.to == goal, used));
     if (in.to == goal) {
       const std::string name = renderer.goalName(in, k > 0 ? &ins[k - 1] : nullptr, used);
       if (!name.empty()) description.sentences.back() += " " + name;

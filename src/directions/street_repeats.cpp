@@ -2,6 +2,7 @@
 // switching to the MDP's twin action without it.
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "hnav/directions/describe.hpp"
@@ -9,20 +10,33 @@
 namespace hnav::directions {
 namespace {
 
-// The streets an instruction names, in any role.
-std::vector<int> namedStreets(const Instruction& in) {
-  std::vector<int> s;
-  if (in.name_out && in.out_street >= 0) s.push_back(in.out_street);
-  if (in.name_along && in.along_street >= 0) s.push_back(in.along_street);
-  if (in.start_frame == StartFrame::kStreet && in.start_street >= 0) s.push_back(in.start_street);
-  if ((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) && in.anchor_street >= 0) {
-    s.push_back(in.anchor_street);
+// The names an instruction says: its streets in any role (by name: two ways of one street are one name) and its
+// landmarks (a landmark may carry a street's name, "Boulevard des Moulins" as a stop).
+std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in) {
+  std::vector<std::string> s;
+  auto street = [&](int id) {
+    if (id >= 0 && !map.streets()[id].name.empty()) s.push_back(map.streets()[id].name);
+  };
+  if (in.name_out) street(in.out_street);
+  if (in.name_along) street(in.along_street);
+  if (in.start_frame == StartFrame::kStreet) street(in.start_street);
+  if (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) street(in.anchor_street);
+  for (const int l : {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark}) {
+    if (l >= 0) s.push_back(map.landmarks()[l].name);
   }
   return s;
 }
 
-bool names(const std::vector<int>& streets, int s) {
-  return s >= 0 && std::find(streets.begin(), streets.end(), s) != streets.end();
+bool names(const std::vector<std::string>& said, const WalkingMap& map, int street) {
+  return street >= 0 && std::find(said.begin(), said.end(), map.streets()[street].name) != said.end();
+}
+
+// Whether the two instructions say a name in common.
+bool shareName(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  for (const std::string& n : a) {
+    if (std::find(b.begin(), b.end(), n) != b.end()) return true;
+  }
+  return false;
 }
 
 // Two instructions with every slot equal except the "follow <street>" and "onto <street>" flags.
@@ -46,32 +60,36 @@ int twinNaming(const InstructionMdp& mdp, int a, bool along, bool out) {
 
 }  // namespace
 
-std::vector<int> avoidRepeatedStreetNames(const InstructionMdp& mdp, std::vector<int> actions) {
-  std::vector<int> previous;
+std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const InstructionMdp& mdp, std::vector<int> actions) {
+  std::vector<std::string> previous;
   for (std::size_t k = 0; k < actions.size(); ++k) {
     int& a = actions[k];
     const Instruction& in = mdp.actions()[a].instruction;
+    auto same = [&](int x, int y) { return x >= 0 && y >= 0 && map.streets()[x].name == map.streets()[y].name; };
     // "Follow X" right after naming X, or in the sentence that also turns onto X at its end; "onto X" in the
     // sentence whose anchor is X already ("turn left onto X when you reach X") or right after naming X.
-    const bool drop_along = in.name_along && (names(previous, in.along_street) ||
-                                              (in.name_out && in.out_street == in.along_street));
+    const bool drop_along = in.name_along && (names(previous, map, in.along_street) ||
+                                              (in.name_out && same(in.out_street, in.along_street)));
     const bool drop_out = in.name_out && (((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
-                                           in.anchor_street == in.out_street) ||
-                                          names(previous, in.out_street));
+                                           same(in.anchor_street, in.out_street)) ||
+                                          names(previous, map, in.out_street));
     if (drop_along || drop_out) {
       const int twin = twinNaming(mdp, a, in.name_along && !drop_along, in.name_out && !drop_out);
-      if (twin >= 0) {
-        a = twin;
-      } else if (k > 0 && drop_out && names(previous, in.out_street)) {
-        // The turn needs the name: the earlier sentence drops it instead, where it can.
-        const Instruction& p = mdp.actions()[actions[k - 1]].instruction;
-        const bool p_along = p.name_along && p.along_street != in.out_street;
-        const bool p_out = p.name_out && p.out_street != in.out_street;
+      if (twin >= 0) a = twin;
+    }
+    // A name this sentence needs (its anchor, a landmark, a turn that must be named) said in the previous one:
+    // the earlier sentence drops its "follow" / "onto" mention of it, where it can.
+    const std::vector<std::string> now = namesSaid(map, mdp.actions()[a].instruction);
+    if (k > 0 && shareName(previous, now)) {
+      const Instruction& p = mdp.actions()[actions[k - 1]].instruction;
+      const bool p_along = p.name_along && !names(now, map, p.along_street);
+      const bool p_out = p.name_out && !names(now, map, p.out_street);
+      if (p_along != p.name_along || p_out != p.name_out) {
         const int earlier = twinNaming(mdp, actions[k - 1], p_along, p_out);
         if (earlier >= 0) actions[k - 1] = earlier;
       }
     }
-    previous = namedStreets(mdp.actions()[a].instruction);
+    previous = now;
   }
   return actions;
 }

@@ -237,6 +237,40 @@ class MentionFinder : public text::MentionPatterns {
       }
       addName(i, i, std::move(candidates));
     }
+    findStreetPronouns();
+  }
+
+  // "When you reach Oak Street, turn left onto it", "Follow Oak Street … left, staying on it": "onto / into it"
+  // and "to stay / staying on it" name the street last named in this sentence or the one before, in the role the
+  // name would have there.
+  void findStreetPronouns() {
+    for (std::size_t i = 1; i < tokens_.size(); ++i) {
+      if (used_[i] || w(i) != "it" || !sameSegment(i - 1, i)) continue;
+      const bool two = i >= 2 && sameSegment(i - 2, i);
+      const bool onto = isAny(w(i - 1), {"onto", "into"}) || (two && w(i - 2) == "on" && w(i - 1) == "to");
+      // Only inside a turn phrase ("left, staying on it", "left to stay on it"), not "stay on it for 400 m".
+      const bool stay = two && w(i - 1) == "on" &&
+                        (w(i - 2) == "staying" || (w(i - 2) == "stay" && i >= 3 && sameSegment(i - 3, i) && w(i - 3) == "to"));
+      if (!onto && !stay) continue;
+      const Mention* named = nullptr;
+      for (const Mention& m : out_.mentions) {
+        if (m.kind != MentionKind::kName || m.begin >= tokens_[i].begin) continue;
+        bool street = false;
+        for (const NameCandidate& c : m.candidates) street = street || !c.landmark;
+        if (street && (named == nullptr || m.begin > named->begin)) named = &m;
+      }
+      if (named == nullptr) continue;
+      // Named in this sentence or the one before.
+      int sentences_between = 0;
+      for (int g = named->segment + 1; g <= tokens_[i].segment; ++g) sentences_between += out_.segments[g].sentence_start ? 1 : 0;
+      if (sentences_between > 1) continue;
+      std::vector<NameCandidate> candidates;
+      for (const NameCandidate& c : named->candidates) {
+        if (!c.landmark) candidates.push_back(c);
+      }
+      addName(i, i, std::move(candidates));
+      out_.mentions.back().role = onto ? NameRole::kOnto : NameRole::kAlong;
+    }
   }
 
   const WalkingMap& map_;

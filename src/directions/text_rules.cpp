@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 
 namespace hnav::directions {
 namespace {
@@ -30,12 +31,24 @@ std::vector<int> distancesSaid(const std::string& s) {
 
 bool says(const std::string& s, const char* phrase) { return s.find(phrase) != std::string::npos; }
 
-// Street names a sentence says: those of the streets any instruction of the description refers to.
-std::vector<std::string> streetsSaid(const WalkingMap& map, const std::vector<int>& streets, const std::string& s) {
-  std::vector<std::string> out;
+// Street names a sentence says (those of the streets any instruction of the description refers to), each as often
+// as it is said; a name inside a longer street or landmark name said there ("Uffhauser Straße" in "Ausfahrt
+// Uffhauser Straße", "Rascasse" in "La Rascasse") is not counted.
+std::map<std::string, int> streetsSaid(const WalkingMap& map, const std::vector<int>& streets, std::string s) {
+  std::vector<std::pair<std::string, bool>> names;  // name, a street's
   for (const int street : streets) {
-    const std::string& name = map.streets()[street].name;
-    if (!name.empty() && says(s, name.c_str())) out.push_back(name);
+    if (!map.streets()[street].name.empty()) names.emplace_back(map.streets()[street].name, true);
+  }
+  for (const Landmark& l : map.landmarks()) {
+    if (!l.name.empty() && s.find(l.name) != std::string::npos) names.emplace_back(l.name, false);
+  }
+  std::stable_sort(names.begin(), names.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  std::map<std::string, int> out;
+  for (const auto& [name, street] : names) {
+    for (std::size_t p = s.find(name); p != std::string::npos; p = s.find(name, p + name.size())) {
+      if (street) ++out[name];
+      s.replace(p, name.size(), std::string(name.size(), '\x01'));
+    }
   }
   return out;
 }
@@ -78,7 +91,7 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
   }
   std::sort(streets.begin(), streets.end());
   streets.erase(std::unique(streets.begin(), streets.end()), streets.end());
-  std::vector<std::string> before;
+  std::map<std::string, int> before;
   for (std::size_t k = 0; k < sentences.size() && k < ins.size(); ++k) {
     const std::string& s = sentences[k];
     const Instruction& in = ins[k];
@@ -89,12 +102,16 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
     if ((says(s, "a little") || says(s, "a bit further") || says(s, "just ahead")) && stretch >= 100.0) {
       flag("'a little' for 100 m or more", s);
     }
-    const std::vector<std::string> now = streetsSaid(map, streets, s);
-    for (const std::string& name : now) {
-      bool twice = false;
-      for (const std::string& b : before) twice = twice || b == name;
-      if (twice) {
-        flag("street named in consecutive sentences", s);
+    const std::map<std::string, int> now = streetsSaid(map, streets, s);
+    for (const auto& [name, times] : now) {
+      if (times > 1) {
+        flag("street named twice in one sentence", s);
+        break;
+      }
+    }
+    for (const auto& [name, times] : now) {
+      if (before.count(name) > 0) {
+        flag("street named in consecutive sentences", sentences[k - 1] + " / " + s);  // both, to see the name
         break;
       }
     }
@@ -119,8 +136,15 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
       landmark = landmark || f == StartFrame::kLandmark;
       street = street || f == StartFrame::kStreet;
     }
+    // The street is given where the first or second sentence names the street the route starts on ("Start on X,
+    // heading north." or "Head north. Follow X."): the cardinal direction then only says which way along it.
+    const int on = route.points[0].street_out;
+    bool street_said = false;
+    for (std::size_t k = 0; k < sentences.size() && k < 2 && on >= 0 && !map.streets()[on].name.empty(); ++k) {
+      street_said = street_said || says(sentences[k], map.streets()[on].name.c_str());
+    }
     if (landmark) flag("cardinal start with a landmark start on offer", sentences.front());
-    if (street && !landmark) flag("cardinal start with a street start on offer", sentences.front());
+    if (street && !landmark && !street_said) flag("cardinal start with a street start on offer", sentences.front());
   }
   return v;
 }

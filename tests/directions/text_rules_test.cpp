@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hnav/directions/annotate.hpp"
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/instruction_mdp.hpp"
 #include "hnav/directions/text_rules.hpp"
@@ -61,6 +62,98 @@ TEST(TextRules, GeneratedDescriptionPassesAndEachRuleFires) {
   twice.sentences[0] = "Walk along Main Street and turn right.";
   twice.sentences[1] = "Leave Main Street behind; your destination is 100 m ahead on the left.";
   EXPECT_EQ(checkTextRules(c.map, c.mdp, twice).counts["street named in consecutive sentences"], 1);
+}
+
+
+// The first action from state 0 that `fits`, then the goal action from where it ends: a two-instruction
+// description, rendered with `seed`.
+template <class Fits>
+Description twoInstructions(const OakCorner& c, Fits fits, std::uint64_t seed) {
+  Description d;
+  const auto [begin, end] = c.mdp.actionsFrom(0);
+  for (int a = begin; a < end && d.actions.empty(); ++a) {
+    if (fits(c.mdp.actions()[a].instruction)) d.actions.push_back(a);
+  }
+  if (d.actions.empty()) return d;
+  const auto [b2, e2] = c.mdp.actionsFrom(c.mdp.actions()[d.actions[0]].instruction.to);
+  for (int a = b2; a < e2; ++a) {
+    const Instruction& in = c.mdp.actions()[a].instruction;
+    if (in.to + 1 == c.mdp.numStates() && in.anchor == Anchor::kGoal) {
+      d.actions.push_back(a);
+      break;
+    }
+  }
+  for (const int a : d.actions) d.instructions.push_back(c.mdp.actions()[a].instruction);
+  renderDescription(c.map, c.mdp.route(), d, seed);
+  return d;
+}
+
+int occurrences(const std::string& s, const std::string& name) {
+  int n = 0;
+  for (std::size_t p = s.find(name); p != std::string::npos; p = s.find(name, p + name.size())) ++n;
+  return n;
+}
+
+// A cardinal start on a named street says the street ("Start on Main Street, heading north."), so it is a start by
+// the street; the grounder reads it back as the same cardinal start.
+TEST(TextRules, CardinalStartNamesTheStreetAndIsRecovered) {
+  const OakCorner c;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Description d = twoInstructions(c, [](const Instruction& in) {
+      return in.start_frame == StartFrame::kCardinal && in.anchor == Anchor::kNext && in.name_out && !in.name_along;
+    }, seed);
+    ASSERT_EQ(d.actions.size(), 2u);
+    EXPECT_EQ(occurrences(d.sentences[0], "Main Street"), 1) << d.sentences[0];
+    EXPECT_NE(d.sentences[0].find("north"), std::string::npos) << d.sentences[0];
+    EXPECT_EQ(checkTextRules(c.map, c.mdp, d).total(), 0) << d.text() << checkTextRules(c.map, c.mdp, d).toJson().dump();
+    const Grounding g = groundText(c.map, c.mdp, d.text());  // the first instruction (the goal reads two ways)
+    ASSERT_FALSE(g.actions.empty()) << d.text();
+    EXPECT_EQ(g.actions.front(), d.actions.front()) << d.text();
+  }
+  // Where the instruction names the street it follows anyway, the start does not name it a second time.
+  const Description along = twoInstructions(c, [](const Instruction& in) {
+    return in.start_frame == StartFrame::kCardinal && in.name_along && in.along_street == 0;
+  }, 1);
+  if (!along.actions.empty()) {
+    EXPECT_EQ(occurrences(along.sentences[0], "Main Street"), 1) << along.sentences[0];
+  }
+}
+
+// Turning onto the street the anchor names: "When you reach Oak Street, turn right onto it." — the name once, and
+// the grounder takes "it" for the street turned into.
+TEST(TextRules, TurnOntoTheAnchorStreetNamesItOnceAndIsRecovered) {
+  const OakCorner c;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Description d = twoInstructions(c, [](const Instruction& in) {
+      return in.anchor == Anchor::kCrossStreet && in.anchor_street == 1 && in.name_out && in.out_street == 1;
+    }, seed);
+    ASSERT_EQ(d.actions.size(), 2u);
+    const std::string& s = d.sentences[0];
+    EXPECT_EQ(occurrences(s, "Oak Street"), 1) << s;
+    EXPECT_LT(s.find("Oak Street"), s.find(" it")) << s;
+    EXPECT_EQ(checkTextRules(c.map, c.mdp, d).counts.count("street named twice in one sentence"), 0u) << s;
+    const Grounding g = groundText(c.map, c.mdp, d.text());  // the first instruction (the goal reads two ways)
+    ASSERT_FALSE(g.actions.empty()) << d.text();
+    EXPECT_EQ(g.actions.front(), d.actions.front()) << d.text();
+  }
+}
+
+TEST(TextRules, StreetTwiceInOneSentenceAndNamesInsideLongerNames) {
+  const OakCorner c;
+  const Description d = describeRoute(c.map, c.mdp, DirectionsModel::turnByTurnBaseline(), DescribeMode::kSample, 1);
+  Description b = d;
+  b.sentences[0] = "Turn right onto Oak Street at Oak Street.";
+  EXPECT_EQ(checkTextRules(c.map, c.mdp, b).counts["street named twice in one sentence"], 1);
+  // "Main Street" inside the landmark's name is not the street said again.
+  Landmark kiosk;
+  kiosk.name = "Main Street Kiosk";
+  kiosk.category = "shop=kiosk";
+  kiosk.position = {5.0, -100.0};
+  b.sentences[0] = "Walk along Main Street past Main Street Kiosk and turn right.";
+  const WalkingMap with_kiosk = WalkingMap::fromParts(
+      {{0.0, -300.0}, {0.0, 0.0}, {0.0, 300.0}, {300.0, 0.0}}, c.map.edges(), c.map.streets(), {c.map.landmarks()[0], kiosk});
+  EXPECT_EQ(checkTextRules(with_kiosk, c.mdp, b).counts.count("street named twice in one sentence"), 0u);
+  EXPECT_EQ(checkTextRules(c.map, c.mdp, b).counts["street named twice in one sentence"], 1);
 }
 
 }  // namespace

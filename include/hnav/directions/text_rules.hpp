@@ -3,7 +3,8 @@
 /// An automatic check of the text rules of issue 16 on one generated description: distances rounded as people
 /// round them (50 m steps below 300 m, 100 m steps from there on), "a little" / "a bit further" / "just ahead"
 /// only for stretches under 100 m, a closing sentence that names or places the goal, a cardinal start only where
-/// the MDP offers no start by a landmark or street, and no street named in two consecutive sentences.
+/// the MDP offers no start by a landmark or street (a cardinal start that names the start street in the first
+/// two sentences counts as one by the street), and no street named in two consecutive sentences nor twice in one.
 
 #include <map>
 #include <string>
