@@ -6,6 +6,7 @@
 #include "hnav/directions/annotate.hpp"
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/instruction_mdp.hpp"
+#include "hnav/directions/street_grid.hpp"
 #include "hnav/directions/text_rules.hpp"
 
 namespace hnav::directions {
@@ -154,6 +155,39 @@ TEST(TextRules, StreetTwiceInOneSentenceAndNamesInsideLongerNames) {
       {{0.0, -300.0}, {0.0, 0.0}, {0.0, 300.0}, {300.0, 0.0}}, c.map.edges(), c.map.streets(), {c.map.landmarks()[0], kiosk});
   EXPECT_EQ(checkTextRules(with_kiosk, c.mdp, b).counts.count("street named twice in one sentence"), 0u);
   EXPECT_EQ(checkTextRules(c.map, c.mdp, b).counts["street named twice in one sentence"], 1);
+}
+
+// Streets mapped as several ways of one name (a street id per edge, alternating): the repeat filter compares names,
+// so "Follow X" right after "onto X" is dropped even where the two mentions are different ways of X.
+TEST(TextRules, RepeatFilterComparesStreetsByName) {
+  StreetGridOptions o;
+  o.columns = o.rows = 8;
+  o.spacing_m = 80.0;
+  o.landmarks = 10;
+  o.seed = 3;
+  const WalkingMap grid = makeStreetGrid(o);
+  std::vector<Street> streets = grid.streets();
+  std::vector<StreetEdge> edges = grid.edges();
+  const int n = static_cast<int>(streets.size());
+  streets.insert(streets.end(), grid.streets().begin(), grid.streets().end());
+  for (std::size_t e = 0; e < edges.size(); e += 2) edges[e].street += n;
+  const WalkingMap map = WalkingMap::fromParts(grid.nodes(), edges, streets, grid.landmarks());
+  const InstructionMdp mdp = InstructionMdp::build(map, planRoute(map, Eigen::Vector2d(5, 3), Eigen::Vector2d(540, 470)));
+  int raw = 0, filtered = 0;
+  for (const DirectionsModel& model : {DirectionsModel::streetTeacher(), DirectionsModel::turnByTurnBaseline()}) {
+    for (std::uint64_t seed = 0; seed < 30; ++seed) {
+      auto repeats = [&](bool filter) {
+        const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, seed, filter);
+        auto counts = checkTextRules(map, mdp, d).counts;
+        return counts["street named in consecutive sentences"] + counts["street named twice in one sentence"];
+      };
+      raw += repeats(false);
+      filtered += repeats(true);
+    }
+  }
+  std::printf("street names repeated: %d in the raw samples, %d after the filter\n", raw, filtered);
+  EXPECT_GT(raw, 10);  // the filter has work to do
+  EXPECT_LE(filtered, raw / 10);
 }
 
 }  // namespace
