@@ -68,13 +68,21 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
     auto same = [&](int x, int y) { return x >= 0 && y >= 0 && map.streets()[x].name == map.streets()[y].name; };
     // "Follow X" right after naming X, or in the sentence that also turns onto X at its end; "onto X" in the
     // sentence whose anchor is X already ("turn left onto X when you reach X") or right after naming X.
-    const bool drop_along = in.name_along && (names(previous, map, in.along_street) ||
+    // A landmark of the sentence carrying the street's name ("Boulevard des Moulins", a stop) says it already.
+    std::vector<std::string> landmarks;
+    for (const int l : {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark}) {
+      if (l >= 0) landmarks.push_back(map.landmarks()[l].name);
+    }
+    const bool drop_along = in.name_along && (names(previous, map, in.along_street) || names(landmarks, map, in.along_street) ||
                                               (in.name_out && same(in.out_street, in.along_street)));
     const bool drop_out = in.name_out && (((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
                                            same(in.anchor_street, in.out_street)) ||
                                           names(previous, map, in.out_street));
     if (drop_along || drop_out) {
-      const int twin = twinNaming(mdp, a, in.name_along && !drop_along, in.name_out && !drop_out);
+      // Both mentions dropped where the MDP has that twin, else the one it has.
+      int twin = twinNaming(mdp, a, in.name_along && !drop_along, in.name_out && !drop_out);
+      if (twin < 0 && drop_along && drop_out) twin = twinNaming(mdp, a, false, in.name_out);
+      if (twin < 0 && drop_along && drop_out) twin = twinNaming(mdp, a, in.name_along, false);
       if (twin >= 0) a = twin;
     }
     // A name this sentence needs (its anchor, a landmark, a turn that must be named) said in the previous one:

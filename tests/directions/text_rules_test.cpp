@@ -190,5 +190,33 @@ TEST(TextRules, RepeatFilterComparesStreetsByName) {
   EXPECT_LE(filtered, raw / 10);
 }
 
+// A landmark that carries the street's name (a stop called "Oak Street") passed in a sentence that also follows
+// Oak Street by name: the filter drops "Follow Oak Street".
+TEST(TextRules, RepeatFilterDropsTheStreetALandmarkNamesAlready) {
+  const OakCorner c;
+  Landmark stop;
+  stop.name = "Oak Street";
+  stop.category = "highway=bus_stop";
+  stop.visibility_m = 60.0;
+  stop.position = {60.0, 6.0};
+  stop.saliency = 0.5;
+  const WalkingMap map = WalkingMap::fromParts(c.map.nodes(), c.map.edges(), c.map.streets(), {c.map.landmarks()[0], stop});
+  const InstructionMdp mdp = InstructionMdp::build(map, c.mdp.route());
+  const auto [begin, end] = mdp.actionsFrom(1);  // from the corner, along Oak Street
+  int tried = 0;
+  for (int a = begin; a < end; ++a) {
+    const Instruction& in = mdp.actions()[a].instruction;
+    if (in.passing_landmark != 1 || !in.name_along || in.along_street != 1) continue;
+    ++tried;
+    const std::vector<int> out = avoidRepeatedStreetNames(map, mdp, {a});
+    ASSERT_EQ(out.size(), 1u);
+    const Instruction& kept = mdp.actions()[out[0]].instruction;
+    EXPECT_FALSE(kept.name_along) << in.toJson().dump();
+    EXPECT_EQ(kept.passing_landmark, 1);
+    EXPECT_EQ(kept.to, in.to);
+  }
+  EXPECT_GT(tried, 0);
+}
+
 }  // namespace
 }  // namespace hnav::directions
