@@ -70,9 +70,10 @@ std::vector<int> avoidRepeatedLandmarks(const WalkingMap& map, const Instruction
 
 /// No street named twice in consecutive sentences, nor twice in one ("Follow X" right after a sentence naming X,
 /// or in the sentence that turns onto X; "onto X" where the anchor is X): the instruction is replaced by the MDP's
-/// twin without the redundant mention where one exists, else (the name is needed there: an anchor, a landmark of
-/// that name, a turn that must be named) the previous instruction by its twin without it; streets are compared by
-/// name (`map`'s), so two ways of one street count as one. The result is still a trajectory of `mdp`.
+/// twin without the redundant mentions where one exists (else without one of two), else (the name is needed there:
+/// an anchor, a landmark of that name, a turn that must be named) the previous instruction by its twin without it;
+/// "Follow X" also goes where a landmark of the same instruction carries the name X. Streets are compared by name
+/// (`map`'s), so two ways of one street count as one. The result is still a trajectory of `mdp`.
 std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const InstructionMdp& mdp, std::vector<int> actions);
 
 /// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, every description
