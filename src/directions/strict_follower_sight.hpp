@@ -156,10 +156,6 @@ class StrangerSight {
   // one is ahead and it is outermost both 15 m out and fork_view_m along the branches, clear of every other one
   // by fork_margin_deg in one of the two views; −1 otherwise.
   int forkBranch(int node, int arrival, bool left) const {
-    struct Seen {
-      int branch;
-      double near, far;
-    };
     std::vector<Seen> ahead;
     const double sign = left ? 1.0 : -1.0;
     for (const int b : branches(node, arrival)) {
@@ -169,17 +165,7 @@ class StrangerSight {
       ahead.push_back({b, t, sign * wrap(lookingAlong(node, b, o_.fork_view_m) - arriving(node, arrival))});
     }
     if (ahead.size() < 2) return -1;
-    const auto outer = std::max_element(ahead.begin(), ahead.end(),
-                                        [](const Seen& x, const Seen& y) { return x.near < y.near; });
-    double near_gap = 1e9, far_gap = 1e9;
-    for (const Seen& s : ahead) {
-      if (&s == &*outer) continue;
-      near_gap = std::min(near_gap, outer->near - s.near);
-      far_gap = std::min(far_gap, outer->far - s.far);
-    }
-    const double margin = o_.fork_margin_deg * kPerDegree;
-    const bool clear = near_gap >= margin || (near_gap > 0.0 && far_gap >= margin);
-    return clear ? outer->branch : -1;
+    return clearlyFirst(ahead, o_.fork_margin_deg * kPerDegree);
   }
 
   // "Take the sharpest (gentlest) turning to the left/right": of the noticed branches bending to that side by 15°
@@ -188,10 +174,6 @@ class StrangerSight {
   // otherwise (none, or too close to tell).
   int turningPicked(int node, int arrival, bool left, bool sharpest) const {
     const double sign = left ? 1.0 : -1.0, order = sharpest ? 1.0 : -1.0;
-    struct Seen {
-      int branch;
-      double near, far;
-    };
     std::vector<Seen> side;
     for (const int b : branches(node, arrival)) {
       if (!notices(arrival, b)) continue;
@@ -201,16 +183,7 @@ class StrangerSight {
       side.push_back({b, order * t, order * far});
     }
     if (side.empty()) return -1;
-    const auto pick = std::max_element(side.begin(), side.end(),
-                                       [](const Seen& x, const Seen& y) { return x.near < y.near; });
-    double near_gap = 1e9, far_gap = 1e9;
-    for (const Seen& s : side) {
-      if (&s == &*pick) continue;
-      near_gap = std::min(near_gap, pick->near - s.near);
-      far_gap = std::min(far_gap, pick->far - s.far);
-    }
-    const double margin = o_.fork_margin_deg * kPerDegree;
-    return near_gap >= margin || (near_gap > 0.0 && far_gap >= margin) ? pick->branch : -1;
+    return clearlyFirst(side, o_.fork_margin_deg * kPerDegree);
   }
 
   // "Take the k-th way from the left (k > 0) / right (k < 0)": every way but the arrival, counted in the order the
@@ -218,10 +191,6 @@ class StrangerSight {
   // stand clear of the ways beside it by ordinal_margin_deg in one of the two views (told the ways are side by
   // side: on its side of each neighbour in both views, however close). −1 when it cannot tell.
   int countedWay(int node, int arrival, int k, bool side_by_side) const {
-    struct Seen {
-      int branch;
-      double near, far;
-    };
     std::vector<Seen> ways;
     const double back = arriving(node, arrival);
     for (const int b : branches(node, arrival)) {
@@ -241,10 +210,35 @@ class StrangerSight {
       if (j < 0 || j >= n) continue;
       const double dir = j < at ? 1.0 : -1.0;
       const double near_gap = dir * (ways[j].near - chosen.near), far_gap = dir * (ways[j].far - chosen.far);
-      const bool apart = side_by_side ? near_gap > 0.0 && far_gap > 0.0 : near_gap >= margin || (near_gap > 0.0 && far_gap >= margin);
-      if (!apart) return -1;
+      const bool told_apart = side_by_side ? near_gap > 0.0 && far_gap > 0.0 : apart(near_gap, far_gap, margin);
+      if (!told_apart) return -1;
     }
     return chosen.branch;
+  }
+
+  // A branch as the walker sees it: its angle where it leaves (near) and fork_view_m along it (far), radians.
+  struct Seen {
+    int branch;
+    double near, far;
+  };
+
+  // Two ways are told apart when they leave at least `margin` apart, or in the same order and that far apart
+  // fork_view_m along (gaps in radians, positive when in the expected order).
+  static bool apart(double near_gap, double far_gap, double margin) {
+    return near_gap >= margin || (near_gap > 0.0 && far_gap >= margin);
+  }
+
+  // The branch with the largest `near` when it is told apart from every other one (apart()); −1 otherwise.
+  static int clearlyFirst(const std::vector<Seen>& seen, double margin) {
+    const auto first = std::max_element(seen.begin(), seen.end(),
+                                        [](const Seen& x, const Seen& y) { return x.near < y.near; });
+    double near_gap = 1e9, far_gap = 1e9;
+    for (const Seen& s : seen) {
+      if (&s == &*first) continue;
+      near_gap = std::min(near_gap, first->near - s.near);
+      far_gap = std::min(far_gap, first->far - s.far);
+    }
+    return apart(near_gap, far_gap, margin) ? first->branch : -1;
   }
 
   const WalkingMap& map_;

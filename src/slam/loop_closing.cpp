@@ -44,13 +44,9 @@ LoopCandidate verifyFramePair(const FrameFeatures& query, const FrameFeatures& m
   if (!query.descriptors.empty() && !match.descriptors.empty()) {
     pairs = features::matchDescriptors(query.descriptors, match.descriptors, options.matching);
   }
-  std::vector<Eigen::Vector3d> from, to;
-  for (const cv::DMatch& m : pairs) {
-    const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
-    if (!query.has_depth[q] || !match.has_depth[t]) continue;
-    from.push_back(query.points[q]);
-    to.push_back(match.points[t]);
-  }
+  const MatchedPoints matched = matchedPoints(query, match, pairs);
+  const std::vector<Eigen::Vector3d>& from = matched.query;
+  const std::vector<Eigen::Vector3d>& to = matched.train;
   c.matches = static_cast<int>(from.size());
   if (c.matches < options.min_inliers) {
     c.reason = std::to_string(c.matches) + " matches with depth, fewer than " + std::to_string(options.min_inliers);

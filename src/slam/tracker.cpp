@@ -144,6 +144,19 @@ Eigen::Isometry3d refinePose(const std::vector<Eigen::Vector3d>& reference_point
   return out;
 }
 
+MatchedPoints matchedPoints(const FrameFeatures& query, const FrameFeatures& train,
+                            const std::vector<cv::DMatch>& matches) {
+  MatchedPoints out;
+  for (const cv::DMatch& m : matches) {
+    const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
+    if (!query.has_depth[q] || !train.has_depth[t]) continue;
+    out.query.push_back(query.points[q]);
+    out.train.push_back(train.points[t]);
+    out.query_observations.emplace_back(query.pixels[q].x(), query.pixels[q].y(), query.points[q].z());
+  }
+  return out;
+}
+
 FrameFeatures extractFeatures(const features::RgbdFrame& frame, double time, const features::Descriptor& descriptor,
                               const TrackerOptions& options) {
   features::RgbdFrame clipped = frame;
@@ -198,14 +211,10 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
   } else if (!current.descriptors.empty() && !reference.descriptors.empty()) {
     matches = features::matchDescriptors(current.descriptors, reference.descriptors, options_.matching);
   }
-  std::vector<Eigen::Vector3d> cur_points, ref_points, cur_observations;
-  for (const cv::DMatch& m : matches) {
-    const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
-    if (!current.has_depth[q] || !reference.has_depth[t]) continue;
-    cur_points.push_back(current.points[q]);
-    ref_points.push_back(reference.points[t]);
-    cur_observations.emplace_back(current.pixels[q].x(), current.pixels[q].y(), current.points[q].z());
-  }
+  const MatchedPoints matched = matchedPoints(current, reference, matches);
+  const std::vector<Eigen::Vector3d>& cur_points = matched.query;
+  const std::vector<Eigen::Vector3d>& ref_points = matched.train;
+  const std::vector<Eigen::Vector3d>& cur_observations = matched.query_observations;
   result.matches = static_cast<int>(cur_points.size());
   if (result.matches < options_.min_inliers) {
     result.reason = std::to_string(result.matches) + " matches with depth, fewer than " +

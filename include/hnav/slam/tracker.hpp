@@ -88,6 +88,18 @@ struct FrameFeatures {
 FrameFeatures extractFeatures(const features::RgbdFrame& frame, double time, const features::Descriptor& descriptor,
                               const TrackerOptions& options);
 
+/// The matches of a query frame to a train frame whose keypoints have a depth reading in both: their 3D points
+/// (camera frames, metres) and the query keypoint's observation (undistorted pixel x, y and depth).
+struct MatchedPoints {
+  std::vector<Eigen::Vector3d> query;
+  std::vector<Eigen::Vector3d> train;
+  std::vector<Eigen::Vector3d> query_observations;
+};
+
+/// The matched points of `matches` (queryIdx into `query`, trainIdx into `train`), in match order.
+MatchedPoints matchedPoints(const FrameFeatures& query, const FrameFeatures& train,
+                            const std::vector<cv::DMatch>& matches);
+
 /// What happened to one frame.
 struct TrackResult {
   bool tracked = false;
