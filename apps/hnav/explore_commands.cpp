@@ -32,6 +32,7 @@ struct ExploreFlags {
   bool refresh_edges = false;
   bool map_shortcuts = false;
   bool no_commit_target = false;
+  bool keep_blocked_target = false;
   std::string tour_direction = "solver";
   SimulatorOptions simulator;
   TourGuidedOptions tour_guided;
@@ -83,6 +84,12 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
       ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_flag("--no-commit-target", f.no_commit_target,
               "A re-plan may reorder every remaining node, the one the robot is heading for included");
+  v->add_flag("--keep-blocked-target", f.keep_blocked_target,
+              "A re-plan keeps its committed target even when an edge at it was just found blocked or longer");
+  v->add_option("--passing-detour", f.tour_guided.passing_detour_m,
+                "Explore a later node's frontier now when it lengthens the way to the tour's pick by at most this "
+                "many metres (0: the tour's order strictly)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--replan-margin", f.tour_guided.replan_margin,
                 "A re-planned tour is taken only when shorter than going on with the current order by this fraction")
       ->check(numberIn(0.0, 1.0))->capture_default_str();
@@ -102,6 +109,7 @@ void finishFlags(ExploreFlags& f) {
   f.tour_guided.refresh_edge_lengths = f.refresh_edges;
   f.tour_guided.map_shortcuts = f.map_shortcuts;
   f.tour_guided.commit_to_target = !f.no_commit_target;
+  f.tour_guided.release_blocked_target = !f.keep_blocked_target;
   try {
     f.tour_guided.tour.direction = parseTourDirection(f.tour_direction);
   } catch (const InputError& e) {

@@ -34,7 +34,8 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(blocked_detour_slack_m, 0.0, 1e6, "blocked_detour_slack_m", why) &&
          checkRange(visit_radius_m, 0.0, 1e6, "visit_radius_m", why) &&
          checkRange(replan_margin, 0.0, 1.0, "replan_margin", why) &&
-         checkRange(replan_period_s, 0.0, 1e6, "replan_period_s", why);
+         checkRange(replan_period_s, 0.0, 1e6, "replan_period_s", why) &&
+         checkRange(passing_detour_m, 0.0, 1e6, "passing_detour_m", why);
 }
 
 int GreedyFrontier::choose(const DecisionInput& input) {
@@ -135,10 +136,12 @@ bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
   const std::vector<Cell>& cells = assigner_->nodeCells();
   const double res = assigner_->coarseResolution();
   bool found = false;
+  obstructed_nodes_.clear();
   const std::vector<GraphEdge> edges = graph_.edges();
   for (const GraphEdge& e : edges) {
     const auto path = searcher.aStar(cells[e.a], cells[e.b]);
     const double limit = options_.blocked_detour_factor * e.length_m + options_.blocked_detour_slack_m;
+    if (!path || path->length_cells * res > limit) obstructed_nodes_.insert(obstructed_nodes_.end(), {e.a, e.b});
     if (!path) {
       graph_.removeEdge(e.a, e.b);
       blocked_.emplace_back(e.a, e.b);
@@ -184,7 +187,13 @@ void TourGuided::replan(const DecisionInput& input, bool background) {
     refreshShortcuts(searcher, 0, graph_.numNodes());
   }
   // Everything the solve needs is copied, so it may run on a worker thread while the robot goes on.
-  auto solve = [planning = planningGraph(), current, target = committedTarget(current, remaining),
+  int target = committedTarget(current, remaining);
+  if (options_.release_blocked_target &&
+      std::find(obstructed_nodes_.begin(), obstructed_nodes_.end(), target) != obstructed_nodes_.end()) {
+    target = -1;
+  }
+  obstructed_nodes_.clear();
+  auto solve = [planning = planningGraph(), current, target,
                 start = start_node_, remaining, previous = tour_.order, options = options_]() {
     PendingReplan out;
     out.tour = replanTourVia(planning, current, target, start, remaining, options.tour);
@@ -326,23 +335,70 @@ int TourGuided::choose(const DecisionInput& input) {
     if (f.node >= 0) ++frontier_count_[f.node];
   }
   updateProgress(input);
-  int best = -1;
-  double best_cost = std::numeric_limits<double>::infinity();
+  if (last_robot_) passing_.travelled_m += (input.robot - *last_robot_).norm();
+  last_robot_ = input.robot;
   const double res = input.map.geometry().resolution();
-  for (std::size_t i = 0; i < input.frontiers->size(); ++i) {
-    const Frontier& f = (*input.frontiers)[i];
-    if (excludedNode(f.node)) continue;
-    // Nodes off the tour (or unassigned frontiers) come after the whole tour; overdue nodes wait (defer_overdue).
-    const double d = effectiveTourDistance(f);
-    const double cost = frontierCost(options_.weights, f.distance_m,
-                                     orientationDifference(input.robot, input.heading_rad, f.centroid),
-                                     frontierGain(f, res), d);
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = static_cast<int>(i);
+  const std::vector<Frontier>& frontiers = *input.frontiers;
+  // Nodes off the tour (or unassigned frontiers) come after the whole tour; overdue nodes wait (defer_overdue).
+  std::vector<double> d(frontiers.size(), 0.0);
+  for (std::size_t i = 0; i < frontiers.size(); ++i) d[i] = effectiveTourDistance(frontiers[i]);
+  const auto cheapest = [&] {
+    int best = -1;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < frontiers.size(); ++i) {
+      const Frontier& f = frontiers[i];
+      if (excludedNode(f.node)) continue;
+      const double cost = frontierCost(options_.weights, f.distance_m,
+                                       orientationDifference(input.robot, input.heading_rad, f.centroid),
+                                       frontierGain(f, res), d[i]);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = static_cast<int>(i);
+      }
     }
+    return best;
+  };
+  const int best = cheapest();
+  if (options_.passing_detour_m <= 0.0 || best < 0) return best;
+  takePassingFrontiers(input, d, best);
+  return cheapest();
+}
+
+void TourGuided::takePassingFrontiers(const DecisionInput& input, std::vector<double>& d, int best) {
+  const std::vector<Frontier>& frontiers = *input.frontiers;
+  const Frontier& aim = frontiers[static_cast<std::size_t>(best)];
+  const double aim_d = d[static_cast<std::size_t>(best)];
+  if (!std::isfinite(aim.distance_m)) return;
+  // The way to the aim's node may grow by passing_detour_m in all, counted from where the robot stood when it
+  // first headed for that node: a budget per leg of the tour, so that frontiers found one after another along a
+  // wall cannot lead the robot away step by step.
+  const bool new_leg = aim.node != passing_.aim_node;
+  const double travelled = new_leg ? 0.0 : passing_.travelled_m;
+  // r → f → aim within the budget needs |r f| ≤ direct + detour − travelled by the triangle inequality; the
+  // field from the aim is searched only when some frontier is that close.
+  const double slack = options_.passing_detour_m - travelled;
+  const double reach = (new_leg ? aim.distance_m : passing_.direct_m) + slack;
+  bool any = false;
+  for (std::size_t i = 0; i < frontiers.size() && !any; ++i) {
+    any = d[i] > aim_d && frontiers[i].distance_m <= reach && !excludedNode(frontiers[i].node);
   }
-  return best;
+  if (!any && !new_leg) return;
+  GridSearcher searcher(assigner_->coarseTraversable(input.map));
+  const Cell source[1] = {assigner_->coarseOf(aim.goal)};
+  searcher.computeField(source);
+  const double res = assigner_->coarseResolution();
+  if (new_leg) {
+    // The robot's way to the aim on the same field as the onward ways (the robot's own field may be longer where
+    // it keeps to observed space), so that a detour is never underestimated.
+    passing_ = {aim.node, std::min(aim.distance_m, searcher.fieldDistance(assigner_->coarseOf(input.robot_cell)) * res),
+                0.0};
+  }
+  for (std::size_t i = 0; i < frontiers.size(); ++i) {
+    const Frontier& f = frontiers[i];
+    if (d[i] <= aim_d || excludedNode(f.node)) continue;
+    const double onward = searcher.fieldDistance(assigner_->coarseOf(f.goal)) * res;
+    if (passing_.travelled_m + f.distance_m + onward <= passing_.direct_m + options_.passing_detour_m) d[i] = aim_d;
+  }
 }
 
 nlohmann::json TourGuided::toJson() const {

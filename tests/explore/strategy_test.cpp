@@ -10,45 +10,21 @@
 #include "hnav/core/occupancy_grid.hpp"
 #include "hnav/explore/laser.hpp"
 #include "hnav/explore/strategy.hpp"
+#include "u_graph_fixture.hpp"
 
 namespace hnav::explore {
 namespace {
 
-// A U of 4 m legs: 0 (1, 1) – 1 (5, 1) – 2 (5, 5) – 3 (1, 5), and a 5 m edge 3–0 that closes it. The open tour
-// from 0 is 0 → 1 → 2 → 3 (12 m; the other way round is 13 m), so d = 0, 4, 8, 12.
-TopoMetricGraph uGraph() {
-  TopoMetricGraph g;
-  const Eigen::Vector2d at[4] = {{1, 1}, {5, 1}, {5, 5}, {1, 5}};
-  for (int i = 0; i < 4; ++i) g.addNode({i, at[i], NodeLabel::kExplore, ""});
-  g.addEdge(0, 1, 4.0);
-  g.addEdge(1, 2, 4.0);
-  g.addEdge(2, 3, 4.0);
-  g.addEdge(3, 0, 5.0);
-  return g;
-}
-
-Frontier frontierAt(int node, double distance_m, Eigen::Vector2d centroid) {
-  Frontier f;
-  f.goal = {static_cast<int>(centroid.x() / 0.1), static_cast<int>(centroid.y() / 0.1)};
-  f.cells = {f.goal};
-  f.node = node;
-  f.distance_m = distance_m;
-  f.centroid = centroid;
-  return f;
-}
+using fixture::frontierAt;
+using fixture::uGraph;
 
 // Chooses twice among frontiers of nodes 1 and 2 (the robot takes node 1's, goes there, then takes node 2's), then, standing at
 // `robot`, among node 2's frontier 2 m away, node 3's 6 m away and a newly found one of node 0 (at (1, 1.5),
 // `overdue_m` away).
 int thirdChoice(bool defer_overdue, Eigen::Vector2d robot, double overdue_m) {
-  MapMetadata md;
-  md.resolution = 0.1;
-  const OccupancyGrid truth(60, 60, md, OccupancyGrid::kFree);
-  const LogOddsMap map(truth);
-  TourGuidedOptions options;
-  options.tour.return_to_start = false;
+  const LogOddsMap map = fixture::unknownMap();
+  TourGuidedOptions options = fixture::openTourNoReplan();
   options.defer_overdue = defer_overdue;
-  options.replan = false;
   TourGuided strategy(uGraph(), options);
   DecisionInput input{map, {1.0, 1.0}, {10, 10}, 0.0, 0.0, nullptr};
   strategy.begin(input);

@@ -121,6 +121,15 @@ struct TourGuidedOptions {
   /// the next decision (so the run does not depend on how long the solve took), keeping the exact solve of up
   /// to some 50 nodes off the decision cycle. Re-plans for blocked or lengthened edges are solved at once.
   bool replan_in_background = true;
+  /// "The robot may explore the frontier at any time when passing by that node" (ch. 3.3.4): a frontier of a
+  /// node later on the tour is explored now, as if it belonged to the node the tour is at, when going there
+  /// first lengthens the way to the frontier the tour would pick by at most this many metres (path through
+  /// the map as known, unknown as free). So a room seen from its door on the way is done then and not visited
+  /// again later, while the tour still decides where the robot heads. 0: the tour's order strictly.
+  double passing_detour_m = 0.0;
+  /// A blocked or lengthened edge at the node a re-plan would commit to releases that commitment, so the new
+  /// tour may order that node like any other (the way to it has just turned out longer than planned).
+  bool release_blocked_target = true;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
   /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -169,6 +178,7 @@ class TourGuided final : public ExplorationStrategy {
   bool seenWithoutFrontiers(int node, const LogOddsMap& map) const;
   void updateProgress(const DecisionInput& input);
   int committedTarget(int current, const std::vector<int>& remaining) const;
+  void takePassingFrontiers(const DecisionInput& input, std::vector<double>& d, int best);
   struct PendingReplan {
     ExplorationTour tour;
     AllPairsShortestPaths paths;  // clique completion of the graph it was planned on
@@ -192,6 +202,14 @@ class TourGuided final : public ExplorationStrategy {
   std::vector<Deferral> deferral_;     // per overdue node
   std::vector<bool> visited_;
   std::vector<std::pair<int, int>> blocked_, corrected_;
+  struct PassingLeg {
+    int aim_node = -1;       // the node of the frontier the tour picked (passing_detour_m)
+    double direct_m = 0.0;   // way from where the robot stood when it first picked that node, metres
+    double travelled_m = 0.0;  // driven since then (straight lines between decisions), metres
+  };
+  PassingLeg passing_;
+  std::optional<Eigen::Vector2d> last_robot_;  // robot position at the previous choice
+  std::vector<int> obstructed_nodes_;  // ends of the edges the last check removed or lengthened
   std::vector<int> frontier_count_;   // frontiers per node at the last decision
   int start_node_ = -1;
   int replans_ = 0;
@@ -200,8 +218,8 @@ class TourGuided final : public ExplorationStrategy {
   double last_assignment_s_ = -1e300, last_check_s_ = 0.0, last_replan_s_ = 0.0;
   Eigen::MatrixXd known_path_m_;      // map_shortcuts: path through observed free space from row to column node
   int next_shortcut_node_ = 0;        // the node whose shortcut search comes next (spread refresh)
-  std::optional<GridSearcher> round_searcher_;
-  std::future<PendingReplan> pending_;  // a periodic re-plan being solved on a worker thread (replan_in_background)  // observed free space at the start of the refresh round
+  std::optional<GridSearcher> round_searcher_;  // observed free space at the start of the refresh round
+  std::future<PendingReplan> pending_;  // a periodic re-plan being solved on a worker thread (replan_in_background)
 };
 
 }  // namespace hnav::explore
