@@ -15,7 +15,7 @@ option(HNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
-set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions coverage demo)
+set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene nbv directions coverage demo)
 foreach(module IN LISTS HNAV_OPTIONAL_MODULES)
   string(TOUPPER ${module} upper)
   option(HNAV_WITH_${upper} "Build the hnav::${module} module (when its dependencies are found)" ON)
@@ -100,6 +100,8 @@ hnav_decide(features MODULES viz PACKAGES OpenCV_FOUND:OpenCV)
 hnav_decide(slam MODULES features viz PACKAGES Ceres_FOUND:Ceres)
 hnav_decide(gl PACKAGES EGL_FOUND:egl GLESV2_FOUND:glesv2)
 hnav_decide(scene MODULES gl PACKAGES URDFDOM_FOUND:urdfdom assimp_FOUND:assimp embree_FOUND:embree)
+# nbv (ch. 6): cost maps, shortest paths and next-best views on the GLES 3.2 pipeline.
+hnav_decide(nbv MODULES gl scene)
 hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR:libosmium EXPAT_FOUND:expat
                                             ZLIB_FOUND:zlib BZIP2_FOUND:bzip2)
 # coverage (ch. 5): robot model, postures and their costs, the inverse reachability map; no other module yet.

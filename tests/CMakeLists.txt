@@ -50,6 +50,10 @@ if(HNAV_HAVE_SCENE)
   # the render tests build primitive shapes with the module's own helper
   target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)
 endif()
+if(HNAV_HAVE_NBV)
+  hnav_test_suite(NAME nbv DEPS hnav::nbv NO_LEAK_CHECK)
+  target_include_directories(test_nbv PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)  # box meshes for test scenes
+endif()
 if(HNAV_HAVE_DIRECTIONS)
   hnav_test_suite(NAME directions DEPS hnav::directions hnav_osmium)  # libosmium writes the PBF a test reads
   target_compile_definitions(test_directions PRIVATE HNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

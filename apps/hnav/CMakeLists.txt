@@ -20,6 +20,7 @@ set(cli_systems
   "slam|slam|registerSlamCommands|slam_commands"
   "gl|gl|registerGlCommands|gl_commands"
   "scene|scene|registerSceneCommands|scene_commands"
+  "nbv|nbv|registerNbvCommands|nbv_commands"
   "directions|directions|registerDirectionsCommands|directions_commands,directions_bench_commands"
   "coverage|coverage|registerCoverageCommands|coverage_commands"
   "demo|demo|registerDemoCommand|demo_command")

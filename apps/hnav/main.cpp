@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
 #ifdef HNAV_HAVE_SCENE
       {"scene"},
 #endif
+#ifdef HNAV_HAVE_NBV
+      {"nbv"},
+#endif
 #ifdef HNAV_HAVE_DIRECTIONS
       {"directions"},
 #endif

@@ -25,6 +25,7 @@ constexpr SystemInfo kSystems[] = {
     {"slam", "RGB-D SLAM (ch. 4.4) and the TUM benchmark's error measures (4.5.3)"},
     {"gl", "Headless OpenGL ES 3.2 (EGL device or Mesa surfaceless)"},
     {"scene", "Articulated 3D scenes: inspect, render, generate"},
+    {"nbv", "Next-best-view planning on the GPU (ch. 6): cost maps, shortest paths, benchmarks"},
     {"directions", "Route directions learned from human demonstrations (ch. 2)"},
     {"coverage", "Humanoid camera coverage (ch. 5): robot model, postures, inverse reachability maps"},
     {"demo", "Run a small instance of every system and write DIR/index.html"},

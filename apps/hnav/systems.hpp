@@ -52,6 +52,7 @@ void registerFeaturesCommands(CLI::App& app, CommandRegistry& registry);
 void registerSlamCommands(CLI::App& app, CommandRegistry& registry);
 void registerGlCommands(CLI::App& app, CommandRegistry& registry);
 void registerSceneCommands(CLI::App& app, CommandRegistry& registry);
+void registerNbvCommands(CLI::App& app, CommandRegistry& registry);
 void registerDirectionsCommands(CLI::App& app, CommandRegistry& registry);
 void registerCoverageCommands(CLI::App& app, CommandRegistry& registry);
 void registerDemoCommand(CLI::App& app, CommandRegistry& registry);

@@ -199,16 +199,19 @@ Program Program::compute(const std::string& source, const std::string& name) {
 }
 
 Program Program::transformFeedback(const std::string& vertex, const std::vector<std::string>& varyings,
-                                   const std::string& name) {
+                                   const std::string& name, const std::string& geometry) {
   ShaderObject vs;
+  ShaderObject gs;
   ShaderObject fs;
   compile(vs, GL_VERTEX_SHADER, vertex, name);
+  if (!geometry.empty()) compile(gs, GL_GEOMETRY_SHADER, geometry, name);
   // GLSL ES needs one version for all stages: the empty fragment stage copies the vertex shader's.
   std::string version = "#version 300 es";
   if (vertex.rfind("#version", 0) == 0) version = vertex.substr(0, vertex.find('\n'));
   compile(fs, GL_FRAGMENT_SHADER, version + "\nprecision highp float;\nvoid main() {}\n", name);
   const GLuint program = newProgram();
   glAttachShader(program, vs.id);
+  if (!geometry.empty()) glAttachShader(program, gs.id);
   glAttachShader(program, fs.id);
   std::vector<const char*> names;
   for (const auto& v : varyings) names.push_back(v.c_str());

@@ -99,10 +99,11 @@ class Program {
   static Program graphics(const std::string& vertex, const std::string& fragment, const std::string& name);
   /// Compute program (GLES ≥ 3.1).
   static Program compute(const std::string& source, const std::string& name);
-  /// Vertex-only program whose outputs `varyings` are captured by transform feedback (interleaved); the
-  /// fragment stage is an empty shader and rasterisation should be discarded by the caller.
+  /// Program whose outputs `varyings` are captured by transform feedback (interleaved): the vertex shader's, or
+  /// with a non-empty `geometry` source (GLES 3.2) the geometry shader's, which may emit any number of vertices
+  /// per input primitive. The fragment stage is an empty shader; the caller discards rasterisation.
   static Program transformFeedback(const std::string& vertex, const std::vector<std::string>& varyings,
-                                   const std::string& name);
+                                   const std::string& name, const std::string& geometry = {});
 
   Program(Program&& other) noexcept : id_(other.id_), name_(std::move(other.name_)) { other.id_ = 0; }
   Program& operator=(Program&& other) noexcept;

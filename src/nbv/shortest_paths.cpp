@@ -1,0 +1,257 @@
+// Shortest paths on the cost grid: core's Dijkstra as the reference and Alg. 6.2 (Bellman-Ford with a changed
+// flag, ping-pong textures and an atomic counter read back with a delay) on the GPU.
+
+#include "hnav/nbv/shortest_paths.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+
+#include "hnav/core/error.hpp"
+#include "hnav/core/graph.hpp"
+#include "shortest_paths_state.hpp"
+
+namespace hnav::nbv {
+
+namespace detail {
+
+const char* const kMoveRules = R"(
+uniform highp sampler2D u_cost;
+uniform ivec2 u_size;
+uniform float u_resolution;
+uniform float u_diagonal;
+bool enterable(ivec2 q) {
+  return all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, u_size)) && !isinf(texelFetch(u_cost, q, 0).r);
+}
+bool legalMove(ivec2 p, ivec2 d) {
+  if (!enterable(p + d)) return false;
+  return d.x == 0 || d.y == 0 || (enterable(p + ivec2(d.x, 0)) && enterable(p + ivec2(0, d.y)));
+}
+#define STEP(d) (((d).x != 0 && (d).y != 0) ? u_diagonal : u_resolution)
+)";
+
+bool legalMove(const Grid2D<float>& cost, Cell p, int dx, int dy) {
+  auto enterable = [&](int x, int y) { return cost.inBounds(x, y) && !std::isinf(cost(x, y)); };
+  if (!enterable(p.x + dx, p.y + dy)) return false;
+  return dx == 0 || dy == 0 || (enterable(p.x + dx, p.y) && enterable(p.x, p.y + dy));
+}
+
+void checkCosts(const Grid2D<float>& cost) {
+  if (cost.empty()) throw InputError("cost map", "the grid is empty");
+  if (cost.size() > (1u << 30)) throw InputError("cost map", "more than 2^30 cells");
+  for (float c : cost.data()) {
+    if (std::isnan(c) || c < 0.0f) throw InputError("cost map", "costs must be non-negative numbers (+inf: blocked)");
+  }
+}
+
+void checkShortestPathInput(const Grid2D<float>& cost, const ShortestPathOptions& options) {
+  requireValid(options, "shortest path options");
+  checkCosts(cost);
+  if (!cost.inBounds(options.start)) throw InputError("start", "the start cell is outside the grid");
+  if (std::isinf(cost[options.start])) throw InputError("start", "the start cell is blocked (infinite cost)");
+}
+
+void uploadStart(ShortestPathState& s, Cell start, std::uint32_t start_bits) {
+  std::vector<std::uint32_t> texels(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height),
+                                    kInfinityBits);
+  texels[static_cast<std::size_t>(start.y) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(start.x)] =
+      start_bits;
+  uploadTexels(s.distance[0], s.width, s.height, GL_RED_INTEGER, GL_UNSIGNED_INT, texels.data());
+  s.result = 0;
+}
+
+}  // namespace detail
+
+namespace {
+
+constexpr int kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+
+// Alg. 6.2: one full-grid pass. A cell takes the best offer of its neighbours that changed in the last pass.
+const char* const kPingPongFragment = R"(
+uniform highp usampler2D u_state;
+layout(binding = 0, offset = 0) uniform atomic_uint u_changed;
+layout(location = 0) out uint o_state;
+const uint kFlag = 0x80000000u;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  uint self = texelFetch(u_state, p, 0).r;
+  float best = uintBitsToFloat(self & ~kFlag);
+  float c = texelFetch(u_cost, p, 0).r;
+  bool changed = false;
+  if (!isinf(c)) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        ivec2 d = ivec2(dx, dy);
+        if ((dx == 0 && dy == 0) || !legalMove(p, d)) continue;
+        uint s = texelFetch(u_state, p + d, 0).r;
+        if ((s & kFlag) == 0u) continue;
+        float offer = uintBitsToFloat(s & ~kFlag) + STEP(d) + c;
+        if (offer < best) { best = offer; changed = true; }
+      }
+    }
+  }
+  o_state = floatBitsToUint(best) | (changed ? kFlag : 0u);
+  if (changed) atomicCounterIncrement(u_changed);
+}
+)";
+
+}  // namespace
+
+bool ShortestPathOptions::isValid(std::string* why) const {
+  return checkRange(resolution, 0.0, 1e3, "resolution", why, true) &&
+         checkRange(readback_delay, 1, 8, "readback_delay", why) &&
+         checkRange(max_passes, 0, 1e9, "max_passes", why);
+}
+
+nlohmann::json DistanceField::toJson() const {
+  return {{"passes", passes}, {"queued", queued}, {"converged", converged}};
+}
+
+Graph costGridGraph(const Grid2D<float>& cost, double resolution) {
+  detail::checkCosts(cost);
+  Graph graph(static_cast<int>(cost.size()));
+  const double diagonal = std::numbers::sqrt2 * resolution;
+  for (int y = 0; y < cost.height(); ++y) {
+    for (int x = 0; x < cost.width(); ++x) {
+      if (std::isinf(cost(x, y))) continue;
+      for (const auto& m : kMoves) {
+        if (!detail::legalMove(cost, Cell{x, y}, m[0], m[1])) continue;
+        const Cell p{x + m[0], y + m[1]};
+        const double step = (m[0] != 0 && m[1] != 0) ? diagonal : resolution;
+        graph.addEdge(static_cast<int>(cost.index(x, y)), static_cast<int>(cost.index(p)),
+                      step + static_cast<double>(cost[p]));
+      }
+    }
+  }
+  return graph;
+}
+
+Grid2D<double> shortestPathsCpu(const Grid2D<float>& cost, const ShortestPathOptions& options) {
+  detail::checkShortestPathInput(cost, options);
+  const ShortestPaths paths = dijkstra(costGridGraph(cost, options.resolution), static_cast<int>(cost.index(options.start)));
+  Grid2D<double> out(cost.width(), cost.height());
+  out.data() = paths.distance;
+  return out;
+}
+
+double relativeDistanceError(const Grid2D<float>& gl, const Grid2D<double>& cpu, double resolution) {
+  if (gl.width() != cpu.width() || gl.height() != cpu.height()) {
+    throw std::logic_error("relativeDistanceError: grids of different sizes");
+  }
+  double worst = 0.0;
+  for (std::size_t i = 0; i < cpu.size(); ++i) {
+    const bool a = std::isinf(gl[i]), b = std::isinf(cpu[i]);
+    if (a && b) continue;
+    if (a != b) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, std::abs(static_cast<double>(gl[i]) - cpu[i]) / std::max(cpu[i], resolution));
+  }
+  return worst;
+}
+
+GlShortestPaths::GlShortestPaths(const gl::Context& context) {
+  context.makeCurrent();
+  const gl::Features features = context.features();
+  detail::requireFeature(features.atomic_counters, "Bellman-Ford (Alg. 6.2)", "atomic counters in fragment shaders");
+  state_ = std::make_unique<detail::ShortestPathState>(gl::Program::graphics(
+      detail::kFullscreenVertex, std::string(detail::kShaderHeader) + detail::kMoveRules + kPingPongFragment,
+      "nbv/shortest_paths ping-pong"));
+  detail::buildTransformFeedback(*state_, context);
+}
+
+GlShortestPaths::~GlShortestPaths() = default;
+GlShortestPaths::GlShortestPaths(GlShortestPaths&&) noexcept = default;
+GlShortestPaths& GlShortestPaths::operator=(GlShortestPaths&&) noexcept = default;
+
+const std::string& GlShortestPaths::transformFeedbackSupport() const { return state_->xfb_missing; }
+
+void GlShortestPaths::upload(const Grid2D<float>& cost) {
+  detail::checkCosts(cost);
+  detail::ShortestPathState& s = *state_;
+  if (cost.width() != s.width || cost.height() != s.height) {
+    s.width = cost.width();
+    s.height = cost.height();
+    s.cost = detail::gridTexture(GL_R32F, s.width, s.height);
+    for (int i = 0; i < 2; ++i) {
+      s.distance[static_cast<std::size_t>(i)] = detail::gridTexture(GL_R32UI, s.width, s.height);
+      s.fbo[static_cast<std::size_t>(i)] = gl::Framebuffer();
+      s.fbo[static_cast<std::size_t>(i)].bind();
+      s.fbo[static_cast<std::size_t>(i)].attach(GL_COLOR_ATTACHMENT0, s.distance[static_cast<std::size_t>(i)]);
+      s.fbo[static_cast<std::size_t>(i)].checkComplete("nbv/shortest_paths distance");
+    }
+    s.queue_capacity = 0;  // the queues are sized on the first Alg. 6.3 run
+  }
+  s.cost_grid = cost;
+  detail::uploadTexels(s.cost, s.width, s.height, GL_RED, GL_FLOAT, cost.data().data());
+}
+
+DistanceField GlShortestPaths::runPingPong(const ShortestPathOptions& options) {
+  detail::ShortestPathState& s = *state_;
+  if (s.width == 0) throw std::logic_error("GlShortestPaths::runPingPong before upload");
+  detail::checkShortestPathInput(s.cost_grid, options);
+  detail::uploadStart(s, options.start, detail::kChangedFlag);
+  const auto delay = static_cast<std::size_t>(options.readback_delay);
+  if (s.counters.size() != delay) {
+    s.counters.clear();
+    s.counters.resize(delay);
+  }
+  const std::uint32_t zero = 0;
+  for (gl::Buffer& counter : s.counters) counter.data(GL_ATOMIC_COUNTER_BUFFER, 4, &zero, GL_DYNAMIC_READ);
+  const int max_passes = options.max_passes > 0 ? options.max_passes : 8 * (s.width + s.height) + 16;
+
+  s.empty_vao.bind();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  s.ping_pong.use();
+  glUniform2i(s.ping_pong.uniform("u_size"), s.width, s.height);
+  glUniform1f(s.ping_pong.uniform("u_resolution"), static_cast<float>(options.resolution));
+  glUniform1f(s.ping_pong.uniform("u_diagonal"), static_cast<float>(std::numbers::sqrt2 * options.resolution));
+  detail::bindSampler(s.ping_pong, "u_cost", 1, s.cost.id());
+  const GLint state_uniform = s.ping_pong.uniform("u_state");
+  DistanceField field;
+  field.converged = false;
+  int current = 0;
+  for (int pass = 0;; ++pass) {
+    const std::size_t slot = static_cast<std::size_t>(pass) % delay;
+    if (static_cast<std::size_t>(pass) >= delay) {
+      // The counter of pass − delay: zero means that pass changed nothing, so neither did any after it.
+      glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, s.counters[slot].id());
+      const void* mapped = glMapBufferRange(GL_ATOMIC_COUNTER_BUFFER, 0, 4, GL_MAP_READ_BIT);
+      if (mapped == nullptr) gl::checkError("glMapBufferRange (changed counter)");
+      std::uint32_t changed = 0;
+      std::memcpy(&changed, mapped, 4);
+      glUnmapBuffer(GL_ATOMIC_COUNTER_BUFFER);
+      if (changed == 0) {
+        field.converged = true;
+        break;
+      }
+      glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, 4, &zero);
+    }
+    if (pass >= max_passes) break;
+    glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, s.counters[slot].id());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, s.distance[static_cast<std::size_t>(current)].id());
+    glUniform1i(state_uniform, 0);
+    detail::drawGrid(s.ping_pong, s.fbo[static_cast<std::size_t>(1 - current)], s.width, s.height);
+    glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    current = 1 - current;
+    ++field.passes;
+  }
+  s.result = current;
+  return field;
+}
+
+void GlShortestPaths::download(DistanceField& field) const {
+  const detail::ShortestPathState& s = *state_;
+  const std::vector<std::uint32_t> bits =
+      detail::readUintTexels(s.fbo[static_cast<std::size_t>(s.result)], 0, s.width, s.height);
+  field.distance = Grid2D<float>(s.width, s.height);
+  for (std::size_t i = 0; i < bits.size(); ++i) {
+    const std::uint32_t value = bits[i] & ~detail::kChangedFlag;
+    float d = 0.0f;
+    std::memcpy(&d, &value, 4);
+    field.distance[i] = d;
+  }
+}
+
+}  // namespace hnav::nbv
