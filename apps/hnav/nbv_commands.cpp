@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/nbv/bench.hpp"
 

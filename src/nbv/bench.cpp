@@ -79,15 +79,18 @@ BenchTiming timeKernel(const KernelFactory& factory, BenchInput& input, const Be
   }
   for (int i = 0; i < options.warmup; ++i) prepared->run();
   std::vector<double> ms;
+  double cpu_seconds = 0.0;
   for (int i = 0; i < options.repetitions; ++i) {
     Stopwatch watch;
     prepared->run();
     ms.push_back(1e3 * watch.wallSeconds());
+    cpu_seconds += watch.cpuSeconds();
   }
   double sum = 0.0;
   for (double t : ms) sum += t;
   timing.runs = static_cast<int>(ms.size());
   timing.mean_ms = sum / timing.runs;
+  timing.cpu_ms = 1e3 * cpu_seconds / timing.runs;
   double sq = 0.0;
   for (double t : ms) sq += (t - timing.mean_ms) * (t - timing.mean_ms);
   timing.sd_ms = timing.runs > 1 ? std::sqrt(sq / (timing.runs - 1)) : 0.0;
@@ -125,7 +128,7 @@ bool BenchOptions::isValid(std::string* why) const {
 
 nlohmann::json BenchTiming::toJson() const {
   if (!unavailable.empty()) return {{"unavailable", unavailable}};
-  return {{"mean_ms", mean_ms}, {"sd_ms", sd_ms}, {"runs", runs}};
+  return {{"mean_ms", mean_ms}, {"sd_ms", sd_ms}, {"cpu_ms", cpu_ms}, {"runs", runs}};
 }
 
 std::string BenchTiming::text() const {
@@ -134,7 +137,9 @@ std::string BenchTiming::text() const {
   out.setf(std::ios::fixed);
   const int digits = mean_ms < 1.0 ? 3 : mean_ms < 100.0 ? 2 : 1;
   out.precision(digits);
-  out << mean_ms << " ± " << sd_ms << " ms";
+  out << mean_ms << " ± " << sd_ms << " ms (CPU ";
+  out.precision(cpu_ms < 1.0 ? 3 : cpu_ms < 100.0 ? 2 : 1);
+  out << cpu_ms << " ms)";
   return out.str();
 }
 

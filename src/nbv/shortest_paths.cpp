@@ -16,19 +16,15 @@ namespace hnav::nbv {
 
 namespace detail {
 
-const char* const kMoveRules = R"(
+const char* const kMoveTable = R"(
 uniform highp sampler2D u_cost;
+uniform highp usampler2D u_moves;
 uniform ivec2 u_size;
 uniform float u_resolution;
 uniform float u_diagonal;
-bool enterable(ivec2 q) {
-  return all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, u_size)) && !isinf(texelFetch(u_cost, q, 0).r);
-}
-bool legalMove(ivec2 p, ivec2 d) {
-  if (!enterable(p + d)) return false;
-  return d.x == 0 || d.y == 0 || (enterable(p + ivec2(d.x, 0)) && enterable(p + ivec2(0, d.y)));
-}
-#define STEP(d) (((d).x != 0 && (d).y != 0) ? u_diagonal : u_resolution)
+const ivec2 kMoves[8] = ivec2[8](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1),
+                                 ivec2(1, 1), ivec2(1, -1), ivec2(-1, 1), ivec2(-1, -1));
+float stepLength(int i) { return i < 4 ? u_resolution : u_diagonal; }
 )";
 
 bool legalMove(const Grid2D<float>& cost, Cell p, int dx, int dy) {
@@ -52,12 +48,17 @@ void checkShortestPathInput(const Grid2D<float>& cost, const ShortestPathOptions
   if (std::isinf(cost[options.start])) throw InputError("start", "the start cell is blocked (infinite cost)");
 }
 
-void uploadStart(ShortestPathState& s, Cell start, std::uint32_t start_bits) {
+const int kMoveSteps[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+
+void uploadStart(ShortestPathState& s, Cell start, std::uint32_t start_bits, int textures) {
   std::vector<std::uint32_t> texels(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height),
                                     kInfinityBits);
   texels[static_cast<std::size_t>(start.y) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(start.x)] =
       start_bits;
-  uploadTexels(s.distance[0], s.width, s.height, GL_RED_INTEGER, GL_UNSIGNED_INT, texels.data());
+  for (int i = 0; i < textures; ++i) {
+    uploadTexels(s.distance[static_cast<std::size_t>(i)], s.width, s.height, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                 texels.data());
+  }
   s.result = 0;
 }
 
@@ -65,7 +66,25 @@ void uploadStart(ShortestPathState& s, Cell start, std::uint32_t start_bits) {
 
 namespace {
 
-constexpr int kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+// The move mask: bit i set when the move by kMoves[i] from this cell is legal (its reverse is then legal too).
+const char* const kMoveMaskFragment = R"(
+layout(location = 0) out uint o_moves;
+bool enterable(ivec2 q) {
+  return all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, u_size)) && !isinf(texelFetch(u_cost, q, 0).r);
+}
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  uint mask = 0u;
+  if (enterable(p)) {
+    for (int i = 0; i < 8; ++i) {
+      ivec2 d = kMoves[i];
+      bool legal = enterable(p + d) && (i < 4 || (enterable(p + ivec2(d.x, 0)) && enterable(p + ivec2(0, d.y))));
+      if (legal) mask |= 1u << uint(i);
+    }
+  }
+  o_moves = mask;
+}
+)";
 
 // Alg. 6.2: one full-grid pass. A cell takes the best offer of its neighbours that changed in the last pass.
 const char* const kPingPongFragment = R"(
@@ -77,18 +96,16 @@ void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   uint self = texelFetch(u_state, p, 0).r;
   float best = uintBitsToFloat(self & ~kFlag);
-  float c = texelFetch(u_cost, p, 0).r;
+  uint moves = texelFetch(u_moves, p, 0).r;
   bool changed = false;
-  if (!isinf(c)) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        ivec2 d = ivec2(dx, dy);
-        if ((dx == 0 && dy == 0) || !legalMove(p, d)) continue;
-        uint s = texelFetch(u_state, p + d, 0).r;
-        if ((s & kFlag) == 0u) continue;
-        float offer = uintBitsToFloat(s & ~kFlag) + STEP(d) + c;
-        if (offer < best) { best = offer; changed = true; }
-      }
+  if (moves != 0u) {
+    float c = texelFetch(u_cost, p, 0).r;
+    for (int i = 0; i < 8; ++i) {
+      if ((moves & (1u << uint(i))) == 0u) continue;
+      uint s = texelFetch(u_state, p + kMoves[i], 0).r;
+      if ((s & kFlag) == 0u) continue;
+      float offer = uintBitsToFloat(s & ~kFlag) + stepLength(i) + c;
+      if (offer < best) { best = offer; changed = true; }
     }
   }
   o_state = floatBitsToUint(best) | (changed ? kFlag : 0u);
@@ -115,7 +132,7 @@ Graph costGridGraph(const Grid2D<float>& cost, double resolution) {
   for (int y = 0; y < cost.height(); ++y) {
     for (int x = 0; x < cost.width(); ++x) {
       if (std::isinf(cost(x, y))) continue;
-      for (const auto& m : kMoves) {
+      for (const auto& m : detail::kMoveSteps) {
         if (!detail::legalMove(cost, Cell{x, y}, m[0], m[1])) continue;
         const Cell p{x + m[0], y + m[1]};
         const double step = (m[0] != 0 && m[1] != 0) ? diagonal : resolution;
@@ -153,9 +170,10 @@ GlShortestPaths::GlShortestPaths(const gl::Context& context) {
   context.makeCurrent();
   const gl::Features features = context.features();
   detail::requireFeature(features.atomic_counters, "Bellman-Ford (Alg. 6.2)", "atomic counters in fragment shaders");
-  state_ = std::make_unique<detail::ShortestPathState>(gl::Program::graphics(
-      detail::kFullscreenVertex, std::string(detail::kShaderHeader) + detail::kMoveRules + kPingPongFragment,
-      "nbv/shortest_paths ping-pong"));
+  const std::string header = std::string(detail::kShaderHeader) + detail::kMoveTable;
+  state_ = std::make_unique<detail::ShortestPathState>(
+      gl::Program::graphics(detail::kFullscreenVertex, header + kPingPongFragment, "nbv/shortest_paths ping-pong"),
+      gl::Program::graphics(detail::kFullscreenVertex, header + kMoveMaskFragment, "nbv/shortest_paths moves"));
   detail::buildTransformFeedback(*state_, context);
 }
 
@@ -179,17 +197,27 @@ void GlShortestPaths::upload(const Grid2D<float>& cost) {
       s.fbo[static_cast<std::size_t>(i)].attach(GL_COLOR_ATTACHMENT0, s.distance[static_cast<std::size_t>(i)]);
       s.fbo[static_cast<std::size_t>(i)].checkComplete("nbv/shortest_paths distance");
     }
+    s.moves = detail::gridTexture(GL_R8UI, s.width, s.height);
+    s.moves_fbo = gl::Framebuffer();
+    s.moves_fbo.bind();
+    s.moves_fbo.attach(GL_COLOR_ATTACHMENT0, s.moves);
+    s.moves_fbo.checkComplete("nbv/shortest_paths moves");
     s.queue_capacity = 0;  // the queues are sized on the first Alg. 6.3 run
   }
   s.cost_grid = cost;
   detail::uploadTexels(s.cost, s.width, s.height, GL_RED, GL_FLOAT, cost.data().data());
+  s.empty_vao.bind();
+  s.move_mask.use();
+  glUniform2i(s.move_mask.uniform("u_size"), s.width, s.height);
+  detail::bindSampler(s.move_mask, "u_cost", 1, s.cost.id());
+  detail::drawGrid(s.move_mask, s.moves_fbo, s.width, s.height);
 }
 
 DistanceField GlShortestPaths::runPingPong(const ShortestPathOptions& options) {
   detail::ShortestPathState& s = *state_;
   if (s.width == 0) throw std::logic_error("GlShortestPaths::runPingPong before upload");
   detail::checkShortestPathInput(s.cost_grid, options);
-  detail::uploadStart(s, options.start, detail::kChangedFlag);
+  detail::uploadStart(s, options.start, detail::kChangedFlag, 2);
   const auto delay = static_cast<std::size_t>(options.readback_delay);
   if (s.counters.size() != delay) {
     s.counters.clear();
@@ -203,10 +231,10 @@ DistanceField GlShortestPaths::runPingPong(const ShortestPathOptions& options) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   s.ping_pong.use();
-  glUniform2i(s.ping_pong.uniform("u_size"), s.width, s.height);
   glUniform1f(s.ping_pong.uniform("u_resolution"), static_cast<float>(options.resolution));
   glUniform1f(s.ping_pong.uniform("u_diagonal"), static_cast<float>(std::numbers::sqrt2 * options.resolution));
   detail::bindSampler(s.ping_pong, "u_cost", 1, s.cost.id());
+  detail::bindSampler(s.ping_pong, "u_moves", 2, s.moves.id());
   const GLint state_uniform = s.ping_pong.uniform("u_state");
   DistanceField field;
   field.converged = false;
@@ -232,7 +260,15 @@ DistanceField GlShortestPaths::runPingPong(const ShortestPathOptions& options) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s.distance[static_cast<std::size_t>(current)].id());
     glUniform1i(state_uniform, 0);
+    // Pass k can change only cells within k + 1 moves of the start; both textures hold the initial values
+    // beyond, so the pass is clipped to that square.
+    const int reach = pass + 1;
+    const int x0 = std::max(0, options.start.x - reach), y0 = std::max(0, options.start.y - reach);
+    const int x1 = std::min(s.width, options.start.x + reach + 1), y1 = std::min(s.height, options.start.y + reach + 1);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
     detail::drawGrid(s.ping_pong, s.fbo[static_cast<std::size_t>(1 - current)], s.width, s.height);
+    glDisable(GL_SCISSOR_TEST);
     glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     current = 1 - current;
     ++field.passes;

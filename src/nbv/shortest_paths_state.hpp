@@ -19,18 +19,27 @@ inline constexpr std::uint32_t kChangedFlag = 0x80000000u;
 /// +inf as float bits.
 inline constexpr std::uint32_t kInfinityBits = 0x7f800000u;
 
-/// GLSL: `bool enterable(ivec2 q)` (inside u_size and finite u_cost) and `bool legalMove(ivec2 p, ivec2 d)`
-/// (q = p + d enterable and, diagonally, both cells passed between too), and STEP(d): the move's length in metres.
-extern const char* const kMoveRules;
+/// GLSL: the uniforms of the cost grid (u_cost, u_moves, u_size, u_resolution, u_diagonal), the eight moves
+/// kMoves[i] (orthogonal first) and stepLength(i), the move's length in metres. u_moves holds per cell a mask
+/// whose bit i says that the move by kMoves[i] is legal (both ends enterable, no corner cutting).
+extern const char* const kMoveTable;
+/// The same eight moves on the CPU, in the same order.
+extern const int kMoveSteps[8][2];
 
 /// Shared state of GlShortestPaths.
 struct ShortestPathState {
-  explicit ShortestPathState(gl::Program ping_pong_program) : ping_pong(std::move(ping_pong_program)) {}
+  ShortestPathState(gl::Program ping_pong_program, gl::Program move_mask_program)
+      : ping_pong(std::move(ping_pong_program)), move_mask(std::move(move_mask_program)) {}
   gl::VertexArray empty_vao;
   gl::Program ping_pong;
+  gl::Program move_mask;              ///< computes `moves` from the cost texture on upload
   std::optional<gl::Program> xfb;     ///< Alg. 6.3, when the driver has what it needs
   std::string xfb_missing;            ///< why not, else empty
   gl::Texture cost;
+  gl::Texture moves;                  ///< R8UI legal-move mask per cell (kMoveTable)
+  gl::Framebuffer moves_fbo;
+  gl::Texture stamps;                 ///< Alg. 6.3: R32UI, the last round that queued each cell
+  std::uint32_t stamp_base = 0;       ///< Alg. 6.3: rounds run on `stamps` so far
   std::array<gl::Texture, 2> distance;
   std::array<gl::Framebuffer, 2> fbo;
   std::vector<gl::Buffer> counters;   ///< Alg. 6.2's ring of atomic counters
@@ -43,8 +52,9 @@ struct ShortestPathState {
   int result = 0;                     ///< which distance texture holds the last run's result
 };
 
-/// The first texel values of a run: +inf everywhere but 0 at the start (with `start_bits` or-ed in).
-void uploadStart(ShortestPathState& s, Cell start, std::uint32_t start_bits);
+/// The first texel values of a run in the first `textures` distance textures: +inf everywhere but 0 at the
+/// start (with `start_bits` or-ed in).
+void uploadStart(ShortestPathState& s, Cell start, std::uint32_t start_bits, int textures);
 /// Throws InputError for an empty grid, more than 2^30 cells, or NaN or negative costs.
 void checkCosts(const Grid2D<float>& cost);
 /// Throws InputError when `options` are invalid for `cost` (see shortestPathsCpu).

@@ -65,8 +65,9 @@ TEST(BenchTiming, TextShowsMeanSdOrWhy) {
   BenchTiming t;
   t.mean_ms = 12.345;
   t.sd_ms = 0.5;
+  t.cpu_ms = 250.04;
   t.runs = 3;
-  EXPECT_EQ(t.text(), "12.35 ± 0.50 ms");
+  EXPECT_EQ(t.text(), "12.35 ± 0.50 ms (CPU 250.0 ms)");
   t.unavailable = "image access in geometry shaders";
   EXPECT_EQ(t.text(), "N/A (image access in geometry shaders)");
 }

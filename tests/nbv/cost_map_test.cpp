@@ -82,8 +82,9 @@ TEST_F(CostMapGl, SingleObstacleIsExact) {
   EXPECT_EQ(none.cost(4, 4), 0.0f);
 }
 
-// The stated bound of JFA's known errors, measured on seeded blob maps: a few cells keep a near but not the
-// nearest obstacle, by a fraction of a cell. With one extra step-1 pass (JFA+1) errors only shrink.
+// The stated bound of JFA's known errors (docs/benchmarks.md): on seeded blob maps at most 0.5 % of the cells keep
+// a near but not the nearest obstacle, by at most 3 cells, 0.002 cells on average. Measured on these tuning seeds
+// 1–3: ≤ 0.13 %, ≤ 0.81 cells, ≤ 0.0005 cells. One extra step-1 pass (JFA+1) can only lower each cell's error.
 TEST_F(CostMapGl, JumpFloodingErrorsStayWithinTheStatedBound) {
   GlCostMapper mapper(context());
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -96,9 +97,10 @@ TEST_F(CostMapGl, JumpFloodingErrorsStayWithinTheStatedBound) {
     const DistanceError e = compareDistances(jfa.distance, cpu.distance, kResolution);
     const DistanceError e1 = compareDistances(jfa1.distance, cpu.distance, kResolution);
     EXPECT_EQ(e.compared, grid.size());
-    EXPECT_LE(e.wrong_fraction, 0.01) << "seed " << seed;
-    EXPECT_LE(e.max_error, 1.0 * kResolution) << "seed " << seed;
+    EXPECT_LE(e.wrong_fraction, 0.005) << "seed " << seed;
+    EXPECT_LE(e.max_error, 3.0 * kResolution) << "seed " << seed;
     EXPECT_LE(e.mean_error, 0.002 * kResolution) << "seed " << seed;
+    EXPECT_GT(e.wrong_fraction, 0.0) << "seed " << seed << ": blob maps show JFA's errors";
     EXPECT_LE(e1.wrong_fraction, e.wrong_fraction + 1e-12);
     EXPECT_LE(e1.max_error, e.max_error + 1e-7);
     for (std::size_t i = 0; i < grid.size(); ++i) {

@@ -70,10 +70,11 @@ std::vector<BenchKernel> benchKernels();
 struct BenchTiming {
   double mean_ms = 0.0;
   double sd_ms = 0.0;         ///< sample standard deviation
+  double cpu_ms = 0.0;        ///< mean process CPU time per run (all threads: llvmpipe's too), for shared machines
   int runs = 0;
   std::string unavailable;    ///< why it could not run (empty when it ran)
   nlohmann::json toJson() const;
-  /// "12.3 ± 0.4 ms" or "N/A (reason)".
+  /// "12.35 ± 0.40 ms (CPU 20.1 ms)" or "N/A (reason)".
   std::string text() const;
 };
 
