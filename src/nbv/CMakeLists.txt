@@ -4,6 +4,7 @@
 #   cost_map       Alg. 6.1: inflation cost map by jump flooding; core's EDT as reference
 #   shortest_paths Alg. 6.2: Bellman-Ford, changed flag + delayed readback; core's Dijkstra as reference
 #   shortest_paths_xfb  Alg. 6.3: Bellman-Ford with transform feedback
+#   articulation_states  c(p_prev, p) of eq. 6.1 and the candidate states with their maps
 #   bench          Table 6.2: a registry of kernels timed GL beside CPU
 #   gl_grid        full-screen grid passes and texture transfers (private)
 hnav_module(NAME nbv DEPS hnav::core hnav::gl hnav::scene)
