@@ -87,6 +87,9 @@ constexpr Template kTemplates[] = {
   {"cross_street_straight", "Go straight across {S}."}, {"cross_street_straight", "Keep straight on when you reach {S}."},
   {"cross_street_straight", "Cross {S} and keep going."}, {"cross_street_straight", "At {S}, go straight on."},
   {"cross_street_straight", "Carry straight on over {S}."}, {"cross_street_straight", "Walk on and cross {S}."},
+  // Straight on where the route goes on along the street the anchor names (so not "over" or "across" it).
+  {"straight_into_street", "Go straight on into {S}."}, {"straight_into_street", "Keep straight on into {S}."},
+  {"straight_into_street", "Carry straight on onto {S}."},
   {"cross_category", "{Turn} at the {C}."}, {"cross_category", "When you come to the {C}, {turn}."},
   {"cross_category", "Go on until you reach the {C}, then {turn}."}, {"cross_category", "At the {C}, {turn}."},
   {"cross_category", "{Turn} when you get to the {C}."}, {"cross_category", "Walk up to the {C} and {turn} there."},
@@ -287,7 +290,9 @@ class Renderer {
       case Anchor::kSideCounter: key = in.counter == 1 ? "side_counter_first" : "side_counter"; break;
       case Anchor::kLandmark: key = to_goal ? "goal_landmark" : straight_said ? "landmark_straight" : "landmark"; break;
       case Anchor::kMetric: key = to_goal ? "goal_metric" : straight_said ? "metric_straight" : "metric"; break;
-      case Anchor::kCrossStreet: key = straight_said ? "cross_street_straight" : "cross_street"; break;
+      case Anchor::kCrossStreet:
+        key = !straight_said ? "cross_street" : anchor_names_out ? "straight_into_street" : "cross_street_straight";
+        break;
       case Anchor::kCrossCategory: key = straight_said ? "cross_category_straight" : "cross_category"; break;
       case Anchor::kGoal: key = goalKey(in); break;
       case Anchor::kTimes: key = in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times"; break;

@@ -102,6 +102,10 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
     if ((says(s, "a little") || says(s, "a bit further") || says(s, "just ahead")) && stretch >= 100.0) {
       flag("'a little' for 100 m or more", s);
     }
+    // Crossing a street and going onto it are two different things: one sentence must not say both.
+    if ((says(s, "cross ") || says(s, "Cross ") || says(s, " over ")) && (says(s, "onto it") || says(s, "into it"))) {
+      flag("crosses the street it goes onto", s);
+    }
     const std::map<std::string, int> now = streetsSaid(map, streets, s);
     for (const auto& [name, times] : now) {
       if (times > 1) {

@@ -218,5 +218,60 @@ TEST(TextRules, RepeatFilterDropsTheStreetALandmarkNamesAlready) {
   EXPECT_GT(tried, 0);
 }
 
+// Main Street runs north to (0, 0) and goes on as Elm Street; Oak Street leaves there to the east. The route goes
+// straight on from Main Street into Elm Street.
+struct ElmCorner {
+  WalkingMap map;
+  InstructionMdp mdp;
+  ElmCorner() : map(build()), mdp(InstructionMdp::build(map, planRoute(map, Eigen::Vector2d(0.0, -200.0),
+                                                                        Eigen::Vector2d(0.0, 150.0)))) {}
+  static WalkingMap build() {
+    std::vector<Eigen::Vector2d> nodes = {{0.0, -300.0}, {0.0, 0.0}, {0.0, 300.0}, {300.0, 0.0}};
+    std::vector<Street> streets(3);
+    streets[0].name = "Main Street";
+    streets[1].name = "Elm Street";
+    streets[2].name = "Oak Street";
+    auto edge = [](int from, int to, int street) {
+      StreetEdge e;
+      e.from = from, e.to = to, e.street = street, e.category = StreetCategory::kResidential;
+      return e;
+    };
+    return WalkingMap::fromParts(nodes, {edge(0, 1, 0), edge(1, 2, 1), edge(1, 3, 2)}, streets, {});
+  }
+};
+
+// Going straight on into the street the anchor names is said as that ("Go straight on into Elm Street."), never as
+// crossing it ("Carry straight on over Elm Street, onto it."), which the check flags.
+TEST(TextRules, StraightOnIntoTheAnchorStreetDoesNotCrossIt) {
+  const ElmCorner c;
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    Description d;
+    const auto [begin, end] = c.mdp.actionsFrom(0);
+    for (int a = begin; a < end; ++a) {
+      const Instruction& in = c.mdp.actions()[a].instruction;
+      if (in.anchor == Anchor::kCrossStreet && in.anchor_street == 1 && in.turn == TurnDirection::kStraight &&
+          in.turn_frame == TurnFrame::kEgocentric && in.name_out && in.out_street == 1) {
+        d.actions = {a};
+        d.instructions = {in};
+        break;
+      }
+    }
+    if (d.actions.empty()) continue;
+    ++found;
+    renderDescription(c.map, c.mdp.route(), d, seed);
+    ASSERT_FALSE(d.sentences.empty());
+    const std::string& s = d.sentences[0];
+    EXPECT_EQ(occurrences(s, "Elm Street"), 1) << s;
+    EXPECT_EQ(s.find("cross"), std::string::npos) << s;
+    EXPECT_EQ(s.find(" over "), std::string::npos) << s;
+    EXPECT_EQ(checkTextRules(c.map, c.mdp, d).counts.count("crosses the street it goes onto"), 0u) << s;
+    Description b = d;
+    b.sentences[0] = "Carry straight on over Elm Street, onto it.";
+    EXPECT_EQ(checkTextRules(c.map, c.mdp, b).counts["crosses the street it goes onto"], 1);
+  }
+  EXPECT_GT(found, 0) << "the MDP offers no straight-on instruction anchored at Elm Street";
+}
+
 }  // namespace
 }  // namespace hnav::directions

@@ -4,7 +4,8 @@
 /// round them (50 m steps below 300 m, 100 m steps from there on), "a little" / "a bit further" / "just ahead"
 /// only for stretches under 100 m, a closing sentence that names or places the goal, a cardinal start only where
 /// the MDP offers no start by a landmark or street (a cardinal start that names the start street in the first
-/// two sentences counts as one by the street), and no street named in two consecutive sentences nor twice in one.
+/// two sentences counts as one by the street), no street named in two consecutive sentences nor twice in one, and
+/// no sentence that says it crosses a street and goes onto it ("Carry straight on over X, onto it.").
 
 #include <map>
 #include <string>
