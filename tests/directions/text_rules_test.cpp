@@ -12,6 +12,13 @@
 namespace hnav::directions {
 namespace {
 
+// A residential street's edge from node `from` to `to`.
+StreetEdge edge(int from, int to, int street) {
+  StreetEdge e;
+  e.from = from, e.to = to, e.street = street, e.category = StreetCategory::kResidential;
+  return e;
+}
+
 // Main Street runs north through (0, 0); Oak Street leaves it there to the east. A bakery stands by the goal.
 struct OakCorner {
   WalkingMap map;
@@ -23,11 +30,6 @@ struct OakCorner {
     std::vector<Street> streets(2);
     streets[0].name = "Main Street";
     streets[1].name = "Oak Street";
-    auto edge = [](int from, int to, int street) {
-      StreetEdge e;
-      e.from = from, e.to = to, e.street = street, e.category = StreetCategory::kResidential;
-      return e;
-    };
     Landmark bakery;
     bakery.name = "Corner Bakery";
     bakery.category = "shop=bakery";
@@ -231,11 +233,6 @@ struct ElmCorner {
     streets[0].name = "Main Street";
     streets[1].name = "Elm Street";
     streets[2].name = "Oak Street";
-    auto edge = [](int from, int to, int street) {
-      StreetEdge e;
-      e.from = from, e.to = to, e.street = street, e.category = StreetCategory::kResidential;
-      return e;
-    };
     return WalkingMap::fromParts(nodes, {edge(0, 1, 0), edge(1, 2, 1), edge(1, 3, 2)}, streets, {});
   }
 };
