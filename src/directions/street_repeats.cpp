@@ -58,6 +58,34 @@ int twinNaming(const InstructionMdp& mdp, int a, bool along, bool out) {
   return -1;
 }
 
+// Two instructions with every slot equal except where they anchor (the anchor and its street, landmark, category,
+// count or distance, and the abstraction that follows from it).
+bool sameButAnchor(const Instruction& a, const Instruction& b) {
+  Instruction x = a, y = b;
+  for (Instruction* i : {&x, &y}) {
+    i->anchor = Anchor::kNext;
+    i->counter = 0, i->metric_m = 0.0, i->anchor_landmark = -1, i->anchor_street = -1;
+    i->anchor_category = StreetCategory::kFootway;
+    i->abstraction = Abstraction::kTurnByTurn;
+  }
+  return x.toJson() == y.toJson();
+}
+
+// An action like `a` (same start, end and turn) whose anchor says none of `previous`, the one with the fewest
+// slots; −1 where the MDP has none. Used where a street anchors two sentences in a row ("At X, go straight on. /
+// Go right at X.": the route crosses X and meets it again).
+int otherAnchor(const WalkingMap& map, const InstructionMdp& mdp, int a, const std::vector<std::string>& previous) {
+  const Instruction& in = mdp.actions()[a].instruction;
+  const auto [begin, end] = mdp.actionsFrom(in.from);
+  int best = -1;
+  for (int c = begin; c < end; ++c) {
+    const Instruction& t = mdp.actions()[c].instruction;
+    if (c == a || t.to != in.to || !sameButAnchor(t, in) || shareName(previous, namesSaid(map, t))) continue;
+    if (best < 0 || t.slots() < mdp.actions()[best].instruction.slots()) best = c;
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const InstructionMdp& mdp, std::vector<int> actions) {
@@ -97,7 +125,14 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
         if (earlier >= 0) actions[k - 1] = earlier;
       }
     }
-    previous = now;
+    // Still a name in common where both sentences need it (two anchors at one street): this one anchors
+    // otherwise, where the MDP offers that.
+    if (k > 0) previous = namesSaid(map, mdp.actions()[actions[k - 1]].instruction);
+    if (k > 0 && shareName(previous, namesSaid(map, mdp.actions()[a].instruction))) {
+      const int other = otherAnchor(map, mdp, a, previous);
+      if (other >= 0) a = other;
+    }
+    previous = namesSaid(map, mdp.actions()[a].instruction);
   }
   return actions;
 }

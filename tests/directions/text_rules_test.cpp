@@ -189,7 +189,7 @@ TEST(TextRules, RepeatFilterComparesStreetsByName) {
   }
   std::printf("street names repeated: %d in the raw samples, %d after the filter\n", raw, filtered);
   EXPECT_GT(raw, 10);  // the filter has work to do
-  EXPECT_LE(filtered, raw / 10);
+  EXPECT_EQ(filtered, 0);  // two anchors at one street included: the later one anchors otherwise
 }
 
 // A landmark that carries the street's name (a stop called "Oak Street") passed in a sentence that also follows
