@@ -88,8 +88,11 @@ constexpr Template kTemplates[] = {
   {"cross_street_straight", "Cross {S} and keep going."}, {"cross_street_straight", "At {S}, go straight on."},
   {"cross_street_straight", "Carry straight on over {S}."}, {"cross_street_straight", "Walk on and cross {S}."},
   // Straight on where the route goes on along the street the anchor names (so not "over" or "across" it).
-  {"straight_into_street", "Go straight on into {S}."}, {"straight_into_street", "Keep straight on into {S}."},
-  {"straight_into_street", "Carry straight on onto {S}."},
+  {"straight_into_street", "When you reach {S}, go straight on into it."},
+  {"straight_into_street", "Go on until {S} and keep straight on into it."},
+  {"straight_into_street", "At {S}, carry straight on into it."},
+  {"straight_along_street", "When you reach {S}, keep straight on along it."},
+  {"straight_along_street", "At {S}, go straight on along it."},
   {"cross_category", "{Turn} at the {C}."}, {"cross_category", "When you come to the {C}, {turn}."},
   {"cross_category", "Go on until you reach the {C}, then {turn}."}, {"cross_category", "At the {C}, {turn}."},
   {"cross_category", "{Turn} when you get to the {C}."}, {"cross_category", "Walk up to the {C} and {turn} there."},
@@ -227,8 +230,10 @@ class Renderer {
     return capitalize(s);
   }
 
-  // One instruction's sentence; `next` (or null) is the instruction after it, whose names this one does not repeat.
-  std::string render(const Instruction& in, const Instruction* next, bool to_goal, std::vector<int>& used) {
+  // One instruction's sentence; `next` (or null) is the instruction after it, whose names this one does not repeat,
+  // `previous` (or null) the one before it.
+  std::string render(const Instruction& in, const Instruction* previous, const Instruction* next, bool to_goal,
+                     std::vector<int>& used) {
     std::vector<std::string> parts;
     if (in.start_frame == StartFrame::kCardinal) {
       const std::string dir(cardinalName(in.start_cardinal));
@@ -256,7 +261,15 @@ class Renderer {
                                   (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
                                   same_name(in.anchor_street, in.out_street);
     // Staying on the street this sentence follows by name already: "… left, to stay on it".
-    const bool along_names_out = !to_goal && stays && in.name_out && in.name_along && same_name(in.along_street, in.out_street);
+    // Or the sentence before ended turning onto it and this one names no other street first: "… into Oak Street. /
+    // At the next corner, bear left to stay on it."
+    const bool previous_names_out = previous != nullptr && !in.name_along &&
+                                    (previous->name_out || (previous->anchor == Anchor::kCrossStreet &&
+                                                            same_name(previous->anchor_street, in.out_street))) &&
+                                    in.start_frame != StartFrame::kStreet && in.anchor != Anchor::kCrossStreet &&
+                                    in.anchor != Anchor::kDestination && same_name(previous->out_street, in.out_street);
+    const bool along_names_out = !to_goal && stays && in.name_out &&
+                                 ((in.name_along && same_name(in.along_street, in.out_street)) || previous_names_out);
     std::string turn;
     const bool straight = in.turn == TurnDirection::kStraight && in.ordinal == 0;
     if (!to_goal) {
@@ -291,7 +304,11 @@ class Renderer {
       case Anchor::kLandmark: key = to_goal ? "goal_landmark" : straight_said ? "landmark_straight" : "landmark"; break;
       case Anchor::kMetric: key = to_goal ? "goal_metric" : straight_said ? "metric_straight" : "metric"; break;
       case Anchor::kCrossStreet:
-        key = !straight_said ? "cross_street" : anchor_names_out ? "straight_into_street" : "cross_street_straight";
+        // Straight on along the street the anchor names: into it, not across it (said or not as "onto").
+        key = !straight_said                                  ? "cross_street"
+              : anchor_names_out                              ? "straight_into_street"
+              : same_name(in.anchor_street, in.out_street)    ? "straight_along_street"
+                                                              : "cross_street_straight";
         break;
       case Anchor::kCrossCategory: key = straight_said ? "cross_category_straight" : "cross_category"; break;
       case Anchor::kGoal: key = goalKey(in); break;
@@ -400,7 +417,8 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
   for (std::size_t k = 0; k < ins.size(); ++k) {
     const Instruction& in = ins[k];
     std::vector<int> used;
-    description.sentences.push_back(renderer.render(in, k + 1 < ins.size() ? &ins[k + 1] : nullptr, in.to == goal, used));
+    description.sentences.push_back(renderer.render(in, k > 0 ? &ins[k - 1] : nullptr, k + 1 < ins.size() ? &ins[k + 1] : nullptr,
+                                                          in.to == goal, used));
     if (in.to == goal) {
       const std::string name = renderer.goalName(in, k > 0 ? &ins[k - 1] : nullptr, used);
       if (!name.empty()) description.sentences.back() += " " + name;
