@@ -1,5 +1,6 @@
 #pragma once
-// One GLES context for a test suite; tests skip, naming why, when the machine has none.
+// One GLES context for a test suite; tests skip, naming why, when the machine has none or it lacks what the
+// nbv kernels need (float colour buffers for Alg. 6.1, atomic counters for 6.2; 6.3's tests name their own).
 
 #include <gtest/gtest.h>
 
@@ -25,6 +26,9 @@ class GlSuite : public ::testing::Test {
   void SetUp() override {
     if (!context_) GTEST_SKIP() << "skipped: no GLES 3.2 context: " << reason_;
     context_->makeCurrent();
+    const gl::Features features = context_->features();
+    if (!features.float_colour_buffers) GTEST_SKIP() << "skipped: the GL driver lacks 32-bit float colour buffers";
+    if (!features.atomic_counters) GTEST_SKIP() << "skipped: the GL driver lacks atomic counters";
   }
   static const gl::Context& context() { return *context_; }
 
