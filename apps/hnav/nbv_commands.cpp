@@ -1,12 +1,15 @@
-// `hnav nbv bench`: Table 6.2 of thesis ch. 6 — each GPU kernel's time beside its CPU reference.
+// `hnav nbv cost-map`: a scene's floor grid and cost map (Alg. 6.1); `hnav nbv bench`: Table 6.2 of thesis ch. 6 —
+// each GPU kernel's time beside its CPU reference.
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "command.hpp"
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/nbv/bench.hpp"
+#include "hnav/nbv/cost_map_job.hpp"
 
 namespace hnav::cli {
 namespace {
@@ -19,6 +22,35 @@ struct BenchArgs {
   std::vector<std::string> only;
   CommonOptions common;
 };
+
+struct CostMapArgs {
+  nbv::CostMapJob job;
+  std::string scene, out;
+  bool cpu = false;
+  int device = -1;
+  CommonOptions common;
+};
+
+int runCostMap(CostMapArgs& a) {
+  a.job.scene_file = a.scene;
+  a.job.out = a.out;
+  requireValid(a.job, "cost map job");
+  std::optional<gl::Context> context;
+  if (!a.cpu) {
+    gl::ContextOptions context_options;
+    context_options.device = a.device;
+    context.emplace(gl::Context::create(context_options));
+  }
+  const nlohmann::json summary = nbv::runCostMapJob(a.job, context ? &*context : nullptr);
+  if (a.common.json) {
+    printJson(summary);
+  } else if (!a.common.quiet) {
+    std::cout << "cost map " << summary["width"] << " x " << summary["height"] << " cells of "
+              << summary["resolution_m"].get<double>() << " m (" << summary["implementation"].get<std::string>()
+              << ") -> " << a.out << "\n";
+  }
+  return 0;
+}
 
 int runBench(const BenchArgs& a) {
   nbv::BenchOptions options;
@@ -52,6 +84,38 @@ int runBench(const BenchArgs& a) {
 void registerNbvCommands(CLI::App& app, CommandRegistry& registry) {
   CLI::App* nbv = app.add_subcommand("nbv", std::string(systemSummary("nbv")));
   nbv->require_subcommand(1);
+
+  auto cost = std::make_shared<CostMapArgs>();
+  CLI::App* c = registry.addVerb(
+      *nbv, "cost-map", "A scene's floor grid and inflation cost map (Alg. 6.1): pictures + cost_map.json",
+      "hnav nbv cost-map cupboard.dae --articulate door=1 --cells 256 --out cost/", [cost] {
+        try {
+          return runCostMap(*cost);
+        } catch (const gl::GlUnavailable& e) {
+          std::cerr << "hnav: error: gl: " << e.what() << " (--cpu computes the exact map without GL)\n";
+          return 1;
+        }
+      });
+  nbv::CostMapJob& job = cost->job;
+  c->add_option("scene", cost->scene, "Scene file (Collada, glTF 2, OBJ, PLY, URDF)")->required();
+  c->add_option("--articulate", job.articulate, "NAME=P with P in [0,1] (repeatable; others stay at 0)");
+  c->add_option("--cells", job.obstacles.cells, "Cells along the floor's longer side (default 256)")
+      ->check(numberIn(2, 8192));
+  c->add_option("--min-height", job.obstacles.min_height, "Metres above the floor below which nothing blocks (0.02)")
+      ->check(numberIn(-1e3, 1e3));
+  c->add_option("--max-height", job.obstacles.max_height, "Metres above the floor above which nothing blocks (1.0)")
+      ->check(numberIn(-1e3, 1e3));
+  c->add_option("--cost-distance", job.cost.cost_distance, "Lethal margin around obstacles, metres (0.1)")
+      ->check(numberIn(0, 1e3));
+  c->add_option("--edge-cost", job.cost.edge_cost, "Cost at the margin, metres of path (0.1)")->check(numberIn(0, 1e6));
+  c->add_option("--decay", job.cost.decay, "Exponential decay of the cost beyond the margin, 1/m (10)")
+      ->check(numberIn(0, 1e6));
+  c->add_option("--refine-passes", job.cost.refine_passes, "Extra step-1 jump-flood passes (JFA+k, default 0)")
+      ->check(numberIn(0, 8));
+  c->add_flag("--cpu", cost->cpu, "Compute the exact CPU reference only (no GL)");
+  c->add_option("--device", cost->device, "EGL device index (-1: first that works)")->check(numberIn(-1, 1024));
+  c->add_option("--out", cost->out, "Output directory")->required();
+  CommandRegistry::addCommonOptions(c, cost->common, false, false);
   auto bench = std::make_shared<BenchArgs>();
   CLI::App* b = registry.addVerb(
       *nbv, "bench", "Table 6.2: each GPU kernel (mean ± sd) beside its CPU reference, markdown + JSON",

@@ -1,8 +1,10 @@
-// `hnav nbv bench`: markdown and JSON of Table 6.2, clean errors for bad flags and a missing GL.
+// `hnav nbv bench` and `hnav nbv cost-map`: markdown and JSON of Table 6.2, the cupboard's cost map, clean errors
+// for bad flags, bad scenes and a missing GL.
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -42,6 +44,45 @@ TEST(NbvCli, BadFlagsExitOneWithOneLine) {
   }
   const CliResult usage = runCli("nbv bench --sizes many", dir.path());
   EXPECT_EQ(usage.exit_code, 2) << usage.err;
+}
+
+TEST(NbvCli, CostMapOfTheCupboardOnGlAndCpu) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  TempDir dir;
+  const std::string base = "nbv cost-map '" + path.string() + "' --cells 64 --articulate door=1 --json --out ";
+  const CliResult cpu = runCli(base + "'" + (dir / "cpu").string() + "' --cpu", dir.path());
+  ASSERT_EQ(cpu.exit_code, 0) << cpu.err;
+  const auto exact = nlohmann::json::parse(cpu.out);
+  EXPECT_EQ(exact["implementation"], "cpu");
+  EXPECT_EQ(exact["width"], 64);
+  EXPECT_GT(exact["obstacle_cells"].get<int>(), 20);  // the cupboard
+  EXPECT_LT(exact["obstacle_cells"].get<int>(), 64 * 64 / 4);
+  for (const char* file : {"obstacles.png", "distance.png", "cost.png", "cost_map.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "cpu" / file)) << file;
+  }
+  const CliResult gl = runCli(base + "'" + (dir / "gl").string() + "'", dir.path());
+  if (gl.exit_code == 1 && gl.err.find("hnav: error: gl:") == 0) GTEST_SKIP() << "skipped: " << gl.err;
+  ASSERT_EQ(gl.exit_code, 0) << gl.err;
+  const auto jfa = nlohmann::json::parse(gl.out);
+  EXPECT_EQ(jfa["implementation"], "gl");
+  EXPECT_EQ(jfa["obstacle_cells"], exact["obstacle_cells"]);
+  EXPECT_LE(jfa["jfa_error"]["wrong_fraction"].get<double>(), 0.005);
+}
+
+TEST(NbvCli, CostMapBadInputExitsOneWithOneLine) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  TempDir dir;
+  const std::string out = " --cpu --out '" + (dir / "out").string() + "'";
+  for (const std::string& args : {"'" + (dir / "missing.dae").string() + "'" + out,
+                                 "'" + path.string() + "' --articulate nodoor=1" + out,
+                                 "'" + path.string() + "' --max-height -1" + out,
+                                 "'" + path.string() + "' --cells nan" + out,
+                                 "'" + path.string() + "' --decay -1" + out}) {
+    const CliResult r = runCli("nbv cost-map " + args, dir.path());
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("hnav: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 // Without an EGL vendor library (glvnd finds none) there is no GL: one line naming it, exit 1, no crash.

@@ -7,6 +7,7 @@
 #include "gl_fixture.hpp"
 #include "hnav/core/error.hpp"
 #include "hnav/nbv/cost_map.hpp"
+#include "hnav/nbv/cost_map_job.hpp"
 #include "options_check.hpp"
 
 namespace hnav::nbv {
@@ -119,6 +120,27 @@ TEST_F(CostMapGl, RejectsBadInput) {
   CostMapOptions bad;
   bad.decay = -1.0;
   EXPECT_THROW(mapper.compute(GridMask(4, 4, 0), kResolution, bad), InputError);
+}
+
+}  // namespace
+}  // namespace hnav::nbv
+
+namespace hnav::nbv {
+namespace {
+
+TEST(CostMapJob, RejectsEmptyPathsAndBadOptions) {
+  CostMapJob job;
+  std::string why;
+  EXPECT_FALSE(job.isValid(&why));
+  EXPECT_NE(why.find("scene file"), std::string::npos) << why;
+  job.scene_file = "scene.dae";
+  EXPECT_FALSE(job.isValid(&why));
+  EXPECT_NE(why.find("output"), std::string::npos) << why;
+  job.out = "out";
+  EXPECT_TRUE(job.isValid(&why)) << why;
+  job.cost.cost_distance = -1.0;
+  EXPECT_FALSE(job.isValid(&why));
+  EXPECT_THROW(runCostMapJob(job, nullptr), InputError);
 }
 
 }  // namespace
