@@ -4,6 +4,7 @@
 #include "hnav/nbv/shortest_paths.hpp"
 
 #include <cmath>
+#include <array>
 #include <cstring>
 #include <limits>
 #include <numbers>
@@ -86,11 +87,15 @@ void main() {
 }
 )";
 
-// Alg. 6.2: one full-grid pass. A cell takes the best offer of its neighbours that changed in the last pass.
+// Alg. 6.2: one full-grid pass. A cell takes the best offer of its neighbours that changed in the last pass; with
+// CHANGE_BOX defined, the changed cells' bounding box is gathered too (read back as late as the counter).
 const char* const kPingPongFragment = R"(
 uniform highp usampler2D u_state;
 layout(binding = 0, offset = 0) uniform atomic_uint u_changed;
 layout(location = 0) out uint o_state;
+#ifdef CHANGE_BOX
+layout(std430, binding = 0) buffer ChangeBox { int box[4]; };  // min x, min y, max x, max y of changed cells
+#endif
 const uint kFlag = 0x80000000u;
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
@@ -109,7 +114,15 @@ void main() {
     }
   }
   o_state = floatBitsToUint(best) | (changed ? kFlag : 0u);
-  if (changed) atomicCounterIncrement(u_changed);
+  if (changed) {
+    atomicCounterIncrement(u_changed);
+#ifdef CHANGE_BOX
+    atomicMin(box[0], p.x);
+    atomicMin(box[1], p.y);
+    atomicMax(box[2], p.x);
+    atomicMax(box[3], p.y);
+#endif
+  }
 }
 )";
 
@@ -170,10 +183,16 @@ GlShortestPaths::GlShortestPaths(const gl::Context& context) {
   context.makeCurrent();
   const gl::Features features = context.features();
   detail::requireFeature(features.atomic_counters, "Bellman-Ford (Alg. 6.2)", "atomic counters in fragment shaders");
+  GLint fragment_storage_blocks = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS, &fragment_storage_blocks);
+  const bool change_box = fragment_storage_blocks >= 1;
   const std::string header = std::string(detail::kShaderHeader) + detail::kMoveTable;
   state_ = std::make_unique<detail::ShortestPathState>(
-      gl::Program::graphics(detail::kFullscreenVertex, header + kPingPongFragment, "nbv/shortest_paths ping-pong"),
+      gl::Program::graphics(detail::kFullscreenVertex,
+                            header + (change_box ? "#define CHANGE_BOX 1\n" : "") + kPingPongFragment,
+                            "nbv/shortest_paths ping-pong"),
       gl::Program::graphics(detail::kFullscreenVertex, header + kMoveMaskFragment, "nbv/shortest_paths moves"));
+  state_->change_box = change_box;
   detail::buildTransformFeedback(*state_, context);
 }
 
@@ -213,18 +232,54 @@ void GlShortestPaths::upload(const Grid2D<float>& cost) {
   detail::drawGrid(s.move_mask, s.moves_fbo, s.width, s.height);
 }
 
+namespace {
+
+// What pass `pass − delay` left in ring slot `slot`: its changed count and, with the change box, the bounding box
+// of its changed cells (x0, y0, x1, y1 inclusive). Resets the slot for the pass about to use it.
+struct SlotReadback {
+  std::uint32_t changed = 0;
+  std::array<std::int32_t, 4> box{0, 0, -1, -1};
+};
+
+SlotReadback readSlot(detail::ShortestPathState& s, std::size_t slot) {
+  SlotReadback r;
+  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, s.counters[slot].id());
+  const void* mapped = glMapBufferRange(GL_ATOMIC_COUNTER_BUFFER, 0, 4, GL_MAP_READ_BIT);
+  if (mapped == nullptr) gl::checkError("glMapBufferRange (changed counter)");
+  std::memcpy(&r.changed, mapped, 4);
+  glUnmapBuffer(GL_ATOMIC_COUNTER_BUFFER);
+  const std::uint32_t zero = 0;
+  glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, 4, &zero);
+  if (s.change_box) {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, s.boxes[slot].id());
+    const void* box = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, 16, GL_MAP_READ_BIT);
+    if (box == nullptr) gl::checkError("glMapBufferRange (change box)");
+    std::memcpy(r.box.data(), box, 16);
+    glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
+    const std::int32_t empty[4] = {std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::max(),
+                                   -1, -1};
+    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, 16, empty);
+  }
+  return r;
+}
+
+}  // namespace
+
 DistanceField GlShortestPaths::runPingPong(const ShortestPathOptions& options) {
   detail::ShortestPathState& s = *state_;
   if (s.width == 0) throw std::logic_error("GlShortestPaths::runPingPong before upload");
   detail::checkShortestPathInput(s.cost_grid, options);
   detail::uploadStart(s, options.start, detail::kChangedFlag, 2);
   const auto delay = static_cast<std::size_t>(options.readback_delay);
-  if (s.counters.size() != delay) {
-    s.counters.clear();
-    s.counters.resize(delay);
-  }
+  s.counters.clear();
+  s.counters.resize(delay);
+  s.boxes.clear();
+  s.boxes.resize(s.change_box ? delay : 0);
   const std::uint32_t zero = 0;
+  const std::int32_t empty[4] = {std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::max(),
+                                 -1, -1};
   for (gl::Buffer& counter : s.counters) counter.data(GL_ATOMIC_COUNTER_BUFFER, 4, &zero, GL_DYNAMIC_READ);
+  for (gl::Buffer& box : s.boxes) box.data(GL_SHADER_STORAGE_BUFFER, 16, empty, GL_DYNAMIC_READ);
   const int max_passes = options.max_passes > 0 ? options.max_passes : 8 * (s.width + s.height) + 16;
 
   s.empty_vao.bind();
@@ -239,40 +294,46 @@ DistanceField GlShortestPaths::runPingPong(const ShortestPathOptions& options) {
   DistanceField field;
   field.converged = false;
   int current = 0;
+  glEnable(GL_SCISSOR_TEST);
   for (int pass = 0;; ++pass) {
     const std::size_t slot = static_cast<std::size_t>(pass) % delay;
+    // Pass k changes only cells within k + 1 moves of the start (both textures hold the initial values beyond)
+    // and, with the change box, only cells within `delay` moves of those pass k − delay changed. Delays ≥ 2 also
+    // keep every cell changed in the two passes before inside, so both textures stay current outside the box.
+    const int reach = pass + 1;
+    int x0 = options.start.x - reach, y0 = options.start.y - reach;
+    int x1 = options.start.x + reach, y1 = options.start.y + reach;
     if (static_cast<std::size_t>(pass) >= delay) {
-      // The counter of pass − delay: zero means that pass changed nothing, so neither did any after it.
-      glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, s.counters[slot].id());
-      const void* mapped = glMapBufferRange(GL_ATOMIC_COUNTER_BUFFER, 0, 4, GL_MAP_READ_BIT);
-      if (mapped == nullptr) gl::checkError("glMapBufferRange (changed counter)");
-      std::uint32_t changed = 0;
-      std::memcpy(&changed, mapped, 4);
-      glUnmapBuffer(GL_ATOMIC_COUNTER_BUFFER);
-      if (changed == 0) {
+      const SlotReadback earlier = readSlot(s, slot);
+      if (earlier.changed == 0) {  // that pass changed nothing, so neither did any after it
         field.converged = true;
         break;
       }
-      glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, 4, &zero);
+      if (s.change_box && delay >= 2) {
+        const int grow = static_cast<int>(delay);
+        x0 = std::max(x0, earlier.box[0] - grow);
+        y0 = std::max(y0, earlier.box[1] - grow);
+        x1 = std::min(x1, earlier.box[2] + grow);
+        y1 = std::min(y1, earlier.box[3] + grow);
+      }
     }
     if (pass >= max_passes) break;
+    x0 = std::max(x0, 0);
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, s.width - 1);
+    y1 = std::min(y1, s.height - 1);
     glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, s.counters[slot].id());
+    if (s.change_box) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, s.boxes[slot].id());
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s.distance[static_cast<std::size_t>(current)].id());
     glUniform1i(state_uniform, 0);
-    // Pass k can change only cells within k + 1 moves of the start; both textures hold the initial values
-    // beyond, so the pass is clipped to that square.
-    const int reach = pass + 1;
-    const int x0 = std::max(0, options.start.x - reach), y0 = std::max(0, options.start.y - reach);
-    const int x1 = std::min(s.width, options.start.x + reach + 1), y1 = std::min(s.height, options.start.y + reach + 1);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, y0, x1 - x0, y1 - y0);
+    glScissor(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
     detail::drawGrid(s.ping_pong, s.fbo[static_cast<std::size_t>(1 - current)], s.width, s.height);
-    glDisable(GL_SCISSOR_TEST);
     glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     current = 1 - current;
     ++field.passes;
   }
+  glDisable(GL_SCISSOR_TEST);
   s.result = current;
   return field;
 }

@@ -43,6 +43,8 @@ struct ShortestPathState {
   std::array<gl::Texture, 2> distance;
   std::array<gl::Framebuffer, 2> fbo;
   std::vector<gl::Buffer> counters;   ///< Alg. 6.2's ring of atomic counters
+  std::vector<gl::Buffer> boxes;      ///< Alg. 6.2's ring of changed-cell bounding boxes (SSBOs, 4 ints)
+  bool change_box = false;            ///< fragment shaders may write SSBOs: passes are clipped to the box
   std::array<gl::Buffer, 2> queue;    ///< Alg. 6.3's cell queues (int cell indices), in and out
   std::array<gl::VertexArray, 2> queue_vao;
   gl::Buffer all_cells;               ///< Alg. 6.3's fallback queue after an overflow: every cell

@@ -98,7 +98,7 @@ TEST_F(ShortestPathsGl, PingPongEqualsDijkstra) {
     const Instance in = blobInstance(w, h, static_cast<std::uint64_t>(seed));
     const Grid2D<double> cpu = shortestPathsCpu(in.cost, in.options);
     paths.upload(in.cost);
-    for (int delay : {1, 3}) {
+    for (int delay : {1, 2, 3, 5}) {
       ShortestPathOptions options = in.options;
       options.readback_delay = delay;
       DistanceField field = paths.runPingPong(options);
