@@ -197,8 +197,7 @@ void GlCostMapper::run(const CostMapOptions& options) {
   State& s = *state_;
   if (s.width == 0) throw std::logic_error("GlCostMapper::run before upload");
   s.vao.bind();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
+  detail::resetGridState();
   s.seed.use();
   detail::bindSampler(s.seed, "u_obstacles", 0, s.obstacles.id());
   detail::drawGrid(s.seed, s.seed_fbo[0], s.width, s.height);

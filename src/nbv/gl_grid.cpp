@@ -31,6 +31,13 @@ void uploadTexels(const gl::Texture& texture, int width, int height, GLenum form
   gl::checkError("glTexSubImage2D");
 }
 
+void resetGridState() {
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_RASTERIZER_DISCARD);
+}
+
 void drawGrid(const gl::Program& program, const gl::Framebuffer& framebuffer, int width, int height) {
   framebuffer.bind();
   glViewport(0, 0, width, height);

@@ -20,6 +20,9 @@ gl::Texture gridTexture(GLenum internal_format, int width, int height);
 /// Replaces the whole texture's texels (tightly packed rows, row 0 first).
 void uploadTexels(const gl::Texture& texture, int width, int height, GLenum format, GLenum type, const void* data);
 
+/// Leaves the fixed-function state a grid pass needs: no depth test, blending, scissor or rasteriser discard
+/// (another kernel on the same context may have left them on, or stopped by an exception before undoing them).
+void resetGridState();
 /// Draws the full-screen triangle with `program` into `framebuffer` (viewport width × height).
 void drawGrid(const gl::Program& program, const gl::Framebuffer& framebuffer, int width, int height);
 

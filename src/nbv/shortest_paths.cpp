@@ -226,6 +226,7 @@ void GlShortestPaths::upload(const Grid2D<float>& cost) {
   s.cost_grid = cost;
   detail::uploadTexels(s.cost, s.width, s.height, GL_RED, GL_FLOAT, cost.data().data());
   s.empty_vao.bind();
+  detail::resetGridState();
   s.move_mask.use();
   glUniform2i(s.move_mask.uniform("u_size"), s.width, s.height);
   detail::bindSampler(s.move_mask, "u_cost", 1, s.cost.id());
@@ -283,8 +284,7 @@ DistanceField GlShortestPaths::runPingPong(const ShortestPathOptions& options) {
   const int max_passes = options.max_passes > 0 ? options.max_passes : 8 * (s.width + s.height) + 16;
 
   s.empty_vao.bind();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
+  detail::resetGridState();
   s.ping_pong.use();
   glUniform1f(s.ping_pong.uniform("u_resolution"), static_cast<float>(options.resolution));
   glUniform1f(s.ping_pong.uniform("u_diagonal"), static_cast<float>(std::numbers::sqrt2 * options.resolution));

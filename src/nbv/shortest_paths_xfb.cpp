@@ -142,7 +142,11 @@ DistanceField GlShortestPaths::runTransformFeedback(const ShortestPathOptions& o
   std::size_t count = first.size();
   std::size_t in = 0;
   gl::Query written, generated;
-  glEnable(GL_RASTERIZER_DISCARD);
+  detail::resetGridState();
+  struct DiscardScope {  // rasterisation back on however the loop ends
+    DiscardScope() { glEnable(GL_RASTERIZER_DISCARD); }
+    ~DiscardScope() { glDisable(GL_RASTERIZER_DISCARD); }
+  } discard;
   while (static_cast<std::uint32_t>(field.passes) < max_rounds) {
     if (count == 0) {
       field.converged = true;
@@ -173,7 +177,6 @@ DistanceField GlShortestPaths::runTransformFeedback(const ShortestPathOptions& o
       count = cells;
     }
   }
-  glDisable(GL_RASTERIZER_DISCARD);
   glBindVertexArray(0);
   s.result = 0;
   return field;
