@@ -267,6 +267,8 @@ Features Context::features() const {
   f.atomic_counters = version >= 31 && f.max_fragment_atomic_counters > 0;
   f.transform_feedback = version >= 30 && glInteger(GL_MAX_TRANSFORM_FEEDBACK_SEPARATE_ATTRIBS) > 0;
   f.geometry_shaders = version >= 32 || has("GL_EXT_geometry_shader");
+  if (f.geometry_shaders) f.max_geometry_image_uniforms = glInteger(GL_MAX_GEOMETRY_IMAGE_UNIFORMS);
+  f.geometry_image_access = f.geometry_shaders && f.max_geometry_image_uniforms > 0;
   f.float_colour_buffers = version >= 32 || has("GL_EXT_color_buffer_float");
   return f;
 }
@@ -291,6 +293,8 @@ nlohmann::json Features::toJson() const {
           {"max_image_units", max_image_units},
           {"max_fragment_atomic_counters", max_fragment_atomic_counters},
           {"max_shader_storage_buffer_bindings", max_ssbo_bindings},
+          {"max_geometry_image_uniforms", max_geometry_image_uniforms},
+          {"geometry_image_access", geometry_image_access},
           {"extensions", extensions.size()}};
 }
 
@@ -307,12 +311,19 @@ std::string Features::briefReport() const {
       << "atomic counters   " << yes(atomic_counters) << " (" << max_fragment_atomic_counters
       << " in fragment shaders)\n"
       << "transform feedback " << yes(transform_feedback) << "\n"
-      << "geometry shaders  " << yes(geometry_shaders) << "\n"
+      << "geometry shaders  " << yes(geometry_shaders) << " (" << max_geometry_image_uniforms
+      << " image uniforms)\n"
       << "float colour FBOs " << yes(float_colour_buffers) << "\n"
       << "max texture size  " << max_texture_size << "\n"
       << "max draw buffers  " << max_draw_buffers << "\n"
       << "extensions        " << extensions.size();
   return out.str();
+}
+
+std::string Features::geometryImageAccessNote(const std::string& fallback) const {
+  if (geometry_image_access) return "";
+  const std::string what = geometry_shaders ? "GL_MAX_GEOMETRY_IMAGE_UNIFORMS is 0" : "no geometry shaders";
+  return renderer + ": " + what + " (no image access in geometry shaders); using " + fallback + " instead";
 }
 
 }  // namespace hnav::gl

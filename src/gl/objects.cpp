@@ -2,6 +2,7 @@
 
 #include "hnav/gl/objects.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 #include "hnav/gl/context.hpp"
@@ -62,6 +63,24 @@ void Texture::storage2D(GLenum internal_format, int width, int height) {
   checkError("glTexStorage2D");
 }
 
+void Texture::storageCube(GLenum internal_format, int size) {
+  glBindTexture(GL_TEXTURE_CUBE_MAP, id());
+  glTexStorage2D(GL_TEXTURE_CUBE_MAP, 1, internal_format, size, size);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  checkError("glTexStorage2D(GL_TEXTURE_CUBE_MAP)");
+}
+
+void Texture::storage2DArray(GLenum internal_format, int width, int height, int layers) {
+  glBindTexture(GL_TEXTURE_2D_ARRAY, id());
+  glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, internal_format, width, height, layers);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  checkError("glTexStorage3D(GL_TEXTURE_2D_ARRAY)");
+}
+
 void Renderbuffer::storage(GLenum internal_format, int width, int height) {
   glBindRenderbuffer(GL_RENDERBUFFER, id());
   glRenderbufferStorage(GL_RENDERBUFFER, internal_format, width, height);
@@ -76,6 +95,18 @@ void Framebuffer::bind() const {
 void Framebuffer::attach(GLenum attachment, const Texture& texture) const {
   glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture.id(), 0);
   checkError("glFramebufferTexture2D");
+}
+
+void Framebuffer::attachCubeFace(GLenum attachment, const Texture& cube, int face) const {
+  if (face < 0 || face > 5) throw std::invalid_argument("Framebuffer::attachCubeFace: face must be 0..5");
+  glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face),
+                         cube.id(), 0);
+  checkError("glFramebufferTexture2D(cube face)");
+}
+
+void Framebuffer::attachLayered(GLenum attachment, const Texture& texture) const {
+  glFramebufferTexture(GL_FRAMEBUFFER, attachment, texture.id(), 0);
+  checkError("glFramebufferTexture (layered)");
 }
 
 void Framebuffer::attach(GLenum attachment, const Renderbuffer& renderbuffer) const {
@@ -128,6 +159,7 @@ const char* stageName(GLenum stage) {
     case GL_VERTEX_SHADER: return "vertex";
     case GL_FRAGMENT_SHADER: return "fragment";
     case GL_COMPUTE_SHADER: return "compute";
+    case GL_GEOMETRY_SHADER: return "geometry";
     default: return "shader";
   }
 }
@@ -179,15 +211,28 @@ GLuint newProgram() {
 
 }  // namespace
 
-Program Program::graphics(const std::string& vertex, const std::string& fragment, const std::string& name) {
-  ShaderObject vs;
-  ShaderObject fs;
-  compile(vs, GL_VERTEX_SHADER, vertex, name);
-  compile(fs, GL_FRAGMENT_SHADER, fragment, name);
+namespace {
+
+// Compiles every (stage, source) and links them into one program.
+GLuint buildProgram(const std::vector<std::pair<GLenum, const std::string*>>& stages, const std::string& name) {
+  std::vector<ShaderObject> shaders(stages.size());
+  for (std::size_t i = 0; i < stages.size(); ++i) compile(shaders[i], stages[i].first, *stages[i].second, name);
   const GLuint program = newProgram();
-  glAttachShader(program, vs.id);
-  glAttachShader(program, fs.id);
-  return Program(link(program, name), name);
+  for (const auto& shader : shaders) glAttachShader(program, shader.id);
+  return link(program, name);
+}
+
+}  // namespace
+
+Program Program::graphics(const std::string& vertex, const std::string& fragment, const std::string& name) {
+  return Program(buildProgram({{GL_VERTEX_SHADER, &vertex}, {GL_FRAGMENT_SHADER, &fragment}}, name), name);
+}
+
+Program Program::graphics(const std::string& vertex, const std::string& geometry, const std::string& fragment,
+                          const std::string& name) {
+  return Program(buildProgram({{GL_VERTEX_SHADER, &vertex}, {GL_GEOMETRY_SHADER, &geometry},
+                               {GL_FRAGMENT_SHADER, &fragment}}, name),
+                 name);
 }
 
 Program Program::compute(const std::string& source, const std::string& name) {

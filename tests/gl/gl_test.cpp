@@ -166,6 +166,85 @@ void main() { result = value; })",
   }
 }
 
+TEST_F(GlTest, GeometryShaderRendersIntoEveryCubeFaceByLayer) {
+  const Features f = context_->features();
+  if (!f.geometry_shaders) GTEST_SKIP() << "skipped: " << f.renderer << " has no geometry shaders";
+  const int size = 4;
+  Texture cube;
+  cube.storageCube(GL_R32F, size);
+  Framebuffer layered;
+  layered.bind();
+  layered.attachLayered(GL_COLOR_ATTACHMENT0, cube);
+  layered.checkComplete("layered cube");
+  // One input triangle; the geometry shader emits it once per face with the face index as its value, and only
+  // over the lower-left half of each face (x + y < 0 in NDC), so a wrong layer or a missing stage shows.
+  Program program = Program::graphics(R"(#version 320 es
+const vec2 corners[3] = vec2[3](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0));
+void main() { gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0); })",
+                                      R"(#version 320 es
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 18) out;
+out float face;
+void main() {
+  for (int layer = 0; layer < 6; ++layer) {
+    for (int k = 0; k < 3; ++k) {
+      gl_Layer = layer;
+      face = float(layer) + 1.0;
+      gl_Position = gl_in[k].gl_Position;
+      EmitVertex();
+    }
+    EndPrimitive();
+  }
+})",
+                                      R"(#version 320 es
+precision highp float;
+in float face;
+out float result;
+void main() { result = face; })",
+                                      "test/layers");
+  VertexArray vao;
+  vao.bind();
+  glViewport(0, 0, size, size);
+  const float clear[4] = {-1.0f, 0.0f, 0.0f, 0.0f};
+  glClearBufferfv(GL_COLOR, 0, clear);
+  program.use();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  checkError("glDrawArrays (layered)");
+  Framebuffer one;
+  one.bind();
+  for (int face = 0; face < 6; ++face) {
+    one.attachCubeFace(GL_COLOR_ATTACHMENT0, cube, face);
+    one.checkComplete("cube face");
+    std::vector<float> pixels(static_cast<std::size_t>(size * size * 4));
+    glReadPixels(0, 0, size, size, GL_RGBA, GL_FLOAT, pixels.data());
+    checkError("glReadPixels (cube face)");
+    for (int y = 0; y < size; ++y) {
+      for (int x = 0; x < size; ++x) {
+        const float v = pixels[static_cast<std::size_t>((y * size + x) * 4)];
+        EXPECT_FLOAT_EQ(v, x + y + 1 < size ? static_cast<float>(face + 1) : -1.0f) << face << ": " << x << "," << y;
+      }
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  EXPECT_THROW(one.attachCubeFace(GL_COLOR_ATTACHMENT0, cube, 6), std::invalid_argument);
+}
+
+TEST_F(GlTest, GeometryImageAccessProbeAndItsFallbackNote) {
+  Features f = context_->features();
+  EXPECT_EQ(f.geometry_image_access, f.geometry_shaders && f.max_geometry_image_uniforms > 0);
+  EXPECT_EQ(f.toJson()["geometry_image_access"], f.geometry_image_access);
+  EXPECT_EQ(f.geometryImageAccessNote("ping-pong").empty(), f.geometry_image_access);
+  // A driver without it (the thesis's notebook GPU): the note names the limit and the fallback.
+  f.geometry_shaders = true;
+  f.max_geometry_image_uniforms = 0;
+  f.geometry_image_access = false;
+  const std::string note = f.geometryImageAccessNote("Algorithm 6.2 (ping-pong)");
+  EXPECT_NE(note.find("GL_MAX_GEOMETRY_IMAGE_UNIFORMS is 0"), std::string::npos) << note;
+  EXPECT_NE(note.find("Algorithm 6.2 (ping-pong)"), std::string::npos) << note;
+  f.geometry_shaders = false;
+  EXPECT_NE(f.geometryImageAccessNote("x").find("no geometry shaders"), std::string::npos);
+}
+
 TEST_F(GlTest, ShaderErrorsNameTheSourceAndCarryTheLog) {
   try {
     Program::graphics("#version 300 es\nvoid main() { gl_Position = undefined_thing; }\n",

@@ -61,11 +61,16 @@ struct Features {
   int max_image_units = 0;         ///< GL_MAX_IMAGE_UNITS
   int max_fragment_atomic_counters = 0;  ///< GL_MAX_FRAGMENT_ATOMIC_COUNTERS
   int max_ssbo_bindings = 0;       ///< GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS
+  int max_geometry_image_uniforms = 0;  ///< GL_MAX_GEOMETRY_IMAGE_UNIFORMS (0 without geometry shaders)
+  bool geometry_image_access = false;   ///< geometry shaders may read and write images (Alg. 6.3 needs it)
   std::vector<std::string> extensions;  ///< GL_EXTENSIONS
 
   nlohmann::json toJson() const;
   /// A few human-readable lines.
   std::string briefReport() const;
+  /// "" when geometry shaders can access images; otherwise one line saying what is missing and that `fallback`
+  /// is used instead (the thesis's notebook GPU lacked it, Table 6.2), for a caller to pass on to the user.
+  std::string geometryImageAccessNote(const std::string& fallback) const;
 };
 
 /// An EGL display + GLES 3.2 context without surfaces, current on the thread that created it. Move-only; the

@@ -47,6 +47,12 @@ class Texture : public Object {
   Texture() : Object(ObjectKind::kTexture) {}
   /// Immutable 2D storage (glTexStorage2D, one level, nearest filtering); leaves it bound to GL_TEXTURE_2D.
   void storage2D(GLenum internal_format, int width, int height);
+  /// Immutable cube-map storage, six size × size faces (one level, nearest filtering, clamped at the edges);
+  /// leaves it bound to GL_TEXTURE_CUBE_MAP. Faces are layers 0..5 in GL's order +X, −X, +Y, −Y, +Z, −Z.
+  void storageCube(GLenum internal_format, int size);
+  /// Immutable 2D-array storage, `layers` width × height images (one level, nearest filtering); leaves it
+  /// bound to GL_TEXTURE_2D_ARRAY.
+  void storage2DArray(GLenum internal_format, int width, int height, int layers);
 };
 
 /// A renderbuffer object.
@@ -65,6 +71,11 @@ class Framebuffer : public Object {
   void bind() const;
   /// Attaches a 2D texture at `attachment` (GL_COLOR_ATTACHMENTi, GL_DEPTH_ATTACHMENT) of the bound FBO.
   void attach(GLenum attachment, const Texture& texture) const;
+  /// Attaches face `face` (0..5: +X, −X, +Y, −Y, +Z, −Z) of a cube-map texture at `attachment` of the bound FBO.
+  void attachCubeFace(GLenum attachment, const Texture& cube, int face) const;
+  /// Attaches every layer of a cube-map or array texture (layered rendering: a geometry shader picks the layer
+  /// with gl_Layer) at `attachment` of the bound FBO (GLES 3.2).
+  void attachLayered(GLenum attachment, const Texture& texture) const;
   /// Attaches a renderbuffer at `attachment` of the bound FBO.
   void attach(GLenum attachment, const Renderbuffer& renderbuffer) const;
   /// Throws GlError with the status name when the bound framebuffer is incomplete; `what` names it.
@@ -97,6 +108,9 @@ class Program {
  public:
   /// Vertex + fragment program; `name` names the sources in errors (e.g. "scene/render.glsl").
   static Program graphics(const std::string& vertex, const std::string& fragment, const std::string& name);
+  /// Vertex + geometry + fragment program (GLES 3.2 or EXT_geometry_shader; Features::geometry_shaders).
+  static Program graphics(const std::string& vertex, const std::string& geometry, const std::string& fragment,
+                          const std::string& name);
   /// Compute program (GLES ≥ 3.1).
   static Program compute(const std::string& source, const std::string& name);
   /// Vertex-only program whose outputs `varyings` are captured by transform feedback (interleaved); the
