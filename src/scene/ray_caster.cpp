@@ -52,6 +52,70 @@ RayCaster::RayCaster(const PosedGeometry& geometry) : impl_(std::make_unique<Imp
 
 RayCaster::~RayCaster() = default;
 
+namespace {
+
+RayHit castOne(RTCScene scene, RTCIntersectContext& context, const Eigen::Vector3d& origin,
+               const Eigen::Vector3d& direction, double near, double far) {
+  RTCRayHit ray{};
+  ray.ray.org_x = static_cast<float>(origin.x());
+  ray.ray.org_y = static_cast<float>(origin.y());
+  ray.ray.org_z = static_cast<float>(origin.z());
+  ray.ray.dir_x = static_cast<float>(direction.x());
+  ray.ray.dir_y = static_cast<float>(direction.y());
+  ray.ray.dir_z = static_cast<float>(direction.z());
+  ray.ray.tnear = static_cast<float>(near);
+  ray.ray.tfar = static_cast<float>(far);
+  ray.ray.mask = 0xFFFFFFFFu;
+  ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &context, &ray);
+  RayHit out;
+  if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID) return out;
+  out.primitive = ray.hit.primID;
+  out.b1 = ray.hit.u;
+  out.b2 = ray.hit.v;
+  out.distance = ray.ray.tfar;
+  return out;
+}
+
+// Runs rows(first, step) on up to 8 threads, interleaving rows.
+template <typename Rows>
+void forRows(const Rows& rows) {
+  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+  std::vector<std::thread> workers;
+  for (int i = 1; i < threads; ++i) workers.emplace_back(rows, i, threads);
+  rows(0, threads);
+  for (auto& worker : workers) worker.join();
+}
+
+}  // namespace
+
+RayHit RayCaster::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double near,
+                       double far) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  return castOne(impl_->scene, context, origin, direction, near, far);
+}
+
+std::vector<RayHit> RayCaster::pixelHits(const CameraModel& camera) const {
+  std::string why;
+  if (!camera.isValid(&why)) throw InputError("camera", why);
+  std::vector<RayHit> out(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height));
+  const Eigen::Matrix3d rotation = camera.pose.linear();
+  const Eigen::Vector3d origin = camera.pose.translation();
+  forRows([&](int first, int step) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (int v = first; v < camera.height; v += step) {
+      for (int u = 0; u < camera.width; ++u) {
+        out[static_cast<std::size_t>(v) * static_cast<std::size_t>(camera.width) + static_cast<std::size_t>(u)] =
+            castOne(impl_->scene, context, origin, rotation * camera.rayDirection(u, v), camera.near, camera.far);
+      }
+    }
+  });
+  return out;
+}
+
 RenderImages RayCaster::render(const CameraModel& camera, const RenderSelection& what) const {
   std::string why;
   if (!camera.isValid(&why)) throw InputError("camera", why);
@@ -74,29 +138,17 @@ RenderImages RayCaster::render(const CameraModel& camera, const RenderSelection&
       for (int u = 0; u < camera.width; ++u) {
         const Eigen::Vector3d local = camera.rayDirection(u, v);
         const Eigen::Vector3d direction = rotation * local;  // z component along the axis is 1: t = depth
-        RTCRayHit ray{};
-        ray.ray.org_x = static_cast<float>(origin.x());
-        ray.ray.org_y = static_cast<float>(origin.y());
-        ray.ray.org_z = static_cast<float>(origin.z());
-        ray.ray.dir_x = static_cast<float>(direction.x());
-        ray.ray.dir_y = static_cast<float>(direction.y());
-        ray.ray.dir_z = static_cast<float>(direction.z());
-        ray.ray.tnear = static_cast<float>(camera.near);
-        ray.ray.tfar = static_cast<float>(camera.far);
-        ray.ray.mask = 0xFFFFFFFFu;
-        ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(impl_->scene, &context, &ray);
-        if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+        const RayHit hit = castOne(impl_->scene, context, origin, direction, camera.near, camera.far);
+        if (!hit.hit()) continue;
         const std::size_t pixel = static_cast<std::size_t>(v) * static_cast<std::size_t>(camera.width) +
                                   static_cast<std::size_t>(u);
-        const auto& t = g.triangles[ray.hit.primID];
-        const float b1 = ray.hit.u;
-        const float b2 = ray.hit.v;
+        const auto& t = g.triangles[hit.primitive];
+        const float b1 = hit.b1;
+        const float b2 = hit.b2;
         const float b0 = 1.0f - b1 - b2;
         Eigen::Vector3f normal = b0 * g.normals[t[0]] + b1 * g.normals[t[1]] + b2 * g.normals[t[2]];
         if (normal.norm() > 0.0f) normal.normalize();
-        if (what.depth) out.depth[pixel] = ray.ray.tfar;
+        if (what.depth) out.depth[pixel] = hit.distance;
         if (what.normal) {
           for (int k = 0; k < 3; ++k) out.normal[3 * pixel + static_cast<std::size_t>(k)] = normal[k];
         }
@@ -114,11 +166,7 @@ RenderImages RayCaster::render(const CameraModel& camera, const RenderSelection&
       }
     }
   };
-  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
-  std::vector<std::thread> workers;
-  for (int i = 1; i < threads; ++i) workers.emplace_back(rows, i, threads);
-  rows(0, threads);
-  for (auto& worker : workers) worker.join();
+  forRows(rows);
   return out;
 }
 

@@ -223,3 +223,48 @@ TEST(SceneRender, RenderSelectionParsesAndRejects) {
 
 }  // namespace
 }  // namespace hnav::scene
+
+namespace hnav::scene {
+namespace {
+
+TEST(SceneRender, RayHitsCarryThePrimitiveAndBarycentricsOfTheRenderedSurface) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  const Scene scene = loadScene(path);
+  const ArticulationState state = ArticulationState::uniform(scene, 1.0);
+  const PosedGeometry geometry = poseScene(scene, state);
+  const RayCaster caster(geometry);
+  const CameraModel camera = sceneCamera(scene, scene.findCamera("NBVcam"), state, 160);
+  RenderSelection what;
+  what.object_id = true;
+  const RenderImages images = caster.render(camera, what);
+  const std::vector<RayHit> hits = caster.pixelHits(camera);
+  ASSERT_EQ(hits.size(), images.depth.size());
+  std::size_t hit_count = 0;
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const RayHit& h = hits[static_cast<std::size_t>(v * camera.width + u)];
+      ASSERT_EQ(h.hit(), images.depthAt(u, v) > 0.0f);
+      if (!h.hit()) continue;
+      ++hit_count;
+      const auto& t = geometry.triangles[h.primitive];
+      EXPECT_EQ(geometry.object_ids[t[0]], images.idAt(u, v));
+      EXPECT_GE(h.b1, 0.0f);
+      EXPECT_GE(h.b2, 0.0f);
+      EXPECT_LE(h.b1 + h.b2, 1.0f + 1e-6f);
+      // The barycentric point of the triangle is the point along the ray at the hit distance.
+      const Eigen::Vector3f on_triangle = (1.0f - h.b1 - h.b2) * geometry.positions[t[0]] +
+                                          h.b1 * geometry.positions[t[1]] + h.b2 * geometry.positions[t[2]];
+      const Eigen::Vector3d along = camera.pose * (camera.rayDirection(u, v) * static_cast<double>(h.distance));
+      EXPECT_LT((on_triangle.cast<double>() - along).norm(), 1e-4) << u << "," << v;
+    }
+  }
+  EXPECT_GT(hit_count, hits.size() / 2);
+  // One ray by hand: straight down from above the floor hits the floor plane at z = 0.
+  const RayHit down = caster.cast({1.5, 1.5, 1.0}, {0.0, 0.0, -1.0}, 0.0, 10.0);
+  ASSERT_TRUE(down.hit());
+  EXPECT_NEAR(down.distance, 1.0f, 1e-5f);
+  EXPECT_FALSE(caster.cast({1.5, 1.5, 1.0}, {0.0, 0.0, 1.0}, 0.0, 10.0).hit());
+}
+
+}  // namespace
+}  // namespace hnav::scene

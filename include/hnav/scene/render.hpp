@@ -42,6 +42,18 @@ struct RenderImages {
   std::uint32_t idAt(int u, int v) const { return object_id[static_cast<std::size_t>(v) * width + u]; }
 };
 
+/// The first triangle a ray meets: its index into PosedGeometry::triangles and barycentric coordinates, so a
+/// caller can interpolate any vertex attribute (texture coordinates → texels, the CPU reference of ch. 6.4.4).
+struct RayHit {
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;  ///< `primitive` of a ray that hits nothing
+  std::uint32_t primitive = kNone;  ///< triangle index
+  float b1 = 0.0f;                  ///< barycentric weight of the triangle's second vertex
+  float b2 = 0.0f;                  ///< barycentric weight of the third (the first has 1 − b1 − b2)
+  float distance = 0.0f;            ///< ray parameter of the hit: metres × |direction|
+
+  bool hit() const { return primitive != kNone; }
+};
+
 /// A CPU ray caster (Embree 3) over the triangles of a posed scene.
 class RayCaster {
  public:
@@ -52,6 +64,10 @@ class RayCaster {
 
   /// Casts one ray per pixel centre.
   RenderImages render(const CameraModel& camera, const RenderSelection& what = {}) const;
+  /// The hit of one pixel-centre ray per pixel (row-major, row 0 at the top); distance = depth along the axis.
+  std::vector<RayHit> pixelHits(const CameraModel& camera) const;
+  /// The hit of the ray origin + t · direction for t ∈ [near, far].
+  RayHit cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double near, double far) const;
 
  private:
   struct Impl;
