@@ -15,7 +15,7 @@ option(HNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
-set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions coverage demo)
+set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions coverage nbv demo)
 foreach(module IN LISTS HNAV_OPTIONAL_MODULES)
   string(TOUPPER ${module} upper)
   option(HNAV_WITH_${upper} "Build the hnav::${module} module (when its dependencies are found)" ON)
@@ -105,6 +105,8 @@ hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR
 # coverage (ch. 5): robot model, postures and their costs, the inverse reachability map; no other module yet.
 hnav_decide(coverage PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl URDFDOM_FOUND:urdfdom
                           SQLite3_FOUND:sqlite3)
+# nbv (ch. 6): next-best-view kernels on the GL pipeline over articulated scenes.
+hnav_decide(nbv MODULES gl scene)
 hnav_decide(demo MODULES viz)
 
 add_subdirectory(src)

@@ -1,7 +1,7 @@
 # Google Benchmark programs, one per module: bench_<module> from bench/<module>_*.cpp.
 # Results and the commands that made them live in docs/benchmarks.md.
 # Only for the modules that are built (HNAV_HAVE_<MODULE>).
-foreach(module core tsp explore features slam scene directions)
+foreach(module core tsp explore features slam scene directions nbv)
   string(TOUPPER ${module} upper)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}_*.cpp)
   if(bench_sources AND HNAV_HAVE_${upper})

@@ -40,6 +40,10 @@ if(HNAV_HAVE_COVERAGE)
   hnav_module(NAME coverage DEPS hnav::core PRIVATE_DEPS $<BUILD_INTERFACE:hnav_kdl> ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} fcl
                  PkgConfig::URDFDOM SQLite::SQLite3)
 endif()
+if(HNAV_HAVE_NBV)
+  # Next-best-view coverage of articulated scenes (ch. 6): the GL kernels and their CPU references.
+  hnav_module(NAME nbv DEPS hnav::core hnav::gl hnav::scene)
+endif()
 if(HNAV_HAVE_DEMO)
   # The demo page composes a section per system that is built; nothing depends on it but the CLI.
   set(demo_deps hnav::core hnav::viz)

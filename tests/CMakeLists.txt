@@ -57,3 +57,7 @@ endif()
 if(HNAV_HAVE_COVERAGE)
   hnav_test_suite(NAME coverage DEPS hnav::coverage)
 endif()
+if(HNAV_HAVE_NBV)
+  hnav_test_suite(NAME nbv DEPS hnav::nbv NO_LEAK_CHECK)
+  target_include_directories(test_nbv PRIVATE ${PROJECT_SOURCE_DIR}/tests/scene)  # the shared GL context
+endif()

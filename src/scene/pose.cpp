@@ -173,7 +173,7 @@ PosedGeometry poseScene(const Scene& scene, const ArticulationState& state) {
         out.normals.push_back(normal.cast<float>());
         out.colours.push_back(colour);
         out.object_ids.push_back(node.object_id);
-        out.uvs.push_back(textured ? mesh.uvs[v] : Eigen::Vector2f::Zero());
+        out.uvs.push_back(mesh.uvs.size() == mesh.positions.size() ? mesh.uvs[v] : Eigen::Vector2f::Zero());
         out.texture_ids.push_back(textured ? material.texture : -1);
       }
       for (const auto& t : mesh.triangles) out.triangles.push_back({base + t[0], base + t[1], base + t[2]});

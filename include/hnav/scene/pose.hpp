@@ -32,7 +32,7 @@ struct PosedGeometry {
   std::vector<Eigen::Vector3f> normals;                 ///< world, unit
   std::vector<Eigen::Vector3f> colours;                 ///< diffuse colour of the vertex's material
   std::vector<std::uint32_t> object_ids;                ///< object id of the vertex's node
-  std::vector<Eigen::Vector2f> uvs;                     ///< texture coordinates of the vertex's mesh, (0, 0) without
+  std::vector<Eigen::Vector2f> uvs;                     ///< the mesh's texture coordinates (kept without a texture: ch. 6 texel grids), (0, 0) without
   std::vector<std::int32_t> texture_ids;                ///< index into `textures` of the vertex's material, -1 = none
   std::vector<Texture> textures;                        ///< the scene's textures
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< indices into the arrays above
