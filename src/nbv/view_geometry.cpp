@@ -41,23 +41,33 @@ Eigen::Matrix4f viewProjection(const scene::CameraModel& camera) {
   return scene::projectionMatrix(camera) * camera.pose.inverse().matrix().cast<float>();
 }
 
-std::vector<RoiVertex> roiVertices(const scene::PosedGeometry& geometry, const RoiTexels& roi) {
+std::vector<RoiVertex> labelledVertices(const scene::PosedGeometry& geometry, const RoiTexels& roi,
+                                        const std::vector<std::uint8_t>& keep, std::uint8_t wanted, bool surfaces,
+                                        float lift) {
   std::vector<RoiVertex> out;
   for (std::size_t t = 0; t < geometry.triangles.size(); ++t) {
-    const std::int32_t r = roi.triangle_roi[t];
-    if (r < 0) continue;
+    if (keep[t] != wanted) continue;
+    const std::int32_t r = surfaces ? kSurfaceLayer : roi.triangle_roi[t];
     for (std::size_t k = 0; k < 3; ++k) {
       RoiVertex v{};
       const Eigen::Vector3f& p = geometry.positions[geometry.triangles[t][k]];
-      for (int c = 0; c < 3; ++c) v.position[c] = p[c];
-      v.uv[0] = roi.triangle_uv[t][k].x();
-      v.uv[1] = roi.triangle_uv[t][k].y();
+      v.position[0] = p.x();
+      v.position[1] = p.y();
+      v.position[2] = p.z() + lift;
       v.layer = r;
-      v.size = roi.grids[static_cast<std::size_t>(r)].size;
+      if (r >= 0) {
+        v.uv[0] = roi.triangle_uv[t][k].x();
+        v.uv[1] = roi.triangle_uv[t][k].y();
+        v.size = roi.grids[static_cast<std::size_t>(r)].size;
+      }
       out.push_back(v);
     }
   }
   return out;
+}
+
+std::vector<RoiVertex> roiVertices(const scene::PosedGeometry& geometry, const RoiTexels& roi) {
+  return labelledVertices(geometry, roi, roiTriangles(roi), 1, false, 0.0f);
 }
 
 std::vector<float> trianglePositions(const scene::PosedGeometry& geometry, const std::vector<std::uint8_t>& keep,

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "hnav/gl/objects.hpp"
+#include "hnav/nbv/panorama.hpp"
 #include "hnav/nbv/texel_grid.hpp"
 #include "hnav/scene/camera.hpp"
 #include "hnav/scene/pose.hpp"
@@ -38,6 +39,15 @@ struct RoiVertex {
 /// Three unshared vertices per region-of-interest triangle.
 std::vector<RoiVertex> roiVertices(const scene::PosedGeometry& geometry, const RoiTexels& roi);
 
+/// Layer of RoiVertex for camera-surface vertices (regions have layers ≥ 0, other surfaces −1).
+constexpr std::int32_t kSurfaceLayer = -2;
+
+/// Three unshared vertices per triangle with keep[t] == wanted: regions carry their layer and texel coordinates,
+/// other triangles layer −1, or kSurfaceLayer for all when `surfaces`; raised by `lift` metres.
+std::vector<RoiVertex> labelledVertices(const scene::PosedGeometry& geometry, const RoiTexels& roi,
+                                        const std::vector<std::uint8_t>& keep, std::uint8_t wanted, bool surfaces,
+                                        float lift);
+
 /// Positions (xyz floats) of the triangles with keep[t] == wanted, three per triangle, raised by `lift` metres.
 std::vector<float> trianglePositions(const scene::PosedGeometry& geometry, const std::vector<std::uint8_t>& keep,
                                      std::uint8_t wanted, float lift = 0.0f);
@@ -55,5 +65,9 @@ bool frontFacing(const scene::PosedGeometry& geometry, std::uint32_t triangle, c
 
 /// Texel coordinates of a ray hit on a region-of-interest triangle.
 Eigen::Vector2f hitUv(const RoiTexels& roi, std::uint32_t triangle, float b1, float b2);
+
+/// View-projection of cube face `face` (0..5: +X, −X, +Y, −Y, +Z, −Z) at `centre`, so that window column and row
+/// are the face's s and t texels (a mirrored frame: cube faces are seen from inside).
+Eigen::Matrix4f cubeFaceViewProjection(int face, const Eigen::Vector3d& centre, const PanoramaOptions& options);
 
 }  // namespace hnav::nbv::detail

@@ -132,7 +132,6 @@ TEST_F(InformationGain, GlMarksTheTexelsTheRayCasterSees) {
       for (std::size_t i = 0; i < gl_new[r].size(); ++i) gl_new[r][i] = after.observed[r][i] && !before.observed[r][i];
     }
     EXPECT_EQ(count(gl_new), gl_gain) << "the atomic counter counts exactly the texels marked";
-    std::printf("DEBUG gl %zu cpu %zu\n", gl_gain, cpu_gain);
     // Stated bound: GL and the reference agree on all but 1 % (+ 5 texels) of the texels either marks.
     const double bound = 0.01 * static_cast<double>(std::max(gl_gain, cpu_gain)) + 5.0;
     EXPECT_LE(static_cast<double>(std::max(gl_gain, cpu_gain) - std::min(gl_gain, cpu_gain)), bound);
