@@ -90,6 +90,10 @@ void main() {
   result = vec4(label, 0.0, 0.0, 0.0);
 })";
 
+// Obstacles only fill the depth buffer (the thesis's "obstacles (depth only)"); their label is the cleared 0.
+const char* kDepthFragment = R"(#version 320 es
+void main() {})";
+
 const char* kScreenVertex = R"(#version 320 es
 const vec2 corners[3] = vec2[3](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
 void main() { gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0); })";
@@ -116,6 +120,10 @@ struct GlPanorama::Impl {
   bool layered = false;
   std::string note;
   std::optional<gl::Program> label_program;
+  std::optional<gl::Program> depth_program;
+  gl::VertexArray obstacle_vao;
+  gl::Buffer obstacle_buffer;
+  GLsizei obstacle_vertices = 0;
   gl::Program equirect_program;
   gl::VertexArray scene_vao;
   gl::Buffer scene_buffer;
@@ -151,6 +159,9 @@ GlPanorama::GlPanorama(gl::Context& context, const scene::Scene& scene, const sc
   m.label_program.emplace(m.layered ? gl::Program::graphics(kLayeredVertex, kLayeredGeometry, kLabelFragment,
                                                             "nbv/panorama.cpp (layered cube map)")
                                     : gl::Program::graphics(kFaceVertex, kLabelFragment, "nbv/panorama.cpp (cube face)"));
+  m.depth_program.emplace(m.layered ? gl::Program::graphics(kLayeredVertex, kLayeredGeometry, kDepthFragment,
+                                                            "nbv/panorama.cpp (layered cube map depth)")
+                                    : gl::Program::graphics(kFaceVertex, kDepthFragment, "nbv/panorama.cpp (cube face depth)"));
   m.label_program->use();
   glUniform1i(m.label_program->uniform("observed"), 0);
   m.equirect_program.use();
@@ -183,11 +194,16 @@ void GlPanorama::setGeometry(const scene::Scene& scene, const scene::PosedGeomet
   }
   Impl& m = *impl_;
   m.context->makeCurrent();
-  const auto surfaces = detail::cameraSurfaceTriangles(scene, geometry);
-  const auto scene_vertices = detail::labelledVertices(geometry, roi, surfaces, 0, false, 0.0f);
+  // Per triangle: 0 obstacle, 1 region of interest, 2 camera surface.
+  std::vector<std::uint8_t> kind = detail::cameraSurfaceTriangles(scene, geometry);
+  for (std::size_t t = 0; t < kind.size(); ++t) kind[t] = kind[t] ? 2 : (roi.triangle_roi[t] >= 0 ? 1 : 0);
+  const auto obstacle_vertices = detail::labelledVertices(geometry, roi, kind, 0, false, 0.0f);
+  detail::uploadRoiVertices(m.obstacle_vao, m.obstacle_buffer, obstacle_vertices);
+  m.obstacle_vertices = static_cast<GLsizei>(obstacle_vertices.size());
+  const auto scene_vertices = detail::labelledVertices(geometry, roi, kind, 1, false, 0.0f);
   detail::uploadRoiVertices(m.scene_vao, m.scene_buffer, scene_vertices);
   m.scene_vertices = static_cast<GLsizei>(scene_vertices.size());
-  const auto surface_vertices = detail::labelledVertices(geometry, roi, surfaces, 1, true,
+  const auto surface_vertices = detail::labelledVertices(geometry, roi, kind, 2, true,
                                                          static_cast<float>(m.options.camera_height));
   detail::uploadRoiVertices(m.surface_vao, m.surface_buffer, surface_vertices);
   m.surface_vertices = static_cast<GLsizei>(surface_vertices.size());
@@ -199,7 +215,6 @@ void GlPanorama::render(const Eigen::Vector3d& centre, const GlInformationGain& 
   const int n = m.options.face_size;
   std::array<Eigen::Matrix4f, 6> faces;
   for (int f = 0; f < 6; ++f) faces[static_cast<std::size_t>(f)] = detail::cubeFaceViewProjection(f, centre, m.options);
-  m.label_program->use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D_ARRAY, observed.observedTexture().id());
   glViewport(0, 0, n, n);
@@ -210,9 +225,19 @@ void GlPanorama::render(const Eigen::Vector3d& centre, const GlInformationGain& 
   glFrontFace(GL_CCW);  // the mirrored face frames undo the projection's flip of the winding
   const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const float far_depth = 1.0f;
-  // Pass 1 draws the scene's labels (r), pass 2 the camera surfaces (g, b, a) behind nothing that pass 1 drew.
-  const auto draw = [&](GLint matrix_location, const Eigen::Matrix4f* matrices, GLsizei count) {
-    glUniformMatrix4fv(matrix_location, count, GL_FALSE, matrices->data());
+  // Pass 1: obstacles into the depth buffer only; pass 2: the regions' labels (r); pass 3: the camera surfaces
+  // (g, b, a) where nothing of passes 1–2 is nearer.
+  const char* matrix = m.layered ? "faces" : "view_projection";
+  const GLint depth_matrix = m.depth_program->uniform(matrix);
+  const GLint label_matrix = m.label_program->uniform(matrix);
+  const auto draw = [&](const Eigen::Matrix4f* matrices, GLsizei count) {
+    m.depth_program->use();
+    glUniformMatrix4fv(depth_matrix, count, GL_FALSE, matrices->data());
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    m.obstacle_vao.bind();
+    glDrawArrays(GL_TRIANGLES, 0, m.obstacle_vertices);
+    m.label_program->use();
+    glUniformMatrix4fv(label_matrix, count, GL_FALSE, matrices->data());
     glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
     m.scene_vao.bind();
     glDrawArrays(GL_TRIANGLES, 0, m.scene_vertices);
@@ -225,16 +250,15 @@ void GlPanorama::render(const Eigen::Vector3d& centre, const GlInformationGain& 
   if (m.layered) {
     glClearBufferfv(GL_COLOR, 0, zero);
     glClearBufferfv(GL_DEPTH, 0, &far_depth);
-    draw(m.label_program->uniform("faces"), faces.data(), 6);
+    draw(faces.data(), 6);
   } else {
-    const GLint location = m.label_program->uniform("view_projection");
     for (int f = 0; f < 6; ++f) {
       m.cube_fbo.attachCubeFace(GL_COLOR_ATTACHMENT0, m.cube, f);
       m.cube_fbo.attachCubeFace(GL_DEPTH_ATTACHMENT, m.cube_depth, f);
       if (f == 0) m.cube_fbo.checkComplete("cube face");
       glClearBufferfv(GL_COLOR, 0, zero);
       glClearBufferfv(GL_DEPTH, 0, &far_depth);
-      draw(location, &faces[static_cast<std::size_t>(f)], 1);
+      draw(&faces[static_cast<std::size_t>(f)], 1);
     }
   }
   gl::checkError("GlPanorama::render (cube map)");
