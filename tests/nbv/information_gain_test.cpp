@@ -4,6 +4,8 @@
 
 #include "hnav/core/error.hpp"
 #include "hnav/nbv/information_gain.hpp"
+#include "hnav/nbv/panorama.hpp"
+#include "hnav/scene/generator.hpp"
 #include "nbv_support.hpp"
 #include "render_support.hpp"
 #include "test_support.hpp"
@@ -174,6 +176,61 @@ TEST_F(InformationGain, ClosedDoorHidesTheTargetAndUploadedObservationsCount) {
   EXPECT_EQ(gl.gain(front, false), 0u);
   EXPECT_DOUBLE_EQ(gl.observations().coverage(roi_open), 1.0);
   EXPECT_THROW(gl.gain(scene::CameraModel{.width = 0}, false), InputError);
+}
+
+// A generated kitchen (every door and drawer open): several regions, so several layers of the texel array with
+// grids of their own sizes; GL and the reference agree on each.
+TEST(InformationGainKitchen, EveryRegionLayerMatchesTheReference) {
+  HNAV_REQUIRE_GL(context);
+  scene::GeneratorOptions generator;
+  generator.seed = 7;
+  generator.texture_size = 32;
+  const scene::Scene scene = scene::generateScene(generator);
+  const scene::ArticulationState open = scene::ArticulationState::uniform(scene, 1.0);
+  const scene::PosedGeometry geometry = scene::poseScene(scene, open);
+  TexelGridOptions grid;
+  grid.texel_size = 0.01;
+  const RoiTexels roi = buildRoiTexels(scene, geometry, grid);
+  ASSERT_GE(roi.grids.size(), 3u);
+  GlInformationGain gl(*context, scene, geometry, roi);
+  const CpuInformationGain cpu(scene, geometry, roi);
+  TexelObservations state = TexelObservations::none(roi);
+  const scene::CameraModel camera = scene::sceneCamera(scene, scene.findCamera("Camera"), open, 320);
+  const std::size_t gl_gain = gl.gain(camera, true);
+  const std::size_t cpu_gain = cpu.gain(camera, state, true);
+  EXPECT_GT(cpu_gain, 0u);
+  EXPECT_LE(static_cast<double>(std::max(gl_gain, cpu_gain) - std::min(gl_gain, cpu_gain)),
+            0.01 * static_cast<double>(cpu_gain) + 5.0);
+  const TexelObservations observed = gl.observations();
+  std::size_t regions_seen = 0;
+  for (std::size_t r = 0; r < roi.grids.size(); ++r) {
+    std::size_t gl_count = 0;
+    std::size_t cpu_count = 0;
+    for (std::size_t i = 0; i < state.observed[r].size(); ++i) {
+      gl_count += observed.observed[r][i];
+      cpu_count += state.observed[r][i];
+    }
+    regions_seen += cpu_count > 0;
+    EXPECT_LE(static_cast<double>(std::max(gl_count, cpu_count) - std::min(gl_count, cpu_count)),
+              0.01 * static_cast<double>(cpu_count) + 5.0) << roi.grids[r].name;
+  }
+  EXPECT_GE(regions_seen, 2u) << "the overview camera looks into several open cupboards";
+  // The panorama labels those regions' texels as observed now.
+  PanoramaOptions options;
+  options.face_size = 256;
+  options.width = 512;
+  GlPanorama panorama(*context, scene, geometry, roi, options);
+  panorama.render(camera.pose.translation(), gl);
+  const Panorama gl_image = panorama.read();
+  const Panorama cpu_image = CpuPanorama(scene, geometry, roi, options).render(camera.pose.translation(), state);
+  std::size_t mismatched = 0;
+  std::size_t observed_pixels = 0;
+  for (std::size_t i = 0; i < gl_image.label.size(); ++i) {
+    mismatched += gl_image.label[i] != cpu_image.label[i];
+    observed_pixels += cpu_image.label[i] == static_cast<std::uint8_t>(PanoramaLabel::kObserved);
+  }
+  EXPECT_GT(observed_pixels, 0u);
+  EXPECT_LE(mismatched, gl_image.label.size() / 100);
 }
 
 }  // namespace
