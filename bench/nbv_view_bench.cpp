@@ -118,6 +118,14 @@ void CpuPanoramaBench(benchmark::State& state) {
 }
 BENCHMARK(CpuPanoramaBench)->Name("Panorama/cpu/6x1024^2->1024x512")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(3);
 
+// The layered panorama of the setup's centre, rendered once.
+std::unique_ptr<GlPanorama> renderedPanorama(gl::Context& c, const Setup& s) {
+  GlInformationGain gain(c, s.scene, s.geometry, s.roi);
+  auto panorama = std::make_unique<GlPanorama>(c, s.scene, s.geometry, s.roi, panoramaOptions(true));
+  panorama->render(s.centre, gain);
+  return panorama;
+}
+
 MapFrame frame256() {
   MapFrame f;
   f.origin = {-1.9, -2.2};
@@ -131,16 +139,14 @@ void GlUtilityMapBench(benchmark::State& state) {
   const Setup* s = setup();
   gl::Context* c = context();
   if (s == nullptr || c == nullptr) return state.SkipWithError("no cupboard scene or no EGL");
-  GlInformationGain gain(*c, s->scene, s->geometry, s->roi);
-  GlPanorama panorama(*c, s->scene, s->geometry, s->roi, panoramaOptions(true));
-  panorama.render(s->centre, gain);
+  const auto panorama = renderedPanorama(*c, *s);
   GlUtilityMap map(*c, frame256());
   map.setCost(Grid2D<float>(256, 256, 0.0f));
-  map.add(panorama);
+  map.add(*panorama);
   map.read();
   for (auto _ : state) {
     map.clear();
-    map.add(panorama);
+    map.add(*panorama);
     benchmark::DoNotOptimize(map.read());
   }
 }
@@ -150,10 +156,8 @@ void CpuUtilityMapBench(benchmark::State& state) {
   const Setup* s = setup();
   gl::Context* c = context();
   if (s == nullptr || c == nullptr) return state.SkipWithError("no cupboard scene or no EGL");
-  GlInformationGain gain(*c, s->scene, s->geometry, s->roi);
-  GlPanorama panorama(*c, s->scene, s->geometry, s->roi, panoramaOptions(true));
-  panorama.render(s->centre, gain);
-  const std::vector<Panorama> panoramas = {panorama.read()};
+  const auto panorama = renderedPanorama(*c, *s);
+  const std::vector<Panorama> panoramas = {panorama->read()};
   const Grid2D<float> cost(256, 256, 0.0f);
   for (auto _ : state) benchmark::DoNotOptimize(cpuUtilityMap(panoramas, cost, frame256()));
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "hnav/scene/camera.hpp"
+#include "hnav/nbv/texel_grid.hpp"
 #include "hnav/scene/load.hpp"
 
 namespace hnav::nbv::testing {
@@ -27,6 +28,25 @@ inline scene::CameraModel lookAt(const Eigen::Vector3d& eye, const Eigen::Vector
   camera.cx = 0.5 * width - 0.5;
   camera.cy = 0.5 * height - 0.5;
   return camera;
+}
+
+/// The cupboard posed with every articulation at p, and its texel grids of `grid_size` texels per side.
+struct PosedCupboard {
+  scene::Scene scene;
+  scene::ArticulationState state;
+  scene::PosedGeometry geometry;
+  RoiTexels roi;
+};
+
+inline PosedCupboard poseCupboard(const std::filesystem::path& path, double p, int grid_size) {
+  PosedCupboard c;
+  c.scene = scene::loadScene(path);
+  c.state = scene::ArticulationState::uniform(c.scene, p);
+  c.geometry = scene::poseScene(c.scene, c.state);
+  TexelGridOptions grid;
+  grid.size = grid_size;
+  c.roi = buildRoiTexels(c.scene, c.geometry, grid);
+  return c;
 }
 
 }  // namespace hnav::nbv::testing

@@ -78,12 +78,11 @@ Comparison compare(const Panorama& a, const Panorama& b) {
 TEST(Panorama, CupboardGlPanoramaEqualsTheRayCastReferenceLayeredAndInSixPasses) {
   HNAV_REQUIRE_GL(context);
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  const scene::Scene scene = scene::loadScene(path);
-  const scene::ArticulationState open = scene::ArticulationState::uniform(scene, 1.0);
-  const scene::PosedGeometry geometry = scene::poseScene(scene, open);
-  TexelGridOptions grid;
-  grid.size = 128;
-  const RoiTexels roi = buildRoiTexels(scene, geometry, grid);
+  const testing::PosedCupboard cupboard = testing::poseCupboard(path, 1.0, 128);
+  const scene::Scene& scene = cupboard.scene;
+  const scene::ArticulationState& open = cupboard.state;
+  const scene::PosedGeometry& geometry = cupboard.geometry;
+  const RoiTexels& roi = cupboard.roi;
   GlInformationGain gain(*context, scene, geometry, roi);
   // Observe part of the target first, so both labels occur.
   TexelObservations observations = TexelObservations::none(roi);

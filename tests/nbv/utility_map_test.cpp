@@ -5,6 +5,7 @@
 #include "hnav/core/error.hpp"
 #include "hnav/nbv/utility_map.hpp"
 #include "hnav/scene/load.hpp"
+#include "nbv_support.hpp"
 #include "render_support.hpp"
 #include "test_support.hpp"
 
@@ -76,12 +77,11 @@ TEST(UtilityMap, ReachablePoseGainsTheUnobservedPixelsInTheWindowOppositeIt) {
 TEST(UtilityMap, GlComputeEqualsTheCpuReferenceOnCupboardPanoramas) {
   HNAV_REQUIRE_GL(context);
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  const scene::Scene scene = scene::loadScene(path);
-  const scene::ArticulationState open = scene::ArticulationState::uniform(scene, 1.0);
-  const scene::PosedGeometry geometry = scene::poseScene(scene, open);
-  TexelGridOptions grid;
-  grid.size = 128;
-  const RoiTexels roi = buildRoiTexels(scene, geometry, grid);
+  const testing::PosedCupboard cupboard = testing::poseCupboard(path, 1.0, 128);
+  const scene::Scene& scene = cupboard.scene;
+  const scene::ArticulationState& open = cupboard.state;
+  const scene::PosedGeometry& geometry = cupboard.geometry;
+  const RoiTexels& roi = cupboard.roi;
   GlInformationGain gain(*context, scene, geometry, roi);
   PanoramaOptions options;
   options.face_size = 128;
