@@ -254,13 +254,8 @@ TexelObservations GlInformationGain::observations() const {
   return out;
 }
 
-std::size_t GlInformationGain::gain(const scene::CameraModel& camera, bool commit) {
-  std::string why;
-  if (!camera.isValid(&why)) throw InputError("camera", why);
+void GlInformationGain::drawView(const scene::CameraModel& camera, std::uint32_t stamp, std::size_t slot) {
   Impl& m = *impl_;
-  m.context->makeCurrent();
-  if (!commit && m.stamp + 1 >= kObserved) setObservations(observations());  // stamps exhausted: start again
-  const GLuint stamp = commit ? kObserved : ++m.stamp;
   m.resize(camera.width, camera.height);
   m.fbo->bind();
   glViewport(0, 0, camera.width, camera.height);
@@ -276,12 +271,10 @@ std::size_t GlInformationGain::gain(const scene::CameraModel& camera, bool commi
   glUniformMatrix4fv(m.depth_vp, 1, GL_FALSE, vp.data());
   m.obstacle_vao.bind();
   glDrawArrays(GL_TRIANGLES, 0, m.obstacle_vertices);
-  // Pass 2: the regions' front faces at exactly their depth mark their texels. The projection flips y (image
-  // rows down), so front faces, counter-clockwise in the world, arrive clockwise.
-  const GLuint zero = 0;
-  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m.counter.id());
-  glBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof zero, &zero);
-  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m.counter.id());
+  // Pass 2: the regions' front faces at exactly their depth mark their texels, counted in counter `slot`. The
+  // projection flips y (image rows down), so front faces, counter-clockwise in the world, arrive clockwise.
+  glBindBufferRange(GL_ATOMIC_COUNTER_BUFFER, 0, m.counter.id(), static_cast<GLintptr>(slot * sizeof(GLuint)),
+                    sizeof(GLuint));
   glBindImageTexture(0, m.observed.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
   glDepthMask(GL_FALSE);
   glDepthFunc(GL_LEQUAL);
@@ -298,15 +291,36 @@ std::size_t GlInformationGain::gain(const scene::CameraModel& camera, bool commi
   glFrontFace(GL_CCW);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
-  gl::checkError("GlInformationGain::gain (draws)");
-  const auto* mapped = static_cast<const GLuint*>(glMapBufferRange(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof(GLuint),
-                                                                   GL_MAP_READ_BIT));
-  if (mapped == nullptr) throw gl::GlError("glMapBufferRange(atomic counter): null");
-  const GLuint gained = *mapped;
+  gl::checkError("GlInformationGain (draws)");
+}
+
+std::vector<std::size_t> GlInformationGain::gains(const std::vector<scene::CameraModel>& cameras, bool commit) {
+  std::string why;
+  for (const auto& camera : cameras) {
+    if (!camera.isValid(&why)) throw InputError("camera", why);
+  }
+  Impl& m = *impl_;
+  m.context->makeCurrent();
+  if (!commit && m.stamp + cameras.size() + 1 >= kObserved) setObservations(observations());  // stamps run out
+  // One counter per view, zeroed; every view is drawn before the one read-back.
+  const std::vector<GLuint> zero(std::max<std::size_t>(1, cameras.size()), 0u);
+  m.counter.data(GL_ATOMIC_COUNTER_BUFFER, static_cast<GLsizeiptr>(zero.size() * sizeof(GLuint)), zero.data(),
+                 GL_DYNAMIC_COPY);
+  for (std::size_t k = 0; k < cameras.size(); ++k) drawView(cameras[k], commit ? kObserved : ++m.stamp, k);
+  std::vector<std::size_t> out(cameras.size());
+  glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m.counter.id());
+  const auto* mapped = static_cast<const GLuint*>(glMapBufferRange(
+      GL_ATOMIC_COUNTER_BUFFER, 0, static_cast<GLsizeiptr>(zero.size() * sizeof(GLuint)), GL_MAP_READ_BIT));
+  if (mapped == nullptr) throw gl::GlError("glMapBufferRange(atomic counters): null");
+  std::copy(mapped, mapped + out.size(), out.begin());
   glUnmapBuffer(GL_ATOMIC_COUNTER_BUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  gl::checkError("GlInformationGain::gain (read back)");
-  return gained;
+  gl::checkError("GlInformationGain (read back)");
+  return out;
+}
+
+std::size_t GlInformationGain::gain(const scene::CameraModel& camera, bool commit) {
+  return gains({camera}, commit).front();
 }
 
 const gl::Texture& GlInformationGain::observedTexture() const { return impl_->observed; }

@@ -150,6 +150,29 @@ TEST_F(InformationGain, GlMarksTheTexelsTheRayCasterSees) {
   EXPECT_NEAR(gl.observations().coverage(roi), cpu_state.coverage(roi), 0.01);
 }
 
+// A batch of views drawn back to back with one read-back: each view's gain as if evaluated alone; committed,
+// each view counts only what the earlier ones left.
+TEST_F(InformationGain, BatchedViewsEqualSingleEvaluations) {
+  HNAV_REQUIRE_GL(context);
+  const scene::PosedGeometry geometry = scene::poseScene(scene_, scene::ArticulationState::uniform(scene_, 1.0));
+  TexelGridOptions options;
+  options.size = 128;
+  const RoiTexels roi = buildRoiTexels(scene_, geometry, options);
+  GlInformationGain gl(*context, scene_, geometry, roi);
+  const std::vector<scene::CameraModel> views = {lookAt({0.0, -0.9, 0.25}, {0.0, 0.0, 0.1}, 160, 120),
+                                                 lookAt({0.3, -0.8, 0.3}, {0.2, 0.0, 0.1}, 160, 120),
+                                                 lookAt({-0.3, -0.8, 0.3}, {-0.2, 0.0, 0.1}, 160, 120)};
+  const std::vector<std::size_t> batch = gl.gains(views);
+  ASSERT_EQ(batch.size(), views.size());
+  for (std::size_t k = 0; k < views.size(); ++k) EXPECT_EQ(batch[k], gl.gain(views[k], false)) << k;
+  const std::vector<std::size_t> committed = gl.gains(views, true);
+  EXPECT_EQ(committed[0], batch[0]);
+  EXPECT_LE(committed[1], batch[1]);  // the views overlap: later ones gain less
+  EXPECT_LT(committed[1] + committed[2], batch[1] + batch[2]);
+  EXPECT_EQ(gl.observations().observedCount(roi), committed[0] + committed[1] + committed[2]);
+  EXPECT_TRUE(gl.gains({}).empty());
+}
+
 // The sliding door covers a third of the front: closed, it hides the target from a camera right in front of it.
 TEST_F(InformationGain, ClosedDoorHidesTheTargetAndUploadedObservationsCount) {
   HNAV_REQUIRE_GL(context);

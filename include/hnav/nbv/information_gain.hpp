@@ -61,6 +61,10 @@ class GlInformationGain {
   TexelObservations observations() const;
   /// IG(v) of `camera` against the committed observations; with `commit` the seen texels become observed.
   std::size_t gain(const scene::CameraModel& camera, bool commit);
+  /// IG(v) of each camera, every one against the committed observations alone (e.g. the orientations sampled at
+  /// the best utility-map cell, ch. 6.4.6), drawn back to back with one read-back at the end; with `commit` the
+  /// views are committed in order, so each counts only what the earlier ones did not see.
+  std::vector<std::size_t> gains(const std::vector<scene::CameraModel>& cameras, bool commit = false);
 
   /// The R32UI 2D-array texture of observed texels (layer = region), for the panorama (Alg. 6.5).
   const gl::Texture& observedTexture() const;
@@ -68,6 +72,7 @@ class GlInformationGain {
   int arraySize() const;
 
  private:
+  void drawView(const scene::CameraModel& camera, std::uint32_t stamp, std::size_t slot);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
