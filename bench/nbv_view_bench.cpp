@@ -70,6 +70,24 @@ void GlInformationGainBench(benchmark::State& state) {
 }
 BENCHMARK(GlInformationGainBench)->Name("InformationGain/gl/1280x960")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
+// 16 orientations around NBVcam's axis drawn back to back with one read-back (GlInformationGain::gains); time per
+// batch, so per view it is a sixteenth.
+void GlInformationGainBatchBench(benchmark::State& state) {
+  const Setup* s = setup();
+  gl::Context* c = context();
+  if (s == nullptr || c == nullptr) return state.SkipWithError("no cupboard scene or no EGL");
+  GlInformationGain gain(*c, s->scene, s->geometry, s->roi);
+  std::vector<scene::CameraModel> views(16, s->camera);
+  for (std::size_t k = 0; k < views.size(); ++k) {
+    const double yaw = (static_cast<double>(k) - 7.5) * 0.02;
+    views[k].pose.linear() = views[k].pose.linear() * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  }
+  gain.gains(views);
+  for (auto _ : state) benchmark::DoNotOptimize(gain.gains(views));
+  state.counters["views"] = static_cast<double>(views.size());
+}
+BENCHMARK(GlInformationGainBatchBench)->Name("InformationGain/gl-batch-of-16/1280x960")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
 void CpuInformationGainBench(benchmark::State& state) {
   const Setup* s = setup();
   if (s == nullptr) return state.SkipWithError("no cupboard scene");
