@@ -172,6 +172,16 @@ struct GlInformationGain::Impl {
   }
 };
 
+bool GlInformationGain::supported(const gl::Features& features, std::string* why) {
+  std::string missing;
+  if (features.major * 10 + features.minor < 32) missing = "GLES 3.2 (image atomics)";
+  else if (!features.image_load_store) missing = "image load/store";
+  else if (!features.atomic_counters) missing = "atomic counters in fragment shaders";
+  if (missing.empty()) return true;
+  if (why != nullptr) *why = features.renderer + " lacks " + missing + "; use CpuInformationGain";
+  return false;
+}
+
 GlInformationGain::GlInformationGain(gl::Context& context, const scene::Scene& scene,
                                      const scene::PosedGeometry& geometry, const RoiTexels& roi) {
   context.makeCurrent();

@@ -145,6 +145,12 @@ struct GlPanorama::Impl {
         equirect_program(gl::Program::graphics(kScreenVertex, kEquirectFragment, "nbv/panorama.cpp (equirectangular)")) {}
 };
 
+bool GlPanorama::supported(const gl::Features& features, std::string* why) {
+  if (features.major * 10 + features.minor >= 32 && features.float_colour_buffers) return true;
+  if (why != nullptr) *why = features.renderer + " lacks GLES 3.2 float colour attachments; use CpuPanorama";
+  return false;
+}
+
 GlPanorama::GlPanorama(gl::Context& context, const scene::Scene& scene, const scene::PosedGeometry& geometry,
                        const RoiTexels& roi, const PanoramaOptions& options) {
   requireValid(options, "panorama options");

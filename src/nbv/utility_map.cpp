@@ -151,6 +151,14 @@ struct GlUtilityMap::Impl {
   }
 };
 
+bool GlUtilityMap::supported(const gl::Features& features, std::string* why) {
+  if (features.major * 10 + features.minor >= 32 && features.compute_shaders && features.max_ssbo_bindings >= 5) {
+    return true;
+  }
+  if (why != nullptr) *why = features.renderer + " lacks GLES 3.2 compute shaders with 5 storage buffers; use cpuUtilityMap";
+  return false;
+}
+
 GlUtilityMap::GlUtilityMap(gl::Context& context, const MapFrame& frame, const UtilityMapOptions& options) {
   requireValid(options, "utility map options");
   requireValid(frame, "utility map frame");

@@ -134,5 +134,24 @@ TEST(UtilityMap, GlComputeEqualsTheCpuReferenceOnCupboardPanoramas) {
   EXPECT_THROW(gl.setCost(Grid2D<float>(3, 3, 0.0f)), InputError);
 }
 
+// The drivers' features decide whether each GL kernel runs; without them the reason names the CPU fallback.
+TEST(UtilityMap, KernelsSayWhetherTheDriverCanRunThem) {
+  HNAV_REQUIRE_GL(context);
+  gl::Features f = context->features();
+  std::string why;
+  EXPECT_TRUE(GlInformationGain::supported(f, &why)) << why;
+  EXPECT_TRUE(GlPanorama::supported(f, &why)) << why;
+  EXPECT_TRUE(GlUtilityMap::supported(f, &why)) << why;
+  f.atomic_counters = false;
+  EXPECT_FALSE(GlInformationGain::supported(f, &why));
+  EXPECT_NE(why.find("CpuInformationGain"), std::string::npos) << why;
+  f.float_colour_buffers = false;
+  EXPECT_FALSE(GlPanorama::supported(f, &why));
+  EXPECT_NE(why.find("CpuPanorama"), std::string::npos) << why;
+  f.compute_shaders = false;
+  EXPECT_FALSE(GlUtilityMap::supported(f, &why));
+  EXPECT_NE(why.find("cpuUtilityMap"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace hnav::nbv

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hnav/gl/context.hpp"
@@ -46,6 +47,9 @@ class CpuInformationGain {
 /// evaluation (a larger stamp) counts again, so evaluating candidates needs no clearing pass.
 class GlInformationGain {
  public:
+  /// Whether a context with `features` can run it (GLES 3.2 image atomics, image units and atomic counters in
+  /// fragment shaders); otherwise false with the reason in *why, for a caller to fall back to CpuInformationGain.
+  static bool supported(const gl::Features& features, std::string* why);
   /// Needs `context` current while it lives. Throws GlError when the driver lacks image atomics.
   GlInformationGain(gl::Context& context, const scene::Scene& scene, const scene::PosedGeometry& geometry,
                     const RoiTexels& roi);

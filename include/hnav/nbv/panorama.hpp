@@ -93,6 +93,9 @@ class CpuPanorama {
 /// (r: label, g, b: surface x, y, a: 1 where reachable), kept on the GPU for the utility map (Alg. 6.6).
 class GlPanorama {
  public:
+  /// Whether a context with `features` can run it (GLES 3.2, 32-bit float colour attachments); otherwise false
+  /// with the reason in *why, for a caller to fall back to CpuPanorama.
+  static bool supported(const gl::Features& features, std::string* why);
   /// Needs `context` current while it lives; throws InputError("panorama options", …) on bad options.
   GlPanorama(gl::Context& context, const scene::Scene& scene, const scene::PosedGeometry& geometry,
              const RoiTexels& roi, const PanoramaOptions& options = {});

@@ -65,6 +65,9 @@ UtilityMap cpuUtilityMap(const std::vector<Panorama>& panoramas, const Grid2D<fl
 /// Algorithm 6.6 in GLES 3.2 compute shaders on panoramas that stay on the GPU.
 class GlUtilityMap {
  public:
+  /// Whether a context with `features` can run it (compute shaders, 5 storage-buffer bindings); otherwise false
+  /// with the reason in *why, for a caller to fall back to cpuUtilityMap.
+  static bool supported(const gl::Features& features, std::string* why);
   /// Needs `context` current while it lives; throws InputError on bad options or frame.
   GlUtilityMap(gl::Context& context, const MapFrame& frame, const UtilityMapOptions& options = {});
   ~GlUtilityMap();
