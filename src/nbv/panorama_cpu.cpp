@@ -11,8 +11,8 @@
 namespace hnav::nbv {
 
 bool PanoramaOptions::isValid(std::string* why) const {
-  if (!checkRange(face_size, 1, 8192, "face_size", why)) return false;
-  if (!checkRange(width, 2, 16384, "width", why)) return false;
+  if (!checkRange(face_size, 1, 4096, "face_size", why)) return false;
+  if (!checkRange(width, 2, 8192, "width", why)) return false;
   if (width % 2 != 0) {
     if (why != nullptr) *why = "width must be even (the height is width / 2)";
     return false;

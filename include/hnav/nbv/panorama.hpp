@@ -27,8 +27,8 @@ namespace hnav::nbv {
 
 /// Sizes and geometry of a panorama.
 struct PanoramaOptions {
-  int face_size = 1024;         ///< texels per side of each cube face
-  int width = 1024;             ///< equirectangular width, pixels (the height is width / 2)
+  int face_size = 1024;         ///< texels per side of each cube face (1..4096)
+  int width = 1024;             ///< equirectangular width, pixels, even (2..8192; the height is width / 2)
   double camera_height = 0.55;  ///< metres the robot's camera is above a camera surface
   double near = 0.005;          ///< metres
   double far = 50.0;            ///< metres
