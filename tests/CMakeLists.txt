@@ -56,6 +56,7 @@ endif()
 if(HNAV_HAVE_NBV)
   hnav_test_suite(NAME nbv DEPS hnav::nbv NO_LEAK_CHECK)
   target_include_directories(test_nbv PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)  # box meshes for test scenes
+  target_include_directories(test_nbv PRIVATE ${PROJECT_SOURCE_DIR}/tests/scene)  # the shared GL context
 endif()
 if(HNAV_HAVE_DIRECTIONS)
   hnav_test_suite(NAME directions DEPS hnav::directions hnav_osmium)  # libosmium writes the PBF a test reads

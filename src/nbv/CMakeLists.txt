@@ -8,4 +8,8 @@
 #   cost_map_job   hnav nbv cost-map: a scene file → floor grid, cost map, pictures, JSON
 #   bench          Table 6.2: a registry of kernels timed GL beside CPU
 #   gl_grid        full-screen grid passes and texture transfers (private)
+#   texel_grid     texel grids over each region of interest's UVs (Alg. 6.4's observed texels)
+#   information_gain  Alg. 6.4: texels newly seen from a view, by imageStore marking; ray casting as reference
+#   panorama, panorama_cpu  Alg. 6.5: cube map → equirectangular panorama with semantic labels; CPU reference
+#   utility_map    Alg. 6.6: utility map by integral images over the panoramas; CPU reference
 hnav_module(NAME nbv DEPS hnav::core hnav::gl hnav::scene)
