@@ -55,6 +55,10 @@ if(HNAV_WITH_COVERAGE)
   find_package(orocos_kdl QUIET)
   find_package(fcl QUIET)
   find_package(SQLite3 QUIET)  # the inverse reachability map's store
+  find_package(octomap QUIET)  # the scene's voxels (.bt/.ot files, FCL's scene collision object)
+  if(PKG_CONFIG_FOUND)
+    pkg_check_modules(CBC QUIET IMPORTED_TARGET cbc osi-clp)  # the exact set cover (ILP)
+  endif()
   find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
   find_library(KDL_PARSER_LIBRARY kdl_parser)
   if(PKG_CONFIG_FOUND AND NOT URDFDOM_FOUND)
@@ -102,9 +106,9 @@ hnav_decide(gl PACKAGES EGL_FOUND:egl GLESV2_FOUND:glesv2)
 hnav_decide(scene MODULES gl PACKAGES URDFDOM_FOUND:urdfdom assimp_FOUND:assimp embree_FOUND:embree)
 hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR:libosmium EXPAT_FOUND:expat
                                             ZLIB_FOUND:zlib BZIP2_FOUND:bzip2)
-# coverage (ch. 5): robot model, postures and their costs, the inverse reachability map; no other module yet.
-hnav_decide(coverage PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl URDFDOM_FOUND:urdfdom
-                          SQLite3_FOUND:sqlite3)
+# coverage (ch. 5): robot model, postures, the inverse reachability map, and the planner on scene voxels and tsp.
+hnav_decide(coverage MODULES scene tsp PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl
+                          URDFDOM_FOUND:urdfdom SQLite3_FOUND:sqlite3 octomap_FOUND:octomap CBC_FOUND:cbc)
 hnav_decide(demo MODULES viz)
 
 add_subdirectory(src)

@@ -36,9 +36,12 @@ if(HNAV_HAVE_DIRECTIONS)
     PRIVATE_DEPS $<BUILD_INTERFACE:hnav_osmium> EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Ceres::ceres)
 endif()
 if(HNAV_HAVE_COVERAGE)
-  # Covering a known scene with a humanoid's head camera (ch. 5): robot model (KDL, FCL), postures, costs, IRM.
-  hnav_module(NAME coverage DEPS hnav::core PRIVATE_DEPS $<BUILD_INTERFACE:hnav_kdl> ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} fcl
-                 PkgConfig::URDFDOM SQLite::SQLite3)
+  # Covering a known scene with a humanoid's head camera (ch. 5): robot model (KDL, FCL), postures, costs, IRM;
+  # scene voxels (OctoMap), candidate views, whole-body checks, set cover (CBC) and the tour (tsp).
+  hnav_module(NAME coverage DEPS hnav::core hnav::scene hnav::tsp
+                 PRIVATE_DEPS $<BUILD_INTERFACE:hnav_kdl> ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} fcl
+                 PkgConfig::URDFDOM SQLite::SQLite3 ${OCTOMAP_LIBRARIES} PkgConfig::CBC)
+  target_include_directories(hnav_coverage SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 endif()
 if(HNAV_HAVE_DEMO)
   # The demo page composes a section per system that is built; nothing depends on it but the CLI.

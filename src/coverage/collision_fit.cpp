@@ -207,4 +207,21 @@ bool SelfCollision::collides(const std::vector<std::pair<int, int>>& pairs,
   return false;
 }
 
+bool SelfCollision::collidesWith(const fcl::CollisionGeometry<double>& other,
+                                 const std::vector<Eigen::Isometry3d>& poses, int* hit) const {
+  const Objects& o = *objects_;
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
+  for (std::size_t i = 0; i < o.link.size(); ++i) {
+    const fcl::Transform3d ti(poses[static_cast<std::size_t>(o.link[i])] * o.offset[i]);
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(o.geometry[i].get(), ti, &other, identity, request, result);
+    if (result.isCollision()) {
+      if (hit != nullptr) *hit = o.link[i];
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace hnav::coverage::detail

@@ -12,6 +12,10 @@
 namespace urdf {
 class ModelInterface;
 }
+namespace fcl {
+template <typename S>
+class CollisionGeometry;
+}
 
 namespace hnav::coverage::detail {
 
@@ -35,6 +39,9 @@ class SelfCollision {
   /// True when a shape of one link of a pair intersects a shape of the other at `poses`.
   bool collides(const std::vector<std::pair<int, int>>& pairs, const std::vector<Eigen::Isometry3d>& poses,
                 std::pair<int, int>* hit) const;
+  /// True when any shape at `poses` intersects `other` (placed at identity, world frame); its link goes to *hit.
+  bool collidesWith(const fcl::CollisionGeometry<double>& other, const std::vector<Eigen::Isometry3d>& poses,
+                    int* hit) const;
 
  private:
   bool linksCollide(int a, int b, const std::vector<Eigen::Isometry3d>& poses) const;

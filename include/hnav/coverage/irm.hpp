@@ -69,6 +69,13 @@ class InverseReachabilityMap {
   const std::map<Bin, std::vector<IrmEntry>>& bins() const { return bins_; }
   std::size_t entryCount() const;
   const std::vector<std::string>& jointNames() const { return joint_names_; }
+  /// Bin widths: roll and pitch (rad), height (m).
+  std::array<double, 3> binWidths() const { return {roll_bin_, pitch_bin_, z_bin_}; }
+  /// Centre of a bin: roll, pitch (rad) and camera height above the floor (m).
+  std::array<double, 3> binCentre(const Bin& bin) const {
+    return {(bin[0] + 0.5) * roll_bin_, (bin[1] + 0.5) * pitch_bin_, (bin[2] + 0.5) * z_bin_};
+  }
+  const std::string& cameraLink() const { return camera_link_; }
   /// Robot, camera link, bin widths, counts and the ranges of height and cost, for `irm info`.
   nlohmann::json info() const;
 

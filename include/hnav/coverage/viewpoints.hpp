@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// Candidate viewing poses (ch. 5.6.1): rays cast from every ROI voxel into free space, clipped to the camera's
+/// range, count how many rays pass each free voxel (the utility map); voxels at heights the IRM reaches are sorted
+/// by that count; each gets camera orientations — yaw uniform, roll and pitch from the IRM's bins at that height —
+/// and each pose's utility is the number of ROI voxels in its frustum with a clear line of sight.
+
+#include "hnav/coverage/irm.hpp"
+#include "hnav/coverage/voxel_map.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hnav::coverage {
+
+/// The head camera: field of view and the range it observes surfaces well (defaults: the Nao's top camera,
+/// 60.97° × 47.64°, and the 1.5 m range of the thesis's real-scene experiment). Optical frame: z forward, x right,
+/// y down.
+struct CameraModel {
+  double horizontal_fov = 1.0641;  ///< rad
+  double vertical_fov = 0.8315;    ///< rad
+  double min_range = 0.1;          ///< m
+  double max_range = 1.5;          ///< m
+  bool isValid(std::string* why = nullptr) const;
+  /// True when the camera-frame point lies inside the frustum and the range.
+  bool sees(const Eigen::Vector3d& p_camera) const;
+};
+
+/// How rays leave the ROI voxels.
+enum class RaySampling {
+  kEqualArea,  ///< the thesis: the sphere split into equal-area cells, one ray through each cell's centre
+  kRandom,     ///< Dornhege's baseline: uniformly random directions, drawn anew per voxel (seeded)
+};
+
+/// "equal-area" / "random"; parseRaySampling throws InputError("--ray-sampling") for anything else.
+std::string toString(RaySampling sampling);
+RaySampling parseRaySampling(const std::string& text);
+
+/// Options of the utility map and the candidate poses.
+struct ViewpointOptions {
+  int rays = 512;                                ///< rays per ROI voxel (equal-area: a multiple of 2·b² bands)
+  RaySampling sampling = RaySampling::kEqualArea;
+  std::size_t max_voxels = 300;                  ///< best-counted free voxels that get poses
+  /// Skip voxels closer than this (m) to an already chosen voxel, so the candidates spread out.
+  double min_separation = 0.1;
+  int orientations = 12;                         ///< camera poses drawn per voxel
+  std::uint64_t seed = 1;
+  bool isValid(std::string* why = nullptr) const;
+};
+
+/// n unit directions, one per cell of an equal-area partition of the sphere: b latitude bands of equal height
+/// in z (so equal area, Archimedes) with n/b cells each, b the largest divisor of n with b² ≤ n/2 (512: 16 × 32).
+std::vector<Eigen::Vector3d> equalAreaDirections(int n);
+/// The cell of equalAreaDirections(n) that direction d (unit) falls in.
+int equalAreaCell(const Eigen::Vector3d& d, int n);
+
+/// Rays through every free voxel: from each ROI voxel centre, `rays` directions walked from camera.min_range to
+/// camera.max_range, stopping at the first occupied voxel (other than the start voxel); free voxels whose centre
+/// lies in [min_height, max_height] above the floor count each ray once. Indexed like the map's voxels.
+std::vector<std::uint32_t> rayCounts(const VoxelMap& map, const CameraModel& camera, const ViewpointOptions& options,
+                                     double min_height, double max_height);
+
+/// ROI voxels (linear indices, ascending) that a camera at `camera` (world pose of the optical frame) sees: inside
+/// the frustum and range, with no other occupied voxel on the line to the voxel's centre.
+std::vector<std::uint32_t> visibleRoi(const VoxelMap& map, const std::vector<std::size_t>& roi,
+                                      const Eigen::Isometry3d& camera, const CameraModel& model);
+
+/// A camera orientation: ZYX Euler angles (rad) composed as Rz(yaw)·Ry(pitch)·Rx(roll), as the IRM bins them.
+Eigen::Matrix3d cameraRotation(double roll, double pitch, double yaw);
+
+/// One candidate camera pose with what it sees.
+struct ViewCandidate {
+  Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();  ///< world pose of the optical frame
+  InverseReachabilityMap::Bin bin{};                          ///< the IRM bin it was drawn from
+  std::size_t voxel = 0;                                      ///< the free voxel it stands in
+  std::uint32_t ray_count = 0;                                ///< that voxel's utility-map count
+  std::vector<std::uint32_t> visible;                         ///< ROI voxels seen
+};
+
+/// Candidate poses: the free voxels with the highest counts (ties: lower index), at most options.max_voxels of
+/// them at least min_separation apart, each with options.orientations poses (seeded yaw, IRM bin among those whose
+/// height lies inside the voxel), with their visible ROI voxels; poses that see nothing are dropped.
+std::vector<ViewCandidate> sampleCandidates(const VoxelMap& map, const std::vector<std::uint32_t>& counts,
+                                            const InverseReachabilityMap& irm, const CameraModel& camera,
+                                            const ViewpointOptions& options);
+
+}  // namespace hnav::coverage

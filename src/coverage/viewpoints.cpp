@@ -1,0 +1,185 @@
+// The utility map (ray counts from the ROI) and candidate camera poses with their visible ROI voxels.
+#include "hnav/coverage/viewpoints.hpp"
+
+#include "hnav/core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <random>
+
+namespace hnav::coverage {
+namespace {
+
+int bandsFor(int n) {
+  int bands = 1;
+  for (int b = 1; 2 * b * b <= n; ++b) {
+    if (n % b == 0) bands = b;
+  }
+  return bands;
+}
+
+Eigen::Vector3d randomDirection(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), phi(0.0, 2 * M_PI);
+  const double z = u(rng), a = phi(rng), r = std::sqrt(std::max(0.0, 1 - z * z));
+  return {r * std::cos(a), r * std::sin(a), z};
+}
+
+}  // namespace
+
+bool CameraModel::isValid(std::string* why) const {
+  return checkRange(horizontal_fov, 0.0, M_PI, "horizontal_fov", why, true) &&
+         checkRange(vertical_fov, 0.0, M_PI, "vertical_fov", why, true) &&
+         checkRange(min_range, 0.0, 100.0, "min_range", why) &&
+         checkRange(max_range, min_range, 100.0, "max_range", why, true);
+}
+
+bool CameraModel::sees(const Eigen::Vector3d& p) const {
+  const double d = p.norm();
+  if (p.z() <= 0 || d < min_range || d > max_range) return false;
+  return std::abs(p.x()) <= p.z() * std::tan(horizontal_fov / 2) && std::abs(p.y()) <= p.z() * std::tan(vertical_fov / 2);
+}
+
+std::string toString(RaySampling sampling) { return sampling == RaySampling::kEqualArea ? "equal-area" : "random"; }
+
+RaySampling parseRaySampling(const std::string& text) {
+  if (text == "equal-area") return RaySampling::kEqualArea;
+  if (text == "random") return RaySampling::kRandom;
+  throw InputError("--ray-sampling", "expected equal-area or random, got '" + text + "'");
+}
+
+bool ViewpointOptions::isValid(std::string* why) const {
+  if (rays < 1 || rays > 100000 || orientations < 1 || orientations > 10000 || max_voxels < 1) {
+    if (why != nullptr) *why = "rays must be in [1, 100000], orientations in [1, 10000], max_voxels ≥ 1";
+    return false;
+  }
+  return checkRange(min_separation, 0.0, 100.0, "min_separation", why);
+}
+
+std::vector<Eigen::Vector3d> equalAreaDirections(int n) {
+  if (n < 1) throw std::logic_error("equalAreaDirections: n < 1");
+  const int bands = bandsFor(n), sectors = n / bands;
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (int b = 0; b < bands; ++b) {
+    const double z = -1 + (b + 0.5) * 2.0 / bands, r = std::sqrt(1 - z * z);
+    const double shift = (b % 2 == 0) ? 0.0 : 0.5;  // stagger neighbouring bands
+    for (int s = 0; s < sectors; ++s) {
+      const double a = (s + 0.5 + shift) * 2 * M_PI / sectors;
+      out.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    }
+  }
+  return out;
+}
+
+int equalAreaCell(const Eigen::Vector3d& d, int n) {
+  const int bands = bandsFor(n), sectors = n / bands;
+  const int b = std::clamp(static_cast<int>(std::floor((d.z() + 1) / 2 * bands)), 0, bands - 1);
+  const double shift = (b % 2 == 0) ? 0.0 : 0.5;
+  double a = std::atan2(d.y(), d.x());
+  if (a < 0) a += 2 * M_PI;
+  const int s = static_cast<int>(std::floor(a / (2 * M_PI) * sectors - shift + sectors)) % sectors;
+  return b * sectors + s;
+}
+
+std::vector<std::uint32_t> rayCounts(const VoxelMap& map, const CameraModel& camera, const ViewpointOptions& options,
+                                     double min_height, double max_height) {
+  requireValid(camera, "camera options");
+  requireValid(options, "viewpoint options");
+  std::vector<std::uint32_t> counts(map.voxelCount(), 0);
+  const std::vector<Eigen::Vector3d> fixed = equalAreaDirections(options.rays);
+  std::mt19937_64 rng(options.seed);
+  std::vector<Eigen::Vector3d> dirs = fixed;
+  const double lo = map.floorZ() + min_height, hi = map.floorZ() + max_height;
+  for (std::size_t roi : map.roiVoxels()) {
+    const Eigen::Vector3d from = map.centreOf(roi);
+    if (options.sampling == RaySampling::kRandom) {
+      for (Eigen::Vector3d& d : dirs) d = randomDirection(rng);
+    }
+    for (const Eigen::Vector3d& d : dirs) {
+      map.traverse(from, from + camera.max_range * d, [&](std::size_t i) {
+        if (i == roi) return true;
+        if (map.occupied(i)) return false;
+        if (!map.free(i)) return true;
+        const Eigen::Vector3d c = map.centreOf(i);
+        if (c.z() >= lo && c.z() <= hi && (c - from).norm() >= camera.min_range) ++counts[i];
+        return true;
+      });
+    }
+  }
+  return counts;
+}
+
+std::vector<std::uint32_t> visibleRoi(const VoxelMap& map, const std::vector<std::size_t>& roi,
+                                      const Eigen::Isometry3d& camera, const CameraModel& model) {
+  const Eigen::Isometry3d to_camera = camera.inverse();
+  const Eigen::Vector3d eye = camera.translation();
+  std::vector<std::uint32_t> out;
+  for (std::size_t i : roi) {
+    const Eigen::Vector3d c = map.centreOf(i);
+    if (!model.sees(to_camera * c)) continue;
+    if (map.lineOfSight(eye, c, i)) out.push_back(static_cast<std::uint32_t>(i));
+  }
+  return out;
+}
+
+Eigen::Matrix3d cameraRotation(double roll, double pitch, double yaw) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+std::vector<ViewCandidate> sampleCandidates(const VoxelMap& map, const std::vector<std::uint32_t>& counts,
+                                            const InverseReachabilityMap& irm, const CameraModel& camera,
+                                            const ViewpointOptions& options) {
+  requireValid(options, "viewpoint options");
+  // IRM bins by height bin.
+  std::map<int, std::vector<InverseReachabilityMap::Bin>> by_height;
+  for (const auto& [bin, entries] : irm.bins()) by_height[bin[2]].push_back(bin);
+  const double z_bin = irm.binWidths()[2], res = map.resolution();
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (counts[i] > 0) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return counts[a] > counts[b]; });
+  const std::vector<std::size_t> roi = map.roiVoxels();
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> yaw(0.0, 2 * M_PI);
+  std::vector<Eigen::Vector3d> chosen;
+  std::vector<ViewCandidate> out;
+  for (std::size_t i : order) {
+    if (chosen.size() >= options.max_voxels) break;
+    const Eigen::Vector3d c = map.centreOf(i);
+    const bool crowded = std::any_of(chosen.begin(), chosen.end(), [&](const Eigen::Vector3d& p) {
+      return (p - c).norm() < options.min_separation;
+    });
+    if (crowded) continue;
+    // IRM bins whose height centre falls inside this voxel's layer.
+    const double h = c.z() - map.floorZ();
+    std::vector<InverseReachabilityMap::Bin> bins;
+    for (auto it = by_height.lower_bound(static_cast<int>(std::floor((h - res / 2) / z_bin)) - 1);
+         it != by_height.end(); ++it) {
+      const double z = (it->first + 0.5) * z_bin;
+      if (z >= h + res / 2) break;
+      if (z >= h - res / 2) bins.insert(bins.end(), it->second.begin(), it->second.end());
+    }
+    if (bins.empty()) continue;
+    chosen.push_back(c);
+    std::uniform_int_distribution<std::size_t> pick(0, bins.size() - 1);
+    for (int k = 0; k < options.orientations; ++k) {
+      ViewCandidate v;
+      v.bin = bins[pick(rng)];
+      const auto [roll, pitch, z] = irm.binCentre(v.bin);
+      v.camera.linear() = cameraRotation(roll, pitch, yaw(rng));
+      v.camera.translation() = Eigen::Vector3d(c.x(), c.y(), map.floorZ() + z);
+      v.voxel = i;
+      v.ray_count = counts[i];
+      v.visible = visibleRoi(map, roi, v.camera, camera);
+      if (!v.visible.empty()) out.push_back(std::move(v));
+    }
+  }
+  return out;
+}
+
+}  // namespace hnav::coverage
