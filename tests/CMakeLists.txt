@@ -56,4 +56,6 @@ if(HNAV_HAVE_DIRECTIONS)
 endif()
 if(HNAV_HAVE_COVERAGE)
   hnav_test_suite(NAME coverage DEPS hnav::coverage)
+  # the test scenes are built from the scene module's primitive shapes
+  target_include_directories(test_coverage PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)
 endif()

@@ -121,11 +121,14 @@ SceneMap loadOctomap(const std::filesystem::path& path, const RoiSelection& roi,
   return out;
 }
 
-void saveOctomap(const VoxelMap& map, const std::filesystem::path& path) {
-  octomap::OcTree tree(map.resolution());
+Eigen::Vector3d saveOctomap(const VoxelMap& map, const std::filesystem::path& path) {
+  const double res = map.resolution();
+  octomap::OcTree tree(res);
+  const Eigen::Vector3d origin = map.origin();
+  const Eigen::Vector3d shift = origin - (origin / res).array().round().matrix() * res;
   for (std::size_t i = 0; i < map.voxelCount(); ++i) {
     if (map.state(i) == VoxelState::kUnknown) continue;
-    const Eigen::Vector3d c = map.centreOf(i);
+    const Eigen::Vector3d c = map.centreOf(i) - shift;
     tree.updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
                     map.occupied(i), true);
   }
@@ -134,6 +137,7 @@ void saveOctomap(const VoxelMap& map, const std::filesystem::path& path) {
   const QuietStderr quiet;
   if (!tree.writeBinary(bytes)) throw InputError(path.string(), "cannot encode the OctoMap");
   writeFileAtomic(path, bytes.str());
+  return shift;
 }
 
 }  // namespace hnav::coverage

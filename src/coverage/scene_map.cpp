@@ -170,7 +170,7 @@ SceneMap voxeliseScene(const scene::Scene& scene, const scene::ArticulationState
     for (std::uint32_t v : posed.triangles[t]) floor_bounds.extend(points[v]);
   }
   const double res = options.resolution;
-  const double floor_z = floor_bounds.isEmpty() ? bounds.min().z() : floor_bounds.min().z();
+  const double floor_z = floor_bounds.isEmpty() ? bounds.min().z() : floor_bounds.max().z();  // what the feet stand on
   const Eigen::Vector3d origin(bounds.min().x() - res, bounds.min().y() - res, floor_z - res / 2);
   const Eigen::Vector3d top(bounds.max().x() + res, bounds.max().y() + res, bounds.max().z() + options.headroom);
   const Eigen::Vector3d extent = ((top - origin) / res).array().ceil();

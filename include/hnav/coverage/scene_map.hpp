@@ -54,8 +54,8 @@ struct SceneMap {
 /// Rotation that turns a file whose `up_axis` points up into a z-up frame; throws InputError("--up-axis").
 Eigen::Matrix3d upAxisRotation(const std::string& up_axis);
 
-/// Voxelises `scene` at `state`: every triangle sampled at a third of a voxel; the floor layer is the lowest
-/// height of the floor nodes (else of the whole scene). ROI voxels come from `roi`. Free space is flood-filled from
+/// Voxelises `scene` at `state`: every triangle sampled at a third of a voxel; the floor layer is centred on the top
+/// of the floor nodes (else on the lowest point of the scene). ROI voxels come from `roi`. Free space is flood-filled from
 /// `start` (or the free cell farthest from obstacles). Throws InputError naming `scene.source` when the ROI is
 /// empty or the scene is too large, "--start" when the start is off the floor or inside an obstacle.
 SceneMap voxeliseScene(const scene::Scene& scene, const scene::ArticulationState& state, const RoiSelection& roi,
@@ -72,8 +72,10 @@ SceneMap loadSceneMap(const std::filesystem::path& path, const std::vector<std::
                       const RoiSelection& roi, const SceneMapOptions& options,
                       const std::optional<Eigen::Vector2d>& start = std::nullopt);
 
-/// Writes the occupied and free voxels as a binary OctoMap (.bt), atomically.
-void saveOctomap(const VoxelMap& map, const std::filesystem::path& path);
+/// Writes the occupied and free voxels as a binary OctoMap (.bt), atomically. OctoMap's voxels lie on a fixed
+/// lattice (multiples of the resolution), so the map is moved onto it by the returned shift (m, each component
+/// under half a voxel): a voxel centred at c is written at c − shift.
+Eigen::Vector3d saveOctomap(const VoxelMap& map, const std::filesystem::path& path);
 
 /// Completes a map whose occupied voxels and ROI are set: the 2D floor map, the start, the free-space flood fill.
 void finishSceneMap(SceneMap& map, const SceneMapOptions& options, const std::optional<Eigen::Vector2d>& start);
