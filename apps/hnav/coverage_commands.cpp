@@ -29,8 +29,8 @@ struct PlanArgs {
   std::vector<std::string> roi, articulate;
   std::vector<double> start;
   double resolution = 0.05, range = 1.5, robot_radius = 0.1;
-  int rays = 512, orientations = 12;
-  std::size_t max_voxels = 300;
+  int rays = 512, orientations = 24;
+  std::size_t max_voxels = 500;
   bool observable = false;
   CommonOptions common;
 };
@@ -173,16 +173,16 @@ void registerCoverageCommands(CLI::App& app, CommandRegistry& registry) {
   p->add_option("--camera-link", plan->camera_link, "Camera link (default CameraTop_optical_frame)");
   p->add_option("--irm", plan->irm, "Inverse reachability map (hnav coverage irm build)")->required();
   p->add_option("--resolution", plan->resolution, "Voxel edge in metres (default 0.05)")->check(numberIn(0.005, 1.0));
-  p->add_option("--articulate", plan->articulate, "Articulation state NAME=P, P in [0, 1] (repeatable)");
+  p->add_option("--articulate", plan->articulate, "Articulation state NAME=P, P in [0, 1] (repeatable; *=P sets all)");
   p->add_option("--up-axis", plan->up_axis, "Which file axis points up: z (default), y, x, -z, -y, -x");
   p->add_option("--start", plan->start, "Robot start X,Y in metres (default: the free floor farthest from obstacles)")
       ->delimiter(',')->expected(2)->check(numberIn(-1e6, 1e6));
   p->add_option("--range", plan->range, "Camera range in metres (default 1.5)")->check(numberIn(0.1, 100.0));
   p->add_option("--rays", plan->rays, "Rays per ROI voxel (default 512)")->check(numberIn(1, 100000));
   p->add_option("--ray-sampling", plan->ray_sampling, "equal-area (default) or random (Dornhege's baseline)");
-  p->add_option("--orientations", plan->orientations, "Camera poses per candidate voxel (default 12)")
+  p->add_option("--orientations", plan->orientations, "Camera poses per candidate voxel (default 24)")
       ->check(numberIn(1, 10000));
-  p->add_option("--max-voxels", plan->max_voxels, "Candidate voxels (default 300)")->check(numberIn(1, 1e7));
+  p->add_option("--max-voxels", plan->max_voxels, "Candidate voxels per round (default 500)")->check(numberIn(1, 1e7));
   p->add_option("--robot-radius", plan->robot_radius, "Walking radius in metres (default 0.1)")->check(numberIn(0, 10));
   p->add_option("--cover", plan->cover, "Set cover: auto (default), greedy or exact (CBC)");
   p->add_flag("--observable", plan->observable, "Also find the observable ROI exhaustively and report its coverage");

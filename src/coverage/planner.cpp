@@ -78,6 +78,10 @@ std::vector<PlannedPose> validPoses(const SceneMap& map, const WholeBodyChecker&
 }  // namespace
 
 bool CoveragePlannerOptions::isValid(std::string* why) const {
+  if (rounds < 1 || rounds > 100) {
+    if (why != nullptr) *why = "rounds must be in [1, 100]";
+    return false;
+  }
   return camera.isValid(why) && viewpoints.isValid(why) && body.isValid(why) && cover.isValid(why) &&
          checkRange(tour_time_limit_s, 0.0, 1e6, "tour_time_limit_s", why, true);
 }
@@ -97,18 +101,30 @@ CoveragePlan planCoverage(const SceneMap& map, const RobotModel& model, const In
   const auto [lo, hi] = irmHeights(irm);
   ViewpointOptions viewpoints = options.viewpoints;
   viewpoints.seed = options.seed;
-  report.update(0.0, "utility map");
-  const std::vector<std::uint32_t> counts = rayCounts(map.voxels, options.camera, viewpoints, lo - res / 2, hi + res / 2);
-  plan.seconds["utility_map"] = watch.wallSeconds();
-  report.update(0.3, "candidates");
-  const std::vector<ViewCandidate> candidates = sampleCandidates(map.voxels, counts, irm, options.camera, viewpoints);
-  plan.candidates = candidates.size();
-  plan.seconds["candidates"] = watch.wallSeconds();
-  report.update(0.6, "whole-body checks");
   const WholeBodyChecker checker(map, model, irm, options.body);
-  std::vector<PlannedPose> valid = validPoses(map, checker, candidates, options, &plan.body);
+  std::vector<PlannedPose> valid;
+  std::vector<std::size_t> unseen = map.voxels.roiVoxels();
+  const auto [low_look, high_look] = viewingElevations(irm, options.camera);
+  for (int round = 0; round < options.rounds && !unseen.empty(); ++round) {
+    report.update(0.7 * round / options.rounds, "candidates");
+    viewpoints.seed = options.seed + static_cast<std::uint64_t>(round);
+    const std::vector<std::uint32_t> counts =
+        rayCounts(map.voxels, options.camera, viewpoints, lo - res / 2, hi + res / 2, &unseen, low_look, high_look);
+    const std::vector<ViewCandidate> candidates = sampleCandidates(map.voxels, counts, irm, options.camera, viewpoints);
+    plan.candidates += candidates.size();
+    std::vector<PlannedPose> found = validPoses(map, checker, candidates, options, &plan.body);
+    // Keep the voxels still unseen for the next round.
+    std::vector<std::uint8_t> seen(map.voxels.voxelCount(), 0);
+    for (const PlannedPose& p : found) {
+      for (std::uint32_t v : p.visible) seen[v] = 1;
+    }
+    const std::size_t before = unseen.size();
+    std::erase_if(unseen, [&](std::size_t v) { return seen[v] != 0; });
+    valid.insert(valid.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
+    if (unseen.size() == before) break;
+  }
   plan.valid_candidates = valid.size();
-  plan.seconds["whole_body"] = watch.wallSeconds();
+  plan.seconds["candidates_and_whole_body"] = watch.wallSeconds();
   // Set cover over compact ROI ids.
   report.update(0.8, "set cover");
   const std::vector<std::size_t> roi = map.voxels.roiVoxels();

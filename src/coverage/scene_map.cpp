@@ -209,7 +209,17 @@ SceneMap loadSceneMap(const std::filesystem::path& path, const std::vector<std::
   }
   const scene::Scene s = scene::loadScene(path);
   scene::ArticulationState state = scene::ArticulationState::uniform(s);
-  for (const std::string& a : articulations) state.parseAndSet(s, a);
+  for (const std::string& a : articulations) {
+    if (a.rfind("*=", 0) != 0) {
+      state.parseAndSet(s, a);
+      continue;
+    }
+    // "*=P": the value is checked as for the first articulation, then given to all.
+    if (s.articulations.empty()) throw InputError("--articulate", "the scene has no articulations");
+    scene::ArticulationState first = state;
+    first.parseAndSet(s, s.articulations.front().name + a.substr(1));
+    state = scene::ArticulationState::uniform(s, first.p.front());
+  }
   return voxeliseScene(s, state, roi, options, start);
 }
 

@@ -50,8 +50,11 @@ RaySampling parseRaySampling(const std::string& text) {
 }
 
 bool ViewpointOptions::isValid(std::string* why) const {
-  if (rays < 1 || rays > 100000 || orientations < 1 || orientations > 10000 || max_voxels < 1) {
-    if (why != nullptr) *why = "rays must be in [1, 100000], orientations in [1, 10000], max_voxels ≥ 1";
+  if (rays < 1 || rays > 100000 || orientations < 1 || orientations > 10000 || max_voxels < 1 ||
+      cone_subdivision < 1 || cone_subdivision > 8) {
+    if (why != nullptr) {
+      *why = "rays must be in [1, 100000], orientations in [1, 10000], cone_subdivision in [1, 8], max_voxels ≥ 1";
+    }
     return false;
   }
   return checkRange(min_separation, 0.0, 100.0, "min_separation", why);
@@ -83,31 +86,57 @@ int equalAreaCell(const Eigen::Vector3d& d, int n) {
   return b * sectors + s;
 }
 
-std::vector<std::uint32_t> rayCounts(const VoxelMap& map, const CameraModel& camera, const ViewpointOptions& options,
-                                     double min_height, double max_height) {
+namespace {
+
+/// Walks the cones (or random rays) of every source and calls reach(k, i) once per source k for each free voxel i
+/// in the height band and range that one of its rays reaches before an occupied voxel.
+template <class Reach>
+void walkRays(const VoxelMap& map, const CameraModel& camera, const ViewpointOptions& options, double min_height,
+              double max_height, const std::vector<std::size_t>& sources, double min_elevation, double max_elevation,
+              Reach&& reach) {
   requireValid(camera, "camera options");
   requireValid(options, "viewpoint options");
-  std::vector<std::uint32_t> counts(map.voxelCount(), 0);
-  const std::vector<Eigen::Vector3d> fixed = equalAreaDirections(options.rays);
+  // Equal-area cones, each sampled by s² sub-rays of the finer equal-area partition; random: single linear rays.
+  const bool cones = options.sampling == RaySampling::kEqualArea;
+  const int s = options.cone_subdivision;
+  std::vector<Eigen::Vector3d> dirs =
+      cones ? equalAreaDirections(options.rays * s * s) : std::vector<Eigen::Vector3d>(options.rays);
   std::mt19937_64 rng(options.seed);
-  std::vector<Eigen::Vector3d> dirs = fixed;
+  std::vector<std::uint32_t> stamp(map.voxelCount(), UINT32_MAX);  // the last source that reached a voxel
   const double lo = map.floorZ() + min_height, hi = map.floorZ() + max_height;
-  for (std::size_t roi : map.roiVoxels()) {
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const std::size_t roi = sources[k];
     const Eigen::Vector3d from = map.centreOf(roi);
-    if (options.sampling == RaySampling::kRandom) {
+    if (!cones) {
       for (Eigen::Vector3d& d : dirs) d = randomDirection(rng);
     }
     for (const Eigen::Vector3d& d : dirs) {
+      const double elevation = std::asin(std::clamp(-d.z(), -1.0, 1.0));  // of the camera looking back along d
+      if (elevation < min_elevation || elevation > max_elevation) continue;
       map.traverse(from, from + camera.max_range * d, [&](std::size_t i) {
         if (i == roi) return true;
         if (map.occupied(i)) return false;
-        if (!map.free(i)) return true;
+        if (!map.free(i) || stamp[i] == k) return true;
         const Eigen::Vector3d c = map.centreOf(i);
-        if (c.z() >= lo && c.z() <= hi && (c - from).norm() >= camera.min_range) ++counts[i];
+        if (c.z() >= lo && c.z() <= hi && (c - from).norm() >= camera.min_range) {
+          stamp[i] = static_cast<std::uint32_t>(k);
+          reach(k, i);
+        }
         return true;
       });
     }
   }
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> rayCounts(const VoxelMap& map, const CameraModel& camera, const ViewpointOptions& options,
+                                     double min_height, double max_height, const std::vector<std::size_t>* sources,
+                                     double min_elevation, double max_elevation) {
+  std::vector<std::uint32_t> counts(map.voxelCount(), 0);
+  const std::vector<std::size_t> all = sources == nullptr ? map.roiVoxels() : std::vector<std::size_t>{};
+  walkRays(map, camera, options, min_height, max_height, sources == nullptr ? all : *sources, min_elevation,
+           max_elevation, [&](std::size_t, std::size_t i) { ++counts[i]; });
   return counts;
 }
 
@@ -124,6 +153,17 @@ std::vector<std::uint32_t> visibleRoi(const VoxelMap& map, const std::vector<std
   return out;
 }
 
+std::pair<double, double> viewingElevations(const InverseReachabilityMap& irm, const CameraModel& camera) {
+  double lo = M_PI / 2, hi = -M_PI / 2;
+  for (const auto& [bin, entries] : irm.bins()) {
+    const auto [roll, pitch, z] = irm.binCentre(bin);
+    const double e = std::asin(std::clamp((cameraRotation(roll, pitch, 0) * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+    lo = std::min(lo, e);
+    hi = std::max(hi, e);
+  }
+  return {std::max(-M_PI / 2, lo - camera.vertical_fov / 2), std::min(M_PI / 2, hi + camera.vertical_fov / 2)};
+}
+
 Eigen::Matrix3d cameraRotation(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
@@ -132,17 +172,21 @@ Eigen::Matrix3d cameraRotation(double roll, double pitch, double yaw) {
 
 std::vector<ViewCandidate> sampleCandidates(const VoxelMap& map, const std::vector<std::uint32_t>& counts,
                                             const InverseReachabilityMap& irm, const CameraModel& camera,
-                                            const ViewpointOptions& options) {
+                                            const ViewpointOptions& options, const std::vector<std::size_t>* voxels) {
   requireValid(options, "viewpoint options");
   // IRM bins by height bin.
   std::map<int, std::vector<InverseReachabilityMap::Bin>> by_height;
   for (const auto& [bin, entries] : irm.bins()) by_height[bin[2]].push_back(bin);
   const double z_bin = irm.binWidths()[2], res = map.resolution();
   std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < counts.size(); ++i) {
-    if (counts[i] > 0) order.push_back(i);
+  if (voxels != nullptr) {
+    order = *voxels;
+  } else {
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      if (counts[i] > 0) order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return counts[a] > counts[b]; });
   }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return counts[a] > counts[b]; });
   const std::vector<std::size_t> roi = map.roiVoxels();
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> yaw(0.0, 2 * M_PI);
@@ -166,12 +210,22 @@ std::vector<ViewCandidate> sampleCandidates(const VoxelMap& map, const std::vect
     }
     if (bins.empty()) continue;
     chosen.push_back(c);
-    std::uniform_int_distribution<std::size_t> pick(0, bins.size() - 1);
+    // Pitch values at this height, each with its bins: a pitch is drawn uniformly, then one of its bins, so that
+    // looking down into a box is drawn as often as looking ahead however many bins each holds.
+    std::map<int, std::vector<InverseReachabilityMap::Bin>> by_pitch;
+    for (const auto& b : bins) by_pitch[b[1]].push_back(b);
+    std::vector<const std::vector<InverseReachabilityMap::Bin>*> pitches;
+    for (const auto& [pitch, list] : by_pitch) pitches.push_back(&list);
+    std::uniform_int_distribution<std::size_t> pick_pitch(0, pitches.size() - 1);
+    const double yaw0 = yaw(rng);
     for (int k = 0; k < options.orientations; ++k) {
       ViewCandidate v;
-      v.bin = bins[pick(rng)];
+      const std::vector<InverseReachabilityMap::Bin>& list = *pitches[pick_pitch(rng)];
+      v.bin = list[std::uniform_int_distribution<std::size_t>(0, list.size() - 1)(rng)];
+      // Yaw: uniform, stratified over the orientations of this voxel.
+      const double yaw_k = yaw0 + 2 * M_PI * k / options.orientations;
       const auto [roll, pitch, z] = irm.binCentre(v.bin);
-      v.camera.linear() = cameraRotation(roll, pitch, yaw(rng));
+      v.camera.linear() = cameraRotation(roll, pitch, yaw_k);
       v.camera.translation() = Eigen::Vector3d(c.x(), c.y(), map.floorZ() + z);
       v.voxel = i;
       v.ray_count = counts[i];

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The coverage planner of ch. 5.6: utility map → candidate camera poses (IRM roll/pitch, uniform yaw) → the
-/// cheapest valid whole-body configuration of each → a set cover of the ROI voxels they see → an open TSP tour
+/// cheapest valid whole-body configuration of each (repeated for the ROI voxels still unseen) → a set cover of the ROI voxels they see → an open TSP tour
 /// from the start over A* distances on the 2D floor map. Also the coverage curve (covered voxels after the k best
 /// poses, the Fig. 5.7 trade-off), the exhaustive "observable" check the targets are measured against, and the
 /// plan's JSON and PLY outputs.
@@ -26,6 +26,9 @@ struct CoveragePlannerOptions {
   BodyCheckOptions body;
   CoverOptions cover;
   std::size_t min_utility = 1;   ///< candidate poses seeing fewer ROI voxels are not checked further
+  /// Rounds of candidates: after the first, rays leave only the ROI voxels no valid candidate sees yet, so the
+  /// next candidates look where the earlier ones could not (stops early when a round adds nothing).
+  int rounds = 3;
   double tour_time_limit_s = 2;  ///< the TSP solver's limit (s)
   std::uint64_t seed = 1;        ///< seeds the candidate draws and the tour
   bool isValid(std::string* why = nullptr) const;

@@ -67,7 +67,7 @@ SceneMap voxeliseScene(const scene::Scene& scene, const scene::ArticulationState
 SceneMap loadOctomap(const std::filesystem::path& path, const RoiSelection& roi, const SceneMapOptions& options,
                      const std::optional<Eigen::Vector2d>& start = std::nullopt);
 
-/// Loads a scene file (mesh or .bt/.ot) and makes its map; `articulations` are "NAME=P" settings.
+/// Loads a scene file (mesh or .bt/.ot) and makes its map; `articulations` are "NAME=P" settings ("*=P": all).
 SceneMap loadSceneMap(const std::filesystem::path& path, const std::vector<std::string>& articulations,
                       const RoiSelection& roi, const SceneMapOptions& options,
                       const std::optional<Eigen::Vector2d>& start = std::nullopt);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Candidate viewing poses (ch. 5.6.1): rays cast from every ROI voxel into free space, clipped to the camera's
-/// range, count how many rays pass each free voxel (the utility map); voxels at heights the IRM reaches are sorted
+/// Candidate viewing poses (ch. 5.6.1): 512 equal-area cones cast from every ROI voxel into free space, clipped
+/// to the camera's range, count how many ROI voxels reach each free voxel (the utility map); voxels at heights the IRM reaches are sorted
 /// by that count; each gets camera orientations — yaw uniform, roll and pitch from the IRM's bins at that height —
 /// and each pose's utility is the number of ROI voxels in its frustum with a clear line of sight.
 
@@ -10,8 +10,10 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hnav::coverage {
@@ -31,8 +33,8 @@ struct CameraModel {
 
 /// How rays leave the ROI voxels.
 enum class RaySampling {
-  kEqualArea,  ///< the thesis: the sphere split into equal-area cells, one ray through each cell's centre
-  kRandom,     ///< Dornhege's baseline: uniformly random directions, drawn anew per voxel (seeded)
+  kEqualArea,  ///< the thesis: the sphere split into equal-area cones, each walked by a bundle of sub-rays
+  kRandom,     ///< Dornhege's baseline: uniformly random linear rays, drawn anew per voxel (seeded)
 };
 
 /// "equal-area" / "random"; parseRaySampling throws InputError("--ray-sampling") for anything else.
@@ -41,12 +43,15 @@ RaySampling parseRaySampling(const std::string& text);
 
 /// Options of the utility map and the candidate poses.
 struct ViewpointOptions {
-  int rays = 512;                                ///< rays per ROI voxel (equal-area: a multiple of 2·b² bands)
+  int rays = 512;  ///< cones (equal-area) or linear rays (random) per ROI voxel
+  /// Sub-rays per cone edge: each cone is walked by s² rays of the s²-times finer equal-area partition, so that the
+  /// cone, not only its axis, reaches the voxels it spans (at 1.5 m a cone is ~0.26 m wide, its axis one voxel).
+  int cone_subdivision = 3;
   RaySampling sampling = RaySampling::kEqualArea;
-  std::size_t max_voxels = 300;                  ///< best-counted free voxels that get poses
+  std::size_t max_voxels = 500;                  ///< best-counted free voxels that get poses
   /// Skip voxels closer than this (m) to an already chosen voxel, so the candidates spread out.
   double min_separation = 0.1;
-  int orientations = 12;                         ///< camera poses drawn per voxel
+  int orientations = 24;                         ///< camera poses drawn per voxel
   std::uint64_t seed = 1;
   bool isValid(std::string* why = nullptr) const;
 };
@@ -57,11 +62,20 @@ std::vector<Eigen::Vector3d> equalAreaDirections(int n);
 /// The cell of equalAreaDirections(n) that direction d (unit) falls in.
 int equalAreaCell(const Eigen::Vector3d& d, int n);
 
-/// Rays through every free voxel: from each ROI voxel centre, `rays` directions walked from camera.min_range to
-/// camera.max_range, stopping at the first occupied voxel (other than the start voxel); free voxels whose centre
-/// lies in [min_height, max_height] above the floor count each ray once. Indexed like the map's voxels.
+/// The utility map: from each ROI voxel centre, its cones (or random rays) walked out to camera.max_range, each
+/// ray stopping at the first occupied voxel (other than its start); a free voxel whose centre lies in
+/// [min_height, max_height] above the floor and at least camera.min_range away counts each ROI voxel that reaches
+/// it once — the number of ROI voxels visible from there. Indexed like the map's voxels.
+/// `sources` (voxel indices) replaces the ROI as the rays' origins when given. Rays along which a camera would
+/// have to look up or down beyond [min_elevation, max_elevation] (rad, of the line of sight) are not cast.
 std::vector<std::uint32_t> rayCounts(const VoxelMap& map, const CameraModel& camera, const ViewpointOptions& options,
-                                     double min_height, double max_height);
+                                     double min_height, double max_height,
+                                     const std::vector<std::size_t>* sources = nullptr,
+                                     double min_elevation = -M_PI / 2, double max_elevation = M_PI / 2);
+
+/// Elevation range (rad) of the lines of sight an IRM's cameras can see: the optical axes' elevations over all
+/// bins, widened by half the vertical field of view.
+std::pair<double, double> viewingElevations(const InverseReachabilityMap& irm, const CameraModel& camera);
 
 /// ROI voxels (linear indices, ascending) that a camera at `camera` (world pose of the optical frame) sees: inside
 /// the frustum and range, with no other occupied voxel on the line to the voxel's centre.
@@ -80,11 +94,13 @@ struct ViewCandidate {
   std::vector<std::uint32_t> visible;                         ///< ROI voxels seen
 };
 
-/// Candidate poses: the free voxels with the highest counts (ties: lower index), at most options.max_voxels of
-/// them at least min_separation apart, each with options.orientations poses (seeded yaw, IRM bin among those whose
-/// height lies inside the voxel), with their visible ROI voxels; poses that see nothing are dropped.
+/// Candidate poses: the free voxels with the highest counts (ties: lower index) — or `voxels` in the given order
+/// — at most options.max_voxels of them at least min_separation apart, each with options.orientations poses (yaw
+/// uniform, stratified from a seeded offset; a pitch drawn uniformly among the IRM's pitch bins whose height lies
+/// inside the voxel, then one of its roll bins), with their visible ROI voxels; poses that see nothing are dropped.
 std::vector<ViewCandidate> sampleCandidates(const VoxelMap& map, const std::vector<std::uint32_t>& counts,
                                             const InverseReachabilityMap& irm, const CameraModel& camera,
-                                            const ViewpointOptions& options);
+                                            const ViewpointOptions& options,
+                                            const std::vector<std::size_t>* voxels = nullptr);
 
 }  // namespace hnav::coverage
