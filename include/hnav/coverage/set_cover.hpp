@@ -24,7 +24,7 @@ CoverMethod parseCoverMethod(const std::string& text);
 /// Options of coverSets().
 struct CoverOptions {
   CoverMethod method = CoverMethod::kAuto;
-  std::size_t exact_max_sets = 400;  ///< kAuto: largest instance (after removing dominated sets) solved exactly
+  std::size_t exact_max_sets = 400;  ///< kAuto: the most candidate sets an instance may have to be solved exactly
   double time_limit_s = 5;           ///< CBC's wall-clock limit (s)
   bool isValid(std::string* why = nullptr) const;
 };
