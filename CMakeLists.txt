@@ -13,6 +13,7 @@ option(HNAV_WERROR "Treat compiler warnings as errors" OFF)
 option(HNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HNAV_WITH_PYTHON "Build the Python module hnav (when pybind11, Python headers and numpy are found)" ON)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
 set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions coverage demo)
@@ -106,9 +107,13 @@ hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR
 hnav_decide(coverage PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl URDFDOM_FOUND:urdfdom
                           SQLite3_FOUND:sqlite3)
 hnav_decide(demo MODULES viz)
+include(cmake/HnavPython.cmake)
 
 add_subdirectory(src)
 add_subdirectory(apps/hnav)
+if(HNAV_HAVE_PYTHON)
+  add_subdirectory(python)  # after src: it makes the libraries it links position-independent
+endif()
 if(HNAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

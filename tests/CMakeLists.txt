@@ -57,3 +57,19 @@ endif()
 if(HNAV_HAVE_COVERAGE)
   hnav_test_suite(NAME coverage DEPS hnav::coverage)
 endif()
+# The Python module's pytest suite, one ctest entry per file (tests/python/test_*.py), on the module that
+# `cmake --build` wrote to ${HNAV_PYTHON_DIR}; HNAV_CLI lets the tests compare with the CLI's output.
+if(HNAV_HAVE_PYTHON AND NOT HNAV_PYTEST_FOUND)
+  message(STATUS "hnav: skipping the Python tests (missing python3-pytest)")
+elseif(HNAV_HAVE_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS python_tests)
+    get_filename_component(stem ${file} NAME_WE)
+    add_test(NAME python.${stem}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${stem} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${HNAV_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;HNAV_CLI=$<TARGET_FILE:hnav>;HNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      TIMEOUT 300)
+  endforeach()
+endif()

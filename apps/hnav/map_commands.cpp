@@ -9,6 +9,7 @@
 #include "hnav/core/building_family.hpp"
 #include "hnav/core/floor_plan.hpp"
 #include "hnav/core/io.hpp"
+#include "hnav/core/map_info.hpp"
 #include "hnav/core/map_path.hpp"
 #include "hnav/core/occupancy_grid.hpp"
 #include "hnav/viz/map_pictures.hpp"
@@ -17,19 +18,9 @@ namespace hnav::cli {
 namespace {
 
 nlohmann::json mapSummary(const std::string& file, const OccupancyGrid& grid) {
-  const auto counts = grid.counts();
-  const auto& o = grid.metadata().origin;
-  const double cell_area = grid.resolution() * grid.resolution();
-  return {{"file", file},
-          {"width", grid.width()},
-          {"height", grid.height()},
-          {"resolution", grid.resolution()},
-          {"origin", {o.x, o.y, o.theta}},
-          {"size_m", {grid.width() * grid.resolution(), grid.height() * grid.resolution()}},
-          {"free", counts.free},
-          {"occupied", counts.occupied},
-          {"unknown", counts.unknown},
-          {"free_area_m2", static_cast<double>(counts.free) * cell_area}};
+  nlohmann::json summary = {{"file", file}};
+  summary.update(mapInfoJson(grid));
+  return summary;
 }
 
 Eigen::Vector2d point(const std::vector<double>& xy) { return {xy.at(0), xy.at(1)}; }

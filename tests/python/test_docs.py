@@ -1,0 +1,23 @@
+"""docs/python.md is a notebook: its python cells run here in order, in one namespace, in a scratch directory."""
+
+import os
+import re
+
+from conftest import SOURCE_DIR
+
+
+def cells():
+    text = (SOURCE_DIR / "docs" / "python.md").read_text(encoding="utf-8")
+    return re.findall(r"^```python\n(.*?)^```", text, flags=re.MULTILINE | re.DOTALL)
+
+
+def test_the_python_page_runs(tmp_path, monkeypatch, data_file):
+    data_file("osm/berlin-siegessaeule.osm.gz")  # the directions cells need it (skips otherwise)
+    blocks = cells()
+    assert len(blocks) >= 6
+    monkeypatch.chdir(tmp_path)
+    namespace = {"__name__": "docs_python"}
+    for number, block in enumerate(blocks, start=1):
+        code = compile(block, f"docs/python.md cell {number}", "exec")
+        exec(code, namespace)  # noqa: S102 - the documentation's own examples
+    assert os.path.exists(tmp_path / "hall.pgm")
