@@ -91,8 +91,9 @@ void bindDirections(py::module_& parent) {
   py::class_<WalkingMap, std::shared_ptr<WalkingMap>>(m, "WalkingMap",
                                                       "The walking graph and landmarks of an OSM extract.")
       .def(py::init([](const py::object& path) {
+             const std::filesystem::path file = resolveMapPath(pathString(path));
              py::gil_scoped_release release;
-             return std::make_shared<WalkingMap>(WalkingMap::load(resolveMapPath(pathString(path))));
+             return std::make_shared<WalkingMap>(WalkingMap::load(file));
            }),
            py::arg("path"),
            "Reads an OSM extract (.osm, .osm.gz, .osm.bz2, .pbf; a relative path is also looked up in the data "

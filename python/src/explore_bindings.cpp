@@ -258,6 +258,16 @@ void bindExplore(py::module_& parent) {
         "start (x, y) metres, guided by `graph` (an hnav.explore.Graph or a graph YAML path) with strategy 'tsp', "
         "or the nearest frontier with 'greedy'. options: SimulatorOptions, tour_options: TourOptions, seed: the "
         "TSP's. Returns a RunResult; the same inputs give what `hnav explore run` prints.");
+  m.def(
+      "random_starts",
+      [](const py::object& map_arg, const py::object& graph_arg, int count, std::uint64_t seed) {
+        if (count < 1 || count > 100000) throw InputError("count", "must be in 1..100000");
+        const OccupancyGrid map = mapArgument(map_arg);
+        return pointsToArray(randomStarts(map, graphArgument(graph_arg, map), count, seed));
+      },
+      py::arg("map"), py::arg("graph"), py::arg("count") = 1, py::arg("seed") = 1,
+      "(count, 2) seeded start positions, metres: free cells at least 0.5 m from walls in the free region that "
+      "holds most explore-nodes (the benchmark's starts).");
   m.def("bench", &bench, py::arg("map"), py::arg("graph"), py::kw_only(), py::arg("starts") = 10,
         py::arg("seed") = 1, py::arg("options") = py::none(), py::arg("tour_options") = py::none(),
         py::arg("noise_sigma_m") = 0.0,

@@ -47,7 +47,9 @@ def test_route_and_descriptions_match_the_cli(berlin, berlin_path, cli):
     for model, seed in (("turn-by-turn", 1), ("landmark", 5)):
         description = berlin.describe(route, model=model, seed=seed)
         text = cli("directions", "describe", *where, "--style", model, "--seed", seed, "--json", "--quiet")
-        assert description.to_dict()["sentences"] == text["sentences"]
+        ours = description.to_dict()
+        assert ours["text"] == text["text"] and ours["log_likelihood"] == pytest.approx(text["log_likelihood"])
+        assert [i["action"] for i in ours["instructions"]] == [i["action"] for i in text["instructions"]]
         assert description.sentences and description.text.startswith(description.sentences[0])
 
 
@@ -57,7 +59,7 @@ def test_descriptions_are_seeded(berlin):
     assert first.text == berlin.describe(route, model="landmark", seed=3).text
     best = berlin.describe(route, model="landmark", most_likely=True)
     assert best.log_likelihood >= first.log_likelihood - 1e-9
-    assert len(first.actions) >= 1 and first.model == "landmark-teacher" or first.model
+    assert len(first.actions) >= 1 and first.model
 
 
 def test_bad_input_raises_input_error(berlin, tmp_path):

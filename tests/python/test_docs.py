@@ -3,7 +3,7 @@
 import os
 import re
 
-from conftest import SOURCE_DIR
+from conftest import SOURCE_DIR, _data_dir
 
 
 def cells():
@@ -16,6 +16,7 @@ def test_the_python_page_runs(tmp_path, monkeypatch, data_file):
     blocks = cells()
     assert len(blocks) >= 6
     monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("HNAV_DATA_DIR", str(_data_dir()))  # where the page's relative data paths are looked up
     namespace = {"__name__": "docs_python"}
     for number, block in enumerate(blocks, start=1):
         code = compile(block, f"docs/python.md cell {number}", "exec")

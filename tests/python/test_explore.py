@@ -8,13 +8,13 @@ import hnav
 
 @pytest.fixture(scope="module")
 def building(tmp_path_factory):
-    """Map 1 of Fig. 3.4 (seed 3) at 0.1 m, in memory and written to files, and a start in its first room."""
+    """Map 1 of Fig. 3.4 (seed 3) at 0.1 m, in memory and written to files, and a seeded start."""
     plan, graph = hnav.explore.artificial_map(1, seed=3, resolution=0.1)
     directory = tmp_path_factory.mktemp("building")
     map_yaml = plan.save(directory / "map1.yaml")
     graph_yaml = directory / "map1.graph.yaml"
     graph.save(graph_yaml)
-    start = tuple(graph.positions[0])
+    start = tuple(hnav.explore.random_starts(plan, graph, count=1, seed=1)[0])
     return plan, graph, map_yaml, graph_yaml, start
 
 
@@ -37,8 +37,10 @@ def test_strategies_explore_everything_and_the_trajectory_adds_up(building):
         run = hnav.explore.run(plan, graph, start, strategy=strategy)
         assert run.strategy == strategy and run.success and run.termination == "no_frontiers"
         assert run.explored_fraction >= 0.99
+        # The trajectory lists the cells driven through; the robot drives the straight lines between the
+        # string-pulled path's corners, which 8-connected cell steps exceed by at most 1 / cos(22.5°) - 1.
         steps = np.linalg.norm(np.diff(run.trajectory, axis=0), axis=1).sum()
-        assert steps == pytest.approx(run.travelled_m, rel=1e-6)
+        assert run.travelled_m - 1e-6 <= steps <= run.travelled_m / np.cos(np.pi / 8) + 1e-6
         assert run.trajectory[0] == pytest.approx(start)
         assert run.trajectory[-1] == pytest.approx(start, abs=0.2)  # returned to the start
         assert run.progress[-1, 0] == pytest.approx(run.travelled_m, rel=0.05)
