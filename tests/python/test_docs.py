@@ -1,4 +1,5 @@
-"""docs/python.md is a notebook: its python cells run here in order, in one namespace, in a scratch directory."""
+"""docs/python.md is a notebook: its python cells run here in order, in one namespace, in a scratch directory;
+README.md's example runs too."""
 
 import os
 import re
@@ -22,3 +23,15 @@ def test_the_python_page_runs(tmp_path, monkeypatch, data_file):
         code = compile(block, f"docs/python.md cell {number}", "exec")
         exec(code, namespace)  # noqa: S102 - the documentation's own examples
     assert os.path.exists(tmp_path / "hall.pgm")
+
+
+def test_the_readme_example_runs(tmp_path, monkeypatch):
+    readme = (SOURCE_DIR / "README.md").read_text(encoding="utf-8")
+    section = readme[readme.index("## Use from Python"):]
+    section = section[:section.index("\n## ", 1)]
+    blocks = re.findall(r"^```python\n(.*?)^```", section, flags=re.MULTILINE | re.DOTALL)
+    assert len(blocks) == 1
+    monkeypatch.chdir(tmp_path)
+    namespace = {}
+    exec(compile(blocks[0], "README.md, Use from Python", "exec"), namespace)  # noqa: S102
+    assert namespace["tour"].optimal and namespace["run"].success
