@@ -18,9 +18,16 @@ def building(tmp_path_factory):
     return plan, graph, map_yaml, graph_yaml, start
 
 
+@pytest.fixture(scope="module")
+def runs(building):
+    """One run of each strategy on the in-memory building (shared by the tests below)."""
+    plan, graph, _, _, start = building
+    return {strategy: hnav.explore.run(plan, graph, start, strategy=strategy, seed=1) for strategy in ("tsp", "greedy")}
+
+
 def test_run_matches_the_cli_on_the_same_files(building, cli):
     _, _, map_yaml, graph_yaml, start = building
-    ours = hnav.explore.run(map_yaml, graph_yaml, start, strategy="tsp", seed=1)
+    ours = hnav.explore.run(map_yaml, graph_yaml, start, strategy="tsp", seed=1)  # the CLI's inputs: the files
     printed = cli("explore", "run", "--map", map_yaml, "--graph", graph_yaml, "--start", f"{start[0]!r},{start[1]!r}",
                   "--strategy", "tsp", "--seed", 1, "--json")
     assert ours.success and printed["success"]
@@ -31,10 +38,9 @@ def test_run_matches_the_cli_on_the_same_files(building, cli):
     assert result["travelled_m"] == ours.travelled_m and result["start"] == pytest.approx(list(start))
 
 
-def test_strategies_explore_everything_and_the_trajectory_adds_up(building):
+def test_strategies_explore_everything_and_the_trajectory_adds_up(building, runs):
     plan, graph, _, _, start = building
-    for strategy in ("tsp", "greedy"):
-        run = hnav.explore.run(plan, graph, start, strategy=strategy)
+    for strategy, run in runs.items():
         assert run.strategy == strategy and run.success and run.termination == "no_frontiers"
         assert run.explored_fraction >= 0.99
         # The trajectory lists the cells driven through; the robot drives the straight lines between the
@@ -45,16 +51,16 @@ def test_strategies_explore_everything_and_the_trajectory_adds_up(building):
         assert run.trajectory[-1] == pytest.approx(start, abs=0.2)  # returned to the start
         assert run.progress[-1, 0] == pytest.approx(run.travelled_m, rel=0.05)
         assert run.final_map.grid.shape == plan.grid.shape
-    tour = hnav.explore.run(plan, graph, start, strategy="tsp").tour
-    assert tour[0] == tour[-1] and set(tour.tolist()) == set(range(graph.num_nodes))
+    tour = runs["tsp"].tour
+    assert len(runs["greedy"].tour) == 0 and tour[0] == tour[-1] and set(tour.tolist()) == set(range(graph.num_nodes))
 
 
-def test_options_change_the_run(building):
+def test_options_change_the_run(building, runs):
     plan, graph, _, _, start = building
     options = hnav.explore.SimulatorOptions(return_to_start=False, speed_mps=1.0)
     assert options.to_dict()["speed_mps"] == 1.0 and options.beams == 360
     open_run = hnav.explore.run(plan, graph, start, options=options)
-    closed_run = hnav.explore.run(plan, graph, start)
+    closed_run = runs["tsp"]
     assert open_run.success and open_run.travelled_m < closed_run.travelled_m
     assert open_run.simulated_s < closed_run.simulated_s
     tour_options = hnav.explore.TourOptions(alpha4=0.0, tour_direction="nearer-first")
