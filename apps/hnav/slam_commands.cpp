@@ -60,7 +60,7 @@ int runEval(EvalArgs& a) {
 
 struct RunArgs {
   CommonOptions common;
-  std::string sequence, camera, motion_model = "none", vocabulary, fabmap;
+  std::string sequence, camera, motion_model = "none", vocabulary, fabmap, load_map, save_map;
   SequenceOptions options;
   int frames = 0, start = 0;
   bool no_refine = false;
@@ -75,6 +75,8 @@ int runRun(RunArgs& a) {
   a.options.loops.ransac.seed = a.common.seed;
   a.options.vocabulary = a.vocabulary;
   a.options.fabmap_model = a.fabmap;
+  a.options.load_map = a.load_map;
+  a.options.save_map = a.save_map;
   requireValid(a.options, "options");
   const features::CameraIntrinsics camera = features::loadCameraIntrinsics(a.camera);
   auto progress = makeProgress(a.common);
@@ -86,6 +88,16 @@ int runRun(RunArgs& a) {
     std::printf("%zu frames: %zu tracked, %zu skipped, %.1f frames/s (%dx%d), %zu loops accepted of %zu candidates\n",
                 summary.frames, summary.tracked, summary.skipped, summary.fps, summary.width, summary.height,
                 summary.loops_accepted, summary.loop_candidates);
+    if (!summary.relocalisation.is_null()) {
+      const nlohmann::json& r = summary.relocalisation;
+      if (r["success"].get<bool>()) {
+        std::printf("relocalised in %s at frame %d (keyframe %d, %d inliers)\n", a.load_map.c_str(),
+                    r["attempts"].get<int>(), r["keyframe"].get<int>(), r["inliers"].get<int>());
+      } else {
+        std::printf("not relocalised in %s (%d frames tried)\n", a.load_map.c_str(), r["attempts"].get<int>());
+      }
+    }
+    if (!a.save_map.empty()) std::printf("map of %zu keyframes -> %s\n", summary.map_keyframes, a.save_map.c_str());
   }
   return 0;
 }
@@ -231,6 +243,14 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1e6))->capture_default_str();
   v->add_option("--loop-min-age", run->options.loops.min_age_frames, "Places are queried once N frames old")
       ->check(numberIn(0, 1e9))->capture_default_str();
+  v->add_option("--save-map", run->save_map, "Save the map (keyframes, map points, place words) to this file");
+  v->add_option("--map-every", run->options.map_every, "A keyframe of the saved map every N tracked frames")
+      ->check(numberIn(1, 1e6))->capture_default_str();
+  v->add_option("--load-map", run->load_map,
+                "Start by relocalising in this saved map and track on in its frame (frames before are skipped)");
+  v->add_option("--relocalisation-candidates", run->options.relocalisation_candidates,
+                "Relocalisation verifies the recogniser's best N keyframes (without --vocab: every keyframe)")
+      ->check(numberIn(1, 1000))->capture_default_str();
 
   CLI::App* fabmap = slam->add_subcommand("fabmap", "FAB-MAP's Chow-Liu tree of word co-occurrence (4.4.3)");
   fabmap->require_subcommand(1);

@@ -47,26 +47,64 @@ void writeCloud(const std::filesystem::path& path, const std::string& cloud) {
                             "property uchar green\nproperty uchar blue\nend_header\n" + cloud);
 }
 
-// The loop detector of a run with a vocabulary (nullptr without one); the vocabulary and the FAB-MAP model must
-// have been trained on the run's descriptor.
-std::unique_ptr<LoopDetector> makeLoopDetector(const SequenceOptions& options) {
+// The run's vocabulary (nullptr without one); it must have been trained on the run's descriptor.
+std::shared_ptr<const BinaryVocabulary> loadVocabulary(const SequenceOptions& options) {
   if (options.vocabulary.empty()) return nullptr;
   auto vocabulary = std::make_shared<const BinaryVocabulary>(BinaryVocabulary::load(options.vocabulary));
   if (vocabulary->descriptorName() != options.descriptor) {
     throw InputError(options.vocabulary.string(), "vocabulary of '" + vocabulary->descriptorName() +
                                                       "' descriptors, the run uses '" + options.descriptor + "'");
   }
-  std::unique_ptr<PlaceRecognizer> recognizer;
-  if (options.recognizer == "fabmap") {
-    FabMapModel model = FabMapModel::load(options.fabmap_model);
-    if (model.vocabulary_words != vocabulary->words() || model.descriptor != options.descriptor) {
-      throw InputError(options.fabmap_model.string(), "FAB-MAP model of another vocabulary or descriptor");
-    }
-    recognizer = std::make_unique<FabMapRecognizer>(std::move(model), options.fabmap);
-  } else {
-    recognizer = std::make_unique<BowRecognizer>();
+  return vocabulary;
+}
+
+// A fresh recogniser of the run's kind over `vocabulary` (the FAB-MAP model must belong to it).
+std::unique_ptr<PlaceRecognizer> makeRecognizer(const SequenceOptions& options, const BinaryVocabulary& vocabulary) {
+  if (options.recognizer != "fabmap") return std::make_unique<BowRecognizer>();
+  FabMapModel model = FabMapModel::load(options.fabmap_model);
+  if (model.vocabulary_words != vocabulary.words() || model.descriptor != options.descriptor) {
+    throw InputError(options.fabmap_model.string(), "FAB-MAP model of another vocabulary or descriptor");
   }
-  return std::make_unique<LoopDetector>(vocabulary, std::move(recognizer), options.loops);
+  return std::make_unique<FabMapRecognizer>(std::move(model), options.fabmap);
+}
+
+// The loop detector of a run with a vocabulary (nullptr without one).
+std::unique_ptr<LoopDetector> makeLoopDetector(const SequenceOptions& options,
+                                               const std::shared_ptr<const BinaryVocabulary>& vocabulary) {
+  if (!vocabulary) return nullptr;
+  return std::make_unique<LoopDetector>(vocabulary, makeRecognizer(options, *vocabulary), options.loops);
+}
+
+// The map to relocalise in: loaded, and of the run's descriptor.
+SlamMap loadMapFor(const SequenceOptions& options, const features::Descriptor& descriptor) {
+  SlamMap map = SlamMap::load(options.load_map);
+  if (map.descriptor != options.descriptor || map.descriptor_bytes != static_cast<int>(descriptor.maxDistance() / 8)) {
+    throw InputError(options.load_map.string(), "a map of '" + map.descriptor + "' descriptors, the run uses '" +
+                                                    options.descriptor + "'");
+  }
+  if (map.keyframes.empty()) throw InputError(options.load_map.string(), "the map has no keyframes");
+  return map;
+}
+
+// The map the run saves: the loaded map's keyframes (if any), then the run's, every keyframe's words from the
+// run's vocabulary (none without one), and a map point per keypoint with depth.
+void saveRunMap(const SequenceOptions& options, const std::shared_ptr<const BinaryVocabulary>& vocabulary,
+                const features::Descriptor& descriptor, std::vector<MapKeyframe> keyframes, SequenceSummary& summary) {
+  SlamMap map;
+  map.descriptor = options.descriptor;
+  map.descriptor_bytes = static_cast<int>(descriptor.maxDistance() / 8);
+  if (vocabulary) {
+    map.vocabulary_fingerprint = vocabulary->fingerprint();
+    map.vocabulary_words = vocabulary->words();
+  }
+  for (MapKeyframe& k : keyframes) {
+    k.words.clear();
+    if (vocabulary && !k.features.descriptors.empty()) k.words = vocabulary->wordsOf(k.features.descriptors);
+  }
+  map.keyframes = std::move(keyframes);
+  map.buildPoints();
+  map.save(options.save_map);
+  summary.map_keyframes = map.keyframes.size();
 }
 
 // The pose graph of the run: odometry between consecutive tracked frames plus the accepted loops; the
@@ -103,7 +141,9 @@ bool SequenceOptions::isValid(std::string* why) const {
     if (why != nullptr) *why = "the fabmap recognizer needs a FAB-MAP model (--fabmap)";
     return false;
   }
-  return checkRange(association_s, 0.0, 1.0, "association_s", why, true) && loops.isValid(why) &&
+  return checkRange(association_s, 0.0, 1.0, "association_s", why, true) &&
+         checkRange(map_every, 1, 1e6, "map_every", why) &&
+         checkRange(relocalisation_candidates, 1, 1000, "relocalisation_candidates", why) && loops.isValid(why) &&
          fabmap.isValid(why) && pose_graph.isValid(why);
 }
 
@@ -115,13 +155,14 @@ nlohmann::json SequenceSummary::toJson() const {
   return {{"frames", frames},   {"tracked", tracked}, {"skipped", skipped},
           {"seconds", seconds}, {"fps", fps},         {"image_size", {width, height}},
           {"skipped_frames", skipped_frames}, {"loops_accepted", loops_accepted},
-          {"loop_candidates", loop_candidates}, {"pose_graph", pose_graph.toJson()}};
+          {"loop_candidates", loop_candidates}, {"pose_graph", pose_graph.toJson()},
+          {"relocalisation", relocalisation}, {"map_keyframes", map_keyframes}};
 }
 
-SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
-                            const SequenceOptions& options, const std::filesystem::path& out_dir,
-                            Progress* progress) {
-  requireValid(options, "slam options");
+namespace {
+
+// The sequence's frame list after --start / --frames, every listed image checked to exist.
+std::vector<features::FramePaths> checkedFramePaths(const std::filesystem::path& dir, const SequenceOptions& options) {
   std::vector<features::FramePaths> paths = features::readTumSequence(dir, options.association_s);
   if (options.first_frame >= paths.size()) {
     throw InputError((dir / "rgb.txt").string(), "the sequence has " + std::to_string(paths.size()) +
@@ -137,11 +178,63 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       throw InputError((dir / "depth.txt").string(), p.depth.string() + ": image file not found", p.depth_line);
     }
   }
+  return paths;
+}
+
+// trajectory.txt, summary.json, frames.json, loops.json, points.ply and the top view of a finished run.
+void writeRunOutputs(const std::filesystem::path& dir, const SequenceOptions& options, const SequenceSummary& summary,
+                     const std::string& cloud, const std::filesystem::path& out_dir) {
+  ensureDirectory(out_dir);
+  writeTumTrajectory(out_dir / "trajectory.txt", summary.trajectory,
+                     "hnav slam run " + dir.filename().string() + " (" + options.descriptor + ", motion model " +
+                         motionModelName(options.tracker.motion_model) + ")");
+  nlohmann::json document = summary.toJson();
+  document["sequence"] = dir.string();
+  document["descriptor"] = options.descriptor;
+  document["motion_model"] = motionModelName(options.tracker.motion_model);
+  document["max_depth_m"] = options.tracker.max_depth_m;
+  document["recognizer"] = options.vocabulary.empty() ? "" : options.recognizer;
+  writeJsonAtomic(out_dir / "summary.json", document);
+  writeJsonAtomic(out_dir / "frames.json", summary.log);
+  if (!summary.loops.is_null()) {
+    writeJsonAtomic(out_dir / "loops.json", summary.loops);
+    writeTumTrajectory(out_dir / "trajectory_odometry.txt", summary.odometry, "hnav slam run: before loop closing");
+  }
+  writeCloud(out_dir / "points.ply", cloud);
+  TopViewLine line{"estimate", {}};
+  for (const StampedPose& pose : summary.trajectory) line.points.push_back(pose.pose.translation());
+  char title[112];
+  std::snprintf(title, sizeof title, "Estimated trajectory (x-z, %s frame), %zu of %zu frames tracked",
+                options.load_map.empty() ? "first camera's" : "the loaded map's", summary.tracked, summary.frames);
+  writeTopView(out_dir / "trajectory_top_view.png", title, {line}, {}, 2);
+}
+
+}  // namespace
+
+SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
+                            const SequenceOptions& options, const std::filesystem::path& out_dir,
+                            Progress* progress) {
+  requireValid(options, "slam options");
+  const std::vector<features::FramePaths> paths = checkedFramePaths(dir, options);
   std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
   RgbdTracker tracker(descriptor, options.tracker);
-  std::unique_ptr<LoopDetector> loops = makeLoopDetector(options);
+  const std::shared_ptr<const BinaryVocabulary> vocabulary = loadVocabulary(options);
+  std::unique_ptr<LoopDetector> loops = makeLoopDetector(options, vocabulary);
+  std::vector<MapKeyframe> keyframes;   // of the saved map: the loaded map's, then this run's
+  std::vector<std::size_t> keyframe_of;  // trajectory index of each of this run's keyframes
+  std::unique_ptr<MapRelocaliser> relocaliser;
+  SlamMap loaded;
+  if (!options.load_map.empty()) {
+    loaded = loadMapFor(options, *descriptor);
+    relocaliser = std::make_unique<MapRelocaliser>(loaded, vocabulary,
+                                                   vocabulary ? makeRecognizer(options, *vocabulary) : nullptr,
+                                                   options.loops, options.relocalisation_candidates);
+    if (!options.save_map.empty()) keyframes = loaded.keyframes;
+  }
+  const std::size_t loaded_keyframes = keyframes.size();
   SequenceSummary summary;
   std::string cloud;
+  int attempts = 0;
   const auto start = std::chrono::steady_clock::now();
   // The next frame is decoded on a second thread while this one is tracked (PNG decoding costs about as much
   // as tracking); the results do not depend on it.
@@ -167,7 +260,21 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       throw InputError((dir / "rgb.txt").string(), p.rgb.filename().string() + ": image size differs from the first frame's",
                        p.rgb_line);
     }
-    const TrackResult result = tracker.track(frame, p.timestamp);
+    TrackResult result;
+    if (relocaliser && summary.relocalisation.is_null()) {
+      // Until a place of the loaded map is recognised, frames are only looked up in it.
+      ++attempts;
+      const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, p.timestamp, *descriptor, options.tracker));
+      if (found.success) {
+        tracker.setStartPose(found.pose);
+        summary.relocalisation = found.toJson();
+        summary.relocalisation["time"] = p.timestamp;
+        summary.relocalisation["attempts"] = attempts;
+      } else {
+        result.reason = "not relocalised in the loaded map: " + found.reason;
+      }
+    }
+    if (!relocaliser || !summary.relocalisation.is_null()) result = tracker.track(frame, p.timestamp);
     nlohmann::json entry = result.toJson();
     entry["time"] = p.timestamp;
     summary.log.push_back(entry);
@@ -176,6 +283,10 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       ++summary.tracked;
       if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
       if (loops) loops->process(tracker.history().front(), static_cast<int>(summary.trajectory.size()) - 1);
+      if (!options.save_map.empty() && (summary.tracked - 1) % static_cast<std::size_t>(options.map_every) == 0) {
+        keyframes.push_back({tracker.history().front(), {}});
+        keyframe_of.push_back(summary.trajectory.size() - 1);
+      }
     } else {
       ++summary.skipped;
     }
@@ -186,30 +297,16 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   if (loops) closeLoops(*loops, options.pose_graph, summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.fps = summary.seconds > 0.0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
-  if (out_dir.empty()) return summary;
-  ensureDirectory(out_dir);
-  writeTumTrajectory(out_dir / "trajectory.txt", summary.trajectory,
-                     "hnav slam run " + dir.filename().string() + " (" + options.descriptor + ", motion model " +
-                         motionModelName(options.tracker.motion_model) + ")");
-  nlohmann::json document = summary.toJson();
-  document["sequence"] = dir.string();
-  document["descriptor"] = options.descriptor;
-  document["motion_model"] = motionModelName(options.tracker.motion_model);
-  document["max_depth_m"] = options.tracker.max_depth_m;
-  document["recognizer"] = options.vocabulary.empty() ? "" : options.recognizer;
-  writeJsonAtomic(out_dir / "summary.json", document);
-  writeJsonAtomic(out_dir / "frames.json", summary.log);
-  if (!summary.loops.is_null()) {
-    writeJsonAtomic(out_dir / "loops.json", summary.loops);
-    writeTumTrajectory(out_dir / "trajectory_odometry.txt", summary.odometry, "hnav slam run: before loop closing");
+  if (relocaliser && summary.relocalisation.is_null()) {
+    summary.relocalisation = {{"success", false}, {"attempts", attempts}};
   }
-  writeCloud(out_dir / "points.ply", cloud);
-  TopViewLine line{"estimate", {}};
-  for (const StampedPose& pose : summary.trajectory) line.points.push_back(pose.pose.translation());
-  char title[96];
-  std::snprintf(title, sizeof title, "Estimated trajectory (x-z, first camera's frame), %zu of %zu frames tracked",
-                summary.tracked, summary.frames);
-  writeTopView(out_dir / "trajectory_top_view.png", title, {line}, {}, 2);
+  if (!options.save_map.empty()) {
+    for (std::size_t k = 0; k < keyframe_of.size(); ++k) {
+      keyframes[loaded_keyframes + k].features.pose = summary.trajectory[keyframe_of[k]].pose;  // after loop closing
+    }
+    saveRunMap(options, vocabulary, *descriptor, std::move(keyframes), summary);
+  }
+  if (!out_dir.empty()) writeRunOutputs(dir, options, summary, cloud, out_dir);
   return summary;
 }
 

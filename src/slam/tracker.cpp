@@ -273,6 +273,11 @@ int RgbdTracker::refineOnLocalMap(const FrameFeatures& current, TrackResult& res
   return static_cast<int>(points.size());
 }
 
+void RgbdTracker::setStartPose(const Eigen::Isometry3d& world_camera) {
+  if (!history_.empty()) throw std::logic_error("RgbdTracker::setStartPose after the first tracked frame");
+  start_pose_ = world_camera;
+}
+
 TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
   camera_ = frame.camera;
   FrameFeatures current = extractFeatures(frame, time, *descriptor_, options_);
@@ -287,6 +292,8 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
     result.tracked = true;
     result.reference_age = 0;
     result.keypoints = keypoints;
+    result.pose = start_pose_;
+    current.pose = start_pose_;
     if (options_.keyframe_min_inliers > 0) keyframe_ = current;
     history_.push_front(std::move(current));
     return result;

@@ -11,6 +11,7 @@
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/features/matching.hpp"
+#include "binary_io.hpp"
 
 namespace hnav::slam {
 namespace {
@@ -86,24 +87,8 @@ void kMajority(const cv::Mat& rows, const std::vector<int>& members, int k, int 
   clusters = std::move(kept_clusters);
 }
 
-void put32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-}
-
-// Reads little-endian fields from the file's bytes; every read past the end is an InputError.
-struct Reader {
-  const std::string& bytes;
-  const std::string& source;
-  std::size_t at = 0;
-  std::uint64_t get(int width) {
-    if (at + static_cast<std::size_t>(width) > bytes.size()) throw InputError(source, "truncated vocabulary file");
-    std::uint64_t v = 0;
-    for (int i = 0; i < width; ++i) v |= std::uint64_t{static_cast<unsigned char>(bytes[at + i])} << (8 * i);
-    at += static_cast<std::size_t>(width);
-    return v;
-  }
-  std::uint32_t get32() { return static_cast<std::uint32_t>(get(4)); }
-};
+using binary::put32;
+using binary::Reader;
 
 }  // namespace
 
@@ -219,6 +204,25 @@ nlohmann::json BinaryVocabulary::info() const {
           {"trained_on", trained_on_},      {"words_at_full_depth", leaves_at_depth}};
 }
 
+std::uint64_t BinaryVocabulary::fingerprint() const {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto mix = [&h](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) {
+      h ^= (v >> (8 * i)) & 0xFF;
+      h *= 1099511628211ull;
+    }
+  };
+  mix(static_cast<std::uint64_t>(bytes_));
+  mix(static_cast<std::uint64_t>(words_));
+  for (const Node& n : nodes_) {
+    mix(n.first_child);
+    mix(n.child_count);
+    mix(static_cast<std::uint32_t>(n.word));
+    for (const std::uint8_t b : n.centre) mix(b);
+  }
+  return h == 0 ? 1 : h;
+}
+
 void BinaryVocabulary::save(const std::filesystem::path& path) const {
   std::string out(kMagic, sizeof kMagic);
   put32(out, static_cast<std::uint32_t>(bytes_));
@@ -246,7 +250,7 @@ BinaryVocabulary BinaryVocabulary::load(const std::filesystem::path& path) {
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     throw InputError(source, "not an hnav vocabulary (expected the magic 'HNAVVOC1')");
   }
-  Reader in{bytes, source, sizeof kMagic};
+  Reader in{bytes, source, sizeof kMagic, "vocabulary file"};
   BinaryVocabulary v;
   v.bytes_ = static_cast<int>(in.get32());
   v.branching_ = static_cast<int>(in.get32());

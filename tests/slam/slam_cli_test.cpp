@@ -85,25 +85,9 @@ TEST(SlamCli, EvalMalformedTrajectoryNamesFileAndLine) {
 
 // A 4-frame synthetic TUM sequence of the textured room.
 void writeSequence(const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir / "rgb");
-  std::filesystem::create_directories(dir / "depth");
-  std::ofstream rgb(dir / "rgb.txt"), depth(dir / "depth.txt");
-  rgb << "# color images\n# timestamp filename\n";
-  depth << "# depth images\n# timestamp filename\n";
-  for (int k = 0; k < 4; ++k) {
-    const features::RgbdFrame frame = testing::renderRoom(testing::roomPose(k));
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "%.6f", 10.0 + k / 30.0);
-    cv::imwrite((dir / "rgb" / (std::string(stamp) + ".png")).string(), frame.bgr);
-    cv::Mat raw;
-    frame.depth_m.convertTo(raw, CV_16UC1, 5000.0);
-    cv::imwrite((dir / "depth" / (std::string(stamp) + ".png")).string(), raw);
-    rgb << stamp << " rgb/" << stamp << ".png\n";
-    depth << stamp << " depth/" << stamp << ".png\n";
-  }
-  const auto c = testing::roomCamera();
-  std::ofstream(dir / "camera.yaml") << "fx: " << c.fx << "\nfy: " << c.fy << "\ncx: " << c.cx << "\ncy: " << c.cy
-                                     << "\ndepth_scale: 5000\n";
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < 4; ++k) poses.push_back(testing::roomPose(k));
+  testing::writeRoomSequence(dir, poses);
 }
 
 TEST(SlamCli, RunTracksASyntheticSequence) {

@@ -5,9 +5,15 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "hnav/features/rgbd_frame.hpp"
 
@@ -88,6 +94,33 @@ inline Eigen::Isometry3d roomPose(int k) {
                    Eigen::AngleAxisd(0.006 * k, Eigen::Vector3d::UnitX())).toRotationMatrix();
   pose.translation() = Eigen::Vector3d(0.015 * k, -0.004 * k, 0.01 * k);
   return pose;
+}
+
+// A TUM RGB-D sequence directory of the room seen from `poses` (frame k at t0 + k / 30 s): rgb/, depth/ (16-bit,
+// 1/5000 m), rgb.txt, depth.txt and camera.yaml; returns the timestamps.
+inline std::vector<double> writeRoomSequence(const std::filesystem::path& dir, const std::vector<Eigen::Isometry3d>& poses,
+                                             const features::CameraIntrinsics& camera = roomCamera(), double t0 = 10.0) {
+  std::filesystem::create_directories(dir / "rgb");
+  std::filesystem::create_directories(dir / "depth");
+  std::ofstream rgb(dir / "rgb.txt"), depth(dir / "depth.txt");
+  rgb << "# color images\n# timestamp filename\n";
+  depth << "# depth images\n# timestamp filename\n";
+  std::vector<double> times;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const features::RgbdFrame frame = renderRoom(poses[k], camera);
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "%.6f", t0 + static_cast<double>(k) / 30.0);
+    cv::imwrite((dir / "rgb" / (std::string(stamp) + ".png")).string(), frame.bgr);
+    cv::Mat raw;
+    frame.depth_m.convertTo(raw, CV_16UC1, 5000.0);
+    cv::imwrite((dir / "depth" / (std::string(stamp) + ".png")).string(), raw);
+    rgb << stamp << " rgb/" << stamp << ".png\n";
+    depth << stamp << " depth/" << stamp << ".png\n";
+    times.push_back(std::stod(stamp));
+  }
+  std::ofstream(dir / "camera.yaml") << "fx: " << camera.fx << "\nfy: " << camera.fy << "\ncx: " << camera.cx
+                                     << "\ncy: " << camera.cy << "\ndepth_scale: 5000\n";
+  return times;
 }
 
 }  // namespace hnav::slam::testing

@@ -14,6 +14,7 @@
 #include "hnav/core/trajectory.hpp"
 #include "hnav/slam/fabmap.hpp"
 #include "hnav/slam/loop_closing.hpp"
+#include "hnav/slam/map.hpp"
 #include "hnav/slam/pose_graph.hpp"
 #include "hnav/slam/tracker.hpp"
 
@@ -32,6 +33,14 @@ struct SequenceOptions {
   LoopOptions loops;
   FabMapOptions fabmap;
   PoseGraphOptions pose_graph;
+  /// Set: the run starts by relocalising in this map (map.hpp) and tracks on in its frame; frames before the
+  /// first relocalised one are skipped.
+  std::filesystem::path load_map;
+  /// Set: the run's keyframes (every map_every-th tracked frame, poses after loop closing), after the loaded
+  /// map's keyframes when there is one, are saved as a map here.
+  std::filesystem::path save_map;
+  int map_every = 5;                      ///< a keyframe of the saved map every N tracked frames
+  int relocalisation_candidates = 5;      ///< the recogniser's best N keyframes are verified (no vocabulary: all)
   bool isValid(std::string* why) const;
 };
 
@@ -49,6 +58,8 @@ struct SequenceSummary {
   std::size_t loops_accepted = 0;
   std::size_t loop_candidates = 0;
   PoseGraphSummary pose_graph;
+  nlohmann::json relocalisation;          ///< with load_map: Relocalisation::toJson of the first success + "time", "attempts"
+  std::size_t map_keyframes = 0;          ///< keyframes in the saved map (0 without save_map)
   std::vector<nlohmann::json> log;        ///< one entry per frame: time, TrackResult
   nlohmann::json toJson() const;          ///< counts, speed, options echo and the skipped frames' reasons
 };

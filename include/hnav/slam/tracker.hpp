@@ -124,6 +124,9 @@ class RgbdTracker {
   RgbdTracker(std::shared_ptr<const features::Descriptor> descriptor, const TrackerOptions& options);
   /// Tracks one frame taken at `time` seconds.
   TrackResult track(const features::RgbdFrame& frame, double time);
+  /// The pose (world ← camera) the first tracked frame gets instead of the identity — relocalisation in a loaded
+  /// map sets it so that tracking continues in the map's frame. Throws std::logic_error once a frame is tracked.
+  void setStartPose(const Eigen::Isometry3d& world_camera);
   /// The good frames kept to match against, newest first.
   const std::deque<FrameFeatures>& history() const { return history_; }
 
@@ -140,6 +143,7 @@ class RgbdTracker {
   int skipped_ = 0;                      ///< frames skipped since the last tracked one
   std::optional<FrameFeatures> keyframe_;  ///< the reference keyframe (keyframe_min_inliers > 0)
   features::CameraIntrinsics camera_;    ///< of the frame being tracked
+  Eigen::Isometry3d start_pose_ = Eigen::Isometry3d::Identity();  ///< the first tracked frame's pose
 };
 
 }  // namespace hnav::slam

@@ -49,6 +49,9 @@ class BinaryVocabulary {
   const std::string& descriptorName() const { return descriptor_name_; }
   /// Size, shape and training facts for `vocab info`.
   nlohmann::json info() const;
+  /// A 64-bit FNV-1a hash of the tree (shape, words, centres), never 0: saved maps name the vocabulary their
+  /// place words come from by it.
+  std::uint64_t fingerprint() const;
 
   /// One tree node: its centre, its children (consecutive, first_child … first_child + child_count − 1) or,
   /// for a leaf, its word.
