@@ -243,6 +243,15 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1e6))->capture_default_str();
   v->add_option("--loop-min-age", run->options.loops.min_age_frames, "Places are queried once N frames old")
       ->check(numberIn(0, 1e9))->capture_default_str();
+  v->add_flag("--local-ba", run->options.local_mapping.enabled,
+              "Local bundle adjustment of the last keyframes (4.4.2; every keyframe is one)");
+  v->add_option("--ba-every", run->options.local_mapping.every, "Adjust after every N new keyframes")
+      ->check(numberIn(1, 1000))->capture_default_str();
+  v->add_option("--ba-window", run->options.local_mapping.window,
+                "Keyframes in an adjustment (the newest --ba-every free, the older ones fixed)")
+      ->check(numberIn(2, 1000))->capture_default_str();
+  v->add_option("--ba-iterations", run->options.local_mapping.iterations, "Levenberg-Marquardt iterations at most")
+      ->check(numberIn(1, 1000))->capture_default_str();
   v->add_option("--save-map", run->save_map, "Save the map (keyframes, map points, place words) to this file");
   v->add_option("--map-every", run->options.map_every, "A keyframe of the saved map every N tracked frames")
       ->check(numberIn(1, 1e6))->capture_default_str();

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
+#include <map>
+#include <optional>
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
@@ -125,6 +127,34 @@ void closeLoops(const LoopDetector& loops, const PoseGraphOptions& graph_options
   for (std::size_t i = 0; i < poses.size(); ++i) summary.trajectory[i].pose = optimised[i];
 }
 
+// One local bundle adjustment: the window's new poses replace the trajectory's (the window is the last
+// tracked frames) and the tracker's kept frames'; the run's totals add it.
+void adjustLocally(LocalMapper& mapper, RgbdTracker& tracker, const features::CameraIntrinsics& camera,
+                   SequenceSummary& summary) {
+  const LocalAdjustment a = mapper.adjust(camera);
+  std::map<double, Eigen::Isometry3d> adjusted;
+  const std::size_t n = mapper.window().size();
+  for (std::size_t f = 0; f < n; ++f) {
+    const FrameFeatures& frame = mapper.window()[f];
+    StampedPose& pose = summary.trajectory[summary.trajectory.size() - n + f];
+    if (pose.time != frame.time) throw std::logic_error("local mapping: window and trajectory disagree");
+    pose.pose = frame.pose;
+    adjusted[frame.time] = frame.pose;
+  }
+  tracker.correctPoses([&adjusted](double time) -> std::optional<Eigen::Isometry3d> {
+    const auto it = adjusted.find(time);
+    if (it == adjusted.end()) return std::nullopt;
+    return it->second;
+  });
+  nlohmann::json& totals = summary.local_mapping;
+  if (totals.is_null()) totals = {{"adjustments", 0}, {"points", 0}, {"observations", 0}, {"initial_cost", 0.0}, {"final_cost", 0.0}};
+  totals["adjustments"] = totals["adjustments"].get<int>() + 1;
+  totals["points"] = totals["points"].get<long>() + a.points;
+  totals["observations"] = totals["observations"].get<long>() + a.observations;
+  totals["initial_cost"] = totals["initial_cost"].get<double>() + a.initial_cost;
+  totals["final_cost"] = totals["final_cost"].get<double>() + a.final_cost;
+}
+
 }  // namespace
 
 bool SequenceOptions::isValid(std::string* why) const {
@@ -141,7 +171,7 @@ bool SequenceOptions::isValid(std::string* why) const {
     if (why != nullptr) *why = "the fabmap recognizer needs a FAB-MAP model (--fabmap)";
     return false;
   }
-  return checkRange(association_s, 0.0, 1.0, "association_s", why, true) &&
+  return local_mapping.isValid(why) && checkRange(association_s, 0.0, 1.0, "association_s", why, true) &&
          checkRange(map_every, 1, 1e6, "map_every", why) &&
          checkRange(relocalisation_candidates, 1, 1000, "relocalisation_candidates", why) && loops.isValid(why) &&
          fabmap.isValid(why) && pose_graph.isValid(why);
@@ -156,7 +186,7 @@ nlohmann::json SequenceSummary::toJson() const {
           {"seconds", seconds}, {"fps", fps},         {"image_size", {width, height}},
           {"skipped_frames", skipped_frames}, {"loops_accepted", loops_accepted},
           {"loop_candidates", loop_candidates}, {"pose_graph", pose_graph.toJson()},
-          {"relocalisation", relocalisation}, {"map_keyframes", map_keyframes}};
+          {"relocalisation", relocalisation}, {"map_keyframes", map_keyframes}, {"local_mapping", local_mapping}};
 }
 
 namespace {
@@ -220,6 +250,8 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   RgbdTracker tracker(descriptor, options.tracker);
   const std::shared_ptr<const BinaryVocabulary> vocabulary = loadVocabulary(options);
   std::unique_ptr<LoopDetector> loops = makeLoopDetector(options, vocabulary);
+  std::unique_ptr<LocalMapper> mapper =
+      options.local_mapping.enabled ? std::make_unique<LocalMapper>(options.local_mapping) : nullptr;
   std::vector<MapKeyframe> keyframes;   // of the saved map: the loaded map's, then this run's
   std::vector<std::size_t> keyframe_of;  // trajectory index of each of this run's keyframes
   std::unique_ptr<MapRelocaliser> relocaliser;
@@ -283,6 +315,10 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       ++summary.tracked;
       if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
       if (loops) loops->process(tracker.history().front(), static_cast<int>(summary.trajectory.size()) - 1);
+      if (mapper) {
+        mapper->add(tracker.history().front(), result);
+        if (mapper->due()) adjustLocally(*mapper, tracker, frame.camera, summary);
+      }
       if (!options.save_map.empty() && (summary.tracked - 1) % static_cast<std::size_t>(options.map_every) == 0) {
         keyframes.push_back({tracker.history().front(), {}});
         keyframe_of.push_back(summary.trajectory.size() - 1);

@@ -212,6 +212,11 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
     matches = features::matchDescriptors(current.descriptors, reference.descriptors, options_.matching);
   }
   const MatchedPoints matched = matchedPoints(current, reference, matches);
+  std::vector<std::pair<int, int>> pairs;  // matched's order: the matches with depth at both ends
+  for (const cv::DMatch& m : matches) {
+    const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
+    if (current.has_depth[q] && reference.has_depth[t]) pairs.emplace_back(m.queryIdx, m.trainIdx);
+  }
   const std::vector<Eigen::Vector3d>& cur_points = matched.query;
   const std::vector<Eigen::Vector3d>& ref_points = matched.train;
   const std::vector<Eigen::Vector3d>& cur_observations = matched.query_observations;
@@ -243,6 +248,8 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
   }
   result.tracked = true;
   result.rms_m = fit.rms_m;
+  result.reference_time = reference.time;
+  for (const int i : fit.inliers) result.inlier_pairs.push_back(pairs[static_cast<std::size_t>(i)]);
   result.pose = reference.pose * cur_ref.inverse();
   return result;
 }
@@ -271,6 +278,15 @@ int RgbdTracker::refineOnLocalMap(const FrameFeatures& current, TrackResult& res
                            options_.baseline_m)
                     .inverse();
   return static_cast<int>(points.size());
+}
+
+void RgbdTracker::correctPoses(const std::function<std::optional<Eigen::Isometry3d>(double time)>& corrected) {
+  for (FrameFeatures& f : history_) {
+    if (const auto pose = corrected(f.time)) f.pose = *pose;
+  }
+  if (keyframe_) {
+    if (const auto pose = corrected(keyframe_->time)) keyframe_->pose = *pose;
+  }
 }
 
 void RgbdTracker::setStartPose(const Eigen::Isometry3d& world_camera) {

@@ -13,6 +13,7 @@
 #include "hnav/core/progress.hpp"
 #include "hnav/core/trajectory.hpp"
 #include "hnav/slam/fabmap.hpp"
+#include "hnav/slam/local_mapping.hpp"
 #include "hnav/slam/loop_closing.hpp"
 #include "hnav/slam/map.hpp"
 #include "hnav/slam/pose_graph.hpp"
@@ -33,6 +34,7 @@ struct SequenceOptions {
   LoopOptions loops;
   FabMapOptions fabmap;
   PoseGraphOptions pose_graph;
+  LocalMappingOptions local_mapping;      ///< local bundle adjustment (off by default)
   /// Set: the run starts by relocalising in this map (map.hpp) and tracks on in its frame; frames before the
   /// first relocalised one are skipped.
   std::filesystem::path load_map;
@@ -59,7 +61,10 @@ struct SequenceSummary {
   std::size_t loop_candidates = 0;
   PoseGraphSummary pose_graph;
   nlohmann::json relocalisation;          ///< with load_map: Relocalisation::toJson of the first success + "time", "attempts"
-  std::size_t map_keyframes = 0;          ///< keyframes in the saved map (0 without save_map)
+  std::size_t map_keyframes = 0;
+  /// Local bundle adjustments run, and their totals: {"adjustments", "points", "observations", "initial_cost",
+  /// "final_cost"} (null when local mapping is off).
+  nlohmann::json local_mapping;          ///< keyframes in the saved map (0 without save_map)
   std::vector<nlohmann::json> log;        ///< one entry per frame: time, TrackResult
   nlohmann::json toJson() const;          ///< counts, speed, options echo and the skipped frames' reasons
 };

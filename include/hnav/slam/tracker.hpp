@@ -10,10 +10,12 @@
 
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -113,6 +115,10 @@ struct TrackResult {
   int local_map_points = 0;     ///< points of the local map the final refinement used (0: none)
   bool keyframe_reference = false;  ///< the transform is to the reference keyframe
   std::string reason;           ///< why the frame was skipped (empty when tracked)
+  double reference_time = 0.0;  ///< time of the frame the transform is to (seconds; when tracked)
+  /// The RANSAC inliers as (keypoint of this frame, keypoint of the reference frame) pairs — the data
+  /// association local bundle adjustment builds its points from.
+  std::vector<std::pair<int, int>> inlier_pairs;
   nlohmann::json toJson() const;
 };
 
@@ -127,6 +133,9 @@ class RgbdTracker {
   /// The pose (world ← camera) the first tracked frame gets instead of the identity — relocalisation in a loaded
   /// map sets it so that tracking continues in the map's frame. Throws std::logic_error once a frame is tracked.
   void setStartPose(const Eigen::Isometry3d& world_camera);
+  /// Replaces the pose of every kept frame (and the reference keyframe) for which `corrected` returns one, by
+  /// the frame's time — after local bundle adjustment moved them, tracking goes on from the adjusted poses.
+  void correctPoses(const std::function<std::optional<Eigen::Isometry3d>(double time)>& corrected);
   /// The good frames kept to match against, newest first.
   const std::deque<FrameFeatures>& history() const { return history_; }
 
