@@ -76,6 +76,7 @@ class MapRelocaliser {
   /// keyframe words are taken from the map when its fingerprint matches, else computed from the descriptors.
   MapRelocaliser(const SlamMap& map, std::shared_ptr<const BinaryVocabulary> vocabulary,
                  std::unique_ptr<PlaceRecognizer> recognizer, const LoopOptions& loop_options, int candidates = 5);
+  /// Looks `frame` (its features, any pose) up in the map; on success the pose is world ← camera in the map.
   Relocalisation relocalise(const FrameFeatures& frame) const;
 
  private:
