@@ -212,6 +212,11 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
     matches = features::matchDescriptors(current.descriptors, reference.descriptors, options_.matching);
   }
   const MatchedPoints matched = matchedPoints(current, reference, matches);
+  std::vector<std::pair<int, int>> pairs;  // matched's order: the matches with depth at both ends
+  for (const cv::DMatch& m : matches) {
+    const auto q = static_cast<std::size_t>(m.queryIdx), t = static_cast<std::size_t>(m.trainIdx);
+    if (current.has_depth[q] && reference.has_depth[t]) pairs.emplace_back(m.queryIdx, m.trainIdx);
+  }
   const std::vector<Eigen::Vector3d>& cur_points = matched.query;
   const std::vector<Eigen::Vector3d>& ref_points = matched.train;
   const std::vector<Eigen::Vector3d>& cur_observations = matched.query_observations;
@@ -243,6 +248,8 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
   }
   result.tracked = true;
   result.rms_m = fit.rms_m;
+  result.reference_time = reference.time;
+  for (const int i : fit.inliers) result.inlier_pairs.push_back(pairs[static_cast<std::size_t>(i)]);
   result.pose = reference.pose * cur_ref.inverse();
   return result;
 }
@@ -273,6 +280,20 @@ int RgbdTracker::refineOnLocalMap(const FrameFeatures& current, TrackResult& res
   return static_cast<int>(points.size());
 }
 
+void RgbdTracker::correctPoses(const std::function<std::optional<Eigen::Isometry3d>(double time)>& corrected) {
+  for (FrameFeatures& f : history_) {
+    if (const auto pose = corrected(f.time)) f.pose = *pose;
+  }
+  if (keyframe_) {
+    if (const auto pose = corrected(keyframe_->time)) keyframe_->pose = *pose;
+  }
+}
+
+void RgbdTracker::setStartPose(const Eigen::Isometry3d& world_camera) {
+  if (!history_.empty()) throw std::logic_error("RgbdTracker::setStartPose after the first tracked frame");
+  start_pose_ = world_camera;
+}
+
 TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
   camera_ = frame.camera;
   FrameFeatures current = extractFeatures(frame, time, *descriptor_, options_);
@@ -287,6 +308,8 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
     result.tracked = true;
     result.reference_age = 0;
     result.keypoints = keypoints;
+    result.pose = start_pose_;
+    current.pose = start_pose_;
     if (options_.keyframe_min_inliers > 0) keyframe_ = current;
     history_.push_front(std::move(current));
     return result;
