@@ -13,6 +13,7 @@ option(HNAV_WERROR "Treat compiler warnings as errors" OFF)
 option(HNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HNAV_WITH_ROS "Build the ROS 1 exploration node hnav_explore (when roscpp, actionlib, tf2_ros and the messages are found)" ON)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
 set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions coverage demo)
@@ -48,6 +49,19 @@ if(PKG_CONFIG_FOUND)
   if(HNAV_WITH_SCENE)
     pkg_check_modules(URDFDOM QUIET IMPORTED_TARGET urdfdom)
   endif()
+endif()
+if(HNAV_WITH_ROS AND PKG_CONFIG_FOUND AND NOT HNAV_SANITIZE)
+  # ROS 1 (Debian's packages): the node links roscpp, actionlib and tf2_ros; the messages are headers only.
+  pkg_check_modules(ROS QUIET IMPORTED_TARGET roscpp actionlib tf2_ros)
+  set(HNAV_ROS_MSGS_FOUND ON)
+  foreach(header nav_msgs/OccupancyGrid.h map_msgs/OccupancyGridUpdate.h move_base_msgs/MoveBaseAction.h
+                 visualization_msgs/MarkerArray.h geometry_msgs/TransformStamped.h std_msgs/String.h)
+    string(MAKE_C_IDENTIFIER ${header} variable)
+    find_path(HNAV_ROS_${variable} ${header})
+    if(NOT HNAV_ROS_${variable})
+      set(HNAV_ROS_MSGS_FOUND OFF)
+    endif()
+  endforeach()
 endif()
 if(HNAV_WITH_COVERAGE)
   # KDL chains and solvers, kdl_parser (URDF → KDL tree; Debian ships a catkin-style config, so the library is
@@ -106,9 +120,20 @@ hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR
 hnav_decide(coverage PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl URDFDOM_FOUND:urdfdom
                           SQLite3_FOUND:sqlite3)
 hnav_decide(demo MODULES viz)
+# The ROS node (apps/ros) is a program on top of explore, not a library; the sanitizer build leaves it out.
+if(HNAV_SANITIZE AND HNAV_WITH_ROS)
+  message(STATUS "hnav: skipping the ROS node (not built under HNAV_SANITIZE)")
+  set(HNAV_HAVE_ROS OFF)
+else()
+  hnav_decide(ros MODULES explore PACKAGES ROS_FOUND:roscpp+actionlib+tf2_ros
+                                           HNAV_ROS_MSGS_FOUND:nav_msgs+map_msgs+move_base_msgs+visualization_msgs)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/hnav)
+if(HNAV_HAVE_ROS)
+  add_subdirectory(apps/ros)
+endif()
 if(HNAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -57,3 +57,18 @@ endif()
 if(HNAV_HAVE_COVERAGE)
   hnav_test_suite(NAME coverage DEPS hnav::coverage)
 endif()
+if(HNAV_HAVE_ROS)
+  # The ROS node against a fake world (hnav's simulated robot behind /map, /tf and a move_base action server):
+  # rosmaster on a free loopback port, lockstep on the world's /clock, everything killed at the end.
+  # C++17 for ROS 1's message headers; the simulation (world_sim.cpp, C++20) sits behind plain types.
+  add_library(hnav_ros_world_sim STATIC ros/world_sim.cpp)
+  target_link_libraries(hnav_ros_world_sim PUBLIC hnav::explore PRIVATE hnav_options)
+  add_executable(hnav_fake_world ros/fake_world.cpp)
+  set_target_properties(hnav_fake_world PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(hnav_fake_world PRIVATE hnav_ros_world_sim PkgConfig::ROS nlohmann_json::nlohmann_json
+                                                hnav_options)
+  add_test(NAME ros_explore_integration
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/explore_integration.sh $<TARGET_FILE:hnav_explore_node>
+                   $<TARGET_FILE:hnav_fake_world> $<TARGET_FILE:hnav> ${CMAKE_CURRENT_BINARY_DIR}/tmp/ros)
+  set_tests_properties(ros_explore_integration PROPERTIES TIMEOUT 180)
+endif()

@@ -85,6 +85,12 @@ int LogOddsMap::integrateScan(const GridMask& walls, const Eigen::Vector2d& orig
   return changed;
 }
 
+int LogOddsMap::assignState(Cell c, std::int8_t state, std::vector<Cell>* new_occupied) {
+  const float target = state == OccupancyGrid::kOccupied ? kClamp : (state == OccupancyGrid::kFree ? -kClamp : 0.0f);
+  const float l = log_odds_[c];
+  return l == target ? 0 : update(c, target - l, new_occupied);
+}
+
 OccupancyGrid LogOddsMap::toOccupancyGrid() const {
   OccupancyGrid out = geometry_;
   for (std::size_t i = 0; i < log_odds_.size(); ++i) {

@@ -10,6 +10,24 @@
 
 namespace hnav::explore {
 
+std::vector<Cell> discOffsets(double radius_cells) {
+  std::vector<Cell> disc;
+  const int ri = static_cast<int>(std::floor(radius_cells));
+  for (int dy = -ri; dy <= ri; ++dy) {
+    for (int dx = -ri; dx <= ri; ++dx) {
+      if (dx * dx + dy * dy <= radius_cells * radius_cells + 1e-9) disc.push_back({dx, dy});
+    }
+  }
+  return disc;
+}
+
+void RobotPlanner::blockAround(Cell centre, std::span<const Cell> offsets) {
+  for (const Cell& d : offsets) {
+    const Cell q{centre.x + d.x, centre.y + d.y};
+    if (traversable(q)) block(q);
+  }
+}
+
 RobotPlanner::RobotPlanner(int width, int height, double resolution, int factor)
     : resolution_(resolution), factor_(factor), fine_(GridMask(width, height, 1)),
       coarse_(GridMask((width + factor - 1) / factor, (height + factor - 1) / factor, 1)),

@@ -49,6 +49,10 @@ class LogOddsMap {
   int integrateScan(const GridMask& walls, const Eigen::Vector2d& origin, const LaserOptions& laser,
                     std::vector<Cell>* new_occupied = nullptr);
 
+  /// Sets a cell to the state an external map reports (a ROS OccupancyGrid: OccupancyGrid::kFree, kOccupied or
+  /// kUnknown), as if the robot's own scans had observed it; returns 1 when its state changed. Cells that become
+  /// occupied are appended to `new_occupied` when given.
+  int assignState(Cell c, std::int8_t state, std::vector<Cell>* new_occupied = nullptr);
   bool isFree(Cell c) const { return log_odds_[c] < -kThreshold; }
   bool isOccupied(Cell c) const { return log_odds_[c] > kThreshold; }
   bool isUnknown(Cell c) const { return !isFree(c) && !isOccupied(c); }

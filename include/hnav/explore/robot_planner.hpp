@@ -20,6 +20,9 @@
 
 namespace hnav::explore {
 
+/// The cell offsets within `radius_cells` of a cell (the robot's disc, for inflating walls as they appear).
+std::vector<Cell> discOffsets(double radius_cells);
+
 /// Fine + coarse traversability of the robot's map, updated as walls appear.
 class RobotPlanner {
  public:
@@ -28,6 +31,8 @@ class RobotPlanner {
 
   /// Marks a fine cell as not traversable (a known wall within the robot radius, or a bumper stop).
   void block(Cell fine);
+  /// Blocks every traversable fine cell at `centre` + an offset (a known wall inflated by the robot's disc).
+  void blockAround(Cell centre, std::span<const Cell> offsets);
   /// True when the fine cell is inside the grid and traversable.
   bool traversable(Cell fine) const noexcept { return fine_.traversable(fine); }
 

@@ -15,6 +15,7 @@
 
 #include "hnav/core/occupancy_grid.hpp"
 #include "hnav/core/progress.hpp"
+#include "hnav/explore/decision.hpp"
 #include "hnav/explore/laser.hpp"
 #include "hnav/explore/robot_planner.hpp"
 #include "hnav/explore/strategy.hpp"
@@ -53,6 +54,14 @@ struct SimulatorOptions {
   /// observed_max_unknown_share as a count of the `cells` fine cells of one coarse cell; -1 when off.
   int observedMaxUnknownCells(int cells) const;
 };
+
+/// Fine cells per side of the robot planner's coarse cells on a map of `resolution_m`: field_resolution_m over
+/// the resolution, rounded, in 1..64.
+int plannerFactor(const SimulatorOptions& options, double resolution_m);
+
+/// The decision rules of `options` (minimum frontier, observed-reach preference, progress timeout) on a map of
+/// `resolution_m` (the ROS node builds its rules the same way).
+DecisionRules decisionRules(const SimulatorOptions& options, double resolution_m);
 
 /// One sample of the exploration progress (Fig. 3.8).
 struct ProgressSample {
