@@ -67,8 +67,11 @@ if(HNAV_HAVE_ROS)
   set_target_properties(hnav_fake_world PROPERTIES CXX_STANDARD 17)
   target_link_libraries(hnav_fake_world PRIVATE hnav_ros_world_sim PkgConfig::ROS nlohmann_json::nlohmann_json
                                                 hnav_options)
-  add_test(NAME ros_explore_integration
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/explore_integration.sh $<TARGET_FILE:hnav_explore_node>
-                   $<TARGET_FILE:hnav_fake_world> $<TARGET_FILE:hnav> ${CMAKE_CURRENT_BINARY_DIR}/tmp/ros)
-  set_tests_properties(ros_explore_integration PROPERTIES TIMEOUT 180)
+  foreach(strategy tsp greedy)
+    add_test(NAME ros_explore_integration_${strategy}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/explore_integration.sh $<TARGET_FILE:hnav_explore_node>
+                     $<TARGET_FILE:hnav_fake_world> $<TARGET_FILE:hnav> ${CMAKE_CURRENT_BINARY_DIR}/tmp/ros_${strategy})
+    set_tests_properties(ros_explore_integration_${strategy} PROPERTIES TIMEOUT 180
+                         ENVIRONMENT HNAV_ROS_TEST_STRATEGY=${strategy})
+  endforeach()
 endif()

@@ -87,14 +87,18 @@ void ExploreNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   const auto& info = msg->info;
   const GridGeometry g{static_cast<int>(info.width), static_cast<int>(info.height), resolutionOf(info.resolution),
                        info.origin.position.x, info.origin.position.y};
-  if (!explorer_.applyGrid(g, msg->data)) {
+  if (explorer_.applyGrid(g, msg->data)) {
+    ++maps_received_;
+  } else {
     ROS_WARN_THROTTLE(5.0, "hnav_explore: ignoring an empty or inconsistent costmap");
   }
 }
 
 void ExploreNode::onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
-  if (!explorer_.applyUpdate(msg->x, msg->y, static_cast<int>(msg->width), static_cast<int>(msg->height),
-                             msg->data)) {
+  if (explorer_.applyUpdate(msg->x, msg->y, static_cast<int>(msg->width), static_cast<int>(msg->height),
+                            msg->data)) {
+    ++maps_received_;
+  } else {
     ROS_WARN_THROTTLE(5.0, "hnav_explore: ignoring a costmap update outside the costmap (or before it)");
   }
 }
@@ -163,7 +167,8 @@ void ExploreNode::onTimer(const ros::TimerEvent&) {
     graph_pub_.publish(graphMarkers(explorer_.graph(), global_frame_, now));
   }
   nlohmann::json status = {{"state", "exploring"}, {"cycle", cycles_}, {"decisions", explorer_.decisions()},
-                           {"frontiers", r.frontiers.size()}, {"goals_sent", goals_sent_}, {"cycle_ms", ms}};
+                           {"frontiers", r.frontiers.size()}, {"goals_sent", goals_sent_}, {"cycle_ms", ms},
+                           {"maps_received", maps_received_}};
   if (goal_) status["goal"] = {goal_->x, goal_->y};
   publishStatus(status.dump());
 }

@@ -59,6 +59,7 @@ class ExploreNode {
   Point2 start_position_;
   std::optional<Point2> goal_;   // the goal move_base is working on
   int goals_sent_ = 0, cycles_ = 0, aborted_ = 0, published_tour_ = -1;
+  long maps_received_ = 0;       // costmaps and updates applied (in ~status: what a decision saw)
   double cycle_ms_sum_ = 0.0, cycle_ms_max_ = 0.0;
   bool started_ = false, finished_ = false;
 };

@@ -42,38 +42,47 @@ class FakeWorld {
     status_sub_ = nh_.subscribe("explore/status", 100, &FakeWorld::onStatus, this);
     server_.registerGoalCallback([this] { onGoal(); });
     server_.start();
-    // The map goes out after every scan, as a costmap follows the laser; first with the cells the scan saw
-    // occupied (later beams may have cleared some), whose walls the simulator's planner keeps, then as it is.
+    // Every cell a scan turned occupied is shown to the node, even where later beams cleared it again: the
+    // simulator's planner keeps those walls, so the node's must see them too.
     sim_.setScanListener([this] {
-      publishMap(false, true);
-      publishMap(false);
+      for (const auto& cell : sim_.lastScanOccupied()) scan_hits_.push_back(cell);
     });
   }
 
   // Runs until the node reports that it finished, or max_steps; returns the result document.
   nlohmann::json run(int max_steps) {
     const double period = sim_.periodS();
-    int last_cycle = 0, steps = 0, missed = 0;
+    int last_cycle = 0, steps = 0, missed = 0, stale = 0;
+    long lost = 0;
     for (; steps < max_steps && ros::ok() && state_ != "finished"; ++steps) {
+      if (!scan_hits_.empty()) publishMap(false, true);  // the walls seen while driving, then the map as it is
       publishMap(steps % 10 == 0);
+      scan_hits_.clear();
       publishPose();
-      pause(0.02);
+      pause(0.05);
       rosgraph_msgs::Clock clock;
       clock.clock = now();
       clock_pub_.publish(clock);
-      // Wait for the node's decision at this time and for the goal it sent (a slow start: shorter waits).
-      const double limit_s = last_cycle == 0 ? 0.5 : 10.0;
-      if (!waitFor([&] { return state_ == "finished" || (cycle_ > last_cycle && goals_received_ >= goals_sent_); },
-                   limit_s) && last_cycle > 0) {
+      const long maps_out = maps_published_;
+      // Wait for the node's decision at this time (until it is up: shorter waits), then for the goal it sent.
+      const bool decided = waitFor([&] { return state_ == "finished" || cycle_ > last_cycle; },
+                                   last_cycle == 0 ? 0.5 : 10.0);
+      if (decided && !waitFor([&] { return state_ == "finished" || goals_received_ >= goals_sent_; }, 10.0)) {
         ++missed;
       }
+      if (!decided && last_cycle > 0) ++missed;
+      // Maps published before the node subscribed never reach it: the gap at its first decision is the baseline;
+      // a wider gap later means it decided before the last map came.
+      if (decided && last_cycle == 0) lost = maps_out - maps_received_;
+      if (decided && state_ != "finished" && maps_out - maps_received_ > lost) ++stale;
       last_cycle = cycle_;
       if (state_ != "finished") driveOnePeriod();
       time_s_ += period;
     }
     nlohmann::json out = {{"travelled_m", sim_.travelledM()}, {"explored_fraction", sim_.exploredFraction()},
-                          {"steps", steps}, {"missed_waits", missed}, {"goals_received", goals_received_},
-                          {"aborted", aborted_}, {"bumper_stops", sim_.bumperStops()}};
+                          {"steps", steps}, {"missed_waits", missed}, {"stale_decisions", stale},
+                          {"goals_received", goals_received_}, {"aborted", aborted_},
+                          {"bumper_stops", sim_.bumperStops()}};
     out["node_status"] = last_status_;
     out["node_cycle_ms"] = cycle_ms_;  // the node's own measure of each decision cycle, wall milliseconds
     return out;
@@ -108,6 +117,7 @@ class FakeWorld {
     if (cycle > cycle_ && last_status_.contains("cycle_ms")) cycle_ms_.push_back(last_status_["cycle_ms"]);
     cycle_ = cycle;
     goals_sent_ = last_status_.value("goals_sent", goals_sent_);
+    maps_received_ = last_status_.value("maps_received", maps_received_);
   }
 
   void onGoal() {
@@ -132,7 +142,7 @@ class FakeWorld {
   void publishMap(bool full, bool scan_hits = false) {
     std::vector<std::int8_t> map = sim_.robotMap();
     if (scan_hits) {
-      for (const auto& [x, y] : sim_.lastScanOccupied()) map[static_cast<std::size_t>(y) * sim_.width() + x] = 100;
+      for (const auto& [x, y] : scan_hits_) map[static_cast<std::size_t>(y) * sim_.width() + x] = 100;
     }
     const int w = sim_.width(), h = sim_.height();
     int x0 = w, y0 = h, x1 = -1, y1 = -1;
@@ -155,6 +165,7 @@ class FakeWorld {
       msg.info.origin.orientation.w = 1.0;
       msg.data = map;
       map_pub_.publish(msg);
+      ++maps_published_;
     } else if (x1 >= 0) {
       map_msgs::OccupancyGridUpdate msg;
       msg.header.frame_id = "map";
@@ -164,6 +175,7 @@ class FakeWorld {
         for (int x = x0; x <= x1; ++x) msg.data.push_back(map[static_cast<std::size_t>(y) * w + x]);
       }
       update_pub_.publish(msg);
+      ++maps_published_;
     }
     published_ = map;
   }
@@ -191,7 +203,9 @@ class FakeWorld {
   std::string state_;
   nlohmann::json last_status_;
   std::vector<double> cycle_ms_;
+  std::vector<std::pair<int, int>> scan_hits_;  // cells the scans of this step turned occupied
   int cycle_ = 0, goals_sent_ = 0, goals_received_ = 0, aborted_ = 0;
+  long maps_published_ = 0, maps_received_ = 0;
   double time_s_ = 0.0;
 };
 
