@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <type_traits>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -33,6 +34,13 @@ double resolutionOf(float stored) {
   char text[32];
   std::snprintf(text, sizeof text, "%.7g", static_cast<double>(stored));
   return std::strtod(text, nullptr);
+}
+
+// CPU seconds of the calling thread (the decision's own work, whatever else the machine runs).
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double yawOf(const geometry_msgs::Quaternion& q) {
@@ -83,6 +91,7 @@ ExploreNode::ExploreNode(ros::NodeHandle nh, ros::NodeHandle private_nh, const E
 }
 
 void ExploreNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  const auto t0 = std::chrono::steady_clock::now();
   global_frame_ = msg->header.frame_id;
   const auto& info = msg->info;
   const GridGeometry g{static_cast<int>(info.width), static_cast<int>(info.height), resolutionOf(info.resolution),
@@ -92,15 +101,18 @@ void ExploreNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   } else {
     ROS_WARN_THROTTLE(5.0, "hnav_explore: ignoring an empty or inconsistent costmap");
   }
+  map_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void ExploreNode::onMapUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
+  const auto t0 = std::chrono::steady_clock::now();
   if (explorer_.applyUpdate(msg->x, msg->y, static_cast<int>(msg->width), static_cast<int>(msg->height),
                             msg->data)) {
     ++maps_received_;
   } else {
     ROS_WARN_THROTTLE(5.0, "hnav_explore: ignoring a costmap update outside the costmap (or before it)");
   }
+  map_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 std::optional<ExploreNode::Pose> ExploreNode::robotPose() {
@@ -138,6 +150,7 @@ void ExploreNode::onTimer(const ros::TimerEvent&) {
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
   if (!started_) {
     started_ = true;
     start_time_ = ros::Time::now();
@@ -155,6 +168,7 @@ void ExploreNode::onTimer(const ros::TimerEvent&) {
     sendGoal(r.goal);
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu_ms = 1000.0 * (threadCpuSeconds() - cpu0);
   if (cycles_ > 1) {  // the first cycle also begins the strategy (the first tour's TSP)
     cycle_ms_sum_ += ms;
     cycle_ms_max_ = std::max(cycle_ms_max_, ms);
@@ -166,9 +180,12 @@ void ExploreNode::onTimer(const ros::TimerEvent&) {
     tour_pub_.publish(tourPath(explorer_.tourWalk(), global_frame_, now));
     graph_pub_.publish(graphMarkers(explorer_.graph(), global_frame_, now));
   }
-  nlohmann::json status = {{"state", "exploring"}, {"cycle", cycles_}, {"decisions", explorer_.decisions()},
-                           {"frontiers", r.frontiers.size()}, {"goals_sent", goals_sent_}, {"cycle_ms", ms},
-                           {"maps_received", maps_received_}};
+  nlohmann::json status = {{"state", "exploring"},         {"cycle", cycles_},
+                           {"decisions", explorer_.decisions()}, {"frontiers", r.frontiers.size()},
+                           {"goals_sent", goals_sent_},          {"cycle_ms", ms},
+                           {"cycle_cpu_ms", cpu_ms},            {"maps_received", maps_received_},
+                           {"map_ms", map_ms_}};
+  map_ms_ = 0.0;
   if (goal_) status["goal"] = {goal_->x, goal_->y};
   publishStatus(status.dump());
 }

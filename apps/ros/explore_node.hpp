@@ -61,6 +61,7 @@ class ExploreNode {
   int goals_sent_ = 0, cycles_ = 0, aborted_ = 0, published_tour_ = -1;
   long maps_received_ = 0;       // costmaps and updates applied (in ~status: what a decision saw)
   double cycle_ms_sum_ = 0.0, cycle_ms_max_ = 0.0;
+  double map_ms_ = 0.0;          // time spent applying costmaps since the last ~status, milliseconds
   bool started_ = false, finished_ = false;
 };
 

@@ -85,6 +85,8 @@ class FakeWorld {
                           {"bumper_stops", sim_.bumperStops()}};
     out["node_status"] = last_status_;
     out["node_cycle_ms"] = cycle_ms_;  // the node's own measure of each decision cycle, wall milliseconds
+    out["node_cycle_cpu_ms"] = cpu_ms_;  // CPU milliseconds of the node's decision thread per cycle
+    out["node_map_ms"] = map_ms_;      // and of applying the costmaps that came before it
     return out;
   }
 
@@ -114,7 +116,11 @@ class FakeWorld {
     last_status_ = nlohmann::json::parse(msg->data);
     state_ = last_status_.value("state", "");
     const int cycle = last_status_.value("cycle", cycle_);
-    if (cycle > cycle_ && last_status_.contains("cycle_ms")) cycle_ms_.push_back(last_status_["cycle_ms"]);
+    if (cycle > cycle_ && last_status_.contains("cycle_ms")) {
+      cycle_ms_.push_back(last_status_["cycle_ms"]);
+      map_ms_.push_back(last_status_.value("map_ms", 0.0));
+      cpu_ms_.push_back(last_status_.value("cycle_cpu_ms", 0.0));
+    }
     cycle_ = cycle;
     goals_sent_ = last_status_.value("goals_sent", goals_sent_);
     maps_received_ = last_status_.value("maps_received", maps_received_);
@@ -202,7 +208,7 @@ class FakeWorld {
   tf2_ros::TransformBroadcaster tf_;
   std::string state_;
   nlohmann::json last_status_;
-  std::vector<double> cycle_ms_;
+  std::vector<double> cycle_ms_, cpu_ms_, map_ms_;
   std::vector<std::pair<int, int>> scan_hits_;  // cells the scans of this step turned occupied
   int cycle_ = 0, goals_sent_ = 0, goals_received_ = 0, aborted_ = 0;
   long maps_published_ = 0, maps_received_ = 0;
