@@ -71,7 +71,7 @@ if(HNAV_HAVE_ROS)
     add_test(NAME ros_explore_integration_${strategy}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/explore_integration.sh $<TARGET_FILE:hnav_explore_node>
                      $<TARGET_FILE:hnav_fake_world> $<TARGET_FILE:hnav> ${CMAKE_CURRENT_BINARY_DIR}/tmp/ros_${strategy})
-    set_tests_properties(ros_explore_integration_${strategy} PROPERTIES TIMEOUT 180
+    set_tests_properties(ros_explore_integration_${strategy} PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77
                          ENVIRONMENT HNAV_ROS_TEST_STRATEGY=${strategy})
   endforeach()
 endif()

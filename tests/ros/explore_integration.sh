@@ -10,6 +10,7 @@
 set -euo pipefail
 set -m  # background jobs get their own process groups
 node_bin=$1 world_bin=$2 hnav_bin=$3 work=$4
+command -v rosmaster > /dev/null || { echo "skipped: rosmaster not found (Debian package ros-core)"; exit 77; }
 rm -rf "$work" && mkdir -p "$work"
 pids=()
 cleanup() {
