@@ -24,6 +24,11 @@ cleanup() {
   for pid in "${pids[@]}"; do kill -KILL -- "-$pid" 2>/dev/null || true; done
 }
 trap cleanup EXIT
+trap 'echo "FAIL: interrupted or over the time limit" >&2; exit 1' TERM INT
+# The children live in their own process groups, out of reach of a kill aimed at ours: a watchdog ends the run
+# (and with it, through the trap, every child) well inside ctest's timeout.
+( sleep "${HNAV_ROS_TEST_LIMIT_S:-150}"; kill -TERM $$ ) &
+pids+=($!)
 fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "--- $f" >&2; tail -n 20 "$f" >&2; done; exit 1; }
 
 if [ -n "${HNAV_ROS_TEST_MAP:-}" ]; then
