@@ -16,7 +16,7 @@ option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(HNAV_WITH_ROS "Build the ROS 1 exploration node hnav_explore (when roscpp, actionlib, tf2_ros and the messages are found)" ON)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
-set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene directions coverage demo)
+set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene nbv directions coverage demo)
 foreach(module IN LISTS HNAV_OPTIONAL_MODULES)
   string(TOUPPER ${module} upper)
   option(HNAV_WITH_${upper} "Build the hnav::${module} module (when its dependencies are found)" ON)
@@ -69,6 +69,10 @@ if(HNAV_WITH_COVERAGE)
   find_package(orocos_kdl QUIET)
   find_package(fcl QUIET)
   find_package(SQLite3 QUIET)  # the inverse reachability map's store
+  find_package(octomap QUIET)  # the scene's voxels (.bt/.ot files, FCL's scene collision object)
+  if(PKG_CONFIG_FOUND)
+    pkg_check_modules(CBC QUIET IMPORTED_TARGET cbc osi-clp)  # the exact set cover (ILP)
+  endif()
   find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
   find_library(KDL_PARSER_LIBRARY kdl_parser)
   if(PKG_CONFIG_FOUND AND NOT URDFDOM_FOUND)
@@ -114,11 +118,13 @@ hnav_decide(features MODULES viz PACKAGES OpenCV_FOUND:OpenCV)
 hnav_decide(slam MODULES features viz PACKAGES Ceres_FOUND:Ceres)
 hnav_decide(gl PACKAGES EGL_FOUND:egl GLESV2_FOUND:glesv2)
 hnav_decide(scene MODULES gl PACKAGES URDFDOM_FOUND:urdfdom assimp_FOUND:assimp embree_FOUND:embree)
+# nbv (ch. 6): cost maps, shortest paths and next-best views on the GLES 3.2 pipeline.
+hnav_decide(nbv MODULES gl scene)
 hnav_decide(directions MODULES viz PACKAGES Ceres_FOUND:Ceres OSMIUM_INCLUDE_DIR:libosmium EXPAT_FOUND:expat
                                             ZLIB_FOUND:zlib BZIP2_FOUND:bzip2)
-# coverage (ch. 5): robot model, postures and their costs, the inverse reachability map; no other module yet.
-hnav_decide(coverage PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl URDFDOM_FOUND:urdfdom
-                          SQLite3_FOUND:sqlite3)
+# coverage (ch. 5): robot model, postures, the inverse reachability map, and the planner on scene voxels and tsp.
+hnav_decide(coverage MODULES scene tsp PACKAGES HNAV_KDL_FOUND:orocos-kdl+kdl_parser fcl_FOUND:fcl
+                          URDFDOM_FOUND:urdfdom SQLite3_FOUND:sqlite3 octomap_FOUND:octomap CBC_FOUND:cbc)
 hnav_decide(demo MODULES viz)
 # The ROS node (apps/ros) is a program on top of explore, not a library; the sanitizer build leaves it out.
 if(HNAV_SANITIZE AND HNAV_WITH_ROS)

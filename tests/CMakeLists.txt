@@ -21,6 +21,9 @@ if(HNAV_HAVE_VIZ AND HNAV_HAVE_TSP AND HNAV_HAVE_EXPLORE)
   if(NOT HNAV_HAVE_COVERAGE)
     list(APPEND cli_excluded coverage_cli_test.cpp)
   endif()
+  if(NOT HNAV_HAVE_NBV)
+    list(APPEND cli_excluded nbv_cli_test.cpp)
+  endif()
   if(NOT HNAV_HAVE_DEMO)
     list(APPEND cli_excluded demo_cli_test.cpp)
   endif()
@@ -50,12 +53,19 @@ if(HNAV_HAVE_SCENE)
   # the render tests build primitive shapes with the module's own helper
   target_include_directories(test_scene PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)
 endif()
+if(HNAV_HAVE_NBV)
+  hnav_test_suite(NAME nbv DEPS hnav::nbv NO_LEAK_CHECK)
+  target_include_directories(test_nbv PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)  # box meshes for test scenes
+  target_include_directories(test_nbv PRIVATE ${PROJECT_SOURCE_DIR}/tests/scene)  # the shared GL context
+endif()
 if(HNAV_HAVE_DIRECTIONS)
   hnav_test_suite(NAME directions DEPS hnav::directions hnav_osmium)  # libosmium writes the PBF a test reads
   target_compile_definitions(test_directions PRIVATE HNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 if(HNAV_HAVE_COVERAGE)
   hnav_test_suite(NAME coverage DEPS hnav::coverage)
+  # the test scenes are built from the scene module's primitive shapes
+  target_include_directories(test_coverage PRIVATE ${PROJECT_SOURCE_DIR}/src/scene)
 endif()
 if(HNAV_HAVE_ROS)
   # The ROS node against a fake world (hnav's simulated robot behind /map, /tf and a move_base action server):
