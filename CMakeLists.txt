@@ -13,7 +13,7 @@ option(HNAV_WERROR "Treat compiler warnings as errors" OFF)
 option(HNAV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(HNAV_WITH_ROS "Build the ROS 1 exploration node hnav_explore (when roscpp, actionlib, tf2_ros and the messages are found)" ON)
+option(HNAV_WITH_ROS "Build the ROS 1 exploration node hnav_explore (when ROS 1 is found)" ON)
 option(HNAV_PORTABLE "Compile only the portable scalar code paths (no SIMD intrinsics, even on x86)" OFF)
 # Every module above core can be left out; a module is also skipped when a library or module it needs is missing.
 set(HNAV_OPTIONAL_MODULES viz tsp explore features slam gl scene nbv directions coverage demo)
