@@ -5,7 +5,7 @@
   <name>hnav</name>
   <version>0.1.0</version>
   <description>hnav_explore: TSP-guided exploration (explore_lite drop-in)</description>
-  <maintainer email="hnav@example.org">hnav</maintainer>
-  <license>BSD</license>
+  <maintainer email="maintainers@users.noreply.hnav.example">hnav maintainers</maintainer>
+  <license>BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
 </package>
