@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "gl_bench_support.hpp"
+
 #include <memory>
 #include <optional>
 
@@ -48,16 +50,7 @@ const Setup* setup() {
   return shared ? &*shared : nullptr;
 }
 
-gl::Context* context() {
-  static std::unique_ptr<gl::Context> shared = [] {
-    try {
-      return std::make_unique<gl::Context>(gl::Context::create());
-    } catch (const gl::GlUnavailable&) {
-      return std::unique_ptr<gl::Context>();
-    }
-  }();
-  return shared.get();
-}
+gl::Context* context() { return bench::sharedGlContext(); }
 
 void GlInformationGainBench(benchmark::State& state) {
   const Setup* s = setup();

@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "gl_bench_support.hpp"
+
 #include <algorithm>
 #include <memory>
 #include <optional>
@@ -44,16 +46,7 @@ View kitchenView() {
   return v;
 }
 
-gl::Context* context() {
-  static std::unique_ptr<gl::Context> shared = [] {
-    try {
-      return std::make_unique<gl::Context>(gl::Context::create());
-    } catch (const gl::GlUnavailable&) {
-      return std::unique_ptr<gl::Context>();
-    }
-  }();
-  return shared.get();
-}
+gl::Context* context() { return bench::sharedGlContext(); }
 
 void glRender(benchmark::State& state, const std::optional<View>& view) {
   if (!view) return state.SkipWithError("scenes/cupboard.dae not found");
