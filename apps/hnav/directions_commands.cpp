@@ -180,10 +180,15 @@ struct EvalArgs {
   CommonOptions common;
 };
 
-void printStats(const char* who, double nll, double diff, const StyleStatistics& s) {
-  std::printf("%-22s %10s %10s %8.2f %8.2f %9.2f %8.2f %7.2f\n", who, nll < 0 ? "-" : std::to_string(nll).substr(0, 7).c_str(),
-              diff < 0 ? "-" : std::to_string(diff).substr(0, 6).c_str(), s.instructions_per_route, s.landmarks_per_km,
-              s.street_names_per_route, s.counters_per_route, s.metric_per_route);
+// One row of the eval table; `e` null for the corpus descriptions themselves.
+void printStats(const char* who, const CorpusModelEvaluation* e, const StyleStatistics& s) {
+  const std::string nll = e == nullptr ? "-" : std::to_string(e->mean_nll).substr(0, 7);
+  const std::string diff = e == nullptr ? "-" : std::to_string(e->base_feature_difference).substr(0, 6);
+  const std::string reached =
+      e == nullptr ? "-" : std::to_string(e->followed_reached) + "/" + std::to_string(e->followed_routes);
+  std::printf("%-22s %10s %10s %8.2f %8.2f %9.2f %8.2f %7.2f %8s\n", who, nll.c_str(), diff.c_str(),
+              s.instructions_per_route, s.landmarks_per_km, s.street_names_per_route, s.counters_per_route,
+              s.metric_per_route, reached.c_str());
 }
 
 int runEval(const EvalArgs& a) {
@@ -200,16 +205,14 @@ int runEval(const EvalArgs& a) {
   }
   std::printf("%zu descriptions of %zu routes%s\n", report.descriptions, report.routes,
               a.split.empty() ? "" : (" (split " + a.split + ")").c_str());
-  std::printf("%-22s %10s %10s %8s %8s %9s %8s %7s\n", "", "mean NLL", "|E[f]-f~|", "instr", "lm/km", "streets",
-              "counters", "metric");
-  printStats("corpus descriptions", -1, -1, report.human);
-  printStats(("learned: " + model.name).c_str(), report.learned.mean_nll, report.learned.base_feature_difference,
-             report.learned.expected);
-  printStats("turn-by-turn (fixed)", report.turn_by_turn.mean_nll, report.turn_by_turn.base_feature_difference,
-             report.turn_by_turn.expected);
-  if (fitted) printStats("turn-by-turn (fitted)", fitted->mean_nll, fitted->base_feature_difference, fitted->expected);
-  printStats("uniform (theta = 0)", report.uniform.mean_nll, report.uniform.base_feature_difference,
-             report.uniform.expected);
+  std::printf("%-22s %10s %10s %8s %8s %9s %8s %7s %8s\n", "", "mean NLL", "|E[f]-f~|", "instr", "lm/km", "streets",
+              "counters", "metric", "reached");
+  printStats("corpus descriptions", nullptr, report.human);
+  printStats(("learned: " + model.name).c_str(), &report.learned, report.learned.expected);
+  printStats("turn-by-turn (fixed)", &report.turn_by_turn, report.turn_by_turn.expected);
+  if (fitted) printStats("turn-by-turn (fitted)", &*fitted, fitted->expected);
+  printStats("uniform (theta = 0)", &report.uniform, report.uniform.expected);
+  std::printf("(reached: the strict follower on one sampled description per route)\n");
   // Table 2.3: street-name weights by context where the model has them (all context features with --json).
   const nlohmann::json& groups = report.weights_table;
   bool any23 = false;

@@ -1,14 +1,17 @@
 #include "hnav/directions/corpus_eval.hpp"
 
 #include <cmath>
+#include <set>
 
 #include "hnav/core/error.hpp"
+#include "hnav/directions/strict_follower.hpp"
 
 namespace hnav::directions {
 
 nlohmann::json CorpusModelEvaluation::toJson() const {
   return {{"model", model}, {"mean_nll", mean_nll}, {"base_feature_difference", base_feature_difference},
-          {"expected", expected.toJson()}};
+          {"expected", expected.toJson()},
+          {"strict_follower", {{"routes", followed_routes}, {"reached", followed_reached}}}};
 }
 
 DirectionsModel uniformModel() {
@@ -44,6 +47,16 @@ CorpusModelEvaluation evaluateModel(const GroundedCorpus& corpus, const Directio
     out.expected.counters_per_route += expected[feature::kAnchorCounter] + expected[feature::kAnchorSideCounter];
     out.expected.street_names_per_route += expected[feature::kStreetNameRefs] + expected[feature::kCrossStreetRefs];
     out.expected.metric_per_route += expected[feature::kAnchorMetric];
+  }
+  std::set<int> routes;
+  for (const Demonstration& d : corpus.demonstrations) routes.insert(d.mdp);
+  for (const int r : routes) {
+    if (r >= static_cast<int>(corpus.mdp_maps.size()) || !corpus.mdp_maps[r]) continue;  // map not held
+    const InstructionMdp& mdp = corpus.mdps[r];
+    const WalkingMap& map = *corpus.mdp_maps[r];
+    const Description told = describeRoute(map, mdp, model, DescribeMode::kSample, 1);
+    ++out.followed_routes;
+    if (followStrictly(map, mdp.route(), told.instructions).reached) ++out.followed_reached;
   }
   const double n = static_cast<double>(corpus.demonstrations.size());
   out.mean_nll /= n;

@@ -256,7 +256,7 @@ bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in,
     return false;
   }
   const StreetEdge& se = map.edges()[route.points[0].edge_out];
-  const EdgeSnap snap = snapToEdge(map, route.start);
+  const EdgeSnap snap = snapOntoEdge(map, route.points[0].edge_out, route.start);
   const bool towards_to = route.nodes.front() == se.to;
   start.v = towards_to ? se.from : se.to;
   start.e = route.points[0].edge_out;

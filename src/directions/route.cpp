@@ -83,21 +83,34 @@ bool RouteOptions::isValid(std::string* why) const {
   return true;
 }
 
-EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query) {
+EdgeSnap snapOntoEdge(const WalkingMap& map, int edge, const Eigen::Vector2d& query) {
+  EdgeSnap best;
+  best.distance_m = std::numeric_limits<double>::infinity();
+  const auto& poly = map.edges()[edge].polyline;
+  double walked = 0.0;
+  for (std::size_t k = 1; k < poly.size(); ++k) {
+    const Eigen::Vector2d d = poly[k] - poly[k - 1];
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((query - poly[k - 1]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d p = poly[k - 1] + t * d;
+    const double dist = (p - query).norm();
+    if (dist < best.distance_m) best = {edge, p, walked + t * std::sqrt(len2), dist};
+    walked += std::sqrt(len2);
+  }
+  return best;
+}
+
+EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query, double skip_loops_m) {
   EdgeSnap best;
   best.distance_m = std::numeric_limits<double>::infinity();
   for (int e = 0; e < static_cast<int>(map.edges().size()); ++e) {
-    const auto& poly = map.edges()[e].polyline;
-    double walked = 0.0;
-    for (std::size_t k = 1; k < poly.size(); ++k) {
-      const Eigen::Vector2d d = poly[k] - poly[k - 1];
-      const double len2 = d.squaredNorm();
-      const double t = len2 > 0.0 ? std::clamp((query - poly[k - 1]).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const Eigen::Vector2d p = poly[k - 1] + t * d;
-      const double dist = (p - query).norm();
-      if (dist < best.distance_m) best = {e, p, walked + t * std::sqrt(len2), dist};
-      walked += std::sqrt(len2);
+    const EdgeSnap here = snapOntoEdge(map, e, query);
+    if (here.edge < 0 || !(here.distance_m < best.distance_m)) continue;
+    const StreetEdge& se = map.edges()[e];
+    if (skip_loops_m > 0.0 && (shortLoop(map, se.from, e, skip_loops_m) || shortLoop(map, se.to, e, skip_loops_m))) {
+      continue;
     }
+    best = here;
   }
   return best;
 }
@@ -112,8 +125,8 @@ bool noticed(const WalkingMap& map, int arrival_edge, int b, const RecipientOpti
 }
 
 // The ways at `node` other than the arrival (a loop edge appears twice; the arrival is skipped once), one of each
-// group of twin ways (twinWays), none that is the arrival's twin.
-std::vector<int> otherBranches(const WalkingMap& map, int node, int arrival_edge) {
+// group of twin ways (twinWays), none that is the arrival's twin, no short loop back to `node` (shortLoop).
+std::vector<int> otherBranches(const WalkingMap& map, int node, int arrival_edge, double short_way_m) {
   std::vector<int> out;
   bool skipped = false;
   for (const int e : map.incident(node)) {
@@ -123,12 +136,17 @@ std::vector<int> otherBranches(const WalkingMap& map, int node, int arrival_edge
     }
     const bool twin = (e != arrival_edge && twinWays(map, node, e, arrival_edge)) ||
                       std::any_of(out.begin(), out.end(), [&](int o) { return twinWays(map, node, e, o); });
-    if (!twin) out.push_back(e);
+    if (!twin && !shortLoop(map, node, e, short_way_m)) out.push_back(e);
   }
   return out;
 }
 
 }  // namespace
+
+bool shortLoop(const WalkingMap& map, int node, int edge, double max_m) {
+  const StreetWalk w = walkToIntersection(map, node, edge);
+  return w.node == node && w.length_m <= max_m;
+}
 
 bool twinWays(const WalkingMap& map, int node, int a, int b) {
   if (a == b) return false;
@@ -146,10 +164,10 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
   const double heading_in = normalizeAngle(wayHeadingFrom(map, arrival_edge, node, lookahead_m, recipient.short_way_m) + kPi);
   const int street = map.edges()[arrival_edge].street;
   std::vector<int> candidates;
-  for (const int e : otherBranches(map, node, arrival_edge)) {
+  for (const int e : otherBranches(map, node, arrival_edge, recipient.short_way_m)) {
     if (noticed(map, arrival_edge, e, recipient)) candidates.push_back(e);
   }
-  if (candidates.empty()) candidates = otherBranches(map, node, arrival_edge);
+  if (candidates.empty()) candidates = otherBranches(map, node, arrival_edge, recipient.short_way_m);
   int best = -1, same_name = -1, same_name_count = 0;
   double best_abs = 1e9, second_abs = 1e9, same_name_abs = 1e9;
   for (const int e : candidates) {
@@ -182,7 +200,7 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
 bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int taken_edge,
                        const RecipientOptions& recipient) {
   int seen = 0;
-  for (const int e : otherBranches(map, node, arrival_edge)) {
+  for (const int e : otherBranches(map, node, arrival_edge, recipient.short_way_m)) {
     if (noticed(map, arrival_edge, e, recipient)) {
       ++seen;
     } else if (e == taken_edge) {
@@ -360,7 +378,7 @@ DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, d
     b.street = map.edges()[e].street;
     b.category = map.edges()[e].category;
     b.on_route = e == out;
-    b.twin = !b.on_route && (twinWays(map, v, e, in) || twinWays(map, v, e, out) ||
+    b.twin = !b.on_route && (twinWays(map, v, e, in) || twinWays(map, v, e, out) || shortLoop(map, v, e, short_way_m) ||
                              std::any_of(d.branches.begin(), d.branches.end(), [&](const Branch& o) {
                                return !o.twin && twinWays(map, v, e, o.edge);
                              }));
@@ -376,7 +394,7 @@ Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen:
   std::string why;
   if (!options.isValid(&why)) throw InputError("route options", why);
   if (!from.allFinite() || !to.allFinite()) throw InputError("route", "start and goal must be finite");
-  const EdgeSnap s = snapToEdge(map, from), g = snapToEdge(map, to);
+  const EdgeSnap s = snapToEdge(map, from, options.short_way_m), g = snapToEdge(map, to, options.short_way_m);
   requireNearStreet(s, "--from", options);
   requireNearStreet(g, "--to", options);
   Route r;

@@ -26,7 +26,7 @@ class Stranger : StrangerSight {
   Stranger(const WalkingMap& map, const Route& route, const RecipientOptions& o)
       : StrangerSight(map, o), route_(route), goal_edge_(route.points.back().edge_in),
         route_edges_(route.edges.begin(), route.edges.end()) {
-    const EdgeSnap g = snapToEdge(map, route.goal);
+    const EdgeSnap g = snapOntoEdge(map, goal_edge_, route.goal);
     goal_along_ = g.edge == goal_edge_ ? g.along_m : 0.0;
   }
 
@@ -162,7 +162,7 @@ class Stranger : StrangerSight {
 bool Stranger::startDirection(int& edge_end, double& first_m) {
   const int e = route_.points[0].edge_out;
   const StreetEdge& se = map_.edges()[e];
-  const EdgeSnap snap = snapToEdge(map_, route_.start);
+  const EdgeSnap snap = snapOntoEdge(map_, e, route_.start);
   std::vector<Eigen::Vector2d> line = se.polyline;
   if (line.size() < 2) line = {map_.nodes()[se.from], map_.nodes()[se.to]};
   const double s = snap.edge == e ? snap.along_m : 0.0;
@@ -188,7 +188,7 @@ bool Stranger::startDirection(int& edge_end, double& first_m) {
   edge_end = to_end ? se.from : se.to;  // advance() walks away from this end: towards the other one
   first_m = to_end ? se.length_m - s : s;
   if (e == goal_edge_) {
-    const EdgeSnap g = snapToEdge(map_, route_.goal);
+    const EdgeSnap g = snapOntoEdge(map_, e, route_.goal);
     goal_ahead_at_start_ = g.edge == e && (to_end ? g.along_m >= s : g.along_m <= s);
   }
   return true;
@@ -337,6 +337,10 @@ bool Stranger::execute() {
   }
   if (in.name_along && in.along_street >= 0 && map_.edges()[edge].street != in.along_street) {
     return stop("told to follow a street it is not on");
+  }
+  const bool counted = in.anchor == Anchor::kCounter || in.anchor == Anchor::kSideCounter;
+  if ((counted && in.counter > o_.max_count) || std::abs(in.ordinal) > o_.max_count) {
+    return stop("counts further than a stranger keeps track of");
   }
   int side_seen = 0, junctions = 0, turns = 0;
   for (std::size_t guard = 0; guard < 4 * map_.edges().size() + 8; ++guard) {

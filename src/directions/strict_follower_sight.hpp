@@ -83,7 +83,8 @@ class StrangerSight {
 
   // The ways the walker can choose at `node`: every edge but the arrival; where two of one kind lead to the same
   // next junction, leaving and arriving within 10° of each other (round a small island, drawn twice), only the
-  // first — they are one way to it — and none that is such a twin of the arrival.
+  // first — they are one way to it — and none that is such a twin of the arrival; none that leads back here
+  // within short_way_m (a tiny loop, a stub drawn there and back: it goes nowhere).
   std::vector<int> branches(int node, int arrival) const {
     std::vector<int> out;
     bool skipped = false;
@@ -92,6 +93,7 @@ class StrangerSight {
         skipped = true;
         continue;
       }
+      if (junctionAhead(node, b).first == node && walkLength(node, b) <= o_.short_way_m) continue;
       bool one_way = b != arrival && sameWay(node, b, arrival);
       for (const int o : out) one_way = one_way || sameWay(node, b, o);
       if (!one_way) out.push_back(b);

@@ -58,6 +58,11 @@ TEST(WrittenCorpus, GroundsAndBeatsTheBaselineOnHeldOutRoutes) {
   EXPECT_LT(learned.mean_nll, uniform.mean_nll);
   EXPECT_LT(learned.base_feature_difference, baseline.base_feature_difference);
   EXPECT_LT(learned.base_feature_difference, uniform.base_feature_difference);
+  // Experiment 3's strict-follower column: one description per held-out route, every one walked to the goal.
+  for (const CorpusModelEvaluation* e : {&learned, &baseline}) {
+    EXPECT_EQ(e->followed_routes, static_cast<int>(test.mdps.size())) << e->model;
+    EXPECT_EQ(e->followed_reached, e->followed_routes) << e->model;
+  }
 }
 
 TEST(WrittenCorpus, ShippedModelsLoad) {

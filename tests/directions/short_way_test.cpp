@@ -1,7 +1,8 @@
-// A short way that hooks back to a junction beside the one it leaves (the Monaco failure of the tuning routes):
+// Short ways. One that hooks back to a junction beside the one it leaves (the Monaco failure of the tuning routes):
 // its first metres point one way, the junction it leads to lies the other way. With RouteOptions /
 // RecipientOptions::short_way_m the route's decision points and the strict follower both give it the direction of
-// that junction, so "turn left" takes it; without the rule no instruction singles it out.
+// that junction, so "turn left" takes it; without the rule no instruction singles it out. One that comes back to
+// the junction it leaves (a stub drawn there and back, the development-seed failure) is no way at all.
 
 #include <gtest/gtest.h>
 
@@ -82,6 +83,64 @@ TEST(ShortWay, StrangerTakesTheHookWhenToldToTurnLeft) {
   mdp_off.recipient = off;
   const Route plain = planRoute(map, start, goal, route_off);
   EXPECT_GE(InstructionMdp::build(map, plain, mdp_off).summary().fallback_actions, 1);
+}
+
+// The development-seed Monaco failure: a footpath (street 0) arriving westwards at A (node 1, the origin) has a
+// 4 m stub drawn there and back as two edges (A → B → A, B of degree 2) and goes on 18 m west to C (node 3),
+// where a road (street 1) runs north and south. The stub leads nowhere: a stranger does not see A as a junction.
+WalkingMap stubDrawnTwice() {
+  std::vector<Eigen::Vector2d> nodes = {{150.0, 0.0}, {0.0, 0.0}, {-3.0, 3.0}, {-18.0, 0.0}, {-18.0, 100.0},
+                                        {-18.0, -100.0}};
+  std::vector<StreetEdge> edges = {way(0, 1), way(1, 2), way(2, 1), way(1, 3), way(3, 4), way(3, 5)};
+  for (int e = 0; e < 4; ++e) edges[e].street = 0, edges[e].category = StreetCategory::kFootway;
+  for (int e = 4; e < 6; ++e) edges[e].street = 1, edges[e].category = StreetCategory::kTertiary;
+  std::vector<Street> streets(2);
+  streets[0].name = "Passage Test";
+  streets[1].name = "Avenue Test";
+  return WalkingMap::fromParts(nodes, edges, streets, {});
+}
+
+TEST(ShortWay, LoopBackToTheJunctionIsNoWay) {
+  const WalkingMap map = stubDrawnTwice();
+  EXPECT_TRUE(shortLoop(map, 1, 1, 20.0));
+  EXPECT_TRUE(shortLoop(map, 1, 2, 20.0));
+  EXPECT_FALSE(shortLoop(map, 1, 1, 5.0));  // 8.5 m there and back
+  EXPECT_FALSE(shortLoop(map, 1, 3, 20.0));
+  EXPECT_FALSE(perceivedJunction(map, 1, 0));
+  EXPECT_EQ(straightContinuation(map, 1, 0), 3);
+
+  const Route route = planRoute(map, Eigen::Vector2d(100.0, 0.0), Eigen::Vector2d(-18.0, -60.0));
+  ASSERT_EQ(route.points.size(), 4u);  // start, A, C, goal
+  for (const Branch& b : route.points[1].branches) EXPECT_EQ(b.twin, !b.on_route) << "edge " << b.edge;
+  const InstructionMdp mdp = InstructionMdp::build(map, route);
+  EXPECT_EQ(mdp.summary().fallback_actions, 0);
+  for (const DirectionsModel& model : {DirectionsModel::turnByTurnBaseline(), DirectionsModel::landmarkTeacher()}) {
+    const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, 1);
+    EXPECT_TRUE(followStrictly(map, route, d.instructions).reached) << d.text();
+  }
+
+  // "Turn left at the next junction" is C to the stranger; counting A (the rule off) it finds no way left there.
+  Instruction left;
+  left.from = 0, left.to = 2, left.abstraction = Abstraction::kChunked, left.turn = TurnDirection::kLeft;
+  left.start_frame = StartFrame::kCardinal, left.start_cardinal = 6;  // west
+  const std::vector<Instruction> told = {left, test::toGoal(2)};
+  const StrictFollowResult ok = followStrictly(map, route, told);
+  EXPECT_TRUE(ok.reached) << ok.reason;
+  RecipientOptions off;
+  off.short_way_m = 0.0;
+  EXPECT_FALSE(followStrictly(map, route, told, off).reached);
+
+  // A goal on the stub (a random route's end there) is moved to the nearest way a stranger can be sent along.
+  const Route to_stub = planRoute(map, Eigen::Vector2d(100.0, 0.0), Eigen::Vector2d(-3.0, 3.0));
+  EXPECT_LT((to_stub.goal - Eigen::Vector2d(-3.0, 0.0)).norm(), 1e-9);
+  EXPECT_TRUE(to_stub.points.back().edge_in == 0 || to_stub.points.back().edge_in == 3);
+  const InstructionMdp stub_mdp = InstructionMdp::build(map, to_stub);
+  const Description d = describeRoute(map, stub_mdp, DirectionsModel::turnByTurnBaseline(), DescribeMode::kSample, 1);
+  EXPECT_TRUE(followStrictly(map, to_stub, d.instructions).reached) << d.text();
+  RouteOptions keep_loops;
+  keep_loops.short_way_m = 0.0;
+  const Route onto_stub = planRoute(map, Eigen::Vector2d(100.0, 0.0), Eigen::Vector2d(-3.0, 3.0), keep_loops);
+  EXPECT_LT((onto_stub.goal - map.nodes()[2]).norm(), 1e-9);
 }
 
 TEST(ShortWay, OptionIsValidated) {

@@ -85,7 +85,13 @@ TurnRoute turnRoute() {
 TEST(StrictFollower, CatchesWrongInstructionsWithAReason) {
   TurnRoute t = turnRoute();
   ASSERT_EQ(t.route.points.size(), 6u);
+  // "The fourth intersection" is further than the stranger counts (max_count 3); one who counts to four gets there.
   StrictFollowResult r = followStrictly(t.map, t.route, std::vector<Instruction>{t.first, t.last});
+  EXPECT_FALSE(r.reached);
+  EXPECT_EQ(r.reason, "counts further than a stranger keeps track of");
+  RecipientOptions four;
+  four.max_count = 4;
+  r = followStrictly(t.map, t.route, std::vector<Instruction>{t.first, t.last}, four);
   EXPECT_TRUE(r.reached) << r.reason;
   // Miscounted: it turns at the 3rd intersection and leaves the route there.
   Instruction wrong = t.first;
@@ -114,7 +120,7 @@ TEST(StrictFollower, CatchesWrongInstructionsWithAReason) {
   Instruction far = t.last;
   far.anchor = Anchor::kMetric;
   far.metric_m = 400.0;
-  r = followStrictly(t.map, t.route, std::vector<Instruction>{t.first, far});
+  r = followStrictly(t.map, t.route, std::vector<Instruction>{t.first, far}, four);
   EXPECT_EQ(r.reason, "the distance to the goal is wrong");
 }
 

@@ -22,10 +22,15 @@ struct CorpusModelEvaluation {
   double mean_nll = 0.0;                 ///< (1/N) Σ −ln p_θ(τ_d), nats per description
   double base_feature_difference = 0.0;  ///< ‖(1/N) Σ_d (E_θ[f_base] − f_base(τ_d))‖ over the 50 base features
   StyleStatistics expected;              ///< statistics of the model's expected description on the same routes
+  /// The strict follower (issue 16) on the corpus routes whose map the corpus holds (mdp_maps): one description
+  /// sampled per route (seed 1), walked by the stranger; routes walked and routes where it reached the goal.
+  int followed_routes = 0;
+  int followed_reached = 0;
   nlohmann::json toJson() const;
 };
 
-/// NLL, base-feature expectations and expected statistics of `model` on the demonstrations of `corpus`.
+/// NLL, base-feature expectations, expected statistics and strict-follower reach of `model` on the demonstrations
+/// (and their routes) of `corpus`.
 CorpusModelEvaluation evaluateModel(const GroundedCorpus& corpus, const DirectionsModel& model);
 
 /// The uniform model: θ = 0 over the base features (every valid description equally likely).

@@ -21,8 +21,8 @@ struct Branch {
   int street = -1;     ///< street index, -1 unnamed
   StreetCategory category = StreetCategory::kFootway;
   bool on_route = false;  ///< the street the route continues on
-  /// The same way to a stranger as the arrival, the route's branch or a branch listed before it (twinWays):
-  /// not a way of its own (not counted, no choice).
+  /// The same way to a stranger as the arrival, the route's branch or a branch listed before it (twinWays), or a
+  /// short loop back to this junction (shortLoop): not a way of its own (not counted, no choice).
   bool twin = false;
 };
 
@@ -79,14 +79,19 @@ Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen:
                 const RouteOptions& options = {});
 
 /// The nearest point on any edge: edge id, the point, its distance from the edge's `from` node along the
-/// polyline, and the distance to the query. edge = -1 for a map without edges.
+/// polyline, and the distance to the query. edge = -1 for a map without edges. With `skip_loops_m` > 0 the edges
+/// of a short loop (shortLoop from either end within that walk) are skipped: a start or goal there is moved to
+/// the junction the loop hangs off, where a stranger can be sent (planRoute uses RouteOptions::short_way_m).
 struct EdgeSnap {
   int edge = -1;
   Eigen::Vector2d point{0.0, 0.0};
   double along_m = 0.0;
   double distance_m = 0.0;
 };
-EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query);
+EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query, double skip_loops_m = 0.0);
+/// The nearest point of edge `edge` to `query` (as snapToEdge, on that edge only); edge = −1 for an edge without
+/// polyline points.
+EdgeSnap snapOntoEdge(const WalkingMap& map, int edge, const Eigen::Vector2d& query);
 
 /// Where someone who arrived at `node` on `arrival_edge` goes on without being told (the default of the stranger
 /// recipient, shared by the MDP and the instruction follower): among the branches it notices (RecipientOptions::
@@ -102,6 +107,12 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
 /// back to `node`) and leave within 10° of each other 15 m out — a path split round a small island, a way mapped
 /// twice. Either one takes the walker to the same place.
 bool twinWays(const WalkingMap& map, int node, int a, int b);
+
+/// Whether the way along `edge` from `node` comes back to `node` (through nodes where only two ways meet) within
+/// `max_m` of walking — a tiny loop, a stub drawn there and back as two edges. It leads nowhere, so a stranger does
+/// not see it as a way (not counted, no choice); the route's and the straight continuation's rules skip it with
+/// RouteOptions / RecipientOptions::short_way_m.
+bool shortLoop(const WalkingMap& map, int node, int edge, double max_m);
 
 /// Whether a stranger arriving at `node` on `arrival_edge` perceives a junction there (and counts it): it notices
 /// at least two branches besides the arrival, or the route takes (`taken_edge`) a branch it would not notice.
