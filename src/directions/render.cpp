@@ -344,17 +344,19 @@ class Renderer {
   std::string goalName(const Instruction& last, const Instruction* before, std::vector<int>& used) {
     if (last.anchor_landmark >= 0 && (last.anchor == Anchor::kLandmark || last.anchor == Anchor::kDestination)) return "";
     const double radius = RecipientOptions{}.goal_landmark_m;
+    // Not a name this or the previous sentence says already, as a landmark or a street ("Carry on along Place
+    // d'Armes. The destination is right by Place d'Armes."): the nearest other landmark places the goal, else the
+    // sentence's own side and distance do.
+    std::vector<std::string> said = namesSaid(map_, last);
+    if (before != nullptr) {
+      const std::vector<std::string> b = namesSaid(map_, *before);
+      said.insert(said.end(), b.begin(), b.end());
+    }
     int best = -1;
     for (int l = 0; l < static_cast<int>(map_.landmarks().size()); ++l) {
       const double d = (map_.landmarks()[l].position - route_.goal).norm();
-      if (d <= radius && (best < 0 || d < (map_.landmarks()[best].position - route_.goal).norm())) best = l;
-    }
-    // Not a landmark this or the previous sentence names already (no name twice in a row).
-    for (const Instruction* in : {&last, before}) {
-      if (in == nullptr || best < 0) continue;
-      for (const int l : {in->anchor_landmark, in->passing_landmark, in->heading_landmark, in->start_landmark}) {
-        if (l >= 0 && map_.landmarks()[l].name == map_.landmarks()[best].name) return "";
-      }
+      if (d > radius || std::find(said.begin(), said.end(), map_.landmarks()[l].name) != said.end()) continue;
+      if (best < 0 || d < (map_.landmarks()[best].position - route_.goal).norm()) best = l;
     }
     return best < 0 ? "" : simple("goal_named", "{L}", map_.landmarks()[best].name, used);
   }

@@ -10,23 +10,6 @@
 namespace hnav::directions {
 namespace {
 
-// The names an instruction says: its streets in any role (by name: two ways of one street are one name) and its
-// landmarks (a landmark may carry a street's name, "Boulevard des Moulins" as a stop).
-std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in) {
-  std::vector<std::string> s;
-  auto street = [&](int id) {
-    if (id >= 0 && !map.streets()[id].name.empty()) s.push_back(map.streets()[id].name);
-  };
-  if (in.name_out) street(in.out_street);
-  if (in.name_along) street(in.along_street);
-  if (in.start_frame == StartFrame::kStreet) street(in.start_street);
-  if (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) street(in.anchor_street);
-  for (const int l : {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark}) {
-    if (l >= 0) s.push_back(map.landmarks()[l].name);
-  }
-  return s;
-}
-
 bool names(const std::vector<std::string>& said, const WalkingMap& map, int street) {
   return street >= 0 && std::find(said.begin(), said.end(), map.streets()[street].name) != said.end();
 }
@@ -88,6 +71,21 @@ int otherAnchor(const WalkingMap& map, const InstructionMdp& mdp, int a, const s
 
 }  // namespace
 
+std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in) {
+  std::vector<std::string> s;
+  auto street = [&](int id) {
+    if (id >= 0 && !map.streets()[id].name.empty()) s.push_back(map.streets()[id].name);
+  };
+  if (in.name_out) street(in.out_street);
+  if (in.name_along) street(in.along_street);
+  if (in.start_frame == StartFrame::kStreet) street(in.start_street);
+  if (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) street(in.anchor_street);
+  for (const int l : {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark}) {
+    if (l >= 0) s.push_back(map.landmarks()[l].name);
+  }
+  return s;
+}
+
 std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const InstructionMdp& mdp, std::vector<int> actions) {
   std::vector<std::string> previous;
   for (std::size_t k = 0; k < actions.size(); ++k) {
@@ -130,7 +128,20 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
     if (k > 0) previous = namesSaid(map, mdp.actions()[actions[k - 1]].instruction);
     if (k > 0 && shareName(previous, namesSaid(map, mdp.actions()[a].instruction))) {
       const int other = otherAnchor(map, mdp, a, previous);
-      if (other >= 0) a = other;
+      if (other >= 0) {
+        a = other;
+      } else {
+        // None for this one ("Keep straight on when you reach X. / When you reach X, take a right into it.": the
+        // route crosses X and turns into it at the next junction): the earlier sentence anchors otherwise, by a
+        // name neither of its neighbours says.
+        std::vector<std::string> around = namesSaid(map, mdp.actions()[a].instruction);
+        if (k > 1) {
+          const std::vector<std::string> two_back = namesSaid(map, mdp.actions()[actions[k - 2]].instruction);
+          around.insert(around.end(), two_back.begin(), two_back.end());
+        }
+        const int earlier = otherAnchor(map, mdp, actions[k - 1], around);
+        if (earlier >= 0) actions[k - 1] = earlier;
+      }
     }
     previous = namesSaid(map, mdp.actions()[a].instruction);
   }

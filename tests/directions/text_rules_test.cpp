@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "hnav/directions/annotate.hpp"
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/instruction_mdp.hpp"
@@ -37,6 +39,16 @@ struct OakCorner {
     bakery.position = {125.0, 8.0};
     bakery.saliency = 0.5;
     return WalkingMap::fromParts(nodes, {edge(0, 1, 0), edge(1, 2, 0), edge(1, 3, 1)}, streets, {bakery});
+  }
+  // The same corner with a bus stop called "Oak Street" at `position` (a landmark carrying a street's name).
+  WalkingMap withOakStreetStop(const Eigen::Vector2d& position) const {
+    Landmark stop;
+    stop.name = "Oak Street";
+    stop.category = "highway=bus_stop";
+    stop.visibility_m = 60.0;
+    stop.position = position;
+    stop.saliency = 0.5;
+    return WalkingMap::fromParts(map.nodes(), map.edges(), map.streets(), {map.landmarks()[0], stop});
   }
 };
 
@@ -196,13 +208,7 @@ TEST(TextRules, RepeatFilterComparesStreetsByName) {
 // Oak Street by name: the filter drops "Follow Oak Street".
 TEST(TextRules, RepeatFilterDropsTheStreetALandmarkNamesAlready) {
   const OakCorner c;
-  Landmark stop;
-  stop.name = "Oak Street";
-  stop.category = "highway=bus_stop";
-  stop.visibility_m = 60.0;
-  stop.position = {60.0, 6.0};
-  stop.saliency = 0.5;
-  const WalkingMap map = WalkingMap::fromParts(c.map.nodes(), c.map.edges(), c.map.streets(), {c.map.landmarks()[0], stop});
+  const WalkingMap map = c.withOakStreetStop(Eigen::Vector2d(60.0, 6.0));
   const InstructionMdp mdp = InstructionMdp::build(map, c.mdp.route());
   const auto [begin, end] = mdp.actionsFrom(1);  // from the corner, along Oak Street
   int tried = 0;
@@ -268,6 +274,87 @@ TEST(TextRules, StraightOnIntoTheAnchorStreetDoesNotCrossIt) {
     EXPECT_EQ(checkTextRules(c.map, c.mdp, b).counts["crosses the street it goes onto"], 1);
   }
   EXPECT_GT(found, 0) << "the MDP offers no straight-on instruction anchored at Elm Street";
+}
+
+// A stop called "Oak Street" 3 m from the goal on Oak Street, the bakery 9 m from it: a closing sentence after
+// turning onto Oak Street by name places the goal by the bakery, never "by Oak Street" (the name twice in a row).
+TEST(TextRules, GoalIsNotPlacedByTheStreetJustNamed) {
+  const OakCorner c;
+  const WalkingMap map = c.withOakStreetStop(Eigen::Vector2d(121.0, 3.0));
+  const InstructionMdp mdp = InstructionMdp::build(map, c.mdp.route());
+  const int goal = static_cast<int>(mdp.route().points.size()) - 1;
+  int tried = 0;
+  // One sentence turning onto Oak Street and arriving, or two: onto Oak Street, then on to the goal.
+  std::vector<std::vector<int>> plans;
+  for (int a = mdp.actionsFrom(0).first; a < mdp.actionsFrom(0).second; ++a) {
+    const Instruction& in = mdp.actions()[a].instruction;
+    if (!in.name_out || in.out_street != 1 || in.anchor_landmark >= 0) continue;
+    if (in.to == goal) plans.push_back({a});
+    for (int b = mdp.actionsFrom(in.to).first; in.to != goal && b < mdp.actionsFrom(in.to).second; ++b) {
+      const Instruction& next = mdp.actions()[b].instruction;
+      if (next.to == goal && next.anchor == Anchor::kGoal && !next.name_along && !next.name_out) plans.push_back({a, b});
+    }
+  }
+  for (const std::vector<int>& plan : plans) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Description d;
+      d.actions = plan;
+      for (const int a : plan) d.instructions.push_back(mdp.actions()[a].instruction);
+      renderDescription(map, mdp.route(), d, seed);
+      ++tried;
+      const std::string& last = d.sentences.back();
+      EXPECT_EQ(last.find("by Oak Street"), std::string::npos) << d.text();
+      EXPECT_NE(last.find("Corner Bakery"), std::string::npos) << d.text();
+      EXPECT_EQ(checkTextRules(map, mdp, d).counts.count("closing sentence neither names nor places the goal"), 0u)
+          << d.text();
+    }
+  }
+  EXPECT_GT(tried, 0);
+}
+
+// Main Street runs north through X at (0, 0) and meets X again at (0, 100), X bending round from (100, 0): the
+// route crosses X and turns right into it at the next junction, where Lemon Lane also leaves to the right. The later sentence needs X (the turn into it), so
+// the earlier one anchors otherwise ("At the next junction, go straight on.").
+TEST(TextRules, CrossingAStreetAndTurningIntoItNamesItOnce) {
+  std::vector<Eigen::Vector2d> nodes = {{0.0, -300.0}, {0.0, 0.0}, {0.0, 100.0}, {0.0, 300.0},
+                                        {-100.0, 0.0}, {100.0, 0.0}, {100.0, 100.0}, {100.0, 160.0}};
+  std::vector<Street> streets(3);
+  streets[0].name = "Main Street";
+  streets[1].name = "Rue des Orangers";
+  streets[2].name = "Lemon Lane";  // a second way off to the right where the route turns: the turn must be named
+  const WalkingMap map = WalkingMap::fromParts(nodes,
+                                               {edge(0, 1, 0), edge(1, 2, 0), edge(2, 3, 0), edge(4, 1, 1), edge(1, 5, 1),
+                                                edge(5, 6, 1), edge(6, 2, 1), edge(2, 7, 2)},
+                                               streets, {});
+  const InstructionMdp mdp = InstructionMdp::build(map, planRoute(map, Eigen::Vector2d(0.0, -150.0), Eigen::Vector2d(60.0, 100.0)));
+  ASSERT_GE(mdp.route().points.size(), 4u);  // start, the crossing, the turn, the goal
+  int tried = 0;
+  for (int a = mdp.actionsFrom(0).first; a < mdp.actionsFrom(0).second; ++a) {
+    const Instruction& first = mdp.actions()[a].instruction;
+    if (first.anchor != Anchor::kCrossStreet || first.anchor_street != 1 || first.turn != TurnDirection::kStraight ||
+        first.name_along || first.name_out || first.start_frame == StartFrame::kStreet || first.start_landmark >= 0) {
+      continue;
+    }
+    for (int b = mdp.actionsFrom(first.to).first; b < mdp.actionsFrom(first.to).second; ++b) {
+      const Instruction& second = mdp.actions()[b].instruction;
+      if (second.anchor != Anchor::kCrossStreet || second.anchor_street != 1 || second.turn != TurnDirection::kRight ||
+          second.name_along || !second.name_out || second.out_street != 1) {
+        continue;
+      }
+      ++tried;
+      const std::vector<int> out = avoidRepeatedStreetNames(map, mdp, {a, b});
+      ASSERT_EQ(out.size(), 2u);
+      const Instruction& x = mdp.actions()[out[0]].instruction;
+      const Instruction& y = mdp.actions()[out[1]].instruction;
+      EXPECT_EQ(x.to, first.to);
+      EXPECT_EQ(x.turn, first.turn);
+      EXPECT_EQ(y.to, second.to);
+      std::vector<std::string> xs = namesSaid(map, x), ys = namesSaid(map, y);
+      EXPECT_EQ(std::count(xs.begin(), xs.end(), "Rue des Orangers") + std::count(ys.begin(), ys.end(), "Rue des Orangers"), 1)
+          << x.toJson().dump() << " / " << y.toJson().dump();
+    }
+  }
+  EXPECT_GT(tried, 0) << "the MDP offers no pair of anchors at Rue des Orangers";
 }
 
 }  // namespace

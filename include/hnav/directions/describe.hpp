@@ -76,6 +76,10 @@ std::vector<int> avoidRepeatedLandmarks(const WalkingMap& map, const Instruction
 /// (`map`'s), so two ways of one street count as one. The result is still a trajectory of `mdp`.
 std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const InstructionMdp& mdp, std::vector<int> actions);
 
+/// The names instruction `in` says: its streets in any role (the street names of `map`) and its landmarks (a
+/// landmark may carry a street's name, "Place d'Armes" as a square). Used to keep a name out of consecutive sentences.
+std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in);
+
 /// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, every description
 /// through avoidRepeatedLandmarks and avoidRepeatedStreetNames; log_likelihood is that of the final actions). Throws InputError("model", …)
 /// when the model's weights do not fit.
