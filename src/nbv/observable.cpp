@@ -240,4 +240,3 @@ UtilityComparison compareWithGroundTruth(NbvPlanner& planner, const CandidateUti
 }
 
 }  // namespace hnav::nbv
-namespace hnav::nbv::debug {

@@ -70,5 +70,117 @@ TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
   expectMonotone(r);
 }
 
+// A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what is observable.
+TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
+  std::string why;
+  gl::Context* context = scene::testing::sharedContext(&why);
+  scene::GeneratorOptions g;
+  g.seed = 3;
+  g.min_cupboards = 2;
+  g.max_cupboards = 2;
+  g.textures = false;
+  const scene::Scene kitchen = scene::generateScene(g);
+  NbvOptions options = testOptions();
+  options.texels.texel_size = 0.015;  // its regions are small: 2.5 cm texels leave a few hundred
+  const LoopResult r = runLoop(kitchen, options, context, true);
+  bool opened = false;
+  for (const NbvStep& s : r.steps) opened = opened || s.articulation >= 0;
+  EXPECT_TRUE(opened);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_GE(r.coverage, 0.95);
+  expectMonotone(r);
+}
+
+// GL and CPU loops take the same decisions on the first steps: the same articulation state at every step and
+// gains within Alg. 6.4's stated bound (1 % + 5 texels per view), the observed totals within 2 %.
+TEST(NbvPlanner, GlAndCpuLoopsAgreeOnTheCupboard) {
+  HNAV_REQUIRE_GL(context);
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  const scene::Scene scene = scene::loadScene(path);
+  NbvOptions options = testOptions();
+  options.max_steps = 6;
+  const LoopResult gl = runLoop(scene, options, context, false);
+  const LoopResult cpu = runLoop(scene, options, nullptr, false);
+  ASSERT_EQ(gl.implementation, "gl");
+  ASSERT_EQ(cpu.implementation, "cpu");
+  ASSERT_EQ(gl.steps.size(), cpu.steps.size());
+  for (std::size_t i = 0; i < gl.steps.size(); ++i) {
+    EXPECT_EQ(gl.steps[i].state.p, cpu.steps[i].state.p) << "step " << i;
+    const double bound = 0.01 * static_cast<double>(cpu.steps[i].gain) + 5.0;
+    EXPECT_LE(std::abs(static_cast<double>(gl.steps[i].gain) - static_cast<double>(cpu.steps[i].gain)), bound);
+  }
+  const double g = static_cast<double>(gl.observed.back()), c = static_cast<double>(cpu.observed.back());
+  EXPECT_LE(std::abs(g - c), 0.02 * c);
+}
+
+// The estimated utility map of the open cupboard against the exhaustive one (Fig. 6.5): positively rank
+// correlated over the camera-surface cells, and its best cells among the truly best.
+TEST(NbvPlanner, EstimatedUtilityMapFollowsTheExhaustiveOne) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  std::string why;
+  gl::Context* context = scene::testing::sharedContext(&why);
+  const scene::Scene scene = scene::loadScene(path);
+  NbvPlanner planner(scene, testOptions(), context);
+  ASSERT_TRUE(planner.step().has_value());
+  const CandidateUtility* open = nullptr;
+  for (const CandidateUtility& c : planner.lastUtilities()) {
+    if (c.articulation == 0 && c.p == 1.0) open = &c;
+  }
+  ASSERT_NE(open, nullptr);
+  const UtilityComparison cmp = compareWithGroundTruth(planner, *open, 4, 10);
+  EXPECT_GT(cmp.cells, 30u);
+  EXPECT_GT(cmp.rank_correlation, 0.3);
+  EXPECT_GE(cmp.top_k_overlap, 0.2);
+  RecordProperty("rank_correlation", std::to_string(cmp.rank_correlation));
+  RecordProperty("top_k_overlap", std::to_string(cmp.top_k_overlap));
+  EXPECT_THROW(compareWithGroundTruth(planner, *open, 0, 10), InputError);
+}
+
+TEST(NbvPlanner, RankCorrelationOfKnownSamples) {
+  EXPECT_NEAR(rankCorrelation({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0, 1e-12);
+  EXPECT_NEAR(rankCorrelation({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0, 1e-12);
+  EXPECT_NEAR(rankCorrelation({1, 1, 1}, {1, 2, 3}), 0.0, 1e-12);
+  EXPECT_NEAR(rankCorrelation({1, 2, 2, 3}, {1, 2, 2, 3}), 1.0, 1e-12);
+}
+
+// Bad options and scenes without what the loop needs are InputErrors naming the part.
+TEST(NbvPlanner, RejectsBadOptionsAndScenes) {
+  scene::GeneratorOptions g;
+  g.min_cupboards = g.max_cupboards = 1;
+  g.textures = false;
+  const scene::Scene kitchen = scene::generateScene(g);
+  NbvOptions o = testOptions();
+  o.camera_height_max = 0.4;  // below the minimum
+  EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
+  o = testOptions();
+  o.utility.gain_factor = std::nan("");
+  EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
+  o = testOptions();
+  o.candidates.positions = {1.5};
+  EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
+  scene::Scene bare = kitchen;
+  bare.semantic.regions_of_interest.clear();
+  EXPECT_THROW(NbvPlanner(bare, testOptions(), nullptr), InputError);
+  bare = kitchen;
+  bare.semantic.camera_surfaces.clear();
+  EXPECT_THROW(NbvPlanner(bare, testOptions(), nullptr), InputError);
+  ObservableOptions bad;
+  bad.stride = 0;
+  NbvPlanner planner(kitchen, testOptions(), nullptr);
+  EXPECT_THROW(observableTexels(planner, bad), InputError);
+}
+
+TEST(NbvPlanner, SampledDirectionsStayInTheElevationBand) {
+  const std::vector<Eigen::Vector3d> d = sampleDirections(50, 0.5);
+  ASSERT_EQ(d.size(), 50u);
+  for (const Eigen::Vector3d& v : d) {
+    EXPECT_NEAR(v.norm(), 1.0, 1e-9);
+    EXPECT_LE(std::abs(v.z()), std::sin(0.5) + 1e-9);
+  }
+  const Eigen::Isometry3d pose = lookAlong({1, 2, 3}, {0, 1, 0});
+  EXPECT_TRUE(pose.linear().col(2).isApprox(Eigen::Vector3d(0, 1, 0)));
+  EXPECT_TRUE(pose.linear().col(1).isApprox(Eigen::Vector3d(0, 0, -1)));  // image down = world down
+}
+
 }  // namespace
 }  // namespace hnav::nbv
