@@ -1,5 +1,5 @@
-// `hnav nbv cost-map`: a scene's floor grid and cost map (Alg. 6.1); `hnav nbv bench`: Table 6.2 of thesis ch. 6 —
-// each GPU kernel's time beside its CPU reference.
+// `hnav nbv cost-map`: a scene's floor grid and cost map (Alg. 6.1); `hnav nbv plan`: the greedy next-best-view
+// plan (ch. 6.4.6); `hnav nbv bench`: Table 6.2 of thesis ch. 6 — each GPU kernel's time beside its CPU reference.
 
 #include <filesystem>
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "hnav/core/io.hpp"
 #include "hnav/nbv/bench.hpp"
 #include "hnav/nbv/cost_map_job.hpp"
+#include "hnav/nbv/plan_job.hpp"
 
 namespace hnav::cli {
 namespace {
@@ -30,6 +31,41 @@ struct CostMapArgs {
   int device = -1;
   CommonOptions common;
 };
+
+struct PlanArgs {
+  nbv::PlanJob job;
+  std::string scene, out, heights = "0.5:0.6";
+  bool cpu = false;
+  int device = -1;
+  CommonOptions common;
+};
+
+int runPlan(PlanArgs& a) {
+  a.job.scene_file = a.scene;
+  a.job.out = a.out;
+  nbv::parseCameraHeights(a.heights, a.job.options);
+  requireValid(a.job, "plan job");
+  std::optional<gl::Context> context;
+  if (!a.cpu) {
+    gl::ContextOptions context_options;
+    context_options.device = a.device;
+    try {
+      context.emplace(gl::Context::create(context_options));
+    } catch (const gl::GlUnavailable& e) {
+      if (!a.common.quiet) std::cerr << "hnav: note: no GL (" << e.what() << "): the CPU references plan\n";
+    }
+  }
+  const nlohmann::json summary = nbv::runPlanJob(a.job, context ? &*context : nullptr);
+  if (a.common.json) {
+    printJson(summary);
+  } else if (!a.common.quiet) {
+    std::cout << summary["steps"].size() << " steps (" << summary["implementation"].get<std::string>()
+              << "): " << 100.0 * summary["coverage_observable"].get<double>() << " % of the observable texels ("
+              << summary["observable"]["observable_texels"] << " of " << summary["observable"]["texels"]
+              << "), mean step " << summary["mean_step_seconds"].get<double>() << " s -> " << a.out << "\n";
+  }
+  return 0;
+}
 
 int runCostMap(CostMapArgs& a) {
   a.job.scene_file = a.scene;
@@ -116,6 +152,36 @@ void registerNbvCommands(CLI::App& app, CommandRegistry& registry) {
   c->add_option("--device", cost->device, "EGL device index (-1: first that works)")->check(numberIn(-1, 1024));
   c->add_option("--out", cost->out, "Output directory")->required();
   CommandRegistry::addCommonOptions(c, cost->common, false, false);
+  auto plan = std::make_shared<PlanArgs>();
+  CLI::App* pl = registry.addVerb(
+      *nbv, "plan", "Greedy next-best-view plan (ch. 6.4.6): plan.json, a picture and a utility map per step",
+      "hnav nbv plan cupboard.dae --camera-height 0.5:0.6 --cost-distance 0.1 --gain-factor 1e-4 --out plan/",
+      [plan] { return runPlan(*plan); });
+  nbv::NbvOptions& o = plan->job.options;
+  pl->add_option("scene", plan->scene, "Scene file (Collada, glTF 2, OBJ, PLY, URDF)")->required();
+  pl->add_option("--camera-height", plan->heights, "Camera heights above the camera surfaces, MIN:MAX metres (0.5:0.6)");
+  pl->add_option("--cost-distance", o.candidates.cost.cost_distance, "Lethal margin around obstacles, metres (0.1)")
+      ->check(numberIn(0, 1e3));
+  pl->add_option("--gain-factor", o.utility.gain_factor, "U = gain factor x texels - cost (1e-4)")->check(numberIn(0, 1e6));
+  pl->add_option("--cells", o.candidates.obstacles.cells, "Floor cells along the longer side (128)")->check(numberIn(2, 8192));
+  pl->add_option("--texel-size", o.texels.texel_size, "Edge of a region-of-interest texel, metres (0.01)")
+      ->check(numberIn(1e-4, 10));
+  pl->add_option("--camera-width", o.camera_width, "Robot camera width, pixels (320)")->check(numberIn(8, 4096));
+  pl->add_option("--orientations", o.orientations, "Directions sampled per checked pose (16)")->check(numberIn(0, 4096));
+  pl->add_option("--checked-cells", o.checked_cells, "Cells per candidate checked by Alg. 6.4, per list (4)")
+      ->check(numberIn(1, 1024));
+  pl->add_option("--max-steps", o.max_steps, "Steps at most (100)")->check(numberIn(1, 100000));
+  pl->add_option("--panorama-width", o.panorama.width, "Equirectangular width, pixels, even (512)")->check(numberIn(2, 8192));
+  pl->add_option("--face-size", o.panorama.face_size, "Cube-map face size, texels (256)")->check(numberIn(1, 4096));
+  pl->add_option("--observable-stride", plan->job.observable.stride, "Floor cells between sampled positions (2)")
+      ->check(numberIn(1, 1024));
+  pl->add_option("--ground-truth", plan->job.ground_truth_stride,
+                 "Exhaustive utility map of step 1 at every n-th cell (0: none)")->check(numberIn(0, 1024));
+  pl->add_option("--top-k", plan->job.top_k, "k of the ground truth's top-k overlap (20)")->check(numberIn(1, 100000));
+  pl->add_flag("--cpu", plan->cpu, "Use the CPU references only (no GL)");
+  pl->add_option("--device", plan->device, "EGL device index (-1: first that works)")->check(numberIn(-1, 1024));
+  pl->add_option("--out", plan->out, "Output directory")->required();
+  CommandRegistry::addCommonOptions(pl, plan->common, false, false);
   auto bench = std::make_shared<BenchArgs>();
   CLI::App* b = registry.addVerb(
       *nbv, "bench", "Table 6.2: each GPU kernel (mean ± sd) beside its CPU reference, markdown + JSON",

@@ -16,6 +16,10 @@ namespace hnav::nbv {
 
 NbvOptions::NbvOptions() {
   candidates.positions = {0.0, 1.0};
+  // Gains are texels × gain_factor (1 cm texels × 1e-4: 0.1–1 for a good view); opening a door must cost less
+  // than what it uncovers, so c(p_prev, p) is 0.05 + 0.1 · |Δp| metres of path here.
+  candidates.articulation.fixed = 0.05;
+  candidates.articulation.per_unit = 0.1;
   candidates.obstacles.cells = 128;
   texels.texel_size = 0.01;
   panorama.face_size = 256;

@@ -41,10 +41,10 @@ struct NbvOptions {
   int checked_cells = 4;           ///< per candidate: cells checked by Alg. 6.4 — this many of highest estimated
                                    ///< gain, of highest estimated utility among those with a gain, and among all
   std::size_t min_gain = 1;        ///< texels: the loop ends when the best view sees fewer new ones
-  int max_steps = 40;              ///< steps at most
+  int max_steps = 100;             ///< steps at most
   std::optional<Eigen::Vector2d> start;  ///< robot's start x, y (metres); none: the camera-surface cell nearest
                                          ///< the centre of the camera surfaces
-  CandidateOptions candidates;     ///< positions {0, 1}, floor grid, inflation cost and c(p_prev, p)
+  CandidateOptions candidates;     ///< positions {0, 1}, 128-cell floor grid, inflation cost, c = 0.05 + 0.1 |Δp|
   TexelGridOptions texels;         ///< the regions' texel grids (IG counts texels)
   PanoramaOptions panorama;        ///< face and equirectangular sizes (camera_height is set from the range)
   UtilityMapOptions utility;       ///< window (the robot camera's field of view) and gain_factor
