@@ -1,5 +1,5 @@
-// `hnav nbv bench` and `hnav nbv cost-map`: markdown and JSON of Table 6.2, the cupboard's cost map, clean errors
-// for bad flags, bad scenes and a missing GL.
+// `hnav nbv bench`, `hnav nbv cost-map` and `hnav nbv plan`: markdown and JSON of Table 6.2, the cupboard's cost
+// map, a short plan with its files, clean errors for bad flags, bad scenes and a missing GL.
 
 #include <gtest/gtest.h>
 
@@ -94,6 +94,69 @@ TEST(NbvCli, NoGlExitsOne) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(r.err.rfind("hnav: error: gl: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// Small sizes so that a few steps take about a second on the CPU references.
+const char* const kSmallPlan =
+    " --cells 48 --texel-size 0.04 --camera-width 96 --orientations 6 --checked-cells 2 --panorama-width 128"
+    " --face-size 64 --observable-stride 4";
+
+TEST(NbvCli, PlanOfTheCupboardWritesJsonPicturesAndUtilityMaps) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  TempDir dir;
+  const CliResult r = runCli("nbv plan '" + path.string() + "'" + kSmallPlan + " --max-steps 3 --cpu --json --out '" +
+                                 (dir / "plan").string() + "'",
+                             dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plan = nlohmann::json::parse(r.out);
+  EXPECT_EQ(plan, nlohmann::json::parse(slurp(dir / "plan" / "plan.json")));
+  EXPECT_EQ(plan["implementation"], "cpu");
+  ASSERT_GE(plan["steps"].size(), 1u);
+  ASSERT_LE(plan["steps"].size(), 3u);
+  double last = 0.0;
+  for (const auto& step : plan["steps"]) {
+    EXPECT_GT(step["gain_texels"].get<int>(), 0);
+    EXPECT_GT(step["coverage_observable"].get<double>(), last);
+    last = step["coverage_observable"].get<double>();
+    EXPECT_EQ(step["position_m"].size(), 3u);
+  }
+  EXPECT_GT(plan["observable"]["observable_texels"].get<int>(), 0);
+  EXPECT_LT(plan["observable"]["observable_texels"].get<int>(), plan["observable"]["texels"].get<int>());
+  for (const char* file : {"step_01.png", "utility_01.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "plan" / file)) << file;
+  }
+}
+
+TEST(NbvCli, PlanBadInputExitsOneWithOneLine) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  TempDir dir;
+  const std::string out = " --cpu --out '" + (dir / "out").string() + "'";
+  for (const std::string& args : {"'" + (dir / "missing.dae").string() + "'" + out,
+                                 "'" + path.string() + "' --camera-height 0.6:0.5" + out,
+                                 "'" + path.string() + "' --camera-height high" + out,
+                                 "'" + path.string() + "' --camera-height 0.5:nan" + out,
+                                 "'" + path.string() + "' --gain-factor nan" + out,
+                                 "'" + path.string() + "' --cost-distance -1" + out,
+                                 "'" + path.string() + "' --panorama-width 7" + out}) {
+    const CliResult r = runCli("nbv plan " + args, dir.path());
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("hnav: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+// Without GL the plan still runs, on the CPU references, and says so.
+TEST(NbvCli, PlanWithoutGlFallsBackToTheCpu) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  TempDir dir;
+  ::setenv("__EGL_VENDOR_LIBRARY_FILENAMES", (dir / "none.json").c_str(), 1);
+  const CliResult r = runCli("nbv plan '" + path.string() + "'" + kSmallPlan + " --max-steps 1 --json --out '" +
+                                 (dir / "plan").string() + "'",
+                             dir.path());
+  ::unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["implementation"], "cpu");
+  EXPECT_EQ(r.err.rfind("hnav: note: no GL", 0), 0u) << r.err;
 }
 
 }  // namespace
