@@ -12,6 +12,7 @@
 #include "hnav/nbv/shortest_paths.hpp"
 #include "hnav/scene/generator.hpp"
 #include "hnav/scene/pose.hpp"
+#include "bench_views.hpp"
 
 namespace hnav::nbv {
 namespace {
@@ -112,6 +113,9 @@ std::vector<BenchKernel> benchKernels() {
       {"Algorithm 6.1: cost map", glCostMap, cpuCostMap},
       {"Algorithm 6.2: Bellman-Ford", [](BenchInput& in) { return glBellmanFord(in, false); }, cpuDijkstra},
       {"Algorithm 6.3: Bellman-Ford XFB", [](BenchInput& in) { return glBellmanFord(in, true); }, cpuDijkstra},
+      {"Algorithm 6.4: information gain", detail::glInformationGainKernel, detail::cpuInformationGainKernel},
+      {"Algorithm 6.5: panorama", detail::glPanoramaKernel, detail::cpuPanoramaKernel},
+      {"Algorithm 6.6: utility map", detail::glUtilityMapKernel, detail::cpuUtilityMapKernel},
   };
 }
 
