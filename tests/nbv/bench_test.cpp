@@ -34,6 +34,13 @@ TEST_F(BenchGl, EveryKernelGetsARowWithItsCheck) {
     if (row.check.contains("max_relative_error")) {
       EXPECT_LE(row.check["max_relative_error"].get<double>(), kShortestPathRelativeTolerance) << row.kernel;
       EXPECT_TRUE(row.check["converged"].get<bool>());
+    } else if (row.check.contains("gl_texels")) {  // Alg. 6.4: the stated bound, 1 % + 5 texels
+      const double gl = row.check["gl_texels"].get<double>(), cpu = row.check["cpu_texels"].get<double>();
+      EXPECT_LE(std::abs(gl - cpu), 0.01 * cpu + 5.0) << row.kernel;
+    } else if (row.check.contains("label_differences")) {  // Alg. 6.5: ≤ 0.5 % of the pixels
+      EXPECT_LE(row.check["label_differences"].get<double>(), 0.005 * row.check["pixels"].get<double>());
+    } else if (row.check.contains("gain_differences")) {  // Alg. 6.6: the CPU's integer gains everywhere
+      EXPECT_EQ(row.check["gain_differences"].get<int>(), 0);
     } else {
       EXPECT_LE(row.check["wrong_fraction"].get<double>(), 0.05) << row.kernel;
     }
