@@ -149,6 +149,9 @@ nlohmann::json expectedSections() {
 #ifdef HNAV_HAVE_SCENE
   s.push_back("scene");
 #endif
+#ifdef HNAV_HAVE_NBV
+  s.push_back("nbv");
+#endif
 #ifdef HNAV_HAVE_DIRECTIONS
   s.push_back("directions");
 #endif
@@ -238,6 +241,10 @@ void checkNumbers(const nlohmann::json& n) {
     if (section == "features") checkFeatures(numbers);
     if (section == "slam") checkSlam(numbers);
     if (section == "scene") checkScene(numbers);
+    if (section == "nbv") {
+      EXPECT_GE(numbers["steps"].get<int>(), 1);
+      EXPECT_GT(numbers["coverage_observable"].get<double>(), 0.0);
+    }
     if (section == "directions") checkDirections(numbers);
   }
 }

@@ -53,6 +53,9 @@ nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Pr
 /// GLES 3.2 and compared with the ray caster (ray caster only when EGL is unavailable). Side files under
 /// options.out / "scene".
 nlohmann::json addSceneSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+/// The nbv section: a few greedy next-best-view steps (ch. 6.4.6) on the cupboard (or a generated kitchen) at
+/// small sizes, with step pictures and a utility map. Side files under options.out / "nbv".
+nlohmann::json addNbvSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
 /// The directions section: a route described turn by turn and in two learned styles, on a generated street grid
 /// and in Monaco when present, plus the reward-recovery curve. Side files under options.out / "directions".
 nlohmann::json addDirectionsSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
