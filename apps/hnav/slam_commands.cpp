@@ -63,7 +63,7 @@ struct RunArgs {
   std::string sequence, camera, motion_model = "none", vocabulary, fabmap, load_map, save_map;
   SequenceOptions options;
   int frames = 0, start = 0;
-  bool no_refine = false;
+  bool no_refine = false, no_merge = false, no_cull = false;
 };
 
 int runRun(RunArgs& a) {
@@ -71,6 +71,8 @@ int runRun(RunArgs& a) {
   a.options.max_frames = static_cast<std::size_t>(a.frames);
   a.options.first_frame = static_cast<std::size_t>(a.start);
   a.options.tracker.refine = !a.no_refine;
+  a.options.local_mapping.merge = !a.no_merge;
+  a.options.local_mapping.cull = !a.no_cull;
   a.options.tracker.ransac.seed = a.common.seed;
   a.options.loops.ransac.seed = a.common.seed;
   a.options.vocabulary = a.vocabulary;
@@ -251,6 +253,14 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
                 "Keyframes in an adjustment (the newest --ba-every free, the older ones fixed)")
       ->check(numberIn(2, 1000))->capture_default_str();
   v->add_option("--ba-iterations", run->options.local_mapping.iterations, "Levenberg-Marquardt iterations at most")
+      ->check(numberIn(1, 1000))->capture_default_str();
+  v->add_flag("--no-merge", run->no_merge, "Local BA: do not merge duplicate points of non-consecutive keyframes");
+  v->add_flag("--no-cull", run->no_cull, "Local BA: keep redundant keyframes");
+  v->add_option("--cull-fraction", run->options.local_mapping.cull_fraction,
+                "Local BA: a keyframe is redundant when this share of its points has enough other observers")
+      ->check(numberIn(0.0, 1.0, true))->capture_default_str();
+  v->add_option("--cull-observers", run->options.local_mapping.cull_observers,
+                "Local BA: other kept keyframes a point needs to count for --cull-fraction")
       ->check(numberIn(1, 1000))->capture_default_str();
   v->add_option("--save-map", run->save_map, "Save the map (keyframes, map points, place words) to this file");
   v->add_option("--map-every", run->options.map_every, "A keyframe of the saved map every N tracked frames")

@@ -135,7 +135,7 @@ void adjustLocally(LocalMapper& mapper, RgbdTracker& tracker, const features::Ca
   std::map<double, Eigen::Isometry3d> adjusted;
   const std::size_t n = mapper.window().size();
   for (std::size_t f = 0; f < n; ++f) {
-    const FrameFeatures& frame = mapper.window()[f];
+    const FrameFeatures& frame = mapper.window()[f].frame;
     StampedPose& pose = summary.trajectory[summary.trajectory.size() - n + f];
     if (pose.time != frame.time) throw std::logic_error("local mapping: window and trajectory disagree");
     pose.pose = frame.pose;
@@ -147,10 +147,15 @@ void adjustLocally(LocalMapper& mapper, RgbdTracker& tracker, const features::Ca
     return it->second;
   });
   nlohmann::json& totals = summary.local_mapping;
-  if (totals.is_null()) totals = {{"adjustments", 0}, {"points", 0}, {"observations", 0}, {"initial_cost", 0.0}, {"final_cost", 0.0}};
+  if (totals.is_null()) {
+    totals = {{"adjustments", 0}, {"points", 0}, {"observations", 0}, {"merged", 0}, {"culled", 0},
+              {"initial_cost", 0.0}, {"final_cost", 0.0}};
+  }
   totals["adjustments"] = totals["adjustments"].get<int>() + 1;
   totals["points"] = totals["points"].get<long>() + a.points;
   totals["observations"] = totals["observations"].get<long>() + a.observations;
+  totals["merged"] = totals["merged"].get<long>() + a.merged;
+  totals["culled"] = totals["culled"].get<long>() + a.culled;
   totals["initial_cost"] = totals["initial_cost"].get<double>() + a.initial_cost;
   totals["final_cost"] = totals["final_cost"].get<double>() + a.final_cost;
 }
@@ -339,6 +344,13 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   if (!options.save_map.empty()) {
     for (std::size_t k = 0; k < keyframe_of.size(); ++k) {
       keyframes[loaded_keyframes + k].features.pose = summary.trajectory[keyframe_of[k]].pose;  // after loop closing
+    }
+    if (mapper) {  // keyframes local mapping dropped as redundant stay out of the map
+      const std::vector<double>& culled = mapper->culledTimes();
+      std::erase_if(keyframes, [&](const MapKeyframe& k) {
+        return &k >= keyframes.data() + loaded_keyframes &&
+               std::find(culled.begin(), culled.end(), k.features.time) != culled.end();
+      });
     }
     saveRunMap(options, vocabulary, *descriptor, std::move(keyframes), summary);
   }

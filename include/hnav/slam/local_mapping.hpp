@@ -34,6 +34,13 @@ struct LocalMappingOptions {
   /// bends at almost no cost; 0.5 m makes the depth reading a constraint of about a pixel's weight.
   double baseline_m = 0.5;
   int iterations = 10;      ///< Levenberg–Marquardt iterations at most
+  bool merge = true;        ///< merge duplicate points across non-consecutive keyframes
+  double merge_radius_px = 3.0;  ///< a duplicate lies this close to the point's projection, pixels
+  double merge_depth_m = 0.05;   ///< and its depth this close to the projected depth, metres
+  int merge_max_bits = 50;       ///< and its descriptor at most this many bits from the point's
+  bool cull = true;         ///< drop redundant keyframes
+  double cull_fraction = 0.9;    ///< a keyframe is redundant when this share of its points …
+  int cull_observers = 3;        ///< … is seen by at least this many other kept keyframes
   bool isValid(std::string* why) const;
 };
 
@@ -43,8 +50,26 @@ struct LocalAdjustment {
   int free_keyframes = 0;   ///< whose poses were optimised
   int points = 0;           ///< map points (merged observations)
   int observations = 0;     ///< residual blocks
+  int merged = 0;           ///< joins of a point with a keypoint of a non-consecutive keyframe
+  int culled = 0;           ///< keyframes dropped after this adjustment
   double initial_cost = 0.0, final_cost = 0.0;  ///< Ceres's cost, pixels²
   nlohmann::json toJson() const;
+};
+
+/// A keyframe of the window: the tracked frame, its tracker pairs, and whether culling dropped it.
+struct WindowKeyframe {
+  FrameFeatures frame;                     ///< frame.pose: world ← camera (adjusted)
+  std::vector<std::pair<int, int>> pairs;  ///< RANSAC inlier pairs (this keypoint, reference keypoint)
+  double reference_time = 0.0;             ///< the frame the pairs are to, seconds
+  bool culled = false;                     ///< dropped as redundant
+  Eigen::Isometry3d from_anchor = Eigen::Isometry3d::Identity();  ///< culled: anchor⁻¹ · pose
+  double anchor_time = 0.0;                ///< culled: the kept keyframe its pose follows, seconds
+};
+
+/// A point of the last adjustment: its world position and the keypoints observing it.
+struct LocalPoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();          ///< world frame, metres (adjusted)
+  std::vector<std::pair<double, int>> observations;            ///< (keyframe time, keypoint index)
 };
 
 /// Keeps the last keyframes with their inlier pairs and adjusts them.
@@ -58,14 +83,22 @@ class LocalMapper {
   bool due() const { return since_ >= options_.every; }
   /// Bundle-adjusts the window and stores the new poses; returns what it did.
   LocalAdjustment adjust(const features::CameraIntrinsics& camera);
-  /// The keyframes of the window, oldest first, with their (adjusted) poses.
-  const std::deque<FrameFeatures>& window() const { return frames_; }
+  /// The window, oldest first: the last tracked frames in order (kept and culled), with their (adjusted) poses.
+  const std::deque<WindowKeyframe>& window() const { return frames_; }
+  /// The map points of the last adjustment (those with ≥ min_observations kept keyframes).
+  const std::vector<LocalPoint>& points() const { return points_; }
+  /// Times of every keyframe culled so far (seconds), in culling order.
+  const std::vector<double>& culledTimes() const { return culled_times_; }
 
  private:
+  using Track = std::vector<std::pair<std::size_t, int>>;  ///< (window index, keypoint) observations of a point
+  std::vector<Track> buildTracks() const;
+  int mergeTracks(std::vector<Track>& tracks, const features::CameraIntrinsics& camera) const;
+  int cullRedundant(std::vector<Track>& tracks, std::size_t free_from);
   LocalMappingOptions options_;
-  std::deque<FrameFeatures> frames_;
-  std::deque<std::vector<std::pair<int, int>>> pairs_;  ///< inlier pairs of frames_[i] to reference_time_[i]
-  std::deque<double> reference_time_;
+  std::deque<WindowKeyframe> frames_;
+  std::vector<LocalPoint> points_;
+  std::vector<double> culled_times_;
   int since_ = 0;
 };
 
