@@ -27,6 +27,7 @@ nlohmann::json LoopCandidate::toJson() const {
   nlohmann::json j{{"query_time", query_time}, {"match_time", match_time}, {"inliers", inliers},
                    {"probability", probability}, {"matches", matches}, {"query_frame", query_frame},
                    {"match_frame", match_frame}};
+  if (match_frame < 0) j["map_keyframe"] = -1 - match_frame;
   if (!accepted) j["reason"] = reason;
   if (verified) {
     const Eigen::Quaterniond q(match_from_query.linear());
@@ -114,6 +115,18 @@ void LoopDetector::confirm(LoopCandidate& current) {
     }
   }
   if (!current.accepted) current.reason = "verified, but no consistent loop in the last frames (yet)";
+}
+
+void LoopDetector::addMapPlaces(const std::vector<FrameFeatures>& keyframes) {
+  if (!places_.empty() || last_position_) {
+    throw std::logic_error("LoopDetector::addMapPlaces after the first frame");
+  }
+  for (const FrameFeatures& k : keyframes) {
+    const int id = static_cast<int>(places_.size());
+    places_.push_back({-1 - id, k.descriptors.empty() ? std::vector<int>{} : vocabulary_->wordsOf(k.descriptors), k, 0.0});
+    recognizer_->add(id, places_.back().words);
+  }
+  queryable_ = places_.size();
 }
 
 std::optional<LoopCandidate> LoopDetector::process(const FrameFeatures& keyframe, int frame) {

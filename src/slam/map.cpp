@@ -220,20 +220,30 @@ nlohmann::json Relocalisation::toJson() const {
 MapRelocaliser::MapRelocaliser(const SlamMap& map, std::shared_ptr<const BinaryVocabulary> vocabulary,
                                std::unique_ptr<PlaceRecognizer> recognizer, const LoopOptions& loop_options,
                                int candidates)
-    : map_(map), vocabulary_(std::move(vocabulary)), recognizer_(std::move(recognizer)), options_(loop_options),
+    : vocabulary_(std::move(vocabulary)), recognizer_(std::move(recognizer)), options_(loop_options),
       candidates_(candidates) {
   requireValid(options_, "loop options");
   if (candidates_ < 1) throw InputError("relocalisation", "needs at least one candidate");
   if ((vocabulary_ == nullptr) != (recognizer_ == nullptr)) {
     throw std::logic_error("MapRelocaliser: a vocabulary and a recogniser go together");
   }
-  if (!recognizer_) return;
-  const bool stored = map_.vocabulary_fingerprint == vocabulary_->fingerprint();
-  for (std::size_t k = 0; k < map_.keyframes.size(); ++k) {
-    const FrameFeatures& f = map_.keyframes[k].features;
-    recognizer_->add(static_cast<int>(k), stored ? map_.keyframes[k].words
-                                                 : (f.descriptors.empty() ? std::vector<int>{} : vocabulary_->wordsOf(f.descriptors)));
+  const bool stored = recognizer_ && map.vocabulary_fingerprint == vocabulary_->fingerprint();
+  for (const MapKeyframe& k : map.keyframes) {
+    if (!stored) {
+      add(k.features);
+      continue;
+    }
+    recognizer_->add(static_cast<int>(keyframes_.size()), k.words);
+    keyframes_.push_back(k.features);
   }
+}
+
+void MapRelocaliser::add(const FrameFeatures& keyframe) {
+  if (recognizer_) {
+    recognizer_->add(static_cast<int>(keyframes_.size()),
+                     keyframe.descriptors.empty() ? std::vector<int>{} : vocabulary_->wordsOf(keyframe.descriptors));
+  }
+  keyframes_.push_back(keyframe);
 }
 
 Relocalisation MapRelocaliser::relocalise(const FrameFeatures& frame) const {
@@ -244,11 +254,11 @@ Relocalisation MapRelocaliser::relocalise(const FrameFeatures& frame) const {
       candidates = recognizer_->query(vocabulary_->wordsOf(frame.descriptors), static_cast<std::size_t>(candidates_));
     }
   } else {
-    for (std::size_t k = 0; k < map_.keyframes.size(); ++k) candidates.push_back({static_cast<int>(k), 0.0});
+    for (std::size_t k = 0; k < keyframes_.size(); ++k) candidates.push_back({static_cast<int>(k), 0.0});
   }
   int best_inliers = -1;
   for (const PlaceMatch& c : candidates) {
-    const FrameFeatures& keyframe = map_.keyframes[static_cast<std::size_t>(c.place)].features;
+    const FrameFeatures& keyframe = keyframes_[static_cast<std::size_t>(c.place)];
     const LoopCandidate v = verifyFramePair(frame, keyframe, options_);
     ++out.candidates;
     if (v.inliers > best_inliers) {

@@ -59,7 +59,8 @@ std::vector<PoseGraphEdge> odometryEdges(const std::vector<Eigen::Isometry3d>& p
 
 std::vector<Eigen::Isometry3d> optimizePoseGraph(const std::vector<Eigen::Isometry3d>& poses,
                                                  const std::vector<PoseGraphEdge>& edges,
-                                                 const PoseGraphOptions& options, PoseGraphSummary* summary) {
+                                                 const PoseGraphOptions& options, PoseGraphSummary* summary,
+                                                 std::size_t fixed) {
   requireValid(options, "pose graph options");
   const int n = static_cast<int>(poses.size());
   std::vector<Eigen::Quaterniond> q(poses.size());
@@ -88,9 +89,10 @@ std::vector<Eigen::Isometry3d> optimizePoseGraph(const std::vector<Eigen::Isomet
     if (!problem.HasParameterBlock(q[i].coeffs().data())) continue;
     problem.SetManifold(q[i].coeffs().data(), new ceres::EigenQuaternionManifold);
   }
-  if (!poses.empty() && problem.HasParameterBlock(q[0].coeffs().data())) {
-    problem.SetParameterBlockConstant(q[0].coeffs().data());
-    problem.SetParameterBlockConstant(t[0].data());
+  for (std::size_t i = 0; i < std::min(fixed, poses.size()); ++i) {
+    if (!problem.HasParameterBlock(q[i].coeffs().data())) continue;
+    problem.SetParameterBlockConstant(q[i].coeffs().data());
+    problem.SetParameterBlockConstant(t[i].data());
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) ||

@@ -110,21 +110,42 @@ void saveRunMap(const SequenceOptions& options, const std::shared_ptr<const Bina
 }
 
 // The pose graph of the run: odometry between consecutive tracked frames plus the accepted loops; the
-// optimised poses replace the trajectory.
-void closeLoops(const LoopDetector& loops, const PoseGraphOptions& graph_options, SequenceSummary& summary) {
+// optimised poses replace the trajectory. Loops to a loaded map's keyframes tie the trajectory to those
+// keyframes, which are nodes held fixed (the map is not changed), as is the first tracked pose.
+void closeLoops(const LoopDetector& loops, const std::vector<FrameFeatures>& map_keyframes,
+                const PoseGraphOptions& graph_options, SequenceSummary& summary) {
+  std::map<int, std::size_t> map_node;  // map keyframe → node, for those with an accepted loop
+  for (const LoopCandidate& c : loops.candidates()) {
+    if (c.accepted && c.match_frame < 0) map_node.emplace(-1 - c.match_frame, 0);
+  }
   std::vector<Eigen::Isometry3d> poses;
-  for (const StampedPose& p : summary.trajectory) poses.push_back(p.pose);
-  std::vector<PoseGraphEdge> edges = odometryEdges(poses);
+  for (auto& [keyframe, node] : map_node) {
+    node = poses.size();
+    poses.push_back(map_keyframes[static_cast<std::size_t>(keyframe)].pose);
+  }
+  const std::size_t first = poses.size();
+  std::vector<Eigen::Isometry3d> run;
+  for (const StampedPose& p : summary.trajectory) run.push_back(p.pose);
+  poses.insert(poses.end(), run.begin(), run.end());
+  std::vector<PoseGraphEdge> edges = odometryEdges(run);
+  for (PoseGraphEdge& e : edges) {
+    e.from += static_cast<int>(first);
+    e.to += static_cast<int>(first);
+  }
   for (const LoopCandidate& c : loops.candidates()) {
     ++summary.loop_candidates;
     if (!c.accepted) continue;
     ++summary.loops_accepted;
-    edges.push_back({c.match_frame, c.query_frame, c.match_from_query, true});
+    summary.map_loops_accepted += c.match_frame < 0 ? 1 : 0;
+    const int from = c.match_frame < 0 ? static_cast<int>(map_node.at(-1 - c.match_frame))
+                                       : c.match_frame + static_cast<int>(first);
+    edges.push_back({from, c.query_frame + static_cast<int>(first), c.match_from_query, true});
   }
   summary.loops = loops.toJson();
   if (summary.loops_accepted == 0) return;
-  const std::vector<Eigen::Isometry3d> optimised = optimizePoseGraph(poses, edges, graph_options, &summary.pose_graph);
-  for (std::size_t i = 0; i < poses.size(); ++i) summary.trajectory[i].pose = optimised[i];
+  const std::vector<Eigen::Isometry3d> optimised =
+      optimizePoseGraph(poses, edges, graph_options, &summary.pose_graph, first + 1);
+  for (std::size_t i = 0; i < run.size(); ++i) summary.trajectory[i].pose = optimised[first + i];
 }
 
 // One local bundle adjustment: the window's new poses replace the trajectory's (the window is the last
@@ -191,7 +212,8 @@ nlohmann::json SequenceSummary::toJson() const {
           {"seconds", seconds}, {"fps", fps},         {"image_size", {width, height}},
           {"skipped_frames", skipped_frames}, {"loops_accepted", loops_accepted},
           {"loop_candidates", loop_candidates}, {"pose_graph", pose_graph.toJson()},
-          {"relocalisation", relocalisation}, {"map_keyframes", map_keyframes}, {"local_mapping", local_mapping}};
+          {"relocalisation", relocalisation}, {"relocalisations", relocalisations},
+          {"map_loops_accepted", map_loops_accepted}, {"map_keyframes", map_keyframes}, {"local_mapping", local_mapping}};
 }
 
 namespace {
@@ -259,15 +281,23 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       options.local_mapping.enabled ? std::make_unique<LocalMapper>(options.local_mapping) : nullptr;
   std::vector<MapKeyframe> keyframes;   // of the saved map: the loaded map's, then this run's
   std::vector<std::size_t> keyframe_of;  // trajectory index of each of this run's keyframes
-  std::unique_ptr<MapRelocaliser> relocaliser;
   SlamMap loaded;
   if (!options.load_map.empty()) {
     loaded = loadMapFor(options, *descriptor);
+    if (!options.save_map.empty()) keyframes = loaded.keyframes;
+  }
+  std::vector<FrameFeatures> map_keyframes;  // the loaded map's, for loops to it
+  for (const MapKeyframe& k : loaded.keyframes) map_keyframes.push_back(k.features);
+  if (loops && options.map_loops) loops->addMapPlaces(map_keyframes);
+  // The keyframes a frame is looked up in: the loaded map's, then (to be placed again after tracking was
+  // lost) every map_every-th tracked frame of this run.
+  std::unique_ptr<MapRelocaliser> relocaliser;
+  if (!options.load_map.empty() || options.relocalise_lost) {
     relocaliser = std::make_unique<MapRelocaliser>(loaded, vocabulary,
                                                    vocabulary ? makeRecognizer(options, *vocabulary) : nullptr,
                                                    options.loops, options.relocalisation_candidates);
-    if (!options.save_map.empty()) keyframes = loaded.keyframes;
   }
+  bool placed = options.load_map.empty();  // tracking runs in the world frame (the loaded map's once relocalised)
   const std::size_t loaded_keyframes = keyframes.size();
   SequenceSummary summary;
   std::string cloud;
@@ -298,7 +328,8 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
                        p.rgb_line);
     }
     TrackResult result;
-    if (relocaliser && summary.relocalisation.is_null()) {
+    nlohmann::json relocalised;
+    if (!placed) {
       // Until a place of the loaded map is recognised, frames are only looked up in it.
       ++attempts;
       const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, p.timestamp, *descriptor, options.tracker));
@@ -307,13 +338,28 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
         summary.relocalisation = found.toJson();
         summary.relocalisation["time"] = p.timestamp;
         summary.relocalisation["attempts"] = attempts;
+        placed = true;
       } else {
         result.reason = "not relocalised in the loaded map: " + found.reason;
       }
     }
-    if (!relocaliser || !summary.relocalisation.is_null()) result = tracker.track(frame, p.timestamp);
+    if (placed) result = tracker.track(frame, p.timestamp);
+    if (placed && !result.tracked && options.relocalise_lost && relocaliser->size() > 0) {
+      // Lost: none of the kept frames fits; look the frame up among the keyframes and start again there.
+      const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, p.timestamp, *descriptor, options.tracker));
+      if (found.success) {
+        tracker.restart(found.pose);
+        result = tracker.track(frame, p.timestamp);
+        relocalised = found.toJson();
+        relocalised["time"] = p.timestamp;
+        summary.relocalisations.push_back(relocalised);
+      } else {
+        result.reason += "; not relocalised: " + found.reason;
+      }
+    }
     nlohmann::json entry = result.toJson();
     entry["time"] = p.timestamp;
+    if (!relocalised.is_null()) entry["relocalised"] = relocalised;
     summary.log.push_back(entry);
     if (result.tracked) {
       summary.trajectory.push_back({p.timestamp, result.pose});
@@ -324,9 +370,12 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
         mapper->add(tracker.history().front(), result);
         if (mapper->due()) adjustLocally(*mapper, tracker, frame.camera, summary);
       }
-      if (!options.save_map.empty() && (summary.tracked - 1) % static_cast<std::size_t>(options.map_every) == 0) {
-        keyframes.push_back({tracker.history().front(), {}});
-        keyframe_of.push_back(summary.trajectory.size() - 1);
+      if ((summary.tracked - 1) % static_cast<std::size_t>(options.map_every) == 0) {
+        if (options.relocalise_lost) relocaliser->add(tracker.history().front());
+        if (!options.save_map.empty()) {
+          keyframes.push_back({tracker.history().front(), {}});
+          keyframe_of.push_back(summary.trajectory.size() - 1);
+        }
       }
     } else {
       ++summary.skipped;
@@ -335,10 +384,10 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   }
   summary.frames = paths.size();
   summary.odometry = summary.trajectory;
-  if (loops) closeLoops(*loops, options.pose_graph, summary);
+  if (loops) closeLoops(*loops, map_keyframes, options.pose_graph, summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.fps = summary.seconds > 0.0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
-  if (relocaliser && summary.relocalisation.is_null()) {
+  if (!options.load_map.empty() && summary.relocalisation.is_null()) {
     summary.relocalisation = {{"success", false}, {"attempts", attempts}};
   }
   if (!options.save_map.empty()) {

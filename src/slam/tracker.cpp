@@ -294,6 +294,14 @@ void RgbdTracker::setStartPose(const Eigen::Isometry3d& world_camera) {
   start_pose_ = world_camera;
 }
 
+void RgbdTracker::restart(const Eigen::Isometry3d& world_camera) {
+  history_.clear();
+  keyframe_.reset();
+  has_velocity_ = false;
+  skipped_ = 0;
+  start_pose_ = world_camera;
+}
+
 TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
   camera_ = frame.camera;
   FrameFeatures current = extractFeatures(frame, time, *descriptor_, options_);

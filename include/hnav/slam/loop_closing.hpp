@@ -7,7 +7,8 @@
 /// score reaches min_bow_score); a candidate is accepted when RANSAC finds a rigid transform between the two
 /// frames' matched 3D points with at least `min_inliers` inliers, that transform lies within the drift the
 /// tracking can have accumulated since the place, and a second verified candidate of the last few frames agrees
-/// with it (consistency). Accepted loops become pose-graph edges.
+/// with it (consistency). Accepted loops become pose-graph edges. A run in a loaded map also queries the map's
+/// keyframes (places from the start, any age; the drift gate then counts the path since the run began).
 
 #include <memory>
 #include <optional>
@@ -55,7 +56,7 @@ struct LoopCandidate {
   double query_time = 0.0;          ///< seconds
   double match_time = 0.0;          ///< seconds
   int query_frame = -1;             ///< index of the query keyframe (tracked frames, in order)
-  int match_frame = -1;             ///< index of the matched place's keyframe
+  int match_frame = -1;             ///< index of the matched place's keyframe; −1 − k: keyframe k of a loaded map
   double probability = 0.0;         ///< FAB-MAP posterior (bag of words: the score)
   int matches = 0;                  ///< descriptor pairs with depth at both ends
   int inliers = 0;                  ///< RANSAC inliers
@@ -77,6 +78,9 @@ class LoopDetector {
   /// when due. Returns the candidate when the recogniser gave one (accepted or rejected; a verified candidate
   /// confirmed by a later one is accepted retroactively, so read candidates() at the end).
   std::optional<LoopCandidate> process(const FrameFeatures& keyframe, int frame);
+  /// Makes the keyframes of a loaded map places (match_frame −1 − k for keyframe k), queryable at once; their
+  /// poses must be in the run's world frame. Call before the first process().
+  void addMapPlaces(const std::vector<FrameFeatures>& keyframes);
   const std::vector<LoopCandidate>& candidates() const { return candidates_; }
   /// {"accepted": […], "rejected": […]} (loops.json).
   nlohmann::json toJson() const;

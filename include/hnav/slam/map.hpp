@@ -74,13 +74,19 @@ class MapRelocaliser {
  public:
   /// `vocabulary` and `recognizer` may both be null (then every keyframe is a candidate); with a vocabulary,
   /// keyframe words are taken from the map when its fingerprint matches, else computed from the descriptors.
+  /// The map's keyframes are copied.
   MapRelocaliser(const SlamMap& map, std::shared_ptr<const BinaryVocabulary> vocabulary,
                  std::unique_ptr<PlaceRecognizer> recognizer, const LoopOptions& loop_options, int candidates = 5);
+  /// Adds a keyframe (pose in the map's frame) to look frames up in — a running SLAM adds its own, so a frame
+  /// after tracking was lost can be placed again; its words are computed with the vocabulary.
+  void add(const FrameFeatures& keyframe);
+  /// Keyframes to look frames up in.
+  std::size_t size() const { return keyframes_.size(); }
   /// Looks `frame` (its features, any pose) up in the map; on success the pose is world ← camera in the map.
   Relocalisation relocalise(const FrameFeatures& frame) const;
 
  private:
-  const SlamMap& map_;
+  std::vector<FrameFeatures> keyframes_;
   std::shared_ptr<const BinaryVocabulary> vocabulary_;
   std::unique_ptr<PlaceRecognizer> recognizer_;
   LoopOptions options_;

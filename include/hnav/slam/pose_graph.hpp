@@ -39,12 +39,13 @@ struct PoseGraphSummary {
   nlohmann::json toJson() const;
 };
 
-/// The poses after optimising the graph (the first pose stays fixed). Throws InputError for an edge whose node
-/// index is out of range or a non-finite measurement.
+/// The poses after optimising the graph (the first `fixed` poses stay where they are: the first alone for one
+/// run, every node of a loaded map too when loops close to it). Throws InputError for an edge whose node index
+/// is out of range or a non-finite measurement.
 std::vector<Eigen::Isometry3d> optimizePoseGraph(const std::vector<Eigen::Isometry3d>& poses,
                                                  const std::vector<PoseGraphEdge>& edges,
                                                  const PoseGraphOptions& options = {},
-                                                 PoseGraphSummary* summary = nullptr);
+                                                 PoseGraphSummary* summary = nullptr, std::size_t fixed = 1);
 
 /// Odometry edges between consecutive poses (measurements taken from the poses themselves).
 std::vector<PoseGraphEdge> odometryEdges(const std::vector<Eigen::Isometry3d>& poses);

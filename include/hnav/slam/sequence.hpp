@@ -43,6 +43,12 @@ struct SequenceOptions {
   std::filesystem::path save_map;
   int map_every = 5;                      ///< a keyframe of the saved map every N tracked frames
   int relocalisation_candidates = 5;      ///< the recogniser's best N keyframes are verified (no vocabulary: all)
+  /// A frame the tracker cannot place (none of its kept frames fits) is looked up among the loaded map's and
+  /// this run's keyframes (every map_every-th tracked frame), and tracking starts again from there.
+  bool relocalise_lost = true;
+  /// With a vocabulary and load_map: the loaded map's keyframes are places of loop detection, and loops to
+  /// them tie the trajectory to the (fixed) map in the pose graph.
+  bool map_loops = true;
   bool isValid(std::string* why) const;
 };
 
@@ -61,6 +67,9 @@ struct SequenceSummary {
   std::size_t loop_candidates = 0;
   PoseGraphSummary pose_graph;
   nlohmann::json relocalisation;          ///< with load_map: Relocalisation::toJson of the first success + "time", "attempts"
+  /// Every relocalisation after tracking was lost: Relocalisation::toJson + "time".
+  nlohmann::json relocalisations = nlohmann::json::array();
+  std::size_t map_loops_accepted = 0;     ///< accepted loops to a loaded map's keyframes
   std::size_t map_keyframes = 0;
   /// Local bundle adjustments run, and their totals: {"adjustments", "points", "observations", "initial_cost",
   /// "final_cost"} (null when local mapping is off).

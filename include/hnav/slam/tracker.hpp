@@ -133,6 +133,9 @@ class RgbdTracker {
   /// The pose (world ← camera) the first tracked frame gets instead of the identity — relocalisation in a loaded
   /// map sets it so that tracking continues in the map's frame. Throws std::logic_error once a frame is tracked.
   void setStartPose(const Eigen::Isometry3d& world_camera);
+  /// Forgets every kept frame (after tracking was lost and the frame was relocalised elsewhere): the next frame
+  /// starts tracking afresh at `world_camera`.
+  void restart(const Eigen::Isometry3d& world_camera);
   /// Replaces the pose of every kept frame (and the reference keyframe) for which `corrected` returns one, by
   /// the frame's time — after local bundle adjustment moved them, tracking goes on from the adjusted poses.
   void correctPoses(const std::function<std::optional<Eigen::Isometry3d>(double time)>& corrected);
