@@ -63,7 +63,7 @@ struct RunArgs {
   std::string sequence, camera, motion_model = "none", vocabulary, fabmap, load_map, save_map;
   SequenceOptions options;
   int frames = 0, start = 0;
-  bool no_refine = false, no_merge = false, no_cull = false;
+  bool no_refine = false, no_merge = false, no_cull = false, no_local_ba = false, local_ba = false;
 };
 
 int runRun(RunArgs& a) {
@@ -71,6 +71,8 @@ int runRun(RunArgs& a) {
   a.options.max_frames = static_cast<std::size_t>(a.frames);
   a.options.first_frame = static_cast<std::size_t>(a.start);
   a.options.tracker.refine = !a.no_refine;
+  if (a.local_ba && a.no_local_ba) throw InputError("--local-ba", "contradicts --no-local-ba");
+  a.options.local_mapping.enabled = !a.no_local_ba;
   a.options.local_mapping.merge = !a.no_merge;
   a.options.local_mapping.cull = !a.no_cull;
   a.options.tracker.ransac.seed = a.common.seed;
@@ -245,8 +247,9 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1e6))->capture_default_str();
   v->add_option("--loop-min-age", run->options.loops.min_age_frames, "Places are queried once N frames old")
       ->check(numberIn(0, 1e9))->capture_default_str();
-  v->add_flag("--local-ba", run->options.local_mapping.enabled,
-              "Local bundle adjustment of the last keyframes (4.4.2; every keyframe is one)");
+  v->add_flag("--no-local-ba", run->no_local_ba,
+              "Tracking alone: no local bundle adjustment of the last keyframes (4.4.2; on by default)");
+  v->add_flag("--local-ba", run->local_ba, "The default: local mapping on (kept so older command lines still run)");
   v->add_option("--ba-every", run->options.local_mapping.every, "Adjust after every N new keyframes")
       ->check(numberIn(1, 1000))->capture_default_str();
   v->add_option("--ba-window", run->options.local_mapping.window,

@@ -76,7 +76,8 @@ nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Pr
       "computed as the TUM RGB-D benchmark's scripts do; they reproduce the official ATE of the shared trajectory "
       "pairs to six decimals. Loop closing (FAB-MAP or bag of words on the binary vocabulary, RANSAC verification, "
       "SE(3) pose graph) runs with `hnav slam run --vocab`; its Table 4.1 on synthetic loop walks is in "
-      "docs/benchmarks.md, not in this page. Local bundle adjustment and map save/load are not built yet.");
+      "docs/benchmarks.md, not in this page, as are local mapping (on by default in `hnav slam run`), map save/load "
+      "and relocalisation.");
   std::vector<std::vector<std::string>> rows;
   nlohmann::json numbers;
   p->update(0.0, "slam: generated walk");

@@ -251,7 +251,9 @@ TEST(LocalMapping, BundleAdjustmentMergesPointsAndBringsTheWalkCloserToTheTruth)
   for (int k = 0; k < 20; ++k) truth.push_back(testing::roomPose(k));
   testing::writeRoomSequence(dir / "seq", truth, camera);
   SequenceOptions options;
+  options.local_mapping.enabled = false;
   const SequenceSummary tracked = runSequence(dir / "seq", camera, options, {});
+  EXPECT_TRUE(tracked.local_mapping.is_null());
   options.local_mapping.enabled = true;
   options.local_mapping.every = 5;
   options.local_mapping.window = 10;

@@ -155,6 +155,10 @@ TEST(SlamCli, RunMalformedSequencesNameFileAndLine) {
   expectOneLineError(r, "--motion-model");
   r = runCli("slam run '" + seq.string() + "'" + camera + " --descriptor sift", dir / "run");
   EXPECT_EQ(r.exit_code, 1) << r.err;
+  r = runCli("slam run '" + seq.string() + "'" + camera + " --local-ba --no-local-ba", dir / "run");
+  expectOneLineError(r, "--local-ba");
+  r = runCli("slam run '" + seq.string() + "'" + camera + " --cull-fraction 1.5", dir / "run");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
 }
 
 }  // namespace

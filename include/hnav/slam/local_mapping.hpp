@@ -24,7 +24,7 @@ namespace hnav::slam {
 
 /// Settings of local bundle adjustment.
 struct LocalMappingOptions {
-  bool enabled = false;     ///< off: tracking alone
+  bool enabled = true;      ///< off: tracking alone (and loop closing)
   int every = 10;           ///< adjust after every N new keyframes
   int window = 20;          ///< keyframes in the adjustment (the newest `every` free, the rest fixed)
   int min_observations = 2; ///< a map point needs this many keyframes observing it

@@ -34,7 +34,7 @@ struct SequenceOptions {
   LoopOptions loops;
   FabMapOptions fabmap;
   PoseGraphOptions pose_graph;
-  LocalMappingOptions local_mapping;      ///< local bundle adjustment (off by default)
+  LocalMappingOptions local_mapping;      ///< local bundle adjustment, point merging, keyframe culling (on by default)
   /// Set: the run starts by relocalising in this map (map.hpp) and tracks on in its frame; frames before the
   /// first relocalised one are skipped.
   std::filesystem::path load_map;
