@@ -266,6 +266,44 @@ void writeRunOutputs(const std::filesystem::path& dir, const SequenceOptions& op
   writeTopView(out_dir / "trajectory_top_view.png", title, {line}, {}, 2);
 }
 
+// Tracks one frame. Until the loaded map has placed the run, the frame is only looked up in it; a frame the
+// tracker cannot place is looked up among the keyframes (options.relocalise_lost) and tracking restarts there,
+// `relocalised` then saying where.
+TrackResult placeAndTrack(const features::RgbdFrame& frame, double time, const features::Descriptor& descriptor,
+                          const SequenceOptions& options, RgbdTracker& tracker, MapRelocaliser* relocaliser,
+                          bool& placed, int& attempts, SequenceSummary& summary, nlohmann::json& relocalised) {
+  TrackResult result;
+  if (!placed) {
+    // Until a place of the loaded map is recognised, frames are only looked up in it.
+    ++attempts;
+    const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, time, descriptor, options.tracker));
+    if (found.success) {
+      tracker.setStartPose(found.pose);
+      summary.relocalisation = found.toJson();
+      summary.relocalisation["time"] = time;
+      summary.relocalisation["attempts"] = attempts;
+      placed = true;
+    } else {
+      result.reason = "not relocalised in the loaded map: " + found.reason;
+    }
+  }
+  if (placed) result = tracker.track(frame, time);
+  if (placed && !result.tracked && options.relocalise_lost && relocaliser->size() > 0) {
+    // Lost: none of the kept frames fits; look the frame up among the keyframes and start again there.
+    const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, time, descriptor, options.tracker));
+    if (found.success) {
+      tracker.restart(found.pose);
+      result = tracker.track(frame, time);
+      relocalised = found.toJson();
+      relocalised["time"] = time;
+      summary.relocalisations.push_back(relocalised);
+    } else {
+      result.reason += "; not relocalised: " + found.reason;
+    }
+  }
+  return result;
+}
+
 }  // namespace
 
 SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
@@ -327,36 +365,9 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       throw InputError((dir / "rgb.txt").string(), p.rgb.filename().string() + ": image size differs from the first frame's",
                        p.rgb_line);
     }
-    TrackResult result;
     nlohmann::json relocalised;
-    if (!placed) {
-      // Until a place of the loaded map is recognised, frames are only looked up in it.
-      ++attempts;
-      const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, p.timestamp, *descriptor, options.tracker));
-      if (found.success) {
-        tracker.setStartPose(found.pose);
-        summary.relocalisation = found.toJson();
-        summary.relocalisation["time"] = p.timestamp;
-        summary.relocalisation["attempts"] = attempts;
-        placed = true;
-      } else {
-        result.reason = "not relocalised in the loaded map: " + found.reason;
-      }
-    }
-    if (placed) result = tracker.track(frame, p.timestamp);
-    if (placed && !result.tracked && options.relocalise_lost && relocaliser->size() > 0) {
-      // Lost: none of the kept frames fits; look the frame up among the keyframes and start again there.
-      const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, p.timestamp, *descriptor, options.tracker));
-      if (found.success) {
-        tracker.restart(found.pose);
-        result = tracker.track(frame, p.timestamp);
-        relocalised = found.toJson();
-        relocalised["time"] = p.timestamp;
-        summary.relocalisations.push_back(relocalised);
-      } else {
-        result.reason += "; not relocalised: " + found.reason;
-      }
-    }
+    const TrackResult result = placeAndTrack(frame, p.timestamp, *descriptor, options, tracker, relocaliser.get(),
+                                             placed, attempts, summary, relocalised);
     nlohmann::json entry = result.toJson();
     entry["time"] = p.timestamp;
     if (!relocalised.is_null()) entry["relocalised"] = relocalised;
