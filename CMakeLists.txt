@@ -136,6 +136,7 @@ else()
                                            HNAV_ROS_MSGS_FOUND:nav_msgs+map_msgs+move_base_msgs+visualization_msgs)
 endif()
 
+include(cmake/HnavRosbag.cmake)
 include(cmake/HnavPython.cmake)
 
 add_subdirectory(src)

@@ -43,6 +43,11 @@ foreach(entry IN LISTS cli_systems)
   set_target_properties(hnav-${system} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   list(APPEND HNAV_SYSTEM_EXECUTABLES hnav-${system})
 endforeach()
+if(HNAV_HAVE_ROSBAG)
+  # slam run reads TUM rosbags too (src/slam/rosbag).
+  target_link_libraries(hnav-slam PRIVATE hnav_slam_rosbag)
+  target_compile_definitions(hnav-slam PRIVATE HNAV_HAVE_ROSBAG=1)
+endif()
 set(HNAV_SYSTEM_EXECUTABLES ${HNAV_SYSTEM_EXECUTABLES} PARENT_SCOPE)
 
 set(front_sources main.cpp)

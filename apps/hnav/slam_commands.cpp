@@ -12,6 +12,9 @@
 #include "hnav/core/io.hpp"
 #include "hnav/slam/fabmap.hpp"
 #include "hnav/slam/vocabulary.hpp"
+#if HNAV_HAVE_ROSBAG
+#include "hnav/slam/rosbag_source.hpp"
+#endif
 
 namespace hnav::cli {
 namespace {
@@ -78,9 +81,13 @@ int runRun(RunArgs& a) {
   a.options.load_map = a.load_map;
   a.options.save_map = a.save_map;
   requireValid(a.options, "options");
-  const features::CameraIntrinsics camera = features::loadCameraIntrinsics(a.camera);
+#if HNAV_HAVE_ROSBAG
+  const std::unique_ptr<FrameSource> source = openSequenceOrBag(a.sequence, a.camera, a.options);
+#else
+  const std::unique_ptr<FrameSource> source = openSequenceDirectory(a.sequence, a.camera, a.options);
+#endif
   auto progress = makeProgress(a.common);
-  const SequenceSummary summary = runSequence(a.sequence, camera, a.options, a.common.out, progress.get());
+  const SequenceSummary summary = runSequence(*source, a.options, a.common.out, progress.get());
   progress->finish();
   if (a.common.json) {
     printJson(summary.toJson());
@@ -197,9 +204,12 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
   v = registry.addVerb(*slam, "run", "Track an RGB-D sequence frame to frame (4.4.1) and write its trajectory",
                        "hnav slam run rgbd-seq/freiburg1_rpy --camera camera.yaml --descriptor ours --out out/rpy",
                        [run] { return runRun(*run); });
-  v->add_option("sequence", run->sequence, "TUM RGB-D sequence directory (rgb.txt, depth.txt)")->required();
-  v->add_option("--camera", run->camera, "Camera YAML: fx fy cx cy depth_scale [width height] [k1 k2 p1 p2 k3]")
+  v->add_option("sequence", run->sequence,
+                "TUM RGB-D sequence directory (rgb.txt, depth.txt) or TUM rosbag (.bag, when built with ROS)")
       ->required();
+  v->add_option("--camera", run->camera,
+                "Camera YAML: fx fy cx cy depth_scale [width height] [k1 k2 p1 p2 k3] (a bag: its camera_info "
+                "unless given)");
   v->add_option("--descriptor", run->options.descriptor, "Binary descriptor: ours or orb")->capture_default_str();
   v->add_option("--motion-model", run->motion_model, "none (match every pair) or constant (velocity prediction)")
       ->capture_default_str();

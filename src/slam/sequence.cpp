@@ -18,14 +18,6 @@
 namespace hnav::slam {
 namespace {
 
-// The list file and line that named the image an error is about.
-[[noreturn]] void rethrowAtListLine(const InputError& e, const std::filesystem::path& dir, const features::FramePaths& p) {
-  const bool depth = e.source() == p.depth.string();
-  const std::filesystem::path list = dir / (depth ? "depth.txt" : "rgb.txt");
-  const std::filesystem::path& image = depth ? p.depth : p.rgb;
-  throw InputError(list.string(), image.filename().string() + ": " + e.detail(), depth ? p.depth_line : p.rgb_line);
-}
-
 // The keypoints with depth of a tracked frame, in world coordinates, coloured from the frame: "x y z r g b".
 void appendCloud(const FrameFeatures& f, const features::RgbdFrame& frame, std::string& cloud) {
   char line[96];
@@ -191,35 +183,15 @@ nlohmann::json SequenceSummary::toJson() const {
 
 namespace {
 
-// The sequence's frame list after --start / --frames, every listed image checked to exist.
-std::vector<features::FramePaths> checkedFramePaths(const std::filesystem::path& dir, const SequenceOptions& options) {
-  std::vector<features::FramePaths> paths = features::readTumSequence(dir, options.association_s);
-  if (options.first_frame >= paths.size()) {
-    throw InputError((dir / "rgb.txt").string(), "the sequence has " + std::to_string(paths.size()) +
-                                                     " frames, none after skipping " + std::to_string(options.first_frame));
-  }
-  paths.erase(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(options.first_frame));
-  if (options.max_frames > 0 && paths.size() > options.max_frames) paths.resize(options.max_frames);
-  for (const features::FramePaths& p : paths) {
-    if (!std::filesystem::is_regular_file(p.rgb)) {
-      throw InputError((dir / "rgb.txt").string(), p.rgb.string() + ": image file not found", p.rgb_line);
-    }
-    if (!std::filesystem::is_regular_file(p.depth)) {
-      throw InputError((dir / "depth.txt").string(), p.depth.string() + ": image file not found", p.depth_line);
-    }
-  }
-  return paths;
-}
-
 // trajectory.txt, summary.json, frames.json, loops.json, points.ply and the top view of a finished run.
-void writeRunOutputs(const std::filesystem::path& dir, const SequenceOptions& options, const SequenceSummary& summary,
+void writeRunOutputs(const std::filesystem::path& sequence, const SequenceOptions& options, const SequenceSummary& summary,
                      const std::string& cloud, const std::filesystem::path& out_dir) {
   ensureDirectory(out_dir);
   writeTumTrajectory(out_dir / "trajectory.txt", summary.trajectory,
-                     "hnav slam run " + dir.filename().string() + " (" + options.descriptor + ", motion model " +
+                     "hnav slam run " + sequence.filename().string() + " (" + options.descriptor + ", motion model " +
                          motionModelName(options.tracker.motion_model) + ")");
   nlohmann::json document = summary.toJson();
-  document["sequence"] = dir.string();
+  document["sequence"] = sequence.string();
   document["descriptor"] = options.descriptor;
   document["motion_model"] = motionModelName(options.tracker.motion_model);
   document["max_depth_m"] = options.tracker.max_depth_m;
@@ -245,7 +217,27 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
                             const SequenceOptions& options, const std::filesystem::path& out_dir,
                             Progress* progress) {
   requireValid(options, "slam options");
-  const std::vector<features::FramePaths> paths = checkedFramePaths(dir, options);
+  const TumDirectorySource source(dir, camera, options.association_s, options.first_frame, options.max_frames);
+  return runSequence(source, options, out_dir, progress);
+}
+
+std::unique_ptr<FrameSource> openSequenceDirectory(const std::filesystem::path& sequence,
+                                                   const std::filesystem::path& camera_file,
+                                                   const SequenceOptions& options) {
+  requireValid(options, "slam options");
+  if (!std::filesystem::exists(sequence)) throw InputError(sequence.string(), "no such file or directory");
+  if (std::filesystem::is_regular_file(sequence)) {
+    throw InputError(sequence.string(), "a file, not a TUM sequence directory (reading rosbags needs hnav built "
+                                        "with ROS 1's rosbag)");
+  }
+  if (camera_file.empty()) throw InputError("--camera", "a sequence directory needs the camera YAML");
+  return std::make_unique<TumDirectorySource>(sequence, features::loadCameraIntrinsics(camera_file),
+                                              options.association_s, options.first_frame, options.max_frames);
+}
+
+SequenceSummary runSequence(const FrameSource& source, const SequenceOptions& options,
+                            const std::filesystem::path& out_dir, Progress* progress) {
+  requireValid(options, "slam options");
   std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
   RgbdTracker tracker(descriptor, options.tracker);
   const std::shared_ptr<const BinaryVocabulary> vocabulary = loadVocabulary(options);
@@ -270,48 +262,41 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   const auto start = std::chrono::steady_clock::now();
   // The next frame is decoded on a second thread while this one is tracked (PNG decoding costs about as much
   // as tracking); the results do not depend on it.
-  const auto load = [&](std::size_t i) {
-    return std::async(std::launch::async, [&paths, &camera, i] {
-      return features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
-    });
+  const auto load = [&source](std::size_t i) {
+    return std::async(std::launch::async, [&source, i] { return source.load(i); });
   };
+  const std::size_t frames = source.size();
   std::future<features::RgbdFrame> next = load(0);
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const features::FramePaths& p = paths[i];
-    features::RgbdFrame frame;
-    try {
-      frame = next.get();
-    } catch (const InputError& e) {
-      rethrowAtListLine(e, dir, p);
-    }
-    if (i + 1 < paths.size()) next = load(i + 1);
+  for (std::size_t i = 0; i < frames; ++i) {
+    const double time = source.timestamp(i);
+    features::RgbdFrame frame = next.get();
+    if (i + 1 < frames) next = load(i + 1);
     if (i == 0) {
       summary.width = frame.width();
       summary.height = frame.height();
     } else if (frame.width() != summary.width || frame.height() != summary.height) {
-      throw InputError((dir / "rgb.txt").string(), p.rgb.filename().string() + ": image size differs from the first frame's",
-                       p.rgb_line);
+      source.fail(i, "image size differs from the first frame's");
     }
     TrackResult result;
     if (relocaliser && summary.relocalisation.is_null()) {
       // Until a place of the loaded map is recognised, frames are only looked up in it.
       ++attempts;
-      const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, p.timestamp, *descriptor, options.tracker));
+      const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, time, *descriptor, options.tracker));
       if (found.success) {
         tracker.setStartPose(found.pose);
         summary.relocalisation = found.toJson();
-        summary.relocalisation["time"] = p.timestamp;
+        summary.relocalisation["time"] = time;
         summary.relocalisation["attempts"] = attempts;
       } else {
         result.reason = "not relocalised in the loaded map: " + found.reason;
       }
     }
-    if (!relocaliser || !summary.relocalisation.is_null()) result = tracker.track(frame, p.timestamp);
+    if (!relocaliser || !summary.relocalisation.is_null()) result = tracker.track(frame, time);
     nlohmann::json entry = result.toJson();
-    entry["time"] = p.timestamp;
+    entry["time"] = time;
     summary.log.push_back(entry);
     if (result.tracked) {
-      summary.trajectory.push_back({p.timestamp, result.pose});
+      summary.trajectory.push_back({time, result.pose});
       ++summary.tracked;
       if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
       if (loops) loops->process(tracker.history().front(), static_cast<int>(summary.trajectory.size()) - 1);
@@ -326,9 +311,9 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
     } else {
       ++summary.skipped;
     }
-    if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(paths.size()), "tracking");
+    if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(frames), "tracking");
   }
-  summary.frames = paths.size();
+  summary.frames = frames;
   summary.odometry = summary.trajectory;
   if (loops) closeLoops(*loops, options.pose_graph, summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -342,7 +327,7 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
     }
     saveRunMap(options, vocabulary, *descriptor, std::move(keyframes), summary);
   }
-  if (!out_dir.empty()) writeRunOutputs(dir, options, summary, cloud, out_dir);
+  if (!out_dir.empty()) writeRunOutputs(source.path(), options, summary, cloud, out_dir);
   return summary;
 }
 
@@ -366,15 +351,10 @@ std::vector<cv::Mat> collectTrainingFrames(const std::vector<std::filesystem::pa
   std::vector<cv::Mat> frames;
   for (const std::filesystem::path& dir : sequences) {
     const features::CameraIntrinsics camera = features::loadCameraIntrinsics(dir / "camera.yaml");
-    const std::vector<features::FramePaths> paths = features::readTumSequence(dir);
-    for (std::size_t i = 0; i < paths.size(); i += static_cast<std::size_t>(data.every)) {
-      features::RgbdFrame frame;
-      try {
-        frame = features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
-      } catch (const InputError& e) {
-        rethrowAtListLine(e, dir, paths[i]);
-      }
-      const FrameFeatures f = extractFeatures(frame, paths[i].timestamp, *descriptor, options);
+    const TumDirectorySource source(dir, camera, 0.02, 0, 0);
+    for (std::size_t i = 0; i < source.size(); i += static_cast<std::size_t>(data.every)) {
+      const features::RgbdFrame frame = source.load(i);
+      const FrameFeatures f = extractFeatures(frame, source.timestamp(i), *descriptor, options);
       if (!f.descriptors.empty()) frames.push_back(f.descriptors);
     }
   }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "hnav/core/progress.hpp"
 #include "hnav/core/trajectory.hpp"
 #include "hnav/slam/fabmap.hpp"
+#include "hnav/slam/frame_source.hpp"
 #include "hnav/slam/local_mapping.hpp"
 #include "hnav/slam/loop_closing.hpp"
 #include "hnav/slam/map.hpp"
@@ -77,5 +79,18 @@ struct SequenceSummary {
 SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
                             const SequenceOptions& options, const std::filesystem::path& out_dir,
                             Progress* progress = nullptr);
+
+/// `hnav slam run SEQ`'s source without rosbag support: the TUM sequence directory SEQ with the camera YAML
+/// `camera_file` and the options' frame selection. Throws InputError for an empty camera_file ("--camera") or
+/// when SEQ is a file (a rosbag needs hnav built with ROS 1's rosbag: hnav/slam/rosbag_source.hpp).
+std::unique_ptr<FrameSource> openSequenceDirectory(const std::filesystem::path& sequence,
+                                                   const std::filesystem::path& camera_file,
+                                                   const SequenceOptions& options);
+
+/// runSequence over any frame source (a TUM directory, a rosbag): the same frames give the same run. The source
+/// has already applied first_frame / max_frames; association_s is the source's too. Errors about a frame name
+/// where the source stores it.
+SequenceSummary runSequence(const FrameSource& source, const SequenceOptions& options,
+                            const std::filesystem::path& out_dir, Progress* progress = nullptr);
 
 }  // namespace hnav::slam
