@@ -93,6 +93,21 @@ elseif(HNAV_HAVE_PYTHON)
       TIMEOUT 300)
   endforeach()
 endif()
+# `pip install .` in seconds: pip packs the module this tree built (setup.py's HNAV_BUILD_DIR) and a fresh
+# interpreter imports it from where pip installed it; only where pip, setuptools and wheel are installed.
+if(HNAV_HAVE_PYTHON)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import setuptools, wheel, importlib.util; assert importlib.util.find_spec('pip')"
+                  RESULT_VARIABLE pip_rc
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(pip_rc EQUAL 0)
+    add_test(NAME python.pip_wheel
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_wheel_check.py ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/pip_wheel)
+    set_tests_properties(python.pip_wheel PROPERTIES TIMEOUT 120)
+  else()
+    message(STATUS "hnav: skipping the pip install check (missing python3-pip, python3-setuptools or python3-wheel)")
+  endif()
+endif()
 if(HNAV_HAVE_ROS)
   # The ROS node against a fake world (hnav's simulated robot behind /map, /tf and a move_base action server):
   # rosmaster on a free loopback port, lockstep on the world's /clock, everything killed at the end.
