@@ -3,6 +3,7 @@
 
 #include "bag_reader.hpp"
 
+#include <console_bridge/console.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -25,20 +26,30 @@ namespace {
 
 std::size_t index(Stream stream) { return stream == Stream::colour ? 0 : 1; }
 
+// A name read from the bag, fit for a one-line message: bytes outside printable ASCII become '?'.
+std::string printable(std::string text) {
+  for (char& c : text) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  return text;
+}
+
 // The message as `Message`, or a BagReadError naming the topic when it holds another type or does not deserialise.
 template <class Message>
 boost::shared_ptr<Message> instantiate(const rosbag::MessageInstance& m) {
   const std::string expected = ros::message_traits::DataType<Message>::value();
   if (m.getDataType() != expected) {
-    throw BagReadError("topic " + m.getTopic() + " holds " + m.getDataType() + " messages, not " + expected);
+    throw BagReadError("topic " + printable(m.getTopic()) + " holds " + printable(m.getDataType()) +
+                       " messages, not " + expected);
   }
   boost::shared_ptr<Message> message;
   try {
     message = m.instantiate<Message>();
   } catch (const std::exception& e) {
-    throw BagReadError("a message on " + m.getTopic() + " does not deserialise (" + e.what() + ")");
+    throw BagReadError("a message on " + printable(m.getTopic()) + " does not deserialise (" + printable(e.what()) +
+                       ")");
   }
-  if (!message) throw BagReadError("topic " + m.getTopic() + " holds another definition of " + expected);
+  if (!message) throw BagReadError("topic " + printable(m.getTopic()) + " holds another definition of " + expected);
   return message;
 }
 
@@ -51,7 +62,7 @@ BagCameraInfo cameraInfoOf(const sensor_msgs::CameraInfo& info) {
   BagCameraInfo out;
   out.width = info.width;
   out.height = info.height;
-  out.distortion_model = info.distortion_model;
+  out.distortion_model = printable(info.distortion_model);
   out.d = info.D;
   std::copy(info.K.begin(), info.K.end(), out.k.begin());
   return out;
@@ -60,6 +71,8 @@ BagCameraInfo cameraInfoOf(const sensor_msgs::CameraInfo& info) {
 }  // namespace
 
 BagReader::BagReader(const std::string& path, const BagTopics& topics) : impl_(std::make_unique<Impl>()) {
+  // ROS's header parser also logs what it throws; the exception alone becomes the one error line.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   impl_->topics = topics;
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
@@ -77,7 +90,7 @@ BagReader::BagReader(const std::string& path, const BagTopics& topics) : impl_(s
   } catch (const BagReadError&) {
     throw;
   } catch (const std::exception& e) {
-    throw BagReadError(std::string("not a readable rosbag (") + e.what() + ")");
+    throw BagReadError("not a readable rosbag (" + printable(e.what()) + ")");
   }
   for (const Stream stream : {Stream::colour, Stream::depth}) {
     if (impl_->messages[index(stream)].empty()) throw BagReadError("no messages on topic " + topic(stream));
@@ -102,14 +115,15 @@ BagImage BagReader::image(Stream stream, std::size_t i) const {
   } catch (const BagReadError&) {
     throw;
   } catch (const std::exception& e) {
-    throw BagReadError("message " + std::to_string(i) + " on " + m.getTopic() + " does not read (" + e.what() + ")");
+    throw BagReadError("message " + std::to_string(i) + " on " + printable(m.getTopic()) + " does not read (" +
+                       printable(e.what()) + ")");
   }
   BagImage out;
   out.stamp = impl_->stamps[index(stream)][i];
   out.width = message->width;
   out.height = message->height;
   out.step = message->step;
-  out.encoding = message->encoding;
+  out.encoding = printable(message->encoding);  // only names it in messages: a real encoding is ASCII
   out.big_endian = message->is_bigendian != 0;
   out.data = std::move(message->data);
   return out;
