@@ -266,6 +266,7 @@ SequenceSummary runSequence(const FrameSource& source, const SequenceOptions& op
     return std::async(std::launch::async, [&source, i] { return source.load(i); });
   };
   const std::size_t frames = source.size();
+  if (frames == 0) throw InputError(source.path().string(), "the sequence has no frames");
   std::future<features::RgbdFrame> next = load(0);
   for (std::size_t i = 0; i < frames; ++i) {
     const double time = source.timestamp(i);
