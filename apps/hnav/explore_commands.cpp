@@ -31,6 +31,7 @@ struct ExploreFlags {
   bool no_defer_overdue = false;
   bool refresh_edges = false;
   bool map_shortcuts = false;
+  bool map_metric = false;
   bool no_commit_target = false;
   bool keep_blocked_target = false;
   std::string tour_direction = "solver";
@@ -79,6 +80,9 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
               "Before a re-plan, every edge gets its path length on the map known so far (unknown as free)");
   v->add_flag("--map-shortcuts", f.map_shortcuts,
               "Solve the tour on the sketched graph and also on the paths through space already seen free");
+  v->add_flag("--map-metric", f.map_metric,
+              "Solve the tour on node-to-node paths over the map known so far (unknown free, seen walls "
+              "blocked) instead of the sketch's lines");
   v->add_option("--replan-period", f.tour_guided.replan_period_s,
                 "Also re-plan at this period (simulated seconds) on the map known by then (0: never)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
@@ -108,6 +112,7 @@ void finishFlags(ExploreFlags& f) {
   f.tour_guided.defer_overdue = !f.no_defer_overdue;
   f.tour_guided.refresh_edge_lengths = f.refresh_edges;
   f.tour_guided.map_shortcuts = f.map_shortcuts;
+  f.tour_guided.map_metric = f.map_metric;
   f.tour_guided.commit_to_target = !f.no_commit_target;
   f.tour_guided.release_blocked_target = !f.keep_blocked_target;
   try {

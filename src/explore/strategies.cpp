@@ -8,6 +8,7 @@
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/grid_search.hpp"
+#include "hnav/explore/map_metric.hpp"
 
 namespace hnav::explore {
 namespace {
@@ -25,6 +26,10 @@ bool TourGuidedOptions::isValid(std::string* why) const {
   std::string inner;
   if (!weights.isValid(&inner) || !tour.isValid(&inner)) {
     if (why != nullptr) *why = inner;
+    return false;
+  }
+  if (map_metric && map_shortcuts) {
+    if (why != nullptr) *why = "map_metric and map_shortcuts exclude each other";
     return false;
   }
   return checkRange(assignment_resolution_m, 0.0, 100.0, "assignment_resolution_m", why, true) &&
@@ -123,7 +128,13 @@ void TourGuided::begin(const DecisionInput& input) {
     GridSearcher searcher = observedFreeSearcher(input.map);
     refreshShortcuts(searcher, 0, graph_.numNodes());
   }
-  const TopoMetricGraph planning = planningGraph();
+  std::vector<int> all(static_cast<std::size_t>(graph_.numNodes()));
+  for (int v = 0; v < graph_.numNodes(); ++v) all[static_cast<std::size_t>(v)] = v;
+  const TopoMetricGraph planning =
+      options_.map_metric ? mapMetricGraph(graph_, mapNodeDistances(assigner_->coarseTraversable(input.map),
+                                                                    assigner_->nodeCells(), all,
+                                                                    assigner_->coarseResolution()))
+                          : planningGraph();
   const AllPairsShortestPaths paths = planning.completeToClique();
   setTour(planTour(planning, paths, start_node_, planning.exploreNodes(), options_.tour), paths);
   initial_tour_ = tour_;
@@ -193,8 +204,18 @@ void TourGuided::replan(const DecisionInput& input, bool background) {
     target = -1;
   }
   obstructed_nodes_.clear();
-  auto solve = [planning = planningGraph(), current, target,
+  // Under map_metric the searches from the nodes still on the tour run with the solve, on a copy of the grid.
+  std::vector<int> sources = remaining;
+  sources.insert(sources.end(), {current, start_node_});
+  if (target >= 0) sources.push_back(target);
+  std::sort(sources.begin(), sources.end());
+  sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+  auto solve = [sketch = options_.map_metric ? graph_ : planningGraph(),
+                mask = options_.map_metric ? assigner_->coarseTraversable(input.map) : GridMask(),
+                cells = assigner_->nodeCells(), cell_m = assigner_->coarseResolution(), sources, current, target,
                 start = start_node_, remaining, previous = tour_.order, options = options_]() {
+    const TopoMetricGraph planning =
+        options.map_metric ? mapMetricGraph(sketch, mapNodeDistances(mask, cells, sources, cell_m)) : sketch;
     PendingReplan out;
     out.tour = replanTourVia(planning, current, target, start, remaining, options.tour);
     if (options.replan_margin > 0.0) {
@@ -300,8 +321,9 @@ void TourGuided::prepare(const DecisionInput& input) {
   if (options_.replan_period_s > 0.0 && input.time_s - last_replan_s_ >= options_.replan_period_s) due = true;
   if (due) {
     last_replan_s_ = input.time_s;
-    // A periodic re-plan is solved in the background and taken at the next decision; a graph correction at once.
-    replan(input, options_.replan_in_background && !corrected);
+    // A periodic re-plan is solved in the background and taken at the next decision; a graph correction at once
+    // unless its searches are part of the solve (map_metric).
+    replan(input, options_.replan_in_background && (!corrected || options_.map_metric));
   } else if (options_.map_shortcuts && options_.replan_period_s > 0.0) {
     spreadShortcutRefresh(input);
   }

@@ -130,9 +130,16 @@ struct TourGuidedOptions {
   /// A blocked or lengthened edge at the node a re-plan would commit to releases that commitment, so the new
   /// tour may order that node like any other (the way to it has just turned out longer than planned).
   bool release_blocked_target = true;
+  /// The tour (at the start and at every re-plan) is solved on node-to-node path lengths over the map known by
+  /// then, unknown cells free and known walls blocked (explore/map_metric.hpp: one search per node still on the
+  /// tour, on the assignment grid), instead of on the sketch's straight lines: an unseen hall costs its straight
+  /// crossing, a wall once seen is walked round; the sketch's edges remain only between nodes the map cannot
+  /// join. A re-plan's searches run with its solve on the worker thread (replan_in_background), re-plans for
+  /// obstructed edges included. Cannot be combined with map_shortcuts.
+  bool map_metric = false;
 
-  /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1);
-  /// otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
+  /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1,
+  /// not both map_metric and map_shortcuts); otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
   bool isValid(std::string* why) const;
 };
 

@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// The tour's metric from the map as it becomes known (TourGuidedOptions::map_metric): node-to-node path lengths
+/// on the coarse assignment grid with unknown cells free and known walls blocked, so an unseen hall costs its
+/// straight crossing however a person's lines zigzag across it, and a wall once seen is walked round.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hnav/core/grid.hpp"
+#include "hnav/explore/topo_metric_graph.hpp"
+
+namespace hnav::explore {
+
+/// Path lengths in metres between graph nodes on `open` (1 = traversable; cells of `cell_m` metres): one
+/// Dijkstra from the cell of each node in `sources` (indices into `node_cells`). Entry (a, b) is finite when a or
+/// b is a source and a path joins their cells; +inf otherwise (two non-sources, a node on a blocked cell, no
+/// path). Symmetric. Throws std::logic_error for a source index outside node_cells.
+Eigen::MatrixXd mapNodeDistances(const GridMask& open, const std::vector<Cell>& node_cells,
+                                 const std::vector<int>& sources, double cell_m);
+
+/// The graph the tour is planned on under map_metric: the nodes of `sketch`, an edge between every two nodes
+/// whose entry in `map_distance` is finite (that length), and the sketch's own edges only between pairs with no
+/// finite entry (so a node the map cannot reach keeps the person's lines). Throws std::logic_error when the
+/// matrix is not numNodes() square.
+TopoMetricGraph mapMetricGraph(const TopoMetricGraph& sketch, const Eigen::MatrixXd& map_distance);
+
+}  // namespace hnav::explore

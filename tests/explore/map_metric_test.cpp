@@ -1,0 +1,91 @@
+// The tour's metric from the map as it becomes known (TourGuidedOptions::map_metric): unknown space costs its
+// straight crossing, a wall once seen is walked round, and a person's zigzag across a hall no longer orders it.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
+#include "hnav/core/occupancy_grid.hpp"
+#include "hnav/explore/laser.hpp"
+#include "hnav/explore/map_metric.hpp"
+#include "hnav/explore/strategy.hpp"
+
+namespace hnav::explore {
+namespace {
+
+// Three nodes on an open 40 × 20 grid of 0.25 m cells; a wall at x = 20 from the bottom up to y = 15 lies
+// between nodes 0 and 1 once it is marked, node 2 is on the wall itself.
+TEST(MapMetric, UnknownIsCrossedStraightAndAWallIsWalkedRound) {
+  GridMask open(40, 20, 1);
+  const std::vector<Cell> nodes = {{10, 5}, {30, 5}, {20, 10}};
+  const Eigen::MatrixXd before = mapNodeDistances(open, nodes, {0}, 0.25);
+  EXPECT_NEAR(before(0, 1), 5.0, 1e-9);  // 20 cells straight
+  EXPECT_NEAR(before(1, 0), before(0, 1), 1e-12);
+  EXPECT_FALSE(std::isfinite(before(1, 2)));  // neither end was searched from
+  for (int y = 0; y < 16; ++y) open(20, y) = 0;
+  const Eigen::MatrixXd after = mapNodeDistances(open, nodes, {0, 1, 2}, 0.25);
+  // Round the wall's end at (20, 16): at least the two straight lines there, about two octile moves of 10 × 11.
+  EXPECT_GT(after(0, 1), 2 * std::hypot(10.0, 11.0) * 0.25 - 1e-9);
+  EXPECT_LT(after(0, 1), 2 * (10 * std::sqrt(2.0) + 1) * 0.25 + 0.5);
+  EXPECT_FALSE(std::isfinite(after(2, 0)));  // a node on a blocked cell joins nothing
+  EXPECT_THROW(mapNodeDistances(open, nodes, {3}, 0.25), std::logic_error);
+
+  // The planning graph: a map edge wherever the distance is known, the sketch's edge only where it is not.
+  TopoMetricGraph sketch;
+  for (int i = 0; i < 3; ++i) sketch.addNode({i, {nodes[i].x * 0.25, nodes[i].y * 0.25}, NodeLabel::kExplore, ""});
+  sketch.addEdge(0, 1);
+  sketch.addEdge(1, 2);
+  const TopoMetricGraph planning = mapMetricGraph(sketch, after);
+  ASSERT_EQ(planning.edges().size(), 2u);
+  EXPECT_NEAR(planning.edges()[0].length_m, after(0, 1), 1e-12);  // the walk round, not the 5 m line
+  EXPECT_EQ(planning.edges()[1].a, 1);
+  EXPECT_NEAR(planning.edges()[1].length_m, std::hypot(2.5, 1.25), 1e-9);
+  EXPECT_THROW(mapMetricGraph(sketch, Eigen::MatrixXd::Zero(2, 2)), std::logic_error);
+}
+
+// A 20 × 7 m hall with five doors on each long wall, 4 m apart, sketched as a person's zigzag (top and bottom
+// door nodes joined alternately). Seen only round the start, the hall is unknown beyond 8 m. On the sketch the
+// closed tour walks the zigzag there and back; with map_metric it goes along one wall, crosses, and comes back
+// along the other, visiting the doors of each wall in order (the 40 m perimeter).
+TEST(TourGuided, MapMetricVisitsWallRoomsInOrderAlongTheWall) {
+  MapMetadata md;
+  md.resolution = 0.1;
+  OccupancyGrid truth(200, 70, md, OccupancyGrid::kFree);
+  for (int x = 0; x < 200; ++x) truth.cells()(x, 0) = truth.cells()(x, 69) = OccupancyGrid::kOccupied;
+  for (int y = 0; y < 70; ++y) truth.cells()(0, y) = truth.cells()(199, y) = OccupancyGrid::kOccupied;
+  LogOddsMap map(truth);
+  map.integrateScan(truth.obstacleMask(), {2.0, 1.5}, LaserOptions{});
+  TopoMetricGraph zigzag;
+  for (int i = 0; i < 5; ++i) {
+    zigzag.addNode({2 * i, {2.0 + 4.0 * i, 5.5}, NodeLabel::kExplore, ""});
+    zigzag.addNode({2 * i + 1, {2.0 + 4.0 * i, 1.5}, NodeLabel::kExplore, ""});
+  }
+  for (int v = 1; v < 10; ++v) zigzag.addEdge(v - 1, v);
+  const DecisionInput input{map, {2.0, 1.5}, *truth.worldToCell({2.0, 1.5}), 0.0, 0.0, nullptr};
+  TourGuidedOptions options;
+  TourGuided sketch_only(zigzag, options);
+  sketch_only.begin(input);
+  EXPECT_GT(sketch_only.initialTour().length_m, 70.0);  // 2 · (5 · 4 + 4 · 5.66) = 85 m
+  options.map_metric = true;
+  TourGuided metric(zigzag, options);
+  metric.begin(input);
+  const ExplorationTour& tour = metric.initialTour();
+  EXPECT_LT(tour.length_m, 41.5);
+  EXPECT_GT(tour.length_m, 40.0 - 1e-6);
+  ASSERT_EQ(tour.order.size(), 10u);
+  for (std::size_t i = 0; i < tour.order.size(); ++i) {
+    const Eigen::Vector2d a = zigzag.nodes()[tour.order[i]].position;
+    const Eigen::Vector2d b = zigzag.nodes()[tour.order[(i + 1) % tour.order.size()]].position;
+    const bool along_wall = std::abs(a.y() - b.y()) < 1e-9 && std::abs(std::abs(a.x() - b.x()) - 4.0) < 1e-9;
+    const bool across_at_an_end = std::abs(a.x() - b.x()) < 1e-9 && (a.x() < 3.0 || a.x() > 17.0);
+    EXPECT_TRUE(along_wall || across_at_an_end) << "step " << i << " from " << a.transpose() << " to "
+                                                << b.transpose();
+  }
+  options.map_shortcuts = true;
+  EXPECT_FALSE(options.isValid(nullptr));
+}
+
+}  // namespace
+}  // namespace hnav::explore
