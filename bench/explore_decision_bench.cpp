@@ -23,6 +23,7 @@
 #include "hnav/core/progress.hpp"
 #include "hnav/explore/frontier.hpp"
 #include "hnav/explore/laser.hpp"
+#include "hnav/explore/map_metric.hpp"
 #include "hnav/explore/path_smoothing.hpp"
 #include "hnav/explore/robot_planner.hpp"
 #include "hnav/explore/simulator.hpp"
@@ -111,6 +112,24 @@ void BM_DecisionAssignment(benchmark::State& state) {
 }
 BENCHMARK(BM_DecisionAssignment)->Unit(benchmark::kMillisecond);
 
+// map_metric's searches on the half-explored map: one 0.15 m Dijkstra (unknown free) from each of the graph's
+// nodes, as at the start of a run (a re-plan searches only from the nodes still on the tour, on the worker).
+void BM_DecisionMapMetric(benchmark::State& state) {
+  Scene& s = scene();
+  const auto& md = s.truth.metadata();
+  FrontierAssigner assigner(s.map.width(), s.map.height(), md.resolution, {md.origin.x, md.origin.y}, 0.15,
+                            s.graph.positions());
+  assigner.update(s.map);
+  std::vector<int> all(static_cast<std::size_t>(s.graph.numNodes()));
+  for (int v = 0; v < s.graph.numNodes(); ++v) all[static_cast<std::size_t>(v)] = v;
+  for (auto _ : state) {
+    const Eigen::MatrixXd d = mapNodeDistances(assigner.coarseTraversable(s.map), assigner.nodeCells(), all, 0.15);
+    benchmark::DoNotOptimize(d(0, 1));
+  }
+  state.counters["nodes"] = static_cast<double>(all.size());
+}
+BENCHMARK(BM_DecisionMapMetric)->Unit(benchmark::kMillisecond);
+
 void BM_DecisionFrontiers(benchmark::State& state) {
   Scene& s = scene();
   for (auto _ : state) benchmark::DoNotOptimize(detectFrontiers(s.map, s.strategy->assigner(), 5));
@@ -193,7 +212,9 @@ double threadCpuSeconds() {
 // Scan, assignment, frontiers, distance field and goal choice: what the simulator does once per second. Arg 0:
 // the default TourGuidedOptions; Arg 1: map_shortcuts with the 10 s re-plan (one cycle in ten starts a re-plan,
 // solved on a worker thread and taken at the next cycle; the others search a slice of the shortcuts); Arg 2: the
-// same with the re-plan solved in the cycle (replan_in_background off). Counter max_cycle_ms: the most
+// same with the re-plan solved in the cycle (replan_in_background off); Args 3 and 4: the same two with map_metric
+// instead of map_shortcuts (the searches from every node still on the tour go with the solve). Counter
+// max_cycle_ms: the most
 // expensive cycle, CPU time of the decision thread (the Time column includes waiting for the worker, which a
 // robot deciding once per second never does).
 void BM_DecisionCycle(benchmark::State& state) {
@@ -205,8 +226,11 @@ void BM_DecisionCycle(benchmark::State& state) {
   // fine cells may be unknown), so the cycle includes its flood fill.
   const int observed_max_unknown = SimulatorOptions{}.observedMaxUnknownCells(s.planner->factor() * s.planner->factor());
   TourGuidedOptions o;
-  if (state.range(0) != 0) o.map_shortcuts = true, o.replan_period_s = 10.0;
-  o.replan_in_background = state.range(0) != 2;
+  const int64_t arg = state.range(0);
+  if (arg != 0) o.replan_period_s = 10.0;
+  o.map_shortcuts = arg == 1 || arg == 2;
+  o.map_metric = arg >= 3;
+  o.replan_in_background = arg != 2 && arg != 4;
   TourGuided strategy(s.graph, o);
   double time_s = s.time_s;
   auto input = [&] { return DecisionInput{map, s.robot, *s.truth.worldToCell(s.robot), 0.0, time_s, nullptr}; };
@@ -227,7 +251,7 @@ void BM_DecisionCycle(benchmark::State& state) {
   }
   state.counters["max_cycle_ms"] = 1e3 * worst_s;
 }
-BENCHMARK(BM_DecisionCycle)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(50);
+BENCHMARK(BM_DecisionCycle)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(50);
 
 // The periodic re-plan of issue 15's report runs (map_shortcuts, replan_period_s 10 s) on the half-explored map.
 // Baseline (Arg 0, the code before the spread refresh): one re-plan that searches every node's shortcuts (one

@@ -83,6 +83,10 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
   v->add_flag("--map-metric", f.map_metric,
               "Solve the tour on node-to-node paths over the map known so far (unknown free, seen walls "
               "blocked) instead of the sketch's lines");
+  v->add_option("--map-metric-sketch-factor", f.tour_guided.map_metric_sketch_factor,
+                "With --map-metric: the sketch's path between two nodes, bounded to [map path, factor · map path] "
+                "(0: the map path alone; else >= 1)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--replan-period", f.tour_guided.replan_period_s,
                 "Also re-plan at this period (simulated seconds) on the map known by then (0: never)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();

@@ -59,6 +59,7 @@ void bindExploreOptions(py::module_& m) {
       .field("refresh_edge_lengths", &T::refresh_edge_lengths, "Edges get their path length on the known map")
       .field("map_shortcuts", &T::map_shortcuts, "Also solve on paths through space already seen free")
       .field("map_metric", &T::map_metric, "Solve on node-to-node paths over the known map, unknown free")
+      .field("map_metric_sketch_factor", &T::map_metric_sketch_factor, "Sketch path bounded by factor x map path")
       .field("replan_period_s", &T::replan_period_s, "Also re-plan at this period (0: never)")
       .field("commit_to_target", &T::commit_to_target, "A re-plan keeps the node the robot heads for")
       .field("replan_in_background", &T::replan_in_background, "Periodic re-plans are solved on a worker thread")

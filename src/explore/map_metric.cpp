@@ -1,5 +1,6 @@
 #include "hnav/explore/map_metric.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -28,16 +29,27 @@ Eigen::MatrixXd mapNodeDistances(const GridMask& open, const std::vector<Cell>& 
   return out;
 }
 
-TopoMetricGraph mapMetricGraph(const TopoMetricGraph& sketch, const Eigen::MatrixXd& map_distance) {
+TopoMetricGraph mapMetricGraph(const TopoMetricGraph& sketch, const Eigen::MatrixXd& map_distance,
+                               double sketch_factor) {
   const int n = sketch.numNodes();
   if (map_distance.rows() != n || map_distance.cols() != n) {
     throw std::logic_error("mapMetricGraph: distance matrix does not match the graph");
   }
+  if (!(sketch_factor == 0.0 || sketch_factor >= 1.0)) throw std::logic_error("mapMetricGraph: sketch factor");
   TopoMetricGraph out;
   for (const GraphNode& node : sketch.nodes()) out.addNode(node);
+  const AllPairsShortestPaths drawn =
+      sketch_factor > 0.0 ? sketch.completeToClique() : AllPairsShortestPaths{};
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
-      if (std::isfinite(map_distance(a, b))) out.addEdge(a, b, map_distance(a, b));
+      const double map_m = map_distance(a, b);
+      if (!std::isfinite(map_m)) continue;
+      double length = map_m;
+      // The person's way, but never shorter than the map allows nor longer than factor times the map's way.
+      if (sketch_factor > 0.0 && drawn.reachable(a, b)) {
+        length = std::max(map_m, std::min(drawn.distance(a, b), sketch_factor * map_m));
+      }
+      out.addEdge(a, b, length);
     }
   }
   for (const GraphEdge& e : sketch.edges()) {

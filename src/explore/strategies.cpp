@@ -40,7 +40,9 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(visit_radius_m, 0.0, 1e6, "visit_radius_m", why) &&
          checkRange(replan_margin, 0.0, 1.0, "replan_margin", why) &&
          checkRange(replan_period_s, 0.0, 1e6, "replan_period_s", why) &&
-         checkRange(passing_detour_m, 0.0, 1e6, "passing_detour_m", why);
+         checkRange(passing_detour_m, 0.0, 1e6, "passing_detour_m", why) &&
+         (map_metric_sketch_factor == 0.0 ||
+          checkRange(map_metric_sketch_factor, 1.0, 1e6, "map_metric_sketch_factor", why));
 }
 
 int GreedyFrontier::choose(const DecisionInput& input) {
@@ -133,7 +135,8 @@ void TourGuided::begin(const DecisionInput& input) {
   const TopoMetricGraph planning =
       options_.map_metric ? mapMetricGraph(graph_, mapNodeDistances(assigner_->coarseTraversable(input.map),
                                                                     assigner_->nodeCells(), all,
-                                                                    assigner_->coarseResolution()))
+                                                                    assigner_->coarseResolution()),
+                                       options_.map_metric_sketch_factor)
                           : planningGraph();
   const AllPairsShortestPaths paths = planning.completeToClique();
   setTour(planTour(planning, paths, start_node_, planning.exploreNodes(), options_.tour), paths);
@@ -215,7 +218,9 @@ void TourGuided::replan(const DecisionInput& input, bool background) {
                 cells = assigner_->nodeCells(), cell_m = assigner_->coarseResolution(), sources, current, target,
                 start = start_node_, remaining, previous = tour_.order, options = options_]() {
     const TopoMetricGraph planning =
-        options.map_metric ? mapMetricGraph(sketch, mapNodeDistances(mask, cells, sources, cell_m)) : sketch;
+        options.map_metric ? mapMetricGraph(sketch, mapNodeDistances(mask, cells, sources, cell_m),
+                                            options.map_metric_sketch_factor)
+                           : sketch;
     PendingReplan out;
     out.tour = replanTourVia(planning, current, target, start, remaining, options.tour);
     if (options.replan_margin > 0.0) {

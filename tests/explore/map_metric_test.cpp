@@ -43,6 +43,34 @@ TEST(MapMetric, UnknownIsCrossedStraightAndAWallIsWalkedRound) {
   EXPECT_EQ(planning.edges()[1].a, 1);
   EXPECT_NEAR(planning.edges()[1].length_m, std::hypot(2.5, 1.25), 1e-9);
   EXPECT_THROW(mapMetricGraph(sketch, Eigen::MatrixXd::Zero(2, 2)), std::logic_error);
+  EXPECT_THROW(mapMetricGraph(sketch, after, 0.5), std::logic_error);
+  // Bounded by the map: the sketch's 5 m line through the seen wall still costs the walk round it.
+  EXPECT_NEAR(mapMetricGraph(sketch, after, 2.0).edges()[0].length_m, after(0, 1), 1e-12);
+}
+
+// map_metric_sketch_factor: between two nodes the person joined only by a detour (0 → 3 → 1, 2 · 4.30 m) across
+// space the map shows open (5 m straight), the cost is the sketch's way capped at factor times the map's.
+TEST(MapMetric, SketchFactorCapsTheDrawnDetour) {
+  const GridMask open(40, 20, 1);
+  const std::vector<Cell> nodes = {{10, 5}, {30, 5}, {20, 10}, {20, 19}};
+  const Eigen::MatrixXd d = mapNodeDistances(open, nodes, {0, 1, 2, 3}, 0.25);
+  TopoMetricGraph sketch;
+  for (int i = 0; i < 4; ++i) sketch.addNode({i, {nodes[i].x * 0.25, nodes[i].y * 0.25}, NodeLabel::kExplore, ""});
+  sketch.addEdge(0, 3);
+  sketch.addEdge(3, 1);
+  sketch.addEdge(2, 3);
+  const double drawn = 2 * std::hypot(2.5, 3.5);
+  const auto cost01 = [&](double factor) {
+    const TopoMetricGraph g = mapMetricGraph(sketch, d, factor);
+    for (const GraphEdge& e : g.edges()) {
+      if (e.a == 0 && e.b == 1) return e.length_m;
+    }
+    return -1.0;
+  };
+  EXPECT_NEAR(cost01(0.0), 5.0, 1e-9);       // the map alone
+  EXPECT_NEAR(cost01(1.5), 7.5, 1e-9);       // capped at 1.5 · 5 m
+  EXPECT_NEAR(cost01(2.0), drawn, 1e-9);     // the person's way, under the cap
+  EXPECT_NEAR(cost01(1.0), 5.0, 1e-9);
 }
 
 // A 20 × 7 m hall with five doors on each long wall, 4 m apart, sketched as a person's zigzag (top and bottom
@@ -83,6 +111,10 @@ TEST(TourGuided, MapMetricVisitsWallRoomsInOrderAlongTheWall) {
     EXPECT_TRUE(along_wall || across_at_an_end) << "step " << i << " from " << a.transpose() << " to "
                                                 << b.transpose();
   }
+  options.map_metric_sketch_factor = 0.5;
+  EXPECT_FALSE(options.isValid(nullptr));
+  options.map_metric_sketch_factor = 2.0;
+  EXPECT_TRUE(options.isValid(nullptr));
   options.map_shortcuts = true;
   EXPECT_FALSE(options.isValid(nullptr));
 }

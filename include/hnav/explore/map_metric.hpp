@@ -22,8 +22,11 @@ Eigen::MatrixXd mapNodeDistances(const GridMask& open, const std::vector<Cell>& 
 
 /// The graph the tour is planned on under map_metric: the nodes of `sketch`, an edge between every two nodes
 /// whose entry in `map_distance` is finite (that length), and the sketch's own edges only between pairs with no
-/// finite entry (so a node the map cannot reach keeps the person's lines). Throws std::logic_error when the
-/// matrix is not numNodes() square.
-TopoMetricGraph mapMetricGraph(const TopoMetricGraph& sketch, const Eigen::MatrixXd& map_distance);
+/// finite entry (so a node the map cannot reach keeps the person's lines). With `sketch_factor` ≥ 1 a map edge
+/// is the sketch's shortest path between its ends instead, bounded to [map, sketch_factor · map] (the person
+/// knows where the walls are that the map has not seen yet, the map bounds how wrong the lines can be); 0: the
+/// map's length. Throws std::logic_error when the matrix is not numNodes() square or the factor is in (0, 1).
+TopoMetricGraph mapMetricGraph(const TopoMetricGraph& sketch, const Eigen::MatrixXd& map_distance,
+                               double sketch_factor = 0.0);
 
 }  // namespace hnav::explore
