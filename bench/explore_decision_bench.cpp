@@ -210,7 +210,7 @@ double threadCpuSeconds() {
 }
 
 // Scan, assignment, frontiers, distance field and goal choice: what the simulator does once per second. Arg 0:
-// the default TourGuidedOptions; Arg 1: map_shortcuts with the 10 s re-plan (one cycle in ten starts a re-plan,
+// the default TourGuidedOptions (map_metric, re-plans for obstructed edges only); Arg 1: map_shortcuts with the 10 s re-plan (one cycle in ten starts a re-plan,
 // solved on a worker thread and taken at the next cycle; the others search a slice of the shortcuts); Arg 2: the
 // same with the re-plan solved in the cycle (replan_in_background off); Args 3 and 4: the same two with map_metric
 // instead of map_shortcuts (the searches from every node still on the tour go with the solve). Counter
@@ -229,7 +229,7 @@ void BM_DecisionCycle(benchmark::State& state) {
   const int64_t arg = state.range(0);
   if (arg != 0) o.replan_period_s = 10.0;
   o.map_shortcuts = arg == 1 || arg == 2;
-  o.map_metric = arg >= 3;
+  o.map_metric = arg == 0 || arg >= 3;
   o.replan_in_background = arg != 2 && arg != 4;
   TourGuided strategy(s.graph, o);
   double time_s = s.time_s;
@@ -263,6 +263,7 @@ void BM_DecisionPeriodicReplan(benchmark::State& state) {
   Scene& s = scene();
   const bool spread = state.range(0) != 0;
   TourGuidedOptions o;
+  o.map_metric = false;
   o.map_shortcuts = true;
   o.replan_period_s = spread ? 10.0 : 0.0;
   TourGuided strategy(s.graph, o);

@@ -31,7 +31,7 @@ struct ExploreFlags {
   bool no_defer_overdue = false;
   bool refresh_edges = false;
   bool map_shortcuts = false;
-  bool map_metric = false;
+  bool no_map_metric = false;
   bool no_commit_target = false;
   bool keep_blocked_target = false;
   std::string tour_direction = "solver";
@@ -79,12 +79,13 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
   v->add_flag("--refresh-edges", f.refresh_edges,
               "Before a re-plan, every edge gets its path length on the map known so far (unknown as free)");
   v->add_flag("--map-shortcuts", f.map_shortcuts,
-              "Solve the tour on the sketched graph and also on the paths through space already seen free");
-  v->add_flag("--map-metric", f.map_metric,
-              "Solve the tour on node-to-node paths over the map known so far (unknown free, seen walls "
-              "blocked) instead of the sketch's lines");
+              "Solve the tour on the sketched graph and also on the paths through space already seen free "
+              "(implies --no-map-metric)");
+  v->add_flag("--no-map-metric", f.no_map_metric,
+              "Solve the tour on the sketch's lines, not on node-to-node paths over the map known so far "
+              "(unknown free, seen walls blocked)");
   v->add_option("--map-metric-sketch-factor", f.tour_guided.map_metric_sketch_factor,
-                "With --map-metric: the sketch's path between two nodes, bounded to [map path, factor · map path] "
+                "The map metric's cost: the sketch's path between two nodes, bounded to [map path, factor · map path] "
                 "(0: the map path alone; else >= 1)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--replan-period", f.tour_guided.replan_period_s,
@@ -116,7 +117,7 @@ void finishFlags(ExploreFlags& f) {
   f.tour_guided.defer_overdue = !f.no_defer_overdue;
   f.tour_guided.refresh_edge_lengths = f.refresh_edges;
   f.tour_guided.map_shortcuts = f.map_shortcuts;
-  f.tour_guided.map_metric = f.map_metric;
+  f.tour_guided.map_metric = !f.no_map_metric && !f.map_shortcuts;
   f.tour_guided.commit_to_target = !f.no_commit_target;
   f.tour_guided.release_blocked_target = !f.keep_blocked_target;
   try {

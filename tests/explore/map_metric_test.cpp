@@ -93,15 +93,23 @@ TEST(TourGuided, MapMetricVisitsWallRoomsInOrderAlongTheWall) {
   for (int v = 1; v < 10; ++v) zigzag.addEdge(v - 1, v);
   const DecisionInput input{map, {2.0, 1.5}, *truth.worldToCell({2.0, 1.5}), 0.0, 0.0, nullptr};
   TourGuidedOptions options;
+  options.map_metric = false;
   TourGuided sketch_only(zigzag, options);
   sketch_only.begin(input);
   EXPECT_GT(sketch_only.initialTour().length_m, 70.0);  // 2 · (5 · 4 + 4 · 5.66) = 85 m
   options.map_metric = true;
+  options.map_metric_sketch_factor = 0.0;
   TourGuided metric(zigzag, options);
   metric.begin(input);
   const ExplorationTour& tour = metric.initialTour();
   EXPECT_LT(tour.length_m, 41.5);
   EXPECT_GT(tour.length_m, 40.0 - 1e-6);
+  // Capped at twice the map's way (the default factor), the same order is the cheapest: 8 steps of 8 m along
+  // the walls and 2 of 4 m across, against the zigzag's 75.6 m.
+  options.map_metric_sketch_factor = 2.0;
+  TourGuided capped(zigzag, options);
+  capped.begin(input);
+  EXPECT_EQ(capped.initialTour().order, tour.order);
   ASSERT_EQ(tour.order.size(), 10u);
   for (std::size_t i = 0; i < tour.order.size(); ++i) {
     const Eigen::Vector2d a = zigzag.nodes()[tour.order[i]].position;

@@ -83,6 +83,7 @@ std::vector<int> replanAfterObstruction(bool release) {
   TourGuidedOptions options;
   options.tour.return_to_start = false;
   options.release_blocked_target = release;
+  options.map_metric = false;  // the sketch's edges, corrected and re-planned at once
   TourGuided strategy(uGraph(), options);
   DecisionInput input{map, {1.0, 1.0}, {10, 10}, 0.0, 0.0, nullptr};
   strategy.begin(input);

@@ -20,6 +20,7 @@ struct Case {
 
 TourGuidedOptions replanning(bool commit) {
   TourGuidedOptions o;
+  o.map_metric = false;
   o.map_shortcuts = true;
   o.replan_period_s = 10.0;
   o.commit_to_target = commit;

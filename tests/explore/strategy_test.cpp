@@ -130,10 +130,12 @@ TEST(TourGuided, MapShortcutsCrossObservedFreeSpace) {
   const DecisionInput input{map, {1.5, 1.5}, *truth.worldToCell({1.5, 1.5}), 0.0, 0.0, nullptr};
   TourGuidedOptions options;
   options.map_shortcuts = false;
+  options.map_metric = false;
   options.replan_period_s = 0.0;
   TourGuided sketch_only(zigzag, options);
   sketch_only.begin(input);
   EXPECT_NEAR(sketch_only.initialTour().length_m, 2 * (4 + 5 + 4 + 5 + 4), 1e-6);
+  options.map_metric = false;
   options.map_shortcuts = true;
   options.replan_period_s = 10.0;
   TourGuided shortcuts(zigzag, options);

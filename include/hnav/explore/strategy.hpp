@@ -135,12 +135,12 @@ struct TourGuidedOptions {
   /// tour, on the assignment grid), instead of on the sketch's straight lines: an unseen hall costs its straight
   /// crossing, a wall once seen is walked round; the sketch's edges remain only between nodes the map cannot
   /// join. A re-plan's searches run with its solve on the worker thread (replan_in_background), re-plans for
-  /// obstructed edges included. Cannot be combined with map_shortcuts.
-  bool map_metric = false;
+  /// obstructed edges included. Cannot be combined with map_shortcuts (which needs it off).
+  bool map_metric = true;
   /// Under map_metric, the cost between two nodes is the sketch's shortest path between them bounded to
   /// [map path, factor · map path] (0: the map path alone; else ≥ 1): the person's lines still say which
   /// unseen walls lie between rooms, the map caps how far a zigzag across open space can mislead.
-  double map_metric_sketch_factor = 0.0;
+  double map_metric_sketch_factor = 2.0;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1,
   /// not both map_metric and map_shortcuts); otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
