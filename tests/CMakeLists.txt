@@ -45,6 +45,16 @@ if(HNAV_HAVE_SLAM)
   hnav_test_suite(NAME slam DEPS hnav::slam)
   add_dependencies(test_slam hnav)
 endif()
+if(HNAV_HAVE_ROSBAG)
+  # slam run on rosbags: the tests write their bags with rosbag's C++ API (C++17, like src/slam/rosbag).
+  add_library(hnav_test_bag_writer STATIC slam_rosbag/bag_writer.cpp)
+  set_target_properties(hnav_test_bag_writer PROPERTIES CXX_STANDARD 17)
+  target_include_directories(hnav_test_bag_writer SYSTEM PRIVATE ${HNAV_ROSBAG_INCLUDE_DIRS})
+  target_link_libraries(hnav_test_bag_writer PRIVATE ${HNAV_ROSBAG_LIBRARIES} hnav_options)
+  hnav_test_suite(NAME slam_rosbag DEPS hnav_slam_rosbag hnav_test_bag_writer EXCLUDE bag_writer.cpp)
+  target_include_directories(test_slam_rosbag PRIVATE ${PROJECT_SOURCE_DIR}/tests/slam)  # the synthetic room
+  add_dependencies(test_slam_rosbag hnav)
+endif()
 if(HNAV_HAVE_GL)
   hnav_test_suite(NAME gl DEPS hnav::gl NO_LEAK_CHECK)
 endif()
@@ -82,6 +92,21 @@ elseif(HNAV_HAVE_PYTHON)
       ENVIRONMENT "PYTHONPATH=${HNAV_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;HNAV_CLI=$<TARGET_FILE:hnav>;HNAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
       TIMEOUT 300)
   endforeach()
+endif()
+# `pip install .` in seconds: pip packs the module this tree built (setup.py's HNAV_BUILD_DIR) and a fresh
+# interpreter imports it from where pip installed it; only where pip, setuptools and wheel are installed.
+if(HNAV_HAVE_PYTHON)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import setuptools, wheel, importlib.util; assert importlib.util.find_spec('pip')"
+                  RESULT_VARIABLE pip_rc
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(pip_rc EQUAL 0)
+    add_test(NAME python.pip_wheel
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_wheel_check.py ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/pip_wheel)
+    set_tests_properties(python.pip_wheel PROPERTIES TIMEOUT 120)
+  else()
+    message(STATUS "hnav: skipping the pip install check (missing python3-pip, python3-setuptools or python3-wheel)")
+  endif()
 endif()
 if(HNAV_HAVE_ROS)
   # The ROS node against a fake world (hnav's simulated robot behind /map, /tf and a move_base action server):

@@ -12,6 +12,9 @@
 #include "hnav/core/io.hpp"
 #include "hnav/slam/fabmap.hpp"
 #include "hnav/slam/vocabulary.hpp"
+#if HNAV_HAVE_ROSBAG
+#include "hnav/slam/rosbag_source.hpp"
+#endif
 
 namespace hnav::cli {
 namespace {
@@ -63,7 +66,7 @@ struct RunArgs {
   std::string sequence, camera, motion_model = "none", vocabulary, fabmap, load_map, save_map;
   SequenceOptions options;
   int frames = 0, start = 0;
-  bool no_refine = false;
+  bool no_refine = false, no_merge = false, no_cull = false, no_local_ba = false, local_ba = false;
 };
 
 int runRun(RunArgs& a) {
@@ -71,6 +74,10 @@ int runRun(RunArgs& a) {
   a.options.max_frames = static_cast<std::size_t>(a.frames);
   a.options.first_frame = static_cast<std::size_t>(a.start);
   a.options.tracker.refine = !a.no_refine;
+  if (a.local_ba && a.no_local_ba) throw InputError("--local-ba", "contradicts --no-local-ba");
+  a.options.local_mapping.enabled = !a.no_local_ba;
+  a.options.local_mapping.merge = !a.no_merge;
+  a.options.local_mapping.cull = !a.no_cull;
   a.options.tracker.ransac.seed = a.common.seed;
   a.options.loops.ransac.seed = a.common.seed;
   a.options.vocabulary = a.vocabulary;
@@ -78,9 +85,13 @@ int runRun(RunArgs& a) {
   a.options.load_map = a.load_map;
   a.options.save_map = a.save_map;
   requireValid(a.options, "options");
-  const features::CameraIntrinsics camera = features::loadCameraIntrinsics(a.camera);
+#if HNAV_HAVE_ROSBAG
+  const std::unique_ptr<FrameSource> source = openSequenceOrBag(a.sequence, a.camera, a.options);
+#else
+  const std::unique_ptr<FrameSource> source = openSequenceDirectory(a.sequence, a.camera, a.options);
+#endif
   auto progress = makeProgress(a.common);
-  const SequenceSummary summary = runSequence(a.sequence, camera, a.options, a.common.out, progress.get());
+  const SequenceSummary summary = runSequence(*source, a.options, a.common.out, progress.get());
   progress->finish();
   if (a.common.json) {
     printJson(summary.toJson());
@@ -197,9 +208,12 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
   v = registry.addVerb(*slam, "run", "Track an RGB-D sequence frame to frame (4.4.1) and write its trajectory",
                        "hnav slam run rgbd-seq/freiburg1_rpy --camera camera.yaml --descriptor ours --out out/rpy",
                        [run] { return runRun(*run); });
-  v->add_option("sequence", run->sequence, "TUM RGB-D sequence directory (rgb.txt, depth.txt)")->required();
-  v->add_option("--camera", run->camera, "Camera YAML: fx fy cx cy depth_scale [width height] [k1 k2 p1 p2 k3]")
+  v->add_option("sequence", run->sequence,
+                "TUM RGB-D sequence directory (rgb.txt, depth.txt) or TUM rosbag (.bag, when built with ROS)")
       ->required();
+  v->add_option("--camera", run->camera,
+                "Camera YAML: fx fy cx cy depth_scale [width height] [k1 k2 p1 p2 k3] (a bag: its camera_info "
+                "unless given)");
   v->add_option("--descriptor", run->options.descriptor, "Binary descriptor: ours or orb")->capture_default_str();
   v->add_option("--motion-model", run->motion_model, "none (match every pair) or constant (velocity prediction)")
       ->capture_default_str();
@@ -243,14 +257,23 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1e6))->capture_default_str();
   v->add_option("--loop-min-age", run->options.loops.min_age_frames, "Places are queried once N frames old")
       ->check(numberIn(0, 1e9))->capture_default_str();
-  v->add_flag("--local-ba", run->options.local_mapping.enabled,
-              "Local bundle adjustment of the last keyframes (4.4.2; every keyframe is one)");
+  v->add_flag("--no-local-ba", run->no_local_ba,
+              "Tracking alone: no local bundle adjustment of the last keyframes (4.4.2; on by default)");
+  v->add_flag("--local-ba", run->local_ba, "The default: local mapping on (kept so older command lines still run)");
   v->add_option("--ba-every", run->options.local_mapping.every, "Adjust after every N new keyframes")
       ->check(numberIn(1, 1000))->capture_default_str();
   v->add_option("--ba-window", run->options.local_mapping.window,
                 "Keyframes in an adjustment (the newest --ba-every free, the older ones fixed)")
       ->check(numberIn(2, 1000))->capture_default_str();
   v->add_option("--ba-iterations", run->options.local_mapping.iterations, "Levenberg-Marquardt iterations at most")
+      ->check(numberIn(1, 1000))->capture_default_str();
+  v->add_flag("--no-merge", run->no_merge, "Local BA: do not merge duplicate points of non-consecutive keyframes");
+  v->add_flag("--no-cull", run->no_cull, "Local BA: keep redundant keyframes");
+  v->add_option("--cull-fraction", run->options.local_mapping.cull_fraction,
+                "Local BA: a keyframe is redundant when this share of its points has enough other observers")
+      ->check(numberIn(0.0, 1.0, true))->capture_default_str();
+  v->add_option("--cull-observers", run->options.local_mapping.cull_observers,
+                "Local BA: other kept keyframes a point needs to count for --cull-fraction")
       ->check(numberIn(1, 1000))->capture_default_str();
   v->add_option("--save-map", run->save_map, "Save the map (keyframes, map points, place words) to this file");
   v->add_option("--map-every", run->options.map_every, "A keyframe of the saved map every N tracked frames")

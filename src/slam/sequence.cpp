@@ -18,14 +18,6 @@
 namespace hnav::slam {
 namespace {
 
-// The list file and line that named the image an error is about.
-[[noreturn]] void rethrowAtListLine(const InputError& e, const std::filesystem::path& dir, const features::FramePaths& p) {
-  const bool depth = e.source() == p.depth.string();
-  const std::filesystem::path list = dir / (depth ? "depth.txt" : "rgb.txt");
-  const std::filesystem::path& image = depth ? p.depth : p.rgb;
-  throw InputError(list.string(), image.filename().string() + ": " + e.detail(), depth ? p.depth_line : p.rgb_line);
-}
-
 // The keypoints with depth of a tracked frame, in world coordinates, coloured from the frame: "x y z r g b".
 void appendCloud(const FrameFeatures& f, const features::RgbdFrame& frame, std::string& cloud) {
   char line[96];
@@ -110,21 +102,42 @@ void saveRunMap(const SequenceOptions& options, const std::shared_ptr<const Bina
 }
 
 // The pose graph of the run: odometry between consecutive tracked frames plus the accepted loops; the
-// optimised poses replace the trajectory.
-void closeLoops(const LoopDetector& loops, const PoseGraphOptions& graph_options, SequenceSummary& summary) {
+// optimised poses replace the trajectory. Loops to a loaded map's keyframes tie the trajectory to those
+// keyframes, which are nodes held fixed (the map is not changed), as is the first tracked pose.
+void closeLoops(const LoopDetector& loops, const std::vector<FrameFeatures>& map_keyframes,
+                const PoseGraphOptions& graph_options, SequenceSummary& summary) {
+  std::map<int, std::size_t> map_node;  // map keyframe → node, for those with an accepted loop
+  for (const LoopCandidate& c : loops.candidates()) {
+    if (c.accepted && c.match_frame < 0) map_node.emplace(-1 - c.match_frame, 0);
+  }
   std::vector<Eigen::Isometry3d> poses;
-  for (const StampedPose& p : summary.trajectory) poses.push_back(p.pose);
-  std::vector<PoseGraphEdge> edges = odometryEdges(poses);
+  for (auto& [keyframe, node] : map_node) {
+    node = poses.size();
+    poses.push_back(map_keyframes[static_cast<std::size_t>(keyframe)].pose);
+  }
+  const std::size_t first = poses.size();
+  std::vector<Eigen::Isometry3d> run;
+  for (const StampedPose& p : summary.trajectory) run.push_back(p.pose);
+  poses.insert(poses.end(), run.begin(), run.end());
+  std::vector<PoseGraphEdge> edges = odometryEdges(run);
+  for (PoseGraphEdge& e : edges) {
+    e.from += static_cast<int>(first);
+    e.to += static_cast<int>(first);
+  }
   for (const LoopCandidate& c : loops.candidates()) {
     ++summary.loop_candidates;
     if (!c.accepted) continue;
     ++summary.loops_accepted;
-    edges.push_back({c.match_frame, c.query_frame, c.match_from_query, true});
+    summary.map_loops_accepted += c.match_frame < 0 ? 1 : 0;
+    const int from = c.match_frame < 0 ? static_cast<int>(map_node.at(-1 - c.match_frame))
+                                       : c.match_frame + static_cast<int>(first);
+    edges.push_back({from, c.query_frame + static_cast<int>(first), c.match_from_query, true});
   }
   summary.loops = loops.toJson();
   if (summary.loops_accepted == 0) return;
-  const std::vector<Eigen::Isometry3d> optimised = optimizePoseGraph(poses, edges, graph_options, &summary.pose_graph);
-  for (std::size_t i = 0; i < poses.size(); ++i) summary.trajectory[i].pose = optimised[i];
+  const std::vector<Eigen::Isometry3d> optimised =
+      optimizePoseGraph(poses, edges, graph_options, &summary.pose_graph, first + 1);
+  for (std::size_t i = 0; i < run.size(); ++i) summary.trajectory[i].pose = optimised[first + i];
 }
 
 // One local bundle adjustment: the window's new poses replace the trajectory's (the window is the last
@@ -135,7 +148,7 @@ void adjustLocally(LocalMapper& mapper, RgbdTracker& tracker, const features::Ca
   std::map<double, Eigen::Isometry3d> adjusted;
   const std::size_t n = mapper.window().size();
   for (std::size_t f = 0; f < n; ++f) {
-    const FrameFeatures& frame = mapper.window()[f];
+    const FrameFeatures& frame = mapper.window()[f].frame;
     StampedPose& pose = summary.trajectory[summary.trajectory.size() - n + f];
     if (pose.time != frame.time) throw std::logic_error("local mapping: window and trajectory disagree");
     pose.pose = frame.pose;
@@ -147,10 +160,15 @@ void adjustLocally(LocalMapper& mapper, RgbdTracker& tracker, const features::Ca
     return it->second;
   });
   nlohmann::json& totals = summary.local_mapping;
-  if (totals.is_null()) totals = {{"adjustments", 0}, {"points", 0}, {"observations", 0}, {"initial_cost", 0.0}, {"final_cost", 0.0}};
+  if (totals.is_null()) {
+    totals = {{"adjustments", 0}, {"points", 0}, {"observations", 0}, {"merged", 0}, {"culled", 0},
+              {"initial_cost", 0.0}, {"final_cost", 0.0}};
+  }
   totals["adjustments"] = totals["adjustments"].get<int>() + 1;
   totals["points"] = totals["points"].get<long>() + a.points;
   totals["observations"] = totals["observations"].get<long>() + a.observations;
+  totals["merged"] = totals["merged"].get<long>() + a.merged;
+  totals["culled"] = totals["culled"].get<long>() + a.culled;
   totals["initial_cost"] = totals["initial_cost"].get<double>() + a.initial_cost;
   totals["final_cost"] = totals["final_cost"].get<double>() + a.final_cost;
 }
@@ -186,40 +204,21 @@ nlohmann::json SequenceSummary::toJson() const {
           {"seconds", seconds}, {"fps", fps},         {"image_size", {width, height}},
           {"skipped_frames", skipped_frames}, {"loops_accepted", loops_accepted},
           {"loop_candidates", loop_candidates}, {"pose_graph", pose_graph.toJson()},
-          {"relocalisation", relocalisation}, {"map_keyframes", map_keyframes}, {"local_mapping", local_mapping}};
+          {"relocalisation", relocalisation}, {"relocalisations", relocalisations},
+          {"map_loops_accepted", map_loops_accepted}, {"map_keyframes", map_keyframes}, {"local_mapping", local_mapping}};
 }
 
 namespace {
 
-// The sequence's frame list after --start / --frames, every listed image checked to exist.
-std::vector<features::FramePaths> checkedFramePaths(const std::filesystem::path& dir, const SequenceOptions& options) {
-  std::vector<features::FramePaths> paths = features::readTumSequence(dir, options.association_s);
-  if (options.first_frame >= paths.size()) {
-    throw InputError((dir / "rgb.txt").string(), "the sequence has " + std::to_string(paths.size()) +
-                                                     " frames, none after skipping " + std::to_string(options.first_frame));
-  }
-  paths.erase(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(options.first_frame));
-  if (options.max_frames > 0 && paths.size() > options.max_frames) paths.resize(options.max_frames);
-  for (const features::FramePaths& p : paths) {
-    if (!std::filesystem::is_regular_file(p.rgb)) {
-      throw InputError((dir / "rgb.txt").string(), p.rgb.string() + ": image file not found", p.rgb_line);
-    }
-    if (!std::filesystem::is_regular_file(p.depth)) {
-      throw InputError((dir / "depth.txt").string(), p.depth.string() + ": image file not found", p.depth_line);
-    }
-  }
-  return paths;
-}
-
 // trajectory.txt, summary.json, frames.json, loops.json, points.ply and the top view of a finished run.
-void writeRunOutputs(const std::filesystem::path& dir, const SequenceOptions& options, const SequenceSummary& summary,
+void writeRunOutputs(const std::filesystem::path& sequence, const SequenceOptions& options, const SequenceSummary& summary,
                      const std::string& cloud, const std::filesystem::path& out_dir) {
   ensureDirectory(out_dir);
   writeTumTrajectory(out_dir / "trajectory.txt", summary.trajectory,
-                     "hnav slam run " + dir.filename().string() + " (" + options.descriptor + ", motion model " +
+                     "hnav slam run " + sequence.filename().string() + " (" + options.descriptor + ", motion model " +
                          motionModelName(options.tracker.motion_model) + ")");
   nlohmann::json document = summary.toJson();
-  document["sequence"] = dir.string();
+  document["sequence"] = sequence.string();
   document["descriptor"] = options.descriptor;
   document["motion_model"] = motionModelName(options.tracker.motion_model);
   document["max_depth_m"] = options.tracker.max_depth_m;
@@ -239,13 +238,71 @@ void writeRunOutputs(const std::filesystem::path& dir, const SequenceOptions& op
   writeTopView(out_dir / "trajectory_top_view.png", title, {line}, {}, 2);
 }
 
+// Tracks one frame. Until the loaded map has placed the run, the frame is only looked up in it; a frame the
+// tracker cannot place is looked up among the keyframes (options.relocalise_lost) and tracking restarts there,
+// `relocalised` then saying where.
+TrackResult placeAndTrack(const features::RgbdFrame& frame, double time, const features::Descriptor& descriptor,
+                          const SequenceOptions& options, RgbdTracker& tracker, MapRelocaliser* relocaliser,
+                          bool& placed, int& attempts, SequenceSummary& summary, nlohmann::json& relocalised) {
+  TrackResult result;
+  if (!placed) {
+    // Until a place of the loaded map is recognised, frames are only looked up in it.
+    ++attempts;
+    const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, time, descriptor, options.tracker));
+    if (found.success) {
+      tracker.setStartPose(found.pose);
+      summary.relocalisation = found.toJson();
+      summary.relocalisation["time"] = time;
+      summary.relocalisation["attempts"] = attempts;
+      placed = true;
+    } else {
+      result.reason = "not relocalised in the loaded map: " + found.reason;
+    }
+  }
+  if (placed) result = tracker.track(frame, time);
+  if (placed && !result.tracked && options.relocalise_lost && relocaliser->size() > 0) {
+    // Lost: none of the kept frames fits; look the frame up among the keyframes and start again there.
+    const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, time, descriptor, options.tracker));
+    if (found.success) {
+      tracker.restart(found.pose);
+      result = tracker.track(frame, time);
+      relocalised = found.toJson();
+      relocalised["time"] = time;
+      summary.relocalisations.push_back(relocalised);
+    } else {
+      result.reason += "; not relocalised: " + found.reason;
+    }
+  }
+  return result;
+}
+
 }  // namespace
 
 SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
                             const SequenceOptions& options, const std::filesystem::path& out_dir,
                             Progress* progress) {
   requireValid(options, "slam options");
-  const std::vector<features::FramePaths> paths = checkedFramePaths(dir, options);
+  const TumDirectorySource source(dir, camera, options.association_s, options.first_frame, options.max_frames);
+  return runSequence(source, options, out_dir, progress);
+}
+
+std::unique_ptr<FrameSource> openSequenceDirectory(const std::filesystem::path& sequence,
+                                                   const std::filesystem::path& camera_file,
+                                                   const SequenceOptions& options) {
+  requireValid(options, "slam options");
+  if (!std::filesystem::exists(sequence)) throw InputError(sequence.string(), "no such file or directory");
+  if (std::filesystem::is_regular_file(sequence)) {
+    throw InputError(sequence.string(), "a file, not a TUM sequence directory (reading rosbags needs hnav built "
+                                        "with ROS 1's rosbag)");
+  }
+  if (camera_file.empty()) throw InputError("--camera", "a sequence directory needs the camera YAML");
+  return std::make_unique<TumDirectorySource>(sequence, features::loadCameraIntrinsics(camera_file),
+                                              options.association_s, options.first_frame, options.max_frames);
+}
+
+SequenceSummary runSequence(const FrameSource& source, const SequenceOptions& options,
+                            const std::filesystem::path& out_dir, Progress* progress) {
+  requireValid(options, "slam options");
   std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
   RgbdTracker tracker(descriptor, options.tracker);
   const std::shared_ptr<const BinaryVocabulary> vocabulary = loadVocabulary(options);
@@ -254,15 +311,23 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
       options.local_mapping.enabled ? std::make_unique<LocalMapper>(options.local_mapping) : nullptr;
   std::vector<MapKeyframe> keyframes;   // of the saved map: the loaded map's, then this run's
   std::vector<std::size_t> keyframe_of;  // trajectory index of each of this run's keyframes
-  std::unique_ptr<MapRelocaliser> relocaliser;
   SlamMap loaded;
   if (!options.load_map.empty()) {
     loaded = loadMapFor(options, *descriptor);
+    if (!options.save_map.empty()) keyframes = loaded.keyframes;
+  }
+  std::vector<FrameFeatures> map_keyframes;  // the loaded map's, for loops to it
+  for (const MapKeyframe& k : loaded.keyframes) map_keyframes.push_back(k.features);
+  if (loops && options.map_loops) loops->addMapPlaces(map_keyframes);
+  // The keyframes a frame is looked up in: the loaded map's, then (to be placed again after tracking was
+  // lost) every map_every-th tracked frame of this run.
+  std::unique_ptr<MapRelocaliser> relocaliser;
+  if (!options.load_map.empty() || options.relocalise_lost) {
     relocaliser = std::make_unique<MapRelocaliser>(loaded, vocabulary,
                                                    vocabulary ? makeRecognizer(options, *vocabulary) : nullptr,
                                                    options.loops, options.relocalisation_candidates);
-    if (!options.save_map.empty()) keyframes = loaded.keyframes;
   }
+  bool placed = options.load_map.empty();  // tracking runs in the world frame (the loaded map's once relocalised)
   const std::size_t loaded_keyframes = keyframes.size();
   SequenceSummary summary;
   std::string cloud;
@@ -270,48 +335,31 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
   const auto start = std::chrono::steady_clock::now();
   // The next frame is decoded on a second thread while this one is tracked (PNG decoding costs about as much
   // as tracking); the results do not depend on it.
-  const auto load = [&](std::size_t i) {
-    return std::async(std::launch::async, [&paths, &camera, i] {
-      return features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
-    });
+  const auto load = [&source](std::size_t i) {
+    return std::async(std::launch::async, [&source, i] { return source.load(i); });
   };
+  const std::size_t frames = source.size();
+  if (frames == 0) throw InputError(source.path().string(), "the sequence has no frames");
   std::future<features::RgbdFrame> next = load(0);
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const features::FramePaths& p = paths[i];
-    features::RgbdFrame frame;
-    try {
-      frame = next.get();
-    } catch (const InputError& e) {
-      rethrowAtListLine(e, dir, p);
-    }
-    if (i + 1 < paths.size()) next = load(i + 1);
+  for (std::size_t i = 0; i < frames; ++i) {
+    const double time = source.timestamp(i);
+    features::RgbdFrame frame = next.get();
+    if (i + 1 < frames) next = load(i + 1);
     if (i == 0) {
       summary.width = frame.width();
       summary.height = frame.height();
     } else if (frame.width() != summary.width || frame.height() != summary.height) {
-      throw InputError((dir / "rgb.txt").string(), p.rgb.filename().string() + ": image size differs from the first frame's",
-                       p.rgb_line);
+      source.fail(i, "image size differs from the first frame's");
     }
-    TrackResult result;
-    if (relocaliser && summary.relocalisation.is_null()) {
-      // Until a place of the loaded map is recognised, frames are only looked up in it.
-      ++attempts;
-      const Relocalisation found = relocaliser->relocalise(extractFeatures(frame, p.timestamp, *descriptor, options.tracker));
-      if (found.success) {
-        tracker.setStartPose(found.pose);
-        summary.relocalisation = found.toJson();
-        summary.relocalisation["time"] = p.timestamp;
-        summary.relocalisation["attempts"] = attempts;
-      } else {
-        result.reason = "not relocalised in the loaded map: " + found.reason;
-      }
-    }
-    if (!relocaliser || !summary.relocalisation.is_null()) result = tracker.track(frame, p.timestamp);
+    nlohmann::json relocalised;
+    const TrackResult result = placeAndTrack(frame, time, *descriptor, options, tracker, relocaliser.get(),
+                                             placed, attempts, summary, relocalised);
     nlohmann::json entry = result.toJson();
-    entry["time"] = p.timestamp;
+    entry["time"] = time;
+    if (!relocalised.is_null()) entry["relocalised"] = relocalised;
     summary.log.push_back(entry);
     if (result.tracked) {
-      summary.trajectory.push_back({p.timestamp, result.pose});
+      summary.trajectory.push_back({time, result.pose});
       ++summary.tracked;
       if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
       if (loops) loops->process(tracker.history().front(), static_cast<int>(summary.trajectory.size()) - 1);
@@ -319,30 +367,40 @@ SequenceSummary runSequence(const std::filesystem::path& dir, const features::Ca
         mapper->add(tracker.history().front(), result);
         if (mapper->due()) adjustLocally(*mapper, tracker, frame.camera, summary);
       }
-      if (!options.save_map.empty() && (summary.tracked - 1) % static_cast<std::size_t>(options.map_every) == 0) {
-        keyframes.push_back({tracker.history().front(), {}});
-        keyframe_of.push_back(summary.trajectory.size() - 1);
+      if ((summary.tracked - 1) % static_cast<std::size_t>(options.map_every) == 0) {
+        if (options.relocalise_lost) relocaliser->add(tracker.history().front());
+        if (!options.save_map.empty()) {
+          keyframes.push_back({tracker.history().front(), {}});
+          keyframe_of.push_back(summary.trajectory.size() - 1);
+        }
       }
     } else {
       ++summary.skipped;
     }
-    if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(paths.size()), "tracking");
+    if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(frames), "tracking");
   }
-  summary.frames = paths.size();
+  summary.frames = frames;
   summary.odometry = summary.trajectory;
-  if (loops) closeLoops(*loops, options.pose_graph, summary);
+  if (loops) closeLoops(*loops, map_keyframes, options.pose_graph, summary);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.fps = summary.seconds > 0.0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
-  if (relocaliser && summary.relocalisation.is_null()) {
+  if (!options.load_map.empty() && summary.relocalisation.is_null()) {
     summary.relocalisation = {{"success", false}, {"attempts", attempts}};
   }
   if (!options.save_map.empty()) {
     for (std::size_t k = 0; k < keyframe_of.size(); ++k) {
       keyframes[loaded_keyframes + k].features.pose = summary.trajectory[keyframe_of[k]].pose;  // after loop closing
     }
+    if (mapper) {  // keyframes local mapping dropped as redundant stay out of the map
+      const std::vector<double>& culled = mapper->culledTimes();
+      std::erase_if(keyframes, [&](const MapKeyframe& k) {
+        return &k >= keyframes.data() + loaded_keyframes &&
+               std::find(culled.begin(), culled.end(), k.features.time) != culled.end();
+      });
+    }
     saveRunMap(options, vocabulary, *descriptor, std::move(keyframes), summary);
   }
-  if (!out_dir.empty()) writeRunOutputs(dir, options, summary, cloud, out_dir);
+  if (!out_dir.empty()) writeRunOutputs(source.path(), options, summary, cloud, out_dir);
   return summary;
 }
 
@@ -366,15 +424,10 @@ std::vector<cv::Mat> collectTrainingFrames(const std::vector<std::filesystem::pa
   std::vector<cv::Mat> frames;
   for (const std::filesystem::path& dir : sequences) {
     const features::CameraIntrinsics camera = features::loadCameraIntrinsics(dir / "camera.yaml");
-    const std::vector<features::FramePaths> paths = features::readTumSequence(dir);
-    for (std::size_t i = 0; i < paths.size(); i += static_cast<std::size_t>(data.every)) {
-      features::RgbdFrame frame;
-      try {
-        frame = features::loadRgbdFrame(paths[i].rgb, paths[i].depth, camera);
-      } catch (const InputError& e) {
-        rethrowAtListLine(e, dir, paths[i]);
-      }
-      const FrameFeatures f = extractFeatures(frame, paths[i].timestamp, *descriptor, options);
+    const TumDirectorySource source(dir, camera, 0.02, 0, 0);
+    for (std::size_t i = 0; i < source.size(); i += static_cast<std::size_t>(data.every)) {
+      const features::RgbdFrame frame = source.load(i);
+      const FrameFeatures f = extractFeatures(frame, source.timestamp(i), *descriptor, options);
       if (!f.descriptors.empty()) frames.push_back(f.descriptors);
     }
   }

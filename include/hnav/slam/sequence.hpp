@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "hnav/core/progress.hpp"
 #include "hnav/core/trajectory.hpp"
 #include "hnav/slam/fabmap.hpp"
+#include "hnav/slam/frame_source.hpp"
 #include "hnav/slam/local_mapping.hpp"
 #include "hnav/slam/loop_closing.hpp"
 #include "hnav/slam/map.hpp"
@@ -34,7 +36,7 @@ struct SequenceOptions {
   LoopOptions loops;
   FabMapOptions fabmap;
   PoseGraphOptions pose_graph;
-  LocalMappingOptions local_mapping;      ///< local bundle adjustment (off by default)
+  LocalMappingOptions local_mapping;      ///< local bundle adjustment, point merging, keyframe culling (on by default)
   /// Set: the run starts by relocalising in this map (map.hpp) and tracks on in its frame; frames before the
   /// first relocalised one are skipped.
   std::filesystem::path load_map;
@@ -43,6 +45,12 @@ struct SequenceOptions {
   std::filesystem::path save_map;
   int map_every = 5;                      ///< a keyframe of the saved map every N tracked frames
   int relocalisation_candidates = 5;      ///< the recogniser's best N keyframes are verified (no vocabulary: all)
+  /// A frame the tracker cannot place (none of its kept frames fits) is looked up among the loaded map's and
+  /// this run's keyframes (every map_every-th tracked frame), and tracking starts again from there.
+  bool relocalise_lost = true;
+  /// With a vocabulary and load_map: the loaded map's keyframes are places of loop detection, and loops to
+  /// them tie the trajectory to the (fixed) map in the pose graph.
+  bool map_loops = true;
   bool isValid(std::string* why) const;
 };
 
@@ -61,6 +69,9 @@ struct SequenceSummary {
   std::size_t loop_candidates = 0;
   PoseGraphSummary pose_graph;
   nlohmann::json relocalisation;          ///< with load_map: Relocalisation::toJson of the first success + "time", "attempts"
+  /// Every relocalisation after tracking was lost: Relocalisation::toJson + "time".
+  nlohmann::json relocalisations = nlohmann::json::array();
+  std::size_t map_loops_accepted = 0;     ///< accepted loops to a loaded map's keyframes
   std::size_t map_keyframes = 0;
   /// Local bundle adjustments run, and their totals: {"adjustments", "points", "observations", "initial_cost",
   /// "final_cost"} (null when local mapping is off).
@@ -77,5 +88,18 @@ struct SequenceSummary {
 SequenceSummary runSequence(const std::filesystem::path& dir, const features::CameraIntrinsics& camera,
                             const SequenceOptions& options, const std::filesystem::path& out_dir,
                             Progress* progress = nullptr);
+
+/// `hnav slam run SEQ`'s source without rosbag support: the TUM sequence directory SEQ with the camera YAML
+/// `camera_file` and the options' frame selection. Throws InputError for an empty camera_file ("--camera") or
+/// when SEQ is a file (a rosbag needs hnav built with ROS 1's rosbag: hnav/slam/rosbag_source.hpp).
+std::unique_ptr<FrameSource> openSequenceDirectory(const std::filesystem::path& sequence,
+                                                   const std::filesystem::path& camera_file,
+                                                   const SequenceOptions& options);
+
+/// runSequence over any frame source (a TUM directory, a rosbag): the same frames give the same run. The source
+/// has already applied first_frame / max_frames; association_s is the source's too. Errors about a frame name
+/// where the source stores it.
+SequenceSummary runSequence(const FrameSource& source, const SequenceOptions& options,
+                            const std::filesystem::path& out_dir, Progress* progress = nullptr);
 
 }  // namespace hnav::slam
