@@ -8,6 +8,11 @@ endif()
 if(HNAV_WERROR)
   target_compile_options(hnav_options INTERFACE -Werror)
 endif()
+# A unity build (CMAKE_UNITY_BUILD, used by CI for the sanitizer suite) includes each .cpp into a batch file, so
+# GCC sees classes defined in a .cpp as defined in a header and warns about their anonymous-namespace members.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(hnav_options INTERFACE -Wno-subobject-linkage)
+endif()
 if(HNAV_SANITIZE)
   target_compile_options(hnav_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                 -fno-sanitize-recover=undefined)

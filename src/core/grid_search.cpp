@@ -14,7 +14,7 @@
 namespace hnav {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfCost = std::numeric_limits<double>::infinity();
 
 std::string cellText(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
 
@@ -143,7 +143,7 @@ void GridSearcher::checkInside(Cell c, const char* what) const {
 
 void GridSearcher::nextGeneration() {
   if (nodes_.size() != open_.size()) {
-    nodes_.assign(open_.size(), NodeState{kInf, 0, 0});
+    nodes_.assign(open_.size(), NodeState{kInfCost, 0, 0});
     generation_ = 0;
   }
   if (++generation_ >= (std::uint32_t{1} << 31)) {  // 2·generation would wrap: forget every old mark
@@ -164,7 +164,7 @@ void GridSearcher::setTraversable(Cell c, bool open) {
 // it was queued) are skipped by comparing the queued key with the cell's distance.
 void GridSearcher::fillField(std::span<const Cell> sources, bool want_labels) {
   for (const Cell& c : sources) checkInside(c, "gridDijkstra");
-  field_.assign(open_.size(), kInf);
+  field_.assign(open_.size(), kInfCost);
   field_label_.assign(want_labels ? open_.size() : 0, -1);
   struct Entry {
     double key;
@@ -211,12 +211,12 @@ void GridSearcher::fillField(std::span<const Cell> sources, bool want_labels) {
 void GridSearcher::computeField(std::span<const Cell> sources) { fillField(sources, false); }
 
 double GridSearcher::fieldDistance(Cell c) const noexcept {
-  if (field_.empty() || c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return kInf;
+  if (field_.empty() || c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return kInfCost;
   return field_[paddedIndex(c)];
 }
 
 std::optional<GridPath> GridSearcher::fieldPath(Cell goal) const {
-  if (!(fieldDistance(goal) < kInf)) return std::nullopt;
+  if (!(fieldDistance(goal) < kInfCost)) return std::nullopt;
   const double* dist = field_.data();
   const std::uint8_t* open = open_.data();
   GridPath path;
@@ -225,7 +225,7 @@ std::optional<GridPath> GridSearcher::fieldPath(Cell goal) const {
   path.cells.push_back(goal);
   while (dist[p] > 0.0) {
     std::uint32_t best = p;
-    double best_value = kInf;
+    double best_value = kInfCost;
     forEachMove(open, p, stride_, [&](std::int64_t q, double cost, int, int) {
       const double value = dist[q] + cost;
       if (dist[q] < dist[p] && value < best_value) best_value = value, best = static_cast<std::uint32_t>(q);
@@ -331,7 +331,7 @@ std::optional<GridPath> descendDistanceField(const GridMask& traversable, const 
   if (!traversable.inBounds(from)) {
     throw std::logic_error("descendDistanceField: cell " + cellText(from) + " is outside the grid");
   }
-  if (!(distance[from] < kInf)) return std::nullopt;
+  if (!(distance[from] < kInfCost)) return std::nullopt;
   auto open = [&](int x, int y) { return traversable.inBounds(x, y) && traversable(x, y) != 0; };
   if (!open(from.x, from.y)) {
     throw std::logic_error("descendDistanceField: finite distance on blocked cell " + cellText(from));
@@ -341,7 +341,7 @@ std::optional<GridPath> descendDistanceField(const GridMask& traversable, const 
   Cell c = from;
   while (distance[c] > 0.0) {
     Cell best = c;
-    double best_value = kInf;
+    double best_value = kInfCost;
     double best_step = 0.0;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {

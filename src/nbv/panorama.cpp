@@ -91,7 +91,7 @@ void main() {
 })";
 
 // Obstacles only fill the depth buffer (the thesis's "obstacles (depth only)"); their label is the cleared 0.
-const char* kDepthFragment = R"(#version 320 es
+const char* kFaceDepthFragment = R"(#version 320 es
 void main() {})";
 
 const char* kScreenVertex = R"(#version 320 es
@@ -165,9 +165,9 @@ GlPanorama::GlPanorama(gl::Context& context, const scene::Scene& scene, const sc
   m.label_program.emplace(m.layered ? gl::Program::graphics(kLayeredVertex, kLayeredGeometry, kLabelFragment,
                                                             "nbv/panorama.cpp (layered cube map)")
                                     : gl::Program::graphics(kFaceVertex, kLabelFragment, "nbv/panorama.cpp (cube face)"));
-  m.depth_program.emplace(m.layered ? gl::Program::graphics(kLayeredVertex, kLayeredGeometry, kDepthFragment,
+  m.depth_program.emplace(m.layered ? gl::Program::graphics(kLayeredVertex, kLayeredGeometry, kFaceDepthFragment,
                                                             "nbv/panorama.cpp (layered cube map depth)")
-                                    : gl::Program::graphics(kFaceVertex, kDepthFragment, "nbv/panorama.cpp (cube face depth)"));
+                                    : gl::Program::graphics(kFaceVertex, kFaceDepthFragment, "nbv/panorama.cpp (cube face depth)"));
   m.label_program->use();
   glUniform1i(m.label_program->uniform("observed"), 0);
   m.equirect_program.use();

@@ -57,7 +57,7 @@ bool addPrimitives(const urdf::Link& link, Mesh& mesh) {
   return any;
 }
 
-struct Builder {
+struct UrdfBuilder {
   const urdf::ModelInterface& model;
   const LoadOptions& options;
   Scene& scene;
@@ -136,7 +136,7 @@ Scene loadUrdf(const std::filesystem::path& path, const LoadOptions& options) {
   if (!model || !model->getRoot()) throw InputError(path.string(), "not a valid URDF robot (urdfdom rejected it)");
   Scene scene;
   scene.source = path.string();
-  Builder builder{*model, options, scene};
+  UrdfBuilder builder{*model, options, scene};
   builder.addLink(model->getRoot(), -1, nullptr);
   scene.classify(options.semantic);
   scene.validate();

@@ -1,4 +1,5 @@
 #include "hnav/viz/plot.hpp"
+#include "plot_values.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -132,8 +133,8 @@ void Plot::addBars(const std::vector<std::string>& categories, std::string serie
 }
 
 namespace {
-bool usable(double y, bool log_y) { return std::isfinite(y) && (!log_y || y > 0.0); }
-bool usableError(double e) { return std::isfinite(e) && e > 0.0; }
+using plot_values::usable;
+using plot_values::usableError;
 }  // namespace
 
 bool Plot::hasData() const {

@@ -11,6 +11,7 @@
 #include "hnav/core/io.hpp"
 #include "hnav/viz/html_report.hpp"
 #include "hnav/viz/plot.hpp"
+#include "plot_values.hpp"
 
 #include "cairo_support.hpp"
 
@@ -67,8 +68,8 @@ bool segmentHitsBox(double ax, double ay, double bx, double by, const Box& box) 
   return true;
 }
 
-bool usable(double y, bool log_y) { return std::isfinite(y) && (!log_y || y > 0.0); }
-bool usableError(double e) { return std::isfinite(e) && e > 0.0; }
+using plot_values::usable;
+using plot_values::usableError;
 
 }  // namespace
 

@@ -42,11 +42,7 @@ struct Case {
   std::string flag;
 };
 
-int countLines(const std::string& s) {
-  int n = 0;
-  for (const char c : s) n += c == '\n';
-  return n;
-}
+using hnav::testing::countLines;
 
 // The systems this hnav was built with (modules can be left out), from the commands `hnav --help` lists.
 std::vector<std::string> builtSystems(const std::filesystem::path& scratch) {

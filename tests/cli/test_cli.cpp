@@ -19,11 +19,7 @@ using hnav::testing::CliResult;
 using hnav::testing::runCli;
 using hnav::testing::TempDir;
 
-int countLines(const std::string& s) {
-  int n = 0;
-  for (const char c : s) n += c == '\n';
-  return n;
-}
+using hnav::testing::countLines;
 
 TEST(Cli, VersionAndHelp) {
   TempDir dir;

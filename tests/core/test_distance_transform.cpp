@@ -17,7 +17,7 @@
 namespace hnav {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfDistance = std::numeric_limits<double>::infinity();
 
 GridMask randomObstacles(std::mt19937& rng, int width, int height, double fraction) {
   GridMask mask(width, height, 0);
@@ -34,7 +34,7 @@ Grid2D<double> bruteForceSquared(const GridMask& obstacles) {
       if (obstacles(x, y) != 0) sites.push_back(Cell{x, y});
     }
   }
-  Grid2D<double> out(obstacles.width(), obstacles.height(), kInf);
+  Grid2D<double> out(obstacles.width(), obstacles.height(), kInfDistance);
   for (int y = 0; y < obstacles.height(); ++y) {
     for (int x = 0; x < obstacles.width(); ++x) {
       for (const Cell& s : sites) {

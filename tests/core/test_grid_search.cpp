@@ -17,7 +17,7 @@
 namespace hnav {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfCost = std::numeric_limits<double>::infinity();
 constexpr double kTol = 1e-9;
 
 GridMask randomMask(std::mt19937& rng, int width, int height, double blocked_fraction) {
@@ -113,8 +113,8 @@ TEST(GridSearch, DijkstraMatchesGraphDijkstraOnRandomGrids) {
       for (const Cell& c : sources) single.push_back(gridDijkstra(mask, std::vector<Cell>{c}));
       for (std::size_t i = 0; i < mask.size(); ++i) {
         const double expected = reference.distance[i];
-        if (expected == kInf) {
-          EXPECT_EQ(d[i], kInf);
+        if (expected == kInfCost) {
+          EXPECT_EQ(d[i], kInfCost);
           EXPECT_EQ(label[i], -1);
           continue;
         }
@@ -134,15 +134,15 @@ TEST(GridSearch, BlockedSourcesAreIgnoredAndOutsideSourcesThrow) {
   Grid2D<int> label;
   const std::vector<Cell> sources = {Cell{2, 0}, Cell{4, 0}};
   const Grid2D<double> d = gridDijkstra(mask, sources, &label);
-  EXPECT_EQ(d(2, 0), kInf);
+  EXPECT_EQ(d(2, 0), kInfCost);
   EXPECT_EQ(label(2, 0), -1);
-  EXPECT_EQ(d(0, 0), kInf);  // cut off by the wall
+  EXPECT_EQ(d(0, 0), kInfCost);  // cut off by the wall
   EXPECT_DOUBLE_EQ(d(3, 0), 1.0);
   EXPECT_EQ(label(3, 0), 1);
   const std::vector<Cell> outside = {Cell{5, 0}};
   EXPECT_THROW(gridDijkstra(mask, outside), std::logic_error);
   const Grid2D<double> none = gridDijkstra(mask, std::span<const Cell>{});
-  for (std::size_t i = 0; i < none.size(); ++i) EXPECT_EQ(none[i], kInf);
+  for (std::size_t i = 0; i < none.size(); ++i) EXPECT_EQ(none[i], kInfCost);
 }
 
 TEST(GridSearch, CornerCuttingIsRefused) {
@@ -152,7 +152,7 @@ TEST(GridSearch, CornerCuttingIsRefused) {
   pinch(1, 0) = 0;
   pinch(0, 1) = 0;
   EXPECT_FALSE(gridAStar(pinch, Cell{0, 0}, Cell{1, 1}).has_value());
-  EXPECT_EQ(gridDijkstra(pinch, std::vector<Cell>{Cell{0, 0}})(1, 1), kInf);
+  EXPECT_EQ(gridDijkstra(pinch, std::vector<Cell>{Cell{0, 0}})(1, 1), kInfCost);
 
   // One wall beside the diagonal is enough to forbid it: the path goes around, length 2, not √2.
   GridMask corner(2, 2, 1);
@@ -179,7 +179,7 @@ TEST(GridSearch, AStarEqualsDijkstraOnRandomGrids) {
       const auto path = searcher.aStar(a, b);
       const auto fresh = gridAStar(mask, a, b);
       ASSERT_EQ(path.has_value(), fresh.has_value());
-      if (field[b] == kInf) {
+      if (field[b] == kInfCost) {
         EXPECT_FALSE(path.has_value());
         continue;
       }
@@ -239,7 +239,7 @@ TEST(GridSearch, DescendingTheFieldGivesShortestPathsToTheNearestSource) {
     for (int query = 0; query < 30; ++query) {
       const Cell from = randomCell(rng, mask);
       const auto path = descendDistanceField(mask, field, from);
-      if (field[from] == kInf) {
+      if (field[from] == kInfCost) {
         EXPECT_FALSE(path.has_value());
         continue;
       }
@@ -284,8 +284,8 @@ TEST(GridSearch, KeptFieldFollowsMaskEditsAndGivesShortestPaths) {
     for (std::size_t i = 0; i < mask.size(); ++i) {
       const Cell c = mask.cellOf(i);
       const double expected = reference.distance[i];
-      if (expected == kInf) {
-        EXPECT_EQ(searcher.fieldDistance(c), kInf);
+      if (expected == kInfCost) {
+        EXPECT_EQ(searcher.fieldDistance(c), kInfCost);
         EXPECT_FALSE(searcher.fieldPath(c).has_value());
         continue;
       }
@@ -295,9 +295,9 @@ TEST(GridSearch, KeptFieldFollowsMaskEditsAndGivesShortestPaths) {
       expectValidPath(mask, *path, source, c);
       EXPECT_NEAR(path->length_cells, expected, kTol);
     }
-    EXPECT_EQ(searcher.fieldDistance(Cell{-1, 0}), kInf);
+    EXPECT_EQ(searcher.fieldDistance(Cell{-1, 0}), kInfCost);
     searcher.setTraversable(source, false);  // an edit makes the field stale
-    EXPECT_EQ(searcher.fieldDistance(source), kInf);
+    EXPECT_EQ(searcher.fieldDistance(source), kInfCost);
   }
 }
 

@@ -18,13 +18,7 @@ namespace {
 using test::toGoal;
 using test::towards;
 
-StreetEdge edge(int from, int to, int street, std::vector<Eigen::Vector2d> polyline = {}) {
-  StreetEdge e;
-  e.from = from, e.to = to, e.street = street;
-  e.category = StreetCategory::kResidential;
-  e.polyline = std::move(polyline);
-  return e;
-}
+using test::edge;
 
 // Arriving northwards at (0, 0) on Main Street: Main Street goes on north, Jengerstraße leaves twice on the right,
 // 72° (node 3) and 100° (node 4) off the way ahead.

@@ -10,16 +10,12 @@
 #include "hnav/directions/instruction_mdp.hpp"
 #include "hnav/directions/street_grid.hpp"
 #include "hnav/directions/text_rules.hpp"
+#include "junction_maps.hpp"
 
 namespace hnav::directions {
 namespace {
 
-// A residential street's edge from node `from` to `to`.
-StreetEdge edge(int from, int to, int street) {
-  StreetEdge e;
-  e.from = from, e.to = to, e.street = street, e.category = StreetCategory::kResidential;
-  return e;
-}
+using test::edge;
 
 // Main Street runs north through (0, 0); Oak Street leaves it there to the east. A bakery stands by the goal.
 struct OakCorner {

@@ -17,7 +17,7 @@ namespace {
 using testing::GlSuite;
 using testing::randomObstacles;
 
-constexpr double kResolution = 0.05;
+constexpr double kCellSize = 0.05;
 
 // A blob map's inflation costs with a free start near the middle.
 struct Instance {
@@ -29,8 +29,8 @@ Instance blobInstance(int width, int height, std::uint64_t seed) {
   Instance in;
   CostMapOptions cost_options;
   cost_options.cost_distance = 0.06;
-  in.cost = costMapCpu(randomObstacles(width, height, width * height / 80, seed), kResolution, cost_options).cost;
-  in.options.resolution = kResolution;
+  in.cost = costMapCpu(randomObstacles(width, height, width * height / 80, seed), kCellSize, cost_options).cost;
+  in.options.resolution = kCellSize;
   for (int r = 0; r < width; ++r) {
     const Cell c{width / 2 + r % 5, height / 2 + r / 5};
     if (in.cost.inBounds(c) && std::isfinite(in.cost[c])) {
@@ -105,7 +105,7 @@ TEST_F(ShortestPathsGl, PingPongEqualsDijkstra) {
       paths.download(field);
       EXPECT_TRUE(field.converged);
       EXPECT_GT(field.passes, std::max(w, h) / 4);
-      EXPECT_LE(relativeDistanceError(field.distance, cpu, kResolution), 1e-5) << w << "x" << h << " d" << delay;
+      EXPECT_LE(relativeDistanceError(field.distance, cpu, kCellSize), 1e-5) << w << "x" << h << " d" << delay;
       EXPECT_EQ(field.distance[in.options.start], 0.0f);
     }
   }
@@ -125,7 +125,7 @@ TEST_F(ShortestPathsGl, TransformFeedbackEqualsDijkstra) {
     paths.download(field);
     EXPECT_TRUE(field.converged);
     EXPECT_GE(field.queued, static_cast<std::size_t>(w));
-    EXPECT_LE(relativeDistanceError(field.distance, cpu, kResolution), 1e-5) << w << "x" << h;
+    EXPECT_LE(relativeDistanceError(field.distance, cpu, kCellSize), 1e-5) << w << "x" << h;
     // A second run on the same upload starts from scratch.
     DistanceField again = paths.runTransformFeedback(in.options);
     paths.download(again);

@@ -18,6 +18,13 @@ struct CliResult {
   std::string err;
 };
 
+/// The number of lines (newlines) in s: the CLI's error contract is one line.
+inline int countLines(const std::string& s) {
+  int n = 0;
+  for (const char c : s) n += c == '\n';
+  return n;
+}
+
 inline std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
