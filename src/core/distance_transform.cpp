@@ -11,7 +11,7 @@
 namespace hnav {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfDistance = std::numeric_limits<double>::infinity();
 
 /// Scratch space for the 1D transform: parabola apexes and the boundaries between them.
 struct Envelope {
@@ -31,12 +31,12 @@ void transform1d(double* f, int n, Envelope& env) {
   int k = -1;
   for (int q = 0; q < n; ++q) {
     const double fq = f[q];
-    if (fq == kInf) continue;
+    if (fq == kInfDistance) continue;
     if (k < 0) {
       k = 0;
       v[0] = q;
-      z[0] = -kInf;
-      z[1] = kInf;
+      z[0] = -kInfDistance;
+      z[1] = kInfDistance;
       continue;
     }
     const double dq = static_cast<double>(q);
@@ -53,7 +53,7 @@ void transform1d(double* f, int n, Envelope& env) {
     ++k;
     v[k] = q;
     z[k] = s;
-    z[k + 1] = kInf;
+    z[k + 1] = kInfDistance;
   }
   if (k < 0) return;  // no finite site: stays +inf
   double* d = env.result.data();
@@ -71,7 +71,7 @@ void transform1d(double* f, int n, Envelope& env) {
 Grid2D<double> squaredEuclideanDistanceTransform(const GridMask& obstacles) {
   const int width = obstacles.width();
   const int height = obstacles.height();
-  Grid2D<double> squared(width, height, kInf);
+  Grid2D<double> squared(width, height, kInfDistance);
 
   // Columns: on a binary function the 1D transform is the squared offset to the nearest obstacle in the column,
   // found by one sweep up and one down. All columns are swept together, row by row, so memory is read in order.

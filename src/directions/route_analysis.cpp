@@ -8,7 +8,7 @@
 namespace hnav::directions {
 namespace {
 
-constexpr double kDeg = kPi / 180.0;
+constexpr double kRadPerDeg = kPi / 180.0;
 constexpr double kForkDeg = 60.0;        // branches this close to straight on are "ahead" at a fork
 
 bool sameClass(TurnDirection a, TurnDirection b) { return a == b; }
@@ -32,7 +32,7 @@ int unambiguousCardinal(double heading, const std::vector<double>& others) {
 }  // namespace
 
 TurnDirection classifyTurn(double angle) {
-  const double a = std::abs(angle) / kDeg;
+  const double a = std::abs(angle) / kRadPerDeg;
   const bool left = angle > 0;
   if (a < 25.0) return TurnDirection::kStraight;
   if (a < 60.0) return left ? TurnDirection::kSlightLeft : TurnDirection::kSlightRight;
@@ -41,7 +41,7 @@ TurnDirection classifyTurn(double angle) {
 }
 
 double compassBearing(double heading) {
-  double b = 90.0 - heading / kDeg;
+  double b = 90.0 - heading / kRadPerDeg;
   b = std::fmod(b, 360.0);
   return b < 0 ? b + 360.0 : b;
 }
@@ -54,7 +54,7 @@ double roundedDistance(double metres) {
 int landmarkDirection(const Eigen::Vector2d& from, double heading, const Eigen::Vector2d& landmark) {
   const Eigen::Vector2d d = landmark - from;
   if (d.norm() < 1e-9) return 0;
-  const double a = std::abs(angleDifference(heading, std::atan2(d.y(), d.x()))) / kDeg;
+  const double a = std::abs(angleDifference(heading, std::atan2(d.y(), d.x()))) / kRadPerDeg;
   return a < 60.0 ? 0 : a <= 120.0 ? 1 : 2;
 }
 
@@ -104,7 +104,7 @@ void findLandmarks(const std::vector<Landmark>& landmarks, const DecisionPoint& 
     const double dist = v.norm();
     if (dist < 30.0 || dist > options.head_towards_max_m) continue;
     if (landmarks[l].saliency < options.head_towards_min_saliency) continue;
-    if (std::abs(angleDifference(d.heading_out, std::atan2(v.y(), v.x()))) > options.head_towards_cone_deg * kDeg) {
+    if (std::abs(angleDifference(d.heading_out, std::atan2(v.y(), v.x()))) > options.head_towards_cone_deg * kRadPerDeg) {
       continue;
     }
     p.heading_landmarks.push_back(l);
@@ -129,7 +129,7 @@ int forkSide(const WalkingMap& map, const DecisionPoint& d, const RecipientOptio
     if (b.twin) continue;
     const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
                          isMinorCategory(d.category_in);
-    if (std::abs(b.angle) >= kForkDeg * kDeg || (!noticed && !b.on_route)) continue;
+    if (std::abs(b.angle) >= kForkDeg * kRadPerDeg || (!noticed && !b.on_route)) continue;
     const Ahead a{b.angle, angleDifference(d.heading_in, viewHeading(map, d.node, b.edge, recipient.fork_view_m))};
     if (b.on_route) {
       route = a;
@@ -137,14 +137,14 @@ int forkSide(const WalkingMap& map, const DecisionPoint& d, const RecipientOptio
       others.push_back(a);
     }
   }
-  if (others.empty() || std::abs(d.turn_angle) >= kForkDeg * kDeg) return 0;
+  if (others.empty() || std::abs(d.turn_angle) >= kForkDeg * kRadPerDeg) return 0;
   for (const int side : {1, -1}) {
     double near_gap = 1e9, far_gap = 1e9;
     for (const Ahead& o : others) {
       near_gap = std::min(near_gap, side * (route.near - o.near));
       far_gap = std::min(far_gap, side * (route.far - o.far));
     }
-    const double margin = recipient.fork_margin_deg * kDeg;
+    const double margin = recipient.fork_margin_deg * kRadPerDeg;
     if (near_gap >= margin || (near_gap > 0.0 && far_gap >= margin)) return side;
   }
   return 0;
@@ -164,14 +164,14 @@ int sidePick(const WalkingMap& map, const DecisionPoint& d, const RecipientOptio
     if (b.twin) continue;
     const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
                          isMinorCategory(d.category_in);
-    if (b.on_route || !noticed || side * b.angle < kSideTurnDeg * kDeg) continue;
+    if (b.on_route || !noticed || side * b.angle < kSideTurnDeg * kRadPerDeg) continue;
     const double near = side * b.angle;
     const double far = side * angleDifference(d.heading_in, viewHeading(map, d.node, b.edge, recipient.fork_view_m));
     out_near = std::min(out_near, route_near - near), out_far = std::min(out_far, route_far - far);
     in_near = std::min(in_near, near - route_near), in_far = std::min(in_far, far - route_far);
     ++others;
   }
-  const double margin = recipient.fork_margin_deg * kDeg;
+  const double margin = recipient.fork_margin_deg * kRadPerDeg;
   auto clear = [&](double near_gap, double far_gap) { return near_gap >= margin || (near_gap > 0.0 && far_gap >= margin); };
   if (others == 0) return 0;
   if (clear(out_near, out_far)) return 1;
@@ -202,7 +202,7 @@ int ordinalPlace(const WalkingMap& map, const DecisionPoint& d, const RecipientO
   const int place = static_cast<int>(std::find_if(ways.begin(), ways.end(), [](const Way& w) { return w.route; }) - ways.begin());
   const int place_far = static_cast<int>(std::find_if(by_far.begin(), by_far.end(), [](const Way& w) { return w.route; }) - by_far.begin());
   if (place >= n || place != place_far) return 0;
-  const double margin = margin_deg * kDeg;
+  const double margin = margin_deg * kRadPerDeg;
   const Way& r = ways[place];
   for (const int k : {place - 1, place + 1}) {
     if (k < 0 || k >= n) continue;
@@ -236,7 +236,7 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
       if (b.street == d.street_out && d.street_out >= 0) name_clash = true;
       if (b.category == d.category_out) category_clash = true;
     }
-    if (std::abs(angleDifference(d.turn_angle, b.angle)) < 40.0 * kDeg) close_branch = true;
+    if (std::abs(angleDifference(d.turn_angle, b.angle)) < 40.0 * kRadPerDeg) close_branch = true;
     const TurnDirection bc = classifyTurn(b.angle);
     const bool noticed = !recipient.ignore_minor_branches || !isMinorCategory(b.category) ||
                          isMinorCategory(d.category_in);

@@ -7,7 +7,7 @@
 namespace hnav::features {
 namespace {
 
-constexpr int kT = TiledIntegralImage::kTile;
+constexpr int kTileSize = TiledIntegralImage::kTile;
 
 Lanes4 load(const std::uint32_t* p) {
   Lanes4 v;
@@ -16,16 +16,16 @@ Lanes4 load(const std::uint32_t* p) {
 }
 void store(std::uint32_t* p, Lanes4 v) { __builtin_memcpy(p, &v, sizeof v); }
 
-// Rows 1 … kT of a marked tile's corners: eq. 4.2 as "corner above + running row sum", the running sum of row r
+// Rows 1 … kTileSize of a marked tile's corners: eq. 4.2 as "corner above + running row sum", the running sum of row r
 // starting from left[r] (the pixels left of the tile), which it leaves at the row's total.
 void integrateTile(const std::int32_t* values, std::uint32_t* s, std::size_t stride, Lanes4* left) {
-  for (int r = 1; r <= kT; ++r) {
-    const std::int32_t* v = values + static_cast<std::size_t>(r - 1) * kT * 4u;
+  for (int r = 1; r <= kTileSize; ++r) {
+    const std::int32_t* v = values + static_cast<std::size_t>(r - 1) * kTileSize * 4u;
     const std::uint32_t* above = s + static_cast<std::size_t>(r - 1) * stride;
     std::uint32_t* here = s + static_cast<std::size_t>(r) * stride;
     Lanes4 acc = left[r - 1];
     store(here, load(above) + acc);
-    for (int c = 0; c < kT; ++c) {
+    for (int c = 0; c < kTileSize; ++c) {
       Lanes4 value;
       __builtin_memcpy(&value, v + 4 * c, sizeof value);
       acc += value;
@@ -48,11 +48,11 @@ void TiledIntegralImage::build(int width, int height, const std::vector<std::uin
   }
   marked_ = marked;
   marked_count_ = static_cast<int>(std::count_if(marked.begin(), marked.end(), [](std::uint8_t m) { return m != 0; }));
-  stride_ = (static_cast<std::size_t>(tiles_x_) * kT + 1) * 4u;
+  stride_ = (static_cast<std::size_t>(tiles_x_) * kTileSize + 1) * 4u;
   // Grows only: unmarked tiles are never written nor read, so the memory of earlier builds is reused as it is.
-  const std::size_t rows = static_cast<std::size_t>(tiles_y_) * (kT + 1);
+  const std::size_t rows = static_cast<std::size_t>(tiles_y_) * (kTileSize + 1);
   if (data_.size() < rows * stride_) data_.resize(rows * stride_);
-  // edge_ holds S(x, Y) for x = 0 … tiles_x_·kT along the top Y of the current band; next_edge_ collects the
+  // edge_ holds S(x, Y) for x = 0 … tiles_x_·kTileSize along the top Y of the current band; next_edge_ collects the
   // band's bottom. Where no tile is marked the pixels count 0, so S there only shifts by the band's sum to the
   // left.
   edge_.assign(stride_, 0u);
@@ -63,24 +63,24 @@ void TiledIntegralImage::build(int width, int height, const std::vector<std::uin
       if (band_done) band_done(ty);
       continue;
     }
-    Lanes4 left[kT];  // per row of the band: the sum of the pixels left of the current tile
+    Lanes4 left[kTileSize];  // per row of the band: the sum of the pixels left of the current tile
     for (Lanes4& l : left) l = Lanes4{0u, 0u, 0u, 0u};
     Lanes4 band_left{0u, 0u, 0u, 0u};  // sum of the band's pixels left of the current tile
     store(next_edge_.data(), load(edge_.data()));
-    std::uint32_t* band = data_.data() + static_cast<std::size_t>(ty) * (kT + 1) * stride_;
+    std::uint32_t* band = data_.data() + static_cast<std::size_t>(ty) * (kTileSize + 1) * stride_;
     for (int tx = 0; tx < tiles_x_; ++tx) {
-      const std::size_t x0 = static_cast<std::size_t>(tx) * kT;
+      const std::size_t x0 = static_cast<std::size_t>(tx) * kTileSize;
       if (row_marks[tx] == 0) {
-        for (std::size_t x = x0 + 1; x <= x0 + kT; ++x) store(&next_edge_[4 * x], load(&edge_[4 * x]) + band_left);
+        for (std::size_t x = x0 + 1; x <= x0 + kTileSize; ++x) store(&next_edge_[4 * x], load(&edge_[4 * x]) + band_left);
         continue;
       }
-      const std::int32_t* tile_values = values(static_cast<int>(x0), ty * kT);
+      const std::int32_t* tile_values = values(static_cast<int>(x0), ty * kTileSize);
       std::uint32_t* s = band + 4 * x0;
-      std::copy_n(edge_.data() + 4 * x0, 4 * (kT + 1), s);  // row 0: the band's top edge
+      std::copy_n(edge_.data() + 4 * x0, 4 * (kTileSize + 1), s);  // row 0: the band's top edge
       integrateTile(tile_values, s, stride_, left);
-      const std::uint32_t* bottom = s + static_cast<std::size_t>(kT) * stride_;
-      std::copy_n(bottom + 4, 4 * kT, next_edge_.data() + 4 * (x0 + 1));
-      band_left = load(bottom + 4 * kT) - load(&edge_[4 * (x0 + kT)]);
+      const std::uint32_t* bottom = s + static_cast<std::size_t>(kTileSize) * stride_;
+      std::copy_n(bottom + 4, 4 * kTileSize, next_edge_.data() + 4 * (x0 + 1));
+      band_left = load(bottom + 4 * kTileSize) - load(&edge_[4 * (x0 + kTileSize)]);
     }
     edge_.swap(next_edge_);
     if (band_done) band_done(ty);
@@ -90,8 +90,8 @@ void TiledIntegralImage::build(int width, int height, const std::vector<std::uin
 bool TiledIntegralImage::covers(int x0, int y0, int x1, int y1) const {
   x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, width_), y1 = std::min(y1, height_);
   if (x1 <= x0 || y1 <= y0) return true;
-  for (int ty = y0 / kT; ty <= (y1 - 1) / kT; ++ty) {
-    for (int tx = x0 / kT; tx <= (x1 - 1) / kT; ++tx) {
+  for (int ty = y0 / kTileSize; ty <= (y1 - 1) / kTileSize; ++ty) {
+    for (int tx = x0 / kTileSize; tx <= (x1 - 1) / kTileSize; ++tx) {
       if (marked_[static_cast<std::size_t>(ty) * tiles_x_ + tx] == 0) return false;
     }
   }

@@ -16,7 +16,7 @@
 namespace hnav::slam {
 namespace {
 
-constexpr char kMagic[8] = {'H', 'N', 'A', 'V', 'V', 'O', 'C', '1'};
+constexpr char kVocabularyMagic[8] = {'H', 'N', 'A', 'V', 'V', 'O', 'C', '1'};
 
 int distance(const std::vector<std::uint8_t>& centre, const std::uint8_t* row) {
   return features::hammingDistance(centre.data(), row, static_cast<int>(centre.size()));
@@ -224,7 +224,7 @@ std::uint64_t BinaryVocabulary::fingerprint() const {
 }
 
 void BinaryVocabulary::save(const std::filesystem::path& path) const {
-  std::string out(kMagic, sizeof kMagic);
+  std::string out(kVocabularyMagic, sizeof kVocabularyMagic);
   put32(out, static_cast<std::uint32_t>(bytes_));
   put32(out, static_cast<std::uint32_t>(branching_));
   put32(out, static_cast<std::uint32_t>(depth_));
@@ -247,10 +247,10 @@ void BinaryVocabulary::save(const std::filesystem::path& path) const {
 BinaryVocabulary BinaryVocabulary::load(const std::filesystem::path& path) {
   const std::string bytes = readFile(path);
   const std::string source = path.string();
-  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+  if (bytes.size() < sizeof kVocabularyMagic || std::memcmp(bytes.data(), kVocabularyMagic, sizeof kVocabularyMagic) != 0) {
     throw InputError(source, "not an hnav vocabulary (expected the magic 'HNAVVOC1')");
   }
-  Reader in{bytes, source, sizeof kMagic, "vocabulary file"};
+  Reader in{bytes, source, sizeof kVocabularyMagic, "vocabulary file"};
   BinaryVocabulary v;
   v.bytes_ = static_cast<int>(in.get32());
   v.branching_ = static_cast<int>(in.get32());

@@ -16,7 +16,7 @@ namespace hnav {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfValue = std::numeric_limits<double>::infinity();
 
 TEST(CheckRange, AcceptsTheClosedRangeAndNamesTheField) {
   std::string why;
@@ -24,7 +24,7 @@ TEST(CheckRange, AcceptsTheClosedRangeAndNamesTheField) {
   EXPECT_TRUE(checkRange(1.0, 0.0, 1.0, "x", &why));
   EXPECT_FALSE(checkRange(0.0, 0.0, 1.0, "x", &why, true));  // open at lo
   EXPECT_EQ(why, "x must be a finite number in (0, 1], not 0");
-  for (const double bad : {kNan, kInf, -kInf, 1.0000001, -1e-300, 1e308}) {
+  for (const double bad : {kNan, kInfValue, -kInfValue, 1.0000001, -1e-300, 1e308}) {
     EXPECT_FALSE(checkRange(bad, 0.0, 1.0, "speed", &why)) << bad;
     EXPECT_EQ(why.rfind("speed must be a finite number in [0, 1]", 0), 0u) << why;
   }
@@ -59,7 +59,7 @@ TEST(MapMetadataOptions, RangesOfEveryField) {
   rejects([](MapMetadata& c) { c.resolution = kNan; }, "resolution");
   rejects([](MapMetadata& c) { c.resolution = 1e5; }, "resolution");
   rejects([](MapMetadata& c) { c.origin.x = 1e308; }, "origin x");
-  rejects([](MapMetadata& c) { c.origin.y = -kInf; }, "origin y");
+  rejects([](MapMetadata& c) { c.origin.y = -kInfValue; }, "origin y");
   rejects([](MapMetadata& c) { c.origin.theta = kNan; }, "origin yaw");
   rejects([](MapMetadata& c) { c.free_thresh = -0.1; }, "free_thresh");
   rejects([](MapMetadata& c) { c.occupied_thresh = 1.5; }, "occupied_thresh");
@@ -101,7 +101,7 @@ TEST(FloorPlanOptionsValidation, RejectsPlansTooLargeToAllocate) {
 
 TEST(MapPathOptionsValidation, PlannerThrowsInputError) {
   const OccupancyGrid grid(8, 8, MapMetadata{}, OccupancyGrid::kFree);
-  for (const double r : {-1.0, kNan, kInf}) {
+  for (const double r : {-1.0, kNan, kInfValue}) {
     MapPathOptions o;
     o.robot_radius_m = r;
     EXPECT_THROW(MapPathPlanner(grid, o), InputError) << r;

@@ -49,7 +49,7 @@ Image8 smallImage(int channels) {
   return image;
 }
 
-const char* kYaml = "image: m.pgm\nresolution: 0.05\norigin: [-1.5, 2.25, 0.3]\nnegate: 0\n"
+const char* kMapYaml = "image: m.pgm\nresolution: 0.05\norigin: [-1.5, 2.25, 0.3]\nnegate: 0\n"
                     "occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n";
 
 TEST(CoreReaderMutation, PgmBinaryAsciiAndSixteenBit) {
@@ -81,11 +81,11 @@ TEST(CoreReaderMutation, Png) {
 TEST(CoreReaderMutation, MapServerYamlAndItsImage) {
   TempDir dir;
   writeBytes(dir / "m.pgm", encodePgm(smallImage(1)));
-  expectInputErrorOrValid(kYaml, 400, 31, [&dir](const std::string& bytes) {
+  expectInputErrorOrValid(kMapYaml, 400, 31, [&dir](const std::string& bytes) {
     writeBytes(dir / "m.yaml", bytes);
     return gridProblem(loadMap(dir / "m.yaml"));
   });
-  writeBytes(dir / "m.yaml", kYaml);
+  writeBytes(dir / "m.yaml", kMapYaml);
   expectInputErrorOrValid(encodePgm(smallImage(1)), 200, 32, [&dir](const std::string& bytes) {
     writeBytes(dir / "m.pgm", bytes);
     return gridProblem(loadMap(dir / "m.yaml"));

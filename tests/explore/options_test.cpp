@@ -18,12 +18,12 @@ namespace hnav::explore {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfValue = std::numeric_limits<double>::infinity();
 
 using hnav::testing::expectRejected;
 
 TEST(ExploreOptions, ReplanMarginAndSmoothing) {
-  for (const double bad : {-0.1, 1.5, kNan, kInf}) {
+  for (const double bad : {-0.1, 1.5, kNan, kInfValue}) {
     expectRejected<TourGuidedOptions>([bad](auto& o) { o.replan_margin = bad; }, "replan_margin");
     expectRejected<SimulatorOptions>([bad](auto& o) { o.smoothing_lookahead_m = bad < 0 || std::isnan(bad) ? bad : 1e9; },
                                      "smoothing_lookahead_m");
@@ -31,7 +31,7 @@ TEST(ExploreOptions, ReplanMarginAndSmoothing) {
 }
 
 TEST(ExploreOptions, FrontierWeightsAndLaser) {
-  for (const double bad : {-1.0, kNan, kInf, 1e12}) {
+  for (const double bad : {-1.0, kNan, kInfValue, 1e12}) {
     expectRejected<FrontierCostWeights>([bad](auto& o) { o.alpha1 = bad; }, "alpha1");
     expectRejected<FrontierCostWeights>([bad](auto& o) { o.alpha4 = bad; }, "alpha4");
     expectRejected<LaserOptions>([bad](auto& o) { o.max_range_m = bad; }, "laser.max_range_m");
@@ -44,16 +44,16 @@ TEST(ExploreOptions, FrontierWeightsAndLaser) {
 
 TEST(ExploreOptions, TourAndTourGuided) {
   expectRejected<TourOptions>([](auto& o) { o.disconnected_penalty_m = -1; }, "disconnected_penalty_m");
-  expectRejected<TourOptions>([](auto& o) { o.disconnected_penalty_m = kInf; }, "disconnected_penalty_m");
+  expectRejected<TourOptions>([](auto& o) { o.disconnected_penalty_m = kInfValue; }, "disconnected_penalty_m");
   expectRejected<TourOptions>([](auto& o) { o.tsp.time_limit_s = kNan; }, "tsp");
-  for (const double bad : {0.0, -0.15, kNan, kInf, 1e6}) {
+  for (const double bad : {0.0, -0.15, kNan, kInfValue, 1e6}) {
     expectRejected<TourGuidedOptions>([bad](auto& o) { o.assignment_resolution_m = bad; }, "assignment_resolution_m");
   }
   expectRejected<TourGuidedOptions>([](auto& o) { o.assignment_period_s = 0; }, "assignment_period_s");
   expectRejected<TourGuidedOptions>([](auto& o) { o.blocked_check_period_s = kNan; }, "blocked_check_period_s");
   expectRejected<TourGuidedOptions>([](auto& o) { o.blocked_detour_factor = 0.5; }, "blocked_detour_factor");
   expectRejected<TourGuidedOptions>([](auto& o) { o.blocked_detour_slack_m = -1; }, "blocked_detour_slack_m");
-  expectRejected<TourGuidedOptions>([](auto& o) { o.visit_radius_m = kInf; }, "visit_radius_m");
+  expectRejected<TourGuidedOptions>([](auto& o) { o.visit_radius_m = kInfValue; }, "visit_radius_m");
   expectRejected<TourGuidedOptions>([](auto& o) { o.weights.alpha2 = -0.3; }, "alpha2");
   expectRejected<TourGuidedOptions>([](auto& o) { o.tour.disconnected_penalty_m = kNan; }, "disconnected_penalty_m");
 
@@ -78,7 +78,7 @@ TEST(ExploreOptions, TourAndTourGuided) {
 TEST(ExploreOptions, SimulatorBounds) {
   expectRejected<SimulatorOptions>([](auto& o) { o.robot_radius_m = 1e9; }, "robot_radius_m");
   expectRejected<SimulatorOptions>([](auto& o) { o.speed_mps = 0; }, "speed_mps");
-  expectRejected<SimulatorOptions>([](auto& o) { o.scan_rate_hz = kInf; }, "scan_rate_hz");
+  expectRejected<SimulatorOptions>([](auto& o) { o.scan_rate_hz = kInfValue; }, "scan_rate_hz");
   expectRejected<SimulatorOptions>([](auto& o) { o.field_resolution_m = -1; }, "field_resolution_m");
   expectRejected<SimulatorOptions>([](auto& o) { o.max_time_s = kNan; }, "max_time_s");
   expectRejected<SimulatorOptions>([](auto& o) { o.min_explored_fraction = 1.5; }, "min_explored_fraction");
@@ -93,7 +93,7 @@ TEST(ExploreOptions, BenchmarkAndArtificialMaps) {
   expectRejected<BenchmarkOptions>([](auto& o) { o.simulator.speed_mps = -1; }, "simulator: speed_mps");
   expectRejected<BenchmarkOptions>([](auto& o) { o.tour_guided.assignment_period_s = 0; },
                                    "tour_guided: assignment_period_s");
-  expectRejected<BenchmarkOptions>([](auto& o) { o.greedy_weights.alpha3 = kInf; }, "greedy_weights: alpha3");
+  expectRejected<BenchmarkOptions>([](auto& o) { o.greedy_weights.alpha3 = kInfValue; }, "greedy_weights: alpha3");
 
   const ArtificialMap m = makeArtificialMap(1, 1, 0.15);
   BenchmarkOptions bad;

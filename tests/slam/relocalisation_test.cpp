@@ -17,7 +17,7 @@ namespace {
 
 using hnav::testing::TempDir;
 
-features::CameraIntrinsics smallCamera() { return testing::roomCamera(320, 240); }
+features::CameraIntrinsics relocCamera() { return testing::roomCamera(320, 240); }
 
 Eigen::Isometry3d turned(double degrees, const Eigen::Vector3d& position = Eigen::Vector3d::Zero()) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -40,13 +40,13 @@ TEST(Relocalisation, ALostTrackerIsPlacedAgainByItsOwnKeyframes) {
   std::vector<Eigen::Isometry3d> truth;
   for (int k = 0; k < 15; ++k) truth.push_back(turned(-7.5 * k));
   for (int k = 0; k < 5; ++k) truth.push_back(turned(2.0 - 0.5 * k, Eigen::Vector3d(0.03 + 0.01 * k, 0.0, 0.01 * k)));
-  testing::writeRoomSequence(dir / "seq", truth, smallCamera());
+  testing::writeRoomSequence(dir / "seq", truth, relocCamera());
   SequenceOptions options;
   options.relocalise_lost = false;
-  const SequenceSummary lost = runSequence(dir / "seq", smallCamera(), options, {});
+  const SequenceSummary lost = runSequence(dir / "seq", relocCamera(), options, {});
   EXPECT_EQ(lost.tracked, 15u) << "without relocalisation the last 5 frames are skipped";
   options.relocalise_lost = true;
-  const SequenceSummary found = runSequence(dir / "seq", smallCamera(), options, {});
+  const SequenceSummary found = runSequence(dir / "seq", relocCamera(), options, {});
   ASSERT_EQ(found.tracked, 20u);
   ASSERT_EQ(found.relocalisations.size(), 1u) << found.relocalisations.dump();
   EXPECT_EQ(found.relocalisations[0]["keyframe"].get<int>(), 0) << "the keyframe looking ahead";
@@ -64,14 +64,14 @@ TEST(Relocalisation, ARunInALoadedMapClosesLoopsToTheMapsKeyframes) {
   Eigen::Isometry3d offset = turned(2.0, Eigen::Vector3d(0.04, 0.01, -0.02));
   for (int k = 0; k < 16; ++k) mapped.push_back(testing::roomPose(k));
   for (int k = 2; k < 16; ++k) again.push_back(testing::roomPose(k) * offset);
-  testing::writeRoomSequence(dir / "map", mapped, smallCamera());
-  testing::writeRoomSequence(dir / "again", again, smallCamera(), 50.0);
+  testing::writeRoomSequence(dir / "map", mapped, relocCamera());
+  testing::writeRoomSequence(dir / "again", again, relocCamera(), 50.0);
   // A small vocabulary of the mapped walk's descriptors.
   const auto ours = features::makeDescriptor("ours");
   cv::Mat descriptors;
   TrackerOptions tracker;
   for (int k = 0; k < 16; k += 3) {
-    descriptors.push_back(extractFeatures(testing::renderRoom(mapped[static_cast<std::size_t>(k)], smallCamera()), 0.0,
+    descriptors.push_back(extractFeatures(testing::renderRoom(mapped[static_cast<std::size_t>(k)], relocCamera()), 0.0,
                                           *ours, tracker).descriptors);
   }
   BinaryVocabulary::train(descriptors, {.branching = 8, .depth = 3}, "ours").save(dir / "v.bin");
@@ -80,14 +80,14 @@ TEST(Relocalisation, ARunInALoadedMapClosesLoopsToTheMapsKeyframes) {
   options.recognizer = "bow";
   options.map_every = 2;
   options.save_map = dir / "room.map";
-  runSequence(dir / "map", smallCamera(), options, {});
+  runSequence(dir / "map", relocCamera(), options, {});
   options.save_map.clear();
   options.load_map = dir / "room.map";
   options.map_loops = false;
-  const SequenceSummary without = runSequence(dir / "again", smallCamera(), options, {});
+  const SequenceSummary without = runSequence(dir / "again", relocCamera(), options, {});
   EXPECT_EQ(without.map_loops_accepted, 0u);
   options.map_loops = true;
-  const SequenceSummary run = runSequence(dir / "again", smallCamera(), options, {});
+  const SequenceSummary run = runSequence(dir / "again", relocCamera(), options, {});
   ASSERT_TRUE(run.relocalisation["success"].get<bool>());
   ASSERT_EQ(run.tracked, again.size());
   EXPECT_GE(run.map_loops_accepted, 3u) << run.loops.dump();
