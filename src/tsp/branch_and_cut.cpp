@@ -27,7 +27,13 @@ double lpScale(const CoreGraph& g) {
 }  // namespace
 
 BranchAndCut::BranchAndCut(const CoreGraph& g, const std::vector<int>& tour, const BranchCutParams& params)
-    : g_(g), n_(g.n), scale_(lpScale(g)), params_(params), best_tour_(tour), ub_(g.tourCost(tour) * scale_) {
+    : g_(g),
+      n_(g.n),
+      scale_(lpScale(g)),
+      params_(params),
+      pool_(params.pool_capacity_per_node * g.n, params.pool_max_age),
+      best_tour_(tour),
+      ub_(g.tourCost(tour) * scale_) {
   col_of_.assign(static_cast<std::size_t>(n_) * n_, -1);
   eliminated_.assign(static_cast<std::size_t>(n_) * n_, 0);
   w_.assign(static_cast<std::size_t>(n_) * n_, 0.0);
@@ -120,6 +126,7 @@ void BranchAndCut::purgeRows() {
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     if (d < drop.size() && drop[d] == n_ + static_cast<int>(r)) {
       ++d;
+      if (params_.cut_pool) pool_.add(std::move(rows_[r]));
     } else {
       kept.push_back(std::move(rows_[r]));
     }
@@ -163,12 +170,33 @@ bool BranchAndCut::solveLp() {
 
 std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
   std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
-  if (params_.blossoms) {
-    if (out.empty() && n_ <= params_.exact_blossom_max_nodes && depth <= params_.exact_blossom_max_depth) {
+  if (!params_.blossoms) return out;
+  if (out.empty() && params_.cut_pool) {
+    // Pooled rows first: re-adding a known violated row is cheaper than finding a new one.
+    pool_.takeViolated(col_edge_, x, static_cast<std::size_t>(std::max(30, n_)), out);
+    if (static_cast<int>(out.size()) >= params_.pool_enough) return out;
+  }
+  if (out.empty()) {
+    if (n_ <= params_.exact_blossom_max_nodes && depth <= params_.exact_blossom_max_depth) {
       separateCombsShrunk(n_, col_edge_, x, out);
       separateBlossomsExact(n_, col_edge_, x, out);
+    } else if (params_.gomory_hu_blossoms) {
+      separateBlossomsGomoryHu(n_, col_edge_, x, out);
     }
-    separateBlossomsHeuristic(n_, col_edge_, x, out);
+  }
+  separateBlossomsHeuristic(n_, col_edge_, x, out);
+  if (params_.tighten_combs) {
+    // Tighten the combs just found and the LP's combs that are nearly tight at x.
+    std::vector<const CutRow*> candidates;
+    for (const CutRow& r : out)
+      if (r.sets.size() > 1) candidates.push_back(&r);
+    const double* act = lp_.primalRowSolution();
+    for (std::size_t r = 0; r < rows_.size(); ++r)
+      if (rows_[r].sets.size() > 1 && act[n_ + static_cast<int>(r)] < rows_[r].rhs + params_.tighten_slack)
+        candidates.push_back(&rows_[r]);
+    std::vector<CutRow> tightened;
+    tightenCombs(n_, col_edge_, x, candidates, tightened);
+    for (CutRow& r : tightened) out.push_back(std::move(r));
   }
   return out;
 }

@@ -16,6 +16,13 @@ struct BranchCutParams {
   bool blossoms = true;                             ///< add fast-blossom comb cuts
   int exact_blossom_max_nodes = 400;                ///< Padberg–Rao blossoms and path-tooth combs up to this n
   int exact_blossom_max_depth = 0;                  ///< ... and at branch-and-bound depths up to this
+  bool gomory_hu_blossoms = true;                   ///< elsewhere, Letchford–Reinelt–Theis blossoms at every node
+  bool tighten_combs = true;                        ///< tighten new combs and the LP's nearly tight ones
+  double tighten_slack = 0.1;                       ///< LP combs with x-slack below this are tightened
+  bool cut_pool = true;                             ///< keep purged rows and re-add them when violated
+  int pool_enough = 1;                              ///< this many pooled rows skip the blossom separators
+  int pool_capacity_per_node = 20;                  ///< pool size limit, rows per city
+  int pool_max_age = 200;                           ///< pooled rows unviolated for this many checks are dropped
   int strong_candidates = 0;                        ///< fractional edges tried by strong branching (0 = off)
   int strong_sets = 0;                              ///< subtour sets with x(δ(S)) near 3 tried too (0 = off)
   int strong_max_depth = 8;                         ///< strong branching only down to this depth

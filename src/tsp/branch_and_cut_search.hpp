@@ -85,6 +85,7 @@ class BranchAndCut {
   std::vector<double> glb_, gub_;              ///< global column bounds (forced edges, reduced-cost fixing)
   std::vector<char> eliminated_;               ///< n*n: edges fixed to 0 for good
   std::vector<CutRow> rows_;                   ///< cut rows; LP row n + r is rows_[r]
+  CutPool pool_;                               ///< rows purged from the LP
   std::vector<double> w_;                      ///< n*n scratch of dualBound
   int expansion_ = 0;
   int next_row_id_ = 0;

@@ -194,6 +194,7 @@ void separateCombsShrunk(int n, const std::vector<std::pair<int, int>>& edges, c
   }
   std::vector<CutRow> shrunk_rows;
   separateBlossomsExact(m, shrunk_edges, shrunk_x.data(), shrunk_rows);
+  separateBlossomsHeuristic(m, shrunk_edges, shrunk_x.data(), shrunk_rows);
   for (const CutRow& r : shrunk_rows) {
     std::vector<char> used(m, 0);
     bool disjoint = true;

@@ -1,7 +1,8 @@
 #pragma once
 // Internal: cut rows of the TSP LP and their separation on an LP solution x over the columns `edges`:
 // subtour cuts (connected components, then Stoer–Wagner phase cuts on the graph with 1-edges shrunk) and blossom
-// combs (Padberg–Rao exact odd-cut separation, and a fast heuristic from fractional components).
+// combs (Padberg–Rao exact odd-cut separation, Letchford–Reinelt–Theis blossoms from a Gomory–Hu tree, a fast
+// heuristic from fractional components, local tightening of combs) and a pool of rows that left the LP.
 
 #include <utility>
 #include <vector>
@@ -51,5 +52,36 @@ void separateCombsShrunk(int n, const std::vector<std::pair<int, int>>& edges, c
 /// Blossoms whose handles are components of fractional edges (several thresholds), teeth the heaviest crossings.
 void separateBlossomsHeuristic(int n, const std::vector<std::pair<int, int>>& edges, const double* x,
                                std::vector<CutRow>& out);
+
+/// Most violated blossoms (and others) from the fundamental cuts of a Gomory–Hu tree of min(x, 1 − x) over the
+/// support graph, each with its best odd set of edge teeth (Letchford–Reinelt–Theis: n − 1 maximum flows).
+void separateBlossomsGomoryHu(int n, const std::vector<std::pair<int, int>>& edges, const double* x,
+                              std::vector<CutRow>& out);
+
+/// Violated combs obtained from the candidate combs (rows with k ≥ 3 odd pairwise disjoint teeth, each meeting the
+/// handle and its complement) by moving single nodes into or out of the handle or a tooth while that lowers the
+/// comb's left-hand side; candidates that are no such comb are skipped.
+void tightenCombs(int n, const std::vector<std::pair<int, int>>& edges, const double* x,
+                  const std::vector<const CutRow*>& candidates, std::vector<CutRow>& out);
+
+/// Rows that left the LP (purged as slack), kept to be re-added when an LP solution violates them again, which
+/// costs one pass over the support per row instead of a new separation. Rows unviolated for max_age checks, and
+/// the oldest beyond the capacity, are forgotten.
+class CutPool {
+ public:
+  CutPool(int capacity, int max_age) : capacity_(capacity), max_age_(max_age) {}
+  /// Adds a row (its LP identity and age reset).
+  void add(CutRow row);
+  /// Moves the rows violated by at least kViolation at x (edges: the LP columns) into out, most violated first,
+  /// at most limit; every other row ages by one check.
+  void takeViolated(const std::vector<std::pair<int, int>>& edges, const double* x, std::size_t limit,
+                    std::vector<CutRow>& out);
+  std::size_t size() const { return rows_.size(); }
+
+ private:
+  int capacity_;
+  int max_age_;
+  std::vector<CutRow> rows_;  ///< oldest first
+};
 
 }  // namespace hnav::tsp::detail

@@ -96,8 +96,8 @@ CutTree gomoryHuTree(int n, const std::vector<WeightedEdge>& edges) {
     const int t = tree.parent[s];
     const double value = flow.run(s, t, side);
     tree.value[s] = value;
-    for (int i = s + 1; i < n; ++i) {
-      if (side[i] != 0 && tree.parent[i] == t) tree.parent[i] = s;
+    for (int i = 0; i < n; ++i) {
+      if (i != s && side[i] != 0 && tree.parent[i] == t) tree.parent[i] = s;
     }
     if (side[tree.parent[t]] != 0) {
       tree.parent[s] = tree.parent[t];

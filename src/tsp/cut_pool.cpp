@@ -1,0 +1,46 @@
+// The pool of cut rows purged from the LP (see CutPool in cuts.hpp).
+
+#include <algorithm>
+
+#include "tsp/cuts.hpp"
+
+namespace hnav::tsp::detail {
+
+void CutPool::add(CutRow row) {
+  row.id = -1;
+  row.age = 0;
+  row.branch = false;
+  rows_.push_back(std::move(row));
+  if (static_cast<int>(rows_.size()) > capacity_) rows_.erase(rows_.begin());
+}
+
+void CutPool::takeViolated(const std::vector<std::pair<int, int>>& edges, const double* x, std::size_t limit,
+                           std::vector<CutRow>& out) {
+  std::vector<int> support;
+  const int ncols = static_cast<int>(edges.size());
+  for (int j = 0; j < ncols; ++j)
+    if (x[j] > kZeroTol) support.push_back(j);
+  std::vector<std::pair<double, std::size_t>> violated;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    double lhs = 0.0;
+    for (int j : support) lhs += x[j] * coefficient(rows_[r], edges[j].first, edges[j].second);
+    if (lhs < rows_[r].rhs - kViolation) {
+      violated.emplace_back(lhs - rows_[r].rhs, r);
+    } else {
+      ++rows_[r].age;
+    }
+  }
+  std::sort(violated.begin(), violated.end());
+  if (violated.size() > limit) violated.resize(limit);
+  std::vector<char> taken(rows_.size(), 0);
+  for (const auto& [slack, r] : violated) {
+    taken[r] = 1;
+    out.push_back(std::move(rows_[r]));
+  }
+  std::vector<CutRow> kept;
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    if (taken[r] == 0 && rows_[r].age <= max_age_) kept.push_back(std::move(rows_[r]));
+  rows_ = std::move(kept);
+}
+
+}  // namespace hnav::tsp::detail

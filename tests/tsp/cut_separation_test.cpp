@@ -1,0 +1,229 @@
+// The cut separators of the exact solver (src/tsp/cuts.hpp): every row they return is violated by the LP point it
+// was separated from and valid for every tour of small instances (all tours enumerated, the Held–Karp optimum among
+// them); the blossom and comb separators find the violated rows of hand-made fractional points; the Gomory–Hu tree
+// behind them is a cut tree (each fundamental cut is a minimum cut), which Padberg–Rao and Letchford–Reinelt–Theis
+// need to be exact.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "hnav/tsp/held_karp.hpp"
+#include "hnav/tsp/min_cut.hpp"
+#include "hnav/tsp/problem.hpp"
+#include "tsp/cuts.hpp"
+
+namespace hnav::tsp::detail {
+namespace {
+
+using Edges = std::vector<std::pair<int, int>>;
+
+/// Σ_e a_e x_e of a row at the LP point x over edges.
+double rowLhs(const CutRow& row, const Edges& edges, const std::vector<double>& x) {
+  double lhs = 0.0;
+  for (std::size_t j = 0; j < edges.size(); ++j) lhs += x[j] * coefficient(row, edges[j].first, edges[j].second);
+  return lhs;
+}
+
+/// Σ_e a_e over the edges of a tour.
+double tourLhs(const CutRow& row, const std::vector<int>& tour) {
+  double lhs = 0.0;
+  for (std::size_t i = 0; i < tour.size(); ++i) lhs += coefficient(row, tour[i], tour[(i + 1) % tour.size()]);
+  return lhs;
+}
+
+/// Every tour of n cities (city 0 first, each undirected tour once).
+std::vector<std::vector<int>> allTours(int n) {
+  std::vector<std::vector<int>> tours;
+  std::vector<int> p(n);
+  std::iota(p.begin(), p.end(), 0);
+  do {
+    if (p[1] < p[n - 1]) tours.push_back(p);
+  } while (std::next_permutation(p.begin() + 1, p.end()));
+  return tours;
+}
+
+/// The complete graph's edges and a point with every degree 2 that violates blossoms and combs: two odd cycles
+/// of x = 1/2 (3 or 5 nodes each, the second only when n allows) joined node by node by 1-paths through the
+/// remaining nodes, the cities randomly relabelled, mixed as λ · that + (1 − λ) · a random tour (λ in [0.6, 1]).
+std::pair<Edges, std::vector<double>> randomFractionalPoint(int n, std::mt19937_64& rng) {
+  Edges edges;
+  std::vector<int> col(static_cast<std::size_t>(n) * n, -1);
+  for (int u = 0; u < n; ++u)
+    for (int v = u + 1; v < n; ++v) {
+      col[u * n + v] = col[v * n + u] = static_cast<int>(edges.size());
+      edges.emplace_back(u, v);
+    }
+  std::vector<int> label(n);
+  std::iota(label.begin(), label.end(), 0);
+  std::shuffle(label.begin(), label.end(), rng);
+  const double lambda = std::uniform_real_distribution<double>(0.6, 1.0)(rng);
+  std::vector<double> x(edges.size(), 0.0);
+  auto add = [&](int a, int b, double w) { x[col[label[a] * n + label[b]]] += w; };
+  const int h = n >= 10 && std::bernoulli_distribution(0.5)(rng) ? 5 : 3;
+  for (int i = 0; i < h; ++i) {
+    add(i, (i + 1) % h, 0.5 * lambda);          // cycle 0..h-1
+    add(h + i, h + (i + 1) % h, 0.5 * lambda);  // cycle h..2h-1
+  }
+  // Spokes i – (extra nodes) – h + i; the extra nodes 2h..n-1 are dealt to random spokes.
+  std::vector<std::vector<int>> spoke(h);
+  for (int v = 2 * h; v < n; ++v) spoke[std::uniform_int_distribution<int>(0, h - 1)(rng)].push_back(v);
+  for (int i = 0; i < h; ++i) {
+    int prev = i;
+    for (int v : spoke[i]) {
+      add(prev, v, lambda);
+      prev = v;
+    }
+    add(prev, h + i, lambda);
+  }
+  std::vector<int> tour(n);
+  std::iota(tour.begin(), tour.end(), 0);
+  std::shuffle(tour.begin(), tour.end(), rng);
+  for (int i = 0; i < n; ++i) add(tour[i], tour[(i + 1) % n], 1.0 - lambda);
+  return {edges, x};
+}
+
+std::vector<CutRow> everySeparator(int n, const Edges& edges, const std::vector<double>& x) {
+  std::vector<CutRow> out = separateSubtourCuts(n, edges, x.data());
+  separateBlossomsExact(n, edges, x.data(), out);
+  separateBlossomsGomoryHu(n, edges, x.data(), out);
+  separateCombsShrunk(n, edges, x.data(), out);
+  separateBlossomsHeuristic(n, edges, x.data(), out);
+  std::vector<const CutRow*> candidates;
+  for (const CutRow& r : out) candidates.push_back(&r);
+  std::vector<CutRow> tightened;
+  tightenCombs(n, edges, x.data(), candidates, tightened);
+  for (CutRow& r : tightened) out.push_back(std::move(r));
+  return out;
+}
+
+TEST(CutSeparation, EveryRowIsViolatedAtItsPointAndValidForEveryTour) {
+  std::mt19937_64 rng(20);
+  for (const int n : {8, 9, 10}) {
+    const auto tours = allTours(n);
+    std::vector<Eigen::Vector2d> points(n);
+    std::uniform_real_distribution<double> u(0.0, 100.0);
+    for (auto& q : points) q = Eigen::Vector2d(u(rng), u(rng));
+    const std::vector<int> optimum = heldKarp(TspProblem::fromPoints(points)).route;
+    long rows = 0;
+    for (int trial = 0; trial < (n == 10 ? 6 : 40); ++trial) {
+      const auto [edges, x] = randomFractionalPoint(n, rng);
+      for (const CutRow& row : everySeparator(n, edges, x)) {
+        ++rows;
+        EXPECT_LT(rowLhs(row, edges, x), row.rhs - kViolation / 2) << "n " << n << " trial " << trial;
+        EXPECT_GE(tourLhs(row, optimum), row.rhs) << "cuts off the Held–Karp optimum";
+        for (const auto& t : tours) {
+          if (tourLhs(row, t) < row.rhs) {
+            ADD_FAILURE() << "a row with " << row.sets.size() << " sets cuts off a tour (n " << n << ")";
+            break;
+          }
+        }
+      }
+    }
+    EXPECT_GT(rows, 12) << "the random points should violate many rows";
+  }
+}
+
+/// Two triangles {0,1,2}, {3,4,5} of x = 1/2 joined by the 1-edges 0–3, 1–4 and a 1-path 2–6–7–5.
+std::pair<Edges, std::vector<double>> twoTriangles() {
+  const Edges edges{{0, 1}, {1, 2}, {0, 2}, {3, 4}, {4, 5}, {3, 5}, {0, 3}, {1, 4}, {2, 6}, {6, 7}, {5, 7}};
+  const std::vector<double> x{0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 1, 1, 1, 1, 1};
+  return {edges, x};
+}
+
+TEST(CutSeparation, BlossomsOfTwoTrianglesAreFound) {
+  const auto [edges, x] = twoTriangles();
+  EXPECT_TRUE(separateSubtourCuts(8, edges, x.data()).empty());
+  for (int which = 0; which < 2; ++which) {
+    std::vector<CutRow> out;
+    if (which == 0) separateBlossomsGomoryHu(8, edges, x.data(), out);
+    if (which == 1) separateBlossomsExact(8, edges, x.data(), out);
+    ASSERT_FALSE(out.empty()) << "separator " << which;
+    for (const CutRow& r : out) {
+      EXPECT_EQ(r.sets.size(), 4u);
+      EXPECT_NEAR(rowLhs(r, edges, x), r.rhs - 1.0, 1e-12);  // x(δ(H)) + Σ x(δ(T)) = 9 < 10
+    }
+  }
+}
+
+TEST(CutSeparation, TighteningTurnsASlackCombIntoAViolatedOne) {
+  const auto [edges, x] = twoTriangles();
+  // Handle {0,1,2}, teeth {0,3}, {1,4,5}, {2,6}: 3 + 2 + 3 + 2 = 10, tight, not violated; dropping 5 from the
+  // second tooth gives 9 < 10.
+  CutRow comb;
+  comb.rhs = 10.0;
+  for (const std::vector<int>& s : std::vector<std::vector<int>>{{0, 1, 2}, {0, 3}, {1, 4, 5}, {2, 6}})
+    comb.sets.push_back(makeCutSet(8, s));
+  ASSERT_NEAR(rowLhs(comb, edges, x), 10.0, 1e-12);
+  std::vector<CutRow> out;
+  tightenCombs(8, edges, x.data(), {&comb}, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_LT(rowLhs(out[0], edges, x), out[0].rhs - 0.5);
+  // Not a comb (teeth overlap): skipped.
+  CutRow overlapping = comb;
+  overlapping.sets[3] = makeCutSet(8, {2, 3});
+  out.clear();
+  tightenCombs(8, edges, x.data(), {&overlapping}, out);
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(CutSeparation, PoolReturnsOnlyViolatedRowsAndForgetsOldOnes) {
+  const auto [edges, x] = twoTriangles();
+  std::vector<CutRow> blossoms;
+  separateBlossomsGomoryHu(8, edges, x.data(), blossoms);
+  ASSERT_FALSE(blossoms.empty());
+  CutPool pool(10, 1);
+  CutRow subtour;
+  subtour.sets.push_back(makeCutSet(8, {0, 1, 2, 3, 4, 5}));  // x(δ(S)) = 2: satisfied
+  pool.add(subtour);
+  pool.add(blossoms[0]);
+  std::vector<CutRow> out;
+  pool.takeViolated(edges, x.data(), 5, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].sets.size(), 4u);
+  EXPECT_EQ(pool.size(), 1u);  // the subtour row stays, one check old
+  out.clear();
+  pool.takeViolated(edges, x.data(), 5, out);
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(pool.size(), 0u);  // unviolated for more than max_age checks
+}
+
+TEST(CutSeparation, GomoryHuTreeIsACutTreeOnGraphsWithTies) {
+  std::mt19937_64 rng(5);
+  const int n = 11;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<WeightedEdge> g;
+    for (int u = 0; u < n; ++u) {
+      g.push_back({u, (u + 1) % n, 0.5});  // a ring keeps the graph connected
+      for (int v = u + 2; v < n; ++v)
+        if (std::bernoulli_distribution(0.3)(rng)) g.push_back({u, v, std::bernoulli_distribution(0.5)(rng) ? 0.5 : 1.0});
+    }
+    const CutTree tree = gomoryHuTree(n, g);
+    auto cutOf = [&](unsigned mask) {
+      double c = 0.0;
+      for (const auto& e : g) c += ((mask >> e.u) & 1U) != ((mask >> e.v) & 1U) ? e.weight : 0.0;
+      return c;
+    };
+    for (int s = 1; s < n; ++s) {
+      unsigned subtree = 0;
+      for (int v = 0; v < n; ++v) {
+        int w = v;
+        for (int steps = 0; w != 0 && w != s && steps < n; ++steps) w = tree.parent[w];
+        if (w == s) subtree |= 1U << v;
+      }
+      const int p = tree.parent[s];
+      ASSERT_NE((subtree >> p) & 1U, 1U);
+      // The fundamental cut of (s, parent) has the tree's value, and no s–parent cut is smaller.
+      EXPECT_NEAR(cutOf(subtree), tree.value[s], 1e-9) << "trial " << trial << " node " << s;
+      double best = 1e18;
+      for (unsigned mask = 0; mask < (1U << n); ++mask)
+        if (((mask >> s) & 1U) != 0 && ((mask >> p) & 1U) == 0) best = std::min(best, cutOf(mask));
+      EXPECT_NEAR(best, tree.value[s], 1e-9);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hnav::tsp::detail
