@@ -233,6 +233,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
   }
   double last_bound = -std::numeric_limits<double>::infinity();
   int stalled = 0;
+  std::vector<double> history;  // LP value per cutting round of this node
   for (int round = 0;; ++round) {
     if (timeUp()) return NodeResult::kTimeUp;
     if (!solveLp()) {
@@ -277,7 +278,13 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       ++stalled;
     }
     last_bound = std::max(last_bound, z);
-    const bool tailing = branch_col >= 0 && stalled >= (at_root ? 20 : 6);
+    history.push_back(z);
+    // Tailing off: few rounds without progress, or (below the root) a bound that rose by less than a fraction of
+    // the remaining gap over the last tail_rounds rounds: branching then pays more than cutting.
+    const std::size_t w = static_cast<std::size_t>(params_.tail_rounds);
+    const bool slow = !at_root && params_.tail_fraction > 0.0 && history.size() > w &&
+                      z - history[history.size() - 1 - w] < params_.tail_fraction * (ub_ - z);
+    const bool tailing = branch_col >= 0 && (slow || stalled >= (at_root ? 20 : 6));
     std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x, node.depth);
     if (!cuts.empty()) {
       const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));

@@ -23,6 +23,8 @@ struct BranchCutParams {
   int pool_enough = 1;                              ///< this many pooled rows skip the blossom separators
   int pool_capacity_per_node = 20;                  ///< pool size limit, rows per city
   int pool_max_age = 200;                           ///< pooled rows unviolated for this many checks are dropped
+  int tail_rounds = 3;                              ///< below the root, cutting stops when the last tail_rounds
+  double tail_fraction = 0.05;                      ///< ... rounds raised the bound by less than this of the gap
   int strong_candidates = 0;                        ///< fractional edges tried by strong branching (0 = off)
   int strong_sets = 0;                              ///< subtour sets with x(δ(S)) near 3 tried too (0 = off)
   int strong_max_depth = 8;                         ///< strong branching only down to this depth
