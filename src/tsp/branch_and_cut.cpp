@@ -180,12 +180,12 @@ std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
     if (n_ <= params_.exact_blossom_max_nodes && depth <= params_.exact_blossom_max_depth) {
       separateCombsShrunk(n_, col_edge_, x, out);
       separateBlossomsExact(n_, col_edge_, x, out);
-    } else if (params_.gomory_hu_blossoms) {
+    } else if (params_.gomory_hu_blossoms && depth <= params_.gomory_hu_max_depth) {
       separateBlossomsGomoryHu(n_, col_edge_, x, out);
     }
   }
   separateBlossomsHeuristic(n_, col_edge_, x, out);
-  if (params_.tighten_combs) {
+  if (params_.tighten_combs && depth <= params_.tighten_max_depth) {
     // Tighten the combs just found and the LP's combs that are nearly tight at x.
     std::vector<const CutRow*> candidates;
     for (const CutRow& r : out)
