@@ -47,7 +47,8 @@ std::vector<AnchorChoice> AnchorFinder::find(int i, int j, bool chunk_ok, bool f
 }
 
 // The goal, "the next intersection", "the k-th intersection", "the k-th street on the left/right": counting only
-// the junctions (and side streets) a stranger perceives, up to the recipient's max_count.
+// the junctions (and side streets) a stranger perceives, up to the recipient's max_count, and a count of two or
+// more only over at most max_count_m.
 void AnchorFinder::positionAnchors(int i, int j, Abstraction level, std::vector<AnchorChoice>& out) const {
   const PointAnalysis& end = analysis_.points[j];
   const int max_count = std::min(options_.max_counter, options_.recipient.max_count);
@@ -55,16 +56,18 @@ void AnchorFinder::positionAnchors(int i, int j, Abstraction level, std::vector<
   if (isGoal(j) || !end.perceived) return;
   int junctions = 1;
   for (int k = i + 1; k < j; ++k) junctions += analysis_.points[k].perceived ? 1 : 0;
-  if (junctions == 1) out.push_back({Anchor::kNext, level});
-  if (junctions >= 2 && junctions <= max_count) out.push_back({Anchor::kCounter, level, junctions});
   const RecipientOptions& r = options_.recipient;
+  // A count of two or more only over a stretch short enough not to lose count.
+  const bool countable = route_.points[j].along_m - route_.points[i].along_m <= r.max_count_m;
+  if (junctions == 1) out.push_back({Anchor::kNext, level});
+  if (junctions >= 2 && junctions <= max_count && countable) out.push_back({Anchor::kCounter, level, junctions});
   const bool route_noticed = !r.ignore_minor_branches || !isMinorCategory(route_.points[j].category_out) ||
                              isMinorCategory(route_.points[j].category_in);
   if (end.route_alone_on_side && !end.continues && route_noticed) {
     const bool left = isLeft(end.turn);
     int count = 1;
     for (int k = i + 1; k < j; ++k) count += left ? analysis_.points[k].left_branches : analysis_.points[k].right_branches;
-    if (count <= max_count) out.push_back({Anchor::kSideCounter, level, count});
+    if (count <= max_count && (count == 1 || countable)) out.push_back({Anchor::kSideCounter, level, count});
   }
 }
 

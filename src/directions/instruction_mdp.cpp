@@ -106,8 +106,12 @@ class MdpBuilder {
     int landmark, street;
   };
 
-  std::vector<Frame> turnFrames(int j, const AnchorChoice& a) const {
+  // The ways of giving the turn at j for an instruction from i: a cardinal direction only in the first one (later
+  // a stranger turns by the anchor, not by a compass), a way count never beside a count of junctions or turns
+  // (one count per sentence).
+  std::vector<Frame> turnFrames(int i, int j, const AnchorChoice& a) const {
     const PointAnalysis& end = analysis_.points[j];
+    const bool counted = a.anchor == Anchor::kCounter || a.anchor == Anchor::kSideCounter || a.anchor == Anchor::kTimes;
     std::vector<Frame> frames;
     if (isGoal(j)) {
       frames.push_back({TurnFrame::kNone, -1, false, false});
@@ -125,11 +129,13 @@ class MdpBuilder {
         if (end.side_pick != 0) {
           frames.push_back({TurnFrame::kEgocentric, -1, false, false, TurnDirection::kStraight, end.side_pick});
         }
-        if (end.ordinal != 0) {
+        if (end.ordinal != 0 && !counted) {
           frames.push_back({TurnFrame::kEgocentric, -1, false, false, TurnDirection::kStraight, 0, end.ordinal});
         }
       }
-      if (end.cardinal >= 0 && a.anchor != Anchor::kTimes) frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
+      if (end.cardinal >= 0 && a.anchor != Anchor::kTimes && i == 0) {
+        frames.push_back({TurnFrame::kCardinal, end.cardinal, false, false});
+      }
     }
     return frames;
   }
@@ -232,7 +238,7 @@ class MdpBuilder {
 
   // Every combination of turn frame, street naming, landmarks and start frame for one anchor.
   void addVariants(int i, int j, const AnchorChoice& a) {
-    const std::vector<Frame> frames = turnFrames(j, a);
+    const std::vector<Frame> frames = turnFrames(i, j, a);
     const std::vector<std::pair<bool, bool>> naming = streetNamings(j, a);
     const std::vector<Extra> extras = wayLandmarks(i, j, a);
     const std::vector<Start> starts = startFrames(i, a);
@@ -241,6 +247,8 @@ class MdpBuilder {
     for (const Frame& f : frames) {
       for (const auto& [name, category] : naming) {
         if ((f.needs_name && !name) || (f.needs_category && !category)) continue;
+        // "At the footpath, keep right onto the footpath." says the category twice: not one of the ways to say it.
+        if (category && a.anchor == Anchor::kCrossCategory && a.category == route_.points[j].category_out) continue;
         for (const Extra& e : extras) {
           for (const Start& s : starts) {
             // One landmark is named once per instruction ("Head towards X. … at X." says it twice).

@@ -15,6 +15,7 @@ bool RecipientOptions::isValid(std::string* why) const {
   if (!checkRange(same_name_max_bend_deg, 0.0, 180.0, "same_name_max_bend_deg", why, true)) return false;
   if (!checkRange(straight_max_bend_deg, 0.0, 180.0, "straight_max_bend_deg", why, true)) return false;
   if (!checkRange(straight_margin_deg, 0.0, 180.0, "straight_margin_deg", why)) return false;
+  if (!checkRange(max_count_m, 0.0, 10000.0, "max_count_m", why)) return false;
   if (!checkRange(short_way_m, 0.0, 100.0, "short_way_m", why)) return false;
   if (!checkRange(fork_view_m, 15.0, 200.0, "fork_view_m", why)) return false;
   if (!checkRange(fork_margin_deg, 0.0, 90.0, "fork_margin_deg", why, true)) return false;

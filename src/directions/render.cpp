@@ -257,9 +257,14 @@ class Renderer {
     const std::string onto_word = stays ? ", staying on " : ", onto ";
     // The anchor names the street turned into: the turn phrase refers back to it ("… onto it").
     auto same_name = [&](int a, int b) { return a >= 0 && b >= 0 && map_.streets()[a].name == map_.streets()[b].name; };
+    // A landmark anchor may carry the street's name too (a stop called "Boulevard des Moulins").
+    const bool landmark_names_out = (in.anchor == Anchor::kLandmark || in.anchor == Anchor::kDestination) &&
+                                    in.anchor_landmark >= 0 && in.out_street >= 0 &&
+                                    map_.landmarks()[in.anchor_landmark].name == map_.streets()[in.out_street].name;
     const bool anchor_names_out = !to_goal && !stays && in.name_out && in.out_street >= 0 &&
-                                  (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
-                                  same_name(in.anchor_street, in.out_street);
+                                  (((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
+                                    same_name(in.anchor_street, in.out_street)) ||
+                                   landmark_names_out);
     // Staying on the street this sentence follows by name already: "… left, to stay on it".
     // Or the sentence before ended turning onto it and this one names no other street first: "… into Oak Street. /
     // At the next corner, bear left to stay on it."
@@ -268,8 +273,11 @@ class Renderer {
                                                             same_name(previous->anchor_street, in.out_street))) &&
                                     in.start_frame != StartFrame::kStreet && in.anchor != Anchor::kCrossStreet &&
                                     in.anchor != Anchor::kDestination && same_name(previous->out_street, in.out_street);
+    // Or the sentence starts on it by name ("Your walk begins on X. At the statue, turn right to stay on it.").
+    const bool start_names_out = in.start_frame == StartFrame::kStreet && same_name(in.start_street, in.out_street);
     const bool along_names_out = !to_goal && stays && in.name_out &&
-                                 ((in.name_along && same_name(in.along_street, in.out_street)) || previous_names_out);
+                                 ((in.name_along && same_name(in.along_street, in.out_street)) || previous_names_out ||
+                                  start_names_out);
     std::string turn;
     const bool straight = in.turn == TurnDirection::kStraight && in.ordinal == 0;
     if (!to_goal) {

@@ -92,17 +92,19 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
     int& a = actions[k];
     const Instruction& in = mdp.actions()[a].instruction;
     auto same = [&](int x, int y) { return x >= 0 && y >= 0 && map.streets()[x].name == map.streets()[y].name; };
-    // "Follow X" right after naming X, or in the sentence that also turns onto X at its end; "onto X" in the
+    // "Follow X" right after naming X, in the sentence that also turns onto X at its end or whose anchor is X
+    // ("Walk along X. When you reach X, …": the street is mapped as several ways of one name); "onto X" in the
     // sentence whose anchor is X already ("turn left onto X when you reach X") or right after naming X.
     // A landmark of the sentence carrying the street's name ("Boulevard des Moulins", a stop) says it already.
     std::vector<std::string> landmarks;
     for (const int l : {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark}) {
       if (l >= 0) landmarks.push_back(map.landmarks()[l].name);
     }
+    const bool anchor_street = in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination;
     const bool drop_along = in.name_along && (names(previous, map, in.along_street) || names(landmarks, map, in.along_street) ||
-                                              (in.name_out && same(in.out_street, in.along_street)));
-    const bool drop_out = in.name_out && (((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
-                                           same(in.anchor_street, in.out_street)) ||
+                                              (in.name_out && same(in.out_street, in.along_street)) ||
+                                              (anchor_street && same(in.anchor_street, in.along_street)));
+    const bool drop_out = in.name_out && ((anchor_street && same(in.anchor_street, in.out_street)) ||
                                           names(previous, map, in.out_street));
     if (drop_along || drop_out) {
       // Both mentions dropped where the MDP has that twin, else the one it has.

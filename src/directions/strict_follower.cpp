@@ -351,6 +351,9 @@ bool Stranger::execute() {
     first_m = -1.0;
     if (map_.degree(here_.node) == 1) return stop("reached a dead end");
     const bool end = !last_ && atAnchor(side_seen, junctions, turns);
+    if (end && counted && in.counter >= 2 && walked_ > o_.max_count_m + 0.5) {
+      return stop("counts over a longer stretch than a stranger keeps count");
+    }
     if (end && in.anchor == Anchor::kDestination && walked_ > o_.visible_target_m + o_.line_of_sight_m &&
         natural(here_.node, here_.edge) >= 0) {
       return stop("the destination was out of sight from where it was given");

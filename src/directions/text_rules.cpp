@@ -106,6 +106,19 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
     if ((says(s, "cross ") || says(s, "Cross ") || says(s, " over ")) && (says(s, "onto it") || says(s, "into it"))) {
       flag("crosses the street it goes onto", s);
     }
+    // A cardinal direction for the start only; later the turn is told relative to the walker.
+    if (k > 0 && in.turn_frame == TurnFrame::kCardinal) flag("cardinal turn after the start", s);
+    // One count per sentence: not the junctions (or turns) and the ways at the last one.
+    const bool counted = in.anchor == Anchor::kCounter || in.anchor == Anchor::kSideCounter || in.anchor == Anchor::kTimes;
+    if (counted && in.ordinal != 0) flag("a count and a way count in one sentence", s);
+    for (int c = 0; c < kNumStreetCategories; ++c) {
+      const std::string phrase(streetCategoryPhrase(static_cast<StreetCategory>(c)));
+      const std::size_t first = s.find(phrase);
+      if (first != std::string::npos && s.find(phrase, first + phrase.size()) != std::string::npos) {
+        flag("street category said twice in one sentence", s);
+        break;
+      }
+    }
     const std::map<std::string, int> now = streetsSaid(map, streets, s);
     for (const auto& [name, times] : now) {
       if (times > 1) {

@@ -124,6 +124,44 @@ TEST(StrictFollower, CatchesWrongInstructionsWithAReason) {
   EXPECT_EQ(r.reason, "the distance to the goal is wrong");
 }
 
+// A count of two or more only over max_count_m (default 400 m): "the fourth intersection" 355 m on is followed,
+// not when the stranger keeps count over 300 m only; the MDP then offers no count over more than 300 m.
+TEST(StrictFollower, CountsOnlyOverAShortStretch) {
+  const TurnRoute t = turnRoute();
+  RecipientOptions four;
+  four.max_count = 4;
+  const std::vector<Instruction> told = {t.first, t.last};
+  StrictFollowResult r = followStrictly(t.map, t.route, told, four);
+  EXPECT_TRUE(r.reached) << r.reason;
+  four.max_count_m = 300.0;
+  r = followStrictly(t.map, t.route, told, four);
+  EXPECT_FALSE(r.reached);
+  EXPECT_EQ(r.reason, "counts over a longer stretch than a stranger keeps count");
+  EXPECT_EQ(r.failed_instruction, 0);
+  // Counts of two or more the MDP offers, all and those over more than `over` metres.
+  auto counts = [&](double limit, double over) {
+    InstructionMdpOptions mo;
+    mo.recipient.max_count_m = limit;
+    const InstructionMdp mdp = InstructionMdp::build(t.map, t.route, mo);
+    std::pair<int, int> n{0, 0};
+    for (const MdpAction& a : mdp.actions()) {
+      const Instruction& in = a.instruction;
+      if ((in.anchor != Anchor::kCounter && in.anchor != Anchor::kSideCounter) || in.counter < 2) continue;
+      ++n.first;
+      if (mdp.route().points[in.to].along_m - mdp.route().points[in.from].along_m > over) ++n.second;
+    }
+    return n;
+  };
+  // The grid's 90 m blocks: "the second / third intersection" (175 / 265 m from the start) fit in 400 m, the
+  // second in 200 m, none in 100 m.
+  for (const double limit : {400.0, 200.0, 100.0}) {
+    const auto [all, over] = counts(limit, limit);
+    EXPECT_EQ(over, 0) << limit;
+    EXPECT_EQ(all > 0, limit >= 200.0) << limit;
+  }
+  EXPECT_GT(counts(10000.0, 200.0).second, 0) << "the route has counts over more than 200 m to refuse";
+}
+
 TEST(StrictFollower, LandmarkCueTooFarIsNotFound) {
   TurnRoute t = turnRoute();
   std::vector<Landmark> landmarks(2);

@@ -75,6 +75,39 @@ TEST(TextRules, GeneratedDescriptionPassesAndEachRuleFires) {
   EXPECT_EQ(checkTextRules(c.map, c.mdp, twice).counts["street named in consecutive sentences"], 1);
 }
 
+// The rules read from the hand-read tuning texts (seed 1): a cardinal turn after the start ("After about 400 m, head
+// south."), a count beside a way count, a street category said twice ("At the footpath, keep right on to the
+// footpath.").
+TEST(TextRules, CardinalTurnsDoubleCountsAndCategoriesTwiceFire) {
+  const OakCorner c;
+  const Description d = describeRoute(c.map, c.mdp, DirectionsModel::turnByTurnBaseline(), DescribeMode::kSample, 1);
+  ASSERT_GE(d.instructions.size(), 2u);
+  auto rules = [&](std::size_t k, const std::string& sentence, auto change) {
+    Description b = d;
+    b.sentences[k] = sentence;
+    change(b.instructions[k]);
+    return checkTextRules(c.map, c.mdp, b).counts;
+  };
+  auto same = [](Instruction&) {};
+  auto cardinal = [](Instruction& in) {
+    in.turn_frame = TurnFrame::kCardinal;
+    in.cardinal = 4;
+  };
+  EXPECT_EQ(rules(1, "After about 100 m, head south.", cardinal)["cardinal turn after the start"], 1);
+  EXPECT_EQ(rules(0, "Walk along Main Street and head east.", cardinal).count("cardinal turn after the start"), 0u);
+  EXPECT_EQ(rules(0, "Count two intersections and take the first way from the right at the last one.",
+                  [](Instruction& in) {
+                    in.anchor = Anchor::kCounter;
+                    in.counter = 2;
+                    in.ordinal = -1;
+                  })["a count and a way count in one sentence"],
+            1);
+  EXPECT_EQ(rules(0, "Take the first way from the right.", [](Instruction& in) { in.ordinal = -1; })
+                .count("a count and a way count in one sentence"),
+            0u);
+  EXPECT_EQ(rules(0, "At the footpath, keep right on to the footpath.", same)["street category said twice in one sentence"], 1);
+  EXPECT_EQ(rules(0, "At the footpath, keep right onto the main road.", same).count("street category said twice in one sentence"), 0u);
+}
 
 // The first action from state 0 that `fits`, then the goal action from where it ends: a two-instruction
 // description, rendered with `seed`.
@@ -312,12 +345,15 @@ TEST(TextRules, GoalIsNotPlacedByTheStreetJustNamed) {
 // route crosses X and turns right into it at the next junction, where Lemon Lane also leaves to the right. The later sentence needs X (the turn into it), so
 // the earlier one anchors otherwise ("At the next junction, go straight on.").
 TEST(TextRules, CrossingAStreetAndTurningIntoItNamesItOnce) {
+  // Lemon Lane leaves to the right 3° from Rue des Orangers where the route turns: too close to tell apart by the
+  // turn, a side pick or a way count, so the turn must name Rue des Orangers and the later sentence has no twin
+  // without the name; the earlier one must anchor otherwise.
   std::vector<Eigen::Vector2d> nodes = {{0.0, -300.0}, {0.0, 0.0}, {0.0, 100.0}, {0.0, 300.0},
-                                        {-100.0, 0.0}, {100.0, 0.0}, {100.0, 100.0}, {100.0, 160.0}};
+                                        {-100.0, 0.0}, {100.0, 0.0}, {100.0, 100.0}, {100.0, 95.0}};
   std::vector<Street> streets(3);
   streets[0].name = "Main Street";
   streets[1].name = "Rue des Orangers";
-  streets[2].name = "Lemon Lane";  // a second way off to the right where the route turns: the turn must be named
+  streets[2].name = "Lemon Lane";
   const WalkingMap map = WalkingMap::fromParts(nodes,
                                                {edge(0, 1, 0), edge(1, 2, 0), edge(2, 3, 0), edge(4, 1, 1), edge(1, 5, 1),
                                                 edge(5, 6, 1), edge(6, 2, 1), edge(2, 7, 2)},
@@ -345,9 +381,15 @@ TEST(TextRules, CrossingAStreetAndTurningIntoItNamesItOnce) {
       EXPECT_EQ(x.to, first.to);
       EXPECT_EQ(x.turn, first.turn);
       EXPECT_EQ(y.to, second.to);
+      // Only the later sentence says the name (its anchor, and "onto it" for the turn).
       std::vector<std::string> xs = namesSaid(map, x), ys = namesSaid(map, y);
-      EXPECT_EQ(std::count(xs.begin(), xs.end(), "Rue des Orangers") + std::count(ys.begin(), ys.end(), "Rue des Orangers"), 1)
-          << x.toJson().dump() << " / " << y.toJson().dump();
+      EXPECT_EQ(std::count(xs.begin(), xs.end(), "Rue des Orangers"), 0) << x.toJson().dump() << " / " << y.toJson().dump();
+      EXPECT_GE(std::count(ys.begin(), ys.end(), "Rue des Orangers"), 1) << y.toJson().dump();
+      Description d;
+      d.actions = out;
+      d.instructions = {x, y};
+      renderDescription(map, mdp.route(), d, 1);
+      EXPECT_EQ(checkTextRules(map, mdp, d).counts.count("street named in consecutive sentences"), 0u) << d.text();
     }
   }
   EXPECT_GT(tried, 0) << "the MDP offers no pair of anchors at Rue des Orangers";

@@ -26,6 +26,9 @@ struct RecipientOptions {
   double line_of_sight_m = 25.0;
   /// Counting ("the third intersection", "the second street on the left") goes up to this number.
   int max_count = 3;
+  /// … and a count of two or more only over a walk of at most this many metres from where the instruction starts:
+  /// over a longer stretch a stranger loses count ("the third intersection" 1.2 km on is fragile).
+  double max_count_m = 400.0;
   /// The goal is named by a landmark or named building within this distance; else it is placed by side and
   /// distance.
   double goal_landmark_m = 30.0;

@@ -5,7 +5,10 @@
 /// only for stretches under 100 m, a closing sentence that names or places the goal, a cardinal start only where
 /// the MDP offers no start by a landmark or street (a cardinal start that names the start street in the first
 /// two sentences counts as one by the street), no street named in two consecutive sentences nor twice in one, and
-/// no sentence that says it crosses a street and goes onto it ("Carry straight on over X, onto it.").
+/// no sentence that says it crosses a street and goes onto it ("Carry straight on over X, onto it."), a cardinal
+/// turn only in the first sentence, no sentence with a count and a way count ("Count three intersections and take
+/// the first way from the right …"), and no street category said twice in one sentence ("At the footpath, keep
+/// right on to the footpath.").
 
 #include <map>
 #include <string>
