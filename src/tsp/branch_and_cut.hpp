@@ -19,7 +19,7 @@ struct BranchCutParams {
   bool gomory_hu_blossoms = true;                   ///< elsewhere, Letchford–Reinelt–Theis blossoms ...
   int gomory_hu_max_depth = 1000000;                ///< ... at depths up to this
   bool tighten_combs = true;                        ///< tighten new combs and the LP's nearly tight ones ...
-  int tighten_max_depth = 0;                        ///< ... at depths up to this
+  int tighten_max_depth = 1000000;                  ///< ... at depths up to this
   double tighten_slack = 0.1;                       ///< LP combs with x-slack below this are tightened
   bool cut_pool = true;                             ///< keep purged rows and re-add them when violated
   int pool_enough = 1;                              ///< this many pooled rows skip the blossom separators
