@@ -16,17 +16,17 @@ struct BranchCutParams {
   bool blossoms = true;                             ///< add fast-blossom comb cuts
   int exact_blossom_max_nodes = 400;                ///< Padberg–Rao blossoms and path-tooth combs up to this n
   int exact_blossom_max_depth = 0;                  ///< ... and at branch-and-bound depths up to this
-  bool gomory_hu_blossoms = true;                   ///< elsewhere, Letchford–Reinelt–Theis blossoms ...
+  bool gomory_hu_blossoms = false;                  ///< elsewhere, Letchford–Reinelt–Theis blossoms ...
   int gomory_hu_max_depth = 1000000;                ///< ... at depths up to this
-  bool tighten_combs = true;                        ///< tighten new combs and the LP's nearly tight ones ...
+  bool tighten_combs = false;                       ///< tighten new combs and the LP's nearly tight ones ...
   int tighten_max_depth = 1000000;                  ///< ... at depths up to this
   double tighten_slack = 0.1;                       ///< LP combs with x-slack below this are tightened
-  bool cut_pool = true;                             ///< keep purged rows and re-add them when violated
+  bool cut_pool = false;                            ///< keep purged rows and re-add them when violated
   int pool_enough = 1;                              ///< this many pooled rows skip the blossom separators
   int pool_capacity_per_node = 20;                  ///< pool size limit, rows per city
   int pool_max_age = 200;                           ///< pooled rows unviolated for this many checks are dropped
   int tail_rounds = 3;                              ///< below the root, cutting stops when the last tail_rounds
-  double tail_fraction = 0.05;                      ///< ... rounds raised the bound by less than this of the gap
+  double tail_fraction = 0.0;                       ///< ... rounds raised the bound by less than this of the gap (0 = off)
   int strong_candidates = 0;                        ///< fractional edges tried by strong branching (0 = off)
   int strong_sets = 0;                              ///< subtour sets with x(δ(S)) near 3 tried too (0 = off)
   int strong_max_depth = 8;                         ///< strong branching only down to this depth

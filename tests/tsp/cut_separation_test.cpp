@@ -2,17 +2,21 @@
 // was separated from and valid for every tour of small instances (all tours enumerated, the Held–Karp optimum among
 // them); the blossom and comb separators find the violated rows of hand-made fractional points; the Gomory–Hu tree
 // behind them is a cut tree (each fundamental cut is a minimum cut), which Padberg–Rao and Letchford–Reinelt–Theis
-// need to be exact.
+// need to be exact; every separation schedule of the search proves the same optimum.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <numeric>
 #include <random>
 
 #include "hnav/tsp/held_karp.hpp"
 #include "hnav/tsp/min_cut.hpp"
 #include "hnav/tsp/problem.hpp"
+#include "tsp/branch_and_cut.hpp"
+#include "tsp/core_graph.hpp"
 #include "tsp/cuts.hpp"
 
 namespace hnav::tsp::detail {
@@ -226,4 +230,47 @@ TEST(CutSeparation, GomoryHuTreeIsACutTreeOnGraphsWithTies) {
 }
 
 }  // namespace
+// Every separation schedule proves the same optimum: the default (Padberg–Rao at the root only) and the one with
+// Letchford–Reinelt–Theis blossoms, comb tightening, the cut pool and the tailing rule at every depth, on a rattled
+// 7 × 7 grid with integer costs (many ties, so the search branches), started from the identity tour.
+TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> jitter(-4, 4);
+  const int side = 7;
+  const int n = side * side;
+  std::vector<std::pair<int, int>> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
+  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j)
+        costs[static_cast<std::size_t>(i) * n + j] =
+            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
+  const Reduction reduction(TspProblem::fromMatrix(n, std::move(costs), "rattled_grid"));
+  std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
+  std::iota(start.begin(), start.end(), 0);
+  BranchCutParams plain;
+  plain.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  BranchCutParams all = plain;
+  all.gomory_hu_blossoms = true;
+  all.tighten_combs = true;
+  all.cut_pool = true;
+  all.tail_fraction = 0.05;
+  all.gomory_hu_max_depth = all.tighten_max_depth = 1000000;
+  BranchCutParams root_only = all;
+  root_only.gomory_hu_max_depth = root_only.tighten_max_depth = 0;
+  const BranchCutOutcome a = branchAndCut(reduction.graph(), start, plain);
+  ASSERT_TRUE(a.optimal);
+  EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the schedules below the root go untested";
+  EXPECT_DOUBLE_EQ(a.cost, reduction.graph().tourCost(a.tour));
+  EXPECT_LE(a.root_bound, a.cost);
+  for (const BranchCutParams& params : {all, root_only}) {
+    const BranchCutOutcome b = branchAndCut(reduction.graph(), start, params);
+    ASSERT_TRUE(b.optimal);
+    EXPECT_DOUBLE_EQ(b.cost, a.cost);
+    EXPECT_DOUBLE_EQ(b.cost, reduction.graph().tourCost(b.tour));
+    EXPECT_LE(b.root_bound, b.cost);
+  }
+}
+
 }  // namespace hnav::tsp::detail
