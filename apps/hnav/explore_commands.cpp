@@ -88,6 +88,10 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
                 "The map metric's cost: the sketch's path between two nodes, bounded to [map path, factor · map path] "
                 "(0: the map path alone; else >= 1)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--map-metric-band", f.tour_guided.map_metric_band_m,
+                "The map metric counts unknown space as free only within this many metres of the sketch's nodes "
+                "and lines (0: everywhere)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--replan-period", f.tour_guided.replan_period_s,
                 "Also re-plan at this period (simulated seconds) on the map known by then (0: never)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();

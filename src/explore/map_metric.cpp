@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "hnav/core/distance_transform.hpp"
 #include "hnav/core/grid_search.hpp"
 
 namespace hnav::explore {
@@ -56,6 +57,45 @@ TopoMetricGraph mapMetricGraph(const TopoMetricGraph& sketch, const Eigen::Matri
     if (!std::isfinite(map_distance(e.a, e.b))) out.addEdge(e.a, e.b, e.length_m);
   }
   return out;
+}
+
+GridMask sketchBand(const TopoMetricGraph& sketch, const OccupancyGrid& geometry, int factor, int coarse_width,
+                    int coarse_height, double band_m) {
+  if (!(band_m > 0.0) || factor < 1) throw std::logic_error("sketchBand: band or factor");
+  GridMask drawn(coarse_width, coarse_height, 0);
+  const double res = geometry.resolution();
+  const auto mark = [&](const Eigen::Vector2d& p) {
+    const Cell fine = geometry.worldToCellUnchecked(p);
+    const Cell c{fine.x / factor, fine.y / factor};
+    if (fine.x >= 0 && fine.y >= 0 && drawn.inBounds(c)) drawn(c.x, c.y) = 1;
+  };
+  for (const GraphNode& node : sketch.nodes()) mark(node.position);
+  for (const GraphEdge& e : sketch.edges()) {
+    const Eigen::Vector2d a = sketch.nodes()[e.a].position, b = sketch.nodes()[e.b].position;
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / res)));  // one sample per fine cell
+    for (int i = 0; i <= steps; ++i) mark(a + (b - a) * (static_cast<double>(i) / steps));
+  }
+  return inflateObstacles(drawn, band_m / (res * factor));
+}
+
+bool coarseCellObserved(const LogOddsMap& map, int cx, int cy, int factor) {
+  for (int y = cy * factor; y < std::min(map.height(), cy * factor + factor); ++y) {
+    for (int x = cx * factor; x < std::min(map.width(), cx * factor + factor); ++x) {
+      if (!map.isUnknown({x, y})) return true;
+    }
+  }
+  return false;
+}
+
+void closeUnknownOutsideBand(GridMask& open, const LogOddsMap& map, const GridMask& band, int factor) {
+  if (open.width() != band.width() || open.height() != band.height() || factor < 1) {
+    throw std::logic_error("closeUnknownOutsideBand: sizes");
+  }
+  for (int cy = 0; cy < open.height(); ++cy) {
+    for (int cx = 0; cx < open.width(); ++cx) {
+      if (band(cx, cy) == 0 && open(cx, cy) != 0 && !coarseCellObserved(map, cx, cy, factor)) open(cx, cy) = 0;
+    }
+  }
 }
 
 }  // namespace hnav::explore

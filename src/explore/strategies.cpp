@@ -41,6 +41,7 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(replan_margin, 0.0, 1.0, "replan_margin", why) &&
          checkRange(replan_period_s, 0.0, 1e6, "replan_period_s", why) &&
          checkRange(passing_detour_m, 0.0, 1e6, "passing_detour_m", why) &&
+         checkRange(map_metric_band_m, 0.0, 1e6, "map_metric_band_m", why) &&
          (map_metric_sketch_factor == 0.0 ||
           checkRange(map_metric_sketch_factor, 1.0, 1e6, "map_metric_sketch_factor", why));
 }
@@ -130,10 +131,14 @@ void TourGuided::begin(const DecisionInput& input) {
     GridSearcher searcher = observedFreeSearcher(input.map);
     refreshShortcuts(searcher, 0, graph_.numNodes());
   }
+  if (options_.map_metric && options_.map_metric_band_m > 0.0) {
+    band_ = sketchBand(graph_, input.map.geometry(), assigner_->factor(), assigner_->coarseWidth(),
+                       assigner_->coarseHeight(), options_.map_metric_band_m);
+  }
   std::vector<int> all(static_cast<std::size_t>(graph_.numNodes()));
   for (int v = 0; v < graph_.numNodes(); ++v) all[static_cast<std::size_t>(v)] = v;
   const TopoMetricGraph planning =
-      options_.map_metric ? mapMetricGraph(graph_, mapNodeDistances(assigner_->coarseTraversable(input.map),
+      options_.map_metric ? mapMetricGraph(graph_, mapNodeDistances(metricMask(input.map),
                                                                     assigner_->nodeCells(), all,
                                                                     assigner_->coarseResolution()),
                                        options_.map_metric_sketch_factor)
@@ -214,7 +219,7 @@ void TourGuided::replan(const DecisionInput& input, bool background) {
   std::sort(sources.begin(), sources.end());
   sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
   auto solve = [sketch = options_.map_metric ? graph_ : planningGraph(),
-                mask = options_.map_metric ? assigner_->coarseTraversable(input.map) : GridMask(),
+                mask = options_.map_metric ? metricMask(input.map) : GridMask(),
                 cells = assigner_->nodeCells(), cell_m = assigner_->coarseResolution(), sources, current, target,
                 start = start_node_, remaining, previous = tour_.order, options = options_]() {
     const TopoMetricGraph planning =
@@ -255,18 +260,19 @@ int TourGuided::committedTarget(int current, const std::vector<int>& remaining) 
   return target;
 }
 
+GridMask TourGuided::metricMask(const LogOddsMap& map) const {
+  GridMask open = assigner_->coarseTraversable(map);
+  if (band_.width() > 0) closeUnknownOutsideBand(open, map, band_, assigner_->factor());
+  return open;
+}
+
 GridSearcher TourGuided::observedFreeSearcher(const LogOddsMap& map) const {
   // Coarse cells with no occupied fine cell and at least one observed one (a laser ray crossed them; at 8 m
   // the rays of a 360-beam scan are 0.14 m apart, so most fine cells in between stay unknown): known free.
   GridMask open = assigner_->coarseTraversable(map);
-  const int f = std::max(1, static_cast<int>(std::lround(assigner_->coarseResolution() / map.geometry().resolution())));
   for (int cy = 0; cy < open.height(); ++cy) {
     for (int cx = 0; cx < open.width(); ++cx) {
-      bool seen = false;
-      for (int y = cy * f; y < std::min(map.height(), cy * f + f) && !seen; ++y) {
-        for (int x = cx * f; x < std::min(map.width(), cx * f + f) && !seen; ++x) seen = !map.isUnknown({x, y});
-      }
-      if (!seen) open(cx, cy) = 0;
+      if (!coarseCellObserved(map, cx, cy, assigner_->factor())) open(cx, cy) = 0;
     }
   }
   return GridSearcher(open);

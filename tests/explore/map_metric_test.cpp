@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "hnav/core/occupancy_grid.hpp"
@@ -73,6 +74,44 @@ TEST(MapMetric, SketchFactorCapsTheDrawnDetour) {
   EXPECT_NEAR(cost01(1.0), 5.0, 1e-9);
 }
 
+// Two wings (x 0–6 m and 14–20 m) off a spine along the bottom, the 8 m gap between them never seen. The person
+// joined the wings' top nodes only through the spine (≈ 30 m); unknown-as-free crosses the gap straight (14 m).
+// map_metric_band_m closes unknown cells far from every line, so the map's way follows the spine too, while
+// space the robot has seen free stays open whatever the sketch says.
+TEST(MapMetric, BandKeepsTheTourOutOfTheUnseenGapBetweenWings) {
+  MapMetadata md;
+  md.resolution = 0.1;
+  const OccupancyGrid truth(200, 100, md, OccupancyGrid::kFree);
+  TopoMetricGraph sketch;
+  const std::vector<Eigen::Vector2d> at = {{3.0, 9.0}, {3.0, 1.0}, {17.0, 1.0}, {17.0, 9.0}};
+  for (int i = 0; i < 4; ++i) sketch.addNode({i, at[i], NodeLabel::kExplore, ""});
+  for (int i = 1; i < 4; ++i) sketch.addEdge(i - 1, i);
+  std::vector<Cell> cells;
+  for (const Eigen::Vector2d& p : at) cells.push_back(*truth.worldToCell(p));
+  const LogOddsMap unseen(truth);
+  const GridMask band = sketchBand(sketch, truth, 1, 200, 100, 2.0);
+  EXPECT_EQ(band(30, 50), 1);   // on the line of wing 0
+  EXPECT_EQ(band(100, 20), 1);  // 1.05 m above the spine's line
+  EXPECT_EQ(band(100, 90), 0);  // the gap between the wings' tops
+  EXPECT_THROW(sketchBand(sketch, truth, 1, 200, 100, 0.0), std::logic_error);
+
+  GridMask open(200, 100, 1);
+  EXPECT_LT(mapNodeDistances(open, cells, {0}, 0.1)(0, 3), 14.5);  // straight across the gap
+  closeUnknownOutsideBand(open, unseen, band, 1);
+  EXPECT_EQ(open(100, 90), 0);
+  // Down, along the spine and up, cutting the corners inside the band: at least 2 · hypot(2, 6) + 10 = 22.6 m.
+  EXPECT_GT(mapNodeDistances(open, cells, {0}, 0.1)(0, 3), 22.6);
+
+  // Seen from the gap's middle, the straight way is open again.
+  LogOddsMap seen(truth);
+  seen.integrateScan(truth.obstacleMask(), {10.0, 9.0}, LaserOptions{});
+  GridMask reopened(200, 100, 1);
+  closeUnknownOutsideBand(reopened, seen, band, 1);
+  EXPECT_EQ(reopened(100, 90), 1);
+  EXPECT_LT(mapNodeDistances(reopened, cells, {0}, 0.1)(0, 3), 14.5);
+  EXPECT_THROW(closeUnknownOutsideBand(reopened, seen, GridMask(10, 10, 0), 1), std::logic_error);
+}
+
 // A 20 × 7 m hall with five doors on each long wall, 4 m apart, sketched as a person's zigzag (top and bottom
 // door nodes joined alternately). Seen only round the start, the hall is unknown beyond 8 m. On the sketch the
 // closed tour walks the zigzag there and back; with map_metric it goes along one wall, crosses, and comes back
@@ -119,6 +158,17 @@ TEST(TourGuided, MapMetricVisitsWallRoomsInOrderAlongTheWall) {
     EXPECT_TRUE(along_wall || across_at_an_end) << "step " << i << " from " << a.transpose() << " to "
                                                 << b.transpose();
   }
+  // Unknown space near the person's lines stays free (map_metric_band_m): the hall's doors along one wall are
+  // 4 m apart, so a band of 3 m keeps the walk along the wall and the same order.
+  options.map_metric_band_m = 3.0;
+  TourGuided banded(zigzag, options);
+  banded.begin(input);
+  EXPECT_EQ(banded.initialTour().order, tour.order);
+  options.map_metric_band_m = -1.0;
+  std::string why;
+  EXPECT_FALSE(options.isValid(&why));
+  EXPECT_NE(why.find("map_metric_band_m"), std::string::npos);
+  options.map_metric_band_m = 0.0;
   options.map_metric_sketch_factor = 0.5;
   EXPECT_FALSE(options.isValid(nullptr));
   options.map_metric_sketch_factor = 2.0;

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "hnav/core/grid.hpp"
+#include "hnav/explore/laser.hpp"
 #include "hnav/explore/topo_metric_graph.hpp"
 
 namespace hnav::explore {
@@ -28,5 +29,21 @@ Eigen::MatrixXd mapNodeDistances(const GridMask& open, const std::vector<Cell>& 
 /// map's length. Throws std::logic_error when the matrix is not numNodes() square or the factor is in (0, 1).
 TopoMetricGraph mapMetricGraph(const TopoMetricGraph& sketch, const Eigen::MatrixXd& map_distance,
                                double sketch_factor = 0.0);
+
+/// Where the person's drawing says the building is (TourGuidedOptions::map_metric_band_m): 1 on every cell of a
+/// coarse grid (`factor` cells of `geometry` per side, `coarse_width` × `coarse_height`) within `band_m` metres of
+/// a node or a line of `sketch`. Unknown space far from every line is most likely outside the building (the gap
+/// between two wings), which unknown-as-free would let a tour cross. Throws std::logic_error for band_m ≤ 0 or
+/// a factor < 1.
+GridMask sketchBand(const TopoMetricGraph& sketch, const OccupancyGrid& geometry, int factor, int coarse_width,
+                    int coarse_height, double band_m);
+
+/// True when some fine cell of `map` inside coarse cell (cx, cy) (`factor` fine cells per side) is known.
+bool coarseCellObserved(const LogOddsMap& map, int cx, int cy, int factor);
+
+/// Closes, in `open` (coarse cells of `factor` fine cells of `map` per side), every cell outside `band` whose fine
+/// cells are all still unknown: unknown space counts as free only where the sketch makes it plausible, space
+/// seen free counts as free anywhere. Throws std::logic_error when the sizes do not match.
+void closeUnknownOutsideBand(GridMask& open, const LogOddsMap& map, const GridMask& band, int factor);
 
 }  // namespace hnav::explore

@@ -141,6 +141,11 @@ struct TourGuidedOptions {
   /// [map path, factor · map path] (0: the map path alone; else ≥ 1): the person's lines still say which
   /// unseen walls lie between rooms, the map caps how far a zigzag across open space can mislead.
   double map_metric_sketch_factor = 2.0;
+  /// Under map_metric, unknown space counts as free only within this many metres of a node or line of the
+  /// sketch (map_metric.hpp sketchBand); space seen free counts anywhere. Unknown space far from every line is
+  /// most likely outside the building, e.g. the gap between two wings, which the tour would otherwise hop
+  /// across. 0: every unknown cell is free.
+  double map_metric_band_m = 0.0;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1,
   /// not both map_metric and map_shortcuts); otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -182,6 +187,7 @@ class TourGuided final : public ExplorationStrategy {
   bool checkBlockedEdges(const DecisionInput& input);
   TopoMetricGraph planningGraph() const;
   GridSearcher observedFreeSearcher(const LogOddsMap& map) const;
+  GridMask metricMask(const LogOddsMap& map) const;
   void refreshShortcuts(GridSearcher& searcher, int first, int count);
   void spreadShortcutRefresh(const DecisionInput& input);
   void setTour(ExplorationTour tour, const AllPairsShortestPaths& paths);
@@ -230,6 +236,7 @@ class TourGuided final : public ExplorationStrategy {
   Eigen::MatrixXd known_path_m_;      // map_shortcuts: path through observed free space from row to column node
   int next_shortcut_node_ = 0;        // the node whose shortcut search comes next (spread refresh)
   std::optional<GridSearcher> round_searcher_;  // observed free space at the start of the refresh round
+  GridMask band_;                     // map_metric_band_m: coarse cells near the sketch (empty when off)
   std::future<PendingReplan> pending_;  // a periodic re-plan being solved on a worker thread (replan_in_background)
 };
 
