@@ -103,6 +103,12 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
                 "Explore a later node's frontier now when it lengthens the way to the tour's pick by at most this "
                 "many metres (0: the tour's order strictly)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--greedy-fallback", f.tour_guided.greedy_fallback_ratio,
+                "Take greedy's frontier when the tour's is more than this many times farther (0: off; else >= 1)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--greedy-fallback-floor", f.tour_guided.greedy_fallback_floor_m,
+                "The fallback compares with at least this distance, metres")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--replan-margin", f.tour_guided.replan_margin,
                 "A re-planned tour is taken only when shorter than going on with the current order by this fraction")
       ->check(numberIn(0.0, 1.0))->capture_default_str();

@@ -42,6 +42,8 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(replan_period_s, 0.0, 1e6, "replan_period_s", why) &&
          checkRange(passing_detour_m, 0.0, 1e6, "passing_detour_m", why) &&
          checkRange(map_metric_band_m, 0.0, 1e6, "map_metric_band_m", why) &&
+         (greedy_fallback_ratio == 0.0 || checkRange(greedy_fallback_ratio, 1.0, 1e6, "greedy_fallback_ratio", why)) &&
+         checkRange(greedy_fallback_floor_m, 0.0, 1e6, "greedy_fallback_floor_m", why) &&
          (map_metric_sketch_factor == 0.0 ||
           checkRange(map_metric_sketch_factor, 1.0, 1e6, "map_metric_sketch_factor", why));
 }
@@ -391,10 +393,34 @@ int TourGuided::choose(const DecisionInput& input) {
     }
     return best;
   };
-  const int best = cheapest();
-  if (options_.passing_detour_m <= 0.0 || best < 0) return best;
-  takePassingFrontiers(input, d, best);
-  return cheapest();
+  int best = cheapest();
+  if (options_.passing_detour_m > 0.0 && best >= 0) {
+    takePassingFrontiers(input, d, best);
+    best = cheapest();
+  }
+  return options_.greedy_fallback_ratio > 0.0 && best >= 0 ? greedyFallback(input, best) : best;
+}
+
+int TourGuided::greedyFallback(const DecisionInput& input, int best) const {
+  // Greedy's pick among the frontiers the tour may take (eq. 3.1 without α4).
+  FrontierCostWeights greedy = options_.weights;
+  greedy.alpha4 = 0.0;
+  int nearest = -1;
+  double nearest_cost = std::numeric_limits<double>::infinity();
+  const std::vector<Frontier>& frontiers = *input.frontiers;
+  for (std::size_t i = 0; i < frontiers.size(); ++i) {
+    const Frontier& f = frontiers[i];
+    if (excludedNode(f.node)) continue;
+    const double orientation = orientationDifference(input.robot, input.heading_rad, f.centroid);
+    const double cost =
+        frontierCost(greedy, f.distance_m, orientation, frontierGain(f, input.map.geometry().resolution()), 0.0);
+    if (cost < nearest_cost) nearest_cost = cost, nearest = static_cast<int>(i);
+  }
+  if (nearest < 0) return best;
+  const double near_m = std::max(frontiers[static_cast<std::size_t>(nearest)].distance_m,
+                                 options_.greedy_fallback_floor_m);
+  const double limit = options_.greedy_fallback_ratio * near_m;
+  return frontiers[static_cast<std::size_t>(best)].distance_m > limit ? nearest : best;
 }
 
 void TourGuided::takePassingFrontiers(const DecisionInput& input, std::vector<double>& d, int best) {

@@ -56,6 +56,32 @@ TEST(Passing, LaterNodesFrontierIsTakenOnTheWayWithinOneBudgetPerLeg) {
   EXPECT_EQ(twoChoices(4.0), (std::vector<int>{1, 1}));
 }
 
+// greedy_fallback_ratio: at node 0 the tour picks node 1's frontier 4 m away over node 3's at 1.5 m (d = 12). The
+// fallback takes greedy's pick when the tour's is more than ratio · max(1.5 m, floor) away.
+TEST(Passing, GreedyFallbackBoundsHowMuchFartherTheTourMayLead) {
+  const auto first = [](double ratio, double floor_m) {
+    const LogOddsMap map = fixture::unknownMap();
+    TourGuidedOptions options = fixture::openTourNoReplan();
+    options.greedy_fallback_ratio = ratio;
+    options.greedy_fallback_floor_m = floor_m;
+    TourGuided strategy(uGraph(), options);
+    DecisionInput input{map, {1.0, 1.0}, {10, 10}, 0.0, 0.0, nullptr};
+    strategy.begin(input);
+    const std::vector<Frontier> frontiers = {frontierAt(1, 4.0, {5, 1}), frontierAt(3, 1.5, {1, 2.5})};
+    input.frontiers = &frontiers;
+    return strategy.choose(input);
+  };
+  EXPECT_EQ(first(0.0, 2.0), 0);  // off: the tour's order
+  EXPECT_EQ(first(2.0, 1.0), 1);  // 4 m > 2 · 1.5 m
+  EXPECT_EQ(first(3.0, 1.0), 0);  // 4 m ≤ 3 · 1.5 m
+  EXPECT_EQ(first(2.0, 2.5), 0);  // 4 m ≤ 2 · 2.5 m (the floor)
+  TourGuidedOptions options;
+  options.greedy_fallback_ratio = 0.5;
+  std::string why;
+  EXPECT_FALSE(options.isValid(&why));
+  EXPECT_NE(why.find("greedy_fallback_ratio"), std::string::npos);
+}
+
 TEST(Passing, DetourIsAnOptionInRange) {
   TourGuidedOptions options;
   std::string why;

@@ -144,8 +144,15 @@ struct TourGuidedOptions {
   /// Under map_metric, unknown space counts as free only within this many metres of a node or line of the
   /// sketch (map_metric.hpp sketchBand); space seen free counts anywhere. Unknown space far from every line is
   /// most likely outside the building, e.g. the gap between two wings, which the tour would otherwise hop
-  /// across. 0: every unknown cell is free.
-  double map_metric_band_m = 0.0;
+  /// across. 0: every unknown cell is free (as without the band).
+  double map_metric_band_m = 3.0;
+  /// A safeguard against the tour leading far astray: when the frontier the tour picks is more than this many
+  /// times farther (path distance) than greedy's pick, greedy's pick is taken instead, so no single choice can
+  /// cost much more than greedy's would. 0: off; else ≥ 1.
+  double greedy_fallback_ratio = 0.0;
+  /// greedy_fallback_ratio measures against at least this distance (metres), so that a frontier at the robot's
+  /// feet does not make every other choice a detour.
+  double greedy_fallback_floor_m = 2.0;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1,
   /// not both map_metric and map_shortcuts); otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -196,6 +203,7 @@ class TourGuided final : public ExplorationStrategy {
   void updateProgress(const DecisionInput& input);
   int committedTarget(int current, const std::vector<int>& remaining) const;
   void takePassingFrontiers(const DecisionInput& input, std::vector<double>& d, int best);
+  int greedyFallback(const DecisionInput& input, int best) const;
   struct PendingReplan {
     ExplorationTour tour;
     AllPairsShortestPaths paths;  // clique completion of the graph it was planned on
