@@ -8,6 +8,7 @@
 #include "hnav/nbv/panorama.hpp"
 #include "hnav/nbv/planner.hpp"
 #include "hnav/nbv/utility_map.hpp"
+#include "planner_state.hpp"
 
 namespace hnav::nbv::detail {
 namespace {
@@ -49,6 +50,27 @@ std::shared_ptr<ViewScene> viewScene(const BenchInput& in) {
   v->frame.resolution = in.floor.resolution;
   v->frame.width = in.floor.obstacles.width();
   v->frame.height = in.floor.obstacles.height();
+  // Of the loop's panorama centres at this state (openings, regions), the one whose utility map has the most
+  // cells with a gain, so that Alg. 6.6's check compares gains that are not all zero (found at a small size).
+  StateData data;
+  data.state = open;
+  data.geometry = v->geometry;
+  data.roi = v->roi;
+  PanoramaOptions small;
+  small.face_size = 64;
+  small.width = 128;
+  const CpuPanorama probe(in.scene, v->geometry, v->roi, small);
+  const TexelObservations none = TexelObservations::none(v->roi);
+  std::size_t most = 0;
+  for (const Eigen::Vector3d& c : panoramaCentres(data, movingParts(in.scene))) {
+    const UtilityMap map = cpuUtilityMap({probe.render(c, none)}, in.cost_map.cost, v->frame);
+    std::size_t gaining = 0;
+    for (std::size_t i = 0; i < map.gain.size(); ++i) gaining += map.gain[i] > 0 ? 1 : 0;
+    if (gaining > most) {
+      most = gaining;
+      v->centre = c;
+    }
+  }
   return v;
 }
 

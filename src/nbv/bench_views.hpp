@@ -9,7 +9,8 @@ namespace hnav::nbv::detail {
 /// an uncommitted evaluation with the read-back of its count; the check compares GL and Embree counts.
 PreparedKernel glInformationGainKernel(BenchInput& in);
 PreparedKernel cpuInformationGainKernel(BenchInput& in);
-/// Alg. 6.5: six 1024² cube faces → 1024 × 512 at the first region's centre pulled 0.3 m towards the camera.
+/// Alg. 6.5: six 1024² cube faces → 1024 × 512 at the loop's panorama centre (an opening or a region) whose
+/// utility map has the most cells with a gain (the first region's centre pulled 0.3 m towards the camera if none).
 PreparedKernel glPanoramaKernel(BenchInput& in);
 PreparedKernel cpuPanoramaKernel(BenchInput& in);
 /// Alg. 6.6: the n × n utility map of that panorama on the bench cost map, with the read-back.

@@ -156,6 +156,7 @@ ObservableTexels observableTexels(NbvPlanner& planner, const ObservableOptions& 
         if (!free) continue;
         out.observable[t.region][t.index] = 1;
         ++out.count;
+        out.witnesses.push_back({t.region, t.index, state.p, eye, t.point});
         break;
       }
     }

@@ -192,12 +192,14 @@ nlohmann::json runPlanJob(const PlanJob& job, gl::Context* context) {
   Stopwatch watch;
   const ObservableTexels observable = observableTexels(planner, job.observable);
   const double observable_seconds = watch.wallSeconds();
+  planner.setObservable(observable);
   std::filesystem::create_directories(job.out);
   nlohmann::json steps = nlohmann::json::array();
   std::vector<std::string> files{"plan.json"};
   std::optional<UtilityComparison> truth;
   std::size_t index = 0;
   double total_seconds = 0.0, slowest = 0.0;
+  int fallback_steps = 0;
   const std::size_t texels = planner.roi().texelCount();
   const Eigen::Vector2d start = planner.robot();
   planner.run([&](const NbvStep& s) {
@@ -209,6 +211,7 @@ nlohmann::json runPlanJob(const PlanJob& job, gl::Context* context) {
     j["coverage_all"] = texels == 0 ? 0.0 : static_cast<double>(s.observed) / static_cast<double>(texels);
     steps.push_back(j);
     total_seconds += s.seconds;
+    fallback_steps += s.fallback ? 1 : 0;
     slowest = std::max(slowest, s.seconds);
     const scene::PosedGeometry& geometry = planner.geometry(s.state);
     const Image8 picture = stepPicture(scene, geometry, planner.roiAt(s.state), seen,
@@ -248,7 +251,8 @@ nlohmann::json runPlanJob(const PlanJob& job, gl::Context* context) {
       {"coverage_observable", observable.coverage(seen)},
       {"coverage_all", seen.coverage(planner.roi())},
       {"mean_step_seconds", index == 0 ? 0.0 : total_seconds / static_cast<double>(index)},
-      {"max_step_seconds", slowest}};
+      {"max_step_seconds", slowest},
+      {"fallback_steps", fallback_steps}};
   if (context != nullptr) summary["renderer"] = context->features().renderer;
   if (truth) {
     summary["ground_truth"] = truth->toJson();

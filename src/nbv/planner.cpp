@@ -10,99 +10,34 @@
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/progress.hpp"
+#include "hnav/nbv/observable.hpp"
 #include "planner_state.hpp"
 
 namespace hnav::nbv {
 
-NbvOptions::NbvOptions() {
-  candidates.positions = {0.0, 1.0};
-  // Gains are texels × gain_factor (1 cm texels × 1e-4: 0.1–1 for a good view); opening a door must cost less
-  // than what it uncovers, so c(p_prev, p) is 0.05 + 0.1 · |Δp| metres of path here.
-  candidates.articulation.fixed = 0.05;
-  candidates.articulation.per_unit = 0.1;
-  candidates.obstacles.cells = 128;
-  texels.texel_size = 0.01;
-  panorama.face_size = 256;
-  panorama.width = 512;
-  panorama.camera_height = 0.55;
-}
-
-bool NbvOptions::isValid(std::string* why) const {
-  if (!checkRange(camera_height_min, -100.0, 100.0, "camera_height_min", why)) return false;
-  if (!checkRange(camera_height_max, camera_height_min, 100.0, "camera_height_max (≥ camera_height_min)", why)) {
-    return false;
-  }
-  if (!checkRange(camera_heights, 1, 16, "camera_heights", why)) return false;
-  if (!checkRange(camera_width, 8, 4096, "camera_width", why)) return false;
-  if (!checkRange(camera_aspect, 0.1, 10.0, "camera_aspect", why)) return false;
-  if (!checkRange(orientations, 0, 4096, "orientations", why)) return false;
-  if (!checkRange(max_elevation, 0.0, 0.5 * M_PI, "max_elevation", why)) return false;
-  if (!checkRange(checked_cells, 1, 1024, "checked_cells", why)) return false;
-  if (!checkRange(static_cast<double>(min_gain), 1.0, 1e12, "min_gain", why)) return false;
-  if (!checkRange(max_steps, 1, 100000, "max_steps", why)) return false;
-  if (start && (!checkRange(start->x(), -1e6, 1e6, "start x", why) || !checkRange(start->y(), -1e6, 1e6, "start y", why))) {
-    return false;
-  }
-  return candidates.isValid(why) && texels.isValid(why) && panorama.isValid(why) && utility.isValid(why);
-}
-
-scene::CameraModel NbvOptions::camera(const Eigen::Isometry3d& pose) const {
-  scene::CameraModel c;
-  c.pose = pose;
-  c.width = camera_width;
-  c.height = std::max(1, static_cast<int>(std::lround(camera_width / camera_aspect)));
-  c.fx = c.fy = 0.5 * camera_width / std::tan(0.5 * utility.horizontal_fov);
-  c.cx = 0.5 * c.width - 0.5;
-  c.cy = 0.5 * c.height - 0.5;
-  c.near = 0.01;
-  c.far = panorama.far;
-  return c;
-}
-
-nlohmann::json NbvStep::toJson() const {
-  const Eigen::Vector3d t = camera.pose.translation();
-  const Eigen::Quaterniond q(camera.pose.linear());
-  return {{"articulation", articulation},
-          {"p", p},
-          {"state", state.p},
-          {"position_m", {t.x(), t.y(), t.z()}},
-          {"orientation_xyzw", {q.x(), q.y(), q.z(), q.w()}},
-          {"gain_texels", gain},
-          {"estimated_gain_pixels", estimated_gain},
-          {"path_cost_m", path_cost},
-          {"articulation_cost", articulation_cost},
-          {"utility", utility},
-          {"observed_texels", observed},
-          {"seconds", seconds}};
-}
-
-std::vector<Eigen::Vector3d> sampleDirections(int count, double max_elevation) {
-  std::vector<Eigen::Vector3d> out;
-  const double band = std::sin(max_elevation);
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < count; ++i) {
-    const double z = band * (1.0 - 2.0 * (i + 0.5) / count);
-    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    out.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
-  }
-  return out;
-}
-
-Eigen::Isometry3d lookAlong(const Eigen::Vector3d& eye, const Eigen::Vector3d& direction) {
-  const Eigen::Vector3d z = direction.normalized();
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();
-  x.normalize();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear().col(0) = x;
-  pose.linear().col(1) = z.cross(x);
-  pose.linear().col(2) = z;
-  pose.translation() = eye;
-  return pose;
-}
-
 // Metres between the cells checked per candidate (so that they are not all next to one maximum).
 constexpr double kCheckSpacing = 0.25;
+// Radians: a camera towards a panorama centre closer than this to one towards an earlier centre is not checked
+// (a quarter of NBVcam's field of view; the sampled directions cover the sphere besides).
+constexpr double kCentreDirectionSpacing = 0.2;
+
+namespace {
+
+// The best view of a step so far, with what bounds the rest.
+struct Search {
+  std::optional<NbvStep> best;
+  Cell cell;
+  NbvStepTimes times;
+  std::size_t unseen = 0;  // texels not observed yet: no view gains more
+  double factor = 0.0;     // gain_factor
+
+  // Whether a view of path + articulation cost `cost` cannot beat the best, even seeing every unseen texel.
+  bool beaten(double cost) const {
+    return best && factor * static_cast<double>(unseen) - cost <= best->utility;
+  }
+};
+
+}  // namespace
 
 struct NbvPlanner::Impl {
   scene::Scene scene;
@@ -118,7 +53,9 @@ struct NbvPlanner::Impl {
   std::string implementation = "cpu";
   std::string note;
   int steps = 0;
+  std::size_t observed = 0;  // texels committed so far
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  std::optional<ObservableTexels> observable;
 
   // Geometry, grids and maps of a state; the cost map needs the back end (absent only for the first state).
   detail::StateData& stateData(const scene::ArticulationState& state) {
@@ -201,12 +138,92 @@ struct NbvPlanner::Impl {
       const double f = options.camera_heights == 1 ? 0.5 : static_cast<double>(k) / (options.camera_heights - 1);
       const double h = options.camera_height_min + f * (options.camera_height_max - options.camera_height_min);
       const Eigen::Vector3d eye(xy.x(), xy.y(), d.surface_z(cell.x, cell.y) + h);
+      std::vector<Eigen::Vector3d> towards;
       for (const Eigen::Vector3d& c : d.centres) {
-        if ((c - eye).norm() > 1e-6) out.push_back(options.camera(lookAlong(eye, c - eye)));
+        if ((c - eye).norm() <= 1e-6) continue;
+        const Eigen::Vector3d dir = (c - eye).normalized();
+        bool near = false;
+        for (const Eigen::Vector3d& t : towards) near = near || std::acos(std::clamp(t.dot(dir), -1.0, 1.0)) < kCentreDirectionSpacing;
+        if (near) continue;
+        towards.push_back(dir);
+        out.push_back(options.camera(lookAlong(eye, dir)));
       }
       for (const Eigen::Vector3d& dir : sampled) out.push_back(options.camera(lookAlong(eye, dir)));
     }
     return out;
+  }
+
+  // Takes camera c of `cameras` (at `cell` of state d, with gains) as the best view when it beats it.
+  void consider(Search& s, int a, double p, const detail::StateData& d, const std::vector<scene::CameraModel>& cameras,
+                const std::vector<std::size_t>& gains, std::size_t c, double cost, double art,
+                std::uint32_t estimated, Cell cell, bool fallback) const {
+    if (gains[c] < options.min_gain) return;
+    const double u = s.factor * static_cast<double>(gains[c]) - cost;
+    if (s.best && u <= s.best->utility) return;
+    s.best = NbvStep{};
+    NbvStep& b = *s.best;
+    b.articulation = a;
+    b.p = p;
+    b.state = d.state;
+    b.camera = cameras[c];
+    b.gain = gains[c];
+    b.estimated_gain = estimated;
+    b.articulation_cost = art;
+    b.path_cost = cost - art;
+    b.utility = u;
+    b.fallback = fallback;
+    s.cell = cell;
+  }
+
+  // One articulation candidate (object a moved to p; a < 0: the current state): its utility map, then Alg. 6.4 at
+  // its checked cells. Skipped where the gain bound shows that no view of it can beat the best so far.
+  void evaluateCandidate(Search& s, int a, double p) {
+    scene::ArticulationState state = current;
+    if (a >= 0) state.p[static_cast<std::size_t>(a)] = p;
+    Stopwatch part;
+    detail::StateData& d = stateData(state);
+    s.times.states += part.wallSeconds();
+    ++s.times.candidates;
+    const double art = articulationCost(current, state, options.candidates.articulation);
+    if (s.beaten(art)) {
+      ++s.times.skipped;
+      return;
+    }
+    part.restart();
+    CandidateUtility cu{a, a >= 0 ? p : 0.0, state, {}, d.centres, candidateCost(d, art)};
+    s.times.paths += part.wallSeconds();
+    float cheapest = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < cu.cost.size(); ++i) cheapest = std::min(cheapest, cu.cost[i]);
+    if (!std::isfinite(cheapest) || s.beaten(cheapest)) {
+      ++s.times.skipped;
+      return;
+    }
+    part.restart();
+    cu.map = backend->utility(d, cu.cost);
+    s.times.utility += part.wallSeconds();
+    part.restart();
+    const auto w = static_cast<std::size_t>(frame.width);
+    for (std::size_t index : checkedCells(cu.map)) {
+      if (s.beaten(cu.cost[index])) continue;
+      const Cell cell{static_cast<int>(index % w), static_cast<int>(index / w)};
+      const std::vector<scene::CameraModel> cameras = cellCameras(d, cell);
+      const std::vector<std::size_t> gains = backend->gains(d, cameras);
+      s.times.views += cameras.size();
+      for (std::size_t c = 0; c < cameras.size(); ++c) {
+        consider(s, a, cu.p, d, cameras, gains, c, cu.cost[index], art, cu.map.gain[index], cell, false);
+      }
+    }
+    s.times.checks += part.wallSeconds();
+    last.push_back(std::move(cu));
+  }
+
+  void fallback(Search& s);
+
+  // The floor cell of world x, y (clamped to the grid).
+  Cell cellAt(const Eigen::Vector2d& xy) const {
+    const int x = static_cast<int>(std::floor((xy.x() - frame.origin.x()) / frame.resolution));
+    const int y = static_cast<int>(std::floor((xy.y() - frame.origin.y()) / frame.resolution));
+    return {std::clamp(x, 0, frame.width - 1), std::clamp(y, 0, frame.height - 1)};
   }
 };
 
@@ -262,61 +279,97 @@ NbvPlanner::~NbvPlanner() = default;
 std::optional<NbvStep> NbvPlanner::step() {
   Impl& m = *impl_;
   Stopwatch watch;
-  std::vector<std::pair<int, double>> moves{{-1, 0.0}};
+  Search s;
+  s.unseen = m.roi.texelCount() - std::min(m.observed, m.roi.texelCount());
+  s.factor = m.options.utility.gain_factor;
+  m.last.clear();
+  // The current state, then each object moved to each other candidate position (as candidateStates()).
+  m.evaluateCandidate(s, -1, 0.0);
   for (std::size_t a = 0; a < m.current.p.size(); ++a) {
     for (double p : m.options.candidates.positions) {
-      if (p != m.current.p[a]) moves.emplace_back(static_cast<int>(a), p);
+      if (p != m.current.p[a]) m.evaluateCandidate(s, static_cast<int>(a), p);
     }
   }
-  // (candidateStates() lists the same states in the same order)
-  std::optional<NbvStep> best;
-  scene::ArticulationState best_state;
-  Cell best_cell;
-  m.last.clear();
-  const auto factor = m.options.utility.gain_factor;
-  for (const auto& [a, p] : moves) {
-    scene::ArticulationState state = m.current;
-    if (a >= 0) state.p[static_cast<std::size_t>(a)] = p;
-    detail::StateData& d = m.stateData(state);
-    const double art = articulationCost(m.current, state, m.options.candidates.articulation);
-    CandidateUtility cu{a, a >= 0 ? p : 0.0, state, {}, d.centres, m.candidateCost(d, art)};
-    cu.map = m.backend->utility(d, cu.cost);
-    const std::vector<std::size_t> checked = m.checkedCells(cu.map);
-    for (std::size_t index : checked) {
-      const Cell cell{static_cast<int>(index % static_cast<std::size_t>(m.frame.width)),
-                      static_cast<int>(index / static_cast<std::size_t>(m.frame.width))};
-      const std::vector<scene::CameraModel> cameras = m.cellCameras(d, cell);
-      const std::vector<std::size_t> gains = m.backend->gains(d, cameras);
+  if (!s.best) m.fallback(s);
+  if (!s.best) return std::nullopt;
+  NbvStep& best = *s.best;
+  detail::StateData& d = m.stateData(best.state);
+  best.gain = m.backend->commit(d, best.camera);
+  m.current = best.state;
+  m.robot = d.floor.cellCentre(s.cell);
+  m.observed = m.backend->observations().observedCount(m.roi);
+  best.observed = m.observed;
+  best.times = s.times;
+  best.seconds = watch.wallSeconds();
+  ++m.steps;
+  return std::move(s.best);
+}
+
+// The fallback of a step in which no ranked view gains: views from the witnesses of unseen observable texels,
+// looking at the texel, in the loop's candidate state that moves the witness's objects (from the current state)
+// and in the witness's own state; checked in batches of `fallback_views`, cheapest first, until one gains.
+void NbvPlanner::Impl::fallback(Search& s) {
+  if (!options.fallback || !observable) return;
+  const TexelObservations seen = backend->observations();
+  struct View {
+    detail::StateData* data;
+    Cell cell;
+    scene::CameraModel camera;
+    double cost;
+    double art;
+  };
+  std::map<std::vector<double>, Grid2D<float>> costs;  // per state: eq. 6.1's cost from the robot
+  std::vector<View> views;
+  Stopwatch part;
+  for (const TexelWitness& w : observable->witnesses) {
+    if (seen.observed[w.region][w.index]) continue;
+    scene::ArticulationState moved = current;
+    for (std::size_t a = 0; a < moved.p.size() && a < w.state.size(); ++a) {
+      if (w.state[a] != 0.0) moved.p[a] = w.state[a];
+    }
+    std::vector<scene::ArticulationState> tried{moved};
+    if (w.state != moved.p) {
+      tried.push_back(current);
+      tried.back().p = w.state;
+    }
+    for (const scene::ArticulationState& state : tried) {
+      detail::StateData& d = stateData(state);
+      const double art = articulationCost(current, state, options.candidates.articulation);
+      auto it = costs.find(state.p);
+      if (it == costs.end()) it = costs.emplace(state.p, candidateCost(d, art)).first;
+      const Cell cell = cellAt(w.eye.head<2>());
+      const float cost = it->second(cell.x, cell.y);
+      if (std::isfinite(cost)) views.push_back({&d, cell, options.camera(lookAlong(w.eye, w.point - w.eye)), cost, art});
+    }
+  }
+  s.times.paths += part.wallSeconds();
+  part.restart();
+  std::stable_sort(views.begin(), views.end(), [](const View& a, const View& b) { return a.cost < b.cost; });
+  const auto batch = static_cast<std::size_t>(options.fallback_views);
+  for (std::size_t first = 0; first < views.size() && !s.best; first += batch) {
+    const std::size_t end = std::min(views.size(), first + batch);
+    std::map<detail::StateData*, std::vector<std::size_t>> by_state;
+    for (std::size_t i = first; i < end; ++i) by_state[views[i].data].push_back(i);
+    for (const auto& [d, members] : by_state) {
+      std::vector<scene::CameraModel> cameras;
+      for (std::size_t i : members) cameras.push_back(views[i].camera);
+      const std::vector<std::size_t> gains = backend->gains(*d, cameras);
+      s.times.views += cameras.size();
+      int a = -1;
+      for (std::size_t o = 0; o < d->state.p.size(); ++o) {
+        if (d->state.p[o] != current.p[o]) a = static_cast<int>(o);
+      }
       for (std::size_t c = 0; c < cameras.size(); ++c) {
-        if (gains[c] < m.options.min_gain) continue;
-        const double cost = cu.cost[index];
-        const double u = factor * static_cast<double>(gains[c]) - cost;
-        if (best && u <= best->utility) continue;
-        best = NbvStep{};
-        best->articulation = a;
-        best->p = cu.p;
-        best->state = state;
-        best->camera = cameras[c];
-        best->gain = gains[c];
-        best->estimated_gain = cu.map.gain[index];
-        best->articulation_cost = art;
-        best->path_cost = cost - art;
-        best->utility = u;
-        best_cell = cell;
+        const View& v = views[members[c]];
+        consider(s, a, a >= 0 ? d->state.p[static_cast<std::size_t>(a)] : 0.0, *d, cameras, gains, c, v.cost, v.art, 0,
+                 v.cell, true);
       }
     }
-    m.last.push_back(std::move(cu));
   }
-  if (!best) return std::nullopt;
-  detail::StateData& d = m.stateData(best->state);
-  best->gain = m.backend->commit(d, best->camera);
-  m.current = best->state;
-  m.robot = d.floor.cellCentre(best_cell);
-  best->observed = m.backend->observations().observedCount(m.roi);
-  best->seconds = watch.wallSeconds();
-  ++m.steps;
-  return best;
+  s.times.checks += part.wallSeconds();
 }
+
+void NbvPlanner::setObservable(const ObservableTexels& observable) { impl_->observable = observable; }
 
 std::vector<NbvStep> NbvPlanner::run(const std::function<void(const NbvStep&)>& each) {
   std::vector<NbvStep> steps;
@@ -389,11 +442,6 @@ const Grid2D<float>& NbvPlanner::surfaceHeights(const scene::ArticulationState& 
   return impl_->stateData(state).surface_z;
 }
 
-Cell NbvPlanner::cellOf(const Eigen::Vector2d& xy) const {
-  const MapFrame& f = impl_->frame;
-  const int x = static_cast<int>(std::floor((xy.x() - f.origin.x()) / f.resolution));
-  const int y = static_cast<int>(std::floor((xy.y() - f.origin.y()) / f.resolution));
-  return {std::clamp(x, 0, f.width - 1), std::clamp(y, 0, f.height - 1)};
-}
+Cell NbvPlanner::cellOf(const Eigen::Vector2d& xy) const { return impl_->cellAt(xy); }
 
 }  // namespace hnav::nbv

@@ -30,11 +30,24 @@ class CpuBackend final : public ViewBackend {
     return out;
   }
 
-  UtilityMap utility(const StateData& data, const Grid2D<float>& cost) override {
+  UtilityMap utility(StateData& data, const Grid2D<float>& cost) override {
     const Views& v = views(data);
-    std::vector<Panorama> panoramas;
-    for (const Eigen::Vector3d& c : data.centres) panoramas.push_back(v.panorama->render(c, observed_));
-    return cpuUtilityMap(panoramas, cost, frame_, options_.utility);
+    data.silent.resize(data.centres.size(), 0);
+    UtilityMap total = cpuUtilityMap({}, cost, frame_, options_.utility);
+    for (std::size_t i = 0; i < data.centres.size(); ++i) {
+      if (data.silent[i]) continue;
+      const UtilityMap one = cpuUtilityMap({v.panorama->render(data.centres[i], observed_)}, cost, frame_, options_.utility);
+      bool gains = false;
+      for (std::size_t k = 0; k < one.gain.size(); ++k) {
+        total.gain[k] += one.gain[k];
+        gains = gains || one.gain[k] > 0;
+      }
+      data.silent[i] = gains ? 0 : 1;
+    }
+    // U as cpuUtilityMap forms it from the summed gains.
+    const auto factor = static_cast<float>(options_.utility.gain_factor);
+    for (std::size_t k = 0; k < total.gain.size(); ++k) total.utility[k] = factor * static_cast<float>(total.gain[k]) - cost[k];
+    return total;
   }
 
   std::vector<std::size_t> gains(const StateData& data, const std::vector<scene::CameraModel>& cameras) override {
@@ -98,15 +111,24 @@ class GlBackend final : public ViewBackend {
     return field.distance;
   }
 
-  UtilityMap utility(const StateData& data, const Grid2D<float>& cost) override {
+  UtilityMap utility(StateData& data, const Grid2D<float>& cost) override {
     use(data);
     utility_.setCost(cost);
     utility_.clear();
-    for (const Eigen::Vector3d& c : data.centres) {
-      panorama_.render(c, gain_);
+    data.silent.resize(data.centres.size(), 0);
+    UtilityMap map = utility_.read();
+    std::uint64_t total = 0;
+    for (std::size_t i = 0; i < data.centres.size(); ++i) {
+      if (data.silent[i]) continue;
+      panorama_.render(data.centres[i], gain_);
       utility_.add(panorama_);
+      map = utility_.read();  // gains only grow with each panorama: an unchanged sum means it added none
+      std::uint64_t sum = 0;
+      for (std::size_t k = 0; k < map.gain.size(); ++k) sum += map.gain[k];
+      data.silent[i] = sum == total ? 1 : 0;
+      total = sum;
     }
-    return utility_.read();
+    return map;
   }
 
   std::vector<std::size_t> gains(const StateData& data, const std::vector<scene::CameraModel>& cameras) override {

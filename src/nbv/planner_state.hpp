@@ -29,6 +29,9 @@ struct StateData {
   CostMap cost_map;
   Grid2D<float> surface_z;          ///< world z of the camera surface under each cell centre (NaN: none)
   std::vector<Eigen::Vector3d> centres;  ///< panorama centres (Alg. 6.5) at this state
+  /// Per centre: 1 once its panorama added no gain to the utility map. It never will again — its reachable
+  /// poses are fixed by the state and its unobserved pixels only shrink — so it is not rendered again.
+  std::vector<std::uint8_t> silent;
 };
 
 /// The vertices an articulation moves (indices into PosedGeometry::positions) and their box when closed.
@@ -59,8 +62,9 @@ class ViewBackend {
   virtual ~ViewBackend() = default;
   /// dist(v0, ·) in metres on `data`'s cost map from `start` (+inf unreachable).
   virtual Grid2D<float> distances(const StateData& data, Cell start) = 0;
-  /// Alg. 6.5 at each of `data.centres` with the committed observations, then Alg. 6.6 with `cost`.
-  virtual UtilityMap utility(const StateData& data, const Grid2D<float>& cost) = 0;
+  /// Alg. 6.5 at each of `data.centres` not marked silent, with the committed observations, then Alg. 6.6 with
+  /// `cost`; marks the centres whose panorama adds no gain silent.
+  virtual UtilityMap utility(StateData& data, const Grid2D<float>& cost) = 0;
   /// IG of each camera at `data` against the committed observations.
   virtual std::vector<std::size_t> gains(const StateData& data, const std::vector<scene::CameraModel>& cameras) = 0;
   /// Marks what `camera` sees at `data` observed; returns its gain.

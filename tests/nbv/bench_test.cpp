@@ -41,6 +41,7 @@ TEST_F(BenchGl, EveryKernelGetsARowWithItsCheck) {
       EXPECT_LE(row.check["label_differences"].get<double>(), 0.005 * row.check["pixels"].get<double>());
     } else if (row.check.contains("gain_differences")) {  // Alg. 6.6: the CPU's integer gains everywhere
       EXPECT_EQ(row.check["gain_differences"].get<int>(), 0);
+      EXPECT_GT(row.check["gaining_cells"].get<int>(), 0) << "the check compares gains that are not all zero";
     } else {
       EXPECT_LE(row.check["wrong_fraction"].get<double>(), 0.05) << row.kernel;
     }

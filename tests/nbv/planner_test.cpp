@@ -40,7 +40,10 @@ LoopResult runLoop(const scene::Scene& scene, const NbvOptions& options, gl::Con
   NbvPlanner planner(scene, options, context);
   LoopResult r;
   r.implementation = planner.implementation();
-  if (observable) r.observable = observableTexels(planner);
+  if (observable) {
+    r.observable = observableTexels(planner);
+    planner.setObservable(r.observable);
+  }
   r.steps = planner.run([&](const NbvStep& s) { r.observed.push_back(s.observed); });
   r.coverage = r.observable.coverage(planner.observations());
   return r;
@@ -89,6 +92,37 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GE(r.coverage, 0.95);
   expectMonotone(r);
+}
+
+// When no ranked view gains, the loop looks from where unseen observable texels were found visible instead of
+// stopping. With one checked cell per list and no sampled orientations the utility maps alone leave the
+// cupboard's observable texels far from covered; the fallback takes the loop to ≥ 95 % of them.
+TEST(NbvPlanner, FallsBackToViewsOfUnseenObservableTexels) {
+  std::string why;
+  gl::Context* context = scene::testing::sharedContext(&why);
+  scene::GeneratorOptions g;
+  g.seed = 3;
+  g.min_cupboards = 2;
+  g.max_cupboards = 2;
+  g.textures = false;
+  const scene::Scene scene = scene::generateScene(g);
+  NbvOptions options = testOptions();
+  options.texels.texel_size = 0.015;
+  options.checked_cells = 1;
+  options.orientations = 0;
+  options.fallback = false;
+  const LoopResult ranked = runLoop(scene, options, context, true);
+  options.fallback = true;
+  const LoopResult both = runLoop(scene, options, context, true);
+  std::size_t fallbacks = 0;
+  for (const NbvStep& s : both.steps) fallbacks += s.fallback ? 1 : 0;
+  for (const NbvStep& s : ranked.steps) EXPECT_FALSE(s.fallback);
+  RecordProperty("coverage_ranked_only", std::to_string(ranked.coverage));
+  RecordProperty("coverage_with_fallback", std::to_string(both.coverage));
+  EXPECT_LT(ranked.coverage, 0.9);
+  EXPECT_GE(both.coverage, 0.95);
+  EXPECT_GT(fallbacks, 0u);
+  expectMonotone(both);
 }
 
 // GL and CPU loops take the same decisions on the first steps: the same articulation state at every step and

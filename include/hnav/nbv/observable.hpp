@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "hnav/core/grid.hpp"
@@ -33,12 +34,22 @@ struct ObservableOptions {
   bool isValid(std::string* why) const;
 };
 
+/// Where one observable texel was found visible: the loop's fallback looks from there when no ranked view gains.
+struct TexelWitness {
+  std::size_t region = 0;
+  std::size_t index = 0;                       ///< texel index in the region's grid
+  std::vector<double> state;                   ///< the articulation state it is visible in (p per object)
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero();     ///< the camera position, world metres
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< the texel's centre, world metres
+};
+
 /// Observable texels per region.
 struct ObservableTexels {
   std::vector<std::vector<std::uint8_t>> observable;  ///< per region, size² flags (1 = observable)
   std::size_t count = 0;      ///< observable texels
   std::size_t total = 0;      ///< texels of all regions
   std::size_t positions = 0;  ///< camera positions sampled (over all states and heights)
+  std::vector<TexelWitness> witnesses;  ///< one per observable texel (the first state and position found)
 
   /// count / total (0 without texels).
   double fraction() const;

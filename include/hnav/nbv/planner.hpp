@@ -28,6 +28,8 @@
 
 namespace hnav::nbv {
 
+struct ObservableTexels;  // observable.hpp: what the loop must cover, with a witness view of each texel
+
 /// Everything the loop takes.
 struct NbvOptions {
   double camera_height_min = 0.5;  ///< metres above a camera surface: the lowest camera pose
@@ -41,6 +43,9 @@ struct NbvOptions {
   int checked_cells = 4;           ///< per candidate: cells checked by Alg. 6.4 — this many of highest estimated
                                    ///< gain, of highest estimated utility among those with a gain, and among all
   std::size_t min_gain = 1;        ///< texels: the loop ends when the best view sees fewer new ones
+  bool fallback = true;            ///< with observable texels set (NbvPlanner::setObservable): when no ranked view
+                                   ///< gains, look from where unseen observable texels were found visible
+  int fallback_views = 64;         ///< views the fallback checks per step at most (the cheapest witnesses)
   int max_steps = 100;             ///< steps at most
   std::optional<Eigen::Vector2d> start;  ///< robot's start x, y (metres); none: the camera-surface cell nearest
                                          ///< the centre of the camera surfaces
@@ -56,6 +61,18 @@ struct NbvOptions {
   scene::CameraModel camera(const Eigen::Isometry3d& pose) const;
 };
 
+/// Where a step's wall time went (seconds): the parts of the loop, for profiling on slow drivers.
+struct NbvStepTimes {
+  double states = 0.0;     ///< posing new articulation states: geometry, texel grids, floor and cost maps
+  double paths = 0.0;      ///< shortest paths from the robot (Alg. 6.2/6.3), one per candidate evaluated
+  double utility = 0.0;    ///< panoramas and utility maps (Alg. 6.5–6.6)
+  double checks = 0.0;     ///< checked views (Alg. 6.4 with sampled orientations), the fallback's included
+  int candidates = 0;      ///< articulation candidates of the step
+  int skipped = 0;         ///< of them, skipped by the gain bound without a utility map
+  std::size_t views = 0;   ///< views evaluated by Alg. 6.4
+  nlohmann::json toJson() const;
+};
+
 /// One step of the plan: s_i = (v_i, p_i) of eq. 6.1 with its gain and costs.
 struct NbvStep {
   int articulation = -1;             ///< object moved for this view (-1: none)
@@ -68,7 +85,9 @@ struct NbvStep {
   double articulation_cost = 0.0;    ///< Σ_a c(p_{i−1}^a, p_i^a)
   double utility = 0.0;              ///< gain_factor · gain − path_cost − articulation_cost
   std::size_t observed = 0;          ///< texels observed after this step
+  bool fallback = false;             ///< taken by the fallback (no ranked view gained), not from a utility map
   double seconds = 0.0;              ///< wall time of the step (all candidates, check and commit)
+  NbvStepTimes times;                ///< the step's wall time by part
   nlohmann::json toJson() const;
 };
 
@@ -93,6 +112,10 @@ class NbvPlanner {
 
   /// One greedy step; nullopt (and nothing changes) when no view gains min_gain texels.
   std::optional<NbvStep> step();
+  /// The texels the loop is to cover and where each was found visible (observableTexels() of this planner).
+  /// With them and NbvOptions::fallback, a step in which no ranked view gains checks views from the witnesses
+  /// of unseen observable texels before the loop gives up.
+  void setObservable(const ObservableTexels& observable);
   /// Steps until no gain or max_steps; `each` (optional) sees every step as it is taken.
   std::vector<NbvStep> run(const std::function<void(const NbvStep&)>& each = {});
 
@@ -100,7 +123,8 @@ class NbvPlanner {
   const RoiTexels& roi() const;
   /// Observed texels so far (read back from the GPU on the GL path).
   TexelObservations observations() const;
-  /// The utility maps of the last step, one per candidate.
+  /// The utility maps of the last step, one per candidate evaluated (the gain bound skips candidates whose best
+  /// possible view — every unseen texel at their cheapest cell — cannot beat the best view found before them).
   const std::vector<CandidateUtility>& lastUtilities() const;
   /// The current articulation state and robot position (x, y, metres).
   const scene::ArticulationState& state() const;
