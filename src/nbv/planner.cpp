@@ -345,6 +345,18 @@ void NbvPlanner::Impl::fallback(Search& s) {
   s.times.paths += part.wallSeconds();
   part.restart();
   std::stable_sort(views.begin(), views.end(), [](const View& a, const View& b) { return a.cost < b.cost; });
+  // Witnesses share eyes: of the views from one eye in one state, those looking nearly the same way are one.
+  std::vector<View> distinct;
+  for (const View& v : views) {
+    bool same = false;
+    for (const View& k : distinct) {
+      same = same || (k.data == v.data && (k.camera.pose.translation() - v.camera.pose.translation()).norm() < 1e-9 &&
+                      k.camera.pose.linear().col(2).dot(v.camera.pose.linear().col(2)) > std::cos(kCentreDirectionSpacing));
+      if (same) break;
+    }
+    if (!same) distinct.push_back(v);
+  }
+  views.swap(distinct);
   const auto batch = static_cast<std::size_t>(options.fallback_views);
   for (std::size_t first = 0; first < views.size() && !s.best; first += batch) {
     const std::size_t end = std::min(views.size(), first + batch);

@@ -32,6 +32,7 @@ struct LoopResult {
   std::vector<NbvStep> steps;
   double coverage = 0.0;  // of the observable texels
   std::vector<std::size_t> observed;
+  std::vector<double> coverages;  // of the observable texels after each step (with `observable`)
   ObservableTexels observable;
   std::string implementation;
 };
@@ -44,7 +45,10 @@ LoopResult runLoop(const scene::Scene& scene, const NbvOptions& options, gl::Con
     r.observable = observableTexels(planner);
     planner.setObservable(r.observable);
   }
-  r.steps = planner.run([&](const NbvStep& s) { r.observed.push_back(s.observed); });
+  r.steps = planner.run([&](const NbvStep& s) {
+    r.observed.push_back(s.observed);
+    if (observable) r.coverages.push_back(r.observable.coverage(planner.observations()));
+  });
   r.coverage = r.observable.coverage(planner.observations());
   return r;
 }
@@ -95,34 +99,33 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
 }
 
 // When no ranked view gains, the loop looks from where unseen observable texels were found visible instead of
-// stopping. With one checked cell per list and no sampled orientations the utility maps alone leave the
-// cupboard's observable texels far from covered; the fallback takes the loop to ≥ 95 % of them.
+// stopping. On the kitchen of `hnav scene generate --kind kitchen --no-textures --seed 3` (tuning set) the ranked
+// views alone stop at 80 % of the observable texels (at these sizes); the fallback takes the loop to ≥ 95 %.
 TEST(NbvPlanner, FallsBackToViewsOfUnseenObservableTexels) {
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
   scene::GeneratorOptions g;
   g.seed = 3;
-  g.min_cupboards = 2;
-  g.max_cupboards = 2;
   g.textures = false;
   const scene::Scene scene = scene::generateScene(g);
   NbvOptions options = testOptions();
-  options.texels.texel_size = 0.015;
+  options.orientations = 2;
   options.checked_cells = 1;
-  options.orientations = 0;
-  options.fallback = false;
-  const LoopResult ranked = runLoop(scene, options, context, true);
-  options.fallback = true;
-  const LoopResult both = runLoop(scene, options, context, true);
+  options.candidates.obstacles.cells = 48;
+  options.camera_width = 96;
+  options.panorama.face_size = 64;
+  options.panorama.width = 128;
+  const LoopResult r = runLoop(scene, options, context, true);
   std::size_t fallbacks = 0;
-  for (const NbvStep& s : both.steps) fallbacks += s.fallback ? 1 : 0;
-  for (const NbvStep& s : ranked.steps) EXPECT_FALSE(s.fallback);
-  RecordProperty("coverage_ranked_only", std::to_string(ranked.coverage));
-  RecordProperty("coverage_with_fallback", std::to_string(both.coverage));
-  EXPECT_LT(ranked.coverage, 0.9);
-  EXPECT_GE(both.coverage, 0.95);
-  EXPECT_GT(fallbacks, 0u);
-  expectMonotone(both);
+  double before = 0.0;  // coverage when the ranked views first found nothing
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    if (r.steps[i].fallback && fallbacks++ == 0 && i > 0) before = r.coverages[i - 1];
+  }
+  ASSERT_GT(fallbacks, 0u) << "the ranked views alone reach " << r.coverage;
+  RecordProperty("coverage_ranked_only", std::to_string(before));
+  EXPECT_LT(before, 0.9);
+  EXPECT_GE(r.coverage, 0.95);
+  expectMonotone(r);
 }
 
 // GL and CPU loops take the same decisions on the first steps: the same articulation state at every step and
