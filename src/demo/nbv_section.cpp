@@ -59,9 +59,16 @@ nlohmann::json addNbvSection(HtmlReport& report, const DemoOptions& options, Pro
     section.pngFigure(readFile(dir / "step_01.png"), "Step 1");
     const std::string last = steps.size() < 10 ? "0" + std::to_string(steps.size()) : std::to_string(steps.size());
     section.pngFigure(readFile(dir / ("step_" + last + ".png")), "Step " + std::to_string(steps.size()));
-    section.pngFigure(readFile(dir / ("utility_" + last + ".png")),
-                      "Utility map of step " + std::to_string(steps.size()) + " (north up; yellow to red: estimated "
-                      "gain, blue to white: utility, white dot: the chosen cell)");
+    // The last step with a utility map (a fallback step, taken when no ranked view gained, has none).
+    std::string utility;
+    for (const auto& file : plan["files"]) {
+      if (file.get<std::string>().rfind("utility_", 0) == 0) utility = file.get<std::string>();
+    }
+    if (!utility.empty()) {
+      section.pngFigure(readFile(dir / utility), "Utility map of step " + std::to_string(std::stoi(utility.substr(8))) +
+                                                     " (north up; yellow to red: estimated gain, blue to white: "
+                                                     "utility, white dot: the chosen cell)");
+    }
   }
   section.metrics({{"scene", job.scene_file.filename().string()},
                    {"implementation", plan["implementation"].get<std::string>()},
