@@ -7,6 +7,7 @@
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
 #include "hnav/coverage/irm.hpp"
+#include "hnav/coverage/plan_render.hpp"
 #include "hnav/coverage/planner.hpp"
 
 namespace hnav::cli {
@@ -31,7 +32,7 @@ struct PlanArgs {
   double resolution = 0.05, range = 1.5, robot_radius = 0.1;
   int rays = 512, orientations = 24;
   std::size_t max_voxels = 500;
-  bool observable = false;
+  bool observable = false, no_aim = false, no_render = false;
   CommonOptions common;
 };
 
@@ -69,6 +70,7 @@ int runPlan(const PlanArgs& a) {
   options.viewpoints.sampling = coverage::parseRaySampling(a.ray_sampling);
   options.viewpoints.orientations = a.orientations;
   options.viewpoints.max_voxels = a.max_voxels;
+  options.aim.enabled = !a.no_aim;
   options.body.robot_radius = a.robot_radius;
   options.body.spec.camera_link = a.camera_link;
   options.cover.method = coverage::parseCoverMethod(a.cover);
@@ -95,6 +97,13 @@ int runPlan(const PlanArgs& a) {
   writeJsonAtomic(out / "plan.json", doc);
   coverage::writeCoveragePly(map, plan, out / "coverage.ply");
   coverage::saveOctomap(map.voxels, out / "scene.bt");
+  if (!a.no_render) {
+    coverage::PlanRenderOptions render;
+    render.camera_link = a.camera_link;
+    render.camera = options.camera;
+    doc["render"] = coverage::renderPlan(map, plan, model, render, out).toJson();
+    writeJsonAtomic(out / "plan.json", doc);
+  }
   if (a.common.json) {
     printJson(doc);
   } else if (!a.common.quiet) {
@@ -163,7 +172,7 @@ void registerCoverageCommands(CLI::App& app, CommandRegistry& registry) {
 
   auto plan = std::make_shared<PlanArgs>();
   CLI::App* p = registry.addVerb(
-      *coverage, "plan", "Viewing poses and a tour that cover a scene's region of interest (plan.json, PLY)",
+      *coverage, "plan", "Viewing poses and a tour that cover a scene's region of interest (plan.json, PLY, pictures)",
       "hnav coverage plan --scene cupboard.dae --articulate door=1 --robot nao.urdf --irm irm.sqlite --out plan",
       [plan] { return runPlan(*plan); });
   p->add_option("--scene", plan->scene, "Scene (Collada, glTF, OBJ, PLY …) or OctoMap (.bt, .ot)")->required();
@@ -183,6 +192,8 @@ void registerCoverageCommands(CLI::App& app, CommandRegistry& registry) {
   p->add_option("--orientations", plan->orientations, "Camera poses per candidate voxel (default 24)")
       ->check(numberIn(1, 10000));
   p->add_option("--max-voxels", plan->max_voxels, "Candidate voxels per round (default 500)")->check(numberIn(1, 1e7));
+  p->add_flag("--no-render", plan->no_render, "No pictures (overview.png, cutaway.png)");
+  p->add_flag("--no-aim", plan->no_aim, "No candidates aimed at the ROI voxels the rounds left unseen");
   p->add_option("--robot-radius", plan->robot_radius, "Walking radius in metres (default 0.1)")->check(numberIn(0, 10));
   p->add_option("--cover", plan->cover, "Set cover: auto (default), greedy or exact (CBC)");
   p->add_flag("--observable", plan->observable, "Also find the observable ROI exhaustively and report its coverage");

@@ -1,6 +1,8 @@
 // The coverage planner (ch. 5.6): candidates, whole-body checks, set cover, the open tour, the coverage curve.
 #include "hnav/coverage/planner.hpp"
 
+#include "coverage/aimed_views.hpp"
+
 #include "hnav/core/error.hpp"
 #include "hnav/core/grid_search.hpp"
 #include "hnav/tsp/solver.hpp"
@@ -82,7 +84,7 @@ bool CoveragePlannerOptions::isValid(std::string* why) const {
     if (why != nullptr) *why = "rounds must be in [1, 100]";
     return false;
   }
-  return camera.isValid(why) && viewpoints.isValid(why) && body.isValid(why) && cover.isValid(why) &&
+  return camera.isValid(why) && viewpoints.isValid(why) && aim.isValid(why) && body.isValid(why) && cover.isValid(why) &&
          checkRange(tour_time_limit_s, 0.0, 1e6, "tour_time_limit_s", why, true);
 }
 
@@ -122,6 +124,18 @@ CoveragePlan planCoverage(const SceneMap& map, const RobotModel& model, const In
     std::erase_if(unseen, [&](std::size_t v) { return seen[v] != 0; });
     valid.insert(valid.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
     if (unseen.size() == before) break;
+  }
+  if (options.aim.enabled && !unseen.empty()) {
+    report.update(0.7, "aimed candidates");
+    const detail::ViewLimits limits{lo - res / 2, hi + res / 2, low_look, high_look};
+    const std::vector<std::uint32_t> counts =
+        rayCounts(map.voxels, options.camera, viewpoints, limits.min_height, limits.max_height, &unseen, low_look,
+                  high_look);
+    std::vector<PlannedPose> aimed =
+        detail::aimedPoses(map, checker, irm, options, unseen, counts, limits, &plan.body, &plan.aimed_candidates);
+    plan.candidates += plan.aimed_candidates;
+    plan.aimed_valid = aimed.size();
+    valid.insert(valid.end(), std::make_move_iterator(aimed.begin()), std::make_move_iterator(aimed.end()));
   }
   plan.valid_candidates = valid.size();
   plan.seconds["candidates_and_whole_body"] = watch.wallSeconds();
@@ -225,6 +239,7 @@ nlohmann::json CoveragePlan::toJson(const RobotModel& model, const SceneMap& map
           {"coverage_of_roi", roi_voxels > 0 ? static_cast<double>(covered) / roi_voxels : 0.0},
           {"candidates", candidates},
           {"valid_candidates", valid_candidates},
+          {"aimed_candidates", {{"tried", aimed_candidates}, {"valid", aimed_valid}}},
           {"whole_body_checks", {{"queries", body.queries}, {"no_entries", body.no_entries},
                                  {"unreachable", body.unreachable}, {"feet", body.feet}, {"body", body.body},
                                  {"valid", body.valid}}},

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 namespace hnav::coverage {
 namespace {
@@ -87,9 +88,10 @@ std::vector<bool> roiTriangles(const scene::Scene& scene, const RoiSelection& ro
   return out;
 }
 
-/// Marks the voxels of triangle (a, b, c) occupied (and ROI when `roi`), sampling it at `step` metres.
+/// Marks the voxels of triangle (a, b, c) occupied, sampling it at `step` metres; sample(index, point) per sample.
+template <class Sample>
 void sampleTriangle(VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                    double step, bool roi, std::vector<std::size_t>& roi_voxels) {
+                    double step, Sample&& sample) {
   const double longest = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
   const int n = std::max(1, static_cast<int>(std::ceil(longest / step)));
   for (int i = 0; i <= n; ++i) {
@@ -99,7 +101,7 @@ void sampleTriangle(VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector
       v = v.cwiseMax(Eigen::Vector3i::Zero()).cwiseMin(map.size() - Eigen::Vector3i::Ones());
       const std::size_t index = map.index(v);
       map.setState(index, VoxelState::kOccupied);
-      if (roi) roi_voxels.push_back(index);
+      sample(index, p);
     }
   }
 }
@@ -178,15 +180,36 @@ SceneMap voxeliseScene(const scene::Scene& scene, const scene::ArticulationState
   SceneMap out;
   out.source = scene.source;
   out.voxels = VoxelMap(origin, res, extent.cast<int>().cwiseMax(Eigen::Vector3i::Constant(2)));
-  std::vector<std::size_t> roi_voxels, ignored;
-  for (std::size_t t = 0; t < posed.triangles.size(); ++t) {
-    const auto& tri = posed.triangles[t];
-    const bool roi_here = is_roi[t] && !is_floor[static_cast<std::size_t>(node[t])];
-    sampleTriangle(out.voxels, points[tri[0]], points[tri[1]], points[tri[2]], res / 3, roi_here,
-                   roi_here ? roi_voxels : ignored);
+  // ROI triangles first, then the others; per ROI voxel the mean of each kind's samples, so that a voxel whose
+  // ROI surface shares it with another surface (a door just in front of a target) knows which side is covered.
+  struct Samples {
+    Eigen::Vector3d roi = Eigen::Vector3d::Zero(), other = Eigen::Vector3d::Zero();
+    int roi_count = 0, other_count = 0;
+  };
+  std::unordered_map<std::size_t, Samples> samples;
+  for (const bool roi_pass : {true, false}) {
+    for (std::size_t t = 0; t < posed.triangles.size(); ++t) {
+      const auto& tri = posed.triangles[t];
+      const bool roi_here = is_roi[t] && !is_floor[static_cast<std::size_t>(node[t])];
+      if (roi_here != roi_pass) continue;
+      sampleTriangle(out.voxels, points[tri[0]], points[tri[1]], points[tri[2]], res / 3,
+                     [&](std::size_t index, const Eigen::Vector3d& p) {
+                       if (roi_pass) {
+                         Samples& s = samples[index];
+                         s.roi += p;
+                         ++s.roi_count;
+                       } else if (const auto it = samples.find(index); it != samples.end()) {
+                         it->second.other += p;
+                         ++it->second.other_count;
+                       }
+                     });
+    }
   }
-  for (std::size_t i : roi_voxels) {
-    if (out.voxels.voxelOf(i).z() > 0) out.voxels.setRoi(i, true);  // the floor layer is filtered out
+  for (const auto& [i, s] : samples) {
+    if (out.voxels.voxelOf(i).z() == 0) continue;  // the floor layer is filtered out
+    out.voxels.setRoi(i, true);
+    const Eigen::Vector3d towards = s.other / std::max(1, s.other_count) - s.roi / s.roi_count;
+    if (s.other_count > 0 && towards.norm() > res / 10) out.voxels.setOccluder(i, towards);
   }
   for (std::size_t i = 0; i < out.voxels.voxelCount(); ++i) {
     if (!out.voxels.occupied(i) || out.voxels.voxelOf(i).z() == 0) continue;

@@ -60,6 +60,14 @@ bool ViewpointOptions::isValid(std::string* why) const {
   return checkRange(min_separation, 0.0, 100.0, "min_separation", why);
 }
 
+bool AimOptions::isValid(std::string* why) const {
+  if (rays < 1 || rays > 100000 || positions < 1 || positions > 10000 || orientations < 1 || orientations > 1000) {
+    if (why != nullptr) *why = "aim: rays must be in [1, 100000], positions in [1, 10000], orientations in [1, 1000]";
+    return false;
+  }
+  return true;
+}
+
 std::vector<Eigen::Vector3d> equalAreaDirections(int n) {
   if (n < 1) throw std::logic_error("equalAreaDirections: n < 1");
   const int bands = bandsFor(n), sectors = n / bands;
@@ -113,6 +121,7 @@ void walkRays(const VoxelMap& map, const CameraModel& camera, const ViewpointOpt
     for (const Eigen::Vector3d& d : dirs) {
       const double elevation = std::asin(std::clamp(-d.z(), -1.0, 1.0));  // of the camera looking back along d
       if (elevation < min_elevation || elevation > max_elevation) continue;
+      if (map.hiddenFrom(roi, from + d)) continue;  // leaves through the surface that shares the voxel
       map.traverse(from, from + camera.max_range * d, [&](std::size_t i) {
         if (i == roi) return true;
         if (map.occupied(i)) return false;
@@ -138,6 +147,25 @@ std::vector<std::uint32_t> rayCounts(const VoxelMap& map, const CameraModel& cam
   walkRays(map, camera, options, min_height, max_height, sources == nullptr ? all : *sources, min_elevation,
            max_elevation, [&](std::size_t, std::size_t i) { ++counts[i]; });
   return counts;
+}
+
+std::vector<std::size_t> reachedFreeVoxels(const VoxelMap& map, const CameraModel& camera,
+                                           const ViewpointOptions& options, std::size_t source, double min_height,
+                                           double max_height, double min_elevation, double max_elevation) {
+  std::vector<std::size_t> out;
+  walkRays(map, camera, options, min_height, max_height, {source}, min_elevation, max_elevation,
+           [&](std::size_t, std::size_t i) { out.push_back(i); });
+  return out;
+}
+
+std::vector<InverseReachabilityMap::Bin> binsInLayer(const InverseReachabilityMap& irm, double height, double res) {
+  const double z_bin = irm.binWidths()[2];
+  std::vector<InverseReachabilityMap::Bin> out;
+  for (const auto& [bin, entries] : irm.bins()) {
+    const double z = (bin[2] + 0.5) * z_bin;
+    if (z >= height - res / 2 && z < height + res / 2) out.push_back(bin);
+  }
+  return out;
 }
 
 std::vector<std::uint32_t> visibleRoi(const VoxelMap& map, const std::vector<std::size_t>& roi,

@@ -30,6 +30,15 @@ std::vector<std::size_t> VoxelMap::roiVoxels() const {
   return out;
 }
 
+void VoxelMap::setOccluder(std::size_t index, const Eigen::Vector3d& towards) {
+  if (roi_[index] != 0 && towards.allFinite() && towards.norm() > 1e-9) occluders_[index] = towards.cast<float>();
+}
+
+bool VoxelMap::hiddenFrom(std::size_t index, const Eigen::Vector3d& eye) const {
+  const auto it = occluders_.find(index);
+  return it != occluders_.end() && (eye - centreOf(index)).dot(it->second.cast<double>()) > 0;
+}
+
 VoxelMap::Counts VoxelMap::counts() const {
   Counts c;
   for (std::size_t i = 0; i < state_.size(); ++i) {
@@ -70,6 +79,7 @@ std::size_t VoxelMap::floodFillFree(std::size_t seed) {
 }
 
 bool VoxelMap::lineOfSight(const Eigen::Vector3d& a, const Eigen::Vector3d& b, std::size_t target) const {
+  if (target != SIZE_MAX && target < state_.size() && hiddenFrom(target, a)) return false;
   const Eigen::Vector3i start = worldToVoxel(a);
   const std::size_t skip = inside(start) ? index(start) : SIZE_MAX;
   return traverse(a, b, [&](std::size_t i) { return i == target || i == skip || !occupied(i); });

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace hnav::coverage {
@@ -128,6 +129,71 @@ TEST_F(NaoRoom, PlanCoversTheObservableShelfWithAValidOpenTour) {
   EXPECT_EQ(a, b);
   EXPECT_EQ(a["poses"].size(), plan.poses.size());
   EXPECT_TRUE(a["poses"][0]["joints_rad"].contains("HeadPitch"));
+}
+
+/// Share of the observable ROI voxels that `plan` covers.
+double coverageOfObservable(const CoveragePlan& plan, const std::vector<std::uint8_t>& observable) {
+  std::size_t n = 0, both = 0;
+  for (std::size_t i = 0; i < observable.size(); ++i) {
+    n += observable[i];
+    both += observable[i] != 0 && plan.covered_flags[i] != 0 ? 1 : 0;
+  }
+  return n > 0 ? static_cast<double>(both) / static_cast<double>(n) : 0.0;
+}
+
+// The plate at the bottom of a drawer is seen only from close by, looking down over its walls: a single round of
+// few count-ranked candidates misses most of it; candidates aimed at the voxels left unseen find them.
+TEST_F(NaoRoom, AimedCandidatesFindWhatTheCountRankedRoundsMiss) {
+  const scene::Scene s = testing::drawerRoom();
+  const SceneMap map = voxeliseScene(s, scene::ArticulationState::uniform(s), {}, {}, Eigen::Vector2d(0.0, -1.0));
+  CoveragePlannerOptions options;
+  options.rounds = 1;
+  options.viewpoints.max_voxels = 20;
+  options.viewpoints.orientations = 6;
+  const std::vector<std::uint8_t> observable = observableRoi(map, *model_, *irm_, options);
+  ASSERT_GT(std::count(observable.begin(), observable.end(), 1), 10);
+  options.aim.enabled = false;
+  const CoveragePlan plain = planCoverage(map, *model_, *irm_, options);
+  options.aim.enabled = true;
+  const CoveragePlan aimed = planCoverage(map, *model_, *irm_, options);
+  EXPECT_EQ(plain.aimed_candidates, 0U);
+  EXPECT_GT(aimed.aimed_valid, 0U);
+  EXPECT_LT(coverageOfObservable(plain, observable), 0.95);
+  EXPECT_GE(coverageOfObservable(aimed, observable), 0.95);
+  EXPECT_GT(aimed.covered, plain.covered);
+  options.aim.positions = 0;
+  EXPECT_THROW(planCoverage(map, *model_, *irm_, options), InputError);
+}
+
+// A panel 2 cm in front of the target's face shares its voxels: the face is hidden from in front (not from
+// behind the panel's plane), and fewer ROI voxels are observable than without the panel.
+TEST_F(NaoRoom, APanelSharingTheTargetsVoxelsHidesItsFace) {
+  const scene::Scene closed = testing::panelRoom(true), open = testing::panelRoom(false);
+  const SceneMap with = voxeliseScene(closed, scene::ArticulationState::uniform(closed), {}, {}, Eigen::Vector2d(0, -1));
+  const SceneMap without = voxeliseScene(open, scene::ArticulationState::uniform(open), {}, {}, Eigen::Vector2d(0, -1));
+  EXPECT_GT(with.voxels.occluderCount(), 0U);
+  EXPECT_EQ(without.voxels.occluderCount(), 0U);
+  ASSERT_EQ(with.voxels.roiVoxels(), without.voxels.roiVoxels()) << "the panel changes what is hidden, not the ROI";
+  // The face's voxels, seen head-on from 0.8 m in front at mid-height.
+  Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
+  camera.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // optical z along +y, x right, y down
+  camera.translation() = Eigen::Vector3d(0.0, -0.1, 0.2);
+  const CameraModel model;
+  const std::vector<std::size_t> roi = with.voxels.roiVoxels();
+  const auto front = visibleRoi(without.voxels, roi, camera, model);
+  const auto hidden = visibleRoi(with.voxels, roi, camera, model);
+  EXPECT_GT(front.size(), 20U);
+  EXPECT_TRUE(hidden.empty()) << hidden.size() << " face voxels seen through the panel";
+  for (std::uint32_t v : front) {
+    EXPECT_TRUE(with.voxels.hiddenFrom(v, camera.translation()));
+    EXPECT_FALSE(with.voxels.hiddenFrom(v, with.voxels.centreOf(v) + Eigen::Vector3d(0, 0.2, 0)));
+  }
+  CoveragePlannerOptions options;
+  const auto count = [&](const SceneMap& m) {
+    const std::vector<std::uint8_t> o = observableRoi(m, *model_, *irm_, options);
+    return std::count(o.begin(), o.end(), 1);
+  };
+  EXPECT_LT(count(with), count(without));
 }
 
 TEST_F(NaoRoom, PlyAndMismatchedInputs) {

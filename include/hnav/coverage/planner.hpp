@@ -29,6 +29,7 @@ struct CoveragePlannerOptions {
   /// Rounds of candidates: after the first, rays leave only the ROI voxels no valid candidate sees yet, so the
   /// next candidates look where the earlier ones could not (stops early when a round adds nothing).
   int rounds = 3;
+  AimOptions aim;  ///< after the rounds: candidates aimed at each ROI voxel still unseen
   double tour_time_limit_s = 2;  ///< the TSP solver's limit (s)
   std::uint64_t seed = 1;        ///< seeds the candidate draws and the tour
   bool isValid(std::string* why = nullptr) const;
@@ -55,6 +56,7 @@ struct CoveragePlan {
   std::size_t roi_voxels = 0, covered = 0;
   std::vector<std::uint8_t> covered_flags;  ///< per voxel of the map: 1 when a chosen pose sees it
   std::size_t candidates = 0, valid_candidates = 0;
+  std::size_t aimed_candidates = 0, aimed_valid = 0;  ///< of those: tried / valid aimed at unseen voxels
   BodyCheckStats body;
   std::string cover_method;
   bool cover_optimal = false;

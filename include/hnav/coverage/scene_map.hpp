@@ -56,7 +56,8 @@ Eigen::Matrix3d upAxisRotation(const std::string& up_axis);
 
 /// Voxelises `scene` at `state`: every triangle sampled at a third of a voxel; the floor layer is centred on the top
 /// of the floor nodes (else on the lowest point of the scene). ROI voxels come from `roi`. Free space is flood-filled from
-/// `start` (or the free cell farthest from obstacles). Throws InputError naming `scene.source` when the ROI is
+/// `start` (or the free cell farthest from obstacles). An ROI voxel that also holds another surface gets an
+/// occluder (VoxelMap::setOccluder) pointing from its ROI samples to the other surface's. Throws InputError naming `scene.source` when the ROI is
 /// empty or the scene is too large, "--start" when the start is off the floor or inside an obstacle.
 SceneMap voxeliseScene(const scene::Scene& scene, const scene::ArticulationState& state, const RoiSelection& roi,
                        const SceneMapOptions& options, const std::optional<Eigen::Vector2d>& start = std::nullopt);

@@ -56,6 +56,22 @@ struct ViewpointOptions {
   bool isValid(std::string* why = nullptr) const;
 };
 
+/// Candidates aimed at the ROI voxels the count-ranked rounds left unseen (after the last round). Voxels seen only
+/// from a narrow spot (low inside a drawer, from 0.25–0.35 m) get few cone hits, so ranked candidates rarely stand
+/// there. For each unseen voxel (skipping those an earlier aimed pose sees): `rays` equal-area rays from it (finer
+/// than the utility map's cones) find the free voxels at camera heights with a clear line to it, within a
+/// camera's reach of the walkable floor; `positions` of them, spread evenly over their distances (nearest first),
+/// get cameras yawed to look straight at it from at most `orientations` IRM bins at that height (one per pitch
+/// bin, the axis nearest the voxel first; a position counts only when one such camera has its feet on walkable
+/// floor); the first whole-body-valid pose whose camera sees the voxel is kept as a candidate for the set cover.
+struct AimOptions {
+  bool enabled = true;
+  int rays = 2048;       ///< rays cast from each unseen voxel
+  int positions = 16;    ///< free voxels tried per unseen voxel
+  int orientations = 4;  ///< IRM bins (distinct pitches) tried per position
+  bool isValid(std::string* why = nullptr) const;
+};
+
 /// n unit directions, one per cell of an equal-area partition of the sphere: b latitude bands of equal height
 /// in z (so equal area, Archimedes) with n/b cells each, b the largest divisor of n with b² ≤ n/2 (512: 16 × 32).
 std::vector<Eigen::Vector3d> equalAreaDirections(int n);
@@ -72,6 +88,17 @@ std::vector<std::uint32_t> rayCounts(const VoxelMap& map, const CameraModel& cam
                                      double min_height, double max_height,
                                      const std::vector<std::size_t>* sources = nullptr,
                                      double min_elevation = -M_PI / 2, double max_elevation = M_PI / 2);
+
+/// The free voxels that the rays of `options` from the single voxel `source` reach, under the rules of rayCounts
+/// (height band, camera range, viewing elevations), each once, in the order first reached.
+std::vector<std::size_t> reachedFreeVoxels(const VoxelMap& map, const CameraModel& camera,
+                                           const ViewpointOptions& options, std::size_t source, double min_height,
+                                           double max_height, double min_elevation = -M_PI / 2,
+                                           double max_elevation = M_PI / 2);
+
+/// IRM bins whose camera height (bin centre, m above the floor) lies in [height − res/2, height + res/2): the
+/// orientations a camera standing in a voxel layer centred `height` above the floor can take.
+std::vector<InverseReachabilityMap::Bin> binsInLayer(const InverseReachabilityMap& irm, double height, double res);
 
 /// Elevation range (rad) of the lines of sight an IRM's cameras can see: the optical axes' elevations over all
 /// bins, widened by half the vertical field of view.

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace hnav::coverage {
@@ -65,6 +66,15 @@ class VoxelMap {
   /// Linear indices of the ROI voxels, ascending.
   std::vector<std::size_t> roiVoxels() const;
 
+  /// Records that ROI voxel `index` also holds a surface outside the ROI, offset by `towards` (m: from the ROI
+  /// surface's samples to the other surface's, within the voxel) — a door panel 2 cm in front of a target's face
+  /// shares its 5 cm voxel. Such a voxel is hidden from eyes on the other surface's side (hiddenFrom).
+  void setOccluder(std::size_t index, const Eigen::Vector3d& towards);
+  /// True when `index` has an occluder (setOccluder) and `eye` lies on its side: (eye − centre) · towards > 0.
+  bool hiddenFrom(std::size_t index, const Eigen::Vector3d& eye) const;
+  /// Number of ROI voxels with an occluder.
+  std::size_t occluderCount() const { return occluders_.size(); }
+
   /// Numbers of free, occupied and ROI voxels.
   struct Counts {
     std::size_t free = 0, occupied = 0, unknown = 0, roi = 0;
@@ -82,7 +92,7 @@ class VoxelMap {
   bool traverse(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Visit&& visit) const;
 
   /// True when no occupied voxel other than `target` (a linear index, or SIZE_MAX for none) and the voxel holding
-  /// `a` lies on the segment a → b.
+  /// `a` lies on the segment a → b, and `target` is not hidden from `a` by a surface sharing its voxel.
   bool lineOfSight(const Eigen::Vector3d& a, const Eigen::Vector3d& b, std::size_t target) const;
 
  private:
@@ -90,6 +100,7 @@ class VoxelMap {
   double resolution_ = 0.05;
   Eigen::Vector3i size_ = Eigen::Vector3i::Zero();
   std::vector<std::uint8_t> state_, roi_;
+  std::unordered_map<std::size_t, Eigen::Vector3f> occluders_;  ///< ROI voxel → offset towards its other surface
 };
 
 template <class Visit>
