@@ -53,7 +53,7 @@ if(HNAV_HAVE_DEMO)
   # The demo page composes a section per system that is built; nothing depends on it but the CLI.
   set(demo_deps hnav::core hnav::viz)
   set(demo_excluded "")
-  foreach(module tsp explore features slam scene nbv directions)
+  foreach(module tsp explore features slam scene nbv coverage directions)
     string(TOUPPER ${module} upper)
     if(HNAV_HAVE_${upper})
       list(APPEND demo_deps hnav::${module})

@@ -108,9 +108,10 @@ std::vector<PlannedPose> aimedPoses(const SceneMap& map, const WholeBodyChecker&
     });
     free = spread(free, static_cast<std::size_t>(aim.positions));
     bool found = false;
-    int positions = 0;
+    int positions = 0, examined = 0;
     for (std::size_t i : free) {
-      if (positions >= aim.positions) break;
+      // Positions count when a camera there can stand; at most 8 × positions are looked at.
+      if (positions >= aim.positions || ++examined > 8 * aim.positions) break;
       const Eigen::Vector3i voxel = v.voxelOf(i);
       auto layer = layers.find(voxel.z());
       if (layer == layers.end()) layer = layers.emplace(voxel.z(), binsInLayer(irm, voxel.z() * res, res)).first;

@@ -62,6 +62,9 @@ DemoSummary runDemo(const DemoOptions& options, Progress* progress) {
 #ifdef HNAV_HAVE_NBV
       {"nbv", &addNbvSection, 0.1},
 #endif
+#ifdef HNAV_HAVE_COVERAGE
+      {"coverage", &addCoverageSection, 0.1},
+#endif
 #ifdef HNAV_HAVE_DIRECTIONS
       {"directions", &addDirectionsSection, 0.15},
 #endif

@@ -73,9 +73,16 @@ TEST(CoverageCli, PlanCoversTheOpenCupboard) {
   EXPECT_LE(plan["tradeoff"]["best_3_poses"]["fraction_of_roi"].get<double>(),
             plan["tradeoff"]["all_poses"]["fraction_of_roi"].get<double>());
   EXPECT_TRUE(std::filesystem::exists(dir / "plan" / "coverage.ply"));
+  // The pictures: GL or the ray caster, both PNGs named in plan.json.
+  ASSERT_TRUE(plan.contains("render"));
+  EXPECT_EQ(plan["render"]["files"], nlohmann::json::array({"overview.png", "cutaway.png"}));
+  for (const char* png : {"overview.png", "cutaway.png"}) {
+    EXPECT_EQ(slurp(dir / "plan" / png).substr(1, 3), "PNG") << png;
+  }
+  EXPECT_GE(plan["aimed_candidates"]["valid"].get<int>(), 0);
   // The written OctoMap is read back directly.
   r = runCli("coverage plan --scene '" + (dir / "plan" / "scene.bt").string() + "' --roi box:-1,-1,0.05,1,1,1.2 --robot '" +
-                 urdf.string() + "' --irm '" + irm + "' --max-voxels 30 --out '" + (dir / "bt").string() + "' --quiet",
+                 urdf.string() + "' --irm '" + irm + "' --max-voxels 30 --no-render --out '" + (dir / "bt").string() + "' --quiet",
              dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // Bad inputs: one line naming the file or flag, exit 1.

@@ -152,6 +152,9 @@ nlohmann::json expectedSections() {
 #ifdef HNAV_HAVE_NBV
   s.push_back("nbv");
 #endif
+#ifdef HNAV_HAVE_COVERAGE
+  s.push_back("coverage");
+#endif
 #ifdef HNAV_HAVE_DIRECTIONS
   s.push_back("directions");
 #endif
@@ -244,6 +247,12 @@ void checkNumbers(const nlohmann::json& n) {
     if (section == "nbv") {
       EXPECT_GE(numbers["steps"].get<int>(), 1);
       EXPECT_GT(numbers["coverage_observable"].get<double>(), 0.0);
+    }
+    if (section == "coverage") {
+      EXPECT_GE(numbers["poses"].get<int>(), 1);
+      EXPECT_GT(numbers["observable_voxels"].get<int>(), 0);
+      EXPECT_GE(numbers["coverage_observable"].get<double>(), 0.8);
+      EXPECT_LE(numbers["coverage_observable"].get<double>(), 1.0);
     }
     if (section == "directions") checkDirections(numbers);
   }

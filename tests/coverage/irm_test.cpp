@@ -1,5 +1,6 @@
 // Inverse reachability map: seeded builds, bins consistent with the stored poses, SQLite round trip, bad files.
 #include "hnav/coverage/irm.hpp"
+#include "hnav/coverage/humanoid_urdf.hpp"
 
 #include "hnav/core/error.hpp"
 #include "hnav/core/io.hpp"
@@ -93,6 +94,34 @@ TEST(Irm, BadFilesAndOptionsAreInputErrors) {
   options = {};
   options.max_torso_height = 0.2;  // below the minimum
   EXPECT_FALSE(options.isValid());
+}
+
+}  // namespace
+}  // namespace hnav::coverage
+
+namespace hnav::coverage {
+namespace {
+
+// The small humanoid written in code stands in its walking posture and fills an IRM at the Nao's camera heights,
+// so the demo and runs without $HNAV_DATA_DIR have a robot.
+TEST(SmallHumanoid, LoadsStandsAndFillsAnIrm) {
+  const RobotModel model = RobotModel::fromString(smallHumanoidUrdf(), "small humanoid");
+  EXPECT_EQ(model.name(), "small_humanoid");
+  const int mimic = model.jointIndex("RHipYawPitch");
+  ASSERT_GE(mimic, 0);
+  EXPECT_EQ(model.joints()[static_cast<std::size_t>(mimic)].mimic_of, model.jointIndex("LHipYawPitch"));
+  std::string why;
+  const std::optional<Posture> walking = walkingPosture(model, HumanoidSpec{}, PostureOptions{}, &why);
+  ASSERT_TRUE(walking.has_value()) << why;
+  EXPECT_GT(walking->support_margin, 0.0);
+  IrmOptions options;
+  options.samples = 300;
+  IrmBuildSummary summary;
+  const InverseReachabilityMap irm = InverseReachabilityMap::build(model, options, &summary);
+  EXPECT_GT(summary.accepted, 60U);
+  const nlohmann::json info = irm.info();
+  EXPECT_GT(info["camera_height_m"][0].get<double>(), 0.25);
+  EXPECT_LT(info["camera_height_m"][1].get<double>(), 0.6);
 }
 
 }  // namespace

@@ -56,6 +56,10 @@ nlohmann::json addSceneSection(HtmlReport& report, const DemoOptions& options, P
 /// The nbv section: a few greedy next-best-view steps (ch. 6.4.6) on the cupboard (or a generated kitchen) at
 /// small sizes, with step pictures and a utility map. Side files under options.out / "nbv".
 nlohmann::json addNbvSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+/// The coverage section: viewing poses and a tour for a humanoid (ch. 5.6) on a generated kitchen, every door
+/// open — the Nao from $HNAV_DATA_DIR when present, else the small humanoid written in code — with the plan's
+/// pictures and coverage of the observable ROI. Side files under options.out / "coverage".
+nlohmann::json addCoverageSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
 /// The directions section: a route described turn by turn and in two learned styles, on a generated street grid
 /// and in Monaco when present, plus the reward-recovery curve. Side files under options.out / "directions".
 nlohmann::json addDirectionsSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
