@@ -195,6 +195,7 @@ CoveragePlan planCoverage(const SceneMap& map, const RobotModel& model, const In
   }
   plan.seconds["tour"] = watch.wallSeconds();
   plan.seconds["total"] = watch.wallSeconds();
+  plan.seconds["total_cpu"] = watch.cpuSeconds();  // process CPU: the planner runs on one thread
   report.finish();
   return plan;
 }

@@ -60,7 +60,7 @@ struct CoveragePlan {
   BodyCheckStats body;
   std::string cover_method;
   bool cover_optimal = false;
-  nlohmann::json seconds;  ///< per stage
+  nlohmann::json seconds;  ///< wall seconds at the end of each stage, `total`, and `total_cpu` (process CPU)
   /// plan.json: poses (camera, base, joints by name, cost, visible, newly covered), tour, curve, counts, timings.
   nlohmann::json toJson(const RobotModel& model, const SceneMap& map) const;
 };
