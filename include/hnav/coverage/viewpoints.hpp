@@ -63,7 +63,8 @@ struct ViewpointOptions {
 /// camera's reach of the walkable floor; `positions` of them, spread evenly over their distances (nearest first),
 /// get cameras yawed to look straight at it from at most `orientations` IRM bins at that height (one per pitch
 /// bin, the axis nearest the voxel first; a position counts only when one such camera has its feet on walkable
-/// floor); the first whole-body-valid pose whose camera sees the voxel is kept as a candidate for the set cover.
+/// floor, and at most 8 × `positions` are looked at); the first whole-body-valid pose whose camera sees the voxel
+/// is kept as a candidate for the set cover.
 struct AimOptions {
   bool enabled = true;
   int rays = 2048;       ///< rays cast from each unseen voxel
