@@ -217,6 +217,15 @@ void registerSlamCommands(CLI::App& app, CommandRegistry& registry) {
   v->add_option("--descriptor", run->options.descriptor, "Binary descriptor: ours or orb")->capture_default_str();
   v->add_option("--motion-model", run->motion_model, "none (match every pair) or constant (velocity prediction)")
       ->capture_default_str();
+  v->add_option("--motion-gate", run->options.tracker.motion_gate_m,
+                "constant: keep the window-matched step only within this of the predicted step, metres")
+      ->check(positiveUpTo(1e3))->capture_default_str();
+  v->add_option("--motion-gate-deg", run->options.tracker.motion_gate_deg,
+                "constant: … and within this rotation of it, degrees")
+      ->check(positiveUpTo(180))->capture_default_str();
+  v->add_option("--motion-min-inliers", run->options.tracker.motion_min_inlier_share,
+                "constant: … and with at least this share of the last frame's inliers (0: no check)")
+      ->check(numberIn(0, 1))->capture_default_str();
   v->add_option("--max-depth", run->options.tracker.max_depth_m, "Depth readings beyond this are invalid, metres")
       ->check(positiveUpTo(1e3))->capture_default_str();
   v->add_option("--features", run->options.tracker.detector.features, "Keypoints per frame")

@@ -1,7 +1,9 @@
-// The demo's slam section: the TUM benchmark's measures on a generated walk with a drifting estimate, and, when
-// the real data is present, frame-to-frame tracking of the 16 fr3 frames and the official pair fr1_xyz.
+// The demo's slam section: a synthetic humanoid loop walk tracked with loops closed (with the scene module), the
+// TUM benchmark's measures on a generated walk with a drifting estimate, and, when the real data is present,
+// frame-to-frame tracking of the 16 fr3 frames and the official pair fr1_xyz.
 
 #include <cmath>
+#include <map>
 
 #include "demo/format.hpp"
 #include "hnav/core/io.hpp"
@@ -10,6 +12,11 @@
 #include "hnav/features/rgbd_frame.hpp"
 #include "hnav/slam/evaluation.hpp"
 #include "hnav/slam/sequence.hpp"
+#include "hnav/slam/vocabulary.hpp"
+#ifdef HNAV_HAVE_SCENE
+#include "hnav/scene/generator.hpp"
+#include "hnav/scene/synth_rgbd.hpp"
+#endif
 
 namespace hnav::demo {
 namespace {
@@ -63,6 +70,130 @@ nlohmann::json evaluateAndShow(ReportSection& section, const std::filesystem::pa
           {"rpe_per_frame_m", frame["translation_m"]["rmse"]}};
 }
 
+#ifdef HNAV_HAVE_SCENE
+// The walk of the loop sequence: round a rectangle inside the generated room (x 0…2.8+, y 0…3.5 m, the table in
+// the middle) once, then along its first two sides again, so the second half revisits the first.
+std::vector<Eigen::Vector2d> loopWalk() {
+  const std::vector<Eigen::Vector2d> corners{{0.5, 0.5}, {2.2, 0.5}, {2.2, 2.6}, {0.5, 2.6}};
+  std::vector<Eigen::Vector2d> walk = corners;
+  walk.push_back(corners[0]);
+  walk.push_back(corners[1]);
+  walk.push_back(corners[2]);
+  return walk;
+}
+
+// A generated closed apartment (one room) walked by the humanoid camera, rendered by the ray caster (the same
+// pictures on every machine) at 320 × 240 into `dir` in the TUM layout.
+void renderWalk(std::uint64_t seed, const std::vector<Eigen::Vector2d>& walk, double rate_hz,
+                const std::filesystem::path& dir) {
+  scene::GeneratorOptions generator;
+  generator.kind = scene::SceneKind::kApartment;
+  generator.rooms = 1;
+  generator.closed = true;
+  generator.seed = seed;
+  scene::GaitOptions gait;
+  gait.speed = 0.3;
+  scene::SynthRgbdOptions synth;
+  synth.camera = scene::parseCamera("0,0,0,0,0,0,1", "262.5,262.5,159.5,119.5,320,240");
+  synth.renderer = scene::RendererKind::kRayCast;
+  synth.seed = seed;
+  scene::synthesizeRgbd(scene::generateScene(generator), scene::walkTrajectory(walk, gait, rate_hz), synth, dir);
+}
+
+// The binary vocabulary (1000 words) and FAB-MAP model trained on the frames of `training`, written into `dir`.
+void trainPlaceRecognition(const std::filesystem::path& training, int features, const std::filesystem::path& dir) {
+  slam::VocabularyTrainingData data;
+  data.every = 1;
+  data.features = features;
+  const std::vector<cv::Mat> frames = slam::collectTrainingFrames({training}, data);
+  cv::Mat all;
+  for (const cv::Mat& f : frames) all.push_back(f);
+  slam::VocabularyOptions shape;
+  shape.depth = 3;
+  const slam::BinaryVocabulary vocabulary = slam::BinaryVocabulary::train(all, shape, data.descriptor);
+  std::vector<std::vector<int>> words;
+  for (const cv::Mat& f : frames) words.push_back(vocabulary.wordsOf(f));
+  vocabulary.save(dir / "vocab.bin");
+  slam::FabMapModel::learn(words, vocabulary.words(), data.descriptor).save(dir / "fabmap.json");
+}
+
+// The top view of the loop run: ground truth, odometry and final estimate (both aligned to the ground truth),
+// and a red segment between the two frames of every accepted loop (on the final estimate).
+void writeLoopPicture(const std::vector<StampedPose>& truth, const slam::SequenceSummary& run,
+                      const slam::AteResult& final_ate, const slam::AteResult& odometry_ate,
+                      const std::filesystem::path& png) {
+  slam::TopViewLine truth_line{"ground truth", {}}, odometry{"odometry (before the pose graph)", {}},
+      estimate{"estimate (loops closed)", {}};
+  for (const StampedPose& p : truth) truth_line.points.push_back(p.pose.translation());
+  for (const slam::AtePair& p : odometry_ate.pairs) odometry.points.push_back(p.estimate_aligned);
+  std::map<double, Eigen::Vector3d> aligned;
+  for (const slam::AtePair& p : final_ate.pairs) {
+    estimate.points.push_back(p.estimate_aligned);
+    aligned[p.time_estimate] = p.estimate_aligned;
+  }
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges;
+  for (const nlohmann::json& loop : run.loops["accepted"]) {
+    const auto a = aligned.find(loop["query_time"].get<double>());
+    const auto b = aligned.find(loop["match_time"].get<double>());
+    if (a != aligned.end() && b != aligned.end()) edges.emplace_back(a->second, b->second);
+  }
+  slam::writeTopView(png, "The loop walk from above (x-y, aligned)", {truth_line, odometry, estimate}, edges, 1,
+                     "accepted loop (its two frames)");
+}
+
+// The synthetic loop: a training apartment (seed + 100) for the vocabulary and FAB-MAP model, the loop walk in
+// the apartment of `seed`, tracked with local mapping and FAB-MAP loop closing, judged by the ground truth.
+nlohmann::json addLoopDemo(ReportSection& section, std::uint64_t seed, const std::filesystem::path& dir,
+                           Progress& progress) {
+  constexpr int kFeatures = 500;  // per 320 × 240 frame
+  progress.update(0.0, "slam: rendering the loop walk");
+  std::vector<Eigen::Vector2d> training = loopWalk();
+  training.resize(5);
+  renderWalk(seed + 100, training, 1.0, dir / "training");
+  renderWalk(seed, loopWalk(), 5.0, dir / "sequence");
+  progress.update(0.5, "slam: vocabulary and FAB-MAP model");
+  trainPlaceRecognition(dir / "training", kFeatures, dir);
+  progress.update(0.6, "slam: tracking and loop closing");
+  slam::SequenceOptions options;
+  options.tracker.detector.features = kFeatures;
+  options.vocabulary = dir / "vocab.bin";
+  options.fabmap_model = dir / "fabmap.json";
+  const slam::SequenceSummary run = slam::runSequence(
+      dir / "sequence", features::loadCameraIntrinsics(dir / "sequence" / "camera.yaml"), options, dir / "run");
+  const std::vector<StampedPose> truth =
+      readTumTrajectory(dir / "sequence" / "groundtruth.txt", TumReadMode::kBenchmark);
+  const slam::AteResult final_ate = slam::computeAte(truth, run.trajectory);
+  const slam::AteResult odometry_ate = slam::computeAte(truth, run.odometry);
+  const nlohmann::json judged =
+      slam::evaluateLoops(dir / "sequence" / "groundtruth.txt", dir / "run" / "loops.json");
+  writeLoopPicture(truth, run, final_ate, odometry_ate, dir / "loop_top_view.png");
+  section.paragraph(
+      "A synthetic loop made here: a generated closed apartment (seed " + std::to_string(seed) +
+      ") walked by a Nao-like head camera (sway, bounce; 0.3 m/s, 5 frames/s, 320 × 240, ray-cast) once round the "
+      "table and along two sides again. `hnav slam run` tracks it (our descriptor, local mapping) and closes loops "
+      "with FAB-MAP on a 1000-word vocabulary trained on another generated apartment (seed " +
+      std::to_string(seed + 100) + "); every accepted loop is checked against the ground truth.");
+  section.metrics({{"frames tracked", std::to_string(run.tracked) + " / " + std::to_string(run.frames)},
+                   {"loops accepted", std::to_string(run.loops_accepted)},
+                   {"false loops", std::to_string(judged["false_loops"].get<int>())},
+                   {"ATE odometry (m)", fixed(odometry_ate.translation.rmse, 4)},
+                   {"ATE loops closed (m)", fixed(final_ate.translation.rmse, 4)}});
+  section.pngFigure(readFile(dir / "loop_top_view.png"),
+                    "The loop walk from above: ground truth, the odometry and the final estimate after the pose "
+                    "graph (both aligned to the ground truth as the ATE is), and each accepted loop as a red "
+                    "segment between its two frames.");
+  progress.update(1.0, "slam: loop done");
+  return {{"frames", run.frames},
+          {"tracked", run.tracked},
+          {"loop_candidates", run.loop_candidates},
+          {"loops_accepted", run.loops_accepted},
+          {"false_loops", judged["false_loops"]},
+          {"max_loop_error_m", judged["max_error_m"]},
+          {"ate_odometry_m", odometry_ate.translation.rmse},
+          {"ate_m", final_ate.translation.rmse}};
+}
+#endif
+
 }  // namespace
 
 nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Progress* progress) {
@@ -75,12 +206,19 @@ nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Pr
       "0.02 s as the benchmark's associate.py) and relative pose error per frame (evaluate_rpe.py --fixed_delta), "
       "computed as the TUM RGB-D benchmark's scripts do; they reproduce the official ATE of the shared trajectory "
       "pairs to six decimals. Loop closing (FAB-MAP or bag of words on the binary vocabulary, RANSAC verification, "
-      "SE(3) pose graph) runs with `hnav slam run --vocab`; its Table 4.1 on synthetic loop walks is in "
-      "docs/benchmarks.md, not in this page, as are local mapping (on by default in `hnav slam run`), map save/load "
-      "and relocalisation.");
+      "SE(3) pose graph) runs with `hnav slam run --vocab`, as on the loop walk below; Table 4.1 on longer synthetic "
+      "loop walks is in docs/benchmarks.md, as are map save/load and relocalisation.");
   std::vector<std::vector<std::string>> rows;
   nlohmann::json numbers;
-  p->update(0.0, "slam: generated walk");
+#ifdef HNAV_HAVE_SCENE
+  {
+    ScopedProgress part(p, 0.0, 0.6);
+    numbers["loop"] = addLoopDemo(section, options.seed, dir / "loop", part);
+  }
+#else
+  section.note("The synthetic loop needs the scene module (hnav built without it): not shown.");
+#endif
+  p->update(0.6, "slam: generated walk");
   ensureDirectory(dir / "generated");
   writeGeneratedPair(dir / "generated");
   numbers["generated"] = evaluateAndShow(section, dir / "generated" / "groundtruth.txt",
@@ -90,7 +228,7 @@ nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Pr
                        ? findDataFile("rgbd-seq/freiburg3_long_office_household_first16/rgb.txt")
                        : std::nullopt;
   if (fr3) {
-    p->update(0.4, "slam: tracking fr3");
+    p->update(0.7, "slam: tracking fr3");
     const auto seq = fr3->parent_path();
     slam::SequenceOptions run;
     const slam::SequenceSummary summary =
@@ -102,7 +240,7 @@ nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Pr
   }
   const auto xyz = options.use_data_dir ? findDataFile("tum/freiburg1_xyz-groundtruth.txt") : std::nullopt;
   if (xyz) {
-    p->update(0.7, "slam: fr1_xyz");
+    p->update(0.9, "slam: fr1_xyz");
     numbers["fr1_xyz_rgbdslam"] =
         evaluateAndShow(section, *xyz, xyz->parent_path() / "freiburg1_xyz-rgbdslam.txt", dir / "fr1_xyz",
                         "fr1_xyz, RGBD-SLAM's estimate (official ATE 0.013473 m)", rows);

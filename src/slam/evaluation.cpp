@@ -46,7 +46,8 @@ void writeErrorOverTime(const std::filesystem::path& png, const AteResult& ate, 
 }  // namespace
 
 void writeTopView(const std::filesystem::path& png_path, const std::string& title, const std::vector<TopViewLine>& lines,
-                  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segments, int up_axis) {
+                  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segments, int up_axis,
+                  const std::string& segments_name) {
   if (up_axis != 1 && up_axis != 2) throw std::logic_error("writeTopView: up_axis must be 1 or 2");
   Plot plot(title, 720, 640);
   plot.setXLabel("x [m]");
@@ -66,9 +67,9 @@ void writeTopView(const std::filesystem::path& png_path, const std::string& titl
       extend(a);
       extend(b);
     }
-    plot.addLine("difference", xs, ys, {}, colors::kRed.withAlpha(0.6), Marker::kNone);
+    plot.addLine(segments_name, xs, ys, {}, colors::kRed.withAlpha(0.6), Marker::kNone);
   }
-  int colour = 0;
+  int colour = 0;  // the palette without its vermillion, which is near the segments' red
   for (const TopViewLine& line : lines) {
     std::vector<double> xs, ys;
     for (const Eigen::Vector3d& p : line.points) {
@@ -76,7 +77,7 @@ void writeTopView(const std::filesystem::path& png_path, const std::string& titl
       ys.push_back(p[up_axis]);
       extend(p);
     }
-    plot.addLine(line.name, xs, ys, {}, paletteColor(colour == 1 ? 2 : colour), Marker::kNone);
+    plot.addLine(line.name, xs, ys, {}, paletteColor(colour >= 1 ? colour + 1 : colour), Marker::kNone);
     ++colour;
   }
   if (std::isfinite(lo_x)) {

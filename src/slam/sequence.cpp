@@ -300,38 +300,138 @@ std::unique_ptr<FrameSource> openSequenceDirectory(const std::filesystem::path& 
                                               options.association_s, options.first_frame, options.max_frames);
 }
 
+namespace {
+
+// One run of runSequence: the tracker, the loop detector, local mapping, the relocaliser and the keyframes of
+// the saved map, fed one decoded frame at a time; `keep_cloud`: collect the points of points.ply.
+class SequenceRun {
+ public:
+  SequenceRun(const FrameSource& source, const SequenceOptions& options, bool keep_cloud)
+      : source_(source), options_(options), keep_cloud_(keep_cloud),
+        descriptor_(features::makeDescriptor(options.descriptor, "--descriptor")),
+        tracker_(descriptor_, options.tracker), vocabulary_(loadVocabulary(options)),
+        loops_(makeLoopDetector(options, vocabulary_)) {
+    if (options.local_mapping.enabled) mapper_ = std::make_unique<LocalMapper>(options.local_mapping);
+    SlamMap loaded;
+    if (!options.load_map.empty()) {
+      loaded = loadMapFor(options, *descriptor_);
+      if (!options.save_map.empty()) keyframes_ = loaded.keyframes;
+    }
+    for (const MapKeyframe& k : loaded.keyframes) map_keyframes_.push_back(k.features);
+    if (loops_ && options.map_loops) loops_->addMapPlaces(map_keyframes_);
+    // The keyframes a frame is looked up in: the loaded map's, then (to be placed again after tracking was
+    // lost) every map_every-th tracked frame of this run.
+    if (!options.load_map.empty() || options.relocalise_lost) {
+      relocaliser_ = std::make_unique<MapRelocaliser>(loaded, vocabulary_,
+                                                      vocabulary_ ? makeRecognizer(options, *vocabulary_) : nullptr,
+                                                      options.loops, options.relocalisation_candidates);
+    }
+    placed_ = options.load_map.empty();  // tracking runs in the world frame (the loaded map's once relocalised)
+    loaded_keyframes_ = keyframes_.size();
+  }
+
+  // Frame i of the source: placed and tracked, logged, and when tracked handed to the loop detector, local
+  // mapping and the keyframe lists.
+  void process(std::size_t i, const features::RgbdFrame& frame) {
+    const double time = source_.timestamp(i);
+    if (i == 0) {
+      summary_.width = frame.width();
+      summary_.height = frame.height();
+    } else if (frame.width() != summary_.width || frame.height() != summary_.height) {
+      source_.fail(i, "image size differs from the first frame's");
+    }
+    nlohmann::json relocalised;
+    const TrackResult result = placeAndTrack(frame, time, *descriptor_, options_, tracker_, relocaliser_.get(),
+                                             placed_, attempts_, summary_, relocalised);
+    nlohmann::json entry = result.toJson();
+    entry["time"] = time;
+    if (!relocalised.is_null()) entry["relocalised"] = relocalised;
+    summary_.log.push_back(entry);
+    if (result.tracked) {
+      addTracked(frame, time, result);
+    } else {
+      ++summary_.skipped;
+    }
+  }
+
+  // After the last frame: the pose graph over the accepted loops.
+  void closeRunLoops(std::size_t frames) {
+    summary_.frames = frames;
+    summary_.odometry = summary_.trajectory;
+    if (loops_) closeLoops(*loops_, map_keyframes_, options_.pose_graph, summary_);
+    if (!options_.load_map.empty() && summary_.relocalisation.is_null()) {
+      summary_.relocalisation = {{"success", false}, {"attempts", attempts_}};
+    }
+  }
+
+  // The saved map (with save_map) and the output files (with an out_dir); returns the summary.
+  SequenceSummary finish(double seconds, const std::filesystem::path& out_dir) {
+    summary_.seconds = seconds;
+    summary_.fps = seconds > 0.0 ? static_cast<double>(summary_.frames) / seconds : 0.0;
+    if (!options_.save_map.empty()) saveMap();
+    if (!out_dir.empty()) writeRunOutputs(source_.path(), options_, summary_, cloud_, out_dir);
+    return std::move(summary_);
+  }
+
+ private:
+  void addTracked(const features::RgbdFrame& frame, double time, const TrackResult& result) {
+    summary_.trajectory.push_back({time, result.pose});
+    ++summary_.tracked;
+    const FrameFeatures& newest = tracker_.history().front();
+    if (keep_cloud_) appendCloud(newest, frame, cloud_);
+    if (loops_) loops_->process(newest, static_cast<int>(summary_.trajectory.size()) - 1);
+    if (mapper_) {
+      mapper_->add(newest, result);
+      if (mapper_->due()) adjustLocally(*mapper_, tracker_, frame.camera, summary_);
+    }
+    if ((summary_.tracked - 1) % static_cast<std::size_t>(options_.map_every) != 0) return;
+    if (options_.relocalise_lost) relocaliser_->add(tracker_.history().front());
+    if (!options_.save_map.empty()) {
+      keyframes_.push_back({tracker_.history().front(), {}});
+      keyframe_of_.push_back(summary_.trajectory.size() - 1);
+    }
+  }
+
+  // The run's keyframes take their poses after loop closing; those local mapping culled stay out.
+  void saveMap() {
+    for (std::size_t k = 0; k < keyframe_of_.size(); ++k) {
+      keyframes_[loaded_keyframes_ + k].features.pose = summary_.trajectory[keyframe_of_[k]].pose;
+    }
+    if (mapper_) {
+      const std::vector<double>& culled = mapper_->culledTimes();
+      const MapKeyframe* first_own = keyframes_.data() + loaded_keyframes_;
+      std::erase_if(keyframes_, [&](const MapKeyframe& k) {
+        return &k >= first_own && std::find(culled.begin(), culled.end(), k.features.time) != culled.end();
+      });
+    }
+    saveRunMap(options_, vocabulary_, *descriptor_, std::move(keyframes_), summary_);
+  }
+
+  const FrameSource& source_;
+  const SequenceOptions& options_;
+  bool keep_cloud_;
+  std::shared_ptr<const features::Descriptor> descriptor_;
+  RgbdTracker tracker_;
+  std::shared_ptr<const BinaryVocabulary> vocabulary_;
+  std::unique_ptr<LoopDetector> loops_;
+  std::unique_ptr<LocalMapper> mapper_;
+  std::unique_ptr<MapRelocaliser> relocaliser_;
+  std::vector<MapKeyframe> keyframes_;     // of the saved map: the loaded map's, then this run's
+  std::vector<std::size_t> keyframe_of_;   // trajectory index of each of this run's keyframes
+  std::vector<FrameFeatures> map_keyframes_;  // the loaded map's, for loops to it
+  std::size_t loaded_keyframes_ = 0;
+  bool placed_ = true;
+  int attempts_ = 0;
+  SequenceSummary summary_;
+  std::string cloud_;
+};
+
+}  // namespace
+
 SequenceSummary runSequence(const FrameSource& source, const SequenceOptions& options,
                             const std::filesystem::path& out_dir, Progress* progress) {
   requireValid(options, "slam options");
-  std::shared_ptr<const features::Descriptor> descriptor = features::makeDescriptor(options.descriptor, "--descriptor");
-  RgbdTracker tracker(descriptor, options.tracker);
-  const std::shared_ptr<const BinaryVocabulary> vocabulary = loadVocabulary(options);
-  std::unique_ptr<LoopDetector> loops = makeLoopDetector(options, vocabulary);
-  std::unique_ptr<LocalMapper> mapper =
-      options.local_mapping.enabled ? std::make_unique<LocalMapper>(options.local_mapping) : nullptr;
-  std::vector<MapKeyframe> keyframes;   // of the saved map: the loaded map's, then this run's
-  std::vector<std::size_t> keyframe_of;  // trajectory index of each of this run's keyframes
-  SlamMap loaded;
-  if (!options.load_map.empty()) {
-    loaded = loadMapFor(options, *descriptor);
-    if (!options.save_map.empty()) keyframes = loaded.keyframes;
-  }
-  std::vector<FrameFeatures> map_keyframes;  // the loaded map's, for loops to it
-  for (const MapKeyframe& k : loaded.keyframes) map_keyframes.push_back(k.features);
-  if (loops && options.map_loops) loops->addMapPlaces(map_keyframes);
-  // The keyframes a frame is looked up in: the loaded map's, then (to be placed again after tracking was
-  // lost) every map_every-th tracked frame of this run.
-  std::unique_ptr<MapRelocaliser> relocaliser;
-  if (!options.load_map.empty() || options.relocalise_lost) {
-    relocaliser = std::make_unique<MapRelocaliser>(loaded, vocabulary,
-                                                   vocabulary ? makeRecognizer(options, *vocabulary) : nullptr,
-                                                   options.loops, options.relocalisation_candidates);
-  }
-  bool placed = options.load_map.empty();  // tracking runs in the world frame (the loaded map's once relocalised)
-  const std::size_t loaded_keyframes = keyframes.size();
-  SequenceSummary summary;
-  std::string cloud;
-  int attempts = 0;
+  SequenceRun run(source, options, !out_dir.empty());
   const auto start = std::chrono::steady_clock::now();
   // The next frame is decoded on a second thread while this one is tracked (PNG decoding costs about as much
   // as tracking); the results do not depend on it.
@@ -342,66 +442,13 @@ SequenceSummary runSequence(const FrameSource& source, const SequenceOptions& op
   if (frames == 0) throw InputError(source.path().string(), "the sequence has no frames");
   std::future<features::RgbdFrame> next = load(0);
   for (std::size_t i = 0; i < frames; ++i) {
-    const double time = source.timestamp(i);
-    features::RgbdFrame frame = next.get();
+    const features::RgbdFrame frame = next.get();
     if (i + 1 < frames) next = load(i + 1);
-    if (i == 0) {
-      summary.width = frame.width();
-      summary.height = frame.height();
-    } else if (frame.width() != summary.width || frame.height() != summary.height) {
-      source.fail(i, "image size differs from the first frame's");
-    }
-    nlohmann::json relocalised;
-    const TrackResult result = placeAndTrack(frame, time, *descriptor, options, tracker, relocaliser.get(),
-                                             placed, attempts, summary, relocalised);
-    nlohmann::json entry = result.toJson();
-    entry["time"] = time;
-    if (!relocalised.is_null()) entry["relocalised"] = relocalised;
-    summary.log.push_back(entry);
-    if (result.tracked) {
-      summary.trajectory.push_back({time, result.pose});
-      ++summary.tracked;
-      if (!out_dir.empty()) appendCloud(tracker.history().front(), frame, cloud);
-      if (loops) loops->process(tracker.history().front(), static_cast<int>(summary.trajectory.size()) - 1);
-      if (mapper) {
-        mapper->add(tracker.history().front(), result);
-        if (mapper->due()) adjustLocally(*mapper, tracker, frame.camera, summary);
-      }
-      if ((summary.tracked - 1) % static_cast<std::size_t>(options.map_every) == 0) {
-        if (options.relocalise_lost) relocaliser->add(tracker.history().front());
-        if (!options.save_map.empty()) {
-          keyframes.push_back({tracker.history().front(), {}});
-          keyframe_of.push_back(summary.trajectory.size() - 1);
-        }
-      }
-    } else {
-      ++summary.skipped;
-    }
+    run.process(i, frame);
     if (progress != nullptr) progress->update(static_cast<double>(i + 1) / static_cast<double>(frames), "tracking");
   }
-  summary.frames = frames;
-  summary.odometry = summary.trajectory;
-  if (loops) closeLoops(*loops, map_keyframes, options.pose_graph, summary);
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  summary.fps = summary.seconds > 0.0 ? static_cast<double>(summary.frames) / summary.seconds : 0.0;
-  if (!options.load_map.empty() && summary.relocalisation.is_null()) {
-    summary.relocalisation = {{"success", false}, {"attempts", attempts}};
-  }
-  if (!options.save_map.empty()) {
-    for (std::size_t k = 0; k < keyframe_of.size(); ++k) {
-      keyframes[loaded_keyframes + k].features.pose = summary.trajectory[keyframe_of[k]].pose;  // after loop closing
-    }
-    if (mapper) {  // keyframes local mapping dropped as redundant stay out of the map
-      const std::vector<double>& culled = mapper->culledTimes();
-      std::erase_if(keyframes, [&](const MapKeyframe& k) {
-        return &k >= keyframes.data() + loaded_keyframes &&
-               std::find(culled.begin(), culled.end(), k.features.time) != culled.end();
-      });
-    }
-    saveRunMap(options, vocabulary, *descriptor, std::move(keyframes), summary);
-  }
-  if (!out_dir.empty()) writeRunOutputs(source.path(), options, summary, cloud, out_dir);
-  return summary;
+  run.closeRunLoops(frames);
+  return run.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), out_dir);
 }
 
 bool VocabularyTrainingData::isValid(std::string* why) const {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <ceres/ceres.h>
@@ -107,7 +108,10 @@ bool TrackerOptions::isValid(std::string* why) const {
          checkRange(local_map_frames, 1, 100, "local_map_frames", why) &&
          checkRange(keyframe_min_inliers, 0, 1e6, "keyframe_min_inliers", why) &&
          checkRange(refine_iterations, 1, 1000, "refine_iterations", why) &&
-         checkRange(window_px, 0.0, 1e4, "window_px", why, true);
+         checkRange(window_px, 0.0, 1e4, "window_px", why, true) &&
+         checkRange(motion_gate_m, 0.0, 1e3, "motion_gate_m", why, true) &&
+         checkRange(motion_gate_deg, 0.0, 180.0, "motion_gate_deg", why, true) &&
+         checkRange(motion_min_inlier_share, 0.0, 1.0, "motion_min_inlier_share", why);
 }
 
 Eigen::Isometry3d refinePose(const std::vector<Eigen::Vector3d>& reference_points,
@@ -191,6 +195,11 @@ nlohmann::json TrackResult::toJson() const {
   } else {
     out["reason"] = reason;
   }
+  if (prediction_error_m >= 0.0) {
+    out["prediction_error_m"] = prediction_error_m;
+    out["prediction_error_deg"] = prediction_error_deg;
+    out["prediction_rejected"] = prediction_rejected;
+  }
   return out;
 }
 
@@ -254,6 +263,37 @@ TrackResult RgbdTracker::trackAgainst(const FrameFeatures& current, const FrameF
   return result;
 }
 
+TrackResult RgbdTracker::trackPredicted(const FrameFeatures& current, std::string& reasons) const {
+  const FrameFeatures& reference = history_.front();
+  const Eigen::Isometry3d predicted_world_cur = reference.pose * velocity_;
+  const Eigen::Isometry3d predicted_cur_ref = predicted_world_cur.inverse() * reference.pose;
+  TrackResult result = trackAgainst(current, reference, &predicted_cur_ref);
+  if (!result.tracked) {
+    reasons += "motion model: " + result.reason + "; ";
+    return result;
+  }
+  result.predicted = true;
+  result.reference_age = 0;
+  // The step the windows gave against the step predicted (the last tracked motion).
+  const Eigen::Isometry3d deviation = predicted_world_cur.inverse() * result.pose;
+  result.prediction_error_m = deviation.translation().norm();
+  result.prediction_error_deg = Eigen::AngleAxisd(deviation.linear()).angle() * 180.0 / M_PI;
+  const bool agrees = result.prediction_error_m <= options_.motion_gate_m &&
+                      result.prediction_error_deg <= options_.motion_gate_deg;
+  const bool enough = static_cast<double>(result.inliers) >= options_.motion_min_inlier_share * last_inliers_;
+  if (agrees && enough) return result;
+  char why[160];
+  std::snprintf(why, sizeof why, "motion model: %s (%.3f m, %.2f deg from the prediction; %d inliers, last %d); ",
+                agrees ? "inliers collapsed" : "disagrees with the last motion", result.prediction_error_m,
+                result.prediction_error_deg, result.inliers, last_inliers_);
+  reasons += why;
+  TrackResult rejected;
+  rejected.prediction_error_m = result.prediction_error_m;
+  rejected.prediction_error_deg = result.prediction_error_deg;
+  rejected.prediction_rejected = true;
+  return rejected;
+}
+
 int RgbdTracker::refineOnLocalMap(const FrameFeatures& current, TrackResult& result) const {
   // Points of every kept frame that match the current frame and agree with its tracked pose, in world
   // coordinates; the current pose is then refined on all of them at once.
@@ -298,6 +338,7 @@ void RgbdTracker::restart(const Eigen::Isometry3d& world_camera) {
   history_.clear();
   keyframe_.reset();
   has_velocity_ = false;
+  last_inliers_ = 0;
   skipped_ = 0;
   start_pose_ = world_camera;
 }
@@ -333,18 +374,15 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
       result.reference_age = 0;
     }
   }
+  TrackResult gated;  // what the motion model's gate said, kept in the result whatever decides the frame
   for (std::size_t age = 0; age < history_.size() && !from_keyframe; ++age) {
     const FrameFeatures& reference = history_[age];
     if (age == 0 && options_.motion_model == MotionModel::kConstant && has_velocity_ && consecutive) {
-      const Eigen::Isometry3d predicted_world_cur = reference.pose * velocity_;
-      const Eigen::Isometry3d predicted_cur_ref = predicted_world_cur.inverse() * reference.pose;
-      result = trackAgainst(current, reference, &predicted_cur_ref);
-      if (result.tracked) {
-        result.predicted = true;
-        result.reference_age = 0;
+      gated = trackPredicted(current, reasons);
+      if (gated.tracked) {
+        result = gated;
         break;
       }
-      reasons += "motion model: " + result.reason + "; ";
     }
     result = trackAgainst(current, reference, nullptr);
     if (result.tracked) {
@@ -353,6 +391,9 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
     }
     reasons += "frame -" + std::to_string(age + 1) + ": " + result.reason + "; ";
   }
+  result.prediction_error_m = gated.prediction_error_m;
+  result.prediction_error_deg = gated.prediction_error_deg;
+  result.prediction_rejected = gated.prediction_rejected;
   result.keypoints = keypoints;
   if (!result.tracked) {
     result.reason = reasons.substr(0, reasons.size() - 2);
@@ -365,6 +406,7 @@ TrackResult RgbdTracker::track(const features::RgbdFrame& frame, double time) {
   // The velocity is one frame's motion only when no frame was skipped in between.
   velocity_ = history_.front().pose.inverse() * current.pose;
   has_velocity_ = consecutive;
+  last_inliers_ = result.inliers;
   skipped_ = 0;
   history_.push_front(std::move(current));
   while (history_.size() > static_cast<std::size_t>(options_.history)) history_.pop_back();

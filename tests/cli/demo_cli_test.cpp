@@ -219,6 +219,19 @@ void checkSlam(const nlohmann::json& slam) {
   EXPECT_LT(g["ate_rmse_m"].get<double>(), 0.5);
   EXPECT_GT(g["rpe_per_frame_m"].get<double>(), 0.0);
   EXPECT_FALSE(slam.contains("fr3_tracking"));  // no data: no real part
+#ifdef HNAV_HAVE_SCENE
+  // The synthetic loop walk: every frame tracked, loops found and none false, and closing them pulls the
+  // trajectory onto the ground truth.
+  const nlohmann::json& loop = slam["loop"];
+  EXPECT_GE(loop["frames"].get<int>(), 150);
+  EXPECT_EQ(loop["tracked"], loop["frames"]);
+  EXPECT_GE(loop["loops_accepted"].get<int>(), 5);
+  EXPECT_EQ(loop["false_loops"], 0);
+  EXPECT_LT(loop["ate_m"].get<double>(), 0.02);
+  EXPECT_LT(loop["ate_m"].get<double>(), loop["ate_odometry_m"].get<double>());
+#else
+  EXPECT_FALSE(slam.contains("loop"));
+#endif
 }
 
 void checkScene(const nlohmann::json& scene) {

@@ -135,6 +135,70 @@ TEST(Tracker, ConstantVelocityModelPredictsTheWindow) {
   EXPECT_EQ(predicted, 2);  // frames 2 and 3 have a velocity
 }
 
+// Frames 0–3 of the room walk, then a frame where the camera has stopped (frame 3 again): the prediction (one
+// more step, ≈ 1.9 cm) is then off by a step.
+std::vector<TrackResult> trackThenStop(const TrackerOptions& options, const std::vector<features::RgbdFrame>& frames) {
+  RgbdTracker tracker(descriptor("ours"), options);
+  std::vector<TrackResult> results;
+  for (int k = 0; k < 4; ++k) results.push_back(tracker.track(frames[static_cast<std::size_t>(k)], k / 30.0));
+  results.push_back(tracker.track(frames[3], 4 / 30.0));
+  return results;
+}
+
+TEST(Tracker, MotionModelStepThatDisagreesWithTheLastMotionFallsBackToBruteForce) {
+  std::vector<features::RgbdFrame> frames;
+  for (int k = 0; k < 4; ++k) frames.push_back(renderRoom(roomPose(k)));
+  TrackerOptions options;
+  options.motion_model = MotionModel::kConstant;
+  options.motion_gate_m = 0.01;  // less than one step of the walk
+  const std::vector<TrackResult> gated = trackThenStop(options, frames);
+  for (const TrackResult& r : gated) ASSERT_TRUE(r.tracked) << r.reason;
+  EXPECT_TRUE(gated[3].predicted);  // a steady step agrees with the prediction
+  EXPECT_LT(gated[3].prediction_error_m, 0.01);
+  const TrackResult& stop = gated[4];
+  EXPECT_FALSE(stop.predicted);  // turned down: brute-force matching placed the frame
+  EXPECT_TRUE(stop.prediction_rejected);
+  EXPECT_GT(stop.prediction_error_m, 0.012);
+  EXPECT_LT(stop.prediction_error_m, 0.03);
+  const Eigen::Isometry3d truth = roomPose(0).inverse() * roomPose(3);
+  EXPECT_LT((stop.pose.translation() - truth.translation()).norm(), 0.01);
+  // With the default gate (5 cm, 3°) the same stop is within it and the window's transform is kept.
+  options.motion_gate_m = 0.05;
+  const TrackResult kept = trackThenStop(options, frames)[4];
+  EXPECT_TRUE(kept.predicted);
+  EXPECT_FALSE(kept.prediction_rejected);
+  EXPECT_NEAR(kept.prediction_error_m, stop.prediction_error_m, 0.005);
+}
+
+TEST(Tracker, MotionModelWhoseInliersCollapseFallsBackToBruteForce) {
+  std::vector<features::RgbdFrame> frames;
+  for (int k = 0; k < 4; ++k) frames.push_back(renderRoom(roomPose(k)));
+  // Frame 3 with three quarters of the picture black: its window inliers fall far below the last frame's.
+  frames[3].bgr(cv::Rect(0, 0, frames[3].width() * 3 / 4, frames[3].height())).setTo(cv::Scalar(0, 0, 0));
+  const auto track = [&frames](double min_share) {
+    TrackerOptions options;
+    options.motion_model = MotionModel::kConstant;
+    options.motion_min_inlier_share = min_share;
+    RgbdTracker tracker(descriptor("ours"), options);
+    std::vector<TrackResult> results;
+    for (int k = 0; k < 4; ++k) results.push_back(tracker.track(frames[static_cast<std::size_t>(k)], k / 30.0));
+    return results;
+  };
+  const std::vector<TrackResult> gated = track(0.5);
+  for (const TrackResult& r : gated) ASSERT_TRUE(r.tracked) << r.reason;
+  ASSERT_TRUE(gated[2].predicted);
+  const TrackResult& dark = gated[3];
+  EXPECT_TRUE(dark.prediction_rejected);
+  EXPECT_FALSE(dark.predicted);
+  EXPECT_LT(dark.inliers, gated[2].inliers / 2);
+  const Eigen::Isometry3d truth = roomPose(0).inverse() * roomPose(3);
+  EXPECT_LT((dark.pose.translation() - truth.translation()).norm(), 0.05);
+  // Without the inlier check the window's transform of the dark frame is kept.
+  const TrackResult unchecked = track(0.0)[3];
+  EXPECT_TRUE(unchecked.predicted);
+  EXPECT_FALSE(unchecked.prediction_rejected);
+}
+
 TEST(Tracker, DepthBeyondMaxDepthIsNoReading) {
   TrackerOptions options;
   options.max_depth_m = 2.0;  // the back wall (3 m) is then invisible to the 3D points
@@ -163,6 +227,12 @@ TEST(Tracker, RejectsBadOptionsAndNonBinaryDescriptors) {
   EXPECT_THROW(RgbdTracker(descriptor("sift"), TrackerOptions{}), InputError);
   EXPECT_THROW(parseMotionModel("linear"), InputError);
   EXPECT_EQ(parseMotionModel("constant"), MotionModel::kConstant);
+  options = {};
+  options.motion_min_inlier_share = 1.5;
+  EXPECT_THROW(RgbdTracker(descriptor("ours"), options), InputError);
+  options = {};
+  options.motion_gate_m = std::nan("");
+  EXPECT_THROW(RgbdTracker(descriptor("ours"), options), InputError);
 }
 
 }  // namespace

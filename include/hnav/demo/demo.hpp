@@ -45,8 +45,10 @@ nlohmann::json addExploreSection(HtmlReport& report, const DemoOptions& options,
 /// 100 descriptors) on a generated frame and on the TUM fr2/desk frames when present. Side files under
 /// options.out / "features".
 nlohmann::json addFeaturesSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
-/// The slam section: ATE/RPE of a generated walk with a drifting estimate, and when present the tracker on the
-/// 16 fr3 frames and RGBD-SLAM's fr1_xyz estimate. Side files under options.out / "slam".
+/// The slam section: with the scene module, a synthetic humanoid loop walk (generated apartment, ray-cast frames)
+/// tracked with FAB-MAP loops closed, its trajectory picture and ATE; ATE/RPE of a generated walk with a drifting
+/// estimate; when present the tracker on the 16 fr3 frames and RGBD-SLAM's fr1_xyz estimate. Side files under
+/// options.out / "slam".
 nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
 
 /// The scene section: the cupboard (when present) and a generated kitchen, doors closed and open, rendered with

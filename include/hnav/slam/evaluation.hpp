@@ -51,10 +51,11 @@ struct TopViewLine {
 };
 
 /// A top view (coordinate 0 right, coordinate `up_axis` up, equal scale on both axes) of the lines and of
-/// `segments` (pairs of points, drawn as thin red lines, e.g. the error of each associated pair), written as PNG
-/// and SVG beside `png_path`. up_axis 1 (y) suits the benchmark's ground-truth frame, 2 (z) a camera-aligned
-/// world (x right, z forward).
+/// `segments` (pairs of points, drawn as thin red lines named `segments_name` in the legend, e.g. the error of
+/// each associated pair or a loop's two frames), written as PNG and SVG beside `png_path`. up_axis 1 (y) suits
+/// the benchmark's ground-truth frame, 2 (z) a camera-aligned world (x right, z forward).
 void writeTopView(const std::filesystem::path& png_path, const std::string& title, const std::vector<TopViewLine>& lines,
-                  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segments = {}, int up_axis = 1);
+                  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segments = {}, int up_axis = 1,
+                  const std::string& segments_name = "difference");
 
 }  // namespace hnav::slam

@@ -63,6 +63,14 @@ struct TrackerOptions {
   int keyframe_min_inliers = 0;
   int refine_iterations = 20;                ///< Levenberg–Marquardt iterations at most
   double window_px = 24.0;                   ///< kConstant: search radius around a predicted keypoint, pixels
+  /// kConstant's gate: the transform found in the prediction windows is kept only when the motion it gives
+  /// differs from the last tracked motion (the prediction) by at most motion_gate_m and motion_gate_deg, and when
+  /// its RANSAC inliers are at least motion_min_inlier_share of the last tracked frame's; otherwise the frame is
+  /// matched by brute force as without a motion model. Repeated textures (floor tiles, wallpaper) can make the
+  /// windows agree with a wrong step, which, taken as the next velocity, would carry every later frame along.
+  double motion_gate_m = 0.05;               ///< metres
+  double motion_gate_deg = 3.0;              ///< degrees
+  double motion_min_inlier_share = 0.5;      ///< of the last tracked frame's inliers, 0…1 (0: no inlier check)
   bool isValid(std::string* why) const;
 };
 
@@ -108,6 +116,11 @@ struct TrackResult {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world ← camera when tracked
   int reference_age = -1;       ///< 0: matched to the previous good frame, k: to the k-th before it
   bool predicted = false;       ///< the constant-velocity window matching gave the transform
+  /// kConstant, when the window matching found a transform: how far the motion it gives lies from the
+  /// prediction (metres, degrees), and whether the gate turned it down for brute-force matching.
+  double prediction_error_m = -1.0;
+  double prediction_error_deg = -1.0;
+  bool prediction_rejected = false;
   int keypoints = 0;            ///< described keypoints of the frame
   int matches = 0;              ///< pairs after the filters (with depth at both ends)
   int inliers = 0;              ///< RANSAC inliers
@@ -145,6 +158,9 @@ class RgbdTracker {
  private:
   TrackResult trackAgainst(const FrameFeatures& current, const FrameFeatures& reference,
                            const Eigen::Isometry3d* predicted_cur_ref) const;
+  /// kConstant: the frame tracked in the windows around the constant-velocity prediction from the newest kept
+  /// frame, with the gate applied (result.tracked false when turned down; `reasons` says why).
+  TrackResult trackPredicted(const FrameFeatures& current, std::string& reasons) const;
   /// Refines result.pose on the kept frames' matching points; returns how many were used.
   int refineOnLocalMap(const FrameFeatures& current, TrackResult& result) const;
   std::shared_ptr<const features::Descriptor> descriptor_;
@@ -152,6 +168,7 @@ class RgbdTracker {
   std::deque<FrameFeatures> history_;
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< previous ← current of the last two tracked
   bool has_velocity_ = false;
+  int last_inliers_ = 0;                 ///< RANSAC inliers of the last tracked frame (0: the first frame)
   int skipped_ = 0;                      ///< frames skipped since the last tracked one
   std::optional<FrameFeatures> keyframe_;  ///< the reference keyframe (keyframe_min_inliers > 0)
   features::CameraIntrinsics camera_;    ///< of the frame being tracked
