@@ -71,33 +71,49 @@ nlohmann::json evaluateAndShow(ReportSection& section, const std::filesystem::pa
 }
 
 #ifdef HNAV_HAVE_SCENE
-// The walk of the loop sequence: round a rectangle inside the generated room (x 0…2.8+, y 0…3.5 m, the table in
-// the middle) once, then along its first two sides again, so the second half revisits the first.
-std::vector<Eigen::Vector2d> loopWalk() {
-  const std::vector<Eigen::Vector2d> corners{{0.5, 0.5}, {2.2, 0.5}, {2.2, 2.6}, {0.5, 2.6}};
-  std::vector<Eigen::Vector2d> walk = corners;
-  walk.push_back(corners[0]);
-  walk.push_back(corners[1]);
-  walk.push_back(corners[2]);
-  return walk;
-}
+// The loop walk's apartment: a generated closed apartment (one room, x 0…3.9 m, y 0…3.5 m, a table at its
+// centre, cupboards against the walls) and a rectangle round the table that keeps about a metre from the
+// cupboards (a humanoid camera that walks close up to a plain cupboard front sees nothing to track). The scene is
+// the same for every demo seed (apartment seed 2, whose room is wide enough for this walk); the vocabulary is
+// trained on another apartment (seed 3).
+struct LoopScene {
+  scene::Scene scene;
+  std::uint64_t seed = 0;
+  std::vector<Eigen::Vector2d> corners;  ///< the rectangle walked, metres on the floor
+};
 
-// A generated closed apartment (one room) walked by the humanoid camera, rendered by the ray caster (the same
-// pictures on every machine) at 320 × 240 into `dir` in the TUM layout.
-void renderWalk(std::uint64_t seed, const std::vector<Eigen::Vector2d>& walk, double rate_hz,
-                const std::filesystem::path& dir) {
+LoopScene loopScene(std::uint64_t seed) {
   scene::GeneratorOptions generator;
   generator.kind = scene::SceneKind::kApartment;
   generator.rooms = 1;
   generator.closed = true;
   generator.seed = seed;
+  return {scene::generateScene(generator), seed, {{0.5, 0.5}, {2.2, 0.5}, {2.2, 2.6}, {0.5, 2.6}}};
+}
+
+// The loop's corners walked once round and then along the first two sides again (laps = 1: once round, back
+// to the start), so the second half revisits the first.
+std::vector<Eigen::Vector2d> loopWalk(const std::vector<Eigen::Vector2d>& corners, bool revisit) {
+  std::vector<Eigen::Vector2d> walk = corners;
+  walk.push_back(corners[0]);
+  if (revisit) {
+    walk.push_back(corners[1]);
+    walk.push_back(corners[2]);
+  }
+  return walk;
+}
+
+// The humanoid camera walking `walk` in the scene, rendered by the ray caster (the same pictures on every
+// machine) at 320 × 240 into `dir` in the TUM layout.
+void renderWalk(const scene::Scene& s, const std::vector<Eigen::Vector2d>& walk, double rate_hz, std::uint64_t seed,
+                const std::filesystem::path& dir) {
   scene::GaitOptions gait;
   gait.speed = 0.3;
   scene::SynthRgbdOptions synth;
   synth.camera = scene::parseCamera("0,0,0,0,0,0,1", "262.5,262.5,159.5,119.5,320,240");
   synth.renderer = scene::RendererKind::kRayCast;
   synth.seed = seed;
-  scene::synthesizeRgbd(scene::generateScene(generator), scene::walkTrajectory(walk, gait, rate_hz), synth, dir);
+  scene::synthesizeRgbd(s, scene::walkTrajectory(walk, gait, rate_hz), synth, dir);
 }
 
 // The binary vocabulary (1000 words) and FAB-MAP model trained on the frames of `training`, written into `dir`.
@@ -141,16 +157,15 @@ void writeLoopPicture(const std::vector<StampedPose>& truth, const slam::Sequenc
                      "accepted loop (its two frames)");
 }
 
-// The synthetic loop: a training apartment (seed + 100) for the vocabulary and FAB-MAP model, the loop walk in
-// the apartment of `seed`, tracked with local mapping and FAB-MAP loop closing, judged by the ground truth.
-nlohmann::json addLoopDemo(ReportSection& section, std::uint64_t seed, const std::filesystem::path& dir,
-                           Progress& progress) {
+// The synthetic loop: a training apartment for the vocabulary and FAB-MAP model, the loop walk in another,
+// tracked with local mapping and FAB-MAP loop closing, judged by the ground truth.
+nlohmann::json addLoopDemo(ReportSection& section, const std::filesystem::path& dir, Progress& progress) {
   constexpr int kFeatures = 500;  // per 320 × 240 frame
   progress.update(0.0, "slam: rendering the loop walk");
-  std::vector<Eigen::Vector2d> training = loopWalk();
-  training.resize(5);
-  renderWalk(seed + 100, training, 1.0, dir / "training");
-  renderWalk(seed, loopWalk(), 5.0, dir / "sequence");
+  const LoopScene training = loopScene(3);
+  renderWalk(training.scene, loopWalk(training.corners, false), 1.0, training.seed, dir / "training");
+  const LoopScene walked = loopScene(2);
+  renderWalk(walked.scene, loopWalk(walked.corners, true), 5.0, walked.seed, dir / "sequence");
   progress.update(0.5, "slam: vocabulary and FAB-MAP model");
   trainPlaceRecognition(dir / "training", kFeatures, dir);
   progress.update(0.6, "slam: tracking and loop closing");
@@ -168,11 +183,11 @@ nlohmann::json addLoopDemo(ReportSection& section, std::uint64_t seed, const std
       slam::evaluateLoops(dir / "sequence" / "groundtruth.txt", dir / "run" / "loops.json");
   writeLoopPicture(truth, run, final_ate, odometry_ate, dir / "loop_top_view.png");
   section.paragraph(
-      "A synthetic loop made here: a generated closed apartment (seed " + std::to_string(seed) +
-      ") walked by a Nao-like head camera (sway, bounce; 0.3 m/s, 5 frames/s, 320 × 240, ray-cast) once round the "
-      "table and along two sides again. `hnav slam run` tracks it (our descriptor, local mapping) and closes loops "
+      "A synthetic loop made here: a generated closed apartment (seed " + std::to_string(walked.seed) +
+      ", the same for every demo seed) walked by a Nao-like head camera (sway, bounce; 0.3 m/s, 5 frames/s, "
+      "320 × 240, ray-cast) once round the table and along two sides again. `hnav slam run` tracks it (our descriptor, local mapping) and closes loops "
       "with FAB-MAP on a 1000-word vocabulary trained on another generated apartment (seed " +
-      std::to_string(seed + 100) + "); every accepted loop is checked against the ground truth.");
+      std::to_string(training.seed) + "); every accepted loop is checked against the ground truth.");
   section.metrics({{"frames tracked", std::to_string(run.tracked) + " / " + std::to_string(run.frames)},
                    {"loops accepted", std::to_string(run.loops_accepted)},
                    {"false loops", std::to_string(judged["false_loops"].get<int>())},
@@ -183,7 +198,8 @@ nlohmann::json addLoopDemo(ReportSection& section, std::uint64_t seed, const std
                     "graph (both aligned to the ground truth as the ATE is), and each accepted loop as a red "
                     "segment between its two frames.");
   progress.update(1.0, "slam: loop done");
-  return {{"frames", run.frames},
+  return {{"apartment_seed", walked.seed},
+          {"frames", run.frames},
           {"tracked", run.tracked},
           {"loop_candidates", run.loop_candidates},
           {"loops_accepted", run.loops_accepted},
@@ -213,7 +229,7 @@ nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Pr
 #ifdef HNAV_HAVE_SCENE
   {
     ScopedProgress part(p, 0.0, 0.6);
-    numbers["loop"] = addLoopDemo(section, options.seed, dir / "loop", part);
+    numbers["loop"] = addLoopDemo(section, dir / "loop", part);
   }
 #else
   section.note("The synthetic loop needs the scene module (hnav built without it): not shown.");
