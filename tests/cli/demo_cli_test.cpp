@@ -152,6 +152,9 @@ nlohmann::json expectedSections() {
 #ifdef HNAV_HAVE_NBV
   s.push_back("nbv");
 #endif
+#ifdef HNAV_HAVE_COVERAGE
+  s.push_back("coverage");
+#endif
 #ifdef HNAV_HAVE_DIRECTIONS
   s.push_back("directions");
 #endif
@@ -219,6 +222,19 @@ void checkSlam(const nlohmann::json& slam) {
   EXPECT_LT(g["ate_rmse_m"].get<double>(), 0.5);
   EXPECT_GT(g["rpe_per_frame_m"].get<double>(), 0.0);
   EXPECT_FALSE(slam.contains("fr3_tracking"));  // no data: no real part
+#ifdef HNAV_HAVE_SCENE
+  // The synthetic loop walk: every frame tracked, loops found and none false, and closing them pulls the
+  // trajectory onto the ground truth.
+  const nlohmann::json& loop = slam["loop"];
+  EXPECT_GE(loop["frames"].get<int>(), 150);
+  EXPECT_EQ(loop["tracked"], loop["frames"]);
+  EXPECT_GE(loop["loops_accepted"].get<int>(), 5);
+  EXPECT_EQ(loop["false_loops"], 0);
+  EXPECT_LT(loop["ate_m"].get<double>(), 0.02);
+  EXPECT_LT(loop["ate_m"].get<double>(), loop["ate_odometry_m"].get<double>());
+#else
+  EXPECT_FALSE(slam.contains("loop"));
+#endif
 }
 
 void checkScene(const nlohmann::json& scene) {
@@ -244,6 +260,12 @@ void checkNumbers(const nlohmann::json& n) {
     if (section == "nbv") {
       EXPECT_GE(numbers["steps"].get<int>(), 1);
       EXPECT_GT(numbers["coverage_observable"].get<double>(), 0.0);
+    }
+    if (section == "coverage") {
+      EXPECT_GE(numbers["poses"].get<int>(), 1);
+      EXPECT_GT(numbers["observable_voxels"].get<int>(), 0);
+      EXPECT_GE(numbers["coverage_observable"].get<double>(), 0.8);
+      EXPECT_LE(numbers["coverage_observable"].get<double>(), 1.0);
     }
     if (section == "directions") checkDirections(numbers);
   }
