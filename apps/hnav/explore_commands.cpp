@@ -88,6 +88,10 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
                 "The map metric's cost: the sketch's path between two nodes, bounded to [map path, factor · map path] "
                 "(0: the map path alone; else >= 1)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--map-metric-band", f.tour_guided.map_metric_band_m,
+                "The map metric counts unknown space as free only within this many metres of the sketch's nodes "
+                "and lines (0: everywhere)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--replan-period", f.tour_guided.replan_period_s,
                 "Also re-plan at this period (simulated seconds) on the map known by then (0: never)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
@@ -98,6 +102,12 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
   v->add_option("--passing-detour", f.tour_guided.passing_detour_m,
                 "Explore a later node's frontier now when it lengthens the way to the tour's pick by at most this "
                 "many metres (0: the tour's order strictly)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--greedy-fallback", f.tour_guided.greedy_fallback_ratio,
+                "Take greedy's frontier when the tour's is more than this many times farther (0: off; else >= 1)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--greedy-fallback-floor", f.tour_guided.greedy_fallback_floor_m,
+                "The fallback compares with at least this distance, metres")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--replan-margin", f.tour_guided.replan_margin,
                 "A re-planned tour is taken only when shorter than going on with the current order by this fraction")

@@ -32,6 +32,7 @@ struct LoopResult {
   std::vector<NbvStep> steps;
   double coverage = 0.0;  // of the observable texels
   std::vector<std::size_t> observed;
+  std::vector<double> coverages;  // of the observable texels after each step (with `observable`)
   ObservableTexels observable;
   std::string implementation;
 };
@@ -40,8 +41,14 @@ LoopResult runLoop(const scene::Scene& scene, const NbvOptions& options, gl::Con
   NbvPlanner planner(scene, options, context);
   LoopResult r;
   r.implementation = planner.implementation();
-  if (observable) r.observable = observableTexels(planner);
-  r.steps = planner.run([&](const NbvStep& s) { r.observed.push_back(s.observed); });
+  if (observable) {
+    r.observable = observableTexels(planner);
+    planner.setObservable(r.observable);
+  }
+  r.steps = planner.run([&](const NbvStep& s) {
+    r.observed.push_back(s.observed);
+    if (observable) r.coverages.push_back(r.observable.coverage(planner.observations()));
+  });
   r.coverage = r.observable.coverage(planner.observations());
   return r;
 }
@@ -87,6 +94,36 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   for (const NbvStep& s : r.steps) opened = opened || s.articulation >= 0;
   EXPECT_TRUE(opened);
   ASSERT_FALSE(r.steps.empty());
+  EXPECT_GE(r.coverage, 0.95);
+  expectMonotone(r);
+}
+
+// When no ranked view gains, the loop looks from where unseen observable texels were found visible instead of
+// stopping. On the kitchen of `hnav scene generate --kind kitchen --no-textures --seed 3` (tuning set) the ranked
+// views alone stop at 80 % of the observable texels (at these sizes); the fallback takes the loop to ≥ 95 %.
+TEST(NbvPlanner, FallsBackToViewsOfUnseenObservableTexels) {
+  std::string why;
+  gl::Context* context = scene::testing::sharedContext(&why);
+  scene::GeneratorOptions g;
+  g.seed = 3;
+  g.textures = false;
+  const scene::Scene scene = scene::generateScene(g);
+  NbvOptions options = testOptions();
+  options.orientations = 2;
+  options.checked_cells = 1;
+  options.candidates.obstacles.cells = 48;
+  options.camera_width = 96;
+  options.panorama.face_size = 64;
+  options.panorama.width = 128;
+  const LoopResult r = runLoop(scene, options, context, true);
+  std::size_t fallbacks = 0;
+  double before = 0.0;  // coverage when the ranked views first found nothing
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    if (r.steps[i].fallback && fallbacks++ == 0 && i > 0) before = r.coverages[i - 1];
+  }
+  ASSERT_GT(fallbacks, 0u) << "the ranked views alone reach " << r.coverage;
+  RecordProperty("coverage_ranked_only", std::to_string(before));
+  EXPECT_LT(before, 0.9);
   EXPECT_GE(r.coverage, 0.95);
   expectMonotone(r);
 }

@@ -45,8 +45,10 @@ nlohmann::json addExploreSection(HtmlReport& report, const DemoOptions& options,
 /// 100 descriptors) on a generated frame and on the TUM fr2/desk frames when present. Side files under
 /// options.out / "features".
 nlohmann::json addFeaturesSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
-/// The slam section: ATE/RPE of a generated walk with a drifting estimate, and when present the tracker on the
-/// 16 fr3 frames and RGBD-SLAM's fr1_xyz estimate. Side files under options.out / "slam".
+/// The slam section: with the scene module, a synthetic humanoid loop walk (generated apartment, ray-cast frames)
+/// tracked with FAB-MAP loops closed, its trajectory picture and ATE; ATE/RPE of a generated walk with a drifting
+/// estimate; when present the tracker on the 16 fr3 frames and RGBD-SLAM's fr1_xyz estimate. Side files under
+/// options.out / "slam".
 nlohmann::json addSlamSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
 
 /// The scene section: the cupboard (when present) and a generated kitchen, doors closed and open, rendered with
@@ -56,6 +58,10 @@ nlohmann::json addSceneSection(HtmlReport& report, const DemoOptions& options, P
 /// The nbv section: a few greedy next-best-view steps (ch. 6.4.6) on the cupboard (or a generated kitchen) at
 /// small sizes, with step pictures and a utility map. Side files under options.out / "nbv".
 nlohmann::json addNbvSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
+/// The coverage section: viewing poses and a tour for a humanoid (ch. 5.6) on a generated kitchen, every door
+/// open — the Nao from $HNAV_DATA_DIR when present, else the small humanoid written in code — with the plan's
+/// pictures and coverage of the observable ROI. Side files under options.out / "coverage".
+nlohmann::json addCoverageSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
 /// The directions section: a route described turn by turn and in two learned styles, on a generated street grid
 /// and in Monaco when present, plus the reward-recovery curve. Side files under options.out / "directions".
 nlohmann::json addDirectionsSection(HtmlReport& report, const DemoOptions& options, Progress* progress);
