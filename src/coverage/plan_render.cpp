@@ -120,17 +120,34 @@ nlohmann::json PlanRenderSummary::toJson() const {
 }
 
 scene::PosedGeometry planGeometry(const SceneMap& map, const CoveragePlan& plan, const RobotModel& model,
-                                  const PlanRenderOptions& options, double max_height) {
+                                  const PlanRenderOptions& options, double max_height,
+                                  const Eigen::Vector2d& open_towards) {
   requireValid(options, "plan render options");
   const VoxelMap& v = map.voxels;
   const double res = v.resolution();
   scene::PosedGeometry g;
   const Eigen::Vector3d half = Eigen::Vector3d::Constant(res / 2);
   const double top = std::max(res, (v.size().z() - 1) * res);
+  // The occupied region above the floor layer (voxel indices), whose outer faces towards open_towards are opened.
+  Eigen::Vector3i lo = v.size(), hi = Eigen::Vector3i::Constant(-1);
+  for (std::size_t i = 0; i < v.voxelCount(); ++i) {
+    if (!v.occupied(i) || v.voxelOf(i).z() == 0) continue;
+    lo = lo.cwiseMin(v.voxelOf(i));
+    hi = hi.cwiseMax(v.voxelOf(i));
+  }
+  const int band = std::max(1, static_cast<int>(std::ceil(0.2 / res - 1e-9)));
+  const auto opened = [&](const Eigen::Vector3i& c) {
+    for (int axis = 0; axis < 2; ++axis) {
+      if (open_towards[axis] < 0 && c[axis] < lo[axis] + band) return true;
+      if (open_towards[axis] > 0 && c[axis] > hi[axis] - band) return true;
+    }
+    return false;
+  };
   for (std::size_t i = 0; i < v.voxelCount(); ++i) {
     if (!v.occupied(i)) continue;
     const Eigen::Vector3i c = v.voxelOf(i);
     if (c.z() * res > max_height) continue;
+    if (!v.isRoi(i) && c.z() > 0 && opened(c)) continue;
     // Voxels with every neighbour occupied cannot be seen.
     bool buried = true;
     for (int axis = 0; axis < 3 && buried; ++axis) {
@@ -209,7 +226,9 @@ PlanRenderSummary renderPlan(const SceneMap& map, const CoveragePlan& plan, cons
                         {"cutaway.png", Eigen::Vector3d(0.0, -0.35, 1.0).normalized(), options.cut_height}};
   ensureDirectory(dir);
   for (const View& view : views) {
-    renderer.setGeometry(planGeometry(map, plan, model, options, view.max_height));
+    const Eigen::Vector2d open_towards =
+        std::isinf(view.max_height) ? Eigen::Vector2d(view.direction.head<2>()) : Eigen::Vector2d::Zero();
+    renderer.setGeometry(planGeometry(map, plan, model, options, view.max_height, open_towards));
     const scene::RenderImages image = renderer.render(frame(view.direction, view.max_height), colour_only);
     writeFileAtomic(dir / view.file, scene::encodeColourPng(image));
     summary.files.push_back(dir / view.file);

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 
 namespace hnav::coverage {
@@ -42,6 +43,14 @@ TEST(PlanRender, CubesPerRoiVoxelRobotBoxesFrustaAndPicturesWithBothColours) {
   EXPECT_EQ(vertices[4], 24 * model.collisionShapes().size() * plan.poses.size());
   EXPECT_EQ(vertices[5], 24 * 8 * plan.poses.size()) << "eight frustum edges per pose";
   EXPECT_EQ(g.triangles.size(), g.positions.size() / 2);
+  // Opened towards −x, −y (the overview's side), scene voxels near those outer faces go; every ROI voxel stays.
+  const scene::PosedGeometry open = planGeometry(map, plan, model, options, std::numeric_limits<double>::infinity(),
+                                                 Eigen::Vector2d(-0.45, -0.8));
+  std::map<std::uint32_t, std::size_t> open_vertices;
+  for (std::uint32_t id : open.object_ids) ++open_vertices[id];
+  EXPECT_LT(open_vertices[1], vertices[1]) << "the block's face towards -y lies in the opened band";
+  EXPECT_EQ(open_vertices[2], vertices[2]);
+  EXPECT_EQ(open_vertices[3], vertices[3]);
   // A cut at 0.3 m leaves the shelf's upper voxels out.
   const scene::PosedGeometry cut = planGeometry(map, plan, model, options, 0.3);
   EXPECT_LT(cut.positions.size(), g.positions.size());

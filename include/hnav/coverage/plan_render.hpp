@@ -42,11 +42,15 @@ struct PlanRenderSummary {
 
 /// The triangles of the plan's picture: voxel cubes (those above `max_height` m over the floor left out), robot
 /// boxes and frusta at every pose. Object ids: 1 scene, 2 covered ROI, 3 uncovered ROI, 4 robot, 5 frustum.
+/// `open_towards` (x, y; zero: none) opens the scene like a doll's house for an oblique view from that side: scene
+/// voxels within 0.2 m of the occupied region's outer faces that face that way are left out (ROI voxels never), so
+/// the outer walls nearest the eye do not hide the room.
 scene::PosedGeometry planGeometry(const SceneMap& map, const CoveragePlan& plan, const RobotModel& model,
                                   const PlanRenderOptions& options,
-                                  double max_height = std::numeric_limits<double>::infinity());
+                                  double max_height = std::numeric_limits<double>::infinity(),
+                                  const Eigen::Vector2d& open_towards = Eigen::Vector2d::Zero());
 
-/// Writes `overview.png` (oblique, whole scene) and `cutaway.png` (steeply from above, cut at cut_height) into
+/// Writes `overview.png` (oblique, whole scene, the outer walls on the eye's side opened) and `cutaway.png` (steeply from above, cut at cut_height) into
 /// `dir`, atomically. Throws InputError("plan render options") for invalid options.
 PlanRenderSummary renderPlan(const SceneMap& map, const CoveragePlan& plan, const RobotModel& model,
                              const PlanRenderOptions& options, const std::filesystem::path& dir);
