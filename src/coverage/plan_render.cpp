@@ -130,7 +130,8 @@ scene::PosedGeometry planGeometry(const SceneMap& map, const CoveragePlan& plan,
   const double top = std::max(res, (v.size().z() - 1) * res);
   // The occupied region above the floor layer (voxel indices), whose outer faces towards open_towards are opened.
   Eigen::Vector3i lo = v.size(), hi = Eigen::Vector3i::Constant(-1);
-  for (std::size_t i = 0; i < v.voxelCount(); ++i) {
+  const bool open_any = open_towards.x() != 0.0 || open_towards.y() != 0.0;
+  for (std::size_t i = 0; open_any && i < v.voxelCount(); ++i) {
     if (!v.occupied(i) || v.voxelOf(i).z() == 0) continue;
     lo = lo.cwiseMin(v.voxelOf(i));
     hi = hi.cwiseMax(v.voxelOf(i));
@@ -147,7 +148,7 @@ scene::PosedGeometry planGeometry(const SceneMap& map, const CoveragePlan& plan,
     if (!v.occupied(i)) continue;
     const Eigen::Vector3i c = v.voxelOf(i);
     if (c.z() * res > max_height) continue;
-    if (!v.isRoi(i) && c.z() > 0 && opened(c)) continue;
+    if (open_any && !v.isRoi(i) && c.z() > 0 && opened(c)) continue;
     // Voxels with every neighbour occupied cannot be seen.
     bool buried = true;
     for (int axis = 0; axis < 3 && buried; ++axis) {
