@@ -112,6 +112,10 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
   v->add_option("--replan-margin", f.tour_guided.replan_margin,
                 "A re-planned tour is taken only when shorter than going on with the current order by this fraction")
       ->check(numberIn(0.0, 1.0))->capture_default_str();
+  v->add_option("--correction-batch", f.tour_guided.correction_batch_s,
+                "Edge corrections within this many simulated seconds of the last re-plan they caused wait for one "
+                "re-plan together (0: re-plan at each)")
+      ->check(numberIn(0.0, 1e6))->capture_default_str();
   v->add_option("--tsp-time-limit", f.tour_guided.tour.tsp.time_limit_s,
                 "Seconds the exact TSP may take per solve (then the best tour is used)")
       ->check(positiveUpTo(1e6))

@@ -103,7 +103,11 @@ nlohmann::json BenchmarkSummary::toJson() const {
                     {"greedy_termination", r.greedy.termination},
                     {"tsp_termination", r.tsp.termination},
                     {"tsp_seconds", r.tsp.strategy_details.value("tsp_seconds", 0.0)},
-                    {"replans", r.tsp.strategy_details.value("replans", 0)}});
+                    {"replans", r.tsp.strategy_details.value("replans", 0)},
+                    {"reversals", r.tsp.strategy_details.value("reversals", 0)},
+                    {"revisits", r.tsp.strategy_details.value("revisits", 0)},
+                    {"corrected_edges", r.tsp.strategy_details.value("blocked_edges", nlohmann::json::array()).size() +
+                                            r.tsp.strategy_details.value("lengthened_edges", nlohmann::json::array()).size()}});
   }
   return {{"runs", rows},
           {"mean_greedy_m", mean_greedy_m},

@@ -41,6 +41,7 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(replan_margin, 0.0, 1.0, "replan_margin", why) &&
          checkRange(replan_period_s, 0.0, 1e6, "replan_period_s", why) &&
          checkRange(passing_detour_m, 0.0, 1e6, "passing_detour_m", why) &&
+         checkRange(correction_batch_s, 0.0, 1e6, "correction_batch_s", why) &&
          checkRange(map_metric_band_m, 0.0, 1e6, "map_metric_band_m", why) &&
          (greedy_fallback_ratio == 0.0 || checkRange(greedy_fallback_ratio, 1.0, 1e6, "greedy_fallback_ratio", why)) &&
          checkRange(greedy_fallback_floor_m, 0.0, 1e6, "greedy_fallback_floor_m", why) &&
@@ -70,6 +71,7 @@ TourGuided::TourGuided(TopoMetricGraph graph, const TourGuidedOptions& options)
   requireValid(options_, "tour-guided options");
   visited_.assign(static_cast<std::size_t>(graph_.numNodes()), false);
   frontier_count_.assign(static_cast<std::size_t>(graph_.numNodes()), 0);
+  left_done_.assign(static_cast<std::size_t>(graph_.numNodes()), false);
 }
 
 bool TourGuided::excludedNode(int node) const {
@@ -157,7 +159,6 @@ bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
   const std::vector<Cell>& cells = assigner_->nodeCells();
   const double res = assigner_->coarseResolution();
   bool found = false;
-  obstructed_nodes_.clear();
   const std::vector<GraphEdge> edges = graph_.edges();
   for (const GraphEdge& e : edges) {
     const auto path = searcher.aStar(cells[e.a], cells[e.b]);
@@ -242,12 +243,19 @@ void TourGuided::replan(const DecisionInput& input, bool background) {
     return out;
   };
   if (background) pending_ = std::async(std::launch::async, std::move(solve));
-  else adopt(solve());
+  else adopt(solve(), input.robot);
 }
 
-void TourGuided::adopt(PendingReplan replanned) {
+void TourGuided::adopt(PendingReplan replanned, const Eigen::Vector2d& robot) {
   replans_kept_ += replanned.kept_order ? 1 : 0;
+  const int current = replanned.tour.order.empty() ? -1 : replanned.tour.order.front();
+  const int before = nextTarget(current);
   setTour(std::move(replanned.tour), replanned.paths);
+  const int after = nextTarget(current);
+  if (before >= 0 && after >= 0 && before != after &&
+      (graph_.nodes()[before].position - robot).dot(graph_.nodes()[after].position - robot) < 0.0) {
+    ++reversals_;
+  }
   ++replans_;
 }
 
@@ -323,17 +331,20 @@ TopoMetricGraph TourGuided::planningGraph() const {
 void TourGuided::prepare(const DecisionInput& input) {
   // The decision after a background re-plan takes its tour, whatever time the solve took: the same run whatever
   // the machine's load.
-  if (pending_.valid()) adopt(pending_.get());
+  if (pending_.valid()) adopt(pending_.get(), input.robot);
   if (input.time_s - last_assignment_s_ >= options_.assignment_period_s - 1e-9) updateAssignment(input);
-  bool corrected = false;
   if (options_.replan && input.time_s - last_check_s_ >= options_.blocked_check_period_s) {
     last_check_s_ = input.time_s;
-    corrected = checkBlockedEdges(input);
+    if (checkBlockedEdges(input)) correction_pending_ = true;
   }
+  const bool corrected =
+      correction_pending_ && input.time_s - last_correction_replan_s_ >= options_.correction_batch_s - 1e-9;
   bool due = corrected;
   if (options_.replan_period_s > 0.0 && input.time_s - last_replan_s_ >= options_.replan_period_s) due = true;
   if (due) {
     last_replan_s_ = input.time_s;
+    if (corrected) last_correction_replan_s_ = input.time_s;
+    correction_pending_ = false;  // the re-plan is solved on the graph with every correction so far
     // A periodic re-plan is solved in the background and taken at the next decision; a graph correction at once
     // unless its searches are part of the solve (map_metric).
     replan(input, options_.replan_in_background && (!corrected || options_.map_metric));
@@ -370,6 +381,7 @@ int TourGuided::choose(const DecisionInput& input) {
     if (f.node >= 0) ++frontier_count_[f.node];
   }
   updateProgress(input);
+  countRevisit(input);
   if (last_robot_) passing_.travelled_m += (input.robot - *last_robot_).norm();
   last_robot_ = input.robot;
   const double res = input.map.geometry().resolution();
@@ -401,65 +413,6 @@ int TourGuided::choose(const DecisionInput& input) {
   return options_.greedy_fallback_ratio > 0.0 && best >= 0 ? greedyFallback(input, best) : best;
 }
 
-int TourGuided::greedyFallback(const DecisionInput& input, int best) const {
-  // Greedy's pick among the frontiers the tour may take (eq. 3.1 without α4).
-  FrontierCostWeights greedy = options_.weights;
-  greedy.alpha4 = 0.0;
-  int nearest = -1;
-  double nearest_cost = std::numeric_limits<double>::infinity();
-  const std::vector<Frontier>& frontiers = *input.frontiers;
-  for (std::size_t i = 0; i < frontiers.size(); ++i) {
-    const Frontier& f = frontiers[i];
-    if (excludedNode(f.node)) continue;
-    const double orientation = orientationDifference(input.robot, input.heading_rad, f.centroid);
-    const double cost =
-        frontierCost(greedy, f.distance_m, orientation, frontierGain(f, input.map.geometry().resolution()), 0.0);
-    if (cost < nearest_cost) nearest_cost = cost, nearest = static_cast<int>(i);
-  }
-  if (nearest < 0) return best;
-  const double near_m = std::max(frontiers[static_cast<std::size_t>(nearest)].distance_m,
-                                 options_.greedy_fallback_floor_m);
-  const double limit = options_.greedy_fallback_ratio * near_m;
-  return frontiers[static_cast<std::size_t>(best)].distance_m > limit ? nearest : best;
-}
-
-void TourGuided::takePassingFrontiers(const DecisionInput& input, std::vector<double>& d, int best) {
-  const std::vector<Frontier>& frontiers = *input.frontiers;
-  const Frontier& aim = frontiers[static_cast<std::size_t>(best)];
-  const double aim_d = d[static_cast<std::size_t>(best)];
-  if (!std::isfinite(aim.distance_m)) return;
-  // The way to the aim's node may grow by passing_detour_m in all, counted from where the robot stood when it
-  // first headed for that node: a budget per leg of the tour, so that frontiers found one after another along a
-  // wall cannot lead the robot away step by step.
-  const bool new_leg = aim.node != passing_.aim_node;
-  const double travelled = new_leg ? 0.0 : passing_.travelled_m;
-  // r → f → aim within the budget needs |r f| ≤ direct + detour − travelled by the triangle inequality; the
-  // field from the aim is searched only when some frontier is that close.
-  const double slack = options_.passing_detour_m - travelled;
-  const double reach = (new_leg ? aim.distance_m : passing_.direct_m) + slack;
-  bool any = false;
-  for (std::size_t i = 0; i < frontiers.size() && !any; ++i) {
-    any = d[i] > aim_d && frontiers[i].distance_m <= reach && !excludedNode(frontiers[i].node);
-  }
-  if (!any && !new_leg) return;
-  GridSearcher searcher(assigner_->coarseTraversable(input.map));
-  const Cell source[1] = {assigner_->coarseOf(aim.goal)};
-  searcher.computeField(source);
-  const double res = assigner_->coarseResolution();
-  if (new_leg) {
-    // The robot's way to the aim on the same field as the onward ways (the robot's own field may be longer where
-    // it keeps to observed space), so that a detour is never underestimated.
-    passing_ = {aim.node, std::min(aim.distance_m, searcher.fieldDistance(assigner_->coarseOf(input.robot_cell)) * res),
-                0.0};
-  }
-  for (std::size_t i = 0; i < frontiers.size(); ++i) {
-    const Frontier& f = frontiers[i];
-    if (d[i] <= aim_d || excludedNode(f.node)) continue;
-    const double onward = searcher.fieldDistance(assigner_->coarseOf(f.goal)) * res;
-    if (passing_.travelled_m + f.distance_m + onward <= passing_.direct_m + options_.passing_detour_m) d[i] = aim_d;
-  }
-}
-
 nlohmann::json TourGuided::toJson() const {
   nlohmann::json blocked = nlohmann::json::array();
   for (const auto& [a, b] : blocked_) blocked.push_back({graph_.nodes()[a].id, graph_.nodes()[b].id});
@@ -470,6 +423,8 @@ nlohmann::json TourGuided::toJson() const {
           {"tour", tour_.toJson()},
           {"replans", replans_},
           {"replans_kept_order", replans_kept_},
+          {"reversals", reversals_},
+          {"revisits", revisits_},
           {"blocked_edges", blocked},
           {"lengthened_edges", corrected},
           {"tsp_seconds", tsp_seconds_}};

@@ -91,6 +91,10 @@ TEST(Passing, DetourIsAnOptionInRange) {
   EXPECT_NE(why.find("passing_detour_m"), std::string::npos);
   options.passing_detour_m = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(options.isValid(&why));
+  options.passing_detour_m = 0.0;
+  options.correction_batch_s = -1.0;
+  EXPECT_FALSE(options.isValid(&why));
+  EXPECT_NE(why.find("correction_batch_s"), std::string::npos);
 }
 
 // The U graph on a 6 × 6 m map with a wall along y = 3 from x = 0.5 to the right edge, scanned from both sides:

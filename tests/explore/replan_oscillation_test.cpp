@@ -52,5 +52,49 @@ TEST(ReplanOscillation, FlippingTourIsReportedAsHittingTheTimeLimit) {
   EXPECT_LT(s.explored_fraction, 0.99);
 }
 
+// Two edges corrected at successive checks, 5 s apart: a ladder of nodes 0 (1, 1.5), 1 (5, 1.5), 2 (9, 1.5)
+// below and 3, 4, 5 above them at y = 4.5 on a 12 × 6 m map, joined by 3 m rungs 0–3, 1–4, 2–5. A wall along
+// y = 3 from x = 1.5 comes into view in two pieces: to x = 10 (rung 1–4 now ≈ 8.1 m round the wall's left end,
+// over the 7 m limit) and then to the map's edge (rung 2–5 ≈ 15.8 m). Each check corrects one rung; without
+// correction_batch_s each re-plans, with it the second waits for the end of the interval.
+std::vector<int> replansOfTwoCorrections(double batch_s, int* lengthened_after_second) {
+  MapMetadata md;
+  md.resolution = 0.1;
+  const OccupancyGrid truth(120, 60, md, OccupancyGrid::kFree);
+  LogOddsMap map(truth);
+  TopoMetricGraph g;
+  const Eigen::Vector2d at[6] = {{1, 1.5}, {5, 1.5}, {9, 1.5}, {1, 4.5}, {5, 4.5}, {9, 4.5}};
+  for (int i = 0; i < 6; ++i) g.addNode({i, at[i], NodeLabel::kExplore, ""});
+  for (const auto& [a, b] : {std::pair{0, 1}, {1, 2}, {3, 4}, {4, 5}, {0, 3}, {1, 4}, {2, 5}}) g.addEdge(a, b, -1.0);
+  TourGuidedOptions o;
+  o.map_metric = false;  // the sketch's edges, re-planned at once
+  o.correction_batch_s = batch_s;
+  TourGuided guided(g, o);
+  DecisionInput input{map, {1.0, 1.5}, {10, 15}, 0.0, 0.0, nullptr};
+  guided.begin(input);
+  const auto wall = [&](int x0, int x1) {
+    for (int x = x0; x < x1; ++x) map.assignState({x, 30}, OccupancyGrid::kOccupied);
+  };
+  std::vector<int> replans;
+  for (int step = 1; step <= 7; ++step) {  // a check every 5 s
+    if (step == 1) wall(15, 100);
+    if (step == 2) wall(100, 120);
+    input.time_s = 5.0 * step;
+    guided.prepare(input);
+    if (step == 2) *lengthened_after_second = static_cast<int>(guided.lengthenedEdges().size());
+    replans.push_back(guided.toJson().at("replans").get<int>());
+  }
+  return replans;
+}
+
+TEST(ReplanOscillation, CorrectionBatchTakesTheCorrectionsOfAnIntervalInOneReplan) {
+  int lengthened = 0;
+  EXPECT_EQ(replansOfTwoCorrections(0.0, &lengthened), (std::vector<int>{1, 2, 2, 2, 2, 2, 2}));
+  EXPECT_EQ(lengthened, 2);
+  // The first correction re-plans at once (t = 5 s), the second (t = 10 s) waits until t = 5 + 30 s.
+  EXPECT_EQ(replansOfTwoCorrections(30.0, &lengthened), (std::vector<int>{1, 1, 1, 1, 1, 1, 2}));
+  EXPECT_EQ(lengthened, 2);  // the graph is corrected at once all the same
+}
+
 }  // namespace
 }  // namespace hnav::explore

@@ -146,6 +146,11 @@ struct TourGuidedOptions {
   /// most likely outside the building, e.g. the gap between two wings, which the tour would otherwise hop
   /// across. 0: every unknown cell is free (as without the band).
   double map_metric_band_m = 3.0;
+  /// Edge corrections (edges found blocked or lengthened) within this many simulated seconds of the last
+  /// re-plan that corrections caused wait, and one re-plan takes them all when the time is up: a sketch whose
+  /// nodes are a metre off is corrected edge by edge as the walls come into view, and a re-plan at each check
+  /// re-orders the tour again and again. 0: every check that corrects an edge re-plans at once (ch. 3.3.5).
+  double correction_batch_s = 0.0;
   /// A safeguard against the tour leading far astray: when the frontier the tour picks is more than this many
   /// times farther (path distance) than greedy's pick, greedy's pick is taken instead, so no single choice can
   /// cost much more than greedy's would. 0: off; else ≥ 1.
@@ -210,7 +215,9 @@ class TourGuided final : public ExplorationStrategy {
     bool kept_order = false;      // replan_margin kept the current order
   };
   void replan(const DecisionInput& input, bool background);
-  void adopt(PendingReplan replanned);
+  void adopt(PendingReplan replanned, const Eigen::Vector2d& robot);
+  int nextTarget(int current) const;
+  void countRevisit(const DecisionInput& input);
 
   TopoMetricGraph graph_;
   TourGuidedOptions options_;
@@ -239,8 +246,14 @@ class TourGuided final : public ExplorationStrategy {
   int start_node_ = -1;
   int replans_ = 0;
   int replans_kept_ = 0;              // re-plans that kept the current order (replan_margin)
+  int reversals_ = 0;                 // re-plans whose next target lies behind the robot, seen from the old one
+  int revisits_ = 0;                  // entries into a node's region after it was left with no frontier
+  int region_ = -1;                   // node whose region the robot stood in at the previous choice
+  std::vector<bool> left_done_;       // per node: the robot left its region when it had no frontier
   double tsp_seconds_ = 0.0;
   double last_assignment_s_ = -1e300, last_check_s_ = 0.0, last_replan_s_ = 0.0;
+  double last_correction_replan_s_ = -1e300;  // when corrections last caused a re-plan (correction_batch_s)
+  bool correction_pending_ = false;   // corrections found that no re-plan has taken yet
   Eigen::MatrixXd known_path_m_;      // map_shortcuts: path through observed free space from row to column node
   int next_shortcut_node_ = 0;        // the node whose shortcut search comes next (spread refresh)
   std::optional<GridSearcher> round_searcher_;  // observed free space at the start of the refresh round
