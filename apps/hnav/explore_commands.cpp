@@ -155,12 +155,15 @@ struct RunArgs {
   std::vector<double> start;
   std::string strategy = "tsp";
   int frames = 0;
+  double node_noise_m = 0.0;
 };
 
 int runRun(RunArgs& a) {
   finishFlags(a.flags);
   const OccupancyGrid map = loadMap(a.flags.map);
-  const TopoMetricGraph graph = loadTopoMetricGraph(a.flags.graph, &map);
+  TopoMetricGraph graph = loadTopoMetricGraph(a.flags.graph, &map);
+  // The same noisy graph as the first start of a bench or bench-suite run with this --seed and --sigma.
+  if (a.node_noise_m > 0.0) graph = perturbGraph(graph, a.node_noise_m, a.common.seed * 1000003u);
   const Eigen::Vector2d start(a.start.at(0), a.start.at(1));
   a.flags.tour_guided.tour.tsp.seed = a.common.seed;
   std::unique_ptr<ExplorationStrategy> strategy;
@@ -396,6 +399,10 @@ void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
       ->capture_default_str();
   v->add_option("--frames", run->frames, "Write DIR/frames/frame_NNNNN.png every N decisions (0: none)")
       ->check(numberIn(0, 1e6))
+      ->capture_default_str();
+  v->add_option("--node-noise", run->node_noise_m,
+                "Gaussian noise (metres) on the graph's node positions, seeded by --seed as a bench run's first start")
+      ->check(numberIn(0.0, 1e3))
       ->capture_default_str();
   CommandRegistry::addCommonOptions(v, run->common);
 

@@ -149,8 +149,9 @@ struct TourGuidedOptions {
   /// Edge corrections (edges found blocked or lengthened) within this many simulated seconds of the last
   /// re-plan that corrections caused wait, and one re-plan takes them all when the time is up: a sketch whose
   /// nodes are a metre off is corrected edge by edge as the walls come into view, and a re-plan at each check
-  /// re-orders the tour again and again. 0: every check that corrects an edge re-plans at once (ch. 3.3.5).
-  double correction_batch_s = 0.0;
+  /// re-orders the tour again and again. The first correction re-plans at once. 0: every check that corrects an
+  /// edge re-plans at once (ch. 3.3.5 as written).
+  double correction_batch_s = 60.0;
   /// A safeguard against the tour leading far astray: when the frontier the tour picks is more than this many
   /// times farther (path distance) than greedy's pick, greedy's pick is taken instead, so no single choice can
   /// cost much more than greedy's would. 0: off; else ≥ 1.
