@@ -157,6 +157,8 @@ void registerFollowVerb(CLI::App& dir, CommandRegistry& registry) {
   v->add_option("--min-m", follow->options.min_route_m, "Shortest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
   v->add_option("--max-m", follow->options.max_route_m, "Longest route (m)")->check(numberIn(1.0, 1e5))->capture_default_str();
   v->add_option("--describe-seed", follow->options.describe_seed, "Seed of every description")->capture_default_str();
+  v->add_option("--short-step-m", follow->options.short_step_m, "Instructions covering less walk are short steps (m)")
+      ->check(numberIn(0.0, 1e4))->capture_default_str();
   v->add_option("--examples", follow->options.examples, "Failed descriptions kept per model")
       ->check(numberIn(0, 1000))->capture_default_str();
   CommandRegistry::addCommonOptions(v, follow->common);

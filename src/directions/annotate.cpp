@@ -17,6 +17,7 @@ enum class SlotKind : std::uint8_t {
   kPassing, kHeading,
   kCounter, kNext, kMetric, kTimes, kCategoryOut, kCrossCategory, kStartCardinal, kTurnCardinal, kTurn,
   kStraightEnd, kGoal, kLength, kSidePick,
+  kFollowPath,  // "follow the path": a footway mention with an "along" cue ("follow / stay on / along the path")
   kStartOn  // the street a cardinal start stands on ("Start on X, heading north."): said or not, never missing
 };
 
@@ -36,6 +37,7 @@ std::vector<Slot> slotsOf(const InstructionMdp& mdp, const Instruction& in) {
   if (in.name_out && in.out_street >= 0) s.push_back({SlotKind::kOutStreet, in.out_street});
   if (in.name_along && in.along_street >= 0) s.push_back({SlotKind::kAlongStreet, in.along_street});
   if (in.start_frame == StartFrame::kStreet) s.push_back({SlotKind::kStartStreet, in.start_street});
+  if (in.follow_path) s.push_back({SlotKind::kFollowPath, -1, static_cast<int>(StreetCategory::kFootway)});
   if (in.start_frame == StartFrame::kLandmark) s.push_back({SlotKind::kHeading, in.start_landmark});
   if (in.start_frame == StartFrame::kCardinal) {
     s.push_back({SlotKind::kStartCardinal, -1, in.start_cardinal});
@@ -143,6 +145,10 @@ double support(const Mention& m, const Slot& s, const Instruction& in) {
       return cardinalGap(s.value, m.cardinal) == 0 ? 1.1 : cardinalGap(s.value, m.cardinal) == 1 ? 0.5 : 0.0;
     case MentionKind::kCategory:
     {
+      if (s.kind == SlotKind::kFollowPath) {
+        if (m.category != StreetCategory::kFootway) return 0.0;
+        return m.role == NameRole::kAlong ? 1.1 : m.role == NameRole::kAny ? 0.7 : 0.4;
+      }
       if (s.kind != SlotKind::kCategoryOut && s.kind != SlotKind::kCrossCategory) return 0.0;
       const NameRole fits = s.kind == SlotKind::kCategoryOut ? NameRole::kOnto : NameRole::kAt;
       const double role = m.role == fits ? 1.0 : m.role == NameRole::kAny ? 0.9 : 0.6;
@@ -235,7 +241,7 @@ class Aligner {
         double v = support(m, slots[si], in);
         // What opens an instruction ("Follow X.", "Head towards Y.") comes before where it ends and turns.
         const SlotKind k = slots[si].kind;
-        if (m.segment > first_core && (k == SlotKind::kAlongStreet || k == SlotKind::kStartStreet ||
+        if (m.segment > first_core && (k == SlotKind::kAlongStreet || k == SlotKind::kStartStreet || k == SlotKind::kFollowPath ||
                                        k == SlotKind::kHeading || k == SlotKind::kStartCardinal)) {
           v *= 0.85;
         }

@@ -1,6 +1,7 @@
 #include "hnav/directions/describe.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -258,10 +259,17 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   d.log_likelihood = logLikelihood(fm, v, model.weights, d.actions);
   for (const int a : d.actions) d.instructions.push_back(mdp.actions()[a].instruction);
   // Each model phrases with its own template draws (FNV-1a of its name), so two styles that pick the same
-  // instructions still read as two authors.
-  std::uint64_t name_hash = 1469598103934665603ULL;
-  for (const char c : model.name) name_hash = (name_hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-  renderDescription(map, mdp.route(), d, seed ^ 0x9e3779b97f4a7c15ULL ^ name_hash);
+  // instructions still read as two authors; and each route with its own (of its start and goal), so that two
+  // models whose draws coincide on one short route do not coincide on every route of that shape.
+  std::uint64_t hash = 1469598103934665603ULL;
+  auto mix = [&](std::uint64_t byte) { hash = (hash ^ byte) * 1099511628211ULL; };
+  for (const char c : model.name) mix(static_cast<unsigned char>(c));
+  const Route& route = mdp.route();
+  for (const double x : {route.start.x(), route.start.y(), route.goal.x(), route.goal.y()}) {
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    for (int b = 0; b < 64; b += 8) mix((bits >> b) & 0xffU);
+  }
+  renderDescription(map, route, d, seed ^ 0x9e3779b97f4a7c15ULL ^ hash);
   return d;
 }
 

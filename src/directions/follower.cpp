@@ -163,6 +163,8 @@ struct Walker {
       }
       if (perceivedJunction(map, v, e, -1, recipient)) ++intersections;
       const int straight = straightContinuation(map, v, e, 15.0, recipient);
+      // Told to follow the path: the path leads on where the straight default is lost.
+      const int onward = in.follow_path ? pathContinuation(map, v, e, 15.0, recipient) : straight;
       bool here = false;
       const bool to_goal = in.to + 1 == static_cast<int>(route.points.size());
       switch (to_goal ? Anchor::kGoal : in.anchor) {  // towards the goal the anchor describes the goal itself
@@ -190,8 +192,8 @@ struct Walker {
         }
         case Anchor::kMetric: {
           here = true;
-          if (straight >= 0) {
-            const StreetWalk next = walkToIntersection(map, v, straight);
+          if (onward >= 0) {
+            const StreetWalk next = walkToIntersection(map, v, onward);
             here = std::abs(walked - in.metric_m) <= std::abs(walked + next.length_m - in.metric_m);
           }
           break;
@@ -210,11 +212,11 @@ struct Walker {
         }
         return {v, e};
       }
-      if (straight < 0) {
-        reason = "lost: no way straight on and no instruction";
+      if (onward < 0) {
+        reason = in.follow_path ? "lost: the path does not lead on plainly" : "lost: no way straight on and no instruction";
         return {-1, -1};
       }
-      e = straight;
+      e = onward;
     }
     reason = "walked in circles";
     return {-1, -1};

@@ -20,6 +20,7 @@ bool FollowerReportOptions::isValid(std::string* why) const {
   }
   if (!checkRange(min_route_m, 0.0, 1e5, "min_route_m", why, true)) return false;
   if (!checkRange(max_route_m, min_route_m, 1e5, "max_route_m", why)) return false;
+  if (!checkRange(short_step_m, 0.0, 1e4, "short_step_m", why)) return false;
   return recipient.isValid(why);
 }
 
@@ -34,6 +35,8 @@ nlohmann::json ModelFollowStats::toJson() const {
           {"landmark_cues_near_percent", nearCuePercent()},
           {"turn_onto_current", turn_onto_current},
           {"fallback_routes", fallback_routes},
+          {"instructions", instructions},
+          {"short_steps", short_steps},
           {"text_rules", text_rules.toJson()},
           {"examples", examples}};
 }
@@ -89,6 +92,10 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
     }
   }
   const int goal = static_cast<int>(route.points.size()) - 1;
+  for (const Instruction& in : d.instructions) {
+    ++s.instructions[map_name];
+    if (route.points[in.to].along_m - route.points[in.from].along_m < o.short_step_m) ++s.short_steps[map_name];
+  }
   for (const Instruction& in : d.instructions) {
     if (in.anchor_landmark < 0 || in.to == goal) continue;
     if (in.anchor != Anchor::kLandmark && in.anchor != Anchor::kDestination) continue;

@@ -85,6 +85,31 @@ class MdpBuilder {
     bool chunk_ok = true;
     for (int k = i + 1; k < j && chunk_ok; ++k) chunk_ok = analysis_.points[k].continues;
     for (const AnchorChoice& a : anchors_.find(i, j, chunk_ok, far_destinations_)) addVariants(i, j, a);
+    if (chunk_ok || !followsPath(i, j)) return;
+    // "Follow the path": the anchors of a chunk, but not those that read the way on at the junctions passed
+    // ("turn right twice" has none between, side streets are counted against the straight default) and no "at
+    // the footpath" while on one.
+    follow_path_ = true;
+    for (const AnchorChoice& a : anchors_.find(i, j, true, far_destinations_)) {
+      if (a.anchor == Anchor::kTimes || a.anchor == Anchor::kSideCounter) continue;
+      // A distance is judged against the next junction on the way one would take: past j that is the path's.
+      if (a.anchor == Anchor::kMetric && analysis_.points[j].path_only) continue;
+      if (a.anchor == Anchor::kCrossCategory && a.category == StreetCategory::kFootway) continue;
+      addVariants(i, j, a);
+    }
+    follow_path_ = false;
+  }
+
+  // Whether "follow the path" takes the route from i to j: footways all the way, and at every decision point
+  // between them the path leads on along the route (RouteAnalysis path_continues).
+  bool followsPath(int i, int j) const {
+    if (!options_.recipient.follow_path || j < i + 2 || route_.points[i].category_out != StreetCategory::kFootway) {
+      return false;
+    }
+    for (int k = i + 1; k < j; ++k) {
+      if (!analysis_.points[k].path_continues || route_.points[k].category_out != StreetCategory::kFootway) return false;
+    }
+    return true;
   }
 
   // One way of giving the turn at j.
@@ -227,6 +252,7 @@ class MdpBuilder {
     in.name_out = name;
     in.category_out = category;
     in.name_along = along;
+    in.follow_path = follow_path_;
     in.out_street = isGoal(j) ? -1 : pj.street_out;
     in.out_category = pj.category_out;
     in.along_street = route_.points[i].street_out;
@@ -243,12 +269,16 @@ class MdpBuilder {
     const std::vector<Extra> extras = wayLandmarks(i, j, a);
     const std::vector<Start> starts = startFrames(i, a);
     if (starts.empty()) return;
-    const bool can_follow = i > 0 && route_.points[i].street_out >= 0 && a.abstraction != Abstraction::kDestination;
+    // "Follow <street>"; not beside "follow the path".
+    const bool can_follow = i > 0 && route_.points[i].street_out >= 0 && a.abstraction != Abstraction::kDestination &&
+                            !follow_path_;
     for (const Frame& f : frames) {
       for (const auto& [name, category] : naming) {
         if ((f.needs_name && !name) || (f.needs_category && !category)) continue;
         // "At the footpath, keep right onto the footpath." says the category twice: not one of the ways to say it.
         if (category && a.anchor == Anchor::kCrossCategory && a.category == route_.points[j].category_out) continue;
+        // Nor "follow the path … onto the footpath".
+        if (category && follow_path_ && route_.points[j].category_out == StreetCategory::kFootway) continue;
         for (const Extra& e : extras) {
           for (const Start& s : starts) {
             // One landmark is named once per instruction ("Head towards X. … at X." says it twice).
@@ -322,7 +352,8 @@ class MdpBuilder {
       put(kCrossStreetRefs, 1.0);
       put(kCrossStreetSaliency, map_.streets()[in.anchor_street].saliency);
     }
-    put(kStreetCategoryRefs, in.category_out ? 1.0 : 0.0);
+    // "Follow the path" refers to the way by its category, as "onto the footpath" does.
+    put(kStreetCategoryRefs, (in.category_out ? 1.0 : 0.0) + (in.follow_path ? 1.0 : 0.0));
     put(kCrossCategoryRefs, in.anchor == Anchor::kCrossCategory ? 1.0 : 0.0);
     const int towards = in.start_landmark >= 0 ? in.start_landmark : in.heading_landmark;
     if (towards >= 0) {
@@ -384,6 +415,7 @@ class MdpBuilder {
   AnchorFinder anchors_;
   std::vector<double> lateral_m_;  // per landmark: how close the route passes (0 when it does not)
   bool far_destinations_ = false;  // destinations beyond destination_max_m (only where nothing else is valid)
+  bool follow_path_ = false;       // the variants being added say "follow the path"
 };
 
 InstructionMdp InstructionMdp::build(const WalkingMap& map, const Route& route, const InstructionMdpOptions& options) {

@@ -38,6 +38,8 @@ constexpr Template kTemplates[] = {
   // Following a street, heading towards a landmark, passing one.
   {"along", "Follow {S}."}, {"along", "Stay on {S}."}, {"along", "Walk along {S}."}, {"along", "Keep to {S}."},
   {"along", "Carry on along {S}."}, {"along", "Go along {S}."}, {"along", "Stick to {S}."},
+  {"path", "Follow the path."}, {"path", "Stay on the path."}, {"path", "Keep to the path."},
+  {"path", "Keep to the path as it bends."}, {"path", "Follow the path as it winds on."}, {"path", "Stick to the path."},
   {"heading", "Head towards {L}."}, {"heading", "Walk towards {L}."}, {"heading", "Set off towards {L}."},
   {"heading", "Keep {L} ahead of you."}, {"heading", "Make for {L}."}, {"heading", "Walk in the direction of {L}."}, {"heading", "Aim for {L}."},
   {"passing", "You pass {L} on your {side}."}, {"passing", "On the way, {L} is on your {side}."},
@@ -121,6 +123,8 @@ constexpr Template kTemplates[] = {
   {"goal_near", "Go on a bit further; your destination is on the {side}."},
   {"goal_ahead", "After about {d} you reach your destination."}, {"goal_ahead", "Your destination is about {d} ahead."},
   {"goal_ahead", "Go on for about {d} to your destination."},
+  {"goal_ahead", "Carry on for about {d} and you are there."}, {"goal_ahead", "Keep going for about {d} to your destination."},
+  {"goal_ahead", "Your destination lies about {d} further on."}, {"goal_ahead", "Walk on for roughly {d} and you have arrived."},
   {"goal_ahead_near", "Your destination is just ahead."}, {"goal_ahead_near", "Walk on a little and you are there."},
   {"goal_ahead_near", "Go on a bit further and you have arrived."},
   {"goal_named", "Your destination is by {L}."}, {"goal_named", "You will find your destination next to {L}."},
@@ -152,6 +156,8 @@ constexpr Template kTemplates[] = {
   // A cardinal start on a named street: the street one stands on (its sign is there) with the direction along it.
   {"start_cardinal_street", "Start on {S}, heading {dir}."}, {"start_cardinal_street", "You start on {S}: head {dir}."},
   {"start_cardinal_street", "Begin on {S} and walk {dir}."}, {"start_cardinal_street", "Your walk begins on {S}; set off {dir}."},
+  {"start_cardinal_street", "Start on {S} and head {dir}."}, {"start_cardinal_street", "You begin on {S}: set off {dir}."},
+  {"start_cardinal_street", "Begin on {S}, walking {dir}."},
   // Turning onto the street the sentence's anchor names already ("When you reach Oak Street, turn left onto it.").
   {"onto_it", "onto it"}, {"onto_it", "into it"},
   {"stay_on_it", "to stay on it"}, {"stay_on_it", "staying on it"},
@@ -247,6 +253,7 @@ class Renderer {
     }
     if (in.heading_landmark >= 0) parts.push_back(simple("heading", "{L}", map_.landmarks()[in.heading_landmark].name, used));
     if (in.name_along && in.along_street >= 0) parts.push_back(simple("along", "{S}", map_.streets()[in.along_street].name, used));
+    if (in.follow_path) parts.push_back(capitalize(kTemplates[pick("path", used)].text));
     if (in.passing_landmark >= 0) {
       parts.push_back(simple("passing", "{L}", map_.landmarks()[in.passing_landmark].name, used, "{side}",
                              in.passing_side > 0 ? "left" : "right"));

@@ -159,42 +159,76 @@ bool twinWays(const WalkingMap& map, int node, int a, int b) {
   return close(a, node, b, node) && close(wa.arrival_edge, wa.node, wb.arrival_edge, wb.node);
 }
 
+namespace {
+
+// The branches a stranger arriving on `arrival_edge` notices at `node` (all of them where it notices none), each
+// with its bend from straight ahead (absolute, radians), and the least and second-least bend.
+struct BendRanking {
+  std::vector<int> ways;
+  std::vector<double> bend;
+  int best = -1;
+  double best_abs = 1e9, second_abs = 1e9;
+};
+
+BendRanking rankBends(const WalkingMap& map, int node, int arrival_edge, double lookahead_m, const RecipientOptions& r) {
+  BendRanking out;
+  for (const int e : otherBranches(map, node, arrival_edge, r.short_way_m)) {
+    if (noticed(map, arrival_edge, e, r)) out.ways.push_back(e);
+  }
+  if (out.ways.empty()) out.ways = otherBranches(map, node, arrival_edge, r.short_way_m);
+  const double heading_in = normalizeAngle(wayHeadingFrom(map, arrival_edge, node, lookahead_m, r.short_way_m) + kPi);
+  for (const int e : out.ways) {
+    const double a = std::abs(angleDifference(heading_in, wayHeadingFrom(map, e, node, lookahead_m, r.short_way_m)));
+    out.bend.push_back(a);
+    if (a < out.best_abs) {
+      out.second_abs = out.best_abs;
+      out.best_abs = a, out.best = e;
+    } else {
+      out.second_abs = std::min(out.second_abs, a);
+    }
+  }
+  return out;
+}
+
+constexpr double kRadPerDeg = kPi / 180.0;
+
+}  // namespace
+
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m,
                          const RecipientOptions& recipient) {
-  const double heading_in = normalizeAngle(wayHeadingFrom(map, arrival_edge, node, lookahead_m, recipient.short_way_m) + kPi);
+  const BendRanking r = rankBends(map, node, arrival_edge, lookahead_m, recipient);
   const int street = map.edges()[arrival_edge].street;
-  std::vector<int> candidates;
-  for (const int e : otherBranches(map, node, arrival_edge, recipient.short_way_m)) {
-    if (noticed(map, arrival_edge, e, recipient)) candidates.push_back(e);
+  int same_name = -1, same_name_count = 0;
+  double same_name_abs = 1e9;
+  for (std::size_t k = 0; k < r.ways.size(); ++k) {
+    if (street >= 0 && map.edges()[r.ways[k]].street == street) ++same_name_count, same_name = r.ways[k], same_name_abs = r.bend[k];
   }
-  if (candidates.empty()) candidates = otherBranches(map, node, arrival_edge, recipient.short_way_m);
-  int best = -1, same_name = -1, same_name_count = 0;
-  double best_abs = 1e9, second_abs = 1e9, same_name_abs = 1e9;
-  for (const int e : candidates) {
-    const double a = std::abs(angleDifference(heading_in, wayHeadingFrom(map, e, node, lookahead_m, recipient.short_way_m)));
-    if (a < best_abs) {
-      second_abs = best_abs;
-      best_abs = a, best = e;
-    } else {
-      second_abs = std::min(second_abs, a);
-    }
-    if (street >= 0 && map.edges()[e].street == street) ++same_name_count, same_name = e, same_name_abs = a;
-  }
-  constexpr double kDeg = kPi / 180.0;
-  if (same_name_count == 1 && same_name_abs < recipient.same_name_max_bend_deg * kDeg) return same_name;
-  if (best >= 0 && best_abs < recipient.straight_max_bend_deg * kDeg &&
-      second_abs >= best_abs + recipient.straight_margin_deg * kDeg) {
-    return best;
+  if (same_name_count == 1 && same_name_abs < recipient.same_name_max_bend_deg * kRadPerDeg) return same_name;
+  if (r.best >= 0 && r.best_abs < recipient.straight_max_bend_deg * kRadPerDeg &&
+      r.second_abs >= r.best_abs + recipient.straight_margin_deg * kRadPerDeg) {
+    return r.best;
   }
   // Two ways almost equally straight: the one of the same kind (the footpath, not the driveway beside it).
   int same_kind = -1, same_kind_count = 0;
-  for (const int e : candidates) {
-    const double a = std::abs(angleDifference(heading_in, wayHeadingFrom(map, e, node, lookahead_m, recipient.short_way_m)));
-    if (a < recipient.straight_max_bend_deg * kDeg) {
-      if (map.edges()[e].category == map.edges()[arrival_edge].category) ++same_kind_count, same_kind = e;
+  for (std::size_t k = 0; k < r.ways.size(); ++k) {
+    if (r.bend[k] < recipient.straight_max_bend_deg * kRadPerDeg &&
+        map.edges()[r.ways[k]].category == map.edges()[arrival_edge].category) {
+      ++same_kind_count, same_kind = r.ways[k];
     }
   }
   return same_kind_count == 1 ? same_kind : -1;
+}
+
+int pathContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m,
+                     const RecipientOptions& recipient) {
+  if (!recipient.follow_path) return -1;
+  const int straight = straightContinuation(map, node, arrival_edge, lookahead_m, recipient);
+  if (straight >= 0 || map.edges()[arrival_edge].category != StreetCategory::kFootway) return straight;
+  const BendRanking r = rankBends(map, node, arrival_edge, lookahead_m, recipient);
+  const bool clear = r.best >= 0 && map.edges()[r.best].category == StreetCategory::kFootway &&
+                     r.best_abs < recipient.path_max_bend_deg * kRadPerDeg &&
+                     r.second_abs >= r.best_abs + recipient.path_margin_deg * kRadPerDeg;
+  return clear ? r.best : -1;
 }
 
 bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int taken_edge,

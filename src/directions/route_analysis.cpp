@@ -257,6 +257,9 @@ void analyseIntersection(const WalkingMap& map, const DecisionPoint& d, const Re
   const int straight = straightContinuation(map, d.node, d.edge_in, 15.0, recipient);
   p.continues = straight == d.edge_out || (straight >= 0 && twinWays(map, d.node, straight, d.edge_out));
   p.street_ends = straight < 0;
+  const int path = p.continues ? straight : pathContinuation(map, d.node, d.edge_in, 15.0, recipient);
+  p.path_continues = p.continues || (path >= 0 && (path == d.edge_out || twinWays(map, d.node, path, d.edge_out)));
+  p.path_only = straight < 0 && path >= 0;
   p.perceived = perceivedJunction(map, d.node, d.edge_in, -1, recipient);
   if (straight >= 0) {
     const StreetWalk w = walkToIntersection(map, d.node, straight);

@@ -20,6 +20,10 @@ double compassBearing(double heading);
 struct PointAnalysis {
   TurnDirection turn = TurnDirection::kStraight;
   bool continues = false;      ///< the route goes on "straight" here without an instruction
+  /// … or, on a footway, along the path for someone told "follow the path" (pathContinuation); true where
+  /// `continues` is
+  bool path_continues = false;
+  bool path_only = false;      ///< no straight default here, but the path leads on (pathContinuation)
   bool perceived = false;      ///< a stranger notices (and counts) a junction here (perceivedJunction, taken = −1)
   bool egocentric_ok = false;  ///< "turn <direction>" picks the route's branch alone
   /// At a fork where "turn <direction>" does not pick it: kSlightLeft / kSlightRight when "keep left / right"

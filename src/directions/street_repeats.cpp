@@ -69,6 +69,18 @@ int otherAnchor(const WalkingMap& map, const InstructionMdp& mdp, int a, const s
   return best;
 }
 
+// Action `a` without its passing landmark (same slots otherwise), or −1 where the MDP has none.
+int withoutPassing(const InstructionMdp& mdp, int a) {
+  Instruction plain = mdp.actions()[a].instruction;
+  plain.passing_landmark = -1, plain.passing_side = 0;
+  const nlohmann::json want = plain.toJson();
+  const auto [begin, end] = mdp.actionsFrom(plain.from);
+  for (int c = begin; c < end; ++c) {
+    if (mdp.actions()[c].instruction.to == plain.to && mdp.actions()[c].instruction.toJson() == want) return c;
+  }
+  return -1;
+}
+
 }  // namespace
 
 std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in) {
@@ -90,6 +102,14 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
   std::vector<std::string> previous;
   for (std::size_t k = 0; k < actions.size(); ++k) {
     int& a = actions[k];
+    // A landmark passed that carries a name the previous sentence says ("Fork left when you get to Boulevard des
+    // Moulins. / You pass Boulevard des Moulins on your left.", a stop of the street's name): left unsaid, before
+    // any name the sentences need is moved.
+    const int passed = mdp.actions()[a].instruction.passing_landmark;
+    if (k > 0 && passed >= 0 && shareName(previous, {map.landmarks()[passed].name})) {
+      const int plain = withoutPassing(mdp, a);
+      if (plain >= 0) a = plain;
+    }
     const Instruction& in = mdp.actions()[a].instruction;
     auto same = [&](int x, int y) { return x >= 0 && y >= 0 && map.streets()[x].name == map.streets()[y].name; };
     // "Follow X" right after naming X, in the sentence that also turns onto X at its end or whose anchor is X

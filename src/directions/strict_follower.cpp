@@ -99,6 +99,29 @@ class Stranger : StrangerSight {
     return kinds == 1 ? kind : -1;
   }
 
+  // Told "follow the path": the natural way on where there is one; else, on a footway, the noticed branch bending
+  // least when it is a footway too, bends less than path_max_bend_deg and every other one path_margin_deg more.
+  int onPath(int node, int arrival) const {
+    const int n = natural(node, arrival);
+    if (n >= 0 || map_.edges()[arrival].category != StreetCategory::kFootway) return n;
+    int best = -1;
+    double best_bend = 1e9, next_bend = 1e9;
+    for (const int b : branches(node, arrival)) {
+      if (!notices(arrival, b)) continue;
+      const double a = std::abs(bend(node, arrival, b));
+      if (a < best_bend) {
+        next_bend = best_bend, best_bend = a, best = b;
+      } else {
+        next_bend = std::min(next_bend, a);
+      }
+    }
+    const bool path = best >= 0 && map_.edges()[best].category == StreetCategory::kFootway;
+    return path && best_bend < o_.path_max_bend_deg * kPerDegree &&
+                   next_bend >= best_bend + o_.path_margin_deg * kPerDegree
+               ? best
+               : -1;
+  }
+
   // Walks from node along edge to the next node where the way forks or ends; false when it enters the goal edge.
   bool advance(int node, int edge, double first_m) {
     int v = node, e = edge;
@@ -216,7 +239,8 @@ bool Stranger::atAnchor(int& side_seen, int& junctions, int& turns) {
     }
     case Anchor::kLandmark: return cues(v, a, in.anchor_landmark);
     case Anchor::kMetric: {
-      const int straight = natural(v, a);
+      // Is the next junction along the way it would take nearer to the distance told?
+      const int straight = in.follow_path ? onPath(v, a) : natural(v, a);
       if (straight < 0) return true;
       const StreetWalk ahead = walkToIntersection(map_, v, straight);
       if (map_.degree(ahead.node) == 1) return true;  // the way on ends: this is the place
@@ -338,6 +362,9 @@ bool Stranger::execute() {
   if (in.name_along && in.along_street >= 0 && map_.edges()[edge].street != in.along_street) {
     return stop("told to follow a street it is not on");
   }
+  if (in.follow_path && (!o_.follow_path || map_.edges()[edge].category != StreetCategory::kFootway)) {
+    return stop(o_.follow_path ? "told to follow the path, not on one" : "told to follow the path, which it does not do");
+  }
   const bool counted = in.anchor == Anchor::kCounter || in.anchor == Anchor::kSideCounter;
   if ((counted && in.counter > o_.max_count) || std::abs(in.ordinal) > o_.max_count) {
     return stop("counts further than a stranger keeps track of");
@@ -372,8 +399,11 @@ bool Stranger::execute() {
         return true;
       }
     } else {
-      next = natural(here_.node, here_.edge);
-      if (next < 0) return stop("no natural way on at a junction and no instruction");
+      next = in.follow_path ? onPath(here_.node, here_.edge) : natural(here_.node, here_.edge);
+      if (next < 0) {
+        return stop(in.follow_path ? "the path does not lead on plainly at a junction"
+                                   : "no natural way on at a junction and no instruction");
+      }
     }
     from = here_.node, edge = next;
   }

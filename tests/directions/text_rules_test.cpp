@@ -255,6 +255,33 @@ TEST(TextRules, RepeatFilterDropsTheStreetALandmarkNamesAlready) {
   EXPECT_GT(tried, 0);
 }
 
+// "Turn right at Oak Street. / You pass Oak Street on your left." (a stop of the street's name, tuning seed 102's
+// "Fork left when you get to Boulevard des Moulins. / You pass Boulevard des Moulins on your left."): the later
+// sentence leaves the stop unsaid and the earlier keeps its anchor. Before the passing-landmark step the filter
+// kept the stop and re-anchored the earlier sentence.
+TEST(TextRules, RepeatFilterDropsAPassingLandmarkNamedJustBefore) {
+  const OakCorner c;
+  const WalkingMap map = c.withOakStreetStop(Eigen::Vector2d(60.0, 6.0));
+  const InstructionMdp mdp = InstructionMdp::build(map, c.mdp.route());
+  const int goal = static_cast<int>(mdp.route().points.size()) - 1;
+  int tried = 0;
+  for (int a = mdp.actionsFrom(0).first; a < mdp.actionsFrom(0).second; ++a) {
+    const Instruction& first = mdp.actions()[a].instruction;
+    if (first.to != 1 || first.anchor != Anchor::kCrossStreet || first.anchor_street != 1 || first.name_out) continue;
+    for (int b = mdp.actionsFrom(1).first; b < mdp.actionsFrom(1).second; ++b) {
+      const Instruction& second = mdp.actions()[b].instruction;
+      if (second.to != goal || second.passing_landmark != 1 || second.name_along) continue;
+      ++tried;
+      const std::vector<int> out = avoidRepeatedStreetNames(map, mdp, {a, b});
+      ASSERT_EQ(out.size(), 2u);
+      EXPECT_EQ(out[0], a);
+      EXPECT_EQ(mdp.actions()[out[1]].instruction.passing_landmark, -1) << second.toJson().dump();
+      EXPECT_EQ(mdp.actions()[out[1]].instruction.anchor, second.anchor);
+    }
+  }
+  EXPECT_GT(tried, 0);
+}
+
 // Main Street runs north to (0, 0) and goes on as Elm Street; Oak Street leaves there to the east. The route goes
 // straight on from Main Street into Elm Street.
 struct ElmCorner {

@@ -30,6 +30,7 @@ struct FollowerReportOptions {
   std::uint64_t describe_seed = 1; ///< describeRoute seed of every description
   RecipientOptions recipient;      ///< the MDP's and the follower's stranger
   int examples = 3;                ///< failed descriptions kept per model (text and reason)
+  double short_step_m = 20.0;      ///< an instruction covering less walk than this (metres) is a short step
   bool isValid(std::string* why) const;
 };
 
@@ -43,6 +44,8 @@ struct ModelFollowStats {
   int landmark_cues_near = 0;             ///< … within landmark_cue_m of their decision point
   int turn_onto_current = 0;              ///< sentences saying "onto/into <the street one is on>"
   int fallback_routes = 0;                ///< routes whose MDP needed an ambiguous fallback action
+  std::map<std::string, int> instructions; ///< map → instructions given
+  std::map<std::string, int> short_steps;  ///< map → instructions covering less than short_step_m of walk
   TextRuleViolations text_rules;          ///< the text rules broken (checkTextRules), summed over descriptions
   std::vector<nlohmann::json> examples;   ///< failed descriptions: map, route, text, reason
   double reachedPercent() const { return descriptions > 0 ? 100.0 * reached / descriptions : 0.0; }

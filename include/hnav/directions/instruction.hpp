@@ -79,6 +79,9 @@ struct Instruction {
   bool name_out = false;       ///< "onto <street>" at `to`
   bool category_out = false;   ///< "onto the <category>" at `to`
   bool name_along = false;     ///< "follow <street>" from `from`
+  /// "Follow the path" from `from`: on footways the stranger keeps to the path through junctions where nothing
+  /// else is said (pathContinuation, RecipientOptions::follow_path).
+  bool follow_path = false;
   int out_street = -1;         ///< the street left on at `to` (said when name_out)
   StreetCategory out_category = StreetCategory::kFootway;  ///< its category (said when category_out)
   int along_street = -1;       ///< the street followed from `from` (said when name_along)

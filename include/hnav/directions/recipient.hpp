@@ -58,6 +58,15 @@ struct RecipientOptions {
   /// direction is that of the junction, not of its first metres. RouteOptions::short_way_m is the route's
   /// counterpart (same default).
   double short_way_m = 20.0;
+  /// "Follow the path" (an instruction slot, used where the default above is lost at a junction of footways — a
+  /// park's paths bend and fork with no branch straight enough): on a footway, told to follow the path, the
+  /// stranger goes on at an uninstructed junction along the default where there is one, else along the branch
+  /// bending least, if that branch is a footway too and bends less than this …
+  double path_max_bend_deg = 60.0;
+  /// … and every other branch it notices bends at least this much more (no other way is nearly as straight).
+  double path_margin_deg = 25.0;
+  /// Whether such instructions are offered (the MDP) and understood (the strict follower). Off: never said.
+  bool follow_path = true;
   /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
   /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.
   bool ignore_minor_branches = true;

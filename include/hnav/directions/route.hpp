@@ -103,6 +103,13 @@ EdgeSnap snapOntoEdge(const WalkingMap& map, int edge, const Eigen::Vector2d& qu
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m = 15.0,
                          const RecipientOptions& recipient = {});
 
+/// Where someone told "follow the path" goes on at `node` without another instruction (RecipientOptions::
+/// path_max_bend_deg, path_margin_deg): the default of straightContinuation where there is one; else, arriving on
+/// a footway, the noticed branch bending least when it is a footway, bends less than path_max_bend_deg and every
+/// other noticed branch at least path_margin_deg more. −1 otherwise, and always when recipient.follow_path is off.
+int pathContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m = 15.0,
+                     const RecipientOptions& recipient = {});
+
 /// Whether ways `a` and `b` leaving `node` are one way to a stranger: both lead to the same next junction (not
 /// back to `node`) and leave within 10° of each other 15 m out — a path split round a small island, a way mapped
 /// twice. Either one takes the walker to the same place.
