@@ -171,6 +171,12 @@ void registerNbvCommands(CLI::App& app, CommandRegistry& registry) {
   pl->add_option("--checked-cells", o.checked_cells, "Cells per candidate checked by Alg. 6.4, per list (4)")
       ->check(numberIn(1, 1024));
   pl->add_option("--max-steps", o.max_steps, "Steps at most (100)")->check(numberIn(1, 100000));
+  pl->add_option("--gain-floor", o.gain_floor,
+                 "Share of the unseen observable texels a view should see before smaller ones count (0.02)")
+      ->check(numberIn(0, 1));
+  pl->add_option("--state-margin", o.state_margin,
+                 "Utility a view that moves an object must gain over the best that moves none, metres (0)")
+      ->check(numberIn(0, 1e6));
   pl->add_option("--panorama-width", o.panorama.width, "Equirectangular width, pixels, even (512)")->check(numberIn(2, 8192));
   pl->add_option("--face-size", o.panorama.face_size, "Cube-map face size, texels (256)")->check(numberIn(1, 4096));
   pl->add_option("--observable-stride", plan->job.observable.stride, "Floor cells between sampled positions (2)")

@@ -25,8 +25,11 @@ namespace {
 
 // The best view of a step so far, with what bounds the rest.
 struct Search {
-  std::optional<NbvStep> best;
+  std::optional<NbvStep> best;     // the best view gaining at least `floor` texels
   Cell cell;
+  std::optional<NbvStep> reserve;  // the best view gaining fewer: taken only when no view reaches the floor
+  Cell reserve_cell;
+  std::size_t floor = 0;           // texels: NbvOptions::gain_floor of the unseen (observable) texels
   NbvStepTimes times;
   std::size_t unseen = 0;  // texels not observed yet: no view gains more
   double factor = 0.0;     // gain_factor
@@ -56,6 +59,7 @@ struct NbvPlanner::Impl {
   std::size_t observed = 0;  // texels committed so far
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   std::optional<ObservableTexels> observable;
+  std::size_t unseen_observable = 0;  // observable texels not observed yet (with `observable`)
 
   // Geometry, grids and maps of a state; the cost map needs the back end (absent only for the first state).
   detail::StateData& stateData(const scene::ArticulationState& state) {
@@ -159,9 +163,11 @@ struct NbvPlanner::Impl {
                 std::uint32_t estimated, Cell cell, bool fallback) const {
     if (gains[c] < options.min_gain) return;
     const double u = s.factor * static_cast<double>(gains[c]) - cost;
-    if (s.best && u <= s.best->utility) return;
-    s.best = NbvStep{};
-    NbvStep& b = *s.best;
+    const bool small = gains[c] < s.floor;
+    std::optional<NbvStep>& slot = small ? s.reserve : s.best;
+    if (slot && u <= slot->utility) return;
+    slot = NbvStep{};
+    NbvStep& b = *slot;
     b.articulation = a;
     b.p = p;
     b.state = d.state;
@@ -172,7 +178,7 @@ struct NbvPlanner::Impl {
     b.path_cost = cost - art;
     b.utility = u;
     b.fallback = fallback;
-    s.cell = cell;
+    (small ? s.reserve_cell : s.cell) = cell;
   }
 
   // One articulation candidate (object a moved to p; a < 0: the current state): its utility map, then Alg. 6.4 at
@@ -282,22 +288,41 @@ std::optional<NbvStep> NbvPlanner::step() {
   Search s;
   s.unseen = m.roi.texelCount() - std::min(m.observed, m.roi.texelCount());
   s.factor = m.options.utility.gain_factor;
+  s.floor = static_cast<std::size_t>(
+      std::ceil(m.options.gain_floor * static_cast<double>(m.observable ? m.unseen_observable : s.unseen)));
   m.last.clear();
   // The current state, then each object moved to each other candidate position (as candidateStates()).
   m.evaluateCandidate(s, -1, 0.0);
+  const Search stay = s;  // the best views that move nothing
   for (std::size_t a = 0; a < m.current.p.size(); ++a) {
     for (double p : m.options.candidates.positions) {
       if (p != m.current.p[a]) m.evaluateCandidate(s, static_cast<int>(a), p);
     }
   }
+  // A view that moves an object wins only by more than state_margin over the best that moves none.
+  const auto keep = [&](std::optional<NbvStep>& slot, Cell& cell, const std::optional<NbvStep>& still, Cell still_cell) {
+    if (slot && still && slot->articulation >= 0 && still->utility >= slot->utility - m.options.state_margin) {
+      slot = still;
+      cell = still_cell;
+    }
+  };
+  keep(s.best, s.cell, stay.best, stay.cell);
+  keep(s.reserve, s.reserve_cell, stay.reserve, stay.reserve_cell);
+  // No ranked view reaches the floor: the witness views may; else the best smaller view of either.
   if (!s.best) m.fallback(s);
+  if (!s.best && s.reserve) {
+    s.best = std::move(s.reserve);
+    s.cell = s.reserve_cell;
+  }
   if (!s.best) return std::nullopt;
   NbvStep& best = *s.best;
   detail::StateData& d = m.stateData(best.state);
   best.gain = m.backend->commit(d, best.camera);
   m.current = best.state;
   m.robot = d.floor.cellCentre(s.cell);
-  m.observed = m.backend->observations().observedCount(m.roi);
+  const TexelObservations seen = m.backend->observations();
+  m.observed = seen.observedCount(m.roi);
+  if (m.observable) m.unseen_observable = m.observable->count - m.observable->covered(seen);
   best.observed = m.observed;
   best.times = s.times;
   best.seconds = watch.wallSeconds();
@@ -305,7 +330,7 @@ std::optional<NbvStep> NbvPlanner::step() {
   return std::move(s.best);
 }
 
-// The fallback of a step in which no ranked view gains: views from the witnesses of unseen observable texels,
+// The fallback of a step in which no ranked view reaches the gain floor: views from the witnesses of unseen observable texels,
 // looking at the texel, in the loop's candidate state that moves the witness's objects (from the current state)
 // and in the witness's own state; checked in batches of `fallback_views`, cheapest first, until one gains.
 void NbvPlanner::Impl::fallback(Search& s) {
@@ -381,7 +406,10 @@ void NbvPlanner::Impl::fallback(Search& s) {
   s.times.checks += part.wallSeconds();
 }
 
-void NbvPlanner::setObservable(const ObservableTexels& observable) { impl_->observable = observable; }
+void NbvPlanner::setObservable(const ObservableTexels& observable) {
+  impl_->observable = observable;
+  impl_->unseen_observable = observable.count - observable.covered(impl_->backend->observations());
+}
 
 std::vector<NbvStep> NbvPlanner::run(const std::function<void(const NbvStep&)>& each) {
   std::vector<NbvStep> steps;

@@ -35,6 +35,8 @@ bool NbvOptions::isValid(std::string* why) const {
   if (!checkRange(static_cast<double>(min_gain), 1.0, 1e12, "min_gain", why)) return false;
   if (!checkRange(max_steps, 1, 100000, "max_steps", why)) return false;
   if (!checkRange(fallback_views, 1, 100000, "fallback_views", why)) return false;
+  if (!checkRange(gain_floor, 0.0, 1.0, "gain_floor", why)) return false;
+  if (!checkRange(state_margin, 0.0, 1e6, "state_margin", why)) return false;
   if (start && (!checkRange(start->x(), -1e6, 1e6, "start x", why) || !checkRange(start->y(), -1e6, 1e6, "start y", why))) {
     return false;
   }

@@ -1,6 +1,8 @@
 // The greedy next-best-view loop (ch. 6.4.6): coverage of the observable texels on the cupboard and a generated
 // kitchen, monotone coverage, GL against the CPU loop, the ground-truth utility map, bad options.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "hnav/core/error.hpp"
@@ -77,7 +79,9 @@ TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
   expectMonotone(r);
 }
 
-// A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what is observable.
+// A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what
+// is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor; with the plain U,
+// gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
 TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
@@ -95,6 +99,8 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   EXPECT_TRUE(opened);
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GE(r.coverage, 0.95);
+  const auto to95 = std::find_if(r.coverages.begin(), r.coverages.end(), [](double c) { return c >= 0.95; });
+  EXPECT_LE(to95 - r.coverages.begin() + 1, 10) << "steps to 95 % of the observable texels";
   expectMonotone(r);
 }
 
@@ -194,6 +200,12 @@ TEST(NbvPlanner, RejectsBadOptionsAndScenes) {
   EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
   o = testOptions();
   o.candidates.positions = {1.5};
+  EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
+  o = testOptions();
+  o.gain_floor = 1.5;
+  EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
+  o = testOptions();
+  o.state_margin = std::nan("");
   EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
   scene::Scene bare = kitchen;
   bare.semantic.regions_of_interest.clear();

@@ -46,6 +46,12 @@ struct NbvOptions {
   bool fallback = true;            ///< with observable texels set (NbvPlanner::setObservable): when no ranked view
                                    ///< gains, look from where unseen observable texels were found visible
   int fallback_views = 64;         ///< views the fallback checks per step at most (the cheapest witnesses)
+  double gain_floor = 0.02;        ///< a step prefers views that see at least this share of the unseen
+                                   ///< observable texels (all unseen texels without setObservable): ranked
+                                   ///< views below it send the step to the witness views, and a smaller view is
+                                   ///< taken only when no witness view reaches it either; 0: plain U
+  double state_margin = 0.0;       ///< utility (metres): a view that moves an object is taken over the best
+                                   ///< ranked view that moves none only when its U is higher by more than this
   int max_steps = 100;             ///< steps at most
   std::optional<Eigen::Vector2d> start;  ///< robot's start x, y (metres); none: the camera-surface cell nearest
                                          ///< the centre of the camera surfaces
