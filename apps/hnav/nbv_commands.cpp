@@ -175,7 +175,7 @@ void registerNbvCommands(CLI::App& app, CommandRegistry& registry) {
                  "Share of the unseen observable texels a view should see before smaller ones count (0.02)")
       ->check(numberIn(0, 1));
   pl->add_option("--state-margin", o.state_margin,
-                 "Utility a view that moves an object must gain over the best that moves none, metres (0)")
+                 "Utility a view that moves an object must gain over the best that moves none, metres (0.1)")
       ->check(numberIn(0, 1e6));
   pl->add_option("--panorama-width", o.panorama.width, "Equirectangular width, pixels, even (512)")->check(numberIn(2, 8192));
   pl->add_option("--face-size", o.panorama.face_size, "Cube-map face size, texels (256)")->check(numberIn(1, 4096));

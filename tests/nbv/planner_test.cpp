@@ -62,17 +62,23 @@ void expectMonotone(const LoopResult& r) {
 }
 
 // The loop on the GPU where there is one, else on the CPU references: ≥ 95 % of the observable texels, the door
-// opened on the way, and about half the target not observable at all (its bottom and back).
+// opened on the way, and about half the target not observable at all (its bottom and back). With a state margin
+// of 0.3 the door moves twice at most (open, close); without the margin rule it moves 4 times at these sizes.
 TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
   const scene::Scene scene = scene::loadScene(path);
-  const LoopResult r = runLoop(scene, testOptions(), context, true);
+  NbvOptions options = testOptions();
+  options.state_margin = 0.3;
+  const LoopResult r = runLoop(scene, options, context, true);
   ASSERT_FALSE(r.steps.empty());
   bool opened = false;
   for (const NbvStep& s : r.steps) opened = opened || (s.articulation == 0 && s.p == 1.0);
   EXPECT_TRUE(opened) << "the target is inside the cupboard: some view opens the door";
+  int moves = r.steps[0].articulation >= 0 ? 1 : 0;
+  for (std::size_t i = 1; i < r.steps.size(); ++i) moves += r.steps[i].state.p != r.steps[i - 1].state.p ? 1 : 0;
+  EXPECT_LE(moves, 2) << "door moves";
   EXPECT_GE(r.coverage, 0.95);
   EXPECT_GT(r.observable.fraction(), 0.35);
   EXPECT_LT(r.observable.fraction(), 0.75);

@@ -50,7 +50,7 @@ struct NbvOptions {
                                    ///< observable texels (all unseen texels without setObservable): ranked
                                    ///< views below it send the step to the witness views, and a smaller view is
                                    ///< taken only when no witness view reaches it either; 0: plain U
-  double state_margin = 0.0;       ///< utility (metres): a view that moves an object is taken over the best
+  double state_margin = 0.1;       ///< utility (metres): a view that moves an object is taken over the best
                                    ///< ranked view that moves none only when its U is higher by more than this
   int max_steps = 100;             ///< steps at most
   std::optional<Eigen::Vector2d> start;  ///< robot's start x, y (metres); none: the camera-surface cell nearest
