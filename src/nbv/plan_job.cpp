@@ -150,6 +150,16 @@ std::string numbered(const char* stem, std::size_t i) {
   return name;
 }
 
+// The median of `values` (0 when empty): the step time the ≤ 3 s target is judged by.
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid)));
+}
+
 }  // namespace
 
 bool PlanJob::isValid(std::string* why) const {
@@ -199,6 +209,7 @@ nlohmann::json runPlanJob(const PlanJob& job, gl::Context* context) {
   std::optional<UtilityComparison> truth;
   std::size_t index = 0;
   double total_seconds = 0.0, slowest = 0.0;
+  std::vector<double> step_seconds;
   int fallback_steps = 0;
   const std::size_t texels = planner.roi().texelCount();
   const Eigen::Vector2d start = planner.robot();
@@ -211,6 +222,7 @@ nlohmann::json runPlanJob(const PlanJob& job, gl::Context* context) {
     j["coverage_all"] = texels == 0 ? 0.0 : static_cast<double>(s.observed) / static_cast<double>(texels);
     steps.push_back(j);
     total_seconds += s.seconds;
+    step_seconds.push_back(s.seconds);
     fallback_steps += s.fallback ? 1 : 0;
     slowest = std::max(slowest, s.seconds);
     const scene::PosedGeometry& geometry = planner.geometry(s.state);
@@ -252,6 +264,7 @@ nlohmann::json runPlanJob(const PlanJob& job, gl::Context* context) {
       {"coverage_all", seen.coverage(planner.roi())},
       {"mean_step_seconds", index == 0 ? 0.0 : total_seconds / static_cast<double>(index)},
       {"max_step_seconds", slowest},
+      {"median_step_seconds", median(step_seconds)},
       {"fallback_steps", fallback_steps}};
   if (context != nullptr) summary["renderer"] = context->features().renderer;
   if (truth) {

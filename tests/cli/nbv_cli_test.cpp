@@ -120,6 +120,12 @@ TEST(NbvCli, PlanOfTheCupboardWritesJsonPicturesAndUtilityMaps) {
     last = step["coverage_observable"].get<double>();
     EXPECT_EQ(step["position_m"].size(), 3u);
   }
+  std::vector<double> seconds;
+  for (const auto& step : plan["steps"]) seconds.push_back(step["seconds"].get<double>());
+  std::sort(seconds.begin(), seconds.end());
+  EXPECT_DOUBLE_EQ(plan["median_step_seconds"].get<double>(),
+                   seconds.size() % 2 == 1 ? seconds[seconds.size() / 2]
+                                           : 0.5 * (seconds[seconds.size() / 2 - 1] + seconds[seconds.size() / 2]));
   EXPECT_GT(plan["observable"]["observable_texels"].get<int>(), 0);
   EXPECT_LT(plan["observable"]["observable_texels"].get<int>(), plan["observable"]["texels"].get<int>());
   for (const char* file : {"step_01.png", "utility_01.png"}) {
@@ -137,6 +143,8 @@ TEST(NbvCli, PlanBadInputExitsOneWithOneLine) {
                                  "'" + path.string() + "' --camera-height 0.5:nan" + out,
                                  "'" + path.string() + "' --gain-factor nan" + out,
                                  "'" + path.string() + "' --cost-distance -1" + out,
+                                 "'" + path.string() + "' --gain-floor 1.5" + out,
+                                 "'" + path.string() + "' --state-margin nan" + out,
                                  "'" + path.string() + "' --panorama-width 7" + out}) {
     const CliResult r = runCli("nbv plan " + args, dir.path());
     EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;

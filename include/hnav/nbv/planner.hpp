@@ -4,8 +4,8 @@
 /// state and each object moved alone) the utility map is estimated — cost map (Alg. 6.1) → shortest paths from
 /// the robot (Alg. 6.2/6.3) → panoramas at the openings (Alg. 6.5) → integral-image gains (Alg. 6.6) — the best
 /// cells are checked with sampled camera orientations (Alg. 6.4), the (articulation state, viewpoint, orientation)
-/// maximising U = gain_factor · IG − cost is taken, its texels are marked observed, and this repeats until no
-/// view gains. One loop, two back ends: the GL kernels where the driver has them, the exact CPU references
+/// maximising U = gain_factor · IG − cost is taken (among views that reach NbvOptions::gain_floor while there
+/// are any), its texels are marked observed, and this repeats until no view gains. One loop, two back ends: the GL kernels where the driver has them, the exact CPU references
 /// otherwise (the reason is in NbvPlanner::note()).
 
 #include <cstddef>
@@ -44,7 +44,7 @@ struct NbvOptions {
                                    ///< gain, of highest estimated utility among those with a gain, and among all
   std::size_t min_gain = 1;        ///< texels: the loop ends when the best view sees fewer new ones
   bool fallback = true;            ///< with observable texels set (NbvPlanner::setObservable): when no ranked view
-                                   ///< gains, look from where unseen observable texels were found visible
+                                   ///< reaches the gain floor, look from where unseen observable texels were seen
   int fallback_views = 64;         ///< views the fallback checks per step at most (the cheapest witnesses)
   double gain_floor = 0.02;        ///< a step prefers views that see at least this share of the unseen
                                    ///< observable texels (all unseen texels without setObservable): ranked
@@ -91,7 +91,7 @@ struct NbvStep {
   double articulation_cost = 0.0;    ///< Σ_a c(p_{i−1}^a, p_i^a)
   double utility = 0.0;              ///< gain_factor · gain − path_cost − articulation_cost
   std::size_t observed = 0;          ///< texels observed after this step
-  bool fallback = false;             ///< taken by the fallback (no ranked view gained), not from a utility map
+  bool fallback = false;             ///< taken by the fallback (no ranked view reached the floor), not a utility map
   double seconds = 0.0;              ///< wall time of the step (all candidates, check and commit)
   NbvStepTimes times;                ///< the step's wall time by part
   nlohmann::json toJson() const;
@@ -119,8 +119,9 @@ class NbvPlanner {
   /// One greedy step; nullopt (and nothing changes) when no view gains min_gain texels.
   std::optional<NbvStep> step();
   /// The texels the loop is to cover and where each was found visible (observableTexels() of this planner).
-  /// With them and NbvOptions::fallback, a step in which no ranked view gains checks views from the witnesses
-  /// of unseen observable texels before the loop gives up.
+  /// With them and NbvOptions::fallback, a step in which no ranked view reaches the gain floor checks views from
+  /// the witnesses of unseen observable texels before it takes a smaller view or the loop gives up; the floor is a
+  /// share of the unseen observable texels.
   void setObservable(const ObservableTexels& observable);
   /// Steps until no gain or max_steps; `each` (optional) sees every step as it is taken.
   std::vector<NbvStep> run(const std::function<void(const NbvStep&)>& each = {});
