@@ -110,9 +110,10 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   expectMonotone(r);
 }
 
-// When no ranked view gains, the loop looks from where unseen observable texels were found visible instead of
-// stopping. On the kitchen of `hnav scene generate --kind kitchen --no-textures --seed 3` (tuning set) the ranked
-// views alone stop at 80 % of the observable texels (at these sizes); the fallback takes the loop to ≥ 95 %.
+// When no ranked view gains (or none reaches the gain floor), the loop looks from where unseen observable texels
+// were found visible instead of stopping. On the kitchen of `hnav scene generate --kind kitchen --no-textures --seed
+// 3` (tuning set) the fallback first steps in below 90 % of the observable texels (at these sizes) and takes the
+// loop to ≥ 95 %.
 TEST(NbvPlanner, FallsBackToViewsOfUnseenObservableTexels) {
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
