@@ -190,7 +190,7 @@ BendRanking rankBends(const WalkingMap& map, int node, int arrival_edge, double 
   return out;
 }
 
-constexpr double kRadPerDeg = kPi / 180.0;
+constexpr double kRadiansPerDegree = kPi / 180.0;
 
 }  // namespace
 
@@ -203,15 +203,15 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
   for (std::size_t k = 0; k < r.ways.size(); ++k) {
     if (street >= 0 && map.edges()[r.ways[k]].street == street) ++same_name_count, same_name = r.ways[k], same_name_abs = r.bend[k];
   }
-  if (same_name_count == 1 && same_name_abs < recipient.same_name_max_bend_deg * kRadPerDeg) return same_name;
-  if (r.best >= 0 && r.best_abs < recipient.straight_max_bend_deg * kRadPerDeg &&
-      r.second_abs >= r.best_abs + recipient.straight_margin_deg * kRadPerDeg) {
+  if (same_name_count == 1 && same_name_abs < recipient.same_name_max_bend_deg * kRadiansPerDegree) return same_name;
+  if (r.best >= 0 && r.best_abs < recipient.straight_max_bend_deg * kRadiansPerDegree &&
+      r.second_abs >= r.best_abs + recipient.straight_margin_deg * kRadiansPerDegree) {
     return r.best;
   }
   // Two ways almost equally straight: the one of the same kind (the footpath, not the driveway beside it).
   int same_kind = -1, same_kind_count = 0;
   for (std::size_t k = 0; k < r.ways.size(); ++k) {
-    if (r.bend[k] < recipient.straight_max_bend_deg * kRadPerDeg &&
+    if (r.bend[k] < recipient.straight_max_bend_deg * kRadiansPerDegree &&
         map.edges()[r.ways[k]].category == map.edges()[arrival_edge].category) {
       ++same_kind_count, same_kind = r.ways[k];
     }
@@ -226,8 +226,8 @@ int pathContinuation(const WalkingMap& map, int node, int arrival_edge, double l
   if (straight >= 0 || map.edges()[arrival_edge].category != StreetCategory::kFootway) return straight;
   const BendRanking r = rankBends(map, node, arrival_edge, lookahead_m, recipient);
   const bool clear = r.best >= 0 && map.edges()[r.best].category == StreetCategory::kFootway &&
-                     r.best_abs < recipient.path_max_bend_deg * kRadPerDeg &&
-                     r.second_abs >= r.best_abs + recipient.path_margin_deg * kRadPerDeg;
+                     r.best_abs < recipient.path_max_bend_deg * kRadiansPerDegree &&
+                     r.second_abs >= r.best_abs + recipient.path_margin_deg * kRadiansPerDegree;
   return clear ? r.best : -1;
 }
 
