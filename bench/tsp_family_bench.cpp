@@ -4,9 +4,9 @@
 // Families: uniform (n points in a 10^6 square, as Concorde's `-k`), clustered (n/10 normal clusters, as the DIMACS
 // challenge's portcgen), grid (a 14 × 14 lattice of spacing 10 rattled by up to ±4 per coordinate, like rat195) and
 // drill (two-row chip footprints of pins 100 apart, like the drilling boards pcb442 and d198).
-// Seeds 1–5 are the tuning set, 11–15 the first report set (since seen), 21–25 the fresh report set (docs/benchmarks.md):
-//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(1|2|3|4|5)$'      (tuning)
-//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(21|22|23|24|25)$' (report)
+// Seeds 1–5 are the tuning set; 11–15, 21–25 and 31–35 report sets, each used once (docs/benchmarks.md):
+//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(1|2|3|4|5)/'      (tuning)
+//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(31|32|33|34|35)/' (latest report set)
 
 #include <benchmark/benchmark.h>
 
@@ -105,8 +105,9 @@ TspProblem familyInstance(const std::string& family, int n, int seed) {
   return euclideanInstance(uniformPoints(n, rng), name);
 }
 
-/// One exact solve (900 s wall-clock limit: the CPU time is the measure, and other load stretches the wall); counters: root bound, root gap to the best tour in percent (to the optimum when
-/// proved), nodes, cuts, proved.
+/// One exact solve (900 s wall-clock limit: the CPU time is the measure, and other load stretches the wall); counters:
+/// root bound, root gap to the best tour in percent (to the optimum when proved), the LK start's gap to the same
+/// tour in percent, nodes, cuts, proved.
 void exactFamily(benchmark::State& state, const std::string& family, int n, int seed) {
   const TspProblem problem = familyInstance(family, n, seed);
   TspSolverOptions options;
@@ -123,17 +124,22 @@ void exactFamily(benchmark::State& state, const std::string& family, int n, int 
   state.counters["root_bound"] = summary.root_bound;
   state.counters["root_gap_pct"] =
       summary.length > 0.0 ? 100.0 * (summary.length - summary.root_bound) / summary.length : 0.0;
+  state.counters["lk_gap_pct"] =
+      summary.length > 0.0 ? 100.0 * (summary.lk_length - summary.length) / summary.length : 0.0;
   state.counters["nodes"] = static_cast<double>(summary.nodes);
+  state.counters["lp_s"] = summary.lp_seconds;
+  state.counters["separation_s"] = summary.separation_seconds;
+  state.counters["strong_s"] = summary.strong_seconds;
   state.counters["cuts"] = static_cast<double>(summary.cuts);
   state.counters["proved"] = summary.optimal ? 1 : 0;
 }
 
-/// Registers family/n/seed for the tuning seeds 1–5, the first report seeds 11–15 and the fresh report seeds 21–25.
+/// Registers family/n/seed for the tuning seeds 1–5 and the report seeds 11–15, 21–25 and 31–35.
 const bool kRegistered = [] {
   const std::vector<std::pair<std::string, int>> families = {
       {"uniform", 200}, {"uniform", 300}, {"clustered", 200}, {"grid", 196}, {"drill", 200}};
   for (const auto& [family, n] : families) {
-    for (int seed : {1, 2, 3, 4, 5, 11, 12, 13, 14, 15, 21, 22, 23, 24, 25}) {
+    for (int seed : {1, 2, 3, 4, 5, 11, 12, 13, 14, 15, 21, 22, 23, 24, 25, 31, 32, 33, 34, 35}) {
       const std::string name = "exactFamily/" + family + "/" + std::to_string(n) + "/" + std::to_string(seed);
       benchmark::RegisterBenchmark(name.c_str(), [family = family, n = n, seed](benchmark::State& s) {
         exactFamily(s, family, n, seed);

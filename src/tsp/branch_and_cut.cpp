@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hnav/core/progress.hpp"
 #include "tsp/branch_and_cut_search.hpp"
 
 namespace hnav::tsp::detail {
@@ -161,10 +162,12 @@ bool BranchAndCut::applyBounds(const SearchNode& node) {
 }
 
 bool BranchAndCut::solveLp() {
+  const Stopwatch watch;
   lp_.dual();
   if (!lp_.isProvenOptimal() && !lp_.isProvenPrimalInfeasible()) {
     lp_.primal();
   }
+  lp_seconds_ += watch.cpuSeconds();
   return lp_.isProvenOptimal();
 }
 
@@ -176,6 +179,9 @@ std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
     pool_.takeViolated(col_edge_, x, static_cast<std::size_t>(std::max(30, n_)), out);
     if (static_cast<int>(out.size()) >= params_.pool_enough) return out;
   }
+  // Below the root the exact separators may wait until the fast heuristic finds nothing (exact_fallback).
+  const bool fallback = params_.exact_fallback && depth > 0;
+  if (fallback && out.empty()) separateBlossomsHeuristic(n_, col_edge_, x, out);
   if (out.empty()) {
     if (n_ <= params_.exact_blossom_max_nodes && depth <= params_.exact_blossom_max_depth) {
       separateCombsShrunk(n_, col_edge_, x, out);
@@ -184,7 +190,7 @@ std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
       separateBlossomsGomoryHu(n_, col_edge_, x, out);
     }
   }
-  separateBlossomsHeuristic(n_, col_edge_, x, out);
+  if (!fallback) separateBlossomsHeuristic(n_, col_edge_, x, out);
   if (params_.tighten_combs && depth <= params_.tighten_max_depth) {
     // Tighten the combs just found and the LP's combs that are nearly tight at x.
     std::vector<const CutRow*> candidates;
@@ -285,7 +291,9 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     const bool slow = !at_root && params_.tail_fraction > 0.0 && history.size() > w &&
                       z - history[history.size() - 1 - w] < params_.tail_fraction * (ub_ - z);
     const bool tailing = branch_col >= 0 && (slow || stalled >= (at_root ? 20 : 6));
+    const Stopwatch separation_watch;
     std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x, node.depth);
+    separation_seconds_ += separation_watch.cpuSeconds();
     if (!cuts.empty()) {
       const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));
       if (cuts.size() > cap) cuts.resize(cap);
@@ -308,7 +316,11 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       return NodeResult::kFailed;
     }
     Branch branch{branch_col, -1};
-    if (node.depth <= params_.strong_max_depth) branch = strongBranch(x, branch_col, z);
+    if (node.depth <= params_.strong_max_depth) {
+      const Stopwatch strong_watch;
+      branch = strongBranch(x, branch_col, z);
+      strong_seconds_ += strong_watch.cpuSeconds();
+    }
     appendChildren(node, branch, children);
     return NodeResult::kBranched;
   }
@@ -386,10 +398,15 @@ BranchCutOutcome BranchAndCut::run() {
     if (result == NodeResult::kPruned) {
       closed_min = std::min(closed_min, effective(node.bound));
     } else if (result == NodeResult::kBranched) {
-      // Depth first (children[1], x = 1, next): every LP re-solves from its parent's basis, and with the LK tour
-      // as the upper bound the order barely changes how many nodes must be processed.
-      open.dive(std::move(children[0]));
-      open.dive(std::move(children[1]));
+      // Depth first by default (children[1], x = 1, next): every LP re-solves from its parent's basis; best first
+      // (params_.best_first) processes no node whose bound a better tour found later would prune.
+      for (SearchNode& child : children) {
+        if (params_.best_first) {
+          open.push(std::move(child));
+        } else {
+          open.dive(std::move(child));
+        }
+      }
     } else {
       open.push(std::move(node));
       stopped = true;
@@ -411,6 +428,9 @@ BranchCutOutcome BranchAndCut::run() {
   out.cuts = cuts_;
   out.columns = static_cast<long>(col_edge_.size());
   out.eliminated = eliminated_count_;
+  out.lp_seconds = lp_seconds_;
+  out.separation_seconds = separation_seconds_;
+  out.strong_seconds = strong_seconds_;
   return out;
 }
 

@@ -16,6 +16,9 @@ struct BranchCutParams {
   bool blossoms = true;                             ///< add fast-blossom comb cuts
   int exact_blossom_max_nodes = 400;                ///< Padberg–Rao blossoms and path-tooth combs up to this n
   int exact_blossom_max_depth = 0;                  ///< ... and at branch-and-bound depths up to this
+  /// Below the root, run those exact separators only in rounds where the subtour and fast-blossom separators
+  /// found nothing (false: in every round without subtour cuts, as at the root).
+  bool exact_fallback = false;
   bool gomory_hu_blossoms = false;                  ///< elsewhere, Letchford–Reinelt–Theis blossoms ...
   int gomory_hu_max_depth = 1000000;                ///< ... at depths up to this
   bool tighten_combs = false;                       ///< tighten new combs and the LP's nearly tight ones ...
@@ -31,6 +34,12 @@ struct BranchCutParams {
   int strong_sets = 0;                              ///< subtour sets with x(δ(S)) near 3 tried too (0 = off)
   int strong_max_depth = 8;                         ///< strong branching only down to this depth
   int strong_iterations = 100;                      ///< dual simplex iterations per strong-branching child
+  /// Strong-branching score: true = product of the two children's bound gains (Concorde's rule), false = the
+  /// weaker child's gain first (the product only breaks ties).
+  bool strong_product = false;
+  /// Node order: true = the open node of least bound next (best first), false = depth first (each LP re-solves
+  /// from its parent's basis).
+  bool best_first = false;
   Progress* progress = nullptr;                     ///< reports 1 - gap
 };
 
@@ -47,6 +56,9 @@ struct BranchCutOutcome {
   long cuts = 0;             ///< cuts added
   long columns = 0;          ///< edges in the LP at the end
   long eliminated = 0;       ///< edges removed by reduced-cost fixing
+  double lp_seconds = 0.0;          ///< CPU seconds in the node LP solves (strong branching excluded)
+  double separation_seconds = 0.0;  ///< CPU seconds in cut separation
+  double strong_seconds = 0.0;      ///< CPU seconds in strong branching (its child LPs included)
 };
 
 /// Proves the given feasible tour optimal or finds a better one (until the deadline).

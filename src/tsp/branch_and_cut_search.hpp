@@ -100,6 +100,9 @@ class BranchAndCut {
   std::vector<double> magnitude_scratch_;  ///< dualBound's per-node magnitudes (kept to reuse the storage)
   long nodes_ = 0;
   long cuts_ = 0;
+  double lp_seconds_ = 0.0;          ///< profile: CPU seconds of node LP solves
+  double separation_seconds_ = 0.0;  ///< profile: CPU seconds of separation
+  double strong_seconds_ = 0.0;      ///< profile: CPU seconds of strong branching
   long eliminated_count_ = 0;
   bool failed_ = false;
 };

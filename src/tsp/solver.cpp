@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -75,6 +76,9 @@ nlohmann::json TspSummary::toJson() const {
   j["lk_length"] = lk_length;
   j["lk_seconds"] = lk_seconds;
   j["root_bound"] = root_bound;
+  j["lp_seconds"] = lp_seconds;
+  j["separation_seconds"] = separation_seconds;
+  j["strong_seconds"] = strong_seconds;
   j["method"] = method;
   j["termination"] = toString(termination);
   return j;
@@ -199,12 +203,20 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.strong_sets = 10;
     bc.strong_iterations = 15;
     bc.strong_max_depth = 30;
+    // Padberg–Rao blossoms and path-tooth combs at every depth, not only at the root, and the product of the
+    // children's gains as the strong-branching score: 5× fewer nodes on the uniform tuning instances, and pr76
+    // no slower (docs/benchmarks.md, "Tree size", issue 20).
+    bc.exact_blossom_max_depth = std::numeric_limits<int>::max();
+    bc.strong_product = true;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);
   s.nodes = outcome.nodes;
   s.cuts = outcome.cuts;
   s.root_bound = outcome.root_bound;
+  s.lp_seconds = outcome.lp_seconds;
+  s.separation_seconds = outcome.separation_seconds;
+  s.strong_seconds = outcome.strong_seconds;
   s.optimal = outcome.optimal;
   const double length = problem.routeLength(s.tour);
   s.lower_bound = std::min(length, outcome.lower_bound);

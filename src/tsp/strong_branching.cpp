@@ -81,8 +81,10 @@ BranchAndCut::Branch BranchAndCut::strongBranch(const double* x_in, int fallback
       restore();
       lp_.copyinStatus(saved.data());
     }
-    const double score = std::min(gain[0], gain[1]) * 1e3 + std::max(gain[0], gain[1]) * 1e-3 +
-                         std::min(gain[0], 1e15) * std::min(gain[1], 1e15) * 1e-9;
+    const double product = std::min(gain[0], 1e15) * std::min(gain[1], 1e15);
+    const double score = params_.strong_product ? product
+                                                : std::min(gain[0], gain[1]) * 1e3 +
+                                                      std::max(gain[0], gain[1]) * 1e-3 + product * 1e-9;
     if (score > best_score) {
       best_score = score;
       best = object;

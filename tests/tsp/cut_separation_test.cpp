@@ -230,8 +230,9 @@ TEST(CutSeparation, GomoryHuTreeIsACutTreeOnGraphsWithTies) {
 }
 
 }  // namespace
-// Every separation schedule proves the same optimum: the default (Padberg–Rao at the root only) and the one with
-// Letchford–Reinelt–Theis blossoms, comb tightening, the cut pool and the tailing rule at every depth, on a rattled
+// Every separation schedule proves the same optimum: Padberg–Rao at the root only, the one with
+// Letchford–Reinelt–Theis blossoms, comb tightening, the cut pool and the tailing rule at every depth, and
+// Padberg–Rao at every depth with strong branching, depth or best first, on a rattled
 // 7 × 7 grid with integer costs (many ties, so the search branches), started from the identity tour.
 TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   std::mt19937 rng(7);
@@ -251,6 +252,7 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   std::iota(start.begin(), start.end(), 0);
   BranchCutParams plain;
   plain.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  plain.exact_blossom_max_depth = 0;
   BranchCutParams all = plain;
   all.gomory_hu_blossoms = true;
   all.tighten_combs = true;
@@ -259,12 +261,24 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   all.gomory_hu_max_depth = all.tighten_max_depth = 1000000;
   BranchCutParams root_only = all;
   root_only.gomory_hu_max_depth = root_only.tighten_max_depth = 0;
+  // Padberg–Rao at every depth with strong branching, then with the product score, best-first node order and
+  // Padberg–Rao only where the fast heuristic fails: the order changes which tours are found first, not the optimum.
+  BranchCutParams exact_everywhere = plain;
+  exact_everywhere.exact_blossom_max_depth = 1000000;
+  exact_everywhere.strong_candidates = 5;
+  exact_everywhere.strong_sets = 10;
+  exact_everywhere.strong_iterations = 15;
+  exact_everywhere.strong_max_depth = 30;
+  BranchCutParams best_first = exact_everywhere;
+  best_first.strong_product = true;
+  best_first.best_first = true;
+  best_first.exact_fallback = true;
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, plain);
   ASSERT_TRUE(a.optimal);
   EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the schedules below the root go untested";
   EXPECT_DOUBLE_EQ(a.cost, reduction.graph().tourCost(a.tour));
   EXPECT_LE(a.root_bound, a.cost);
-  for (const BranchCutParams& params : {all, root_only}) {
+  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first}) {
     const BranchCutOutcome b = branchAndCut(reduction.graph(), start, params);
     ASSERT_TRUE(b.optimal);
     EXPECT_DOUBLE_EQ(b.cost, a.cost);

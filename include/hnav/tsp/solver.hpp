@@ -83,6 +83,9 @@ struct TspSummary {
   double lk_length = 0.0;           ///< length of the Lin–Kernighan tour (the first upper bound)
   double lk_seconds = 0.0;          ///< wall-clock seconds of Lin–Kernighan
   double root_bound = 0.0;          ///< bound of the root LP (exact method)
+  double lp_seconds = 0.0;          ///< exact method: CPU seconds of the node LP solves (profile)
+  double separation_seconds = 0.0;  ///< exact method: CPU seconds of cut separation (profile)
+  double strong_seconds = 0.0;      ///< exact method: CPU seconds of strong branching, its LPs included (profile)
   std::string method;               ///< method actually run: "exact" or "heuristic"
   Termination termination = Termination::kHeuristic;
 
