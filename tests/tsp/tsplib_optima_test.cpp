@@ -61,6 +61,11 @@ TEST(TsplibOptima, ExactSolverReachesEveryKnownOptimum) {
     EXPECT_EQ(s.length, k.optimum) << k.name;
     EXPECT_TRUE(s.optimal) << k.name;
     EXPECT_EQ(s.lower_bound, k.optimum) << k.name;
+    // The profile's parts are disjoint pieces of the solve's CPU time (1 ms slack for the clock's granularity).
+    EXPECT_GE(s.lp_seconds, 0.0) << k.name;
+    EXPECT_GE(s.separation_seconds, 0.0) << k.name;
+    EXPECT_GE(s.strong_seconds, 0.0) << k.name;
+    EXPECT_LE(s.lp_seconds + s.separation_seconds + s.strong_seconds, s.cpu_seconds + 1e-3) << k.name;
     std::printf("  %-10s n=%4d length=%9.0f proved=%d nodes=%5ld cuts=%6ld %7.3f s (cpu %7.3f s) LK %.0f\n",
                 k.name.c_str(), p.size(), s.length, s.optimal ? 1 : 0, s.nodes, s.cuts, s.seconds, s.cpu_seconds,
                 s.lk_length);
