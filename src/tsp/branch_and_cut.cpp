@@ -171,6 +171,12 @@ bool BranchAndCut::solveLp() {
   return lp_.isProvenOptimal();
 }
 
+bool BranchAndCut::resolveFromSlackBasis() {
+  lp_.allSlackBasis(true);
+  lp_.dual();
+  return lp_.isProvenPrimalInfeasible();
+}
+
 std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
   std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
   if (!params_.blossoms) return out;
@@ -248,8 +254,10 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
           if (!applyBounds(node)) return NodeResult::kPruned;
           continue;
         }
-        // Closed only on a checked certificate; without one the search cannot claim optimality.
-        if (!infeasibilityProved()) {
+        // Closed only on a checked certificate; without one the search cannot claim optimality. CLP gives no
+        // ray (or a weak one) when its primal simplex found the infeasibility: the dual simplex from a slack basis
+        // is asked once more before the search gives up.
+        if (!infeasibilityProved() && !(resolveFromSlackBasis() && infeasibilityProved())) {
           failed_ = true;
           return NodeResult::kFailed;
         }

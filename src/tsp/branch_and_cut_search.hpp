@@ -52,6 +52,8 @@ class BranchAndCut {
   void purgeRows();
   bool applyBounds(const SearchNode& node);
   bool solveLp();
+  /// Re-solves the node's LP with the dual simplex from a slack basis; true if CLP finds it infeasible again.
+  bool resolveFromSlackBasis();
   // safe_bound.cpp
   /// Rigorous lower bound B(y) of the node from the current LP duals (LP units); the negative reduced costs of
   /// edges outside the LP into *negatives, all reduced costs into *rc (root fixing), when given.
