@@ -1,6 +1,8 @@
 // The greedy next-best-view loop (ch. 6.4.6): coverage of the observable texels on the cupboard and a generated
 // kitchen, monotone coverage, GL against the CPU loop, the ground-truth utility map, bad options.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "hnav/core/error.hpp"
@@ -60,24 +62,32 @@ void expectMonotone(const LoopResult& r) {
 }
 
 // The loop on the GPU where there is one, else on the CPU references: ≥ 95 % of the observable texels, the door
-// opened on the way, and about half the target not observable at all (its bottom and back).
+// opened on the way, and about half the target not observable at all (its bottom and back). With a state margin
+// of 0.3 the door moves twice at most (open, close); without the margin rule it moves 4 times at these sizes.
 TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
   const scene::Scene scene = scene::loadScene(path);
-  const LoopResult r = runLoop(scene, testOptions(), context, true);
+  NbvOptions options = testOptions();
+  options.state_margin = 0.3;
+  const LoopResult r = runLoop(scene, options, context, true);
   ASSERT_FALSE(r.steps.empty());
   bool opened = false;
   for (const NbvStep& s : r.steps) opened = opened || (s.articulation == 0 && s.p == 1.0);
   EXPECT_TRUE(opened) << "the target is inside the cupboard: some view opens the door";
+  int moves = r.steps[0].articulation >= 0 ? 1 : 0;
+  for (std::size_t i = 1; i < r.steps.size(); ++i) moves += r.steps[i].state.p != r.steps[i - 1].state.p ? 1 : 0;
+  EXPECT_LE(moves, 2) << "door moves";
   EXPECT_GE(r.coverage, 0.95);
   EXPECT_GT(r.observable.fraction(), 0.35);
   EXPECT_LT(r.observable.fraction(), 0.75);
   expectMonotone(r);
 }
 
-// A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what is observable.
+// A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what
+// is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor; with the plain U,
+// gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
 TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
@@ -95,12 +105,15 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   EXPECT_TRUE(opened);
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GE(r.coverage, 0.95);
+  const auto to95 = std::find_if(r.coverages.begin(), r.coverages.end(), [](double c) { return c >= 0.95; });
+  EXPECT_LE(to95 - r.coverages.begin() + 1, 10) << "steps to 95 % of the observable texels";
   expectMonotone(r);
 }
 
-// When no ranked view gains, the loop looks from where unseen observable texels were found visible instead of
-// stopping. On the kitchen of `hnav scene generate --kind kitchen --no-textures --seed 3` (tuning set) the ranked
-// views alone stop at 80 % of the observable texels (at these sizes); the fallback takes the loop to ≥ 95 %.
+// When no ranked view gains (or none reaches the gain floor), the loop looks from where unseen observable texels
+// were found visible instead of stopping. On the kitchen of `hnav scene generate --kind kitchen --no-textures --seed
+// 3` (tuning set) the fallback first steps in below 90 % of the observable texels (at these sizes) and takes the
+// loop to ≥ 95 %.
 TEST(NbvPlanner, FallsBackToViewsOfUnseenObservableTexels) {
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
@@ -194,6 +207,12 @@ TEST(NbvPlanner, RejectsBadOptionsAndScenes) {
   EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
   o = testOptions();
   o.candidates.positions = {1.5};
+  EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
+  o = testOptions();
+  o.gain_floor = 1.5;
+  EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
+  o = testOptions();
+  o.state_margin = std::nan("");
   EXPECT_THROW(NbvPlanner(kitchen, o, nullptr), InputError);
   scene::Scene bare = kitchen;
   bare.semantic.regions_of_interest.clear();
