@@ -254,9 +254,9 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
           if (!applyBounds(node)) return NodeResult::kPruned;
           continue;
         }
-        // Closed only on a checked certificate; without one the search cannot claim optimality. CLP gives no
-        // ray (or a weak one) when its primal simplex found the infeasibility: the dual simplex from a slack basis
-        // is asked once more before the search gives up.
+        // Closed only on a checked certificate; without one the search cannot claim optimality. CLP sometimes
+        // declares a node infeasible with no ray (or one too weak for the check): the dual simplex from a slack
+        // basis is asked once more before the search gives up.
         if (!infeasibilityProved() && !(resolveFromSlackBasis() && infeasibilityProved())) {
           failed_ = true;
           return NodeResult::kFailed;
