@@ -203,11 +203,9 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.strong_sets = 10;
     bc.strong_iterations = 15;
     bc.strong_max_depth = 30;
-    // Padberg–Rao blossoms and path-tooth combs at every depth, not only at the root, and the product of the
-    // children's gains as the strong-branching score: 5× fewer nodes on the uniform tuning instances, and pr76
-    // no slower (docs/benchmarks.md, "Tree size", issue 20).
-    bc.exact_blossom_max_depth = std::numeric_limits<int>::max();
-    bc.strong_product = true;
+    // Padberg–Rao below the root (`exact_blossom_max_depth`) and the product rule (`strong_product`) shrink the
+    // trees 3–5× but cost more CPU than they save in total (tuning 268.0 against 280.6 s): left off
+    // (docs/benchmarks.md, "Tree size", issue 20).
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);
