@@ -71,6 +71,11 @@ std::vector<Slot> slotsOf(const InstructionMdp& mdp, const Instruction& in) {
     const int degree = (t == 1 || t == 4) ? 1 : (t == 3 || t == 6) ? 2 : 0;
     s.push_back({SlotKind::kTurn, -1, isLeft(in.turn) ? 1 : -1, degree, 0.0, in.turn_frame != TurnFrame::kCardinal});
   }
+  if (in.isDoubleTurn()) {  // the second turn of "turn right and then immediately left"
+    const int t = static_cast<int>(in.then_turn);
+    const int degree = (t == 1 || t == 4) ? 1 : (t == 3 || t == 6) ? 2 : 0;
+    s.push_back({SlotKind::kTurn, -1, isLeft(in.then_turn) ? 1 : -1, degree, 0.0, true});
+  }
   if (!goal && in.turn == TurnDirection::kStraight) s.push_back({SlotKind::kStraightEnd, -1, 0, 0, 0.0, false});
   if (goal) s.push_back({SlotKind::kGoal, -1, 0, 0, 0.0, false});
   s.push_back({SlotKind::kLength, -1, 0, 0, pts[in.to].along_m - pts[in.from].along_m, false});

@@ -301,6 +301,38 @@ bool destinationEnd(const WalkingMap& map, const Route& route, const Instruction
   return true;
 }
 
+// A double turn: from the first turn's junction `end` (arrived on `arrival`), takes the first turn (by its direction
+// alone) and walks on to the next junction a stranger notices, within double_turn_max_m; `end` and `arrival` then
+// describe that junction. Returns false when that already decides `result`.
+bool secondTurnJunction(const WalkingMap& map, const Route& route, const Instruction& in,
+                        const RecipientOptions& recipient, int& end, int& arrival, FollowResult& result) {
+  Instruction first = in;
+  first.then_turn = TurnDirection::kStraight;
+  first.name_out = first.category_out = false;
+  Walker walker{map, route, first, route.points.back().edge_in, recipient, {}};
+  int e = walker.chooseTurn(end, arrival);
+  if (e < 0) {
+    result.reason = walker.reason;
+    return false;
+  }
+  int v = end;
+  double walked = 0.0;
+  for (std::size_t guard = 0; guard < map.edges().size() + 1; ++guard) {
+    const StreetWalk w = walkToIntersection(map, v, e, route.points.back().edge_in);
+    walked += w.length_m;
+    if (w.reached_goal_edge || map.degree(w.node) == 1 || walked > recipient.double_turn_max_m + 0.5) break;
+    v = w.node, e = w.arrival_edge;
+    if (perceivedJunction(map, v, e, -1, recipient)) {
+      end = v, arrival = e;
+      return true;
+    }
+    e = straightContinuation(map, v, e, 15.0, recipient);
+    if (e < 0) break;
+  }
+  result.reason = "no junction for the second turn close after the first";
+  return false;
+}
+
 }  // namespace
 
 FollowResult followInstruction(const WalkingMap& map, const Route& route, const Instruction& in,
@@ -338,9 +370,13 @@ FollowResult followInstruction(const WalkingMap& map, const Route& route, const 
     result.reason = "stopped before the goal";
     return result;
   }
-  const int turn = walker.chooseTurn(end, arrival);
+  if (in.isDoubleTurn() && !secondTurnJunction(map, route, in, recipient, end, arrival, result)) return result;
+  Instruction told = in;
+  if (in.isDoubleTurn()) told.turn = in.then_turn;
+  Walker last{map, route, told, route.points.back().edge_in, recipient, {}};
+  const int turn = last.chooseTurn(end, arrival);
   if (turn < 0) {
-    result.reason = walker.reason;
+    result.reason = last.reason;
     return result;
   }
   const DecisionPoint& target = route.points[in.to];

@@ -6,7 +6,7 @@ int Instruction::slots() const {
   int n = 1;  // the movement itself
   if (anchor != Anchor::kNext && anchor != Anchor::kGoal) ++n;
   n += static_cast<int>(name_out) + static_cast<int>(category_out) + static_cast<int>(name_along);
-  n += static_cast<int>(follow_path);
+  n += static_cast<int>(follow_path) + static_cast<int>(isDoubleTurn());
   n += static_cast<int>(side_pick != 0) + static_cast<int>(ordinal != 0);
   n += static_cast<int>(passing_landmark >= 0) + static_cast<int>(heading_landmark >= 0);
   n += static_cast<int>(start_frame != StartFrame::kNone);
@@ -77,6 +77,7 @@ nlohmann::json Instruction::toJson() const {
   if (ordinal != 0) j["ordinal"] = ordinal;
   if (ways_side_by_side) j["ways_side_by_side"] = true;
   if (follow_path) j["follow_path"] = true;
+  if (isDoubleTurn()) j["then_turn"] = turnDirectionName(then_turn);
   return j;
 }
 

@@ -66,6 +66,7 @@ class MdpBuilder {
     mdp_.feature_begin_.push_back(0);
     for (int i = 0; i + 1 < n; ++i) {
       for (int j = i + 1; j < n; ++j) addPair(i, j);
+      for (int j = i + 1; j + 2 < n; ++j) addDoubleTurns(i, j);
       // Nothing else leaves here: a far salient landmark as intermediate goal before an ambiguous fallback.
       if (static_cast<int>(mdp_.actions_.size()) == mdp_.state_begin_.back()) {
         far_destinations_ = true;
@@ -110,6 +111,44 @@ class MdpBuilder {
       if (!analysis_.points[k].path_continues || route_.points[k].category_out != StreetCategory::kFootway) return false;
     }
     return true;
+  }
+
+  // Whether the route turns at j and then again at j + 1, the very next junction a stranger notices, close enough
+  // to tell both turns in one sentence; each turn picked by its direction alone.
+  bool jogAt(int j) const {
+    const double max_m = options_.recipient.double_turn_max_m;
+    const PointAnalysis& first = analysis_.points[j];
+    const PointAnalysis& second = analysis_.points[j + 1];
+    return max_m > 0.0 && route_.points[j + 1].along_m - route_.points[j].along_m <= max_m && first.egocentric_ok &&
+           second.egocentric_ok && second.perceived && first.turn != TurnDirection::kStraight &&
+           second.turn != TurnDirection::kStraight;
+  }
+
+  // "Turn right and then immediately left" from i: an instruction to j + 1 whose anchor finds j (the anchors of
+  // a plain instruction to j that end in a turn phrase), the street named, if at all, the one at j + 1.
+  void addDoubleTurns(int i, int j) {
+    if (!jogAt(j)) return;
+    bool chunk_ok = true;
+    for (int k = i + 1; k < j && chunk_ok; ++k) chunk_ok = analysis_.points[k].continues;
+    const DecisionPoint& second = route_.points[j + 1];
+    for (const AnchorChoice& a : anchors_.find(i, j, chunk_ok, false)) {
+      if (a.anchor == Anchor::kSideCounter || a.anchor == Anchor::kTimes || a.anchor == Anchor::kDestination ||
+          a.anchor == Anchor::kGoal) {
+        continue;
+      }
+      const Frame frame{TurnFrame::kEgocentric, -1, false, false};
+      for (const Start& s : startFrames(i, a)) {
+        for (int name = 0; name <= (second.street_out >= 0 ? 1 : 0); ++name) {
+          Instruction in = variant(i, j, a, frame, false, false, Extra{}, s, false);
+          in.to = j + 1;
+          in.then_turn = analysis_.points[j + 1].turn;
+          in.name_out = name == 1;
+          in.out_street = second.street_out;
+          in.out_category = second.category_out;
+          emit(in);
+        }
+      }
+    }
   }
 
   // One way of giving the turn at j.
@@ -326,6 +365,7 @@ class MdpBuilder {
     const auto& pts = route_.points;
     const DecisionPoint& pi = pts[in.from];
     const DecisionPoint& pj = pts[in.to];
+    const DecisionPoint& pa = pts[in.anchorPoint()];
     const auto& lms = map_.landmarks();
     auto& f = mdp_.features_;
     auto put = [&](int k, double v) {
@@ -364,8 +404,8 @@ class MdpBuilder {
     double lm_refs = 0, lm_dist = 0, lm_sal = 0;
     if (in.anchor_landmark >= 0) {
       const Landmark& l = lms[in.anchor_landmark];
-      lm_refs += 1, lm_sal += l.saliency, lm_dist += (l.position - pj.position).norm() / 100.0;
-      put(kLandmarkAhead + landmarkDirection(pj.position, pj.heading_in, l.position), 1.0);
+      lm_refs += 1, lm_sal += l.saliency, lm_dist += (l.position - pa.position).norm() / 100.0;
+      put(kLandmarkAhead + landmarkDirection(pa.position, pa.heading_in, l.position), 1.0);
     }
     if (in.passing_landmark >= 0) {
       const Landmark& l = lms[in.passing_landmark];

@@ -149,6 +149,12 @@ constexpr Template kTemplates[] = {
   {"turn_gentlest", "take the gentlest turning to the {side}"}, {"turn_gentlest", "take the gentlest way off to the {side}"},
   {"turn_ordinal", "take the {nth} way from the {side}"}, {"turn_ordinal", "take the {nth} way counting from the {side}"},
   {"turn_side_by_side", "take the {nth} of the paths side by side, counting from the {side}"},
+  // A double turn: the first turn phrase, then the second turn at the very next junction.
+  {"double_turn", "{first} and then immediately {second}"}, {"double_turn", "{first}, then straight away {second}"},
+  {"double_turn", "{first} and right after that {second}"}, {"double_turn", "{first} and at once {second} again"},
+  {"double_turn", "{first}, and straight after that {second}"},
+  {"then_left", "left"}, {"then_right", "right"}, {"then_slight_left", "bear left"}, {"then_slight_right", "bear right"},
+  {"then_sharp_left", "sharp left"}, {"then_sharp_right", "sharp right"},
   // Naming the street or category turned into.
   {"onto_street", "onto {S}"}, {"onto_street", "into {S}"}, {"onto_street", "on to {S}"},
   {"onto_category", "onto the {C}"}, {"onto_category", "into the {C}"}, {"onto_category", "on to the {C}"},
@@ -189,8 +195,18 @@ class Renderer {
 
   // A template of `key`, never the one this key used last; with `street_first`, only those naming the street
   // before the turn phrase (so that "it" can refer back to it).
-  int pick(const std::string& key, std::vector<int>& used, bool street_first = false) {
+  // With `turn_last`, only those ending in the turn phrase after a comma or "and" (a double turn is said last,
+  // with no "then" before it).
+  int pick(const std::string& key, std::vector<int>& used, bool street_first = false, bool turn_last = false) {
     std::vector<int> options = by_key_.at(key);
+    if (turn_last) {
+      std::vector<int> last = options;
+      std::erase_if(last, [](int t) {
+        const std::string_view text = kTemplates[t].text;
+        return !(text.ends_with(", {turn}.") || text.ends_with(" and {turn}.")) || text.ends_with("then {turn}.");
+      });
+      if (!last.empty()) options = last;
+    }
     if (street_first) {
       std::vector<int> first = options;
       std::erase_if(first, [](int t) {
@@ -297,6 +313,14 @@ class Renderer {
       replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
       replaceAll(turn, "{nth}", std::string(ordinal(std::abs(in.ordinal))));
       replaceAll(turn, "{side}", in.ordinal != 0 ? (in.ordinal > 0 ? "left" : "right") : isLeft(in.turn) ? "left" : "right");
+      if (in.isDoubleTurn()) {
+        std::string both = kTemplates[pick("double_turn", used)].text;
+        replaceAll(both, "{first}", turn);
+        replaceAll(both, "{second}", kTemplates[pick("then_" + std::string(turnDirectionName(in.then_turn)), used)].text);
+        // "… and at once left again" only for a second turn to the same side.
+        if (isLeft(in.then_turn) != isLeft(in.turn)) replaceAll(both, " again", "");
+        turn = both;
+      }
       if (anchor_names_out || along_names_out) {
         turn += " " + std::string(kTemplates[pick(anchor_names_out ? "onto_it" : "stay_on_it", used)].text);
       } else if (in.name_out && in.out_street >= 0) {
@@ -333,7 +357,7 @@ class Renderer {
         break;
     }
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
-    std::string core = capitalize(fill(pick(key, used, anchor_names_out), in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
+    std::string core = capitalize(fill(pick(key, used, anchor_names_out, in.isDoubleTurn()), in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();

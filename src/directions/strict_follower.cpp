@@ -154,7 +154,8 @@ class Stranger : StrangerSight {
   bool execute();
   bool startDirection(int& edge_end, double& first_m);
   bool atAnchor(int& side_seen, int& junctions, int& turns);
-  int chooseTurn();
+  int chooseTurn(const Instruction& in);
+  int secondTurn(int first_edge);
   bool finishAtGoal();
   bool targetInSight(const Eigen::Vector2d& from, int landmark) const {
     return (map_.landmarks()[landmark].position - from).norm() <= o_.visible_target_m + o_.line_of_sight_m;
@@ -266,8 +267,7 @@ bool Stranger::atAnchor(int& side_seen, int& junctions, int& turns) {
 }
 
 // The branch the instruction's turn picks at the stand, −1 when none or several fit.
-int Stranger::chooseTurn() {
-  const Instruction& in = *in_;
+int Stranger::chooseTurn(const Instruction& in) {
   const int v = here_.node, a = here_.edge;
   const bool filtered = in.name_out || in.category_out;
   if (in.turn_frame == TurnFrame::kEgocentric && in.turn == TurnDirection::kStraight && !filtered && in.ordinal == 0) {
@@ -330,6 +330,38 @@ int Stranger::chooseTurn() {
   return fits == 1 ? chosen : -1;
 }
 
+// A double turn, its first turn taken onto `first_edge`: walks on (along the natural way through junctions it does
+// not notice) to the very next junction it notices and returns the branch the second turn picks there; −1 (after
+// stop()) when that junction is more than double_turn_max_m on or the turn picks none.
+int Stranger::secondTurn(int first_edge) {
+  const double start_m = walked_;
+  int from = here_.node, edge = first_edge;
+  const char* why = nullptr;
+  for (std::size_t guard = 0; guard <= map_.edges().size() && why == nullptr; ++guard) {
+    if (!advance(from, edge, -1.0)) {
+      why = "walked onto the goal's street before the second turn";
+    } else if (walked_ - start_m > o_.double_turn_max_m + 0.5) {
+      why = "no junction close after the first turn";
+    } else if (map_.degree(here_.node) == 1) {
+      why = "reached a dead end before the second turn";
+    } else if (isJunction(here_.node, here_.edge)) {
+      break;
+    } else if ((edge = natural(here_.node, here_.edge)) < 0) {
+      why = "no natural way on before the second turn";
+    }
+    from = here_.node;
+  }
+  if (why != nullptr) {
+    stop(why);
+    return -1;
+  }
+  Instruction second = *in_;
+  second.turn = in_->then_turn;
+  const int next = chooseTurn(second);
+  if (next < 0) stop(fits_ == 0 ? "no street in the direction of the second turn" : "several streets for the second turn");
+  return next;
+}
+
 // The last instruction: it must describe the goal the walker reached (a landmark near it, a distance close to it).
 bool Stranger::finishAtGoal() {
   const Instruction& in = *in_;
@@ -362,6 +394,7 @@ bool Stranger::execute() {
   if (in.name_along && in.along_street >= 0 && map_.edges()[edge].street != in.along_street) {
     return stop("told to follow a street it is not on");
   }
+  if (in.isDoubleTurn() && !(o_.double_turn_max_m > 0.0)) return stop("told a double turn, which it does not do");
   if (in.follow_path && (!o_.follow_path || map_.edges()[edge].category != StreetCategory::kFootway)) {
     return stop(o_.follow_path ? "told to follow the path, not on one" : "told to follow the path, which it does not do");
   }
@@ -387,10 +420,13 @@ bool Stranger::execute() {
     }
     int next = -1;
     if (end) {
-      next = chooseTurn();
+      Instruction first = in;  // a double turn names the street at its second junction only
+      first.name_out = first.category_out = false;
+      next = chooseTurn(in.isDoubleTurn() ? first : in);
       if (next < 0) {
         return stop(fits_ == 0 ? "no street in the direction told" : "several streets in the direction told");
       }
+      if (in.isDoubleTurn() && (next = secondTurn(next)) < 0) return false;
       if (in.name_out && in.out_street >= 0 && map_.edges()[here_.edge].street == in.out_street) {
         ++result_.turn_onto_current;
       }

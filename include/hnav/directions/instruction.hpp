@@ -82,6 +82,10 @@ struct Instruction {
   /// "Follow the path" from `from`: on footways the stranger keeps to the path through junctions where nothing
   /// else is said (pathContinuation, RecipientOptions::follow_path).
   bool follow_path = false;
+  /// A double turn ("turn right and then immediately left"): the anchor and `turn` are told at decision point
+  /// `to` − 1, and `then_turn` at `to`, the very next junction, at most RecipientOptions::double_turn_max_m on;
+  /// the street naming (`name_out`, `category_out`) is that of `to`. kStraight: a single turn.
+  TurnDirection then_turn = TurnDirection::kStraight;
   int out_street = -1;         ///< the street left on at `to` (said when name_out)
   StreetCategory out_category = StreetCategory::kFootway;  ///< its category (said when category_out)
   int along_street = -1;       ///< the street followed from `from` (said when name_along)
@@ -91,6 +95,10 @@ struct Instruction {
 
   /// Pieces of information the recipient must remember (Mark's slots, ch. 2.3.3).
   int slots() const;
+  /// Whether this is a double turn (then_turn set).
+  bool isDoubleTurn() const { return then_turn != TurnDirection::kStraight; }
+  /// The decision point the anchor and `turn` describe: `to`, or `to` − 1 for a double turn.
+  int anchorPoint() const { return isDoubleTurn() ? to - 1 : to; }
   nlohmann::json toJson() const;
 };
 

@@ -67,6 +67,10 @@ struct RecipientOptions {
   double path_margin_deg = 25.0;
   /// Whether such instructions are offered (the MDP) and understood (the strict follower). Off: never said.
   bool follow_path = true;
+  /// A double turn ("turn right and then immediately left", Instruction::then_turn) is offered and understood when
+  /// the second turn is at the very next junction the stranger notices, at most this far past the first one
+  /// (a jog: two turns a few metres apart, told as one). 0: never said.
+  double double_turn_max_m = 20.0;
   /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
   /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.
   bool ignore_minor_branches = true;
