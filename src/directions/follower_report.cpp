@@ -100,7 +100,9 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
     if (in.anchor_landmark < 0 || in.to == goal) continue;
     if (in.anchor != Anchor::kLandmark && in.anchor != Anchor::kDestination) continue;
     ++s.landmark_cues;
-    const double dist = (map.landmarks()[in.anchor_landmark].position - route.points[in.to].position).norm();
+    // A double turn's landmark cues its first turn, one decision point before `to`.
+    const double dist =
+        (map.landmarks()[in.anchor_landmark].position - route.points[in.anchorPoint()].position).norm();
     if (dist <= o.recipient.landmark_cue_m) ++s.landmark_cues_near;
   }
   s.turn_onto_current += countTurnsOntoCurrentStreet(map, route, d);
