@@ -52,6 +52,8 @@ class BranchAndCut {
   void purgeRows();
   bool applyBounds(const SearchNode& node);
   bool solveLp();
+  /// Re-solves the node's LP with the dual simplex from a slack basis; true if CLP finds it infeasible again.
+  bool resolveFromSlackBasis();
   // safe_bound.cpp
   /// Rigorous lower bound B(y) of the node from the current LP duals (LP units); the negative reduced costs of
   /// edges outside the LP into *negatives, all reduced costs into *rc (root fixing), when given.
@@ -100,6 +102,9 @@ class BranchAndCut {
   std::vector<double> magnitude_scratch_;  ///< dualBound's per-node magnitudes (kept to reuse the storage)
   long nodes_ = 0;
   long cuts_ = 0;
+  double lp_seconds_ = 0.0;          ///< profile: CPU seconds of node LP solves
+  double separation_seconds_ = 0.0;  ///< profile: CPU seconds of separation
+  double strong_seconds_ = 0.0;      ///< profile: CPU seconds of strong branching
   long eliminated_count_ = 0;
   bool failed_ = false;
 };
