@@ -63,6 +63,12 @@ void bindExploreOptions(py::module_& m) {
       .field("replan_period_s", &T::replan_period_s, "Also re-plan at this period (0: never)")
       .field("commit_to_target", &T::commit_to_target, "A re-plan keeps the node the robot heads for")
       .field("replan_in_background", &T::replan_in_background, "Periodic re-plans are solved on a worker thread")
+      .field("passing_detour_m", &T::passing_detour_m, "Explore a later node's frontier now within this detour, m")
+      .field("release_blocked_target", &T::release_blocked_target, "A blocked edge releases the committed node")
+      .field("map_metric_band_m", &T::map_metric_band_m, "Unknown counts free only this near the sketch, m (0: off)")
+      .field("correction_batch_s", &T::correction_batch_s, "Edge corrections within this many s share a re-plan")
+      .field("greedy_fallback_ratio", &T::greedy_fallback_ratio, "Take greedy's pick beyond this detour ratio (0: off)")
+      .field("greedy_fallback_floor_m", &T::greedy_fallback_floor_m, "The fallback measures against at least this, m")
       .finish();
 }
 

@@ -66,6 +66,11 @@ def test_options_change_the_run(building, runs):
     tour_options = hnav.explore.TourOptions(alpha4=0.0, tour_direction="nearer-first")
     assert tour_options.to_dict()["tour_direction"] == "nearer-first"
     assert hnav.explore.run(plan, graph, start, tour_options=tour_options).success
+    defaults = hnav.explore.TourOptions().to_dict()  # the library's defaults, not copies of them
+    assert defaults["map_metric_band_m"] == 3.0 and defaults["correction_batch_s"] == 60.0
+    assert defaults["greedy_fallback_ratio"] == 0.0 and defaults["release_blocked_target"] is True
+    with pytest.raises(hnav.InputError):
+        hnav.explore.run(plan, graph, start, tour_options=hnav.explore.TourOptions(greedy_fallback_ratio=0.5))
 
 
 def test_bench_statistics_are_those_of_its_runs(building):
