@@ -306,6 +306,10 @@ bool destinationEnd(const WalkingMap& map, const Route& route, const Instruction
 // describe that junction. Returns false when that already decides `result`.
 bool secondTurnJunction(const WalkingMap& map, const Route& route, const Instruction& in,
                         const RecipientOptions& recipient, int& end, int& arrival, FollowResult& result) {
+  if (recipient.double_turn_max_m <= 0.0) {
+    result.reason = "double turns are off (double_turn_max_m = 0)";
+    return false;
+  }
   Instruction first = in;
   first.then_turn = TurnDirection::kStraight;
   first.name_out = first.category_out = false;

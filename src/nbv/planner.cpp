@@ -330,9 +330,10 @@ std::optional<NbvStep> NbvPlanner::step() {
   return std::move(s.best);
 }
 
-// The fallback of a step in which no ranked view reaches the gain floor: views from the witnesses of unseen observable texels,
-// looking at the texel, in the loop's candidate state that moves the witness's objects (from the current state)
-// and in the witness's own state; checked in batches of `fallback_views`, cheapest first, until one gains.
+// The fallback of a step in which no ranked view reaches the gain floor: views from the witnesses of unseen
+// observable texels, looking at the texel, in the loop's candidate state that moves the witness's objects (from
+// the current state) and in the witness's own state; checked in batches of `fallback_views`, cheapest first,
+// until one reaches the floor — all of them when none does (the best smaller view is then the step's choice).
 void NbvPlanner::Impl::fallback(Search& s) {
   if (!options.fallback || !observable) return;
   const TexelObservations seen = backend->observations();

@@ -172,8 +172,10 @@ bool BranchAndCut::solveLp() {
 }
 
 bool BranchAndCut::resolveFromSlackBasis() {
+  const Stopwatch watch;
   lp_.allSlackBasis(true);
   lp_.dual();
+  lp_seconds_ += watch.cpuSeconds();
   return lp_.isProvenPrimalInfeasible();
 }
 
@@ -249,23 +251,34 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
   for (int round = 0;; ++round) {
     if (timeUp()) return NodeResult::kTimeUp;
     if (!solveLp()) {
-      if (lp_.isProvenPrimalInfeasible()) {
-        if (expandColumns()) {
-          if (!applyBounds(node)) return NodeResult::kPruned;
-          continue;
-        }
-        // Closed only on a checked certificate; without one the search cannot claim optimality. CLP sometimes
-        // declares a node infeasible with no ray (or one too weak for the check): the dual simplex from a slack
-        // basis is asked once more before the search gives up.
-        if (!infeasibilityProved() && !(resolveFromSlackBasis() && infeasibilityProved())) {
+      if (!lp_.isProvenPrimalInfeasible()) {
+        failed_ = true;
+        return NodeResult::kFailed;
+      }
+      if (expandColumns()) {
+        if (!applyBounds(node)) return NodeResult::kPruned;
+        continue;
+      }
+      // Closed only on a checked certificate; without one the search cannot claim optimality. CLP sometimes
+      // declares a node infeasible with no ray (or one too weak for the check): the dual simplex from a slack
+      // basis is asked once more. Should it find the LP optimal after all, the node goes on with that solution
+      // (its bound is made rigorous below like any other); otherwise the search gives up.
+      bool closed = infeasibilityProved();
+      if (!closed && resolveFromSlackBasis()) {
+        closed = infeasibilityProved();
+        if (!closed) {
           failed_ = true;
           return NodeResult::kFailed;
         }
+      }
+      if (closed) {
         node.bound = std::numeric_limits<double>::infinity();
         return NodeResult::kPruned;
       }
-      failed_ = true;
-      return NodeResult::kFailed;
+      if (!lp_.isProvenOptimal()) {
+        failed_ = true;
+        return NodeResult::kFailed;
+      }
     }
     std::vector<std::pair<double, std::size_t>> negatives;
     const bool at_root = node.depth == 0;

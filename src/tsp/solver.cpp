@@ -203,8 +203,8 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.strong_sets = 10;
     bc.strong_iterations = 15;
     bc.strong_max_depth = 30;
-    // Padberg–Rao below the root (`exact_blossom_max_depth`) and the product rule (`strong_product`) shrink the
-    // trees 3–5× but cost more CPU than they save in total (tuning 268.0 against 280.6 s): left off
+    // Padberg–Rao below the root (`exact_blossom_max_depth`) and the product rule (`strong_product`) stay off:
+    // they shrink the trees 3–5× but the rows they add cost more CPU than the smaller trees save
     // (docs/benchmarks.md, "Tree size", issue 20).
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);

@@ -1,7 +1,7 @@
 // Double turns (RecipientOptions::double_turn_max_m, Instruction::then_turn): where the route turns right at one
 // junction and left at the very next, a few metres on, one sentence tells both ("turn right and then immediately
 // left") — in the MDP's valid actions, the shared-rule follower and the strict follower alike. Without the rule
-// (the code before it) every jog costs two sentences: no instruction spans both turns.
+// (double_turn_max_m = 0) every jog costs two sentences: no instruction spans both turns.
 
 #include <cmath>
 #include <string>
@@ -62,7 +62,7 @@ TEST(DoubleTurn, OneInstructionSpansTwoTurnsTenMetresApart) {
   const Route route = jogRoute(map, 10.0);
   ASSERT_EQ(route.points.size(), 4u);  // start, A, B, goal
   const InstructionMdp mdp = InstructionMdp::build(map, route);
-  // Fails on the code before the rule: the two turns needed an instruction each.
+  // Without the rule the two turns need an instruction each, and this is empty.
   const std::vector<Instruction> both = spanningBoth(mdp);
   ASSERT_FALSE(both.empty());
   for (const Instruction& in : both) {
@@ -106,6 +106,8 @@ TEST(DoubleTurn, StrictFollowerTakesTheSecondTurnAtTheVeryNextJunction) {
   RecipientOptions off;
   off.double_turn_max_m = 0.0;
   EXPECT_FALSE(followStrictly(map, route, toldJog(), off).reached);
+  EXPECT_TRUE(followDescription(map, route, toldJog()).ok);
+  EXPECT_FALSE(followDescription(map, route, toldJog(), off).ok);  // both followers: off means off
   // 30 m on is not "immediately": the stranger gives up rather than turn at a junction farther off.
   const WalkingMap far = jog(30.0);
   const StrictFollowResult late = followStrictly(far, jogRoute(far, 30.0), toldJog());

@@ -1,7 +1,9 @@
 // "Follow the path" (RecipientOptions::follow_path): where a park footway bends at a junction more than a stranger's
 // straight default allows, but bends clearly least of the ways there, one instruction takes the stranger through —
-// in the MDP's valid actions, the shared-rule follower and the strict follower alike. Without the rule (the code
-// before it) the MDP has no instruction across such a junction and every bend costs a sentence.
+// in the MDP's valid actions, the shared-rule follower and the strict follower alike. Without the rule the MDP
+// has no instruction across such a junction and every bend costs a sentence.
+
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -68,7 +70,7 @@ TEST(FollowPath, OneInstructionAcrossTheBendThatEveryFollowerWalks) {
   const Route route = bendRoute(map, 45.0);
   ASSERT_EQ(route.points.size(), 3u);  // start, A, goal
   const InstructionMdp mdp = InstructionMdp::build(map, route);
-  // Fails on the code before the rule: the bend at A needed an instruction of its own.
+  // Without the rule the bend at A needs an instruction of its own, and this is false.
   ASSERT_TRUE(oneInstructionAcross(mdp));
   const auto [begin, end] = mdp.actionsFrom(0);
   for (int a = begin; a < end; ++a) {

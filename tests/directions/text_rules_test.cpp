@@ -257,8 +257,8 @@ TEST(TextRules, RepeatFilterDropsTheStreetALandmarkNamesAlready) {
 
 // "Turn right at Oak Street. / You pass Oak Street on your left." (a stop of the street's name, tuning seed 102's
 // "Fork left when you get to Boulevard des Moulins. / You pass Boulevard des Moulins on your left."): the later
-// sentence leaves the stop unsaid and the earlier keeps its anchor. Before the passing-landmark step the filter
-// kept the stop and re-anchored the earlier sentence.
+// sentence leaves the stop unsaid and the earlier keeps its anchor (a filter that kept the stop would re-anchor the
+// earlier sentence instead).
 TEST(TextRules, RepeatFilterDropsAPassingLandmarkNamedJustBefore) {
   const OakCorner c;
   const WalkingMap map = c.withOakStreetStop(Eigen::Vector2d(60.0, 6.0));
