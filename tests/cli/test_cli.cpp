@@ -216,6 +216,15 @@ TEST(CliExplore, RunWritesResultPictureAndFrames) {
   const CliResult no_out = runCli(base + " --frames 5", dir.path());
   EXPECT_EQ(no_out.exit_code, 1);
   EXPECT_NE(no_out.err.find("--frames"), std::string::npos);
+  // --node-noise perturbs the graph from --seed: the same seed gives the same run; a negative sigma is bad input.
+  const CliResult noisy1 = runCli(base + " --node-noise 1 --seed 3 --json", dir.path());
+  const CliResult noisy2 = runCli(base + " --node-noise 1 --seed 3 --json", dir.path());
+  ASSERT_EQ(noisy1.exit_code, 0) << noisy1.err;
+  ASSERT_EQ(noisy2.exit_code, 0) << noisy2.err;
+  EXPECT_EQ(nlohmann::json::parse(noisy1.out).at("travelled_m"), nlohmann::json::parse(noisy2.out).at("travelled_m"));
+  const CliResult negative = runCli(base + " --node-noise -1", dir.path());
+  EXPECT_NE(negative.exit_code, 0);
+  EXPECT_NE(negative.err.find("--node-noise"), std::string::npos) << negative.err;
 }
 
 }  // namespace
@@ -241,6 +250,13 @@ TEST(CliExplore, BenchSuiteSmokeRun) {
   EXPECT_EQ(result.at("pooled").at("runs"), 3);
   EXPECT_GE(result.at("pooled").at("explored_fraction_min").get<double>(), 0.99);
   EXPECT_TRUE(result.at("targets").contains("maps_better_share"));
+  for (const nlohmann::json& map : result.at("maps")) {
+    for (const nlohmann::json& r : map.at("runs")) {
+      EXPECT_LE(r.at("reversals").get<int>(), r.at("replans").get<int>());  // a reversal is one kind of re-plan
+      EXPECT_GE(r.at("revisits").get<int>(), 0);
+      EXPECT_GE(r.at("corrected_edges").get<int>(), 0);
+    }
+  }
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "suite" / "suite.md"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "suite" / "building_2.graph.yaml"));
   const hnav::testing::CliResult bad = hnav::testing::runCli("explore bench-suite --threads 0", dir.path());
