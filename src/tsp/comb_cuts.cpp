@@ -27,21 +27,12 @@ void separateBlossomsGomoryHu(int n, const std::vector<std::pair<int, int>>& edg
     graph.push_back({edges[j].first, edges[j].second, std::max(0.0, std::min(x[j], 1.0 - x[j]))});
   }
   const CutTree tree = gomoryHuTree(n, graph);
-  std::vector<std::vector<int>> children(n);
-  for (int v = 1; v < n; ++v) children[tree.parent[v]].push_back(v);
+  const std::vector<std::vector<int>> children = cutTreeChildren(tree);
   std::set<std::vector<int>> seen;
   std::vector<char> side(n);
-  std::vector<int> stack;
   for (int v = 1; v < n; ++v) {
     if (tree.value[v] >= 1.0 - kViolation) continue;
-    std::fill(side.begin(), side.end(), 0);
-    stack.assign(1, v);
-    while (!stack.empty()) {
-      const int a = stack.back();
-      stack.pop_back();
-      side[a] = 1;
-      for (int c : children[a]) stack.push_back(c);
-    }
+    markSubtree(children, v, side);
     std::vector<int> teeth;
     double value = 0.0;
     int flip = -1;

@@ -52,6 +52,23 @@ CutSet makeCutSet(int n, std::vector<int> nodes) {
   return s;
 }
 
+std::vector<std::vector<int>> cutTreeChildren(const CutTree& tree) {
+  std::vector<std::vector<int>> children(tree.parent.size());
+  for (std::size_t v = 1; v < tree.parent.size(); ++v) children[tree.parent[v]].push_back(static_cast<int>(v));
+  return children;
+}
+
+void markSubtree(const std::vector<std::vector<int>>& children, int v, std::vector<char>& side) {
+  side.assign(children.size(), 0);
+  std::vector<int> stack{v};
+  while (!stack.empty()) {
+    const int a = stack.back();
+    stack.pop_back();
+    side[a] = 1;
+    for (int c : children[a]) stack.push_back(c);
+  }
+}
+
 std::vector<CutRow> separateSubtourCuts(int n, const std::vector<std::pair<int, int>>& edges, const double* x) {
   std::vector<CutRow> out;
   const int ncols = static_cast<int>(edges.size());
@@ -119,8 +136,7 @@ void separateBlossomsExact(int n, const std::vector<std::pair<int, int>>& edges,
     odd[v] ^= 1;
   }
   const CutTree tree = gomoryHuTree(big, gadget);
-  std::vector<std::vector<int>> children(big);
-  for (int v = 1; v < big; ++v) children[tree.parent[v]].push_back(v);
+  const std::vector<std::vector<int>> children = cutTreeChildren(tree);
   std::vector<int> order{0};
   for (std::size_t i = 0; i < order.size(); ++i)
     for (int c : children[order[i]]) order.push_back(c);
@@ -134,14 +150,7 @@ void separateBlossomsExact(int n, const std::vector<std::pair<int, int>>& edges,
   std::vector<char> side(big);
   for (int v = 1; v < big; ++v) {
     if (parity[v] == 0 || tree.value[v] >= 1.0 - kViolation) continue;
-    std::fill(side.begin(), side.end(), 0);
-    std::vector<int> stack{v};
-    while (!stack.empty()) {
-      const int a = stack.back();
-      stack.pop_back();
-      side[a] = 1;
-      for (int c : children[a]) stack.push_back(c);
-    }
+    markSubtree(children, v, side);
     std::vector<int> handle;
     for (int a = 0; a < n; ++a)
       if (side[a] != 0) handle.push_back(a);

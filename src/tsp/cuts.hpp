@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "hnav/tsp/min_cut.hpp"
+
 namespace hnav::tsp::detail {
 
 inline constexpr double kZeroTol = 1e-9;    ///< support-graph threshold
@@ -37,6 +39,11 @@ inline double coefficient(const CutRow& row, int u, int v) {
 
 /// A cut set of the n nodes from a node list (normalised to the smaller side).
 CutSet makeCutSet(int n, std::vector<int> nodes);
+
+/// The children of each node of a Gomory–Hu cut tree (rooted at 0).
+std::vector<std::vector<int>> cutTreeChildren(const CutTree& tree);
+/// One side of tree edge (v, parent[v]): side[a] = 1 for a in v's subtree, 0 elsewhere (side is resized to fit).
+void markSubtree(const std::vector<std::vector<int>>& children, int v, std::vector<char>& side);
 
 /// Violated subtour cuts x(δ(S)) ≥ 2 (exact: none returned means none exists up to kViolation).
 std::vector<CutRow> separateSubtourCuts(int n, const std::vector<std::pair<int, int>>& edges, const double* x);
