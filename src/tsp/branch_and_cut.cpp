@@ -107,7 +107,7 @@ void BranchAndCut::addRows(std::vector<CutRow> new_rows) {
               elements.data());
 }
 
-void BranchAndCut::purgeRows() {
+bool BranchAndCut::purgeRows(int max_age, int min_rows) {
   const double* y = lp_.dualRowSolution();
   const double* act = lp_.primalRowSolution();
   std::vector<int> drop;
@@ -118,9 +118,9 @@ void BranchAndCut::purgeRows() {
     } else {
       rows_[r].age = 0;
     }
-    if (rows_[r].age > 10 && !rows_[r].branch) drop.push_back(row);
+    if (rows_[r].age > max_age && !rows_[r].branch) drop.push_back(row);
   }
-  if (static_cast<int>(drop.size()) < std::max(20, n_ / 4)) return;
+  if (drop.empty() || static_cast<int>(drop.size()) < min_rows) return false;
   lp_.deleteRows(static_cast<int>(drop.size()), drop.data());
   std::vector<CutRow> kept;
   std::size_t d = 0;
@@ -133,6 +133,7 @@ void BranchAndCut::purgeRows() {
     }
   }
   rows_ = std::move(kept);
+  return true;
 }
 
 bool BranchAndCut::applyBounds(const SearchNode& node) {
@@ -315,10 +316,13 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     const Stopwatch separation_watch;
     std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x, node.depth);
     separation_seconds_ += separation_watch.cpuSeconds();
+    if (!at_root && !cuts.empty() && (params_.deep_comb_limit > 0 || params_.deep_comb_min_violation > 0.0))
+      limitCombRows(col_edge_, x, params_.deep_comb_min_violation,
+                    static_cast<std::size_t>(std::max(0, params_.deep_comb_limit)), cuts);
     if (!cuts.empty()) {
       const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));
       if (cuts.size() > cap) cuts.resize(cap);
-      purgeRows();
+      purgeRows(10, std::max(20, n_ / 4));
       addRows(std::move(cuts));
       continue;
     }
@@ -335,6 +339,10 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       if (acceptTour(x) && prunable(node.bound)) return NodeResult::kPruned;
       failed_ = true;
       return NodeResult::kFailed;
+    }
+    if (!at_root && params_.deep_purge && purgeRows(0, 1)) {
+      lp_.dual();  // only slack rows left: the same optimum, and a basis of the smaller LP for strong branching
+      x = lp_.primalColumnSolution();
     }
     Branch branch{branch_col, -1};
     if (node.depth <= params_.strong_max_depth) {

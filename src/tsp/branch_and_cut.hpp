@@ -34,6 +34,16 @@ struct BranchCutParams {
   int strong_sets = 0;                              ///< subtour sets with x(δ(S)) near 3 tried too (0 = off)
   int strong_max_depth = 8;                         ///< strong branching only down to this depth
   int strong_iterations = 100;                      ///< dual simplex iterations per strong-branching child
+  /// Strong-branching children restart from one factorised copy of the node's basis (CLP's hot start) instead of
+  /// re-factorising from its status array each time.
+  bool strong_hot_start = true;
+  /// Below the root, the comb rows (blossoms and combs) one cutting round may add: the most violated, at most this
+  /// many (0 = no limit beyond the max(30, n) rows of any round), each violated by at least deep_comb_min_violation.
+  int deep_comb_limit = 0;
+  double deep_comb_min_violation = 0.0;             ///< ... (0 = every violated comb, kViolation)
+  /// Below the root, a node about to branch drops every slack row with a zero dual at once (false: only rows slack
+  /// for more than 10 rounds, and only when at least max(20, n / 4) of them have piled up).
+  bool deep_purge = false;
   /// Strong-branching score: true = product of the two children's bound gains (Concorde's rule), false = the
   /// weaker child's gain first (the product only breaks ties).
   bool strong_product = false;

@@ -49,7 +49,9 @@ class BranchAndCut {
   }
   void addColumns(const std::vector<std::pair<int, int>>& edges);
   void addRows(std::vector<CutRow> rows);
-  void purgeRows();
+  /// Drops the unpinned rows slack with a zero dual for more than max_age rounds (ages counted here), if at least
+  /// min_rows of them (and one) are found; true when rows were dropped.
+  bool purgeRows(int max_age, int min_rows);
   bool applyBounds(const SearchNode& node);
   bool solveLp();
   /// Re-solves the node's LP with the dual simplex from a slack basis; true if CLP finds it infeasible again.

@@ -313,4 +313,28 @@ void separateBlossomsHeuristic(int n, const std::vector<std::pair<int, int>>& ed
   }
 }
 
+void limitCombRows(const std::vector<std::pair<int, int>>& edges, const double* x, double min_violation,
+                   std::size_t limit, std::vector<CutRow>& rows) {
+  std::vector<int> support;
+  const int ncols = static_cast<int>(edges.size());
+  for (int j = 0; j < ncols; ++j)
+    if (x[j] > kZeroTol) support.push_back(j);
+  std::vector<CutRow> kept;
+  std::vector<std::pair<double, std::size_t>> combs;  // (−violation, index): most violated first
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].sets.size() == 1) {
+      kept.push_back(std::move(rows[r]));
+      continue;
+    }
+    double lhs = 0.0;
+    for (int j : support) lhs += x[j] * coefficient(rows[r], edges[j].first, edges[j].second);
+    const double violation = rows[r].rhs - lhs;
+    if (violation >= min_violation) combs.emplace_back(-violation, r);
+  }
+  std::stable_sort(combs.begin(), combs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (limit > 0 && combs.size() > limit) combs.resize(limit);
+  for (const auto& [negative, r] : combs) kept.push_back(std::move(rows[r]));
+  rows = std::move(kept);
+}
+
 }  // namespace hnav::tsp::detail

@@ -71,6 +71,12 @@ void separateBlossomsGomoryHu(int n, const std::vector<std::pair<int, int>>& edg
 void tightenCombs(int n, const std::vector<std::pair<int, int>>& edges, const double* x,
                   const std::vector<const CutRow*>& candidates, std::vector<CutRow>& out);
 
+/// Keeps every subtour row of `rows` and, of its comb rows (two or more sets), those violated at x by at least
+/// min_violation, the most violated first, at most limit of them (0 = no limit). Subtour rows are never dropped: a
+/// node whose x is integral must always get the subtour cuts it violates, and a comb no tour violates.
+void limitCombRows(const std::vector<std::pair<int, int>>& edges, const double* x, double min_violation,
+                   std::size_t limit, std::vector<CutRow>& rows);
+
 /// Rows that left the LP (purged as slack), kept to be re-added when an LP solution violates them again, which
 /// costs one pass over the support per row instead of a new separation. Rows unviolated for max_age checks, and
 /// the oldest beyond the capacity, are forgotten.

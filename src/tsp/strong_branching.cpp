@@ -1,6 +1,9 @@
 // Strong branching over two kinds of branching objects: fractional edges (children x_e = 0 and x_e = 1) and
 // subtour sets S with x(δ(S)) near 3 (children x(δ(S)) = 2 and x(δ(S)) ≥ 4, as in Concorde). Each child LP is
 // run for a few dual simplex iterations from the node's basis; the object whose weaker child gains most wins.
+// With CLP's hot start (`strong_hot_start`) the node's basis is factorised once and every child restarts from that
+// copy, so a child costs its iterations only; without it each child re-factorises from the saved status array.
+// The choice only picks the branching object: the proof (each node's rigorous bound) does not depend on it.
 
 #include <algorithm>
 #include <set>
@@ -69,6 +72,22 @@ BranchAndCut::Branch BranchAndCut::strongBranch(const double* x_in, int fallback
   const std::vector<unsigned char> saved(lp_.statusArray(), lp_.statusArray() + nstatus);
   const int saved_iterations = lp_.maximumIterations();
   lp_.setMaximumIterations(params_.strong_iterations);
+  // CLP's snapshot of the node's factorised basis and solution. It serves the edge children only: a hot start
+  // applies new column bounds but not new row bounds, so the set children re-solve from the status array.
+  void* hot = nullptr;
+  int saved_hot_iterations = 0;
+  lp_.getIntParam(ClpMaxNumIterationHotStart, saved_hot_iterations);
+  if (params_.strong_hot_start && k > 0) {
+    lp_.setIntParam(ClpMaxNumIterationHotStart, params_.strong_iterations);
+    lp_.markHotStart(hot);
+  }
+  auto endHotStart = [&] {
+    if (hot == nullptr) return;
+    lp_.unmarkHotStart(hot);
+    hot = nullptr;
+    lp_.setIntParam(ClpMaxNumIterationHotStart, saved_hot_iterations);
+    lp_.copyinStatus(saved.data());
+  };
   const double eps = 1e-6 * std::max(1.0, std::abs(z));
   double best_score = -1.0;
   // Solves both children of one object (apply(0), apply(1)), restoring the node's LP after each.
@@ -76,10 +95,14 @@ BranchAndCut::Branch BranchAndCut::strongBranch(const double* x_in, int fallback
     double gain[2];
     for (int v = 0; v < 2; ++v) {
       apply(v);
-      lp_.dual();
+      if (hot != nullptr) {
+        lp_.solveFromHotStart(hot);
+      } else {
+        lp_.dual();
+      }
       gain[v] = lp_.isProvenPrimalInfeasible() ? 1e30 : std::max(eps, lp_.objectiveValue() - z);
       restore();
-      lp_.copyinStatus(saved.data());
+      if (hot == nullptr) lp_.copyinStatus(saved.data());
     }
     const double product = std::min(gain[0], 1e15) * std::min(gain[1], 1e15);
     const double score = params_.strong_product ? product
@@ -97,6 +120,7 @@ BranchAndCut::Branch BranchAndCut::strongBranch(const double* x_in, int fallback
     evaluate([&](int v) { lp_.setColumnBounds(col, v, v); }, [&] { lp_.setColumnBounds(col, lo, up); },
              Branch{col, -1});
   }
+  endHotStart();
   for (int r : set_rows) {
     if (timeUp()) break;
     const int row = n_ + r;

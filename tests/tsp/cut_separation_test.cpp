@@ -229,6 +229,18 @@ TEST(CutSeparation, GomoryHuTreeIsACutTreeOnGraphsWithTies) {
   }
 }
 
+/// TSPLIB EUC_2D costs (nint of the distance) between integer points.
+TspProblem euclideanProblem(const std::vector<std::pair<int, int>>& pts, const char* name) {
+  const int n = static_cast<int>(pts.size());
+  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j)
+        costs[static_cast<std::size_t>(i) * n + j] =
+            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
+  return TspProblem::fromMatrix(n, std::move(costs), name);
+}
+
 }  // namespace
 // Every separation schedule proves the same optimum: Padberg–Rao at the root only, the one with
 // Letchford–Reinelt–Theis blossoms, comb tightening, the cut pool and the tailing rule at every depth, and
@@ -241,13 +253,7 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   const int n = side * side;
   std::vector<std::pair<int, int>> pts;
   for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
-  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (i != j)
-        costs[static_cast<std::size_t>(i) * n + j] =
-            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
-  const Reduction reduction(TspProblem::fromMatrix(n, std::move(costs), "rattled_grid"));
+  const Reduction reduction(euclideanProblem(pts, "rattled_grid"));
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
   BranchCutParams plain;
@@ -273,18 +279,101 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   best_first.strong_product = true;
   best_first.best_first = true;
   best_first.exact_fallback = true;
+  // Comb rows below the root capped (the most violated two per round, none under 0.1) and slack rows purged as a
+  // node branches; and strong branching without CLP's hot start.
+  BranchCutParams capped = exact_everywhere;
+  capped.deep_comb_limit = 2;
+  capped.deep_comb_min_violation = 0.1;
+  capped.deep_purge = true;
+  BranchCutParams cold = capped;
+  cold.strong_hot_start = false;
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, plain);
   ASSERT_TRUE(a.optimal);
   EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the schedules below the root go untested";
   EXPECT_DOUBLE_EQ(a.cost, reduction.graph().tourCost(a.tour));
   EXPECT_LE(a.root_bound, a.cost);
-  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first}) {
+  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first, capped, cold}) {
     const BranchCutOutcome b = branchAndCut(reduction.graph(), start, params);
     ASSERT_TRUE(b.optimal);
     EXPECT_DOUBLE_EQ(b.cost, a.cost);
     EXPECT_DOUBLE_EQ(b.cost, reduction.graph().tourCost(b.tour));
     EXPECT_LE(b.root_bound, b.cost);
   }
+}
+
+// On edge candidates alone, with every strong-branching child solved to its optimum, CLP's hot start must give each
+// child the same bound change as a cold re-solve from the node's basis: the same gains (the children's LP optima),
+// so the same branching and the same tree. (Under an iteration limit the two may pivot differently.)
+TEST(CutSeparation, StrongBranchingHotStartChoosesAsColdOnEdges) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coordinate(0, 1000);
+  const int n = 60;
+  std::vector<std::pair<int, int>> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(coordinate(rng), coordinate(rng));
+  const Reduction reduction(euclideanProblem(pts, "uniform60"));
+  std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
+  std::iota(start.begin(), start.end(), 0);
+  BranchCutParams hot;
+  hot.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  hot.strong_candidates = 5;
+  hot.strong_iterations = 100000;
+  hot.strong_max_depth = 30;
+  hot.blossoms = false;  // subtour cuts only: a weak LP, so the search branches
+  BranchCutParams cold = hot;
+  cold.strong_hot_start = false;
+  const BranchCutOutcome a = branchAndCut(reduction.graph(), start, hot);
+  const BranchCutOutcome b = branchAndCut(reduction.graph(), start, cold);
+  ASSERT_TRUE(a.optimal);
+  ASSERT_TRUE(b.optimal);
+  EXPECT_GT(a.nodes, 3) << "too few branchings to compare the two";
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+}
+
+// limitCombRows keeps every subtour row and, of the combs, the most violated ones above the threshold.
+TEST(CutSeparation, LimitCombRowsKeepsSubtourRowsAndTheMostViolatedCombs) {
+  // Six nodes, columns: the two triangles 0-1-2 and 3-4-5 at x = 1/2 and the matching 0-3, 1-4, 2-5 at x = 1.
+  const int n = 6;
+  const std::vector<std::pair<int, int>> edges = {{0, 1}, {1, 2}, {0, 2}, {3, 4}, {4, 5}, {3, 5},
+                                                  {0, 3}, {1, 4}, {2, 5}};
+  const std::vector<double> x = {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 1.0, 1.0, 1.0};
+  auto comb = [&](std::vector<int> handle, const std::vector<std::vector<int>>& teeth) {
+    CutRow row;
+    row.sets.push_back(makeCutSet(n, std::move(handle)));
+    for (const auto& t : teeth) row.sets.push_back(makeCutSet(n, t));
+    row.rhs = 3.0 * static_cast<double>(teeth.size()) + 1.0;
+    return row;
+  };
+  CutRow subtour;
+  subtour.sets.push_back(makeCutSet(n, {0, 1, 2}));  // x(δ) = 3: not violated, kept all the same
+  // The blossom of handle {0, 1, 2} and the three matching edges: lhs 3 + 3 · 2 = 9 < 10, violation 1.
+  const CutRow strong = comb({0, 1, 2}, {{0, 3}, {1, 4}, {2, 5}});
+  // The same sets with a right-hand side half a unit lower: violated by 0.5 only (the limiter reads rows as given).
+  CutRow weak = strong;
+  weak.rhs -= 0.5;
+  auto violation = [&](const CutRow& row) { return row.rhs - rowLhs(row, edges, x); };
+  ASSERT_NEAR(violation(strong), 1.0, 1e-12);
+  const double weak_violation = violation(weak);
+  ASSERT_NEAR(weak_violation, 0.5, 1e-12);
+  std::vector<CutRow> rows = {weak, subtour, strong};
+  limitCombRows(edges, x.data(), 0.0, 1, rows);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].sets.size(), 1u);  // the subtour row, first as it came
+  EXPECT_EQ(rows[1].sets.size(), 4u);
+  EXPECT_NEAR(violation(rows[1]), 1.0, 1e-12);
+  rows = {weak, subtour, strong};
+  limitCombRows(edges, x.data(), 0.7, 0, rows);  // the threshold drops the weaker comb
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_NEAR(violation(rows[1]), 1.0, 1e-12);
+  rows = {weak, subtour, strong};
+  limitCombRows(edges, x.data(), 0.0, 0, rows);  // no limit: both combs, the stronger first
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_NEAR(violation(rows[1]), 1.0, 1e-12);
+  EXPECT_NEAR(violation(rows[2]), weak_violation, 1e-12);
+  rows = {weak, subtour, strong};
+  limitCombRows(edges, x.data(), 2.0, 0, rows);  // above every violation: the subtour row alone
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].sets.size(), 1u);
 }
 
 }  // namespace hnav::tsp::detail
