@@ -6,6 +6,7 @@
 // The choice only picks the branching object: the proof (each node's rigorous bound) does not depend on it.
 
 #include <algorithm>
+#include <memory>
 #include <set>
 
 #include "tsp/branch_and_cut_search.hpp"
@@ -72,37 +73,32 @@ BranchAndCut::Branch BranchAndCut::strongBranch(const double* x_in, int fallback
   const std::vector<unsigned char> saved(lp_.statusArray(), lp_.statusArray() + nstatus);
   const int saved_iterations = lp_.maximumIterations();
   lp_.setMaximumIterations(params_.strong_iterations);
-  // CLP's snapshot of the node's factorised basis and solution. It serves the edge children only: a hot start
-  // applies new column bounds but not new row bounds, so the set children re-solve from the status array.
+  // The edge children run on a copy of the node's LP with CLP's hot start: its basis is factorised once and each
+  // child restarts from that snapshot. The copy keeps whatever state the hot start leaves (it is discarded), so
+  // the search's own LP is untouched. A hot start applies new column bounds but not new row bounds, so the set
+  // children re-solve the search's LP from the saved status array.
+  std::unique_ptr<ClpSimplex> probe;
   void* hot = nullptr;
-  int saved_hot_iterations = 0;
-  lp_.getIntParam(ClpMaxNumIterationHotStart, saved_hot_iterations);
   if (params_.strong_hot_start && k > 0) {
-    lp_.setIntParam(ClpMaxNumIterationHotStart, params_.strong_iterations);
-    lp_.markHotStart(hot);
+    probe = std::make_unique<ClpSimplex>(lp_);
+    probe->setIntParam(ClpMaxNumIterationHotStart, params_.strong_iterations);
+    probe->markHotStart(hot);
   }
-  auto endHotStart = [&] {
-    if (hot == nullptr) return;
-    lp_.unmarkHotStart(hot);
-    hot = nullptr;
-    lp_.setIntParam(ClpMaxNumIterationHotStart, saved_hot_iterations);
-    lp_.copyinStatus(saved.data());
-  };
   const double eps = 1e-6 * std::max(1.0, std::abs(z));
   double best_score = -1.0;
-  // Solves both children of one object (apply(0), apply(1)), restoring the node's LP after each.
-  auto evaluate = [&](auto&& apply, auto&& restore, Branch object) {
+  // Solves both children of one object on LP m (apply(0), apply(1)), restoring the node's LP after each.
+  auto evaluate = [&](ClpSimplex& m, auto&& apply, auto&& restore, Branch object) {
     double gain[2];
     for (int v = 0; v < 2; ++v) {
       apply(v);
       if (hot != nullptr) {
-        lp_.solveFromHotStart(hot);
+        m.solveFromHotStart(hot);
       } else {
-        lp_.dual();
+        m.dual();
       }
-      gain[v] = lp_.isProvenPrimalInfeasible() ? 1e30 : std::max(eps, lp_.objectiveValue() - z);
+      gain[v] = m.isProvenPrimalInfeasible() ? 1e30 : std::max(eps, m.objectiveValue() - z);
       restore();
-      if (hot == nullptr) lp_.copyinStatus(saved.data());
+      if (hot == nullptr) m.copyinStatus(saved.data());
     }
     const double product = std::min(gain[0], 1e15) * std::min(gain[1], 1e15);
     const double score = params_.strong_product ? product
@@ -113,21 +109,28 @@ BranchAndCut::Branch BranchAndCut::strongBranch(const double* x_in, int fallback
       best = object;
     }
   };
+  ClpSimplex& edge_lp = probe ? *probe : lp_;
   for (std::size_t i = 0; i < k && !timeUp(); ++i) {
     const int col = cand[i].second;
-    const double lo = lp_.columnLower()[col];
-    const double up = lp_.columnUpper()[col];
-    evaluate([&](int v) { lp_.setColumnBounds(col, v, v); }, [&] { lp_.setColumnBounds(col, lo, up); },
-             Branch{col, -1});
+    const double lo = edge_lp.columnLower()[col];
+    const double up = edge_lp.columnUpper()[col];
+    evaluate(
+        edge_lp, [&](int v) { edge_lp.setColumnBounds(col, v, v); }, [&] { edge_lp.setColumnBounds(col, lo, up); },
+        Branch{col, -1});
   }
-  endHotStart();
+  if (probe) {
+    probe->unmarkHotStart(hot);
+    hot = nullptr;
+    probe.reset();
+  }
   for (int r : set_rows) {
     if (timeUp()) break;
     const int row = n_ + r;
     const double lo = lp_.rowLower()[row];
     const double up = lp_.rowUpper()[row];
-    evaluate([&](int v) { v == 0 ? lp_.setRowBounds(row, lo, 2.0) : lp_.setRowBounds(row, 4.0, up); },
-             [&] { lp_.setRowBounds(row, lo, up); }, Branch{-1, r});
+    evaluate(
+        lp_, [&](int v) { v == 0 ? lp_.setRowBounds(row, lo, 2.0) : lp_.setRowBounds(row, 4.0, up); },
+        [&] { lp_.setRowBounds(row, lo, up); }, Branch{-1, r});
   }
   lp_.setMaximumIterations(saved_iterations);
   if (best.row >= 0) {
