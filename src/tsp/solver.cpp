@@ -203,9 +203,15 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.strong_sets = 10;
     bc.strong_iterations = 15;
     bc.strong_max_depth = 30;
-    // Padberg–Rao below the root (`exact_blossom_max_depth`) and the product rule (`strong_product`) stay off:
-    // they shrink the trees 3–5× but the rows they add cost more CPU than the smaller trees save
-    // (docs/benchmarks.md, "Tree size", issue 20).
+    // Padberg–Rao and path-tooth combs at every depth shrink the trees 3–5×; below the root each cutting round
+    // adds at most the 10 most violated combs, none violated by less than 0.1, and a node that branches drops its
+    // slack rows at once, so the rows they add cost less than the smaller trees save. Strong branching's edge
+    // children use CLP's hot start (the default of BranchCutParams). The product rule (`strong_product`) stays off
+    // (docs/benchmarks.md, "Strong branching's hot start and capped rows", issue 20).
+    bc.exact_blossom_max_depth = 1000000;
+    bc.deep_comb_limit = 10;
+    bc.deep_comb_min_violation = 0.1;
+    bc.deep_purge = true;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);
