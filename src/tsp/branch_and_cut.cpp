@@ -249,6 +249,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
   double last_bound = -std::numeric_limits<double>::infinity();
   int stalled = 0;
   std::vector<double> history;  // LP value per cutting round of this node
+  bool retried = false;          // the integral-node check was repeated from a slack basis
   for (int round = 0;; ++round) {
     if (timeUp()) return NodeResult::kTimeUp;
     if (!solveLp()) {
@@ -336,7 +337,17 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     if (branch_col < 0) {
       // An integral LP optimum: a tour, if the check passes, and the node is closed only if its rigorous bound
       // proves that nothing in it beats the incumbent (an LP solved too loosely for that counts as a failure).
-      if (acceptTour(x) && prunable(node.bound)) return NodeResult::kPruned;
+      const bool tour = acceptTour(x);
+      if (tour && prunable(node.bound)) return NodeResult::kPruned;
+      // CLP may stop at an integral point that is no tour, or with duals too loose for the rigorous bound (seen
+      // once, drill/200/43 at depth 9 with the capped rows): the node's LP is solved once more from a slack basis
+      // and the node goes on from that solution (its bound made rigorous as always); a second failure ends the
+      // search.
+      if (!retried) {
+        retried = true;
+        lp_.allSlackBasis(true);
+        continue;
+      }
       failed_ = true;
       return NodeResult::kFailed;
     }
