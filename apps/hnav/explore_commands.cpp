@@ -116,6 +116,10 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
                 "Edge corrections within this many simulated seconds of the last re-plan they caused wait for one "
                 "re-plan together (0: re-plan at each)")
       ->check(numberIn(0.0, 1e6))->capture_default_str();
+  v->add_option("--anchor-radius", f.tour_guided.anchor_radius_m,
+                "At each edge check, move a node whose drawn lines the map contradicts up to this many metres to "
+                "where most of them hold (0: off)")
+      ->check(numberIn(0.0, 1e3))->capture_default_str();
   v->add_option("--tsp-time-limit", f.tour_guided.tour.tsp.time_limit_s,
                 "Seconds the exact TSP may take per solve (then the best tour is used)")
       ->check(positiveUpTo(1e6))

@@ -214,6 +214,15 @@ void FrontierAssigner::update(const GridMask& coarse_traversable) {
   for (double& d : distance_.data()) d *= coarse_resolution_;
 }
 
+void FrontierAssigner::moveNode(int node, const Eigen::Vector2d& position) {
+  if (node < 0 || node >= static_cast<int>(nodes_.size())) throw std::logic_error("FrontierAssigner: node index");
+  nodes_[static_cast<std::size_t>(node)] = position;
+}
+
+Eigen::Vector2d FrontierAssigner::coarseCentre(Cell coarse) const {
+  return origin_ + coarse_resolution_ * Eigen::Vector2d(coarse.x + 0.5, coarse.y + 0.5);
+}
+
 Cell FrontierAssigner::coarseOf(Cell fine) const {
   return {std::clamp(fine.x / factor_, 0, coarse_w_ - 1), std::clamp(fine.y / factor_, 0, coarse_h_ - 1)};
 }

@@ -9,6 +9,7 @@
 #include "hnav/core/error.hpp"
 #include "hnav/core/grid_search.hpp"
 #include "hnav/explore/map_metric.hpp"
+#include "hnav/explore/node_anchor.hpp"
 
 namespace hnav::explore {
 namespace {
@@ -45,6 +46,7 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          checkRange(map_metric_band_m, 0.0, 1e6, "map_metric_band_m", why) &&
          (greedy_fallback_ratio == 0.0 || checkRange(greedy_fallback_ratio, 1.0, 1e6, "greedy_fallback_ratio", why)) &&
          checkRange(greedy_fallback_floor_m, 0.0, 1e6, "greedy_fallback_floor_m", why) &&
+         checkRange(anchor_radius_m, 0.0, 1e3, "anchor_radius_m", why) &&
          (map_metric_sketch_factor == 0.0 ||
           checkRange(map_metric_sketch_factor, 1.0, 1e6, "map_metric_sketch_factor", why));
 }
@@ -121,6 +123,8 @@ void TourGuided::begin(const DecisionInput& input) {
   assigner_ = std::make_unique<FrontierAssigner>(input.map.width(), input.map.height(), md.resolution,
                                                  Eigen::Vector2d(md.origin.x, md.origin.y),
                                                  options_.assignment_resolution_m, graph_.positions());
+  drawn_edges_ = graph_.edges();
+  drawn_cells_ = assigner_->nodeCells();  // before the first update: the drawn positions' cells
   updateAssignment(input);
   start_node_ = assigner_->nodeOf(input.robot_cell);
   if (start_node_ < 0) {  // the robot's cell is cut off from every node: take the nearest by straight line
@@ -151,6 +155,25 @@ void TourGuided::begin(const DecisionInput& input) {
   setTour(planTour(planning, paths, start_node_, planning.exploreNodes(), options_.tour), paths);
   initial_tour_ = tour_;
   last_check_s_ = last_replan_s_ = input.time_s;
+}
+
+bool TourGuided::anchorNodesOnMap(const DecisionInput& input) {
+  const AnchorRule rule{options_.anchor_radius_m, options_.blocked_detour_factor, options_.blocked_detour_slack_m,
+                        assigner_->coarseResolution()};
+  const std::vector<Cell> cells = assigner_->nodeCells();
+  const std::vector<Cell> anchored =
+      anchorNodes(assigner_->coarseTraversable(input.map), drawn_cells_, cells, drawn_edges_, rule);
+  bool moved = false;
+  for (int v = 0; v < graph_.numNodes(); ++v) {
+    if (anchored[v] == cells[v]) continue;
+    const Eigen::Vector2d at = assigner_->coarseCentre(anchored[v]);
+    assigner_->moveNode(v, at);
+    graph_.setPosition(v, at);
+    ++anchor_moves_;
+    moved = true;
+  }
+  if (moved) updateAssignment(input);
+  return moved;
 }
 
 bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
@@ -335,6 +358,9 @@ void TourGuided::prepare(const DecisionInput& input) {
   if (input.time_s - last_assignment_s_ >= options_.assignment_period_s - 1e-9) updateAssignment(input);
   if (options_.replan && input.time_s - last_check_s_ >= options_.blocked_check_period_s) {
     last_check_s_ = input.time_s;
+    // A moved node is a correction of the person's graph like a lengthened edge: the next re-plan (batched
+    // with the edge corrections) solves the tour from where the nodes now are.
+    if (options_.anchor_radius_m > 0.0 && anchorNodesOnMap(input)) correction_pending_ = true;
     if (checkBlockedEdges(input)) correction_pending_ = true;
   }
   const bool corrected =
@@ -427,6 +453,7 @@ nlohmann::json TourGuided::toJson() const {
           {"revisits", revisits_},
           {"blocked_edges", blocked},
           {"lengthened_edges", corrected},
+          {"anchor_moves", anchor_moves_},
           {"tsp_seconds", tsp_seconds_}};
 }
 

@@ -40,6 +40,14 @@ int TopoMetricGraph::removeEdge(int a, int b) {
   return static_cast<int>(before - edges_.size());
 }
 
+void TopoMetricGraph::setPosition(int index, const Eigen::Vector2d& position) {
+  if (index < 0 || index >= numNodes()) throw std::logic_error("TopoMetricGraph::setPosition: unknown node index");
+  if (!std::isfinite(position.x()) || !std::isfinite(position.y())) {
+    throw InputError("graph", "TopoMetricGraph::setPosition: non-finite position");
+  }
+  nodes_[static_cast<std::size_t>(index)].position = position;
+}
+
 int TopoMetricGraph::indexOfId(int id) const {
   for (int i = 0; i < numNodes(); ++i) {
     if (nodes_[i].id == id) return i;

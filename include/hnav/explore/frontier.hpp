@@ -69,6 +69,12 @@ class FrontierAssigner {
   /// open region of at least kMinNodeRegionCells coarse cells (or of the largest region when none is that big).
   void update(const GridMask& coarse_traversable);
 
+  /// Moves node `node`'s position (metres) for the next update (a node re-anchored on the map). Throws
+  /// std::logic_error for an unknown node.
+  void moveNode(int node, const Eigen::Vector2d& position);
+  /// World position (metres) of the centre of a coarse cell.
+  Eigen::Vector2d coarseCentre(Cell coarse) const;
+
   /// Node index of a fine cell (-1 when no node reaches it).
   int nodeOf(Cell fine) const;
   /// Path distance (metres) on the coarse grid from a fine cell to its node (+inf when none).

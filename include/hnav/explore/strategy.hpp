@@ -159,6 +159,13 @@ struct TourGuidedOptions {
   /// greedy_fallback_ratio measures against at least this distance (metres), so that a frontier at the robot's
   /// feet does not make every other choice a detour.
   double greedy_fallback_floor_m = 2.0;
+  /// At every edge check, a node at least half of whose drawn lines the map contradicts (their path from its
+  /// cell is missing or longer than the blocked test allows) moves to the cell within this many metres of its
+  /// drawn position where the most of its lines are walkable as drawn (explore/node_anchor.hpp), before the
+  /// edges are corrected: the frontier assignment, the edge checks, the visits and the map metric then use it.
+  /// A node drawn a metre off, in a wall or the next room, goes back where its lines agree; a move counts as a
+  /// correction of the graph (re-planned under correction_batch_s). 0: off.
+  double anchor_radius_m = 0.0;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1,
   /// not both map_metric and map_shortcuts); otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -191,6 +198,8 @@ class TourGuided final : public ExplorationStrategy {
   const std::vector<std::pair<int, int>>& blockedEdges() const noexcept { return blocked_; }
   /// Edges whose length was corrected to the observed path (correct_long_edges), in the order found.
   const std::vector<std::pair<int, int>>& lengthenedEdges() const noexcept { return corrected_; }
+  /// Node moves made by anchor_radius_m so far.
+  int anchorMoves() const noexcept { return anchor_moves_; }
   /// Total TSP time (initial solve and re-plans), seconds.
   double tspSeconds() const noexcept { return tsp_seconds_; }
   int startNode() const noexcept { return start_node_; }
@@ -198,6 +207,7 @@ class TourGuided final : public ExplorationStrategy {
  private:
   void updateAssignment(const DecisionInput& input);
   bool checkBlockedEdges(const DecisionInput& input);
+  bool anchorNodesOnMap(const DecisionInput& input);
   TopoMetricGraph planningGraph() const;
   GridSearcher observedFreeSearcher(const LogOddsMap& map) const;
   GridMask metricMask(const LogOddsMap& map) const;
@@ -235,6 +245,9 @@ class TourGuided final : public ExplorationStrategy {
   std::vector<Deferral> deferral_;     // per overdue node
   std::vector<bool> visited_;
   std::vector<std::pair<int, int>> blocked_, corrected_;
+  std::vector<GraphEdge> drawn_edges_;  // the person's lines as given (anchor_radius_m)
+  std::vector<Cell> drawn_cells_;       // coarse cell of each node's drawn position (anchor_radius_m)
+  int anchor_moves_ = 0;                // node moves made by anchor_radius_m
   struct PassingLeg {
     int aim_node = -1;       // the node of the frontier the tour picked (passing_detour_m)
     double direct_m = 0.0;   // way from where the robot stood when it first picked that node, metres

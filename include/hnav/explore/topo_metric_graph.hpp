@@ -51,6 +51,9 @@ class TopoMetricGraph {
   void addEdge(int a, int b, double length_m = -1.0);
   /// Removes every edge between a and b (both directions); returns how many were removed.
   int removeEdge(int a, int b);
+  /// Moves node `index` to `position` (metres), keeping its edges and their lengths (a sketched node re-anchored
+  /// on the map). Throws std::logic_error for an unknown index, InputError for a non-finite position.
+  void setPosition(int index, const Eigen::Vector2d& position);
 
   const std::vector<GraphNode>& nodes() const noexcept { return nodes_; }
   const std::vector<GraphEdge>& edges() const noexcept { return edges_; }

@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// Re-anchoring sketched nodes on the map as it becomes known (TourGuidedOptions::anchor_radius_m): a node a
+/// person drew a metre off (in a wall, in the neighbouring room or in the corridor beside its room) contradicts
+/// its own lines once the walls around it are seen — the walk to its neighbours is far longer than drawn. It is
+/// moved to the cell near its drawn position where most of its lines are walkable as drawn.
+
+#include <span>
+#include <vector>
+
+#include "hnav/core/grid.hpp"
+#include "hnav/explore/topo_metric_graph.hpp"
+
+namespace hnav::explore {
+
+/// When a line counts as walkable as drawn, and how far a node may move (metres; cells of `cell_m` metres).
+struct AnchorRule {
+  double radius_m = 2.0;       ///< largest move from the drawn position
+  double detour_factor = 2.0;  ///< a line holds when its path on the map is at most factor · drawn length + slack
+  double slack_m = 1.0;
+  double cell_m = 0.15;        ///< side of the cells of `open`
+};
+
+/// The cell each node is anchored at, given the traversable cells `open` (1 = free or unknown), each node's
+/// `drawn` cell and `current` cell, and the person's lines `drawn_edges` (their drawn lengths). A node stays
+/// where it is unless at least half of its lines fail at its current cell (the path to the neighbour's current
+/// cell is missing or longer than the rule allows); then it moves to the open cell within radius_m of its drawn
+/// cell where the most of its lines hold (ties: nearest the drawn cell), when that is more than hold now. All
+/// nodes are judged against the others' current cells. Throws std::logic_error when sizes do not match or an
+/// edge names an unknown node.
+std::vector<Cell> anchorNodes(const GridMask& open, std::span<const Cell> drawn, std::span<const Cell> current,
+                              std::span<const GraphEdge> drawn_edges, const AnchorRule& rule);
+
+}  // namespace hnav::explore
