@@ -1,6 +1,8 @@
 #include "hnav/explore/node_anchor.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "hnav/core/grid_search.hpp"
@@ -11,6 +13,43 @@ namespace {
 // Largest path (cells) along which the line still counts as drawn.
 double lineLimitCells(const GraphEdge& e, const AnchorRule& rule) {
   return (rule.detour_factor * e.length_m + rule.slack_m) / rule.cell_m;
+}
+
+struct Anchor {
+  Cell cell;
+  int held = 0;  // lines of the node that hold from this cell
+};
+
+// The open cell within the radius of `centre` from which the most of node v's `lines` hold (to the other ends'
+// cells in `at`), nearest `centre` among equals; none when no cell is open.
+std::optional<Anchor> bestAnchor(const GridMask& open, GridSearcher& searcher, Cell centre, int v,
+                                 const std::vector<int>& lines, std::span<const GraphEdge> edges,
+                                 const std::vector<Cell>& at, const AnchorRule& rule) {
+  const int reach = static_cast<int>(std::ceil(rule.radius_m / rule.cell_m));
+  std::vector<Cell> candidates;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const Cell c{centre.x + dx, centre.y + dy};
+      if (dx * dx + dy * dy <= reach * reach && open.inBounds(c) && open[c]) candidates.push_back(c);
+    }
+  }
+  std::vector<int> held(candidates.size(), 0);
+  for (const int e : lines) {
+    const GraphEdge& edge = edges[static_cast<std::size_t>(e)];
+    const Cell source[1] = {at[static_cast<std::size_t>(edge.a == v ? edge.b : edge.a)]};
+    if (!open.inBounds(source[0]) || !open[source[0]]) continue;
+    searcher.computeField(source);
+    const double limit = lineLimitCells(edge, rule);
+    for (std::size_t k = 0; k < candidates.size(); ++k) held[k] += searcher.fieldDistance(candidates[k]) <= limit;
+  }
+  const auto dist2 = [&](Cell c) { return (c.x - centre.x) * (c.x - centre.x) + (c.y - centre.y) * (c.y - centre.y); };
+  std::optional<Anchor> best;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (!best || held[k] > best->held || (held[k] == best->held && dist2(candidates[k]) < dist2(best->cell))) {
+      best = Anchor{candidates[k], held[k]};
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -30,45 +69,40 @@ std::vector<Cell> anchorNodes(const GridMask& open, std::span<const Cell> drawn,
     incident[static_cast<std::size_t>(edge.b)].push_back(static_cast<int>(e));
   }
   GridSearcher searcher(open);
-  // Which lines hold between the current cells.
+  // Whether each line holds between the nodes' cells as anchored so far.
+  const auto lineHolds = [&](const GraphEdge& edge) {
+    if (!open.inBounds(out[edge.a]) || !open.inBounds(out[edge.b])) return false;
+    const auto path = searcher.aStar(out[edge.a], out[edge.b]);
+    return path && path->length_cells <= lineLimitCells(edge, rule);
+  };
   std::vector<bool> holds(drawn_edges.size(), false);
   for (std::size_t e = 0; e < drawn_edges.size(); ++e) {
-    const GraphEdge& edge = drawn_edges[e];
-    if (edge.a == edge.b || !open.inBounds(current[edge.a]) || !open.inBounds(current[edge.b])) continue;
-    const auto path = searcher.aStar(current[edge.a], current[edge.b]);
-    holds[e] = path && path->length_cells <= lineLimitCells(edge, rule);
+    if (drawn_edges[e].a != drawn_edges[e].b) holds[e] = lineHolds(drawn_edges[e]);
   }
-  const int reach = static_cast<int>(std::ceil(rule.radius_m / rule.cell_m));
-  for (int v = 0; v < n; ++v) {
-    const std::vector<int>& lines = incident[static_cast<std::size_t>(v)];
+  const auto failingLines = [&](int v) {
     int failing = 0;
-    for (const int e : lines) failing += holds[static_cast<std::size_t>(e)] ? 0 : 1;
+    for (const int e : incident[static_cast<std::size_t>(v)]) failing += holds[static_cast<std::size_t>(e)] ? 0 : 1;
+    return failing;
+  };
+  // The most contradicted nodes first (share of failing lines, then more lines: more evidence), so that a
+  // misplaced corridor node moves before a room node whose one line it breaks could follow it.
+  std::vector<int> order;
+  for (int v = 0; v < n; ++v) {
+    if (failingLines(v) > 0) order.push_back(v);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const long da = static_cast<long>(incident[a].size()), db = static_cast<long>(incident[b].size());
+    const long lhs = failingLines(a) * db, rhs = failingLines(b) * da;
+    return lhs != rhs ? lhs > rhs : da > db;
+  });
+  for (const int v : order) {
+    const std::vector<int>& lines = incident[static_cast<std::size_t>(v)];
+    const int failing = failingLines(v);  // after the moves made so far
     if (failing == 0 || 2 * failing < static_cast<int>(lines.size())) continue;
-    // Open cells within the radius of the drawn cell, and how many lines hold from each.
-    const Cell centre = drawn[v];
-    std::vector<Cell> candidates;
-    for (int dy = -reach; dy <= reach; ++dy) {
-      for (int dx = -reach; dx <= reach; ++dx) {
-        const Cell c{centre.x + dx, centre.y + dy};
-        if (dx * dx + dy * dy <= reach * reach && open.inBounds(c) && open[c]) candidates.push_back(c);
-      }
-    }
-    std::vector<int> held(candidates.size(), 0);
-    for (const int e : lines) {
-      const GraphEdge& edge = drawn_edges[static_cast<std::size_t>(e)];
-      const Cell source[1] = {current[edge.a == v ? edge.b : edge.a]};
-      if (!open.inBounds(source[0]) || !open[source[0]]) continue;
-      searcher.computeField(source);
-      const double limit = lineLimitCells(edge, rule);
-      for (std::size_t k = 0; k < candidates.size(); ++k) held[k] += searcher.fieldDistance(candidates[k]) <= limit;
-    }
-    int best = -1;
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      if (best >= 0 && held[k] < held[best]) continue;
-      const auto dist2 = [&](Cell c) { return (c.x - centre.x) * (c.x - centre.x) + (c.y - centre.y) * (c.y - centre.y); };
-      if (best < 0 || held[k] > held[best] || dist2(candidates[k]) < dist2(candidates[best])) best = static_cast<int>(k);
-    }
-    if (best >= 0 && held[best] > static_cast<int>(lines.size()) - failing) out[v] = candidates[best];
+    const std::optional<Anchor> best = bestAnchor(open, searcher, drawn[v], v, lines, drawn_edges, out, rule);
+    if (!best || best->held <= static_cast<int>(lines.size()) - failing) continue;
+    out[v] = best->cell;
+    for (const int e : lines) holds[static_cast<std::size_t>(e)] = lineHolds(drawn_edges[static_cast<std::size_t>(e)]);
   }
   return out;
 }

@@ -77,6 +77,23 @@ TEST(NodeAnchor, SearchesAroundTheDrawnCellNotTheCurrentOne) {
   EXPECT_EQ(out[0], (Cell{59, 38}));
 }
 
+// A corridor node drawn 3 cells inside room B breaks all three of its lines (to room A's node behind A's door
+// and to two corridor nodes); the room node's one line fails only because of it. The corridor node moves back
+// into the corridor, after which the room node's line holds and it stays.
+TEST(NodeAnchor, TheMisplacedEndOfABrokenLineMovesNotTheOther) {
+  const std::vector<Cell> cells{{57, 38}, {63, 33}, {34, 25}, {80, 25}};
+  std::vector<GraphEdge> edges;
+  for (const auto& [a, b] : {std::pair{1, 0}, std::pair{1, 2}, std::pair{1, 3}}) {
+    edges.push_back({a, b, std::hypot(cells[a].x - cells[b].x, cells[a].y - cells[b].y) * kCellM});
+  }
+  const std::vector<Cell> out = anchorNodes(twoRooms(true), cells, cells, edges, rule());
+  EXPECT_LT(out[1].y, 30);  // in the corridor
+  EXPECT_EQ(out[1], (Cell{63, 29}));
+  EXPECT_EQ(out[0], cells[0]);
+  EXPECT_EQ(out[2], cells[2]);
+  EXPECT_EQ(out[3], cells[3]);
+}
+
 TEST(NodeAnchor, RadiusIsAnOptionInRange) {
   TourGuidedOptions options;
   std::string why;

@@ -25,9 +25,10 @@ struct AnchorRule {
 /// `drawn` cell and `current` cell, and the person's lines `drawn_edges` (their drawn lengths). A node stays
 /// where it is unless at least half of its lines fail at its current cell (the path to the neighbour's current
 /// cell is missing or longer than the rule allows); then it moves to the open cell within radius_m of its drawn
-/// cell where the most of its lines hold (ties: nearest the drawn cell), when that is more than hold now. All
-/// nodes are judged against the others' current cells. Throws std::logic_error when sizes do not match or an
-/// edge names an unknown node.
+/// cell where the most of its lines hold (ties: nearest the drawn cell), when that is more than hold now. The
+/// most contradicted nodes are judged first (share of failing lines, then the more lines), each against the
+/// others' cells as moved so far, so a room node does not follow a misplaced corridor node into the wrong room.
+/// Throws std::logic_error when sizes do not match or an edge names an unknown node.
 std::vector<Cell> anchorNodes(const GridMask& open, std::span<const Cell> drawn, std::span<const Cell> current,
                               std::span<const GraphEdge> drawn_edges, const AnchorRule& rule);
 
