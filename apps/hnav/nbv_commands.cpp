@@ -177,6 +177,8 @@ void registerNbvCommands(CLI::App& app, CommandRegistry& registry) {
   pl->add_option("--state-margin", o.state_margin,
                  "Utility a view that moves an object must gain over the best that moves none, metres (0.1)")
       ->check(numberIn(0, 1e6));
+  pl->add_flag("!--no-cull", o.cull_views,
+               "Render every checked view, also those with no unseen region texel in their frustum (same plan, slower)");
   pl->add_option("--panorama-width", o.panorama.width, "Equirectangular width, pixels, even (512)")->check(numberIn(2, 8192));
   pl->add_option("--face-size", o.panorama.face_size, "Cube-map face size, texels (256)")->check(numberIn(1, 4096));
   pl->add_option("--observable-stride", plan->job.observable.stride, "Floor cells between sampled positions (2)")

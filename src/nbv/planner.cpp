@@ -12,6 +12,7 @@
 #include "hnav/core/progress.hpp"
 #include "hnav/nbv/observable.hpp"
 #include "planner_state.hpp"
+#include "view_cull.hpp"
 
 namespace hnav::nbv {
 
@@ -60,6 +61,40 @@ struct NbvPlanner::Impl {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   std::optional<ObservableTexels> observable;
   std::size_t unseen_observable = 0;  // observable texels not observed yet (with `observable`)
+  TexelObservations seen;             // the committed observations (as the back end holds them)
+  std::map<const detail::StateData*, detail::LiveTriangles> live;  // per state: live triangles of this step
+
+  // The live region triangles of state d against the committed observations (built once per step).
+  const detail::LiveTriangles& liveAt(const detail::StateData& d) {
+    auto it = live.find(&d);
+    if (it == live.end()) it = live.emplace(&d, detail::LiveTriangles(d.geometry, d.roi, seen)).first;
+    return it->second;
+  }
+
+  // IG of each camera at state d (Alg. 6.4). With NbvOptions::cull_views the views that cannot gain (no live
+  // region triangle's front face in their frustum) get 0 without being rendered.
+  std::vector<std::size_t> viewGains(Search& s, detail::StateData& d, const std::vector<scene::CameraModel>& cameras) {
+    if (!options.cull_views) {
+      s.times.views += cameras.size();
+      return backend->gains(d, cameras);
+    }
+    const detail::LiveTriangles& triangles = liveAt(d);
+    std::vector<scene::CameraModel> kept;
+    std::vector<std::size_t> where;
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+      if (!triangles.mayGain(cameras[c])) continue;
+      kept.push_back(cameras[c]);
+      where.push_back(c);
+    }
+    std::vector<std::size_t> out(cameras.size(), 0);
+    if (!kept.empty()) {
+      const std::vector<std::size_t> g = backend->gains(d, kept);
+      for (std::size_t k = 0; k < kept.size(); ++k) out[where[k]] = g[k];
+    }
+    s.times.views += kept.size();
+    s.times.culled += cameras.size() - kept.size();
+    return out;
+  }
 
   // Geometry, grids and maps of a state; the cost map needs the back end (absent only for the first state).
   detail::StateData& stateData(const scene::ArticulationState& state) {
@@ -213,8 +248,8 @@ struct NbvPlanner::Impl {
       if (s.beaten(cu.cost[index])) continue;
       const Cell cell{static_cast<int>(index % w), static_cast<int>(index / w)};
       const std::vector<scene::CameraModel> cameras = cellCameras(d, cell);
-      const std::vector<std::size_t> gains = backend->gains(d, cameras);
-      s.times.views += cameras.size();
+      const std::vector<std::size_t> gains = viewGains(s, d, cameras);
+      ++s.times.cells;
       for (std::size_t c = 0; c < cameras.size(); ++c) {
         consider(s, a, cu.p, d, cameras, gains, c, cu.cost[index], art, cu.map.gain[index], cell, false);
       }
@@ -278,6 +313,7 @@ NbvPlanner::NbvPlanner(const scene::Scene& scene, const NbvOptions& options, gl:
     m.robot = first.floor.cellCentre(detail::nearestFreeCell(first.cost_map, first.floor, sum / n));
   }
   m.start = m.robot;
+  m.seen = m.backend->observations();
 }
 
 NbvPlanner::~NbvPlanner() = default;
@@ -320,9 +356,10 @@ std::optional<NbvStep> NbvPlanner::step() {
   best.gain = m.backend->commit(d, best.camera);
   m.current = best.state;
   m.robot = d.floor.cellCentre(s.cell);
-  const TexelObservations seen = m.backend->observations();
-  m.observed = seen.observedCount(m.roi);
-  if (m.observable) m.unseen_observable = m.observable->count - m.observable->covered(seen);
+  m.seen = m.backend->observations();
+  m.live.clear();  // built again from the new observations when next asked
+  m.observed = m.seen.observedCount(m.roi);
+  if (m.observable) m.unseen_observable = m.observable->count - m.observable->covered(m.seen);
   best.observed = m.observed;
   best.times = s.times;
   best.seconds = watch.wallSeconds();
@@ -336,7 +373,6 @@ std::optional<NbvStep> NbvPlanner::step() {
 // until one reaches the floor — all of them when none does (the best smaller view is then the step's choice).
 void NbvPlanner::Impl::fallback(Search& s) {
   if (!options.fallback || !observable) return;
-  const TexelObservations seen = backend->observations();
   struct View {
     detail::StateData* data;
     Cell cell;
@@ -391,8 +427,8 @@ void NbvPlanner::Impl::fallback(Search& s) {
     for (const auto& [d, members] : by_state) {
       std::vector<scene::CameraModel> cameras;
       for (std::size_t i : members) cameras.push_back(views[i].camera);
-      const std::vector<std::size_t> gains = backend->gains(*d, cameras);
-      s.times.views += cameras.size();
+      const std::vector<std::size_t> gains = viewGains(s, *d, cameras);
+      s.times.fallback_views += cameras.size();
       int a = -1;
       for (std::size_t o = 0; o < d->state.p.size(); ++o) {
         if (d->state.p[o] != current.p[o]) a = static_cast<int>(o);
@@ -440,6 +476,14 @@ GridMask NbvPlanner::cameraCells(const scene::ArticulationState& state) {
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i] = !std::isnan(d.surface_z[i]) && std::isfinite(d.cost_map.cost[i]) ? 1 : 0;
   }
+  return out;
+}
+
+std::vector<std::uint8_t> NbvPlanner::mayGain(const scene::ArticulationState& state,
+                                              const std::vector<scene::CameraModel>& cameras) {
+  const detail::LiveTriangles& live = impl_->liveAt(impl_->stateData(state));
+  std::vector<std::uint8_t> out;
+  for (const scene::CameraModel& c : cameras) out.push_back(live.mayGain(c) ? 1 : 0);
   return out;
 }
 

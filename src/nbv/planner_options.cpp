@@ -58,7 +58,8 @@ scene::CameraModel NbvOptions::camera(const Eigen::Isometry3d& pose) const {
 
 nlohmann::json NbvStepTimes::toJson() const {
   return {{"states_s", states},       {"paths_s", paths},     {"utility_s", utility}, {"checks_s", checks},
-          {"candidates", candidates}, {"skipped", skipped},   {"views", views}};
+          {"candidates", candidates}, {"skipped", skipped},   {"views", views},
+          {"culled", culled},         {"cells", cells},       {"fallback_views", fallback_views}};
 }
 
 nlohmann::json NbvStep::toJson() const {

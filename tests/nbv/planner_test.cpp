@@ -186,6 +186,57 @@ TEST(NbvPlanner, EstimatedUtilityMapFollowsTheExhaustiveOne) {
   EXPECT_THROW(compareWithGroundTruth(planner, *open, 0, 10), InputError);
 }
 
+// Culling (NbvOptions::cull_views) leaves out only views that gain nothing: at every camera-surface cell of the
+// cupboard, closed and open, a camera it would not render gains 0 texels; it leaves out a good share of them;
+// and a loop with it takes the same views as one without, rendering the others exactly.
+TEST(NbvPlanner, CulledViewsGainNothingAndLeaveThePlanAsItIs) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  std::string why;
+  gl::Context* context = scene::testing::sharedContext(&why);
+  const scene::Scene scene = scene::loadScene(path);
+  NbvOptions options = testOptions();
+  options.max_steps = 3;
+  NbvPlanner planner(scene, options, context);
+  ASSERT_TRUE(planner.step().has_value());
+  std::size_t culled = 0, cameras = 0;
+  for (double p : {0.0, 1.0}) {
+    scene::ArticulationState state = planner.state();
+    state.p[0] = p;
+    const GridMask cells = planner.cameraCells(state);
+    for (std::size_t i = 0; i < cells.size(); i += 7) {
+      if (!cells[i]) continue;
+      const Cell cell{static_cast<int>(i % static_cast<std::size_t>(cells.width())),
+                      static_cast<int>(i / static_cast<std::size_t>(cells.width()))};
+      const std::vector<scene::CameraModel> views = planner.camerasAt(state, cell);
+      const std::vector<std::size_t> gains = planner.gains(state, views);
+      const std::vector<std::uint8_t> may = planner.mayGain(state, views);
+      for (std::size_t c = 0; c < views.size(); ++c) {
+        if (may[c]) continue;
+        EXPECT_EQ(gains[c], 0u) << "cell " << i << " camera " << c << " state " << p;
+        ++culled;
+      }
+      cameras += views.size();
+    }
+  }
+  ASSERT_GT(cameras, 0u);
+  EXPECT_GT(static_cast<double>(culled), 0.2 * static_cast<double>(cameras)) << culled << " of " << cameras;
+  EXPECT_LT(culled, cameras);
+
+  const LoopResult with = runLoop(scene, options, context, false);
+  options.cull_views = false;
+  const LoopResult without = runLoop(scene, options, context, false);
+  ASSERT_EQ(with.steps.size(), without.steps.size());
+  for (std::size_t i = 0; i < with.steps.size(); ++i) {
+    const NbvStep& a = with.steps[i];
+    const NbvStep& b = without.steps[i];
+    EXPECT_EQ(a.gain, b.gain) << "step " << i;
+    EXPECT_TRUE(a.camera.pose.isApprox(b.camera.pose)) << "step " << i;
+    EXPECT_EQ(b.times.culled, 0u);
+    EXPECT_EQ(a.times.views + a.times.culled, b.times.views) << "step " << i;
+    EXPECT_GT(a.times.culled, 0u) << "step " << i;
+  }
+}
+
 TEST(NbvPlanner, RankCorrelationOfKnownSamples) {
   EXPECT_NEAR(rankCorrelation({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0, 1e-12);
   EXPECT_NEAR(rankCorrelation({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0, 1e-12);

@@ -52,6 +52,8 @@ struct NbvOptions {
                                    ///< taken only when no witness view reaches it either; 0: plain U
   double state_margin = 0.1;       ///< utility (metres): a view that moves an object is taken over the best
                                    ///< ranked view that moves none only when its U is higher by more than this
+  bool cull_views = true;          ///< views whose frustum holds no front face of a region triangle with an
+                                   ///< unseen texel get gain 0 without being rendered (exact: they gain none)
   int max_steps = 100;             ///< steps at most
   std::optional<Eigen::Vector2d> start;  ///< robot's start x, y (metres); none: the camera-surface cell nearest
                                          ///< the centre of the camera surfaces
@@ -75,7 +77,10 @@ struct NbvStepTimes {
   double checks = 0.0;     ///< checked views (Alg. 6.4 with sampled orientations), the fallback's included
   int candidates = 0;      ///< articulation candidates of the step
   int skipped = 0;         ///< of them, skipped by the gain bound without a utility map
-  std::size_t views = 0;   ///< views evaluated by Alg. 6.4
+  std::size_t views = 0;   ///< views rendered by Alg. 6.4 (ranked and fallback)
+  std::size_t culled = 0;  ///< views given gain 0 without rendering (NbvOptions::cull_views)
+  int cells = 0;           ///< ranked cells checked (each with its cameras)
+  std::size_t fallback_views = 0;  ///< witness views of the fallback, rendered or culled
   nlohmann::json toJson() const;
 };
 
@@ -149,6 +154,10 @@ class NbvPlanner {
 
   /// IG of each camera at `state` against the committed observations (nothing is committed).
   std::vector<std::size_t> gains(const scene::ArticulationState& state, const std::vector<scene::CameraModel>& cameras);
+  /// Per camera at `state`: 0 where it cannot gain a texel against the committed observations (no front face of
+  /// a region triangle with an unseen texel in its frustum) — the views NbvOptions::cull_views leaves unrendered.
+  std::vector<std::uint8_t> mayGain(const scene::ArticulationState& state,
+                                    const std::vector<scene::CameraModel>& cameras);
   /// The cameras the loop checks at a cell: each sampled height × (towards each panorama centre of `state`, then
   /// the sampled directions).
   std::vector<scene::CameraModel> camerasAt(const scene::ArticulationState& state, Cell cell);
