@@ -33,6 +33,7 @@ struct Search {
   std::size_t floor = 0;           // texels: NbvOptions::gain_floor of the unseen (observable) texels
   NbvStepTimes times;
   std::size_t unseen = 0;  // texels not observed yet: no view gains more
+  int new_panoramas = -1;  // first panoramas the step may still render (−1: any number)
   double factor = 0.0;     // gain_factor
 
   // Whether a view of path + articulation cost `cost` cannot beat the best, even seeing every unseen texel.
@@ -240,7 +241,9 @@ struct NbvPlanner::Impl {
       return;
     }
     part.restart();
+    schedulePanoramas(s, d);
     cu.map = backend->utility(d, cu.cost);
+    d.deferred.assign(d.deferred.size(), 0);
     s.times.utility += part.wallSeconds();
     part.restart();
     const auto w = static_cast<std::size_t>(frame.width);
@@ -256,6 +259,61 @@ struct NbvPlanner::Impl {
     }
     s.times.checks += part.wallSeconds();
     last.push_back(std::move(cu));
+  }
+
+  // An empty search of this step: its floor and bound from the observations, `budget` first panoramas (−1: any).
+  Search search(int budget) const {
+    Search s;
+    s.unseen = roi.texelCount() - std::min(observed, roi.texelCount());
+    s.factor = options.utility.gain_factor;
+    s.floor = static_cast<std::size_t>(
+        std::ceil(options.gain_floor * static_cast<double>(observable ? unseen_observable : s.unseen)));
+    s.new_panoramas = budget;
+    return s;
+  }
+
+  // The ranked views of a step: the current state, then each object moved to each other candidate position (as
+  // candidateStates()); a view that moves an object wins only by more than state_margin over the best that moves
+  // none.
+  void rank(Search& s) {
+    last.clear();
+    evaluateCandidate(s, -1, 0.0);
+    const Search stay = s;  // the best views that move nothing
+    for (std::size_t a = 0; a < current.p.size(); ++a) {
+      for (double p : options.candidates.positions) {
+        if (p != current.p[a]) evaluateCandidate(s, static_cast<int>(a), p);
+      }
+    }
+    const auto keep = [&](std::optional<NbvStep>& slot, Cell& cell, const std::optional<NbvStep>& still, Cell at) {
+      if (slot && still && slot->articulation >= 0 && still->utility >= slot->utility - options.state_margin) {
+        slot = still;
+        cell = at;
+      }
+    };
+    keep(s.best, s.cell, stay.best, stay.cell);
+    keep(s.reserve, s.reserve_cell, stay.reserve, stay.reserve_cell);
+  }
+
+  // Marks the centres of d whose first panorama no longer fits the step's budget deferred (they are not rendered
+  // now) and counts the panoramas the utility map will render.
+  void schedulePanoramas(Search& s, detail::StateData& d) const {
+    const std::size_t n = d.centres.size();
+    d.silent.resize(n, 0);
+    d.drawn.resize(n, 0);
+    d.deferred.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (d.silent[i]) continue;
+      if (!d.drawn[i]) {
+        if (s.new_panoramas == 0) {
+          d.deferred[i] = 1;
+          ++s.times.deferred;
+          continue;
+        }
+        if (s.new_panoramas > 0) --s.new_panoramas;
+        d.drawn[i] = 1;
+      }
+      ++s.times.panoramas;
+    }
   }
 
   void fallback(Search& s);
@@ -321,31 +379,18 @@ NbvPlanner::~NbvPlanner() = default;
 std::optional<NbvStep> NbvPlanner::step() {
   Impl& m = *impl_;
   Stopwatch watch;
-  Search s;
-  s.unseen = m.roi.texelCount() - std::min(m.observed, m.roi.texelCount());
-  s.factor = m.options.utility.gain_factor;
-  s.floor = static_cast<std::size_t>(
-      std::ceil(m.options.gain_floor * static_cast<double>(m.observable ? m.unseen_observable : s.unseen)));
-  m.last.clear();
-  // The current state, then each object moved to each other candidate position (as candidateStates()).
-  m.evaluateCandidate(s, -1, 0.0);
-  const Search stay = s;  // the best views that move nothing
-  for (std::size_t a = 0; a < m.current.p.size(); ++a) {
-    for (double p : m.options.candidates.positions) {
-      if (p != m.current.p[a]) m.evaluateCandidate(s, static_cast<int>(a), p);
-    }
-  }
-  // A view that moves an object wins only by more than state_margin over the best that moves none.
-  const auto keep = [&](std::optional<NbvStep>& slot, Cell& cell, const std::optional<NbvStep>& still, Cell still_cell) {
-    if (slot && still && slot->articulation >= 0 && still->utility >= slot->utility - m.options.state_margin) {
-      slot = still;
-      cell = still_cell;
-    }
-  };
-  keep(s.best, s.cell, stay.best, stay.cell);
-  keep(s.reserve, s.reserve_cell, stay.reserve, stay.reserve_cell);
+  Search s = m.search(m.options.new_panoramas > 0 ? m.options.new_panoramas : -1);
+  m.rank(s);
   // No ranked view reaches the floor: the witness views may; else the best smaller view of either.
   if (!s.best) m.fallback(s);
+  if (!s.best && !s.reserve && s.times.deferred > 0) {
+    // Nothing gains while first panoramas were put off: rank again with all of them (the witness views do not
+    // depend on panoramas) before the loop may end.
+    const NbvStepTimes so_far = s.times;
+    s = m.search(-1);
+    s.times = so_far;
+    m.rank(s);
+  }
   if (!s.best && s.reserve) {
     s.best = std::move(s.reserve);
     s.cell = s.reserve_cell;
@@ -363,6 +408,7 @@ std::optional<NbvStep> NbvPlanner::step() {
   best.observed = m.observed;
   best.times = s.times;
   best.seconds = watch.wallSeconds();
+  best.cpu_seconds = watch.cpuSeconds();
   ++m.steps;
   return std::move(s.best);
 }

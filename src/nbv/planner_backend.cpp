@@ -35,7 +35,7 @@ class CpuBackend final : public ViewBackend {
     data.silent.resize(data.centres.size(), 0);
     UtilityMap total = cpuUtilityMap({}, cost, frame_, options_.utility);
     for (std::size_t i = 0; i < data.centres.size(); ++i) {
-      if (data.silent[i]) continue;
+      if (data.silent[i] || (i < data.deferred.size() && data.deferred[i])) continue;
       const UtilityMap one = cpuUtilityMap({v.panorama->render(data.centres[i], observed_)}, cost, frame_, options_.utility);
       bool gains = false;
       for (std::size_t k = 0; k < one.gain.size(); ++k) {
@@ -119,7 +119,7 @@ class GlBackend final : public ViewBackend {
     UtilityMap map = utility_.read();
     std::uint64_t total = 0;
     for (std::size_t i = 0; i < data.centres.size(); ++i) {
-      if (data.silent[i]) continue;
+      if (data.silent[i] || (i < data.deferred.size() && data.deferred[i])) continue;
       panorama_.render(data.centres[i], gain_);
       utility_.add(panorama_);
       map = utility_.read();  // gains only grow with each panorama: an unchanged sum means it added none

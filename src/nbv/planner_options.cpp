@@ -37,6 +37,7 @@ bool NbvOptions::isValid(std::string* why) const {
   if (!checkRange(fallback_views, 1, 100000, "fallback_views", why)) return false;
   if (!checkRange(gain_floor, 0.0, 1.0, "gain_floor", why)) return false;
   if (!checkRange(state_margin, 0.0, 1e6, "state_margin", why)) return false;
+  if (!checkRange(new_panoramas, 0, 1000000, "new_panoramas", why)) return false;
   if (start && (!checkRange(start->x(), -1e6, 1e6, "start x", why) || !checkRange(start->y(), -1e6, 1e6, "start y", why))) {
     return false;
   }
@@ -59,7 +60,8 @@ scene::CameraModel NbvOptions::camera(const Eigen::Isometry3d& pose) const {
 nlohmann::json NbvStepTimes::toJson() const {
   return {{"states_s", states},       {"paths_s", paths},     {"utility_s", utility}, {"checks_s", checks},
           {"candidates", candidates}, {"skipped", skipped},   {"views", views},
-          {"culled", culled},         {"cells", cells},       {"fallback_views", fallback_views}};
+          {"culled", culled},         {"cells", cells},       {"fallback_views", fallback_views},
+          {"panoramas", panoramas},   {"deferred", deferred}};
 }
 
 nlohmann::json NbvStep::toJson() const {
@@ -78,6 +80,7 @@ nlohmann::json NbvStep::toJson() const {
           {"observed_texels", observed},
           {"fallback", fallback},
           {"seconds", seconds},
+          {"cpu_seconds", cpu_seconds},
           {"times", times.toJson()}};
 }
 

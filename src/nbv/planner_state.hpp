@@ -32,6 +32,10 @@ struct StateData {
   /// Per centre: 1 once its panorama added no gain to the utility map. It never will again — its reachable
   /// poses are fixed by the state and its unobserved pixels only shrink — so it is not rendered again.
   std::vector<std::uint8_t> silent;
+  /// Per centre: 1 once its panorama has been rendered at least once.
+  std::vector<std::uint8_t> drawn;
+  /// Per centre: 1 while its first panorama is put off to a later step (NbvOptions::new_panoramas); not rendered.
+  std::vector<std::uint8_t> deferred;
 };
 
 /// The vertices an articulation moves (indices into PosedGeometry::positions) and their box when closed.
@@ -62,7 +66,7 @@ class ViewBackend {
   virtual ~ViewBackend() = default;
   /// dist(v0, ·) in metres on `data`'s cost map from `start` (+inf unreachable).
   virtual Grid2D<float> distances(const StateData& data, Cell start) = 0;
-  /// Alg. 6.5 at each of `data.centres` not marked silent, with the committed observations, then Alg. 6.6 with
+  /// Alg. 6.5 at each of `data.centres` not marked silent or deferred, with the committed observations, then Alg. 6.6 with
   /// `cost`; marks the centres whose panorama adds no gain silent.
   virtual UtilityMap utility(StateData& data, const Grid2D<float>& cost) = 0;
   /// IG of each camera at `data` against the committed observations.

@@ -237,6 +237,27 @@ TEST(NbvPlanner, CulledViewsGainNothingAndLeaveThePlanAsItIs) {
   }
 }
 
+// A budget of first panoramas per step (NbvOptions::new_panoramas) puts some off to later steps on the cupboard,
+// yet the loop still covers 95 % of the observable texels; without a budget nothing is put off.
+TEST(NbvPlanner, PanoramaBudgetDefersFirstPanoramasWithoutLosingCoverage) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  std::string why;
+  gl::Context* context = scene::testing::sharedContext(&why);
+  const scene::Scene scene = scene::loadScene(path);
+  NbvOptions options = testOptions();
+  options.new_panoramas = 1;
+  options.max_steps = 40;
+  const LoopResult r = runLoop(scene, options, context, true);
+  int deferred = 0;
+  for (const NbvStep& s : r.steps) deferred += s.times.deferred;
+  EXPECT_GT(deferred, 0);
+  EXPECT_GE(r.coverage, 0.95);
+  expectMonotone(r);
+  options.new_panoramas = 0;
+  options.max_steps = 2;
+  for (const NbvStep& s : runLoop(scene, options, context, false).steps) EXPECT_EQ(s.times.deferred, 0);
+}
+
 TEST(NbvPlanner, RankCorrelationOfKnownSamples) {
   EXPECT_NEAR(rankCorrelation({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0, 1e-12);
   EXPECT_NEAR(rankCorrelation({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0, 1e-12);

@@ -54,6 +54,9 @@ struct NbvOptions {
                                    ///< ranked view that moves none only when its U is higher by more than this
   bool cull_views = true;          ///< views whose frustum holds no front face of a region triangle with an
                                    ///< unseen texel get gain 0 without being rendered (exact: they gain none)
+  int new_panoramas = 48;          ///< panoramas a step renders for the first time at most (new articulation
+                                   ///< states bring many); the others wait for a later step, and a step that
+                                   ///< finds no view renders them all before the loop may end; 0: no limit
   int max_steps = 100;             ///< steps at most
   std::optional<Eigen::Vector2d> start;  ///< robot's start x, y (metres); none: the camera-surface cell nearest
                                          ///< the centre of the camera surfaces
@@ -80,6 +83,8 @@ struct NbvStepTimes {
   std::size_t views = 0;   ///< views rendered by Alg. 6.4 (ranked and fallback)
   std::size_t culled = 0;  ///< views given gain 0 without rendering (NbvOptions::cull_views)
   int cells = 0;           ///< ranked cells checked (each with its cameras)
+  int panoramas = 0;       ///< panoramas rendered (Alg. 6.5)
+  int deferred = 0;        ///< first panoramas put off by NbvOptions::new_panoramas
   std::size_t fallback_views = 0;  ///< witness views of the fallback, rendered or culled
   nlohmann::json toJson() const;
 };
@@ -98,6 +103,7 @@ struct NbvStep {
   std::size_t observed = 0;          ///< texels observed after this step
   bool fallback = false;             ///< taken by the fallback (no ranked view reached the floor), not a utility map
   double seconds = 0.0;              ///< wall time of the step (all candidates, check and commit)
+  double cpu_seconds = 0.0;          ///< process CPU time of the step (all threads, the driver's included)
   NbvStepTimes times;                ///< the step's wall time by part
   nlohmann::json toJson() const;
 };
