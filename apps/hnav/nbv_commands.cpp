@@ -178,7 +178,7 @@ void registerNbvCommands(CLI::App& app, CommandRegistry& registry) {
                  "Utility a view that moves an object must gain over the best that moves none, metres (0.1)")
       ->check(numberIn(0, 1e6));
   pl->add_option("--new-panoramas", o.new_panoramas,
-                 "Panoramas a step renders for the first time at most, the rest later (48; 0: no limit)")
+                 "Panoramas a step renders for the first time at most, the rest later (24; 0: no limit)")
       ->check(numberIn(0, 1000000));
   pl->add_flag("!--no-cull", o.cull_views,
                "Render every checked view, also those with no unseen region texel in their frustum (same plan, slower)");

@@ -54,7 +54,7 @@ struct NbvOptions {
                                    ///< ranked view that moves none only when its U is higher by more than this
   bool cull_views = true;          ///< views whose frustum holds no front face of a region triangle with an
                                    ///< unseen texel get gain 0 without being rendered (exact: they gain none)
-  int new_panoramas = 48;          ///< panoramas a step renders for the first time at most (new articulation
+  int new_panoramas = 24;          ///< panoramas a step renders for the first time at most (new articulation
                                    ///< states bring many); the others wait for a later step, and a step that
                                    ///< finds no view renders them all before the loop may end; 0: no limit
   int max_steps = 100;             ///< steps at most
