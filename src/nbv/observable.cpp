@@ -194,7 +194,8 @@ double rankCorrelation(const std::vector<double>& a, const std::vector<double>& 
 }
 
 nlohmann::json UtilityComparison::toJson() const {
-  return {{"cells", cells}, {"rank_correlation", rank_correlation}, {"top_k", top_k}, {"top_k_overlap", top_k_overlap}};
+  return {{"cells", cells},           {"rank_correlation", rank_correlation}, {"top_k", top_k},
+          {"top_k_overlap", top_k_overlap}, {"gaining_cells", gaining},        {"unestimated_gaining_cells", unestimated}};
 }
 
 UtilityComparison compareWithGroundTruth(NbvPlanner& planner, const CandidateUtility& candidate, int stride,
@@ -212,6 +213,8 @@ UtilityComparison compareWithGroundTruth(NbvPlanner& planner, const CandidateUti
       const std::vector<std::size_t> g = planner.gains(candidate.state, planner.camerasAt(candidate.state, {x, y}));
       const std::size_t best = g.empty() ? 0 : *std::max_element(g.begin(), g.end());
       out.true_gain(x, y) = static_cast<std::int64_t>(best);
+      out.gaining += best > 0 ? 1 : 0;
+      out.unestimated += best > 0 && candidate.map.gain(x, y) == 0 ? 1 : 0;
       estimated.push_back(candidate.map.gain(x, y));
       truth.push_back(static_cast<double>(best));
       const double factor = planner.options().utility.gain_factor;

@@ -181,6 +181,9 @@ TEST(NbvPlanner, EstimatedUtilityMapFollowsTheExhaustiveOne) {
   EXPECT_GT(cmp.cells, 30u);
   EXPECT_GT(cmp.rank_correlation, 0.3);
   EXPECT_GE(cmp.top_k_overlap, 0.2);
+  EXPECT_GT(cmp.gaining, 0u);
+  EXPECT_LE(cmp.gaining, cmp.cells);
+  EXPECT_LE(cmp.unestimated, cmp.gaining);
   RecordProperty("rank_correlation", std::to_string(cmp.rank_correlation));
   RecordProperty("top_k_overlap", std::to_string(cmp.top_k_overlap));
   EXPECT_THROW(compareWithGroundTruth(planner, *open, 0, 10), InputError);

@@ -70,6 +70,8 @@ struct UtilityComparison {
   double rank_correlation = 0;  ///< Spearman's ρ of estimated vs true gain (ties get mean ranks)
   int top_k = 0;                ///< k of the overlap
   double top_k_overlap = 0;     ///< |top-k estimated ∩ top-k true| / k, by utility
+  std::size_t gaining = 0;      ///< cells whose best checked view gains a texel
+  std::size_t unestimated = 0;  ///< of them, cells the estimate gives no gain (no panorama sees them usefully)
   Grid2D<std::int64_t> true_gain;  ///< best IG per sampled cell (−1: not sampled)
   nlohmann::json toJson() const;
 };
