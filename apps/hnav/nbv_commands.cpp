@@ -172,7 +172,7 @@ void registerNbvCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 1024));
   pl->add_option("--max-steps", o.max_steps, "Steps at most (100)")->check(numberIn(1, 100000));
   pl->add_option("--gain-floor", o.gain_floor,
-                 "Share of the unseen observable texels a view should see before smaller ones count (0.02)")
+                 "Share of the unseen observable texels a view should see before smaller ones count (0.05)")
       ->check(numberIn(0, 1));
   pl->add_option("--state-margin", o.state_margin,
                  "Utility a view that moves an object must gain over the best that moves none, metres (0.1)")

@@ -86,8 +86,8 @@ TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
 }
 
 // A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what
-// is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor; with the plain U,
-// gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
+// is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor: 8 steps with
+// 0.05; with the plain U, gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
 TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   std::string why;
   gl::Context* context = scene::testing::sharedContext(&why);
@@ -106,6 +106,7 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GE(r.coverage, 0.95);
   const auto to95 = std::find_if(r.coverages.begin(), r.coverages.end(), [](double c) { return c >= 0.95; });
+  RecordProperty("steps_to_95", std::to_string(to95 - r.coverages.begin() + 1));
   EXPECT_LE(to95 - r.coverages.begin() + 1, 10) << "steps to 95 % of the observable texels";
   expectMonotone(r);
 }

@@ -46,7 +46,7 @@ struct NbvOptions {
   bool fallback = true;            ///< with observable texels set (NbvPlanner::setObservable): when no ranked view
                                    ///< reaches the gain floor, look from where unseen observable texels were seen
   int fallback_views = 64;         ///< views the fallback checks per step at most (the cheapest witnesses)
-  double gain_floor = 0.02;        ///< a step prefers views that see at least this share of the unseen
+  double gain_floor = 0.05;        ///< a step prefers views that see at least this share of the unseen
                                    ///< observable texels (all unseen texels without setObservable): ranked
                                    ///< views below it send the step to the witness views, and a smaller view is
                                    ///< taken only when no witness view reaches it either; 0: plain U
