@@ -30,6 +30,12 @@ NbvOptions testOptions() {
   return o;
 }
 
+// The shared GL context, or null (the CPU references) where there is none.
+gl::Context* contextOrNull() {
+  std::string why;
+  return scene::testing::sharedContext(&why);
+}
+
 struct LoopResult {
   std::vector<NbvStep> steps;
   double coverage = 0.0;  // of the observable texels
@@ -66,8 +72,7 @@ void expectMonotone(const LoopResult& r) {
 // of 0.3 the door moves twice at most (open, close); without the margin rule it moves 4 times at these sizes.
 TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   const scene::Scene scene = scene::loadScene(path);
   NbvOptions options = testOptions();
   options.state_margin = 0.3;
@@ -89,8 +94,7 @@ TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
 // is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor: 8 steps with
 // 0.05; with the plain U, gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
 TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   scene::GeneratorOptions g;
   g.seed = 3;
   g.min_cupboards = 2;
@@ -116,8 +120,7 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
 // 3` (tuning set) the fallback first steps in below 90 % of the observable texels (at these sizes) and takes the
 // loop to ≥ 95 %.
 TEST(NbvPlanner, FallsBackToViewsOfUnseenObservableTexels) {
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   scene::GeneratorOptions g;
   g.seed = 3;
   g.textures = false;
@@ -168,8 +171,7 @@ TEST(NbvPlanner, GlAndCpuLoopsAgreeOnTheCupboard) {
 // correlated over the camera-surface cells, and its best cells among the truly best.
 TEST(NbvPlanner, EstimatedUtilityMapFollowsTheExhaustiveOne) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   const scene::Scene scene = scene::loadScene(path);
   NbvPlanner planner(scene, testOptions(), context);
   ASSERT_TRUE(planner.step().has_value());
@@ -195,8 +197,7 @@ TEST(NbvPlanner, EstimatedUtilityMapFollowsTheExhaustiveOne) {
 // and a loop with it takes the same views as one without, rendering the others exactly.
 TEST(NbvPlanner, CulledViewsGainNothingAndLeaveThePlanAsItIs) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   const scene::Scene scene = scene::loadScene(path);
   NbvOptions options = testOptions();
   options.max_steps = 3;
@@ -245,8 +246,7 @@ TEST(NbvPlanner, CulledViewsGainNothingAndLeaveThePlanAsItIs) {
 // yet the loop still covers 95 % of the observable texels; without a budget nothing is put off.
 TEST(NbvPlanner, PanoramaBudgetDefersFirstPanoramasWithoutLosingCoverage) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   const scene::Scene scene = scene::loadScene(path);
   NbvOptions options = testOptions();
   options.new_panoramas = 1;
