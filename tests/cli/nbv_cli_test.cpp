@@ -145,6 +145,7 @@ TEST(NbvCli, PlanBadInputExitsOneWithOneLine) {
                                  "'" + path.string() + "' --cost-distance -1" + out,
                                  "'" + path.string() + "' --gain-floor 1.5" + out,
                                  "'" + path.string() + "' --state-margin nan" + out,
+                                 "'" + path.string() + "' --new-panoramas -1" + out,
                                  "'" + path.string() + "' --panorama-width 7" + out}) {
     const CliResult r = runCli("nbv plan " + args, dir.path());
     EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
