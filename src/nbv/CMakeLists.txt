@@ -13,6 +13,7 @@
 #   panorama, panorama_cpu  Alg. 6.5: cube map → equirectangular panorama with semantic labels; CPU reference
 #   utility_map    Alg. 6.6: utility map by integral images over the panoramas; CPU reference
 #   planner, planner_options, planner_state, planner_backend  the greedy NBV loop (6.4.6) on GL or CPU back ends
+#   planner_impl, planner_fallback  the planner's private state and search; the fallback to witness views
 #   view_cull      views that cannot gain a texel (no live region triangle in their frustum), skipped unrendered
 #   observable     the texels some camera pose can see (coverage is judged by them), the Fig. 6.5 ground truth
 #   plan_job       hnav nbv plan
