@@ -3,235 +3,11 @@
 
 #include "hnav/nbv/planner.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <map>
-
 #include "hnav/core/error.hpp"
 #include "hnav/core/progress.hpp"
-#include "hnav/nbv/observable.hpp"
-#include "planner_state.hpp"
+#include "planner_impl.hpp"
 
 namespace hnav::nbv {
-
-// Metres between the cells checked per candidate (so that they are not all next to one maximum).
-constexpr double kCheckSpacing = 0.25;
-// Radians: a camera towards a panorama centre closer than this to one towards an earlier centre is not checked
-// (a quarter of NBVcam's field of view; the sampled directions cover the sphere besides).
-constexpr double kCentreDirectionSpacing = 0.2;
-
-namespace {
-
-// The best view of a step so far, with what bounds the rest.
-struct Search {
-  std::optional<NbvStep> best;     // the best view gaining at least `floor` texels
-  Cell cell;
-  std::optional<NbvStep> reserve;  // the best view gaining fewer: taken only when no view reaches the floor
-  Cell reserve_cell;
-  std::size_t floor = 0;           // texels: NbvOptions::gain_floor of the unseen (observable) texels
-  NbvStepTimes times;
-  std::size_t unseen = 0;  // texels not observed yet: no view gains more
-  double factor = 0.0;     // gain_factor
-
-  // Whether a view of path + articulation cost `cost` cannot beat the best, even seeing every unseen texel.
-  bool beaten(double cost) const {
-    return best && factor * static_cast<double>(unseen) - cost <= best->utility;
-  }
-};
-
-}  // namespace
-
-struct NbvPlanner::Impl {
-  scene::Scene scene;
-  NbvOptions options;
-  std::vector<detail::MovingPart> parts;
-  std::map<std::vector<double>, std::unique_ptr<detail::StateData>> states;
-  std::unique_ptr<detail::ViewBackend> backend;
-  RoiTexels roi;
-  MapFrame frame;
-  scene::ArticulationState current;
-  Eigen::Vector2d robot = Eigen::Vector2d::Zero();
-  std::vector<CandidateUtility> last;
-  std::string implementation = "cpu";
-  std::string note;
-  int steps = 0;
-  std::size_t observed = 0;  // texels committed so far
-  Eigen::Vector2d start = Eigen::Vector2d::Zero();
-  std::optional<ObservableTexels> observable;
-  std::size_t unseen_observable = 0;  // observable texels not observed yet (with `observable`)
-
-  // Geometry, grids and maps of a state; the cost map needs the back end (absent only for the first state).
-  detail::StateData& stateData(const scene::ArticulationState& state) {
-    auto it = states.find(state.p);
-    if (it != states.end()) return *it->second;
-    auto d = std::make_unique<detail::StateData>();
-    d->state = state;
-    d->geometry = scene::poseScene(scene, state);
-    d->roi = buildRoiTexels(scene, d->geometry, options.texels);
-    if (!roi.grids.empty()) {
-      for (std::size_t r = 0; r < roi.grids.size(); ++r) {
-        if (d->roi.grids[r].size != roi.grids[r].size) {
-          throw InputError("scene", "region '" + roi.grids[r].name + "' changes its texel grid with the articulation");
-        }
-      }
-    }
-    d->floor = obstacleMap(scene, state, options.candidates.obstacles);
-    if (backend) d->cost_map = backend->costMap(d->floor, options.candidates.cost);
-    d->surface_z = detail::cameraSurfaceHeights(scene, d->geometry, d->floor);
-    d->centres = detail::panoramaCentres(*d, parts);
-    return *states.emplace(state.p, std::move(d)).first->second;
-  }
-
-  // Cost of eq. 6.1 per cell for a candidate: dist from the robot + articulation cost, +inf off camera surfaces.
-  Grid2D<float> candidateCost(detail::StateData& d, double articulation_cost) {
-    const Grid2D<float> dist = backend->distances(d, detail::nearestFreeCell(d.cost_map, d.floor, robot));
-    Grid2D<float> cost(dist.width(), dist.height(), std::numeric_limits<float>::infinity());
-    for (std::size_t i = 0; i < cost.size(); ++i) {
-      if (std::isfinite(dist[i]) && !std::isnan(d.surface_z[i])) cost[i] = dist[i] + static_cast<float>(articulation_cost);
-    }
-    return cost;
-  }
-
-  // The cells Alg. 6.4 checks, each at least kCheckSpacing from the ones taken before: the best `checked_cells` by
-  // estimated gain (far cells the cost would rank low), by U among cells with a gain, and by U among all (the
-  // cheapest views).
-  std::vector<std::size_t> checkedCells(const UtilityMap& map) const {
-    std::vector<std::size_t> by_utility;
-    for (std::size_t i = 0; i < map.utility.size(); ++i) {
-      if (std::isfinite(map.utility[i])) by_utility.push_back(i);
-    }
-    std::vector<std::size_t> by_gain = by_utility;
-    std::sort(by_utility.begin(), by_utility.end(), [&](std::size_t i, std::size_t j) {
-      return map.utility[i] != map.utility[j] ? map.utility[i] > map.utility[j] : i < j;
-    });
-    std::sort(by_gain.begin(), by_gain.end(), [&](std::size_t i, std::size_t j) {
-      return map.gain[i] != map.gain[j] ? map.gain[i] > map.gain[j] : i < j;
-    });
-    const auto w = static_cast<std::size_t>(frame.width);
-    const double spacing = kCheckSpacing / frame.resolution;
-    std::vector<std::size_t> taken;
-    const auto take = [&](const std::vector<std::size_t>& order, bool gaining) {
-      int added = 0;
-      for (std::size_t i : order) {
-        if (added >= options.checked_cells) break;
-        if (gaining && map.gain[i] == 0) continue;
-        bool near = false;
-        for (std::size_t j : taken) {
-          const double dx = static_cast<double>(i % w) - static_cast<double>(j % w);
-          const double dy = static_cast<double>(i / w) - static_cast<double>(j / w);
-          near = near || std::hypot(dx, dy) < spacing;
-        }
-        if (near) continue;
-        taken.push_back(i);
-        ++added;
-      }
-    };
-    take(by_gain, true);
-    take(by_utility, true);
-    take(by_utility, false);
-    return taken;
-  }
-
-  // The cameras checked at a cell: each height × (towards each panorama centre, then the sampled directions).
-  std::vector<scene::CameraModel> cellCameras(const detail::StateData& d, Cell cell) const {
-    std::vector<scene::CameraModel> out;
-    const Eigen::Vector2d xy = d.floor.cellCentre(cell);
-    const std::vector<Eigen::Vector3d> sampled = sampleDirections(options.orientations, options.max_elevation);
-    for (int k = 0; k < options.camera_heights; ++k) {
-      const double f = options.camera_heights == 1 ? 0.5 : static_cast<double>(k) / (options.camera_heights - 1);
-      const double h = options.camera_height_min + f * (options.camera_height_max - options.camera_height_min);
-      const Eigen::Vector3d eye(xy.x(), xy.y(), d.surface_z(cell.x, cell.y) + h);
-      std::vector<Eigen::Vector3d> towards;
-      for (const Eigen::Vector3d& c : d.centres) {
-        if ((c - eye).norm() <= 1e-6) continue;
-        const Eigen::Vector3d dir = (c - eye).normalized();
-        bool near = false;
-        for (const Eigen::Vector3d& t : towards) near = near || std::acos(std::clamp(t.dot(dir), -1.0, 1.0)) < kCentreDirectionSpacing;
-        if (near) continue;
-        towards.push_back(dir);
-        out.push_back(options.camera(lookAlong(eye, dir)));
-      }
-      for (const Eigen::Vector3d& dir : sampled) out.push_back(options.camera(lookAlong(eye, dir)));
-    }
-    return out;
-  }
-
-  // Takes camera c of `cameras` (at `cell` of state d, with gains) as the best view when it beats it.
-  void consider(Search& s, int a, double p, const detail::StateData& d, const std::vector<scene::CameraModel>& cameras,
-                const std::vector<std::size_t>& gains, std::size_t c, double cost, double art,
-                std::uint32_t estimated, Cell cell, bool fallback) const {
-    if (gains[c] < options.min_gain) return;
-    const double u = s.factor * static_cast<double>(gains[c]) - cost;
-    const bool small = gains[c] < s.floor;
-    std::optional<NbvStep>& slot = small ? s.reserve : s.best;
-    if (slot && u <= slot->utility) return;
-    slot = NbvStep{};
-    NbvStep& b = *slot;
-    b.articulation = a;
-    b.p = p;
-    b.state = d.state;
-    b.camera = cameras[c];
-    b.gain = gains[c];
-    b.estimated_gain = estimated;
-    b.articulation_cost = art;
-    b.path_cost = cost - art;
-    b.utility = u;
-    b.fallback = fallback;
-    (small ? s.reserve_cell : s.cell) = cell;
-  }
-
-  // One articulation candidate (object a moved to p; a < 0: the current state): its utility map, then Alg. 6.4 at
-  // its checked cells. Skipped where the gain bound shows that no view of it can beat the best so far.
-  void evaluateCandidate(Search& s, int a, double p) {
-    scene::ArticulationState state = current;
-    if (a >= 0) state.p[static_cast<std::size_t>(a)] = p;
-    Stopwatch part;
-    detail::StateData& d = stateData(state);
-    s.times.states += part.wallSeconds();
-    ++s.times.candidates;
-    const double art = articulationCost(current, state, options.candidates.articulation);
-    if (s.beaten(art)) {
-      ++s.times.skipped;
-      return;
-    }
-    part.restart();
-    CandidateUtility cu{a, a >= 0 ? p : 0.0, state, {}, d.centres, candidateCost(d, art)};
-    s.times.paths += part.wallSeconds();
-    float cheapest = std::numeric_limits<float>::infinity();
-    for (std::size_t i = 0; i < cu.cost.size(); ++i) cheapest = std::min(cheapest, cu.cost[i]);
-    if (!std::isfinite(cheapest) || s.beaten(cheapest)) {
-      ++s.times.skipped;
-      return;
-    }
-    part.restart();
-    cu.map = backend->utility(d, cu.cost);
-    s.times.utility += part.wallSeconds();
-    part.restart();
-    const auto w = static_cast<std::size_t>(frame.width);
-    for (std::size_t index : checkedCells(cu.map)) {
-      if (s.beaten(cu.cost[index])) continue;
-      const Cell cell{static_cast<int>(index % w), static_cast<int>(index / w)};
-      const std::vector<scene::CameraModel> cameras = cellCameras(d, cell);
-      const std::vector<std::size_t> gains = backend->gains(d, cameras);
-      s.times.views += cameras.size();
-      for (std::size_t c = 0; c < cameras.size(); ++c) {
-        consider(s, a, cu.p, d, cameras, gains, c, cu.cost[index], art, cu.map.gain[index], cell, false);
-      }
-    }
-    s.times.checks += part.wallSeconds();
-    last.push_back(std::move(cu));
-  }
-
-  void fallback(Search& s);
-
-  // The floor cell of world x, y (clamped to the grid).
-  Cell cellAt(const Eigen::Vector2d& xy) const {
-    const int x = static_cast<int>(std::floor((xy.x() - frame.origin.x()) / frame.resolution));
-    const int y = static_cast<int>(std::floor((xy.y() - frame.origin.y()) / frame.resolution));
-    return {std::clamp(x, 0, frame.width - 1), std::clamp(y, 0, frame.height - 1)};
-  }
-};
 
 NbvPlanner::NbvPlanner(const scene::Scene& scene, const NbvOptions& options, gl::Context* context)
     : impl_(std::make_unique<Impl>()) {
@@ -278,6 +54,7 @@ NbvPlanner::NbvPlanner(const scene::Scene& scene, const NbvOptions& options, gl:
     m.robot = first.floor.cellCentre(detail::nearestFreeCell(first.cost_map, first.floor, sum / n));
   }
   m.start = m.robot;
+  m.seen = m.backend->observations();
 }
 
 NbvPlanner::~NbvPlanner() = default;
@@ -285,31 +62,18 @@ NbvPlanner::~NbvPlanner() = default;
 std::optional<NbvStep> NbvPlanner::step() {
   Impl& m = *impl_;
   Stopwatch watch;
-  Search s;
-  s.unseen = m.roi.texelCount() - std::min(m.observed, m.roi.texelCount());
-  s.factor = m.options.utility.gain_factor;
-  s.floor = static_cast<std::size_t>(
-      std::ceil(m.options.gain_floor * static_cast<double>(m.observable ? m.unseen_observable : s.unseen)));
-  m.last.clear();
-  // The current state, then each object moved to each other candidate position (as candidateStates()).
-  m.evaluateCandidate(s, -1, 0.0);
-  const Search stay = s;  // the best views that move nothing
-  for (std::size_t a = 0; a < m.current.p.size(); ++a) {
-    for (double p : m.options.candidates.positions) {
-      if (p != m.current.p[a]) m.evaluateCandidate(s, static_cast<int>(a), p);
-    }
-  }
-  // A view that moves an object wins only by more than state_margin over the best that moves none.
-  const auto keep = [&](std::optional<NbvStep>& slot, Cell& cell, const std::optional<NbvStep>& still, Cell still_cell) {
-    if (slot && still && slot->articulation >= 0 && still->utility >= slot->utility - m.options.state_margin) {
-      slot = still;
-      cell = still_cell;
-    }
-  };
-  keep(s.best, s.cell, stay.best, stay.cell);
-  keep(s.reserve, s.reserve_cell, stay.reserve, stay.reserve_cell);
+  Impl::Search s = m.search(m.options.new_panoramas > 0 ? m.options.new_panoramas : -1);
+  m.rank(s);
   // No ranked view reaches the floor: the witness views may; else the best smaller view of either.
   if (!s.best) m.fallback(s);
+  if (!s.best && !s.reserve && s.times.deferred > 0) {
+    // Nothing gains while first panoramas were put off: rank again with all of them (the witness views do not
+    // depend on panoramas) before the loop may end.
+    const NbvStepTimes so_far = s.times;
+    s = m.search(-1);
+    s.times = so_far;
+    m.rank(s);
+  }
   if (!s.best && s.reserve) {
     s.best = std::move(s.reserve);
     s.cell = s.reserve_cell;
@@ -320,92 +84,18 @@ std::optional<NbvStep> NbvPlanner::step() {
   best.gain = m.backend->commit(d, best.camera);
   m.current = best.state;
   m.robot = d.floor.cellCentre(s.cell);
-  const TexelObservations seen = m.backend->observations();
-  m.observed = seen.observedCount(m.roi);
-  if (m.observable) m.unseen_observable = m.observable->count - m.observable->covered(seen);
+  m.seen = m.backend->observations();
+  m.live.clear();  // built again from the new observations when next asked
+  m.observed = m.seen.observedCount(m.roi);
+  if (m.observable) m.unseen_observable = m.observable->count - m.observable->covered(m.seen);
   best.observed = m.observed;
   best.times = s.times;
   best.seconds = watch.wallSeconds();
+  best.cpu_seconds = watch.cpuSeconds();
   ++m.steps;
   return std::move(s.best);
 }
 
-// The fallback of a step in which no ranked view reaches the gain floor: views from the witnesses of unseen
-// observable texels, looking at the texel, in the loop's candidate state that moves the witness's objects (from
-// the current state) and in the witness's own state; checked in batches of `fallback_views`, cheapest first,
-// until one reaches the floor — all of them when none does (the best smaller view is then the step's choice).
-void NbvPlanner::Impl::fallback(Search& s) {
-  if (!options.fallback || !observable) return;
-  const TexelObservations seen = backend->observations();
-  struct View {
-    detail::StateData* data;
-    Cell cell;
-    scene::CameraModel camera;
-    double cost;
-    double art;
-  };
-  std::map<std::vector<double>, Grid2D<float>> costs;  // per state: eq. 6.1's cost from the robot
-  std::vector<View> views;
-  Stopwatch part;
-  for (const TexelWitness& w : observable->witnesses) {
-    if (seen.observed[w.region][w.index]) continue;
-    scene::ArticulationState moved = current;
-    for (std::size_t a = 0; a < moved.p.size() && a < w.state.size(); ++a) {
-      if (w.state[a] != 0.0) moved.p[a] = w.state[a];
-    }
-    std::vector<scene::ArticulationState> tried{moved};
-    if (w.state != moved.p) {
-      tried.push_back(current);
-      tried.back().p = w.state;
-    }
-    for (const scene::ArticulationState& state : tried) {
-      detail::StateData& d = stateData(state);
-      const double art = articulationCost(current, state, options.candidates.articulation);
-      auto it = costs.find(state.p);
-      if (it == costs.end()) it = costs.emplace(state.p, candidateCost(d, art)).first;
-      const Cell cell = cellAt(w.eye.head<2>());
-      const float cost = it->second(cell.x, cell.y);
-      if (std::isfinite(cost)) views.push_back({&d, cell, options.camera(lookAlong(w.eye, w.point - w.eye)), cost, art});
-    }
-  }
-  s.times.paths += part.wallSeconds();
-  part.restart();
-  std::stable_sort(views.begin(), views.end(), [](const View& a, const View& b) { return a.cost < b.cost; });
-  // Witnesses share eyes: of the views from one eye in one state, those looking nearly the same way are one.
-  std::vector<View> distinct;
-  for (const View& v : views) {
-    bool same = false;
-    for (const View& k : distinct) {
-      same = same || (k.data == v.data && (k.camera.pose.translation() - v.camera.pose.translation()).norm() < 1e-9 &&
-                      k.camera.pose.linear().col(2).dot(v.camera.pose.linear().col(2)) > std::cos(kCentreDirectionSpacing));
-      if (same) break;
-    }
-    if (!same) distinct.push_back(v);
-  }
-  views.swap(distinct);
-  const auto batch = static_cast<std::size_t>(options.fallback_views);
-  for (std::size_t first = 0; first < views.size() && !s.best; first += batch) {
-    const std::size_t end = std::min(views.size(), first + batch);
-    std::map<detail::StateData*, std::vector<std::size_t>> by_state;
-    for (std::size_t i = first; i < end; ++i) by_state[views[i].data].push_back(i);
-    for (const auto& [d, members] : by_state) {
-      std::vector<scene::CameraModel> cameras;
-      for (std::size_t i : members) cameras.push_back(views[i].camera);
-      const std::vector<std::size_t> gains = backend->gains(*d, cameras);
-      s.times.views += cameras.size();
-      int a = -1;
-      for (std::size_t o = 0; o < d->state.p.size(); ++o) {
-        if (d->state.p[o] != current.p[o]) a = static_cast<int>(o);
-      }
-      for (std::size_t c = 0; c < cameras.size(); ++c) {
-        const View& v = views[members[c]];
-        consider(s, a, a >= 0 ? d->state.p[static_cast<std::size_t>(a)] : 0.0, *d, cameras, gains, c, v.cost, v.art, 0,
-                 v.cell, true);
-      }
-    }
-  }
-  s.times.checks += part.wallSeconds();
-}
 
 void NbvPlanner::setObservable(const ObservableTexels& observable) {
   impl_->observable = observable;
@@ -440,6 +130,14 @@ GridMask NbvPlanner::cameraCells(const scene::ArticulationState& state) {
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i] = !std::isnan(d.surface_z[i]) && std::isfinite(d.cost_map.cost[i]) ? 1 : 0;
   }
+  return out;
+}
+
+std::vector<std::uint8_t> NbvPlanner::mayGain(const scene::ArticulationState& state,
+                                              const std::vector<scene::CameraModel>& cameras) {
+  const detail::LiveTriangles& live = impl_->liveAt(impl_->stateData(state));
+  std::vector<std::uint8_t> out;
+  for (const scene::CameraModel& c : cameras) out.push_back(live.mayGain(c) ? 1 : 0);
   return out;
 }
 
