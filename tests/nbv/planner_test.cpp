@@ -30,6 +30,12 @@ NbvOptions testOptions() {
   return o;
 }
 
+// The shared GL context, or null (the CPU references) where there is none.
+gl::Context* contextOrNull() {
+  std::string why;
+  return scene::testing::sharedContext(&why);
+}
+
 struct LoopResult {
   std::vector<NbvStep> steps;
   double coverage = 0.0;  // of the observable texels
@@ -66,8 +72,7 @@ void expectMonotone(const LoopResult& r) {
 // of 0.3 the door moves twice at most (open, close); without the margin rule it moves 4 times at these sizes.
 TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   const scene::Scene scene = scene::loadScene(path);
   NbvOptions options = testOptions();
   options.state_margin = 0.3;
@@ -86,11 +91,10 @@ TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
 }
 
 // A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what
-// is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor; with the plain U,
-// gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
+// is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor: 8 steps with
+// 0.05; with the plain U, gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
 TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   scene::GeneratorOptions g;
   g.seed = 3;
   g.min_cupboards = 2;
@@ -106,6 +110,7 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GE(r.coverage, 0.95);
   const auto to95 = std::find_if(r.coverages.begin(), r.coverages.end(), [](double c) { return c >= 0.95; });
+  RecordProperty("steps_to_95", std::to_string(to95 - r.coverages.begin() + 1));
   EXPECT_LE(to95 - r.coverages.begin() + 1, 10) << "steps to 95 % of the observable texels";
   expectMonotone(r);
 }
@@ -115,8 +120,7 @@ TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
 // 3` (tuning set) the fallback first steps in below 90 % of the observable texels (at these sizes) and takes the
 // loop to ≥ 95 %.
 TEST(NbvPlanner, FallsBackToViewsOfUnseenObservableTexels) {
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   scene::GeneratorOptions g;
   g.seed = 3;
   g.textures = false;
@@ -167,8 +171,7 @@ TEST(NbvPlanner, GlAndCpuLoopsAgreeOnTheCupboard) {
 // correlated over the camera-surface cells, and its best cells among the truly best.
 TEST(NbvPlanner, EstimatedUtilityMapFollowsTheExhaustiveOne) {
   HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
-  std::string why;
-  gl::Context* context = scene::testing::sharedContext(&why);
+  gl::Context* context = contextOrNull();
   const scene::Scene scene = scene::loadScene(path);
   NbvPlanner planner(scene, testOptions(), context);
   ASSERT_TRUE(planner.step().has_value());
@@ -181,9 +184,82 @@ TEST(NbvPlanner, EstimatedUtilityMapFollowsTheExhaustiveOne) {
   EXPECT_GT(cmp.cells, 30u);
   EXPECT_GT(cmp.rank_correlation, 0.3);
   EXPECT_GE(cmp.top_k_overlap, 0.2);
+  EXPECT_GT(cmp.gaining, 0u);
+  EXPECT_LE(cmp.gaining, cmp.cells);
+  EXPECT_LE(cmp.unestimated, cmp.gaining);
   RecordProperty("rank_correlation", std::to_string(cmp.rank_correlation));
   RecordProperty("top_k_overlap", std::to_string(cmp.top_k_overlap));
   EXPECT_THROW(compareWithGroundTruth(planner, *open, 0, 10), InputError);
+}
+
+// Culling (NbvOptions::cull_views) leaves out only views that gain nothing: at every camera-surface cell of the
+// cupboard, closed and open, a camera it would not render gains 0 texels; it leaves out a good share of them;
+// and a loop with it takes the same views as one without, rendering the others exactly.
+TEST(NbvPlanner, CulledViewsGainNothingAndLeaveThePlanAsItIs) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  gl::Context* context = contextOrNull();
+  const scene::Scene scene = scene::loadScene(path);
+  NbvOptions options = testOptions();
+  options.max_steps = 3;
+  NbvPlanner planner(scene, options, context);
+  ASSERT_TRUE(planner.step().has_value());
+  std::size_t culled = 0, cameras = 0;
+  for (double p : {0.0, 1.0}) {
+    scene::ArticulationState state = planner.state();
+    state.p[0] = p;
+    const GridMask cells = planner.cameraCells(state);
+    for (std::size_t i = 0; i < cells.size(); i += 7) {
+      if (!cells[i]) continue;
+      const Cell cell{static_cast<int>(i % static_cast<std::size_t>(cells.width())),
+                      static_cast<int>(i / static_cast<std::size_t>(cells.width()))};
+      const std::vector<scene::CameraModel> views = planner.camerasAt(state, cell);
+      const std::vector<std::size_t> gains = planner.gains(state, views);
+      const std::vector<std::uint8_t> may = planner.mayGain(state, views);
+      for (std::size_t c = 0; c < views.size(); ++c) {
+        if (may[c]) continue;
+        EXPECT_EQ(gains[c], 0u) << "cell " << i << " camera " << c << " state " << p;
+        ++culled;
+      }
+      cameras += views.size();
+    }
+  }
+  ASSERT_GT(cameras, 0u);
+  EXPECT_GT(static_cast<double>(culled), 0.2 * static_cast<double>(cameras)) << culled << " of " << cameras;
+  EXPECT_LT(culled, cameras);
+
+  const LoopResult with = runLoop(scene, options, context, false);
+  options.cull_views = false;
+  const LoopResult without = runLoop(scene, options, context, false);
+  ASSERT_EQ(with.steps.size(), without.steps.size());
+  for (std::size_t i = 0; i < with.steps.size(); ++i) {
+    const NbvStep& a = with.steps[i];
+    const NbvStep& b = without.steps[i];
+    EXPECT_EQ(a.gain, b.gain) << "step " << i;
+    EXPECT_TRUE(a.camera.pose.isApprox(b.camera.pose)) << "step " << i;
+    EXPECT_EQ(b.times.culled, 0u);
+    EXPECT_EQ(a.times.views + a.times.culled, b.times.views) << "step " << i;
+    EXPECT_GT(a.times.culled, 0u) << "step " << i;
+  }
+}
+
+// A budget of first panoramas per step (NbvOptions::new_panoramas) puts some off to later steps on the cupboard,
+// yet the loop still covers 95 % of the observable texels; without a budget nothing is put off.
+TEST(NbvPlanner, PanoramaBudgetDefersFirstPanoramasWithoutLosingCoverage) {
+  HNAV_REQUIRE_DATA(path, "scenes/cupboard.dae");
+  gl::Context* context = contextOrNull();
+  const scene::Scene scene = scene::loadScene(path);
+  NbvOptions options = testOptions();
+  options.new_panoramas = 1;
+  options.max_steps = 40;
+  const LoopResult r = runLoop(scene, options, context, true);
+  int deferred = 0;
+  for (const NbvStep& s : r.steps) deferred += s.times.deferred;
+  EXPECT_GT(deferred, 0);
+  EXPECT_GE(r.coverage, 0.95);
+  expectMonotone(r);
+  options.new_panoramas = 0;
+  options.max_steps = 2;
+  for (const NbvStep& s : runLoop(scene, options, context, false).steps) EXPECT_EQ(s.times.deferred, 0);
 }
 
 TEST(NbvPlanner, RankCorrelationOfKnownSamples) {
