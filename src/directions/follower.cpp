@@ -20,6 +20,10 @@ struct Walker {
   const RecipientOptions& recipient;
   std::string reason;
 
+  // The street and category of edge e as the stranger sees them (a sidewalk is its street's).
+  int streetOf(int e) const { return perceivedStreet(map, e, recipient.sidewalk_offset_m); }
+  StreetCategory categoryOf(int e) const { return perceivedCategory(map, e, recipient.sidewalk_offset_m); }
+
   double arrivalHeading(int v, int e) const { return normalizeAngle(edgeHeadingFrom(map, e, v) + kPi); }
 
   // The branch at v (arrived on e) the instruction's turn picks, or −1 when none or several fit.
@@ -28,7 +32,7 @@ struct Walker {
     if (in.turn == TurnDirection::kStraight && in.turn_frame == TurnFrame::kEgocentric && !in.name_out) {
       const int s = straightContinuation(map, v, e, 15.0, recipient);
       // "Straight on onto the <category>" where straight on alone is unclear: the straight branch of that category.
-      if (s >= 0 && (!in.category_out || map.edges()[s].category == in.out_category)) return s;
+      if (s >= 0 && (!in.category_out || categoryOf(s) == in.out_category)) return s;
       if (!in.category_out) {
         reason = "no clear way straight on";
         return -1;
@@ -57,8 +61,8 @@ struct Walker {
       if (in.turn_frame == TurnFrame::kCounter) {
         fits = c != TurnDirection::kStraight && (angle > 0) == isLeft(in.turn);
       } else {
-        fits = c == in.turn && (!in.name_out || map.edges()[b].street == in.out_street) &&
-               (!in.category_out || map.edges()[b].category == in.out_category);
+        fits = c == in.turn && (!in.name_out || streetOf(b) == in.out_street) &&
+               (!in.category_out || categoryOf(b) == in.out_category);
       }
       if (fits) ++count, chosen = b;
     }
@@ -93,7 +97,7 @@ struct Walker {
         skipped = true;
         continue;
       }
-      const bool minor_branch = isMinorCategory(map.edges()[b].category) && !isMinorCategory(map.edges()[e].category);
+      const bool minor_branch = isMinorCategory(categoryOf(b)) && !isMinorCategory(categoryOf(e));
       if (recipient.ignore_minor_branches && minor_branch) continue;
       const double a = (left ? 1.0 : -1.0) * angleDifference(h, edgeHeadingFrom(map, b, v));
       if (std::abs(a) >= 60.0 * kDeg) continue;
@@ -106,8 +110,8 @@ struct Walker {
       }
     }
     if (ahead < 2 || best_angle < next_angle + 10.0 * kDeg) return -1;
-    if (in.name_out && map.edges()[best].street != in.out_street) return -1;
-    if (in.category_out && map.edges()[best].category != in.out_category) return -1;
+    if (in.name_out && streetOf(best) != in.out_street) return -1;
+    if (in.category_out && categoryOf(best) != in.out_category) return -1;
     return best;
   }
 
@@ -122,8 +126,8 @@ struct Walker {
         continue;
       }
       if (b == continuation) continue;
-      if (recipient.ignore_minor_branches && isMinorCategory(map.edges()[b].category) &&
-          !isMinorCategory(map.edges()[e].category)) {
+      if (recipient.ignore_minor_branches && isMinorCategory(categoryOf(b)) &&
+          !isMinorCategory(categoryOf(e))) {
         continue;  // not noticed, not counted
       }
       const double angle = angleDifference(h, edgeHeadingFrom(map, b, v));
@@ -139,7 +143,7 @@ struct Walker {
         skipped = true;
         continue;
       }
-      if (street ? map.edges()[b].street == in.anchor_street : map.edges()[b].category == in.anchor_category) return true;
+      if (street ? streetOf(b) == in.anchor_street : categoryOf(b) == in.anchor_category) return true;
     }
     return false;
   }
@@ -268,11 +272,12 @@ bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in,
 
 // "Walk to <street>" or "walk to <landmark>": the recipient finds it by other means and stands at its nearest
 // point (arriving the way the route does). Returns false when that already decides `result`.
-bool destinationEnd(const WalkingMap& map, const Route& route, const Instruction& in, FollowResult& result, int& end,
-                    int& arrival) {
+bool destinationEnd(const WalkingMap& map, const Route& route, const Instruction& in,
+                    const RecipientOptions& recipient, FollowResult& result, int& end, int& arrival) {
   const bool to_goal = in.to + 1 == static_cast<int>(route.points.size());
   if (in.anchor_street >= 0) {
-    const int node = nearestStreetNode(map, in.anchor_street, route.points[in.from].position);
+    const int node = nearestStreetNode(map, in.anchor_street, route.points[in.from].position, 10.0,
+                                       recipient.sidewalk_offset_m);
     if (to_goal || node < 0 || node != route.points[in.to].node) {
       result.reason = "the street is reached elsewhere";
       return false;
@@ -358,7 +363,7 @@ FollowResult followInstruction(const WalkingMap& map, const Route& route, const 
   }
   int end = -1, arrival = -1;
   if (in.anchor == Anchor::kDestination) {
-    if (!destinationEnd(map, route, in, result, end, arrival)) return result;
+    if (!destinationEnd(map, route, in, recipient, result, end, arrival)) return result;
   } else {
     std::tie(end, arrival) = walker.walk(start.v, start.e, start.walked);
     if (end == -2) {

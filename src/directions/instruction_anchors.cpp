@@ -182,7 +182,8 @@ void AnchorFinder::destinationAnchors(int i, int j, bool far_destinations, std::
   if (!isGoal(j) && j - i >= 2 && street >= 0 && walked <= options_.street_destination_max_m) {
     bool seen = pts[i].street_out == street || pts[j].street_in == street;
     for (int k = i + 1; k < j && !seen; ++k) seen = pts[k].street_in == street || pts[k].street_out == street;
-    if (!seen && nearestStreetNode(map_, street, pts[i].position) == pts[j].node) {
+    const double sidewalk_m = options_.recipient.sidewalk_offset_m;
+    if (!seen && nearestStreetNode(map_, street, pts[i].position, 10.0, sidewalk_m) == pts[j].node) {
       AnchorChoice c{Anchor::kDestination, Abstraction::kDestination};
       c.street = street;
       out.push_back(c);

@@ -15,8 +15,8 @@ bool valid(const GeoPoint& p) { return std::isfinite(p.lat) && std::isfinite(p.l
 }  // namespace
 
 void MapBuilder::addWay(std::vector<std::int64_t> ids, std::vector<GeoPoint> points, std::string name,
-                        StreetCategory category, std::int64_t way_id) {
-  ways_.push_back({std::move(ids), std::move(points), std::move(name), category, way_id});
+                        StreetCategory category, std::int64_t way_id, FootwayKind footway) {
+  ways_.push_back({std::move(ids), std::move(points), std::move(name), category, way_id, footway});
 }
 
 void MapBuilder::addLandmark(LandmarkInput landmark) { landmarks_.push_back(std::move(landmark)); }
@@ -81,6 +81,7 @@ MapBuilder::Network MapBuilder::network(const LocalProjection& projection) const
       edge.street = street;
       edge.category = w.category;
       edge.way_id = w.id;
+      edge.footway = w.footway;
       if (edge.to != edge.from && edge.length_m > 0.0) out.edges.push_back(edge);  // closed loops at one node dropped
       const int next_from = edge.to;
       edge = StreetEdge{};

@@ -21,9 +21,10 @@ struct LandmarkInput {
 /// Collects ways and landmarks, then builds the map.
 class MapBuilder {
  public:
-  /// One walkable way: its node ids and positions (NaN where the node is missing from the extract).
+  /// One walkable way: its node ids and positions (NaN where the node is missing from the extract), and for a
+  /// footway whether it is mapped as a sidewalk or a crossing.
   void addWay(std::vector<std::int64_t> ids, std::vector<GeoPoint> points, std::string name, StreetCategory category,
-              std::int64_t way_id);
+              std::int64_t way_id, FootwayKind footway = FootwayKind::kPlain);
   void addLandmark(LandmarkInput landmark);
   /// The map; throws InputError(source, …) when no walkable edge remains.
   WalkingMap build(const std::string& source) const;
@@ -35,6 +36,7 @@ class MapBuilder {
     std::string name;
     StreetCategory category;
     std::int64_t id;
+    FootwayKind footway;
   };
   // Runs of consecutive existing nodes of one way: [begin, end) into way->ids.
   struct Run {

@@ -73,11 +73,25 @@ struct RawLandmark {
   bool famous = false;
 };
 
+// Sidewalks (footway=sidewalk) and crossings (footway=crossing, or a footway with a crossing=* tag) among footways.
+FootwayKind footwayKind(const osmium::TagList& tags, int category) {
+  if (category != static_cast<int>(StreetCategory::kFootway)) return FootwayKind::kPlain;
+  const char* footway = tag(tags, "footway");
+  if (footway != nullptr && std::strcmp(footway, "sidewalk") == 0) return FootwayKind::kSidewalk;
+  const char* crossing = tag(tags, "crossing");
+  if ((footway != nullptr && std::strcmp(footway, "crossing") == 0) ||
+      (crossing != nullptr && std::strcmp(crossing, "no") != 0)) {
+    return FootwayKind::kCrossing;
+  }
+  return FootwayKind::kPlain;
+}
+
 struct RawWay {
   std::vector<std::int64_t> ids;
   std::string name;
   int category = 0;
   std::int64_t id = 0;
+  FootwayKind footway = FootwayKind::kPlain;
 };
 
 // A named non-street way (building, park …) whose centroid becomes a landmark once node positions are known.
@@ -116,6 +130,7 @@ class Collector : public osmium::handler::Handler {
       raw.category = category;
       raw.id = way.id();
       if (const char* name = tag(tags, "name")) raw.name = name;
+      raw.footway = footwayKind(tags, category);
       for (const osmium::NodeRef& ref : way.nodes()) raw.ids.push_back(ref.ref());
       ways.push_back(std::move(raw));
     }
@@ -223,7 +238,8 @@ WalkingMap WalkingMap::load(const std::filesystem::path& path, Progress* progres
       points.push_back(l.valid() ? GeoPoint{l.lat(), l.lon()} : GeoPoint{NAN, NAN});
       if (!l.valid()) ++missing;
     }
-    builder.addWay(way.ids, std::move(points), way.name, static_cast<StreetCategory>(way.category), way.id);
+    builder.addWay(way.ids, std::move(points), way.name, static_cast<StreetCategory>(way.category), way.id,
+                   way.footway);
   }
   for (RawArea& area : collector.areas) {
     double lat = 0.0, lon = 0.0;

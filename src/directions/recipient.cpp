@@ -23,6 +23,7 @@ bool RecipientOptions::isValid(std::string* why) const {
   if (!checkRange(path_max_bend_deg, 0.0, 180.0, "path_max_bend_deg", why, true)) return false;
   if (!checkRange(path_margin_deg, 0.0, 180.0, "path_margin_deg", why)) return false;
   if (!checkRange(double_turn_max_m, 0.0, 100.0, "double_turn_max_m", why)) return false;
+  if (!checkRange(sidewalk_offset_m, 0.0, kBesideMaxM, "sidewalk_offset_m", why)) return false;
   if (max_count < 1 || max_count > 10) {
     if (why != nullptr) *why = "max_count must be a whole number in [1, 10]";
     return false;

@@ -77,6 +77,7 @@ bool RouteOptions::isValid(std::string* why) const {
   };
   if (!(max_snap_m > 0.0) || !std::isfinite(max_snap_m)) return fail("max_snap_m must be a positive number of metres");
   if (!(short_way_m >= 0.0 && short_way_m <= 100.0)) return fail("short_way_m must be in [0, 100]");
+  if (!(sidewalk_offset_m >= 0.0 && sidewalk_offset_m <= kBesideMaxM)) return fail("sidewalk_offset_m must be in [0, 20]");
   if (!(heading_lookahead_m > 0.0) || !std::isfinite(heading_lookahead_m)) {
     return fail("heading_lookahead_m must be positive");
   }
@@ -115,13 +116,29 @@ EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query, double 
   return best;
 }
 
+int perceivedStreet(const WalkingMap& map, int e, double sidewalk_offset_m) {
+  const StreetEdge& edge = map.edges()[e];
+  if (edge.street >= 0 || edge.beside_street < 0 || !(sidewalk_offset_m > 0.0)) return edge.street;
+  const bool mapped_as = edge.footway != FootwayKind::kPlain;
+  return mapped_as || edge.beside_offset_m <= sidewalk_offset_m ? edge.beside_street : -1;
+}
+
+StreetCategory perceivedCategory(const WalkingMap& map, int e, double sidewalk_offset_m) {
+  const StreetEdge& edge = map.edges()[e];
+  return perceivedStreet(map, e, sidewalk_offset_m) != edge.street ? edge.beside_category : edge.category;
+}
+
+bool crossingAcross(const WalkingMap& map, int e, double sidewalk_offset_m) {
+  return map.edges()[e].footway == FootwayKind::kCrossing && perceivedStreet(map, e, sidewalk_offset_m) < 0;
+}
+
 namespace {
 
 // Whether a stranger arriving on `arrival_edge` notices branch `b` at all: minor branches (footways, driveways)
-// off a bigger street are not noticed.
+// off a bigger street are not noticed; a sidewalk is of the street it runs beside.
 bool noticed(const WalkingMap& map, int arrival_edge, int b, const RecipientOptions& r) {
-  return !r.ignore_minor_branches || !isMinorCategory(map.edges()[b].category) ||
-         isMinorCategory(map.edges()[arrival_edge].category);
+  return !r.ignore_minor_branches || !isMinorCategory(perceivedCategory(map, b, r.sidewalk_offset_m)) ||
+         isMinorCategory(perceivedCategory(map, arrival_edge, r.sidewalk_offset_m));
 }
 
 // The ways at `node` other than the arrival (a loop edge appears twice; the arrival is skipped once), one of each
@@ -197,11 +214,14 @@ constexpr double kRadiansPerDegree = kPi / 180.0;
 int straightContinuation(const WalkingMap& map, int node, int arrival_edge, double lookahead_m,
                          const RecipientOptions& recipient) {
   const BendRanking r = rankBends(map, node, arrival_edge, lookahead_m, recipient);
-  const int street = map.edges()[arrival_edge].street;
+  const double offset = recipient.sidewalk_offset_m;
+  const int street = perceivedStreet(map, arrival_edge, offset);
   int same_name = -1, same_name_count = 0;
   double same_name_abs = 1e9;
   for (std::size_t k = 0; k < r.ways.size(); ++k) {
-    if (street >= 0 && map.edges()[r.ways[k]].street == street) ++same_name_count, same_name = r.ways[k], same_name_abs = r.bend[k];
+    if (street >= 0 && perceivedStreet(map, r.ways[k], offset) == street) {
+      ++same_name_count, same_name = r.ways[k], same_name_abs = r.bend[k];
+    }
   }
   if (same_name_count == 1 && same_name_abs < recipient.same_name_max_bend_deg * kRadiansPerDegree) return same_name;
   if (r.best >= 0 && r.best_abs < recipient.straight_max_bend_deg * kRadiansPerDegree &&
@@ -212,7 +232,7 @@ int straightContinuation(const WalkingMap& map, int node, int arrival_edge, doub
   int same_kind = -1, same_kind_count = 0;
   for (std::size_t k = 0; k < r.ways.size(); ++k) {
     if (r.bend[k] < recipient.straight_max_bend_deg * kRadiansPerDegree &&
-        map.edges()[r.ways[k]].category == map.edges()[arrival_edge].category) {
+        perceivedCategory(map, r.ways[k], offset) == perceivedCategory(map, arrival_edge, offset)) {
       ++same_kind_count, same_kind = r.ways[k];
     }
   }
@@ -223,9 +243,10 @@ int pathContinuation(const WalkingMap& map, int node, int arrival_edge, double l
                      const RecipientOptions& recipient) {
   if (!recipient.follow_path) return -1;
   const int straight = straightContinuation(map, node, arrival_edge, lookahead_m, recipient);
-  if (straight >= 0 || map.edges()[arrival_edge].category != StreetCategory::kFootway) return straight;
+  const double offset = recipient.sidewalk_offset_m;
+  if (straight >= 0 || perceivedCategory(map, arrival_edge, offset) != StreetCategory::kFootway) return straight;
   const BendRanking r = rankBends(map, node, arrival_edge, lookahead_m, recipient);
-  const bool clear = r.best >= 0 && map.edges()[r.best].category == StreetCategory::kFootway &&
+  const bool clear = r.best >= 0 && perceivedCategory(map, r.best, offset) == StreetCategory::kFootway &&
                      r.best_abs < recipient.path_max_bend_deg * kRadiansPerDegree &&
                      r.second_abs >= r.best_abs + recipient.path_margin_deg * kRadiansPerDegree;
   return clear ? r.best : -1;
@@ -233,6 +254,13 @@ int pathContinuation(const WalkingMap& map, int node, int arrival_edge, double l
 
 bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int taken_edge,
                        const RecipientOptions& recipient) {
+  if (recipient.crossings_not_junctions && crossingAcross(map, arrival_edge, recipient.sidewalk_offset_m)) {
+    const int across = straightContinuation(map, node, arrival_edge, 15.0, recipient);
+    if (across >= 0 && crossingAcross(map, across, recipient.sidewalk_offset_m) &&
+        (taken_edge < 0 || taken_edge == across)) {
+      return false;  // the middle of a street crossed on foot: no junction to a pedestrian
+    }
+  }
   int seen = 0;
   for (const int e : otherBranches(map, node, arrival_edge, recipient.short_way_m)) {
     if (noticed(map, arrival_edge, e, recipient)) {
@@ -244,11 +272,13 @@ bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int ta
   return seen >= 2;
 }
 
-int nearestStreetNode(const WalkingMap& map, int street, const Eigen::Vector2d& p, double margin_m) {
+int nearestStreetNode(const WalkingMap& map, int street, const Eigen::Vector2d& p, double margin_m,
+                      double sidewalk_offset_m) {
   int best = -1;
   double d1 = std::numeric_limits<double>::infinity(), d2 = d1;  // nearest and second-nearest distinct node
-  for (const StreetEdge& e : map.edges()) {
-    if (e.street != street) continue;
+  for (int k = 0; k < static_cast<int>(map.edges().size()); ++k) {
+    const StreetEdge& e = map.edges()[k];
+    if (perceivedStreet(map, k, sidewalk_offset_m) != street) continue;
     for (const int u : {e.from, e.to}) {
       const double d = (map.nodes()[u] - p).norm();
       if (u == best) continue;
@@ -370,22 +400,21 @@ void traceRoute(const WalkingMap& map, const EdgeSnap& s, const EdgeSnap& g, Rou
 
 // The start or goal: on edge `edge` heading `heading`, a degree-2 point without branches.
 DecisionPoint endPoint(const WalkingMap& map, const Eigen::Vector2d& position, double along_m, double heading,
-                       int edge) {
-  const StreetEdge& e = map.edges()[edge];
+                       int edge, double sidewalk_m) {
   DecisionPoint d;
   d.position = position;
   d.along_m = along_m;
   d.heading_in = d.heading_out = heading;
-  d.street_in = d.street_out = e.street;
+  d.street_in = d.street_out = perceivedStreet(map, edge, sidewalk_m);
   d.edge_in = d.edge_out = edge;
-  d.category_in = d.category_out = e.category;
+  d.category_in = d.category_out = perceivedCategory(map, edge, sidewalk_m);
   d.degree = 2;
   return d;
 }
 
 // The decision point at intersection v, reached by edge `in` and left by edge `out`, with every other branch.
 DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, double along_m, double look,
-                                double short_way_m) {
+                                double short_way_m, double sidewalk_m) {
   DecisionPoint d;
   d.position = map.nodes()[v];
   d.node = v;
@@ -395,10 +424,10 @@ DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, d
   d.turn_angle = angleDifference(d.heading_in, d.heading_out);
   d.edge_in = in;
   d.edge_out = out;
-  d.street_in = map.edges()[in].street;
-  d.street_out = map.edges()[out].street;
-  d.category_in = map.edges()[in].category;
-  d.category_out = map.edges()[out].category;
+  d.street_in = perceivedStreet(map, in, sidewalk_m);
+  d.street_out = perceivedStreet(map, out, sidewalk_m);
+  d.category_in = perceivedCategory(map, in, sidewalk_m);
+  d.category_out = perceivedCategory(map, out, sidewalk_m);
   d.degree = map.degree(v);
   bool skipped_in = false;
   for (const int e : map.incident(v)) {
@@ -409,8 +438,8 @@ DecisionPoint intersectionPoint(const WalkingMap& map, int v, int in, int out, d
     Branch b;
     b.edge = e;
     b.angle = angleDifference(d.heading_in, wayHeadingFrom(map, e, v, look, short_way_m));
-    b.street = map.edges()[e].street;
-    b.category = map.edges()[e].category;
+    b.street = perceivedStreet(map, e, sidewalk_m);
+    b.category = perceivedCategory(map, e, sidewalk_m);
     b.on_route = e == out;
     b.twin = !b.on_route && (twinWays(map, v, e, in) || twinWays(map, v, e, out) || shortLoop(map, v, e, short_way_m) ||
                              std::any_of(d.branches.begin(), d.branches.end(), [&](const Branch& o) {
@@ -444,16 +473,18 @@ Route planRoute(const WalkingMap& map, const Eigen::Vector2d& from, const Eigen:
   // The start heading is that of the start edge itself: looking past a junction just ahead would take in the
   // street turned into there.
   const double first_node_m = r.nodes.empty() ? look : std::max(1.0, std::min(look, alongOfFirstNode(r, map)));
-  r.points.push_back(endPoint(map, r.start, 0.0, polylineHeading(r, 0.0, first_node_m), s.edge));
+  r.points.push_back(
+      endPoint(map, r.start, 0.0, polylineHeading(r, 0.0, first_node_m), s.edge, options.sidewalk_offset_m));
   std::size_t cursor = 0;  // nodes are polyline points, in order
   for (std::size_t k = 0; k < r.nodes.size(); ++k) {
     const int v = r.nodes[k];
     while (cursor + 1 < r.polyline.size() && (r.polyline[cursor] - map.nodes()[v]).norm() > 1e-6) ++cursor;
     if (map.degree(v) < 3) continue;
     r.points.push_back(intersectionPoint(map, v, r.edges[k], r.edges[k + 1], r.polyline_along[cursor], look,
-                                           options.short_way_m));
+                                           options.short_way_m, options.sidewalk_offset_m));
   }
-  r.points.push_back(endPoint(map, r.goal, r.length_m, polylineHeading(r, r.length_m, -look), g.edge));
+  r.points.push_back(endPoint(map, r.goal, r.length_m, polylineHeading(r, r.length_m, -look), g.edge,
+                              options.sidewalk_offset_m));
   return r;
 }
 

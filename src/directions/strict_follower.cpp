@@ -60,6 +60,10 @@ class Stranger : StrangerSight {
   }
 
   bool isJunction(int node, int arrival) const {
+    if (o_.crossings_not_junctions && acrossStreet(arrival)) {
+      const int on = natural(node, arrival);
+      if (on >= 0 && acrossStreet(on)) return false;  // half-way across a street on a crossing
+    }
     int seen = 0;
     for (const int b : branches(node, arrival)) seen += notices(arrival, b) ? 1 : 0;
     return seen >= 2;
@@ -72,13 +76,13 @@ class Stranger : StrangerSight {
       if (notices(arrival, b)) options.push_back(b);
     }
     if (options.empty()) options = branches(node, arrival);
-    const int name = map_.edges()[arrival].street;
+    const int name = streetOf(arrival);
     int named = -1, named_count = 0, best = -1;
     double best_bend = 1e9, next_bend = 1e9;
     for (const int b : options) {
       const double a = std::abs(bend(node, arrival, b));
-      if (name >= 0 && map_.edges()[b].street == name && a < o_.same_name_max_bend_deg * kPerDegree) named = b;
-      if (name >= 0 && map_.edges()[b].street == name) ++named_count;
+      if (name >= 0 && streetOf(b) == name && a < o_.same_name_max_bend_deg * kPerDegree) named = b;
+      if (name >= 0 && streetOf(b) == name) ++named_count;
       if (a < best_bend) {
         next_bend = best_bend, best_bend = a, best = b;
       } else if (a < next_bend) {
@@ -94,7 +98,7 @@ class Stranger : StrangerSight {
     int kind = -1, kinds = 0;
     for (const int b : options) {
       if (std::abs(bend(node, arrival, b)) >= o_.straight_max_bend_deg * kPerDegree) continue;
-      if (map_.edges()[b].category == map_.edges()[arrival].category) ++kinds, kind = b;
+      if (kindOf(b) == kindOf(arrival)) ++kinds, kind = b;
     }
     return kinds == 1 ? kind : -1;
   }
@@ -103,7 +107,7 @@ class Stranger : StrangerSight {
   // least when it is a footway too, bends less than path_max_bend_deg and every other one path_margin_deg more.
   int onPath(int node, int arrival) const {
     const int n = natural(node, arrival);
-    if (n >= 0 || map_.edges()[arrival].category != StreetCategory::kFootway) return n;
+    if (n >= 0 || kindOf(arrival) != StreetCategory::kFootway) return n;
     int best = -1;
     double best_bend = 1e9, next_bend = 1e9;
     for (const int b : branches(node, arrival)) {
@@ -115,7 +119,7 @@ class Stranger : StrangerSight {
         next_bend = std::min(next_bend, a);
       }
     }
-    const bool path = best >= 0 && map_.edges()[best].category == StreetCategory::kFootway;
+    const bool path = best >= 0 && kindOf(best) == StreetCategory::kFootway;
     return path && best_bend < o_.path_max_bend_deg * kPerDegree &&
                    next_bend >= best_bend + o_.path_margin_deg * kPerDegree
                ? best
@@ -198,7 +202,7 @@ bool Stranger::startDirection(int& edge_end, double& first_m) {
   } else {
     int l = in.start_frame == StartFrame::kLandmark ? in.start_landmark : -1;
     if (in.start_frame == StartFrame::kStreet) {
-      if (map_.edges()[e].street != in.start_street) return stop("the start is not on the street named");
+      if (streetOf(e) != in.start_street) return stop("the start is not on the street named");
       l = in.anchor_landmark;
     }
     if (l < 0) return stop("the start gives no direction");
@@ -250,8 +254,7 @@ bool Stranger::atAnchor(int& side_seen, int& junctions, int& turns) {
     case Anchor::kCrossStreet:
     case Anchor::kCrossCategory:
       for (const int b : branches(v, a)) {
-        const StreetEdge& e = map_.edges()[b];
-        if (in.anchor == Anchor::kCrossStreet ? e.street == in.anchor_street : e.category == in.anchor_category) {
+        if (in.anchor == Anchor::kCrossStreet ? streetOf(b) == in.anchor_street : kindOf(b) == in.anchor_category) {
           return true;
         }
       }
@@ -259,7 +262,7 @@ bool Stranger::atAnchor(int& side_seen, int& junctions, int& turns) {
     case Anchor::kDestination:
       if (in.anchor_landmark >= 0) return cues(v, a, in.anchor_landmark);
       for (const int b : branches(v, a)) {
-        if (map_.edges()[b].street == in.anchor_street) return true;
+        if (streetOf(b) == in.anchor_street) return true;
       }
       return false;
     default: return false;
@@ -277,15 +280,15 @@ int Stranger::chooseTurn(const Instruction& in) {
   }
   if (in.ordinal != 0 && in.turn_frame == TurnFrame::kEgocentric) {
     const int way = countedWay(v, a, in.ordinal, in.ways_side_by_side);
-    const bool named_ok = way >= 0 && (!in.name_out || map_.edges()[way].street == in.out_street) &&
-                          (!in.category_out || map_.edges()[way].category == in.out_category);
+    const bool named_ok = way >= 0 && (!in.name_out || streetOf(way) == in.out_street) &&
+                          (!in.category_out || kindOf(way) == in.out_category);
     fits_ = way < 0 ? 2 : named_ok ? 1 : 0;
     return named_ok ? way : -1;
   }
   if (in.side_pick != 0 && in.turn_frame == TurnFrame::kEgocentric) {
     const int pick = turningPicked(v, a, isLeft(in.turn), in.side_pick > 0);
-    const bool named_ok = pick >= 0 && (!in.name_out || map_.edges()[pick].street == in.out_street) &&
-                          (!in.category_out || map_.edges()[pick].category == in.out_category);
+    const bool named_ok = pick >= 0 && (!in.name_out || streetOf(pick) == in.out_street) &&
+                          (!in.category_out || kindOf(pick) == in.out_category);
     fits_ = pick < 0 ? 2 : named_ok ? 1 : 0;
     return named_ok ? pick : -1;
   }
@@ -294,9 +297,8 @@ int Stranger::chooseTurn(const Instruction& in) {
   constexpr double kSlack = 10.0;
   int chosen = -1, fits = 0, exact = -1, exact_fits = 0;
   for (const int b : branches(v, a)) {
-    const StreetEdge& e = map_.edges()[b];
-    if (in.name_out && e.street != in.out_street) continue;
-    if (in.category_out && e.category != in.out_category) continue;
+    if (in.name_out && streetOf(b) != in.out_street) continue;
+    if (in.category_out && kindOf(b) != in.out_category) continue;
     if (!filtered && !notices(a, b)) continue;
     const double t = bend(v, a, b), deg = std::abs(t) / kPerDegree;
     bool loose = false, tight = false;
@@ -322,8 +324,8 @@ int Stranger::chooseTurn(const Instruction& in) {
   const bool keep = in.turn == TurnDirection::kSlightLeft || in.turn == TurnDirection::kSlightRight;
   if (fits != 1 && keep && in.turn_frame == TurnFrame::kEgocentric) {
     const int fork = forkBranch(v, a, isLeft(in.turn));
-    const bool named_ok = fork >= 0 && (!in.name_out || map_.edges()[fork].street == in.out_street) &&
-                          (!in.category_out || map_.edges()[fork].category == in.out_category);
+    const bool named_ok = fork >= 0 && (!in.name_out || streetOf(fork) == in.out_street) &&
+                          (!in.category_out || kindOf(fork) == in.out_category);
     if (named_ok) fits = 1, chosen = fork;
   }
   fits_ = fits;
@@ -391,11 +393,11 @@ bool Stranger::execute() {
       return stop("the landmark to head towards is out of sight");
     }
   }
-  if (in.name_along && in.along_street >= 0 && map_.edges()[edge].street != in.along_street) {
+  if (in.name_along && in.along_street >= 0 && streetOf(edge) != in.along_street) {
     return stop("told to follow a street it is not on");
   }
   if (in.isDoubleTurn() && !(o_.double_turn_max_m > 0.0)) return stop("told a double turn, which it does not do");
-  if (in.follow_path && (!o_.follow_path || map_.edges()[edge].category != StreetCategory::kFootway)) {
+  if (in.follow_path && (!o_.follow_path || kindOf(edge) != StreetCategory::kFootway)) {
     return stop(o_.follow_path ? "told to follow the path, not on one" : "told to follow the path, which it does not do");
   }
   const bool counted = in.anchor == Anchor::kCounter || in.anchor == Anchor::kSideCounter;
@@ -427,7 +429,7 @@ bool Stranger::execute() {
         return stop(fits_ == 0 ? "no street in the direction told" : "several streets in the direction told");
       }
       if (in.isDoubleTurn() && (next = secondTurn(next)) < 0) return false;
-      if (in.name_out && in.out_street >= 0 && map_.edges()[here_.edge].street == in.out_street) {
+      if (in.name_out && in.out_street >= 0 && streetOf(here_.edge) == in.out_street) {
         ++result_.turn_onto_current;
       }
       if (in.anchor != Anchor::kTimes || turns >= in.counter) {

@@ -44,6 +44,23 @@ class StrangerSight {
   StrangerSight(const WalkingMap& map, const RecipientOptions& o) : map_(map), o_(o) {}
 
  protected:
+  // The street the walker on edge e takes itself to be on: its name; for an unnamed way drawn beside a named
+  // street, that street when it is mapped as a sidewalk or crossing or runs within sidewalk_offset_m of its centre
+  // line (one walks a street on its sidewalk).
+  int streetOf(int e) const {
+    const StreetEdge& s = map_.edges()[e];
+    if (s.street >= 0 || s.beside_street < 0 || !(o_.sidewalk_offset_m > 0.0)) return s.street;
+    const bool tagged = s.footway == FootwayKind::kSidewalk || s.footway == FootwayKind::kCrossing;
+    return tagged || s.beside_offset_m <= o_.sidewalk_offset_m ? s.beside_street : -1;
+  }
+  // The kind of way it takes edge e for: the street's for a way it walks as that street, else the edge's own.
+  StreetCategory kindOf(int e) const {
+    const StreetEdge& s = map_.edges()[e];
+    return s.street < 0 && streetOf(e) >= 0 ? s.beside_category : s.category;
+  }
+  // A crossing drawn across a street (not beside one).
+  bool acrossStreet(int e) const { return map_.edges()[e].footway == FootwayKind::kCrossing && streetOf(e) < 0; }
+
   // Heading leaving `node` along `edge`: 15 m out along the edge, except where the walk along the way, round its
   // bends, meets a junction (or dead end) within short_way_m lying more than 90° off that: towards that junction
   // (a short way that hooks back points where it leads).
@@ -125,7 +142,7 @@ class StrangerSight {
   }
   bool notices(int arrival, int b) const {
     const auto minor = [](StreetCategory c) { return c == StreetCategory::kFootway || c == StreetCategory::kService; };
-    return !o_.ignore_minor_branches || !minor(map_.edges()[b].category) || minor(map_.edges()[arrival].category);
+    return !o_.ignore_minor_branches || !minor(kindOf(b)) || minor(kindOf(arrival));
   }
 
   // The direction in which the way along `edge` lies `view_m` ahead of `node`, seen from the node: the walker

@@ -1,5 +1,7 @@
 #include "hnav/directions/walking_map.hpp"
 
+#include "directions/sidewalk_link.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -87,6 +89,7 @@ WalkingMap WalkingMap::fromParts(std::vector<Eigen::Vector2d> nodes, std::vector
 }
 
 void WalkingMap::finish() {
+  linkFootwaysBesideStreets(edges_);
   const int n = static_cast<int>(nodes_.size());
   incident_.assign(n, {});
   graph_ = Graph(n);

@@ -221,10 +221,14 @@ TEST(Annotate, HandWrittenBerlinDescription) {
                   // The stranger recipient has no distance anchor ending at 2 ("450 m" is said as 500 m, and the
                   // junctions around 2 are too close together to be told apart by distance), so the first
                   // instruction grounds on the landmark anchor there; "turn left onto Großer Stern" grounds on
-                  // the cross street, equally valid.
+                  // the cross street, equally valid. The footway walked into 5 and the ones round the Großer Stern
+                  // include sidewalks a stranger takes for the street beside (RecipientOptions::sidewalk_offset_m):
+                  // "right again onto Altonaer Straße" grounds on that street as the anchor, and the stretch to 9
+                  // counts three junctions (a sidewalk of the Großer Stern meets the way there).
                   {{2, T::kLeft, "", Anchor::kLandmark}, {3, T::kRight, "", Anchor::kNext},
                    {4, T::kStraight, "", Anchor::kNext},  // a crossing the text skips
-                   {5, T::kRight, "Altonaer Straße", Anchor::kNext}, {6, T::kLeft, "Großer Stern", Anchor::kCrossStreet},
+                   {5, T::kRight, "Altonaer Straße", Anchor::kCrossStreet},
+                   {6, T::kLeft, "Großer Stern", Anchor::kCrossStreet},
                    {9, T::kSlightLeft, "Spreeweg", Anchor::kCounter}, {12, T::kStraight, "", Anchor::kMetric}},
                   0.75);
 }
@@ -241,13 +245,18 @@ TEST(Annotate, HandWrittenMonacoDescription) {
                   // a stranger on Place du Casino does not notice, so "keep right twice" grounds on the one fork
                   // at 2 and the way on through 3 needs no instruction. Boulevard Albert 1er ends at 25, a fork
                   // where straight on is not obvious to a stranger: the text says nothing there, so the grounding
-                  // inserts "keep right" (no clause) and the goal is the last "after about 300 m".
-                  {{1, T::kLeft, "Place du Casino", Anchor::kNext}, {2, T::kSlightRight, "", Anchor::kCrossCategory},
-                   {4, T::kSlightLeft, "Avenue de Monte-Carlo", Anchor::kNext},
-                   {9, T::kStraight, "Avenue d'Ostende", Anchor::kNext},
+                  // inserts "keep right" (no clause) and the goal is the last "after about 300 m". The route
+                  // starts on a crossing over the street it turns into at 1: the middle of a crossed street is no
+                  // junction to a stranger (RecipientOptions::crossings_not_junctions), so "turn left onto Place du
+                  // Casino" grounds on the street as the anchor; "keep right …, then fork left" is one double turn
+                  // (right at 2, left at 4: the junction at 3 is a service road the stranger does not notice), and
+                  // "becomes Avenue d'Ostende" is straight on at that cross street (its sidewalk meets the way).
+                  {{1, T::kLeft, "Place du Casino", Anchor::kCrossStreet},
+                   {4, T::kSlightRight, "Avenue de Monte-Carlo", Anchor::kCrossCategory},
+                   {9, T::kStraight, "", Anchor::kCrossStreet},
                    // "about 400 m" is matched by the clause before it; the stretch to 14 counts two junctions.
                    {14, T::kStraight, "Boulevard Albert 1er", Anchor::kCounter},
-                   {22, T::kStraight, "", Anchor::kCrossStreet}, {25, T::kSlightRight, "", Anchor::kNext},
+                   {24, T::kStraight, "", Anchor::kCrossStreet}, {25, T::kSlightRight, "", Anchor::kNext},
                    {27, T::kStraight, "", Anchor::kGoal}},
                   0.75);
 }

@@ -74,6 +74,17 @@ struct RecipientOptions {
   /// Footways, paths and service roads (driveways) branching off a bigger street are not noticed as junctions
   /// (not counted, not a choice at an uninstructed junction) unless the route takes one there. Off when false.
   bool ignore_minor_branches = true;
+  /// A stranger walking along a street on its sidewalk walks that street: an unnamed footway running beside a
+  /// named street (StreetEdge::beside_street, median offset at most this far from its centre line) carries that
+  /// street's name and category — for naming, the same-name continuation and which branches are noticed (a
+  /// footway off it is minor). A way mapped as a sidewalk or a crossing (StreetEdge::footway) counts at any offset
+  /// up to kBesideMaxM (20 m). 0: footways are footways. RouteOptions::sidewalk_offset_m is the route's
+  /// counterpart (same default).
+  double sidewalk_offset_m = 10.0;
+  /// Walking straight on across a street on a crossing (footway=crossing, not beside a street), the stranger sees
+  /// no junction where the crossing meets the street: not counted, no choice. Only where the route turns there
+  /// is it one. Off when false.
+  bool crossings_not_junctions = true;
 
   bool isValid(std::string* why) const;
   /// Throws InputError(source, …) when not valid.

@@ -50,6 +50,9 @@ struct RouteOptions {
   /// (more than 90° off that heading): it points to that junction (wayHeadingFrom). RecipientOptions::short_way_m is the strict follower's and the straight
   /// continuation's counterpart, with the same default.
   double short_way_m = 20.0;
+  /// Decision points and branches name a sidewalk by the street it runs beside (perceivedStreet) within this
+  /// offset; RecipientOptions::sidewalk_offset_m is the recipient's counterpart, with the same default.
+  double sidewalk_offset_m = 10.0;
   bool isValid(std::string* why) const;
 };
 
@@ -93,6 +96,16 @@ EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query, double 
 /// polyline points.
 EdgeSnap snapOntoEdge(const WalkingMap& map, int edge, const Eigen::Vector2d& query);
 
+/// The street edge `e` is to a stranger (RecipientOptions::sidewalk_offset_m): its own; for an unnamed footway
+/// beside a named street (StreetEdge::beside_street) with `sidewalk_offset_m` > 0 — mapped as a sidewalk or a
+/// crossing, or its median offset at most `sidewalk_offset_m` — that street. −1 when unnamed.
+int perceivedStreet(const WalkingMap& map, int e, double sidewalk_offset_m);
+/// The category of edge `e` to a stranger: that of the street it is perceived as (perceivedStreet) for a sidewalk,
+/// else its own.
+StreetCategory perceivedCategory(const WalkingMap& map, int e, double sidewalk_offset_m);
+/// Whether edge `e` is a crossing across a street: mapped as a crossing and not perceived as running beside one.
+bool crossingAcross(const WalkingMap& map, int e, double sidewalk_offset_m);
+
 /// Where someone who arrived at `node` on `arrival_edge` goes on without being told (the default of the stranger
 /// recipient, shared by the MDP and the instruction follower): among the branches it notices (RecipientOptions::
 /// ignore_minor_branches), the one branch carrying the same street name if it bends less than
@@ -123,13 +136,18 @@ bool shortLoop(const WalkingMap& map, int node, int edge, double max_m);
 
 /// Whether a stranger arriving at `node` on `arrival_edge` perceives a junction there (and counts it): it notices
 /// at least two branches besides the arrival, or the route takes (`taken_edge`) a branch it would not notice.
-/// `taken_edge` = −1 when unknown.
+/// Arriving on a crossing across a street (crossingAcross) where the crossing goes on within straight_max_bend_deg
+/// (RecipientOptions::crossings_not_junctions), it is no junction unless `taken_edge` is another way (the route
+/// turns there). `taken_edge` = −1 when unknown.
 bool perceivedJunction(const WalkingMap& map, int node, int arrival_edge, int taken_edge = -1,
                        const RecipientOptions& recipient = {});
 
 /// The node of `street` (an end of one of its edges) nearest to `p`, when every other node of it is at least
-/// `margin_m` farther: where someone told "walk to <street>" reaches it. −1 when ambiguous or the street has no edge.
-int nearestStreetNode(const WalkingMap& map, int street, const Eigen::Vector2d& p, double margin_m = 10.0);
+/// `margin_m` farther: where someone told "walk to <street>" reaches it. Its edges include the sidewalks perceived as
+/// it (perceivedStreet with `sidewalk_offset_m`: reaching the sidewalk is reaching the street). −1 when ambiguous or
+/// the street has no edge.
+int nearestStreetNode(const WalkingMap& map, int street, const Eigen::Vector2d& p, double margin_m = 10.0,
+                      double sidewalk_offset_m = 0.0);
 
 /// Walking from `node` along `edge` through nodes where only two streets meet, to the next intersection or dead
 /// end: the node reached, the edge arrived on and the length walked (metres). `goal_edge` ≥ 0 stops the walk

@@ -31,6 +31,21 @@ enum class StreetCategory : int {
 };
 inline constexpr int kNumStreetCategories = 7;
 
+/// How a footway is mapped (OSM footway=*): sidewalks and crossings are drawn beside or across a street and are,
+/// to a pedestrian, part of that street (RecipientOptions::sidewalk_offset_m).
+enum class FootwayKind : int {
+  kPlain = 0,     ///< any other way
+  kSidewalk = 1,  ///< footway=sidewalk
+  kCrossing = 2   ///< footway=crossing, or a footway / path with a crossing=* tag
+};
+
+/// How near and how parallel an unnamed footway must run to a named street to count as beside it
+/// (StreetEdge::beside_street): at least kBesideShare of its points every 2 m lie within kBesideMaxM of that
+/// street's centre line, their piece within kBesideAngleDeg of parallel to it.
+inline constexpr double kBesideMaxM = 20.0;
+inline constexpr double kBesideAngleDeg = 25.0;
+inline constexpr double kBesideShare = 0.6;
+
 /// Short identifier of a category ("footway", "residential" …).
 std::string_view streetCategoryName(StreetCategory category);
 /// The words used in directions ("footpath", "residential street", "main road" …).
@@ -81,6 +96,13 @@ struct StreetEdge {
   int street = -1;                        ///< index into streets(), -1 when unnamed
   StreetCategory category = StreetCategory::kFootway;
   std::int64_t way_id = 0;                ///< the OSM way it comes from
+  FootwayKind footway = FootwayKind::kPlain;
+  /// For an unnamed footway: the named street (not a footway) it runs beside (kBesideMaxM …), −1 when none; set
+  /// when the map is built, from the geometry. Whether a stranger takes the footway for that street is the
+  /// recipient's rule (RecipientOptions::sidewalk_offset_m).
+  int beside_street = -1;
+  StreetCategory beside_category = StreetCategory::kFootway;  ///< the largest category of that street's pieces beside
+  double beside_offset_m = 0.0;  ///< median distance of the agreeing points from that street's centre line (metres)
 };
 
 /// A named point of interest that directions may refer to.
