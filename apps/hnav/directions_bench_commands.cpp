@@ -161,6 +161,8 @@ void registerFollowVerb(CLI::App& dir, CommandRegistry& registry) {
       ->check(numberIn(0.0, 1e4))->capture_default_str();
   v->add_option("--examples", follow->options.examples, "Failed descriptions kept per model")
       ->check(numberIn(0, 1000))->capture_default_str();
+  v->add_option("--texts", follow->options.texts, "Descriptions of the first N routes per map kept per model (follow.json)")
+      ->check(numberIn(0, 100000))->capture_default_str();
   CommandRegistry::addCommonOptions(v, follow->common);
 }
 

@@ -18,6 +18,10 @@ bool FollowerReportOptions::isValid(std::string* why) const {
     if (why != nullptr) *why = "examples must be a whole number in [0, 1000]";
     return false;
   }
+  if (texts < 0 || texts > 100000) {
+    if (why != nullptr) *why = "texts must be a whole number in [0, 100000]";
+    return false;
+  }
   if (!checkRange(min_route_m, 0.0, 1e5, "min_route_m", why, true)) return false;
   if (!checkRange(max_route_m, min_route_m, 1e5, "max_route_m", why)) return false;
   if (!checkRange(short_step_m, 0.0, 1e4, "short_step_m", why)) return false;
@@ -38,7 +42,8 @@ nlohmann::json ModelFollowStats::toJson() const {
           {"instructions", instructions},
           {"short_steps", short_steps},
           {"text_rules", text_rules.toJson()},
-          {"examples", examples}};
+          {"examples", examples},
+          {"texts", texts}};
 }
 
 nlohmann::json FollowerReport::toJson() const {
@@ -141,6 +146,10 @@ FollowerReport runFollowerReport(const std::vector<std::pair<std::string, const 
       for (std::size_t m = 0; m < models.size(); ++m) {
         const Description d = describeRoute(*map, mdp, models[m], DescribeMode::kSample, options.describe_seed);
         account(*map, name, static_cast<int>(r), mdp, d, options, report.models[m]);
+        if (static_cast<int>(r) < options.texts) {
+          report.models[m].texts.push_back({{"map", name}, {"route", r}, {"length_m", routes[r].length_m},
+                                            {"text", d.text()}});
+        }
         texts.push_back(d.text());
         chosen.push_back(d.actions);
       }

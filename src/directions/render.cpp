@@ -252,10 +252,9 @@ class Renderer {
     return capitalize(s);
   }
 
-  // One instruction's sentence; `next` (or null) is the instruction after it, whose names this one does not repeat,
-  // `previous` (or null) the one before it.
-  std::string render(const Instruction& in, const Instruction* previous, const Instruction* next, bool to_goal,
-                     std::vector<int>& used) {
+  // The parts said before the anchor: the start, a heading landmark, "follow <street>", "follow the path" and a
+  // passing landmark; `next` (or null) is the instruction after this one.
+  std::vector<std::string> leadParts(const Instruction& in, const Instruction* next, std::vector<int>& used) {
     std::vector<std::string> parts;
     if (in.start_frame == StartFrame::kCardinal) {
       const std::string dir(cardinalName(in.start_cardinal));
@@ -274,102 +273,131 @@ class Renderer {
       parts.push_back(simple("passing", "{L}", map_.landmarks()[in.passing_landmark].name, used, "{side}",
                              in.passing_side > 0 ? "left" : "right"));
     }
-    // The turn phrase, with the street or category turned into ("to stay on" the street one is on).
-    const bool stays = !to_goal && in.name_out && in.out_street >= 0 && in.out_street == route_.points[in.to].street_in;
-    const std::string into_word = stays ? ", staying on " : ", into ";
-    const std::string onto_word = stays ? ", staying on " : ", onto ";
-    // The anchor names the street turned into: the turn phrase refers back to it ("… onto it").
-    auto same_name = [&](int a, int b) { return a >= 0 && b >= 0 && map_.streets()[a].name == map_.streets()[b].name; };
+    return parts;
+  }
+
+  // How a sentence refers to the street it turns into.
+  struct Naming {
+    bool stays = false;             // the street turned into is the one walked on: "staying on"
+    bool anchor_names_out = false;  // the anchor names it already: "… onto it"
+    bool along_names_out = false;   // the sentence (or the one before) walks it by name: "… to stay on it"
+    std::string into_word, onto_word;
+  };
+
+  bool sameName(int a, int b) const { return a >= 0 && b >= 0 && map_.streets()[a].name == map_.streets()[b].name; }
+
+  Naming naming(const Instruction& in, const Instruction* previous, bool to_goal) const {
+    Naming n;
+    n.stays = !to_goal && in.name_out && in.out_street >= 0 && in.out_street == route_.points[in.to].street_in;
+    n.into_word = n.stays ? ", staying on " : ", into ";
+    n.onto_word = n.stays ? ", staying on " : ", onto ";
     // A landmark anchor may carry the street's name too (a stop called "Boulevard des Moulins").
     const bool landmark_names_out = (in.anchor == Anchor::kLandmark || in.anchor == Anchor::kDestination) &&
                                     in.anchor_landmark >= 0 && in.out_street >= 0 &&
                                     map_.landmarks()[in.anchor_landmark].name == map_.streets()[in.out_street].name;
-    const bool anchor_names_out = !to_goal && !stays && in.name_out && in.out_street >= 0 &&
-                                  (((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
-                                    same_name(in.anchor_street, in.out_street)) ||
-                                   landmark_names_out);
+    n.anchor_names_out = !to_goal && !n.stays && in.name_out && in.out_street >= 0 &&
+                         (((in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) &&
+                           sameName(in.anchor_street, in.out_street)) ||
+                          landmark_names_out);
     // Staying on the street this sentence follows by name already: "… left, to stay on it".
     // Or the sentence before ended turning onto it and this one names no other street first: "… into Oak Street. /
     // At the next corner, bear left to stay on it."
     const bool previous_names_out = previous != nullptr && !in.name_along &&
                                     (previous->name_out || (previous->anchor == Anchor::kCrossStreet &&
-                                                            same_name(previous->anchor_street, in.out_street))) &&
+                                                            sameName(previous->anchor_street, in.out_street))) &&
                                     in.start_frame != StartFrame::kStreet && in.anchor != Anchor::kCrossStreet &&
-                                    in.anchor != Anchor::kDestination && same_name(previous->out_street, in.out_street);
+                                    in.anchor != Anchor::kDestination && sameName(previous->out_street, in.out_street);
     // Or the sentence starts on it by name ("Your walk begins on X. At the statue, turn right to stay on it.").
-    const bool start_names_out = in.start_frame == StartFrame::kStreet && same_name(in.start_street, in.out_street);
-    const bool along_names_out = !to_goal && stays && in.name_out &&
-                                 ((in.name_along && same_name(in.along_street, in.out_street)) || previous_names_out ||
-                                  start_names_out);
-    std::string turn;
-    const bool straight = in.turn == TurnDirection::kStraight && in.ordinal == 0;
-    if (!to_goal) {
-      std::string key = in.turn_frame == TurnFrame::kCardinal ? "turn_cardinal"
-                        : in.turn_frame == TurnFrame::kCounter ? "turn_counter"
-                                                               : "turn_" + std::string(turnDirectionName(in.turn));
-      if (in.side_pick != 0) key = in.side_pick > 0 ? "turn_sharpest" : "turn_gentlest";
-      if (in.ordinal != 0) key = in.ways_side_by_side ? "turn_side_by_side" : "turn_ordinal";
-      turn = kTemplates[pick(key, used)].text;
-      replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
-      replaceAll(turn, "{nth}", std::string(ordinal(std::abs(in.ordinal))));
-      replaceAll(turn, "{side}", in.ordinal != 0 ? (in.ordinal > 0 ? "left" : "right") : isLeft(in.turn) ? "left" : "right");
-      if (in.isDoubleTurn()) {
-        std::string both = kTemplates[pick("double_turn", used)].text;
-        replaceAll(both, "{first}", turn);
-        replaceAll(both, "{second}", kTemplates[pick("then_" + std::string(turnDirectionName(in.then_turn)), used)].text);
-        // "… and at once left again" only for a second turn to the same side.
-        if (isLeft(in.then_turn) != isLeft(in.turn)) replaceAll(both, " again", "");
-        turn = both;
-      }
-      if (anchor_names_out || along_names_out) {
-        turn += " " + std::string(kTemplates[pick(anchor_names_out ? "onto_it" : "stay_on_it", used)].text);
-      } else if (in.name_out && in.out_street >= 0) {
-        std::string onto = kTemplates[pick(stays ? "stay_on_street" : "onto_street", used)].text;
-        replaceAll(onto, "{S}", map_.streets()[in.out_street].name);
-        turn += " " + onto;
-      } else if (in.category_out) {
-        std::string onto = kTemplates[pick("onto_category", used)].text;
-        replaceAll(onto, "{C}", std::string(streetCategoryPhrase(in.out_category)));
-        turn += " " + onto;
-      }
+    const bool start_names_out = in.start_frame == StartFrame::kStreet && sameName(in.start_street, in.out_street);
+    n.along_names_out = !to_goal && n.stays && in.name_out &&
+                        ((in.name_along && sameName(in.along_street, in.out_street)) || previous_names_out ||
+                         start_names_out);
+    return n;
+  }
+
+  // The turn phrase with the street or category turned into ("turn left into Oak Street", "bear right and then
+  // immediately left"); not said towards the goal.
+  std::string turnPhrase(const Instruction& in, const Naming& n, std::vector<int>& used) {
+    std::string key = in.turn_frame == TurnFrame::kCardinal ? "turn_cardinal"
+                      : in.turn_frame == TurnFrame::kCounter ? "turn_counter"
+                                                             : "turn_" + std::string(turnDirectionName(in.turn));
+    if (in.side_pick != 0) key = in.side_pick > 0 ? "turn_sharpest" : "turn_gentlest";
+    if (in.ordinal != 0) key = in.ways_side_by_side ? "turn_side_by_side" : "turn_ordinal";
+    std::string turn = kTemplates[pick(key, used)].text;
+    replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
+    replaceAll(turn, "{nth}", std::string(ordinal(std::abs(in.ordinal))));
+    replaceAll(turn, "{side}", in.ordinal != 0 ? (in.ordinal > 0 ? "left" : "right") : isLeft(in.turn) ? "left" : "right");
+    if (in.isDoubleTurn()) {
+      std::string both = kTemplates[pick("double_turn", used)].text;
+      replaceAll(both, "{first}", turn);
+      replaceAll(both, "{second}", kTemplates[pick("then_" + std::string(turnDirectionName(in.then_turn)), used)].text);
+      // "… and at once left again" only for a second turn to the same side.
+      if (isLeft(in.then_turn) != isLeft(in.turn)) replaceAll(both, " again", "");
+      turn = both;
     }
-    std::string key;
-    // A cardinal frame is said even where the route goes on straight ("At the church, head south.").
-    const bool straight_said = straight && in.turn_frame != TurnFrame::kCardinal;
+    if (n.anchor_names_out || n.along_names_out) {
+      turn += " " + std::string(kTemplates[pick(n.anchor_names_out ? "onto_it" : "stay_on_it", used)].text);
+    } else if (in.name_out && in.out_street >= 0) {
+      std::string onto = kTemplates[pick(n.stays ? "stay_on_street" : "onto_street", used)].text;
+      replaceAll(onto, "{S}", map_.streets()[in.out_street].name);
+      turn += " " + onto;
+    } else if (in.category_out) {
+      std::string onto = kTemplates[pick("onto_category", used)].text;
+      replaceAll(onto, "{C}", std::string(streetCategoryPhrase(in.out_category)));
+      turn += " " + onto;
+    }
+    return turn;
+  }
+
+  // The template pool of the sentence's anchor; `straight_said`: straight on, said as such (not a cardinal frame).
+  std::string anchorKey(const Instruction& in, const Naming& n, bool to_goal, bool straight, bool straight_said) {
     switch (in.anchor) {
-      case Anchor::kNext: key = straight && in.turn_frame == TurnFrame::kEgocentric ? "next_straight" : "next"; break;
-      case Anchor::kCounter: key = straight && in.turn_frame == TurnFrame::kEgocentric ? "counter_straight" : "counter"; break;
-      case Anchor::kSideCounter: key = in.counter == 1 ? "side_counter_first" : "side_counter"; break;
-      case Anchor::kLandmark: key = to_goal ? "goal_landmark" : straight_said ? "landmark_straight" : "landmark"; break;
-      case Anchor::kMetric: key = to_goal ? "goal_metric" : straight_said ? "metric_straight" : "metric"; break;
+      case Anchor::kNext: return straight && in.turn_frame == TurnFrame::kEgocentric ? "next_straight" : "next";
+      case Anchor::kCounter: return straight && in.turn_frame == TurnFrame::kEgocentric ? "counter_straight" : "counter";
+      case Anchor::kSideCounter: return in.counter == 1 ? "side_counter_first" : "side_counter";
+      case Anchor::kLandmark: return to_goal ? "goal_landmark" : straight_said ? "landmark_straight" : "landmark";
+      case Anchor::kMetric: return to_goal ? "goal_metric" : straight_said ? "metric_straight" : "metric";
       case Anchor::kCrossStreet:
         // Straight on along the street the anchor names: into it, not across it (said or not as "onto").
-        key = !straight_said                                  ? "cross_street"
-              : anchor_names_out                              ? "straight_into_street"
-              : same_name(in.anchor_street, in.out_street)    ? "straight_along_street"
-                                                              : "cross_street_straight";
-        break;
-      case Anchor::kCrossCategory: key = straight_said ? "cross_category_straight" : "cross_category"; break;
-      case Anchor::kGoal: key = goalKey(in); break;
-      case Anchor::kTimes: key = in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times"; break;
+        return !straight_said                                ? "cross_street"
+               : n.anchor_names_out                          ? "straight_into_street"
+               : sameName(in.anchor_street, in.out_street)   ? "straight_along_street"
+                                                             : "cross_street_straight";
+      case Anchor::kCrossCategory: return straight_said ? "cross_category_straight" : "cross_category";
+      case Anchor::kGoal: return goalKey(in);
+      case Anchor::kTimes: return in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times";
       case Anchor::kDestination:
-        key = in.anchor_street >= 0 ? "destination_street" : to_goal ? "destination_goal" : "destination";
-        break;
+        return in.anchor_street >= 0 ? "destination_street" : to_goal ? "destination_goal" : "destination";
     }
+    return "next";
+  }
+
+  // One instruction's sentence; `next` (or null) is the instruction after it, whose names this one does not repeat,
+  // `previous` (or null) the one before it.
+  std::string render(const Instruction& in, const Instruction* previous, const Instruction* next, bool to_goal,
+                     std::vector<int>& used) {
+    std::vector<std::string> parts = leadParts(in, next, used);
+    const Naming n = naming(in, previous, to_goal);
+    const bool straight = in.turn == TurnDirection::kStraight && in.ordinal == 0;
+    const std::string turn = to_goal ? std::string() : turnPhrase(in, n, used);
+    // A cardinal frame is said even where the route goes on straight ("At the church, head south.").
+    const bool straight_said = straight && in.turn_frame != TurnFrame::kCardinal;
+    const std::string key = anchorKey(in, n, to_goal, straight, straight_said);
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
-    std::string core = capitalize(fill(pick(key, used, anchor_names_out, in.isDoubleTurn()), in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
+    std::string core = capitalize(fill(pick(key, used, n.anchor_names_out, in.isDoubleTurn()),
+                                       in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();
-      core += in.name_out && in.out_street >= 0 ? into_word + map_.streets()[in.out_street].name + "."
+      core += in.name_out && in.out_street >= 0 ? n.into_word + map_.streets()[in.out_street].name + "."
                                                 : ", into the " + std::string(streetCategoryPhrase(in.out_category)) + ".";
     }
     if (straight_said && !to_goal && (in.name_out || in.category_out) &&
         (key == "next_straight" || key == "counter_straight" || key.ends_with("_straight"))) {
       core.pop_back();  // drop the full stop: ", staying on …"
-      core += anchor_names_out                      ? ", onto it."
-              : along_names_out                     ? ", staying on it."
-              : in.name_out && in.out_street >= 0 ? onto_word + map_.streets()[in.out_street].name + "."
+      core += n.anchor_names_out                    ? ", onto it."
+              : n.along_names_out                   ? ", staying on it."
+              : in.name_out && in.out_street >= 0 ? n.onto_word + map_.streets()[in.out_street].name + "."
                                                 : ", onto the " + std::string(streetCategoryPhrase(in.out_category)) + ".";
     }
     parts.push_back(core);

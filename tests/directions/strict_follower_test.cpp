@@ -202,6 +202,34 @@ TEST(StrictFollower, RejectsBadOptions) {
   EXPECT_FALSE(fo.isValid(&why));
 }
 
+// Short steps are instructions covering less than short_step_m of walk along the route: on a full grid of 90 m
+// blocks the turn-by-turn baseline's one-block steps (90 m) are short under a 91 m threshold, not under 89 m; none
+// is short under 0, every one under 10 km, and the counts grow with the threshold.
+TEST(StrictFollower, ShortStepsCountWalkBelowTheThreshold) {
+  StreetGridOptions g;
+  g.missing_fraction = 0.0;
+  const WalkingMap grid = makeStreetGrid(g);
+  FollowerReportOptions o;
+  o.routes_per_map = 8;
+  o.min_route_m = 300.0;
+  o.max_route_m = 600.0;
+  std::vector<int> counts;
+  int instructions = 0;
+  for (const double threshold : {0.0, 89.0, 91.0, 1e4}) {
+    o.short_step_m = threshold;
+    const FollowerReport r = runFollowerReport({{"grid", &grid}}, {DirectionsModel::turnByTurnBaseline()}, o);
+    ASSERT_EQ(r.models.size(), 1u);
+    const ModelFollowStats& s = r.models.front();
+    instructions = s.instructions.at("grid");
+    counts.push_back(s.short_steps.count("grid") ? s.short_steps.at("grid") : 0);
+  }
+  EXPECT_EQ(counts[0], 0);
+  EXPECT_LT(counts[1], counts[2]);  // the one-block steps
+  EXPECT_LE(counts[2], counts[3]);
+  EXPECT_EQ(counts[3], instructions);
+  EXPECT_GT(instructions, 8);
+}
+
 // The report on two shared extracts, a quick slice (the 300-route report on three towns is `hnav directions
 // follow`, docs/benchmarks.md).
 TEST(StrictFollower, DataReportOnMonacoAndBerlin) {

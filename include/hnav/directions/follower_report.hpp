@@ -31,6 +31,7 @@ struct FollowerReportOptions {
   RecipientOptions recipient;      ///< the MDP's and the follower's stranger
   int examples = 3;                ///< failed descriptions kept per model (text and reason)
   double short_step_m = 20.0;      ///< an instruction covering less walk than this (metres) is a short step
+  int texts = 0;                   ///< descriptions of the first routes of each map kept per model (for reading)
   bool isValid(std::string* why) const;
 };
 
@@ -48,6 +49,7 @@ struct ModelFollowStats {
   std::map<std::string, int> short_steps;  ///< map → instructions covering less than short_step_m of walk
   TextRuleViolations text_rules;          ///< the text rules broken (checkTextRules), summed over descriptions
   std::vector<nlohmann::json> examples;   ///< failed descriptions: map, route, text, reason
+  std::vector<nlohmann::json> texts;      ///< the descriptions of the first `texts` routes per map: map, route, text
   double reachedPercent() const { return descriptions > 0 ? 100.0 * reached / descriptions : 0.0; }
   double nearCuePercent() const { return landmark_cues > 0 ? 100.0 * landmark_cues_near / landmark_cues : 100.0; }
   nlohmann::json toJson() const;
