@@ -73,6 +73,17 @@ struct RawLandmark {
   bool famous = false;
 };
 
+// Whether a name reads as the name of a place in a sentence: at least three characters (UTF-8 code points) and no
+// '!' or '?' ("Go here!" or a two-letter shop sign leave a stranger wondering what to look for).
+bool sayableName(const char* name) {
+  int chars = 0;
+  for (const char* c = name; *c != '\0'; ++c) {
+    if (*c == '!' || *c == '?') return false;
+    if ((static_cast<unsigned char>(*c) & 0xC0) != 0x80) ++chars;
+  }
+  return chars >= 3;
+}
+
 // Sidewalks (footway=sidewalk) and crossings (footway=crossing, or a footway with a crossing=* tag) among footways.
 FootwayKind footwayKind(const osmium::TagList& tags, int category) {
   if (category != static_cast<int>(StreetCategory::kFootway)) return FootwayKind::kPlain;
@@ -154,7 +165,7 @@ class Collector : public osmium::handler::Handler {
 
   static bool makeLandmark(const osmium::TagList& tags, std::int64_t id, bool is_way, RawLandmark& raw) {
     const char* name = tag(tags, "name");
-    if (name == nullptr || tag(tags, "highway") != nullptr) return false;
+    if (name == nullptr || tag(tags, "highway") != nullptr || !sayableName(name)) return false;
     std::string category = landmarkCategory(tags, is_way);
     if (category.empty()) return false;
     raw.name = name;

@@ -127,8 +127,9 @@ constexpr Template kTemplates[] = {
   {"goal_ahead", "Your destination lies about {d} further on."}, {"goal_ahead", "Walk on for roughly {d} and you have arrived."},
   {"goal_ahead_near", "Your destination is just ahead."}, {"goal_ahead_near", "Walk on a little and you are there."},
   {"goal_ahead_near", "Go on a bit further and you have arrived."},
-  {"goal_named", "Your destination is by {L}."}, {"goal_named", "You will find your destination next to {L}."},
-  {"goal_named", "The destination is right by {L}."},
+  // Said after the goal sentence, which names the destination already: "it", not a second "Your destination is".
+  {"goal_named", "It is by {L}."}, {"goal_named", "You will find it next to {L}."},
+  {"goal_named", "It is right by {L}."},
   {"goal_landmark", "Your destination is at {L}."}, {"goal_landmark", "You will find your destination next to {L}."},
   {"goal_landmark", "Walk on until {L}: you have arrived."}, {"goal_landmark", "You are at your target when you reach {L}."},
   {"goal_landmark", "Your destination is right by {L}."}, {"goal_landmark", "Go on to {L}; your destination is there."},

@@ -143,6 +143,10 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
       if ((l.position - route.goal).norm() <= goal_landmark_m && says(last, l.name.c_str())) placed = true;
     }
     if (!placed) flag("closing sentence neither names nor places the goal", last);
+    const std::size_t first = last.find("destination");
+    if (first != std::string::npos && last.find("destination", first + 1) != std::string::npos) {
+      flag("the destination said twice at the close", last);
+    }
   }
   // A cardinal start only where no start by a landmark or street was on offer (by any first instruction).
   if (!ins.empty() && ins.front().start_frame == StartFrame::kCardinal) {

@@ -69,6 +69,12 @@ TEST(TextRules, GeneratedDescriptionPassesAndEachRuleFires) {
   EXPECT_EQ(broken(0, "Walk on a little and turn right.")["'a little' for 100 m or more"], 1);
   EXPECT_EQ(broken(last, "Go on until you reach your destination.")["closing sentence neither names nor places the goal"], 1);
   EXPECT_EQ(broken(last, "Your destination is by Corner Bakery.").count("closing sentence neither names nor places the goal"), 0u);
+  EXPECT_EQ(broken(last, "Your destination is just ahead. Your destination is by Corner Bakery.")
+                ["the destination said twice at the close"],
+            1);
+  EXPECT_EQ(broken(last, "Your destination is just ahead. It is by Corner Bakery.")
+                .count("the destination said twice at the close"),
+            0u);
   Description twice = d;
   twice.sentences[0] = "Walk along Main Street and turn right.";
   twice.sentences[1] = "Leave Main Street behind; your destination is 100 m ahead on the left.";

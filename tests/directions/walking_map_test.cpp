@@ -22,8 +22,8 @@
 namespace hnav::directions {
 namespace {
 
-// A tiny OSM XML: a cross of two named streets with a café at the centre, a motorway, a foot=no path, and a way
-// that references a node missing from the extract.
+// A tiny OSM XML: a cross of two named streets with a café at the centre, a motorway, a foot=no path, a way that
+// references a node missing from the extract, and two named shops no sentence can use ("Go here!", "Ni").
 std::string crossXml() {
   return R"(<?xml version="1.0" encoding="UTF-8"?>
 <osm version="0.6" generator="test">
@@ -35,6 +35,8 @@ std::string crossXml() {
  <node id="6" lat="48.0030" lon="7.8000"/>
  <node id="7" lat="48.0030" lon="7.8020"/>
  <node id="8" lat="48.00105" lon="7.80005"><tag k="amenity" v="cafe"/><tag k="name" v="Café Central"/></node>
+ <node id="9" lat="48.0001" lon="7.8001"><tag k="amenity" v="cafe"/><tag k="name" v="Go here!"/></node>
+ <node id="15" lat="48.0002" lon="7.8001"><tag k="shop" v="bakery"/><tag k="name" v="Ni"/></node>
  <way id="10"><nd ref="1"/><nd ref="2"/><nd ref="3"/><tag k="highway" v="residential"/><tag k="name" v="Main Street"/></way>
  <way id="11"><nd ref="4"/><nd ref="2"/><nd ref="5"/><tag k="highway" v="footway"/><tag k="name" v="Church Lane"/></way>
  <way id="12"><nd ref="3"/><nd ref="6"/><tag k="highway" v="motorway"/></way>
@@ -72,6 +74,41 @@ TEST(WalkingMap, BuildsIntersectionGraphFromXml) {
   const Street& main = map.streets()[0].name == "Main Street" ? map.streets()[0] : map.streets()[1];
   EXPECT_NEAR(main.length_m, 222.4, 1.0);
   EXPECT_NEAR(main.saliency, 0.5 * main.length_m / 2000.0 + 0.25, 1e-9);
+}
+
+// A sidewalk (footway=sidewalk) 6 m east of Main Street and a crossing (footway=crossing) over it: the reader keeps
+// the kinds, and the map links the sidewalk, not the crossing, to the street it runs beside.
+TEST(WalkingMap, KeepsSidewalksAndCrossingsAndLinksThemToTheirStreet) {
+  testing::TempDir dir;
+  const std::string xml = R"(<?xml version="1.0" encoding="UTF-8"?>
+<osm version="0.6" generator="test">
+ <node id="1" lat="48.0000" lon="7.8000"/>
+ <node id="2" lat="48.0020" lon="7.8000"/>
+ <node id="3" lat="48.0000" lon="7.80008"/>
+ <node id="4" lat="48.0020" lon="7.80008"/>
+ <node id="5" lat="48.0010" lon="7.7998"/>
+ <node id="6" lat="48.0010" lon="7.80008"/>
+ <way id="10"><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/><tag k="name" v="Main Street"/></way>
+ <way id="11"><nd ref="3"/><nd ref="6"/><nd ref="4"/><tag k="highway" v="footway"/><tag k="footway" v="sidewalk"/></way>
+ <way id="12"><nd ref="5"/><nd ref="6"/><tag k="highway" v="footway"/><tag k="footway" v="crossing"/></way>
+</osm>
+)";
+  const WalkingMap map = WalkingMap::load(writeText(dir, "sidewalk.osm", xml));
+  int sidewalks = 0, crossings = 0;
+  for (const StreetEdge& e : map.edges()) {
+    if (e.footway == FootwayKind::kSidewalk) {
+      ++sidewalks;
+      EXPECT_EQ(e.beside_street, 0);
+      EXPECT_NEAR(e.beside_offset_m, 6.0, 0.5);
+    } else if (e.footway == FootwayKind::kCrossing) {
+      ++crossings;
+      EXPECT_EQ(e.beside_street, -1);
+    } else {
+      EXPECT_EQ(e.street, 0);
+    }
+  }
+  EXPECT_EQ(sidewalks, 2);  // split at the crossing
+  EXPECT_EQ(crossings, 1);
 }
 
 TEST(WalkingMap, RoutesAlongShortestPathAndFindsDecisionPoints) {

@@ -8,7 +8,8 @@
 /// no sentence that says it crosses a street and goes onto it ("Carry straight on over X, onto it."), a cardinal
 /// turn only in the first sentence, no sentence with a count and a way count ("Count three intersections and take
 /// the first way from the right …"), and no street category said twice in one sentence ("At the footpath, keep
-/// right on to the footpath.").
+/// right on to the footpath."), and a closing sentence that says "destination" once ("Your destination is just
+/// ahead. Your destination is by X." says it twice).
 
 #include <map>
 #include <string>
