@@ -114,14 +114,15 @@ class MdpBuilder {
   }
 
   // Whether the route turns at j and then again at j + 1, the very next junction a stranger notices, close enough
-  // to tell both turns in one sentence; each turn picked by its direction alone.
+  // to tell both turns in one sentence; the first turn picked by its direction alone, the second by its direction
+  // or, where that is not enough, by its direction and the name of the street it turns into.
   bool jogAt(int j) const {
     const double max_m = options_.recipient.double_turn_max_m;
     const PointAnalysis& first = analysis_.points[j];
     const PointAnalysis& second = analysis_.points[j + 1];
     return max_m > 0.0 && route_.points[j + 1].along_m - route_.points[j].along_m <= max_m && first.egocentric_ok &&
-           second.egocentric_ok && second.perceived && first.turn != TurnDirection::kStraight &&
-           second.turn != TurnDirection::kStraight;
+           (second.egocentric_ok || second.egocentric_with_name) && second.perceived &&
+           first.turn != TurnDirection::kStraight && second.turn != TurnDirection::kStraight;
   }
 
   // "Turn right and then immediately left" from i: an instruction to j + 1 whose anchor finds j (the anchors of
@@ -138,7 +139,9 @@ class MdpBuilder {
       }
       const Frame frame{TurnFrame::kEgocentric, -1, false, false};
       for (const Start& s : startFrames(i, a)) {
-        for (int name = 0; name <= (second.street_out >= 0 ? 1 : 0); ++name) {
+        // A second turn its direction alone does not pick is told with the street's name ("… right into X").
+        const int first_name = analysis_.points[j + 1].egocentric_ok ? 0 : 1;
+        for (int name = first_name; name <= (second.street_out >= 0 ? 1 : 0); ++name) {
           Instruction in = variant(i, j, a, frame, false, false, Extra{}, s, false);
           in.to = j + 1;
           in.then_turn = analysis_.points[j + 1].turn;

@@ -117,6 +117,35 @@ TEST(DoubleTurn, StrictFollowerTakesTheSecondTurnAtTheVeryNextJunction) {
   EXPECT_TRUE(followStrictly(far, jogRoute(far, 30.0), toldJog(), wide).reached);
 }
 
+// At B a second street, Mill Road, leaves to the left 15° from Lane: "left" alone picks neither, so the second turn
+// must name Lane — and is still one sentence ("… turn right and then immediately left into Lane").
+TEST(DoubleTurn, ASecondTurnThatNeedsTheStreetNameIsNamed) {
+  WalkingMap plain = jog(10.0);
+  std::vector<Eigen::Vector2d> nodes = plain.nodes();
+  std::vector<StreetEdge> edges = plain.edges();
+  std::vector<Street> streets = plain.streets();
+  nodes.push_back({150.0, -10.0 - 40.0});
+  edges.push_back(test::edge(4, 8, 3));
+  streets.push_back({"Mill Road", 150.0, StreetCategory::kResidential, 0.5});
+  const WalkingMap map = WalkingMap::fromParts(nodes, edges, streets, {});
+  const Route route = jogRoute(map, 10.0);
+  ASSERT_EQ(route.points.size(), 4u);
+  const std::vector<Instruction> both = spanningBoth(InstructionMdp::build(map, route));
+  ASSERT_FALSE(both.empty());  // the code before: only a direction-picked second turn, none here
+  for (const Instruction& in : both) {
+    EXPECT_EQ(in.then_turn, TurnDirection::kLeft);
+    ASSERT_TRUE(in.name_out) << in.toJson().dump();
+    EXPECT_EQ(map.streets()[in.out_street].name, "Lane");
+    const std::vector<Instruction> told = {in, test::toGoal(2)};
+    const StrictFollowResult strict = followStrictly(map, route, told);
+    EXPECT_TRUE(strict.reached) << strict.reason << " " << in.toJson().dump();
+    EXPECT_TRUE(followDescription(map, route, told).ok) << in.toJson().dump();
+  }
+  // Without the name the stranger cannot tell Lane from Mill Road.
+  std::vector<Instruction> unnamed = toldJog();
+  EXPECT_FALSE(followStrictly(map, route, unnamed).reached);
+}
+
 TEST(DoubleTurn, OptionIsValidated) {
   RecipientOptions o;
   EXPECT_TRUE(o.isValid(nullptr));
