@@ -77,7 +77,9 @@ bool RouteOptions::isValid(std::string* why) const {
   };
   if (!(max_snap_m > 0.0) || !std::isfinite(max_snap_m)) return fail("max_snap_m must be a positive number of metres");
   if (!(short_way_m >= 0.0 && short_way_m <= 100.0)) return fail("short_way_m must be in [0, 100]");
-  if (!(sidewalk_offset_m >= 0.0 && sidewalk_offset_m <= kBesideMaxM)) return fail("sidewalk_offset_m must be in [0, 20]");
+  if (!(sidewalk_offset_m >= 0.0 && sidewalk_offset_m <= kBesideMaxM)) {
+    return fail("sidewalk_offset_m must be in [0, 20]");
+  }
   if (!(heading_lookahead_m > 0.0) || !std::isfinite(heading_lookahead_m)) {
     return fail("heading_lookahead_m must be positive");
   }
@@ -114,22 +116,6 @@ EdgeSnap snapToEdge(const WalkingMap& map, const Eigen::Vector2d& query, double 
     best = here;
   }
   return best;
-}
-
-int perceivedStreet(const WalkingMap& map, int e, double sidewalk_offset_m) {
-  const StreetEdge& edge = map.edges()[e];
-  if (edge.street >= 0 || edge.beside_street < 0 || !(sidewalk_offset_m > 0.0)) return edge.street;
-  const bool mapped_as = edge.footway != FootwayKind::kPlain;
-  return mapped_as || edge.beside_offset_m <= sidewalk_offset_m ? edge.beside_street : -1;
-}
-
-StreetCategory perceivedCategory(const WalkingMap& map, int e, double sidewalk_offset_m) {
-  const StreetEdge& edge = map.edges()[e];
-  return perceivedStreet(map, e, sidewalk_offset_m) != edge.street ? edge.beside_category : edge.category;
-}
-
-bool crossingAcross(const WalkingMap& map, int e, double sidewalk_offset_m) {
-  return map.edges()[e].footway == FootwayKind::kCrossing && perceivedStreet(map, e, sidewalk_offset_m) < 0;
 }
 
 namespace {

@@ -1,4 +1,5 @@
-// Linking unnamed footways to the named street they run beside (sidewalk_link.hpp).
+// Linking unnamed footways to the named street they run beside (sidewalk_link.hpp), and how a stranger reads the
+// link (perceivedStreet, route.hpp).
 
 #include "directions/sidewalk_link.hpp"
 
@@ -9,6 +10,8 @@
 #include <numbers>
 #include <unordered_map>
 #include <utility>
+
+#include "hnav/directions/route.hpp"
 
 namespace hnav::directions {
 namespace {
@@ -51,7 +54,8 @@ class SegmentGrid {
 
  private:
   static std::pair<std::int64_t, std::int64_t> cell(const Eigen::Vector2d& p) {
-    return {static_cast<std::int64_t>(std::floor(p.x() / kCellM)), static_cast<std::int64_t>(std::floor(p.y() / kCellM))};
+    return {static_cast<std::int64_t>(std::floor(p.x() / kCellM)),
+            static_cast<std::int64_t>(std::floor(p.y() / kCellM))};
   }
   static std::int64_t key(std::int64_t x, std::int64_t y) { return x * 4'000'003 + y; }
   std::vector<Segment> segments_;
@@ -130,6 +134,23 @@ void linkFootwaysBesideStreets(std::vector<StreetEdge>& edges) {
     edge.beside_category = category[street];
     edge.beside_offset_m = d[d.size() / 2];
   }
+}
+
+// The recipient's reading of the link (route.hpp).
+int perceivedStreet(const WalkingMap& map, int e, double sidewalk_offset_m) {
+  const StreetEdge& edge = map.edges()[e];
+  if (edge.street >= 0 || edge.beside_street < 0 || !(sidewalk_offset_m > 0.0)) return edge.street;
+  const bool mapped_as = edge.footway != FootwayKind::kPlain;
+  return mapped_as || edge.beside_offset_m <= sidewalk_offset_m ? edge.beside_street : -1;
+}
+
+StreetCategory perceivedCategory(const WalkingMap& map, int e, double sidewalk_offset_m) {
+  const StreetEdge& edge = map.edges()[e];
+  return perceivedStreet(map, e, sidewalk_offset_m) != edge.street ? edge.beside_category : edge.category;
+}
+
+bool crossingAcross(const WalkingMap& map, int e, double sidewalk_offset_m) {
+  return map.edges()[e].footway == FootwayKind::kCrossing && perceivedStreet(map, e, sidewalk_offset_m) < 0;
 }
 
 }  // namespace hnav::directions
