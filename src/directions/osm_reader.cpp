@@ -73,11 +73,36 @@ struct RawLandmark {
   bool famous = false;
 };
 
+// Whether a name reads as the name of a place in a sentence: at least three characters (UTF-8 code points) and no
+// '!' or '?' ("Go here!" or a two-letter shop sign leave a stranger wondering what to look for).
+bool sayableName(const char* name) {
+  int chars = 0;
+  for (const char* c = name; *c != '\0'; ++c) {
+    if (*c == '!' || *c == '?') return false;
+    if ((static_cast<unsigned char>(*c) & 0xC0) != 0x80) ++chars;
+  }
+  return chars >= 3;
+}
+
+// Sidewalks (footway=sidewalk) and crossings (footway=crossing, or a footway with a crossing=* tag) among footways.
+FootwayKind footwayKind(const osmium::TagList& tags, int category) {
+  if (category != static_cast<int>(StreetCategory::kFootway)) return FootwayKind::kPlain;
+  const char* footway = tag(tags, "footway");
+  if (footway != nullptr && std::strcmp(footway, "sidewalk") == 0) return FootwayKind::kSidewalk;
+  const char* crossing = tag(tags, "crossing");
+  if ((footway != nullptr && std::strcmp(footway, "crossing") == 0) ||
+      (crossing != nullptr && std::strcmp(crossing, "no") != 0)) {
+    return FootwayKind::kCrossing;
+  }
+  return FootwayKind::kPlain;
+}
+
 struct RawWay {
   std::vector<std::int64_t> ids;
   std::string name;
   int category = 0;
   std::int64_t id = 0;
+  FootwayKind footway = FootwayKind::kPlain;
 };
 
 // A named non-street way (building, park …) whose centroid becomes a landmark once node positions are known.
@@ -116,6 +141,7 @@ class Collector : public osmium::handler::Handler {
       raw.category = category;
       raw.id = way.id();
       if (const char* name = tag(tags, "name")) raw.name = name;
+      raw.footway = footwayKind(tags, category);
       for (const osmium::NodeRef& ref : way.nodes()) raw.ids.push_back(ref.ref());
       ways.push_back(std::move(raw));
     }
@@ -139,7 +165,7 @@ class Collector : public osmium::handler::Handler {
 
   static bool makeLandmark(const osmium::TagList& tags, std::int64_t id, bool is_way, RawLandmark& raw) {
     const char* name = tag(tags, "name");
-    if (name == nullptr || tag(tags, "highway") != nullptr) return false;
+    if (name == nullptr || tag(tags, "highway") != nullptr || !sayableName(name)) return false;
     std::string category = landmarkCategory(tags, is_way);
     if (category.empty()) return false;
     raw.name = name;
@@ -223,7 +249,8 @@ WalkingMap WalkingMap::load(const std::filesystem::path& path, Progress* progres
       points.push_back(l.valid() ? GeoPoint{l.lat(), l.lon()} : GeoPoint{NAN, NAN});
       if (!l.valid()) ++missing;
     }
-    builder.addWay(way.ids, std::move(points), way.name, static_cast<StreetCategory>(way.category), way.id);
+    builder.addWay(way.ids, std::move(points), way.name, static_cast<StreetCategory>(way.category), way.id,
+                   way.footway);
   }
   for (RawArea& area : collector.areas) {
     double lat = 0.0, lon = 0.0;
