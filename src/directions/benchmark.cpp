@@ -28,7 +28,8 @@ double meanNll(const std::vector<FeatureMdp>& mdps, const std::vector<Demonstrat
 
 }  // namespace
 
-std::vector<Route> randomRoutes(const WalkingMap& map, int count, double min_m, double max_m, std::uint64_t seed) {
+std::vector<Route> randomRoutes(const WalkingMap& map, int count, double min_m, double max_m, std::uint64_t seed,
+                                const RouteOptions& route) {
   std::vector<int> junctions;
   for (int v = 0; v < static_cast<int>(map.nodes().size()); ++v) {
     if (map.degree(v) >= 3) junctions.push_back(v);
@@ -48,7 +49,7 @@ std::vector<Route> randomRoutes(const WalkingMap& map, int count, double min_m, 
     const Eigen::Vector2d s = nearEdge(junctions[pick(rng)]), g = nearEdge(junctions[pick(rng)]);
     if ((s - g).norm() < 0.6 * min_m) continue;
     try {
-      Route r = planRoute(map, s, g);
+      Route r = planRoute(map, s, g, route);
       if (r.length_m < min_m || r.length_m > max_m || r.points.size() < 5) continue;
       r.from = map.projection().toGeo(s);
       r.to = map.projection().toGeo(g);

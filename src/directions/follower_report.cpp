@@ -130,12 +130,15 @@ FollowerReport runFollowerReport(const std::vector<std::pair<std::string, const 
   }
   InstructionMdpOptions mdp_options;
   mdp_options.recipient = options.recipient;
+  RouteOptions route_options;  // decision points read sidewalks as the recipient does
+  route_options.sidewalk_offset_m = options.recipient.sidewalk_offset_m;
   double total_m = 0.0;
   for (std::size_t k = 0; k < maps.size(); ++k) {
     const auto& [name, map] = maps[k];
     report.maps.push_back(name);
     const std::vector<Route> routes =
-        randomRoutes(*map, options.routes_per_map, options.min_route_m, options.max_route_m, options.seed + k);
+        randomRoutes(*map, options.routes_per_map, options.min_route_m, options.max_route_m, options.seed + k,
+                     route_options);
     for (std::size_t r = 0; r < routes.size(); ++r) {
       if (progress != nullptr) {
         progress->update((k + static_cast<double>(r) / routes.size()) / maps.size(), "following " + name);

@@ -18,6 +18,8 @@ namespace {
 
 constexpr double kCellM = kBesideMaxM;  // grid cell: the 3 × 3 cells round a point hold everything in reach
 constexpr double kSampleStepM = 2.0;
+// Metres: a straight piece longer than this (or not finite) is bad geometry, neither filed nor sampled.
+constexpr double kLongestPieceM = 1e5;
 
 // One straight piece of a named street's centre line.
 struct Segment {
@@ -29,18 +31,34 @@ struct Segment {
 // Street segments bucketed by grid cell, for the neighbourhood of a point.
 class SegmentGrid {
  public:
+  // Files the segment under every cell it crosses: the cells of samples half a cell apart and their neighbours
+  // (a point of the segment lies within a quarter cell of a sample); a non-finite or implausibly long piece is
+  // not filed.
   void add(const Segment& s) {
+    const double len = (s.b - s.a).norm();
+    if (!s.a.allFinite() || !s.b.allFinite() || !(len <= kLongestPieceM)) return;
     const int index = static_cast<int>(segments_.size());
     segments_.push_back(s);
-    const auto [x0, y0] = cell(s.a.cwiseMin(s.b));
-    const auto [x1, y1] = cell(s.a.cwiseMax(s.b));
-    for (std::int64_t x = x0; x <= x1; ++x) {
-      for (std::int64_t y = y0; y <= y1; ++y) cells_[key(x, y)].push_back(index);
+    const int n = 1 + static_cast<int>(std::ceil(len / (0.5 * kCellM)));
+    std::int64_t last_x = 0, last_y = 0;
+    for (int i = 0; i <= n; ++i) {
+      const auto [cx, cy] = cell(s.a + (s.b - s.a) * (static_cast<double>(i) / n));
+      if (i > 0 && cx == last_x && cy == last_y) continue;
+      last_x = cx;
+      last_y = cy;
+      for (std::int64_t x = cx - 1; x <= cx + 1; ++x) {
+        for (std::int64_t y = cy - 1; y <= cy + 1; ++y) {
+          std::vector<int>& bucket = cells_[key(x, y)];
+          if (bucket.empty() || bucket.back() != index) bucket.push_back(index);
+        }
+      }
     }
   }
-  // Visits the segments in the 3 × 3 cells round p (a segment may come more than once).
+  // Visits the segments in the 3 × 3 cells round p (a segment may come more than once): every cell a segment
+  // crosses is filed, so every segment within kCellM of p comes.
   template <class Visit>
   void near(const Eigen::Vector2d& p, Visit visit) const {
+    if (!p.allFinite()) return;
     const auto [cx, cy] = cell(p);
     for (std::int64_t x = cx - 1; x <= cx + 1; ++x) {
       for (std::int64_t y = cy - 1; y <= cy + 1; ++y) {
@@ -72,7 +90,7 @@ std::vector<Sample> samples(const std::vector<Eigen::Vector2d>& line) {
   for (std::size_t k = 1; k < line.size(); ++k) {
     const Eigen::Vector2d d = line[k] - line[k - 1];
     const double len = d.norm();
-    if (len <= 1e-9) continue;
+    if (!(len > 1e-9 && len <= kLongestPieceM)) continue;
     const int n = std::max(1, static_cast<int>(std::round(len / kSampleStepM)));
     for (int i = 0; i < n; ++i) out.push_back({line[k - 1] + d * ((i + 0.5) / n), d / len});
   }

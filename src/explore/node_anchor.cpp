@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 
@@ -25,12 +26,20 @@ struct Anchor {
 std::optional<Anchor> bestAnchor(const GridMask& open, GridSearcher& searcher, Cell centre, int v,
                                  const std::vector<int>& lines, std::span<const GraphEdge> edges,
                                  const std::vector<Cell>& at, const AnchorRule& rule) {
-  const int reach = static_cast<int>(std::ceil(rule.radius_m / rule.cell_m));
+  // A radius beyond the grid reaches no further cell: the search stays within the grid, distances in 64 bits.
+  const double span = static_cast<double>(std::max(open.width(), open.height()));
+  const auto reach = static_cast<std::int64_t>(std::ceil(std::min(rule.radius_m / rule.cell_m, span)));
   std::vector<Cell> candidates;
-  for (int dy = -reach; dy <= reach; ++dy) {
-    for (int dx = -reach; dx <= reach; ++dx) {
-      const Cell c{centre.x + dx, centre.y + dy};
-      if (dx * dx + dy * dy <= reach * reach && open.inBounds(c) && open[c]) candidates.push_back(c);
+  const std::int64_t y0 = std::max<std::int64_t>(0, centre.y - reach);
+  const std::int64_t y1 = std::min<std::int64_t>(open.height() - 1, centre.y + reach);
+  const std::int64_t x0 = std::max<std::int64_t>(0, centre.x - reach);
+  const std::int64_t x1 = std::min<std::int64_t>(open.width() - 1, centre.x + reach);
+  for (std::int64_t y = y0; y <= y1; ++y) {
+    for (std::int64_t x = x0; x <= x1; ++x) {
+      const std::int64_t dx = x - centre.x;
+      const std::int64_t dy = y - centre.y;
+      const Cell c{static_cast<int>(x), static_cast<int>(y)};
+      if (dx * dx + dy * dy <= reach * reach && open[c]) candidates.push_back(c);
     }
   }
   std::vector<int> held(candidates.size(), 0);
@@ -42,7 +51,11 @@ std::optional<Anchor> bestAnchor(const GridMask& open, GridSearcher& searcher, C
     const double limit = lineLimitCells(edge, rule);
     for (std::size_t k = 0; k < candidates.size(); ++k) held[k] += searcher.fieldDistance(candidates[k]) <= limit;
   }
-  const auto dist2 = [&](Cell c) { return (c.x - centre.x) * (c.x - centre.x) + (c.y - centre.y) * (c.y - centre.y); };
+  const auto dist2 = [&](Cell c) {
+    const std::int64_t dx = c.x - centre.x;
+    const std::int64_t dy = c.y - centre.y;
+    return dx * dx + dy * dy;
+  };
   std::optional<Anchor> best;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     if (!best || held[k] > best->held || (held[k] == best->held && dist2(candidates[k]) < dist2(best->cell))) {

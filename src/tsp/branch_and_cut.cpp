@@ -299,7 +299,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       continue;
     }
     const double* x = lp_.primalColumnSolution();
-    const int branch_col = mostFractionalColumn(x);
+    int branch_col = mostFractionalColumn(x);
     const double z = lp_.objectiveValue();
     if (z > last_bound + 1e-6 * std::max(1.0, std::abs(z))) {
       stalled = 0;
@@ -339,10 +339,9 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       // proves that nothing in it beats the incumbent (an LP solved too loosely for that counts as a failure).
       const bool tour = acceptTour(x);
       if (tour && prunable(node.bound)) return NodeResult::kPruned;
-      // CLP may stop at an integral point that is no tour, or with duals too loose for the rigorous bound (seen
-      // once, drill/200/43 at depth 9 with the capped rows): the node's LP is solved once more from a slack basis
-      // and the node goes on from that solution (its bound made rigorous as always); a second failure ends the
-      // search.
+      // CLP may stop at an integral point that is no tour, or with duals too loose for the rigorous bound: the
+      // node's LP is solved once more from a slack basis and the node goes on from that solution (its bound made
+      // rigorous as always); a second failure ends the search.
       if (!retried) {
         retried = true;
         lp_.allSlackBasis(true);
@@ -352,8 +351,12 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       return NodeResult::kFailed;
     }
     if (!at_root && params_.deep_purge && purgeRows(0, 1)) {
-      lp_.dual();  // only slack rows left: the same optimum, and a basis of the smaller LP for strong branching
+      // Only slack rows left: the same optimum, and a basis of the smaller LP for strong branching. Should the
+      // re-solve fail, the round starts over (its failures are handled as any LP's are).
+      if (!solveLp()) continue;
       x = lp_.primalColumnSolution();
+      const int purged_col = mostFractionalColumn(x);
+      if (purged_col >= 0) branch_col = purged_col;
     }
     Branch branch{branch_col, -1};
     if (node.depth <= params_.strong_max_depth) {

@@ -203,7 +203,7 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.strong_sets = 10;
     bc.strong_iterations = 15;
     bc.strong_max_depth = 30;
-    // Padberg–Rao and path-tooth combs at every depth shrink the trees 3–5×; below the root each cutting round
+    // Padberg–Rao and path-tooth combs at every depth make the trees smaller; below the root each cutting round
     // adds at most the 10 most violated combs, none violated by less than 0.1, and a node that branches drops its
     // slack rows at once, so the rows they add cost less than the smaller trees save. Strong branching's edge
     // children use CLP's hot start (the default of BranchCutParams). The product rule (`strong_product`) stays off

@@ -62,7 +62,8 @@ std::vector<Case> allCases(const std::string& map, const std::string& graph, con
       {"--speed", &kPositive},           {"--min-frontier", &kNonNegative}, {"--progress-timeout", &kNonNegative},
       {"--observed-unknown-share", &kSigned}, {"--alpha1", &kNonNegative}, {"--alpha2", &kNonNegative},
       {"--alpha3", &kNonNegative},       {"--alpha4", &kNonNegative},   {"--tsp-time-limit", &kPositive},
-      {"--assignment-resolution", &kPositive}};
+      {"--assignment-resolution", &kPositive}, {"--anchor-radius", &kNonNegative},
+      {"--correction-batch", &kNonNegative}};
   const std::string frames = "--rgb a.png --depth a_d.png --camera c.yaml --out '" + out + "'";
   const std::vector<Sweep> sweeps = {
       {"map render '" + map + "' --out '" + out + "'", {{"--robot-radius", &kNonNegative}, {"--scale", &kPositive}}},
@@ -99,6 +100,8 @@ std::vector<Case> allCases(const std::string& map, const std::string& graph, con
        {{"--warn-below", &kFraction}, {"--max-group", &kCount}}},
       {"directions bench --out '" + out + "'",
        {{"--train-routes", &kCount}, {"--test-routes", &kCount}, {"--curve", &kCount}, {"--lambda", &kNonNegative}}},
+      {"directions follow --out '" + out + "'",
+       {{"--routes", &kCount}, {"--texts", &kCountOrZero}, {"--short-step-m", &kNonNegative}}},
   };
   std::vector<Case> cases;
   for (const Sweep& s : sweeps) {

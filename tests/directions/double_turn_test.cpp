@@ -131,7 +131,7 @@ TEST(DoubleTurn, ASecondTurnThatNeedsTheStreetNameIsNamed) {
   const Route route = jogRoute(map, 10.0);
   ASSERT_EQ(route.points.size(), 4u);
   const std::vector<Instruction> both = spanningBoth(InstructionMdp::build(map, route));
-  ASSERT_FALSE(both.empty());  // the code before: only a direction-picked second turn, none here
+  ASSERT_FALSE(both.empty());  // the second turn is offered by its street's name, its direction alone picks none
   for (const Instruction& in : both) {
     EXPECT_EQ(in.then_turn, TurnDirection::kLeft);
     ASSERT_TRUE(in.name_out) << in.toJson().dump();

@@ -1,7 +1,7 @@
 // A stranger walking along a street on its sidewalk walks that street (RecipientOptions::sidewalk_offset_m), and
 // crossing a street on a crossing is no junction (crossings_not_junctions) — in the route's decision points, the
-// MDP's rules and the strict follower alike. With both off (the behaviour before the rules) a sidewalk is an
-// unnamed footway whose every footpath branch is a junction, and the middle of a crossed street is one too.
+// MDP's rules and the strict follower alike. With both off a sidewalk is an unnamed footway whose every footpath
+// branch is a junction, and the middle of a crossed street is one too.
 
 #include <vector>
 

@@ -91,8 +91,9 @@ TEST(NbvPlanner, CoversTheCupboardsObservableTexelsAfterOpeningTheDoor) {
 }
 
 // A generated kitchen (seed 3: two counter cupboards and a wall cupboard, hinged doors): the same coverage of what
-// is observable, and 95 % of it within 10 steps thanks to the gain floor (NbvOptions::gain_floor: 8 steps with
-// 0.05; with the plain U, gain_floor 0, the nearest small views come first and 95 % takes 13 steps).
+// is observable, and 95 % of it within 10 steps: the gain floor (NbvOptions::gain_floor) makes a step prefer views
+// that see a share of what is left; with the plain U (gain_floor 0) the nearest small views come first and 95 %
+// takes more than 10 steps.
 TEST(NbvPlanner, CoversAGeneratedKitchensObservableTexels) {
   gl::Context* context = contextOrNull();
   scene::GeneratorOptions g;

@@ -17,8 +17,10 @@
 namespace hnav::directions {
 
 /// Routes between random intersections of a map, seeded; each between min_m and max_m long with at least 5
-/// decision points. Throws InputError("map", …) when the map does not have enough such routes.
-std::vector<Route> randomRoutes(const WalkingMap& map, int count, double min_m, double max_m, std::uint64_t seed);
+/// decision points, planned with `route` (whose sidewalk reading should match the recipient's that judges them).
+/// Throws InputError("map", …) when the map does not have enough such routes.
+std::vector<Route> randomRoutes(const WalkingMap& map, int count, double min_m, double max_m, std::uint64_t seed,
+                                const RouteOptions& route = {});
 
 /// Settings of both experiments.
 struct DirectionsBenchOptions {
