@@ -45,6 +45,9 @@ void exactTsplib(benchmark::State& state, const char* file) {
   state.counters["length"] = summary.length;
   state.counters["proved"] = summary.optimal ? 1 : 0;
   state.counters["nodes"] = static_cast<double>(summary.nodes);
+  state.counters["cuts"] = static_cast<double>(summary.cuts);
+  state.counters["rows_max"] = static_cast<double>(summary.lp_rows_max);
+  state.counters["rows_mean"] = summary.lp_rows_mean;
 }
 
 void linKernighanTsplib(benchmark::State& state, const char* file, double optimum) {

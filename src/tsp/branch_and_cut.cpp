@@ -83,59 +83,6 @@ void BranchAndCut::addColumns(const std::vector<std::pair<int, int>>& edges) {
                  elements.data());
 }
 
-void BranchAndCut::addRows(std::vector<CutRow> new_rows) {
-  std::vector<double> lower, upper, elements;
-  std::vector<CoinBigIndex> starts{0};
-  std::vector<int> cols;
-  const int ncols = static_cast<int>(col_edge_.size());
-  for (auto& row : new_rows) {
-    for (int j = 0; j < ncols; ++j) {
-      const double a = coefficient(row, col_edge_[j].first, col_edge_[j].second);
-      if (a != 0.0) {
-        cols.push_back(j);
-        elements.push_back(a);
-      }
-    }
-    starts.push_back(static_cast<CoinBigIndex>(cols.size()));
-    lower.push_back(row.rhs);
-    upper.push_back(COIN_DBL_MAX);
-    row.id = next_row_id_++;
-    rows_.push_back(std::move(row));
-  }
-  cuts_ += static_cast<long>(new_rows.size());
-  lp_.addRows(static_cast<int>(lower.size()), lower.data(), upper.data(), starts.data(), cols.data(),
-              elements.data());
-}
-
-bool BranchAndCut::purgeRows(int max_age, int min_rows) {
-  const double* y = lp_.dualRowSolution();
-  const double* act = lp_.primalRowSolution();
-  std::vector<int> drop;
-  for (std::size_t r = 0; r < rows_.size(); ++r) {
-    const int row = n_ + static_cast<int>(r);
-    if (std::abs(y[row]) < 1e-12 && act[row] > rows_[r].rhs + 1e-6) {
-      ++rows_[r].age;
-    } else {
-      rows_[r].age = 0;
-    }
-    if (rows_[r].age > max_age && !rows_[r].branch) drop.push_back(row);
-  }
-  if (drop.empty() || static_cast<int>(drop.size()) < min_rows) return false;
-  lp_.deleteRows(static_cast<int>(drop.size()), drop.data());
-  std::vector<CutRow> kept;
-  std::size_t d = 0;
-  for (std::size_t r = 0; r < rows_.size(); ++r) {
-    if (d < drop.size() && drop[d] == n_ + static_cast<int>(r)) {
-      ++d;
-      if (params_.cut_pool) pool_.add(std::move(rows_[r]));
-    } else {
-      kept.push_back(std::move(rows_[r]));
-    }
-  }
-  rows_ = std::move(kept);
-  return true;
-}
-
 bool BranchAndCut::applyBounds(const SearchNode& node) {
   const int ncols = static_cast<int>(col_edge_.size());
   std::vector<double> lo = glb_;
@@ -164,6 +111,10 @@ bool BranchAndCut::applyBounds(const SearchNode& node) {
 
 bool BranchAndCut::solveLp() {
   const Stopwatch watch;
+  const long cut_rows = lp_.getNumRows() - n_;
+  ++lp_solves_;
+  lp_rows_sum_ += cut_rows;
+  lp_rows_max_ = std::max(lp_rows_max_, cut_rows);
   lp_.dual();
   if (!lp_.isProvenOptimal() && !lp_.isProvenPrimalInfeasible()) {
     lp_.primal();
@@ -286,7 +237,10 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     const bool at_root = node.depth == 0;
     const double bound = dualBound(&negatives, nullptr);
     node.bound = std::max(node.bound, bound);
-    if (prunable(node.bound)) return NodeResult::kPruned;
+    if (prunable(node.bound)) {
+      if (!at_root && params_.purge_on_exit) purgeRows(0, 1);
+      return NodeResult::kPruned;
+    }
     if (!negatives.empty()) {
       std::sort(negatives.begin(), negatives.end());
       const std::size_t take = std::min<std::size_t>(negatives.size(), static_cast<std::size_t>(std::max(50, n_)));
@@ -324,6 +278,10 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       const std::size_t cap = static_cast<std::size_t>(std::max(30, n_));
       if (cuts.size() > cap) cuts.resize(cap);
       purgeRows(10, std::max(20, n_ / 4));
+      if (!at_root && params_.deep_row_limit > 0) {
+        const long incoming = std::count_if(cuts.begin(), cuts.end(), [](const CutRow& r) { return r.sets.size() > 1; });
+        capCombRows(params_.deep_row_limit, static_cast<int>(incoming));
+      }
       addRows(std::move(cuts));
       continue;
     }
@@ -338,7 +296,10 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       // An integral LP optimum: a tour, if the check passes, and the node is closed only if its rigorous bound
       // proves that nothing in it beats the incumbent (an LP solved too loosely for that counts as a failure).
       const bool tour = acceptTour(x);
-      if (tour && prunable(node.bound)) return NodeResult::kPruned;
+      if (tour && prunable(node.bound)) {
+        if (!at_root && params_.purge_on_exit) purgeRows(0, 1);
+        return NodeResult::kPruned;
+      }
       // CLP may stop at an integral point that is no tour, or with duals too loose for the rigorous bound: the
       // node's LP is solved once more from a slack basis and the node goes on from that solution (its bound made
       // rigorous as always); a second failure ends the search.
@@ -474,6 +435,8 @@ BranchCutOutcome BranchAndCut::run() {
   out.lp_seconds = lp_seconds_;
   out.separation_seconds = separation_seconds_;
   out.strong_seconds = strong_seconds_;
+  out.lp_rows_max = lp_rows_max_;
+  out.lp_rows_mean = lp_solves_ > 0 ? static_cast<double>(lp_rows_sum_) / static_cast<double>(lp_solves_) : 0.0;
   return out;
 }
 

@@ -44,6 +44,14 @@ struct BranchCutParams {
   /// Below the root, a node about to branch drops every slack row with a zero dual at once (false: only rows slack
   /// for more than 10 rounds, and only when at least max(20, n / 4) of them have piled up).
   bool deep_purge = false;
+  /// Below the root, a node that ends without branching (pruned or proved after an optimal LP) drops every slack
+  /// row with a zero dual as well, so the rows a closed subtree added do not pass on to the next node's LP
+  /// (false: rows leave only as deep_purge and the age rule say).
+  bool purge_on_exit = false;
+  /// Below the root, the most unpinned comb rows (two or more sets) the LP may hold: when a round's new rows would
+  /// pass it, the LP's slack comb rows with a zero dual leave first, longest slack first (then most slack), until
+  /// they fit or none is left (0 = no limit). Tight rows and subtour rows are never dropped by it.
+  int deep_row_limit = 0;
   /// Strong-branching score: true = product of the two children's bound gains (Concorde's rule), false = the
   /// weaker child's gain first (the product only breaks ties).
   bool strong_product = false;
@@ -69,6 +77,8 @@ struct BranchCutOutcome {
   double lp_seconds = 0.0;          ///< CPU seconds in the node LP solves (strong branching excluded)
   double separation_seconds = 0.0;  ///< CPU seconds in cut separation
   double strong_seconds = 0.0;      ///< CPU seconds in strong branching (its child LPs included)
+  long lp_rows_max = 0;             ///< most cut rows (beyond the n degree rows) in a node LP solved
+  double lp_rows_mean = 0.0;        ///< cut rows per node LP solve, on average
 };
 
 /// Proves the given feasible tour optimal or finds a better one (until the deadline).

@@ -52,6 +52,11 @@ class BranchAndCut {
   /// Drops the unpinned rows slack with a zero dual for more than max_age rounds (ages counted here), if at least
   /// min_rows of them (and one) are found; true when rows were dropped.
   bool purgeRows(int max_age, int min_rows);
+  /// deep_row_limit: drops slack zero-dual comb rows (longest slack, then most slack first) until at most
+  /// limit − incoming unpinned comb rows remain, or none such is left; true when rows were dropped.
+  bool capCombRows(int limit, int incoming);
+  /// Drops rows at `drop` (LP row indices, ascending) from the LP and rows_, into the pool when it is on.
+  void dropRows(const std::vector<int>& drop);
   bool applyBounds(const SearchNode& node);
   bool solveLp();
   /// Re-solves the node's LP with the dual simplex from a slack basis; true if CLP finds it infeasible again.
@@ -107,6 +112,9 @@ class BranchAndCut {
   double lp_seconds_ = 0.0;          ///< profile: CPU seconds of node LP solves
   double separation_seconds_ = 0.0;  ///< profile: CPU seconds of separation
   double strong_seconds_ = 0.0;      ///< profile: CPU seconds of strong branching
+  long lp_solves_ = 0;               ///< profile: node LP solves
+  long lp_rows_sum_ = 0;             ///< profile: cut rows summed over those solves
+  long lp_rows_max_ = 0;             ///< profile: most cut rows of one
   long eliminated_count_ = 0;
   bool failed_ = false;
 };

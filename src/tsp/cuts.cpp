@@ -1,9 +1,11 @@
 #include "tsp/cuts.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 
 #include "hnav/tsp/min_cut.hpp"
 
@@ -335,6 +337,26 @@ void limitCombRows(const std::vector<std::pair<int, int>>& edges, const double* 
   if (limit > 0 && combs.size() > limit) combs.resize(limit);
   for (const auto& [negative, r] : combs) kept.push_back(std::move(rows[r]));
   rows = std::move(kept);
+}
+
+std::vector<std::size_t> slackCombRowsToDrop(const std::vector<CutRow>& rows, const double* activity,
+                                             const double* dual, long limit, long incoming) {
+  long combs = 0;
+  std::vector<std::tuple<int, double, std::size_t>> slack_rows;  // (−age, −slack, index): first to leave first
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].sets.size() < 2 || rows[r].branch) continue;
+    ++combs;
+    const double slack = activity[r] - rows[r].rhs;
+    if (std::abs(dual[r]) < 1e-12 && slack > 1e-6) slack_rows.emplace_back(-rows[r].age, -slack, r);
+  }
+  const long excess = combs + incoming - limit;
+  std::vector<std::size_t> drop;
+  if (excess <= 0) return drop;
+  std::sort(slack_rows.begin(), slack_rows.end());
+  if (static_cast<long>(slack_rows.size()) > excess) slack_rows.resize(static_cast<std::size_t>(excess));
+  for (const auto& entry : slack_rows) drop.push_back(std::get<2>(entry));
+  std::sort(drop.begin(), drop.end());
+  return drop;
 }
 
 }  // namespace hnav::tsp::detail

@@ -77,6 +77,12 @@ void tightenCombs(int n, const std::vector<std::pair<int, int>>& edges, const do
 void limitCombRows(const std::vector<std::pair<int, int>>& edges, const double* x, double min_violation,
                    std::size_t limit, std::vector<CutRow>& rows);
 
+/// The comb rows (two or more sets, unpinned) to drop so that at most limit − incoming remain: of those slack at the
+/// LP point (activity above rhs by more than 1e-6) with a zero dual, the longest slack (age) first, then the most
+/// slack; fewer when too few are slack. activity and dual are per row of `rows`. Indices ascending.
+std::vector<std::size_t> slackCombRowsToDrop(const std::vector<CutRow>& rows, const double* activity,
+                                             const double* dual, long limit, long incoming);
+
 /// Rows that left the LP (purged as slack), kept to be re-added when an LP solution violates them again, which
 /// costs one pass over the support per row instead of a new separation. Rows unviolated for max_age checks, and
 /// the oldest beyond the capacity, are forgotten.

@@ -79,6 +79,8 @@ nlohmann::json TspSummary::toJson() const {
   j["lp_seconds"] = lp_seconds;
   j["separation_seconds"] = separation_seconds;
   j["strong_seconds"] = strong_seconds;
+  j["lp_rows_max"] = lp_rows_max;
+  j["lp_rows_mean"] = lp_rows_mean;
   j["method"] = method;
   j["termination"] = toString(termination);
   return j;
@@ -221,6 +223,8 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
   s.lp_seconds = outcome.lp_seconds;
   s.separation_seconds = outcome.separation_seconds;
   s.strong_seconds = outcome.strong_seconds;
+  s.lp_rows_max = outcome.lp_rows_max;
+  s.lp_rows_mean = outcome.lp_rows_mean;
   s.optimal = outcome.optimal;
   const double length = problem.routeLength(s.tour);
   s.lower_bound = std::min(length, outcome.lower_bound);

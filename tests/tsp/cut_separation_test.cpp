@@ -287,17 +287,24 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   capped.deep_purge = true;
   BranchCutParams cold = capped;
   cold.strong_hot_start = false;
+  // The LP's rows kept small below the root: slack rows leave as any node ends, at most three unpinned combs stay,
+  // and what leaves goes to the pool, from which it returns when violated again.
+  BranchCutParams tidy = capped;
+  tidy.purge_on_exit = true;
+  tidy.deep_row_limit = 3;
+  tidy.cut_pool = true;
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, plain);
   ASSERT_TRUE(a.optimal);
   EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the schedules below the root go untested";
   EXPECT_DOUBLE_EQ(a.cost, reduction.graph().tourCost(a.tour));
   EXPECT_LE(a.root_bound, a.cost);
-  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first, capped, cold}) {
+  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first, capped, cold, tidy}) {
     const BranchCutOutcome b = branchAndCut(reduction.graph(), start, params);
     ASSERT_TRUE(b.optimal);
     EXPECT_DOUBLE_EQ(b.cost, a.cost);
     EXPECT_DOUBLE_EQ(b.cost, reduction.graph().tourCost(b.tour));
     EXPECT_LE(b.root_bound, b.cost);
+    EXPECT_LE(b.lp_rows_mean, static_cast<double>(b.lp_rows_max));
   }
 }
 
@@ -374,6 +381,36 @@ TEST(CutSeparation, LimitCombRowsKeepsSubtourRowsAndTheMostViolatedCombs) {
   limitCombRows(edges, x.data(), 2.0, 0, rows);  // above every violation: the subtour row alone
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].sets.size(), 1u);
+}
+
+// The row limit below the root drops only unpinned comb rows that are slack with a zero dual, the longest slack
+// first and then the most slack, and only as many as bring the combs (with the incoming ones) down to the limit.
+TEST(CutSeparation, SlackCombRowsToDropTakesTheLongestSlackCombsOnly) {
+  const int n = 6;
+  auto comb = [&](int age, bool pinned) {
+    CutRow row;
+    row.sets.push_back(makeCutSet(n, {0, 1, 2}));
+    for (int t = 0; t < 3; ++t) row.sets.push_back(makeCutSet(n, {t, t + 3}));
+    row.rhs = 10.0;
+    row.age = age;
+    row.branch = pinned;
+    return row;
+  };
+  CutRow subtour;
+  subtour.sets.push_back(makeCutSet(n, {0, 1, 2}));
+  subtour.age = 50;
+  // Rows: 0 subtour (slack, oldest: never a comb), 1 comb tight, 2 comb slack age 5, 3 comb slack age 5 with more
+  // slack, 4 comb slack age 9, 5 comb slack but with a dual, 6 pinned comb slack age 99.
+  const std::vector<CutRow> rows = {subtour, comb(0, false), comb(5, false), comb(5, false),
+                                    comb(9, false), comb(7, false), comb(99, true)};
+  const std::vector<double> activity = {3.0, 10.0, 10.5, 11.0, 10.2, 12.0, 13.0};
+  const std::vector<double> dual = {0.0, 0.3, 0.0, 0.0, 0.0, 0.2, 0.0};
+  // Five unpinned combs; limit 4 with 1 incoming: two leave, the oldest (4) then the slacker of the age-5 pair (3).
+  EXPECT_EQ(slackCombRowsToDrop(rows, activity.data(), dual.data(), 4, 1), (std::vector<std::size_t>{3, 4}));
+  // Within the limit: nothing leaves.
+  EXPECT_TRUE(slackCombRowsToDrop(rows, activity.data(), dual.data(), 6, 1).empty());
+  // Far over it: only the three slack zero-dual combs can leave, the tight one, the dual one and the pinned one stay.
+  EXPECT_EQ(slackCombRowsToDrop(rows, activity.data(), dual.data(), 0, 10), (std::vector<std::size_t>{2, 3, 4}));
 }
 
 }  // namespace hnav::tsp::detail
