@@ -134,9 +134,10 @@ bool BranchAndCut::resolveFromSlackBasis() {
 std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
   std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
   if (!params_.blossoms) return out;
-  if (out.empty() && params_.cut_pool) {
+  if (out.empty() && params_.cut_pool && depth >= params_.pool_min_depth) {
     // Pooled rows first: re-adding a known violated row is cheaper than finding a new one.
     pool_.takeViolated(col_edge_, x, static_cast<std::size_t>(std::max(30, n_)), out);
+    pool_rows_ += static_cast<long>(out.size());
     if (static_cast<int>(out.size()) >= params_.pool_enough) return out;
   }
   // Below the root the exact separators may wait until the fast heuristic finds nothing (exact_fallback).
@@ -436,6 +437,7 @@ BranchCutOutcome BranchAndCut::run() {
   out.separation_seconds = separation_seconds_;
   out.strong_seconds = strong_seconds_;
   out.lp_rows_max = lp_rows_max_;
+  out.pool_rows = pool_rows_;
   out.lp_rows_mean = lp_solves_ > 0 ? static_cast<double>(lp_rows_sum_) / static_cast<double>(lp_solves_) : 0.0;
   return out;
 }

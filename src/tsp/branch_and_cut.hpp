@@ -26,6 +26,9 @@ struct BranchCutParams {
   double tighten_slack = 0.1;                       ///< LP combs with x-slack below this are tightened
   bool cut_pool = false;                            ///< keep purged rows and re-add them when violated
   int pool_enough = 1;                              ///< this many pooled rows skip the blossom separators
+  /// The pool is searched at depths from this on (0: the root too; 1: the root separates as without a pool, and its
+  /// purged rows still go to the pool).
+  int pool_min_depth = 0;
   int pool_capacity_per_node = 20;                  ///< pool size limit, rows per city
   int pool_max_age = 200;                           ///< pooled rows unviolated for this many checks are dropped
   int tail_rounds = 3;                              ///< below the root, cutting stops when the last tail_rounds
@@ -79,6 +82,7 @@ struct BranchCutOutcome {
   double strong_seconds = 0.0;      ///< CPU seconds in strong branching (its child LPs included)
   long lp_rows_max = 0;             ///< most cut rows (beyond the n degree rows) in a node LP solved
   double lp_rows_mean = 0.0;        ///< cut rows per node LP solve, on average
+  long pool_rows = 0;               ///< rows taken back from the cut pool (counted in cuts as well)
 };
 
 /// Proves the given feasible tour optimal or finds a better one (until the deadline).

@@ -115,6 +115,7 @@ class BranchAndCut {
   long lp_solves_ = 0;               ///< profile: node LP solves
   long lp_rows_sum_ = 0;             ///< profile: cut rows summed over those solves
   long lp_rows_max_ = 0;             ///< profile: most cut rows of one
+  long pool_rows_ = 0;               ///< rows taken back from the pool
   long eliminated_count_ = 0;
   bool failed_ = false;
 };

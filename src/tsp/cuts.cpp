@@ -119,23 +119,32 @@ void separateBlossomsExact(int n, const std::vector<std::pair<int, int>>& edges,
                            std::vector<CutRow>& out) {
   // Padberg–Rao: split every support edge e = uv by a node w_e (u–w_e weighs x_e, w_e–v weighs 1 - x_e), label
   // w_e and v odd (mod 2); a minimum odd cut below 1 in this graph is a most violated blossom, and a Gomory–Hu tree
-  // holds one among its fundamental cuts.
+  // holds one among its fundamental cuts. For a 1-edge, w_e hangs from u alone by weight 1, so no cut below 1
+  // separates them: w_e is merged into u (u takes its parity), which leaves the cuts below 1 as they were and
+  // spares the tree one node and one maximum flow per 1-edge.
   std::vector<int> support;
   const int ncols = static_cast<int>(edges.size());
   for (int j = 0; j < ncols; ++j)
     if (x[j] > kZeroTol) support.push_back(j);
   const int m = static_cast<int>(support.size());
-  const int big = n + m;
+  std::vector<int> split(m, -1);  // node of w_e, or -1 when merged into u
+  int big = n;
+  for (int k = 0; k < m; ++k)
+    if (x[support[k]] < 1.0 - kZeroTol) split[k] = big++;
   std::vector<WeightedEdge> gadget;
   gadget.reserve(2 * static_cast<std::size_t>(m));
   std::vector<char> odd(big, 0);
   for (int k = 0; k < m; ++k) {
     const auto [u, v] = edges[support[k]];
     const double xe = std::min(1.0, x[support[k]]);
-    gadget.push_back({u, n + k, xe});
-    gadget.push_back({n + k, v, 1.0 - xe});
-    odd[n + k] ^= 1;
     odd[v] ^= 1;
+    if (split[k] < 0) {
+      odd[u] ^= 1;
+      continue;
+    }
+    gadget.push_back({u, split[k], xe});
+    gadget.push_back({split[k], v, 1.0 - xe});
+    odd[split[k]] ^= 1;
   }
   const CutTree tree = gomoryHuTree(big, gadget);
   const std::vector<std::vector<int>> children = cutTreeChildren(tree);
@@ -163,7 +172,7 @@ void separateBlossomsExact(int n, const std::vector<std::pair<int, int>>& edges,
       const auto [a, b] = edges[support[k]];
       if (side[a] == side[b]) continue;
       handle_cut += x[support[k]];
-      if (side[n + k] == side[a]) teeth.push_back(support[k]);
+      if (side[split[k] >= 0 ? split[k] : a] == side[a]) teeth.push_back(support[k]);
     }
     const int nt = static_cast<int>(teeth.size());
     if (nt % 2 == 0) continue;

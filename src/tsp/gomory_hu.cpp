@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <limits>
-#include <queue>
 
 #include "hnav/tsp/min_cut.hpp"
 
@@ -47,16 +46,15 @@ class MaxFlow {
   }
   bool bfs(int s, int t) {
     std::fill(level_.begin(), level_.end(), -1);
-    std::queue<int> q;
+    queue_.clear();
     level_[s] = 0;
-    q.push(s);
-    while (!q.empty()) {
-      const int v = q.front();
-      q.pop();
+    queue_.push_back(s);
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int v = queue_[head];
       for (int a = head_[v]; a >= 0; a = next_[a]) {
         if (cap_[a] > kEps && level_[to_[a]] < 0) {
           level_[to_[a]] = level_[v] + 1;
-          q.push(to_[a]);
+          queue_.push_back(to_[a]);
         }
       }
     }
@@ -81,6 +79,7 @@ class MaxFlow {
   std::vector<int> head_, to_, next_;
   std::vector<double> cap_, cap0_;
   std::vector<int> level_, it_;
+  std::vector<int> queue_;  ///< bfs's queue, kept to reuse its storage
 };
 
 }  // namespace

@@ -288,16 +288,22 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   BranchCutParams cold = capped;
   cold.strong_hot_start = false;
   // The LP's rows kept small below the root: slack rows leave as any node ends, at most three unpinned combs stay,
-  // and what leaves goes to the pool, from which it returns when violated again.
+  // and what leaves goes to the pool, from which it returns when violated again (below the root only).
   BranchCutParams tidy = capped;
   tidy.purge_on_exit = true;
   tidy.deep_row_limit = 3;
   tidy.cut_pool = true;
+  tidy.pool_min_depth = 1;
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, plain);
   ASSERT_TRUE(a.optimal);
   EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the schedules below the root go untested";
   EXPECT_DOUBLE_EQ(a.cost, reduction.graph().tourCost(a.tour));
   EXPECT_LE(a.root_bound, a.cost);
+  // With the pool searched below the root only, the root separates as without a pool: the same root bound.
+  const BranchCutOutcome c = branchAndCut(reduction.graph(), start, capped);
+  const BranchCutOutcome t = branchAndCut(reduction.graph(), start, tidy);
+  EXPECT_DOUBLE_EQ(t.root_bound, c.root_bound);
+  EXPECT_EQ(c.pool_rows, 0) << "no pool, no pooled rows";
   for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first, capped, cold, tidy}) {
     const BranchCutOutcome b = branchAndCut(reduction.graph(), start, params);
     ASSERT_TRUE(b.optimal);
@@ -411,6 +417,46 @@ TEST(CutSeparation, SlackCombRowsToDropTakesTheLongestSlackCombsOnly) {
   EXPECT_TRUE(slackCombRowsToDrop(rows, activity.data(), dual.data(), 6, 1).empty());
   // Far over it: only the three slack zero-dual combs can leave, the tight one, the dual one and the pinned one stay.
   EXPECT_EQ(slackCombRowsToDrop(rows, activity.data(), dual.data(), 0, 10), (std::vector<std::size_t>{2, 3, 4}));
+}
+
+// Rows that slack-row purges and the row limit take out below the root go to the pool and come back from it when
+// violated again, but only at depths from pool_min_depth on: searched from depth 1 the pool returns rows, searched
+// from no reachable depth it returns none, and both searches prove the same optimum.
+TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
+  std::mt19937 rng(3);  // a rattled 9 × 9 grid that branches (20 nodes)
+  std::uniform_int_distribution<int> jitter(-4, 4);
+  const int side = 9;
+  const int n = side * side;
+  std::vector<std::pair<int, int>> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
+  const Reduction reduction(euclideanProblem(pts, "rattled_grid9"));
+  std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
+  std::iota(start.begin(), start.end(), 0);
+  BranchCutParams tidy;
+  tidy.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  tidy.exact_blossom_max_depth = 1000000;
+  tidy.strong_candidates = 5;
+  tidy.strong_sets = 10;
+  tidy.strong_iterations = 15;
+  tidy.strong_max_depth = 30;
+  tidy.deep_comb_limit = 10;
+  tidy.deep_comb_min_violation = 0.1;
+  tidy.deep_purge = true;
+  tidy.purge_on_exit = true;
+  tidy.deep_row_limit = 20;
+  tidy.cut_pool = true;
+  tidy.pool_min_depth = 1;
+  BranchCutParams never = tidy;
+  never.pool_min_depth = 1000000;
+  const BranchCutOutcome a = branchAndCut(reduction.graph(), start, tidy);
+  const BranchCutOutcome b = branchAndCut(reduction.graph(), start, never);
+  ASSERT_TRUE(a.optimal);
+  ASSERT_TRUE(b.optimal);
+  EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the pool below the root goes untested";
+  EXPECT_GT(a.pool_rows, 0);
+  EXPECT_EQ(b.pool_rows, 0);
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+  EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound);
 }
 
 }  // namespace hnav::tsp::detail
