@@ -206,14 +206,20 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.strong_iterations = 15;
     bc.strong_max_depth = 30;
     // Padberg–Rao and path-tooth combs at every depth make the trees smaller; below the root each cutting round
-    // adds at most the 10 most violated combs, none violated by less than 0.1, and a node that branches drops its
-    // slack rows at once, so the rows they add cost less than the smaller trees save. Strong branching's edge
-    // children use CLP's hot start (the default of BranchCutParams). The product rule (`strong_product`) stays off
-    // (docs/benchmarks.md, "Strong branching's hot start and capped rows", issue 20).
+    // adds at most the 10 most violated combs, none violated by less than 0.1, and a node drops its slack rows at
+    // once when it branches or ends, the LP keeping at most 100 unpinned combs; what leaves goes to the cut pool,
+    // searched below the root before the separators (a violated pooled row spares that round's blossom
+    // separation). Strong branching's edge children use CLP's hot start (the default of BranchCutParams). The
+    // product rule (`strong_product`) stays off (docs/benchmarks.md, "Strong branching's hot start and capped
+    // rows" and "The cut pool below the root", issue 20).
     bc.exact_blossom_max_depth = 1000000;
     bc.deep_comb_limit = 10;
     bc.deep_comb_min_violation = 0.1;
     bc.deep_purge = true;
+    bc.purge_on_exit = true;
+    bc.deep_row_limit = 100;
+    bc.cut_pool = true;
+    bc.pool_min_depth = 1;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);
