@@ -2,7 +2,8 @@
 // was separated from and valid for every tour of small instances (all tours enumerated, the Held–Karp optimum among
 // them); the blossom and comb separators find the violated rows of hand-made fractional points; the Gomory–Hu tree
 // behind them is a cut tree (each fundamental cut is a minimum cut), which Padberg–Rao and Letchford–Reinelt–Theis
-// need to be exact; every separation schedule of the search proves the same optimum.
+// need to be exact; every separation schedule of the search proves the same optimum; the row limit below the root
+// drops only slack combs, and purged rows come back from the pool below the root only.
 
 #include <gtest/gtest.h>
 
@@ -241,19 +242,36 @@ TspProblem euclideanProblem(const std::vector<std::pair<int, int>>& pts, const c
   return TspProblem::fromMatrix(n, std::move(costs), name);
 }
 
+/// A side × side lattice of spacing 10, each point moved by up to ±4 per coordinate (many equal costs).
+TspProblem rattledGridProblem(int side, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> jitter(-4, 4);
+  std::vector<std::pair<int, int>> pts;
+  for (int i = 0; i < side * side; ++i)
+    pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
+  return euclideanProblem(pts, "rattled_grid");
+}
+
+/// Padberg–Rao and path-tooth combs at every depth with strong branching on 5 edges and 10 sets (15 iterations, to
+/// depth 30), as the solver runs symmetric instances; 60 s to finish.
+BranchCutParams exactEverywhereParams() {
+  BranchCutParams p;
+  p.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  p.exact_blossom_max_depth = 1000000;
+  p.strong_candidates = 5;
+  p.strong_sets = 10;
+  p.strong_iterations = 15;
+  p.strong_max_depth = 30;
+  return p;
+}
+
 }  // namespace
 // Every separation schedule proves the same optimum: Padberg–Rao at the root only, the one with
 // Letchford–Reinelt–Theis blossoms, comb tightening, the cut pool and the tailing rule at every depth, and
 // Padberg–Rao at every depth with strong branching, depth or best first, on a rattled
 // 7 × 7 grid with integer costs (many ties, so the search branches), started from the identity tour.
 TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<int> jitter(-4, 4);
-  const int side = 7;
-  const int n = side * side;
-  std::vector<std::pair<int, int>> pts;
-  for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
-  const Reduction reduction(euclideanProblem(pts, "rattled_grid"));
+  const Reduction reduction(rattledGridProblem(7, 7));
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
   BranchCutParams plain;
@@ -269,12 +287,7 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   root_only.gomory_hu_max_depth = root_only.tighten_max_depth = 0;
   // Padberg–Rao at every depth with strong branching, then with the product score, best-first node order and
   // Padberg–Rao only where the fast heuristic fails: the order changes which tours are found first, not the optimum.
-  BranchCutParams exact_everywhere = plain;
-  exact_everywhere.exact_blossom_max_depth = 1000000;
-  exact_everywhere.strong_candidates = 5;
-  exact_everywhere.strong_sets = 10;
-  exact_everywhere.strong_iterations = 15;
-  exact_everywhere.strong_max_depth = 30;
+  const BranchCutParams exact_everywhere = exactEverywhereParams();
   BranchCutParams best_first = exact_everywhere;
   best_first.strong_product = true;
   best_first.best_first = true;
@@ -423,22 +436,10 @@ TEST(CutSeparation, SlackCombRowsToDropTakesTheLongestSlackCombsOnly) {
 // violated again, but only at depths from pool_min_depth on: searched from depth 1 the pool returns rows, searched
 // from no reachable depth it returns none, and both searches prove the same optimum.
 TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
-  std::mt19937 rng(3);  // a rattled 9 × 9 grid that branches (20 nodes)
-  std::uniform_int_distribution<int> jitter(-4, 4);
-  const int side = 9;
-  const int n = side * side;
-  std::vector<std::pair<int, int>> pts;
-  for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
-  const Reduction reduction(euclideanProblem(pts, "rattled_grid9"));
+  const Reduction reduction(rattledGridProblem(9, 3));  // a 9 × 9 grid that branches (20 nodes)
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
-  BranchCutParams tidy;
-  tidy.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  tidy.exact_blossom_max_depth = 1000000;
-  tidy.strong_candidates = 5;
-  tidy.strong_sets = 10;
-  tidy.strong_iterations = 15;
-  tidy.strong_max_depth = 30;
+  BranchCutParams tidy = exactEverywhereParams();
   tidy.deep_comb_limit = 10;
   tidy.deep_comb_min_violation = 0.1;
   tidy.deep_purge = true;
