@@ -145,17 +145,53 @@ bool plainStraight(const Instruction& in) {
 
 }  // namespace
 
+namespace {
+
+// "Turn left at the next corner": a plain turn at the next decision point, nothing else said.
+bool plainNextTurn(const Instruction& in) {
+  return in.anchor == Anchor::kNext && in.turn != TurnDirection::kStraight && in.turn_frame == TurnFrame::kEgocentric &&
+         in.passing_landmark < 0 && in.heading_landmark < 0 && in.start_frame == StartFrame::kNone && !in.follow_path;
+}
+
+// The MDP's counted instruction from `first`'s start that ends as `last` does (its end, turn and naming), or -1:
+// "Go straight on at the next intersection. Turn left at the next corner." → "Turn left at the second intersection."
+int countedTwin(const InstructionMdp& mdp, const Instruction& first, const Instruction& last) {
+  const auto [begin, stop] = mdp.actionsFrom(first.from);
+  for (int a = begin; a < stop; ++a) {
+    const Instruction& in = mdp.actions()[a].instruction;
+    if (in.to == last.to && in.anchor == Anchor::kCounter && in.turn == last.turn && in.turn_frame == last.turn_frame &&
+        in.then_turn == last.then_turn && in.side_pick == last.side_pick && in.ordinal == last.ordinal &&
+        in.name_out == last.name_out && (!in.name_out || in.out_street == last.out_street) &&
+        in.category_out == last.category_out && in.name_along == first.name_along && !in.follow_path &&
+        in.passing_landmark < 0 && in.heading_landmark < 0) {
+      return a;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
 std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions) {
+  auto instruction = [&](std::size_t k) -> const Instruction& { return mdp.actions()[actions[k]].instruction; };
   std::vector<int> out;
   for (std::size_t k = 0; k < actions.size();) {
     std::size_t end = k;
-    while (end < actions.size() && plainStraight(mdp.actions()[actions[end]].instruction)) ++end;
+    while (end < actions.size() && plainStraight(instruction(end))) ++end;
+    // Straight on, then a turn at the next junction: one counted turn where the MDP has it.
+    if (end > k && end < actions.size() && plainNextTurn(instruction(end))) {
+      if (const int a = countedTwin(mdp, instruction(k), instruction(end)); a >= 0) {
+        out.push_back(a);
+        k = end + 1;
+        continue;
+      }
+    }
     // The longest run from k that one counted instruction covers ("Go straight on through three intersections").
     int merged = -1;
     std::size_t merged_end = k;
     for (std::size_t e = end; e >= k + 2 && merged < 0; --e) {
-      const Instruction& first = mdp.actions()[actions[k]].instruction;
-      const int to = mdp.actions()[actions[e - 1]].instruction.to;
+      const Instruction& first = instruction(k);
+      const int to = instruction(e - 1).to;
       const auto [begin, stop] = mdp.actionsFrom(first.from);
       for (int a = begin; a < stop && merged < 0; ++a) {
         const Instruction& in = mdp.actions()[a].instruction;

@@ -10,166 +10,34 @@
 #include <string>
 #include <vector>
 
+#include "directions/render_templates.hpp"
 #include "directions/route_analysis.hpp"
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/recipient.hpp"
+#include "hnav/directions/text_rules.hpp"
 
 namespace hnav::directions {
 namespace {
 
-struct Template {
-  const char* key;
-  const char* text;
-};
+// The template table (render_templates.cpp), by id.
+const std::span<const SentenceTemplate> kTemplates = sentenceTemplates();
 
-// clang-format off
-constexpr Template kTemplates[] = {
-  // Negotiating the start.
-  {"start_cardinal", "Start by heading {dir}."}, {"start_cardinal", "Set off {dir}wards."},
-  {"start_cardinal", "Begin walking {dir}."}, {"start_cardinal", "First head {dir}."},
-  {"start_cardinal", "Face {dir} and start walking."}, {"start_cardinal", "Walk {dir} to begin with."},
-  {"start_landmark", "Start by heading towards {L}."}, {"start_landmark", "Set off in the direction of {L}."},
-  {"start_landmark", "Begin by walking towards {L}."}, {"start_landmark", "Face {L} and start walking."},
-  {"start_landmark", "With {L} ahead of you, start walking."}, {"start_landmark", "Walk towards {L} first."},
-  {"start_street", "Start on {S}."}, {"start_street", "Begin on {S}."}, {"start_street", "You start out on {S}."},
-  {"start_street", "Set off along {S}."}, {"start_street", "Walk along {S} to begin with."},
-  {"start_street", "Start by following {S}."}, {"start_street", "Your walk begins on {S}."},
-  {"start_cardinal", "Go {dir} first."}, {"start_landmark", "Start out towards {L}."},
-  // Following a street, heading towards a landmark, passing one.
-  {"along", "Follow {S}."}, {"along", "Stay on {S}."}, {"along", "Walk along {S}."}, {"along", "Keep to {S}."},
-  {"along", "Carry on along {S}."}, {"along", "Go along {S}."}, {"along", "Stick to {S}."},
-  {"path", "Follow the path."}, {"path", "Stay on the path."}, {"path", "Keep to the path."},
-  {"path", "Keep to the path as it bends."}, {"path", "Follow the path as it winds on."}, {"path", "Stick to the path."},
-  {"heading", "Head towards {L}."}, {"heading", "Walk towards {L}."}, {"heading", "Set off towards {L}."},
-  {"heading", "Keep {L} ahead of you."}, {"heading", "Make for {L}."}, {"heading", "Walk in the direction of {L}."}, {"heading", "Aim for {L}."},
-  {"passing", "You pass {L} on your {side}."}, {"passing", "On the way, {L} is on your {side}."},
-  {"passing", "You will see {L} on your {side}."}, {"passing", "Walk past {L}, which is on your {side}."},
-  {"passing", "{L} will be on your {side}."}, {"passing", "Along the way you pass {L} on the {side}."},
-  {"passing", "You go by {L}, on your {side}."},
-  // The next intersection.
-  {"next", "{Turn} at the next intersection."}, {"next", "At the next corner, {turn}."},
-  {"next", "{Turn} at the next junction."}, {"next", "Then {turn}."}, {"next", "{Turn} at the next crossing."},
-  {"next", "When you get to the next intersection, {turn}."}, {"next", "At the next junction, {turn}."},
-  {"next", "Walk to the next intersection and {turn}."}, {"next", "{Turn} at the next corner."},
-  {"next_straight", "Go straight on at the next intersection."}, {"next_straight", "Keep straight on over the next crossing."},
-  {"next_straight", "Carry straight on at the next junction."}, {"next_straight", "Continue straight ahead."},
-  {"next_straight", "Go straight across the next intersection."}, {"next_straight", "Keep going straight ahead."},
-  // Counting intersections.
-  {"counter", "{Turn} at the {nth} intersection."}, {"counter", "At the {nth} junction, {turn}."},
-  {"counter", "Go straight on until the {nth} intersection, then {turn}."}, {"counter", "{Turn} at the {nth} crossing."},
-  {"counter", "Count {n} intersections and {turn} at the last one."}, {"counter", "At the {nth} intersection, {turn}."},
-  {"counter", "Walk on to the {nth} junction and {turn} there."},
-  {"counter_straight", "Go straight on through {n} intersections."}, {"counter_straight", "Keep straight on across {n} junctions."},
-  {"counter_straight", "Cross {n} intersections, going straight on."}, {"counter_straight", "Continue straight ahead over {n} crossings."},
-  {"counter_straight", "Carry straight on through the next {n} junctions."}, {"counter_straight", "Go straight ahead past {n} intersections."},
-  // Counting side streets.
-  {"side_counter", "Take the {nth} street on the {side}."}, {"side_counter", "Turn {side} into the {nth} street."},
-  {"side_counter", "Take the {nth} {side}."}, {"side_counter", "Turn into the {nth} street on your {side}."},
-  {"side_counter", "The {nth} street on the {side} is yours: take it."}, {"side_counter", "Go on and take the {nth} turning on the {side}."},
-  {"side_counter_first", "Take the first street on the {side}."}, {"side_counter_first", "Take the next {side}."},
-  {"side_counter_first", "Turn {side} at the first opportunity."}, {"side_counter_first", "Take the first turning on the {side}."},
-  {"side_counter_first", "Turn into the first street on your {side}."}, {"side_counter_first", "Take the first possible {side}."},
-  // Landmarks as turn anchors.
-  {"landmark", "{Turn} at {L}."}, {"landmark", "When you reach {L}, {turn}."}, {"landmark", "Go on until {L}, then {turn}."},
-  {"landmark", "At {L}, {turn}."}, {"landmark", "{Turn} when you get to {L}."}, {"landmark", "Walk up to {L} and {turn} there."},
-  {"landmark", "Once you are at {L}, {turn}."}, {"landmark", "You will come to {L}: {turn} there."},
-  {"landmark_straight", "Go straight on at {L}."}, {"landmark_straight", "Keep straight ahead when you reach {L}."},
-  {"landmark_straight", "At {L}, carry straight on."}, {"landmark_straight", "Walk on to {L} and keep going straight."},
-  {"landmark_straight", "Continue straight ahead past {L}."}, {"landmark_straight", "When you get to {L}, go straight across."},
-  // Distances.
-  {"metric", "{Turn} after {d}."}, {"metric", "After about {d}, {turn}."}, {"metric", "Walk {d}, then {turn}."},
-  {"metric", "In {d}, {turn}."}, {"metric", "Go on for about {d} and {turn}."}, {"metric", "After roughly {d}, {turn}."}, {"metric", "Some {d} further on, {turn}."},
-  {"metric_straight", "Go straight on for about {d}."}, {"metric_straight", "Keep straight ahead for {d}."},
-  {"metric_straight", "Walk straight on for roughly {d}."}, {"metric_straight", "Continue for about {d}."},
-  {"metric_straight", "Carry on straight for {d}."}, {"metric_straight", "Go on for some {d}, straight ahead."},
-  // Crossing streets and categories.
-  {"cross_street", "{Turn} at {S}."}, {"cross_street", "When you reach {S}, {turn}."},
-  {"cross_street", "Go on until {S} and {turn} there."}, {"cross_street", "At the crossing with {S}, {turn}."},
-  {"cross_street", "{Turn} when you get to {S}."}, {"cross_street", "Walk on as far as {S}, then {turn}."},
-  {"cross_street_straight", "Go straight across {S}."}, {"cross_street_straight", "Keep straight on when you reach {S}."},
-  {"cross_street_straight", "Cross {S} and keep going."}, {"cross_street_straight", "At {S}, go straight on."},
-  {"cross_street_straight", "Carry straight on over {S}."}, {"cross_street_straight", "Walk on and cross {S}."},
-  // Straight on where the route goes on along the street the anchor names (so not "over" or "across" it).
-  {"straight_into_street", "When you reach {S}, go straight on into it."},
-  {"straight_into_street", "Go on until {S} and keep straight on into it."},
-  {"straight_into_street", "At {S}, carry straight on into it."},
-  {"straight_along_street", "When you reach {S}, keep straight on along it."},
-  {"straight_along_street", "At {S}, go straight on along it."},
-  {"cross_category", "{Turn} at the {C}."}, {"cross_category", "When you come to the {C}, {turn}."},
-  {"cross_category", "Go on until you reach the {C}, then {turn}."}, {"cross_category", "At the {C}, {turn}."},
-  {"cross_category", "{Turn} when you get to the {C}."}, {"cross_category", "Walk up to the {C} and {turn} there."},
-  {"cross_category_straight", "Go straight across the {C}."}, {"cross_category_straight", "Cross the {C} and keep going."},
-  {"cross_category_straight", "Keep straight on over the {C}."}, {"cross_category_straight", "At the {C}, go straight on."},
-  {"cross_category_straight", "Carry straight on across the {C}."}, {"cross_category_straight", "When you reach the {C}, go straight across."},
-  // "n times" chunking.
-  {"times", "{Turn} {n} times."}, {"times", "Make {n} {side} turns in a row."}, {"times_two", "{Turn}, and then {side} again."},
-  {"times_two", "{Turn} twice."}, {"times_two", "Turn {side} two times in a row."},
-  {"times", "Take {n} turns to the {side}, one after the other."}, {"times", "{Turn} at each of the next {n} intersections."},
-  {"times", "Turn {side} {n} times in succession."},
-  // Destinations (intermediate goals).
-  {"destination", "Walk to {L}, then {turn}."}, {"destination", "Make your way to {L} and {turn} there."},
-  {"destination", "Head for {L}; there, {turn}."}, {"destination", "Go to {L} and {turn}."},
-  {"destination", "Find your way to {L}, where you {turn}."}, {"destination", "Walk over to {L}, then {turn}."},
-  {"destination_goal", "Walk to {L}; your destination is right there."}, {"destination_goal", "Make your way to {L}, and you have arrived."},
-  {"destination_goal", "Head for {L}: that is where you are going."}, {"destination_goal", "Go to {L}; you will find your destination there."},
-  {"destination_goal", "Find your way to {L}, your destination."}, {"destination_goal", "Your goal is at {L}: just walk there."},
-  {"destination_street", "Walk to {S}, then {turn}."}, {"destination_street", "Make your way to {S} and {turn} there."},
-  {"destination_street", "Find your way to {S}; there, {turn}."}, {"destination_street", "Get to {S} and {turn}."},
-  {"destination_street", "Walk over to {S}, then {turn}."}, {"destination_street", "Head for {S} and {turn} when you reach it."},
-  // Arriving.
-  {"goal", "After about {d}, your destination is on your {side}."}, {"goal", "Your destination is on the {side} in about {d}."},
-  {"goal", "Go on for about {d}; your destination is on your {side}."}, {"goal", "About {d} further on, the destination is on the {side}."},
-  {"goal_near", "Your destination is just ahead on the {side}."}, {"goal_near", "Walk on a little: the destination is on your {side}."},
-  {"goal_near", "Go on a bit further; your destination is on the {side}."},
-  {"goal_ahead", "After about {d} you reach your destination."}, {"goal_ahead", "Your destination is about {d} ahead."},
-  {"goal_ahead", "Go on for about {d} to your destination."},
-  {"goal_ahead", "Carry on for about {d} and you are there."}, {"goal_ahead", "Keep going for about {d} to your destination."},
-  {"goal_ahead", "Your destination lies about {d} further on."}, {"goal_ahead", "Walk on for roughly {d} and you have arrived."},
-  {"goal_ahead_near", "Your destination is just ahead."}, {"goal_ahead_near", "Walk on a little and you are there."},
-  {"goal_ahead_near", "Go on a bit further and you have arrived."},
-  // Said after the goal sentence, which names the destination already: "it", not a second "Your destination is".
-  {"goal_named", "It is by {L}."}, {"goal_named", "You will find it next to {L}."},
-  {"goal_named", "It is right by {L}."},
-  {"goal_landmark", "Your destination is at {L}."}, {"goal_landmark", "You will find your destination next to {L}."},
-  {"goal_landmark", "Walk on until {L}: you have arrived."}, {"goal_landmark", "You are at your target when you reach {L}."},
-  {"goal_landmark", "Your destination is right by {L}."}, {"goal_landmark", "Go on to {L}; your destination is there."},
-  {"goal_metric", "After {d} you reach your destination."}, {"goal_metric", "Your destination is about {d} ahead."},
-  {"goal_metric", "Walk another {d} and you are there."}, {"goal_metric", "Go on for about {d} to your destination."},
-  {"goal_metric", "In roughly {d} you will arrive."}, {"goal_metric", "About {d} further on, you have arrived."},
-  // Turn phrases.
-  {"turn_left", "turn left"}, {"turn_left", "go left"}, {"turn_left", "take a left"}, {"turn_left", "turn to the left"},
-  {"turn_right", "turn right"}, {"turn_right", "go right"}, {"turn_right", "take a right"}, {"turn_right", "turn to the right"},
-  {"turn_slight_left", "bear left"}, {"turn_slight_left", "keep left"}, {"turn_slight_left", "fork left"},
-  {"turn_slight_right", "bear right"}, {"turn_slight_right", "keep right"}, {"turn_slight_right", "fork right"},
-  {"turn_sharp_left", "turn sharply left"}, {"turn_sharp_left", "make a hard left"}, {"turn_sharp_left", "double back to the left"},
-  {"turn_sharp_right", "turn sharply right"}, {"turn_sharp_right", "make a hard right"}, {"turn_sharp_right", "double back to the right"},
-  {"turn_straight", "go straight on"}, {"turn_straight", "continue straight ahead"}, {"turn_straight", "keep straight on"}, {"turn_straight", "carry straight on"},
-  {"turn_cardinal", "turn {dir}"}, {"turn_cardinal", "head {dir}"}, {"turn_cardinal", "go {dir}"},
-  {"turn_counter", "turn {side}"}, {"turn_counter", "go {side}"},
-  {"turn_sharpest", "take the sharpest turning to the {side}"}, {"turn_sharpest", "take the sharpest way off to the {side}"},
-  {"turn_gentlest", "take the gentlest turning to the {side}"}, {"turn_gentlest", "take the gentlest way off to the {side}"},
-  {"turn_ordinal", "take the {nth} way from the {side}"}, {"turn_ordinal", "take the {nth} way counting from the {side}"},
-  {"turn_side_by_side", "take the {nth} of the paths side by side, counting from the {side}"},
-  // A double turn: the first turn phrase, then the second turn at the very next junction.
-  {"double_turn", "{first} and then immediately {second}"}, {"double_turn", "{first}, then straight away {second}"},
-  {"double_turn", "{first} and right after that {second}"}, {"double_turn", "{first} and at once {second} again"},
-  {"double_turn", "{first}, and straight after that {second}"},
-  {"then_left", "left"}, {"then_right", "right"}, {"then_slight_left", "bear left"}, {"then_slight_right", "bear right"},
-  {"then_sharp_left", "sharp left"}, {"then_sharp_right", "sharp right"},
-  // Naming the street or category turned into.
-  {"onto_street", "onto {S}"}, {"onto_street", "into {S}"}, {"onto_street", "on to {S}"},
-  {"onto_category", "onto the {C}"}, {"onto_category", "into the {C}"}, {"onto_category", "on to the {C}"},
-  {"stay_on_street", "to stay on {S}"}, {"stay_on_street", "to keep to {S}"}, {"stay_on_street", "staying on {S}"},
-  // A cardinal start on a named street: the street one stands on (its sign is there) with the direction along it.
-  {"start_cardinal_street", "Start on {S}, heading {dir}."}, {"start_cardinal_street", "You start on {S}: head {dir}."},
-  {"start_cardinal_street", "Begin on {S} and walk {dir}."}, {"start_cardinal_street", "Your walk begins on {S}; set off {dir}."},
-  {"start_cardinal_street", "Start on {S} and head {dir}."}, {"start_cardinal_street", "You begin on {S}: set off {dir}."},
-  {"start_cardinal_street", "Begin on {S}, walking {dir}."},
-  // Turning onto the street the sentence's anchor names already ("When you reach Oak Street, turn left onto it.").
-  {"onto_it", "onto it"}, {"onto_it", "into it"},
-  {"stay_on_it", "to stay on it"}, {"stay_on_it", "staying on it"},
-};
-// clang-format on
+// A turn at the next junction less than this far on (metres) is said as following at once ("Shortly after, …").
+constexpr double kShortNextM = 30.0;
+
+// Draws of one paragraph's templates tried for sentence openings that differ from the one before.
+constexpr int kOpeningDraws = 12;
+
+// Pairs of consecutive sentences with the same opening word: `before` (the sentence before, or empty) and then
+// `openings`.
+int repeatedOpenings(const std::string& before, const std::vector<std::string>& openings) {
+  int n = 0;
+  for (std::size_t k = 0; k < openings.size(); ++k) {
+    const std::string& previous = k == 0 ? before : openings[k - 1];
+    if (!previous.empty() && openings[k] == previous) ++n;
+  }
+  return n;
+}
 
 std::string ordinal(int n) {
   static const char* const k[] = {"zeroth", "first", "second", "third", "fourth", "fifth", "sixth",
@@ -191,7 +59,7 @@ void replaceAll(std::string& s, const std::string& from, const std::string& to) 
 class Renderer {
  public:
   Renderer(const WalkingMap& map, const Route& route, std::uint64_t seed) : map_(map), route_(route), rng_(seed) {
-    for (int t = 0; t < static_cast<int>(std::size(kTemplates)); ++t) by_key_[kTemplates[t].key].push_back(t);
+    for (int t = 0; t < static_cast<int>(kTemplates.size()); ++t) by_key_[kTemplates[t].key].push_back(t);
   }
 
   // A template of `key`, never the one this key used last; with `street_first`, only those naming the street
@@ -240,7 +108,7 @@ class Renderer {
     replaceAll(s, "{d}", distanceText(in.metric_m));
     if (in.anchor_street >= 0) replaceAll(s, "{S}", map_.streets()[in.anchor_street].name);
     if (in.anchor == Anchor::kCrossCategory) replaceAll(s, "{C}", std::string(streetCategoryPhrase(in.anchor_category)));
-    if (in.anchor_landmark >= 0) replaceAll(s, "{L}", map_.landmarks()[in.anchor_landmark].name);
+    if (in.anchor_landmark >= 0) replaceAll(s, "{L}", landmarkPhrase(map_.landmarks()[in.anchor_landmark]));
     if (in.turn_frame == TurnFrame::kCardinal) replaceAll(s, "{dir}", std::string(cardinalName(in.cardinal)));
     return s;
   }
@@ -263,15 +131,17 @@ class Renderer {
       parts.push_back(on < 0 ? simple("start_cardinal", "{dir}", dir, used)
                              : simple("start_cardinal_street", "{dir}", dir, used, "{S}", map_.streets()[on].name));
     } else if (in.start_frame == StartFrame::kLandmark) {
-      parts.push_back(simple("start_landmark", "{L}", map_.landmarks()[in.start_landmark].name, used));
+      parts.push_back(simple("start_landmark", "{L}", landmarkPhrase(map_.landmarks()[in.start_landmark]), used));
     } else if (in.start_frame == StartFrame::kStreet) {
       parts.push_back(simple("start_street", "{S}", map_.streets()[in.start_street].name, used));
     }
-    if (in.heading_landmark >= 0) parts.push_back(simple("heading", "{L}", map_.landmarks()[in.heading_landmark].name, used));
+    if (in.heading_landmark >= 0) {
+      parts.push_back(simple("heading", "{L}", landmarkPhrase(map_.landmarks()[in.heading_landmark]), used));
+    }
     if (in.name_along && in.along_street >= 0) parts.push_back(simple("along", "{S}", map_.streets()[in.along_street].name, used));
     if (in.follow_path) parts.push_back(capitalize(kTemplates[pick("path", used)].text));
     if (in.passing_landmark >= 0) {
-      parts.push_back(simple("passing", "{L}", map_.landmarks()[in.passing_landmark].name, used, "{side}",
+      parts.push_back(simple("passing", "{L}", landmarkPhrase(map_.landmarks()[in.passing_landmark]), used, "{side}",
                              in.passing_side > 0 ? "left" : "right"));
     }
     return parts;
@@ -323,7 +193,10 @@ class Renderer {
                       : in.turn_frame == TurnFrame::kCounter ? "turn_counter"
                                                              : "turn_" + std::string(turnDirectionName(in.turn));
     if (in.side_pick != 0) key = in.side_pick > 0 ? "turn_sharpest" : "turn_gentlest";
-    if (in.ordinal != 0) key = in.ways_side_by_side ? "turn_side_by_side" : "turn_ordinal";
+    if (in.ordinal != 0) {
+      key = in.ways_side_by_side ? "turn_side_by_side" : "turn_ordinal";
+      if (std::abs(in.ordinal) == 1) key += "_first";  // "the leftmost way", not "the first way from the left"
+    }
     std::string turn = kTemplates[pick(key, used)].text;
     replaceAll(turn, "{dir}", std::string(cardinalName(in.cardinal)));
     replaceAll(turn, "{nth}", std::string(ordinal(std::abs(in.ordinal))));
@@ -351,9 +224,18 @@ class Renderer {
   }
 
   // The template pool of the sentence's anchor; `straight_said`: straight on, said as such (not a cardinal frame).
-  std::string anchorKey(const Instruction& in, const Naming& n, bool to_goal, bool straight, bool straight_said) {
+  // `after_previous`: the sentence follows another instruction's, right after its anchor (no lead part between);
+  // `after_straight`: the instruction before went straight on at the next junction.
+  std::string anchorKey(const Instruction& in, const Naming& n, bool to_goal, bool straight, bool straight_said,
+                        bool after_previous, bool after_straight) {
     switch (in.anchor) {
-      case Anchor::kNext: return straight && in.turn_frame == TurnFrame::kEgocentric ? "next_straight" : "next";
+      case Anchor::kNext:
+        if (straight && in.turn_frame == TurnFrame::kEgocentric) {
+          // Straight on at the junction after one just crossed straight on: "… go straight on again".
+          return after_straight && !in.name_out && !in.category_out ? "next_straight_again" : "next_straight";
+        }
+        // A turn at a junction a few metres after the previous one: "Shortly after, turn left."
+        return after_previous && stretchTo(in, in.anchorPoint()) < kShortNextM ? "next_short" : "next";
       case Anchor::kCounter: return straight && in.turn_frame == TurnFrame::kEgocentric ? "counter_straight" : "counter";
       case Anchor::kSideCounter: return in.counter == 1 ? "side_counter_first" : "side_counter";
       case Anchor::kLandmark: return to_goal ? "goal_landmark" : straight_said ? "landmark_straight" : "landmark";
@@ -383,7 +265,11 @@ class Renderer {
     const std::string turn = to_goal ? std::string() : turnPhrase(in, n, used);
     // A cardinal frame is said even where the route goes on straight ("At the church, head south.").
     const bool straight_said = straight && in.turn_frame != TurnFrame::kCardinal;
-    const std::string key = anchorKey(in, n, to_goal, straight, straight_said);
+    const bool after_previous = previous != nullptr && parts.empty();
+    const bool after_straight = previous != nullptr && previous->anchor == Anchor::kNext &&
+                                previous->turn == TurnDirection::kStraight && previous->ordinal == 0 &&
+                                previous->turn_frame == TurnFrame::kEgocentric;
+    const std::string key = anchorKey(in, n, to_goal, straight, straight_said, after_previous, after_straight);
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
     std::string core = capitalize(fill(pick(key, used, n.anchor_names_out, in.isDoubleTurn()),
                                        in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
@@ -426,8 +312,12 @@ class Renderer {
       if (d > radius || std::find(said.begin(), said.end(), map_.landmarks()[l].name) != said.end()) continue;
       if (best < 0 || d < (map_.landmarks()[best].position - route_.goal).norm()) best = l;
     }
-    return best < 0 ? "" : simple("goal_named", "{L}", map_.landmarks()[best].name, used);
+    return best < 0 ? "" : simple("goal_named", "{L}", landmarkPhrase(map_.landmarks()[best]), used);
   }
+
+  // The template each pool used last (a paragraph drawn again starts from the same).
+  std::map<std::string, int> lastPicks() const { return last_; }
+  void setLastPicks(std::map<std::string, int> picks) { last_ = std::move(picks); }
 
  private:
   // The named street the route starts on, for a cardinal start to name, or -1: none, or this or the next
@@ -442,6 +332,10 @@ class Renderer {
       if (same(i->name_along, i->along_street) || same(i->name_out, i->out_street) || same(true, i->anchor_street)) return -1;
     }
     return on;
+  }
+  // Metres walked from the instruction's start to decision point `point`.
+  double stretchTo(const Instruction& in, int point) const {
+    return route_.points[point].along_m - route_.points[in.from].along_m;
   }
   // Remaining metres from the instruction's start to the goal.
   double toGoal(const Instruction& in) const { return route_.length_m - route_.points[in.from].along_m; }
@@ -476,7 +370,7 @@ class Renderer {
 
 }  // namespace
 
-int templateCount() { return static_cast<int>(std::size(kTemplates)); }
+int templateCount() { return static_cast<int>(kTemplates.size()); }
 
 void renderDescription(const WalkingMap& map, const Route& route, Description& description, std::uint64_t seed) {
   Renderer renderer(map, route, seed);
@@ -484,16 +378,36 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
   description.templates.clear();
   const int goal = static_cast<int>(route.points.size()) - 1;
   const auto& ins = description.instructions;
+  std::string previous_opening;  // the first word of the sentence before
   for (std::size_t k = 0; k < ins.size(); ++k) {
     const Instruction& in = ins[k];
-    std::vector<int> used;
-    description.sentences.push_back(renderer.render(in, k > 0 ? &ins[k - 1] : nullptr, k + 1 < ins.size() ? &ins[k + 1] : nullptr,
-                                                          in.to == goal, used));
-    if (in.to == goal) {
-      const std::string name = renderer.goalName(in, k > 0 ? &ins[k - 1] : nullptr, used);
-      if (!name.empty()) description.sentences.back() += " " + name;
+    // Drawn again (other templates) while two sentences in a row would open with the same word ("Turn right at
+    // the next corner. Turn left at …"); the draw with the fewest such pairs is kept.
+    std::string best_text;
+    std::vector<int> best_used;
+    std::map<std::string, int> best_picks;
+    int best_clashes = -1;
+    const std::map<std::string, int> picks = renderer.lastPicks();
+    for (int attempt = 0; attempt < kOpeningDraws && best_clashes != 0; ++attempt) {
+      renderer.setLastPicks(picks);
+      std::vector<int> used;
+      std::string text = renderer.render(in, k > 0 ? &ins[k - 1] : nullptr, k + 1 < ins.size() ? &ins[k + 1] : nullptr,
+                                         in.to == goal, used);
+      if (in.to == goal) {
+        const std::string name = renderer.goalName(in, k > 0 ? &ins[k - 1] : nullptr, used);
+        if (!name.empty()) text += " " + name;
+      }
+      const int clashes = repeatedOpenings(previous_opening, sentenceOpenings(text));
+      if (best_clashes < 0 || clashes < best_clashes) {
+        best_text = std::move(text), best_used = std::move(used), best_picks = renderer.lastPicks();
+        best_clashes = clashes;
+      }
     }
-    description.templates.push_back(std::move(used));
+    renderer.setLastPicks(best_picks);
+    const std::vector<std::string> openings = sentenceOpenings(best_text);
+    previous_opening = openings.empty() ? std::string() : openings.back();
+    description.sentences.push_back(std::move(best_text));
+    description.templates.push_back(std::move(best_used));
   }
 }
 

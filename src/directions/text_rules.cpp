@@ -55,6 +55,30 @@ std::map<std::string, int> streetsSaid(const WalkingMap& map, const std::vector<
 
 }  // namespace
 
+std::vector<std::string> sentenceOpenings(const std::string& text) {
+  std::vector<std::string> out;
+  auto wordAt = [&](std::size_t p) {
+    std::string w;
+    for (; p < text.size() && std::isalpha(static_cast<unsigned char>(text[p])); ++p) {
+      w += static_cast<char>(std::tolower(static_cast<unsigned char>(text[p])));
+    }
+    return w;
+  };
+  std::size_t start = 0;
+  while (start < text.size() && text[start] == ' ') ++start;
+  if (start < text.size()) out.push_back(wordAt(start));
+  for (std::size_t p = text.find(". "); p != std::string::npos; p = text.find(". ", p + 1)) {
+    if (p + 2 >= text.size() || !std::isupper(static_cast<unsigned char>(text[p + 2]))) continue;
+    std::size_t b = p;  // the word before the full stop
+    while (b > 0 && text[b - 1] != ' ') --b;
+    const std::string before = text.substr(b, p - b);
+    if (before.empty() || std::isdigit(static_cast<unsigned char>(before.back()))) continue;
+    if (before.size() <= 3 && std::isupper(static_cast<unsigned char>(before.front()))) continue;
+    out.push_back(wordAt(p + 2));
+  }
+  return out;
+}
+
 int TextRuleViolations::total() const {
   int n = 0;
   for (const auto& [rule, count] : counts) n += count;
@@ -92,9 +116,36 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
   std::sort(streets.begin(), streets.end());
   streets.erase(std::unique(streets.begin(), streets.end()), streets.end());
   std::map<std::string, int> before;
+  std::string opening_before;  // the first word of the sentence before
   for (std::size_t k = 0; k < sentences.size() && k < ins.size(); ++k) {
     const std::string& s = sentences[k];
     const Instruction& in = ins[k];
+    const std::vector<std::string> openings = sentenceOpenings(s);
+    for (std::size_t o = 0; o < openings.size(); ++o) {
+      const std::string& previous = o == 0 ? opening_before : openings[o - 1];
+      if (!previous.empty() && previous == openings[o]) {
+        flag("two sentences in a row open with the same word", k > 0 && o == 0 ? sentences[k - 1] + " / " + s : s);
+        break;
+      }
+    }
+    if (!openings.empty()) opening_before = openings.back();
+    // The outermost way is "the leftmost way", not "the first way from the left".
+    if (says(s, "first way") || says(s, "first of the paths") || says(s, "counting from")) {
+      flag("a way counted as the first from a side", s);
+    }
+    // "Go straight on at the next intersection. Carry straight on at the next junction.": the second straight-on
+    // at the next junction refers back to the first ("… go straight on again"), unless it says more (the street
+    // it goes on into).
+    auto straightAtNext = [](const Instruction& x) {
+      return x.anchor == Anchor::kNext && x.turn == TurnDirection::kStraight && x.ordinal == 0 &&
+             x.turn_frame == TurnFrame::kEgocentric;
+    };
+    if (k > 0 && straightAtNext(in) && straightAtNext(ins[k - 1]) && !in.name_out && !in.category_out &&
+        !says(s, " again") && !says(s, " too") && !says(s, " as well")) {
+      flag("straight on at the next junction twice in a row", sentences[k - 1] + " / " + s);
+    }
+    // "turn left and right after that right": a double turn must not read as one turn to each side.
+    if (says(s, "left and right") || says(s, "right and left")) flag("a double turn reads 'left and right'", s);
     for (const int m : distancesSaid(s)) {
       if (m < 300 ? m % 50 != 0 || m == 0 : m % 100 != 0) flag("distance not rounded", s);
     }

@@ -115,6 +115,46 @@ TEST(TextRules, CardinalTurnsDoubleCountsAndCategoriesTwiceFire) {
   EXPECT_EQ(rules(0, "At the footpath, keep right onto the main road.", same).count("street category said twice in one sentence"), 0u);
 }
 
+// The rules read as a blind judge reads the texts (session 14): two sentences in a row opening alike, the
+// outermost way counted as "the first", a double turn that reads as one turn to each side.
+TEST(TextRules, RepeatedOpeningsStiffCountsAndLeftAndRightFire) {
+  const OakCorner c;
+  const Description d = describeRoute(c.map, c.mdp, DirectionsModel::turnByTurnBaseline(), DescribeMode::kSample, 1);
+  ASSERT_GE(d.sentences.size(), 2u);
+  auto broken = [&](std::size_t k, const std::string& sentence) {
+    Description b = d;
+    b.sentences[k] = sentence;
+    return checkTextRules(c.map, c.mdp, b).counts;
+  };
+  const char* opening = "two sentences in a row open with the same word";
+  EXPECT_EQ(broken(0, "Turn right. Turn left at the next corner.")[opening], 1);
+  EXPECT_EQ(broken(0, "Turn right. Then turn left at the next corner.").count(opening), 0u);
+  // Across paragraphs: the first sentence of one and the last of the one before.
+  Description across = d;
+  across.sentences[0] = "Head north. " + std::string(d.sentences[1].substr(0, d.sentences[1].find(' '))) + " on.";
+  EXPECT_EQ(checkTextRules(c.map, c.mdp, across).counts[opening], 1) << across.text();
+  const char* stiff = "a way counted as the first from a side";
+  EXPECT_EQ(broken(0, "Take the first way counting from the right.")[stiff], 1);
+  EXPECT_EQ(broken(0, "Take the first way from the left.")[stiff], 1);
+  EXPECT_EQ(broken(0, "Take the rightmost way.").count(stiff), 0u);
+  const char* twice = "straight on at the next junction twice in a row";
+  Description straight = d;
+  for (const std::size_t k : {0u, 1u}) {
+    straight.instructions[k].anchor = Anchor::kNext;
+    straight.instructions[k].turn = TurnDirection::kStraight;
+    straight.instructions[k].turn_frame = TurnFrame::kEgocentric;
+    straight.instructions[k].name_out = straight.instructions[k].category_out = false;
+  }
+  straight.sentences[0] = "Go straight on at the next intersection.";
+  straight.sentences[1] = "Carry straight on at the next junction.";
+  EXPECT_EQ(checkTextRules(c.map, c.mdp, straight).counts[twice], 1);
+  straight.sentences[1] = "At the junction after that, go straight on again.";
+  EXPECT_EQ(checkTextRules(c.map, c.mdp, straight).counts.count(twice), 0u);
+  const char* both = "a double turn reads 'left and right'";
+  EXPECT_EQ(broken(0, "Turn to the left and right after that right.")[both], 1);
+  EXPECT_EQ(broken(0, "Turn left and then immediately right.").count(both), 0u);
+}
+
 // The first action from state 0 that `fits`, then the goal action from where it ends: a two-instruction
 // description, rendered with `seed`.
 template <class Fits>

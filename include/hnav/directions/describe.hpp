@@ -57,7 +57,8 @@ struct Description {
 
 /// The repetition filter of ch. 2.4.4: runs of plain "go straight on at the next intersection" instructions are
 /// replaced by the MDP's counted instruction over the same stretch where one exists ("… through three
-/// intersections"); the result is still a trajectory of `mdp`.
+/// intersections"), and such a run with the plain turn at the next junction after it by the MDP's counted turn
+/// ("Turn left at the second intersection."); the result is still a trajectory of `mdp`.
 std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions);
 
 /// The thesis's other repetition (ch. 2.4.4): two consecutive instructions naming the same landmark (or two
@@ -90,6 +91,12 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
 /// Renders instructions to text (seeded choice among template variants, no template reused by consecutive
 /// paragraphs). Fills description.sentences and .templates.
 void renderDescription(const WalkingMap& map, const Route& route, Description& description, std::uint64_t seed);
+
+/// How a sentence names a landmark: with what it is where its name does not say so and a stranger could not
+/// tell ("the Büffeljagd sculpture", "the Spar supermarket", "the Albrecht von Roon memorial"); the bare name
+/// where it says it ("Café Viktoria", "Pharmacie Marsan"), for famous landmarks and for kinds not listed. The
+/// name itself is always said verbatim.
+std::string landmarkPhrase(const Landmark& landmark);
 
 /// Number of sentence templates (all instruction types, slots and variants).
 int templateCount();

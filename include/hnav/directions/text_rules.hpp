@@ -9,7 +9,9 @@
 /// turn only in the first sentence, no sentence with a count and a way count ("Count three intersections and take
 /// the first way from the right …"), and no street category said twice in one sentence ("At the footpath, keep
 /// right on to the footpath."), and a closing sentence that says "destination" once ("Your destination is just
-/// ahead. Your destination is by X." says it twice).
+/// ahead. Your destination is by X." says it twice); and, read as a judge reads them: no two sentences in a row
+/// opening with the same word, no "first way from the left" or "counting from" (the outermost way is said so),
+/// no double turn that reads "left and right" (which can be read as one turn to each side).
 
 #include <map>
 #include <string>
@@ -30,6 +32,11 @@ struct TextRuleViolations {
   void add(const TextRuleViolations& other);
   nlohmann::json toJson() const;
 };
+
+/// The first word of each sentence of `text`, lower case ("Turn left. At the church, …" → "turn", "at"). A full
+/// stop ends a sentence where a space and a capital follow it, except after a number ("Straße des 17. Juni") or
+/// a short capitalised abbreviation ("St. Charles").
+std::vector<std::string> sentenceOpenings(const std::string& text);
 
 /// Checks `description` of `mdp`'s route on `map` against the text rules; `goal_landmark_m` is the recipient's
 /// distance within which a landmark names the goal (RecipientOptions::goal_landmark_m).
