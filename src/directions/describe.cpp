@@ -215,6 +215,55 @@ std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<i
 
 namespace {
 
+// Whether `a` says what `b` says up to its decision point: the start, lead parts, anchor and the turn there.
+bool sameUpToTheTurn(const Instruction& a, const Instruction& b) {
+  return a.from == b.from && a.anchor == b.anchor && a.counter == b.counter && a.metric_m == b.metric_m &&
+         a.anchor_landmark == b.anchor_landmark && a.anchor_street == b.anchor_street &&
+         (a.anchor != Anchor::kCrossCategory || a.anchor_category == b.anchor_category) && a.turn == b.turn &&
+         a.turn_frame == b.turn_frame && a.side_pick == b.side_pick && a.ordinal == b.ordinal &&
+         a.start_frame == b.start_frame && a.start_cardinal == b.start_cardinal && a.start_landmark == b.start_landmark &&
+         a.start_street == b.start_street && a.name_along == b.name_along && a.follow_path == b.follow_path &&
+         a.passing_landmark == b.passing_landmark && a.heading_landmark == b.heading_landmark;
+}
+
+}  // namespace
+
+std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions) {
+  auto instruction = [&](int a) -> const Instruction& { return mdp.actions()[a].instruction; };
+  std::vector<int> out;
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    if (k + 1 < actions.size()) {
+      const Instruction& first = instruction(actions[k]);
+      const Instruction& second = instruction(actions[k + 1]);
+      const bool plain_second = second.anchor == Anchor::kNext && second.turn_frame == TurnFrame::kEgocentric &&
+                                second.turn != TurnDirection::kStraight && !second.isDoubleTurn() &&
+                                second.side_pick == 0 && second.ordinal == 0 && !second.name_along &&
+                                !second.follow_path && second.passing_landmark < 0 && second.heading_landmark < 0;
+      int merged = -1;
+      if (plain_second && !first.isDoubleTurn() && first.turn != TurnDirection::kStraight) {
+        const auto [begin, stop] = mdp.actionsFrom(first.from);
+        for (int a = begin; a < stop && merged < 0; ++a) {
+          const Instruction& in = instruction(a);
+          if (in.to == second.to && in.anchorPoint() == first.to && in.then_turn == second.turn && sameUpToTheTurn(in, first) &&
+              in.name_out == second.name_out && (!in.name_out || in.out_street == second.out_street) &&
+              in.category_out == second.category_out) {
+            merged = a;
+          }
+        }
+      }
+      if (merged >= 0) {
+        out.push_back(merged);
+        ++k;
+        continue;
+      }
+    }
+    out.push_back(actions[k]);
+  }
+  return out;
+}
+
+namespace {
+
 // The landmarks an instruction names, in any role (turn anchor, destination, passed, headed for, at the start).
 std::array<int, 4> landmarksOf(const Instruction& in) {
   return {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark};
@@ -287,7 +336,9 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   Description d;
   std::mt19937_64 rng(seed);
   d.actions = mode == DescribeMode::kSample ? sampleTrajectory(fm, v, rng) : mostLikelyTrajectory(fm, model.weights);
-  if (mode == DescribeMode::kSample && filter_repeats) d.actions = mergeRepeatedStraights(mdp, std::move(d.actions));
+  if (mode == DescribeMode::kSample && filter_repeats) {
+    d.actions = mergeJogs(mdp, mergeRepeatedStraights(mdp, std::move(d.actions)));
+  }
   if (filter_repeats) {
     d.actions = avoidRepeatedLandmarks(map, mdp, fm, model.weights, std::move(d.actions));
     d.actions = avoidRepeatedStreetNames(map, mdp, std::move(d.actions));

@@ -90,7 +90,16 @@ class Renderer {
     for (const int t : options) {
       if (last == last_.end() || t != last->second) fresh.push_back(t);
     }
-    const std::vector<int>& pool = fresh.empty() ? options : fresh;
+    std::vector<int> pool = fresh.empty() ? options : fresh;
+    if (!avoid_opening_.empty()) {
+      // Not a template opening with the word the sentence before opens with (placeholders are not words).
+      std::vector<int> other = pool;
+      std::erase_if(other, [&](int t) {
+        const std::vector<std::string> opening = sentenceOpenings(kTemplates[t].text);
+        return !opening.empty() && opening.front() == avoid_opening_;
+      });
+      if (!other.empty()) pool = std::move(other);
+    }
     const int t = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng_)];
     last_[key] = t;
     used.push_back(t);
@@ -318,6 +327,8 @@ class Renderer {
   // The template each pool used last (a paragraph drawn again starts from the same).
   std::map<std::string, int> lastPicks() const { return last_; }
   void setLastPicks(std::map<std::string, int> picks) { last_ = std::move(picks); }
+  // Templates opening with `word` (lower case; empty: none) are left out where their pool has others.
+  void avoidOpening(std::string word) { avoid_opening_ = std::move(word); }
 
  private:
   // The named street the route starts on, for a cardinal start to name, or -1: none, or this or the next
@@ -366,6 +377,7 @@ class Renderer {
   std::mt19937_64 rng_;
   std::map<std::string, std::vector<int>> by_key_;
   std::map<std::string, int> last_;
+  std::string avoid_opening_;
 };
 
 }  // namespace
@@ -390,6 +402,7 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
     const std::map<std::string, int> picks = renderer.lastPicks();
     for (int attempt = 0; attempt < kOpeningDraws && best_clashes != 0; ++attempt) {
       renderer.setLastPicks(picks);
+      renderer.avoidOpening(previous_opening);
       std::vector<int> used;
       std::string text = renderer.render(in, k > 0 ? &ins[k - 1] : nullptr, k + 1 < ins.size() ? &ins[k + 1] : nullptr,
                                          in.to == goal, used);

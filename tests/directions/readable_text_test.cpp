@@ -175,10 +175,8 @@ TEST(ReadableText, NoTwoSentencesInARowOpenAlike) {
   EXPECT_GT(sentences, 200);
 }
 
-// Two turns 10 m apart, each its own instruction: the second said as following at once ("Shortly after, …"), not
-// as one more "at the next intersection".
-TEST(ReadableText, ATurnAFewMetresOnFollowsAtOnce) {
-  // North from (0, -150) to (0, 0), right to (10, 0), left up to (10, 150); side arms make both real junctions.
+// North from (0, -150) to (0, 0), right to (10, 0), left up to (10, 150); side arms make both real junctions.
+WalkingMap jog() {
   std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 0.0}, {10.0, 0.0}, {10.0, 150.0}, {-150.0, 0.0},
                                         {150.0, 0.0}};
   std::vector<StreetEdge> edges;
@@ -188,7 +186,13 @@ TEST(ReadableText, ATurnAFewMetresOnFollowsAtOnce) {
     e.category = StreetCategory::kResidential;
     edges.push_back(e);
   }
-  const WalkingMap map = WalkingMap::fromParts(nodes, edges, {}, {});
+  return WalkingMap::fromParts(nodes, edges, {}, {});
+}
+
+// Two turns 10 m apart, each its own instruction: the second said as following at once ("Shortly after, …"), not
+// as one more "at the next intersection".
+TEST(ReadableText, ATurnAFewMetresOnFollowsAtOnce) {
+  const WalkingMap map = jog();
   const Route route = planRoute(map, Eigen::Vector2d(0.0, -100.0), Eigen::Vector2d(10.0, 100.0));
   ASSERT_EQ(route.points.size(), 4u);
   int short_said = 0;
@@ -207,6 +211,42 @@ TEST(ReadableText, ATurnAFewMetresOnFollowsAtOnce) {
     short_said += d.sentences[1].find("after") != std::string::npos || d.sentences[1].find("steps") != std::string::npos;
   }
   EXPECT_GT(short_said, 0);
+}
+
+// The same two turns sampled as two sentences become the MDP's double turn: one sentence, walked by the stranger.
+TEST(ReadableText, TwoTurnsAFewMetresApartBecomeOneDoubleTurn) {
+  const WalkingMap map = jog();
+  const Route route = planRoute(map, Eigen::Vector2d(0.0, -100.0), Eigen::Vector2d(10.0, 100.0));
+  const InstructionMdp mdp = InstructionMdp::build(map, route);
+  auto find = [&](int from, auto fits) {
+    const auto [begin, end] = mdp.actionsFrom(from);
+    for (int a = begin; a < end; ++a) {
+      if (fits(mdp.actions()[a].instruction)) return a;
+    }
+    return -1;
+  };
+  const int right = find(0, [](const Instruction& in) {
+    return in.to == 1 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kRight && !in.isDoubleTurn() &&
+           in.start_frame == StartFrame::kCardinal && !in.name_along && in.passing_landmark < 0;
+  });
+  const int left = find(1, [](const Instruction& in) {
+    return in.to == 2 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kLeft && in.slots() == 1;
+  });
+  const int goal = find(2, [](const Instruction& in) { return in.to == 3 && in.anchor == Anchor::kGoal; });
+  ASSERT_GE(right, 0);
+  ASSERT_GE(left, 0);
+  ASSERT_GE(goal, 0);
+  const std::vector<int> merged = mergeJogs(mdp, {right, left, goal});
+  ASSERT_EQ(merged.size(), 2u);
+  const Instruction& both = mdp.actions()[merged[0]].instruction;
+  EXPECT_TRUE(both.isDoubleTurn());
+  EXPECT_EQ(both.turn, TurnDirection::kRight);
+  EXPECT_EQ(both.then_turn, TurnDirection::kLeft);
+  EXPECT_EQ(both.start_frame, StartFrame::kCardinal);
+  EXPECT_EQ(merged[1], goal);
+  EXPECT_TRUE(followStrictly(map, route, std::vector<Instruction>{both, mdp.actions()[goal].instruction}).reached);
+  // A straight-on is no jog: nothing to merge.
+  EXPECT_EQ(mergeJogs(mdp, {goal}), std::vector<int>{goal});
 }
 
 }  // namespace

@@ -61,6 +61,12 @@ struct Description {
 /// ("Turn left at the second intersection."); the result is still a trajectory of `mdp`.
 std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions);
 
+/// A turn and a plain turn at the very next junction, two sentences ("Turn right at the next corner. Shortly
+/// after, turn left."), replaced by the MDP's double turn that says the same in one ("… turn right and then
+/// immediately left") where it has one (RecipientOptions::double_turn_max_m); the result is still a trajectory of
+/// `mdp`.
+std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions);
+
 /// The thesis's other repetition (ch. 2.4.4): two consecutive instructions naming the same landmark (or two
 /// landmarks of the same name) in any role. The later one is replaced by the most likely (under θ, over `fm`) instruction for the same stretch that does not name it,
 /// else the earlier one, else one instruction covering both stretches; the result is still a trajectory of `mdp`.
@@ -81,7 +87,7 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
 /// landmark may carry a street's name, "Place d'Armes" as a square). Used to keep a name out of consecutive sentences.
 std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in);
 
-/// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, every description
+/// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights and mergeJogs, every description
 /// through avoidRepeatedLandmarks and avoidRepeatedStreetNames; log_likelihood is that of the final actions). Throws InputError("model", …)
 /// when the model's weights do not fit.
 /// `filter_repeats` = false keeps samples exactly as drawn from the policy (demonstrations with a known reward).
