@@ -128,7 +128,7 @@ constexpr SentenceTemplate kSentenceTemplates[] = {
   {"goal_ahead", "Your destination lies about {d} further on."}, {"goal_ahead", "Walk on for roughly {d} and you have arrived."},
   {"goal_ahead_near", "Your destination is just ahead."}, {"goal_ahead_near", "Walk on a little and you are there."},
   {"goal_ahead_near", "Go on a bit further and you have arrived."},
-  {"goal_ahead_near", "Carry on a little and you are there."}, {"goal_ahead_near", "You are nearly there: it is just ahead."},
+  {"goal_ahead_near", "Carry on a little and you are there."}, {"goal_ahead_near", "You are nearly there: your destination is just ahead."},
   // Said after the goal sentence, which names the destination already: "it", not a second "Your destination is".
   {"goal_named", "It is by {L}."}, {"goal_named", "You will find it next to {L}."},
   {"goal_named", "It is right by {L}."},

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/follower.hpp"
@@ -54,18 +56,23 @@ TEST(ReadableText, SentenceOpeningsSplitAtSentenceEndsOnly) {
   EXPECT_TRUE(sentenceOpenings("").empty());
 }
 
-// Arriving northwards at (0, 0): three unnamed lanes leave 12° left of, along and 12° right of straight on.
-WalkingMap threeLanesAhead() {
-  std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 0.0}, towards(102.0, 150.0), towards(90.0, 150.0),
-                                        towards(78.0, 150.0)};
+// Straight unnamed residential lanes between the given node pairs.
+std::vector<StreetEdge> unnamedLanes(std::initializer_list<std::pair<int, int>> pairs) {
   std::vector<StreetEdge> edges;
-  for (const auto& [from, to] : {std::pair{0, 1}, std::pair{1, 2}, std::pair{1, 3}, std::pair{1, 4}}) {
+  for (const auto& [from, to] : pairs) {
     StreetEdge e;
     e.from = from, e.to = to, e.street = -1;
     e.category = StreetCategory::kResidential;
     edges.push_back(e);
   }
-  return WalkingMap::fromParts(nodes, edges, {}, {});
+  return edges;
+}
+
+// Arriving northwards at (0, 0): three unnamed lanes leave 12° left of, along and 12° right of straight on.
+WalkingMap threeLanesAhead() {
+  std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 0.0}, towards(102.0, 150.0), towards(90.0, 150.0),
+                                        towards(78.0, 150.0)};
+  return WalkingMap::fromParts(nodes, unnamedLanes({{0, 1}, {1, 2}, {1, 3}, {1, 4}}), {}, {});
 }
 
 TEST(ReadableText, TheOutermostWayIsSaidSoAndTheOthersAreCounted) {
@@ -179,14 +186,7 @@ TEST(ReadableText, NoTwoSentencesInARowOpenAlike) {
 WalkingMap jog() {
   std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 0.0}, {10.0, 0.0}, {10.0, 150.0}, {-150.0, 0.0},
                                         {150.0, 0.0}};
-  std::vector<StreetEdge> edges;
-  for (const auto& [from, to] : {std::pair{0, 1}, std::pair{1, 2}, std::pair{2, 3}, std::pair{1, 4}, std::pair{2, 5}}) {
-    StreetEdge e;
-    e.from = from, e.to = to, e.street = -1;
-    e.category = StreetCategory::kResidential;
-    edges.push_back(e);
-  }
-  return WalkingMap::fromParts(nodes, edges, {}, {});
+  return WalkingMap::fromParts(nodes, unnamedLanes({{0, 1}, {1, 2}, {2, 3}, {1, 4}, {2, 5}}), {}, {});
 }
 
 // Two turns 10 m apart, each its own instruction: the second said as following at once ("Shortly after, …"), not
