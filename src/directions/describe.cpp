@@ -145,17 +145,53 @@ bool plainStraight(const Instruction& in) {
 
 }  // namespace
 
+namespace {
+
+// "Turn left at the next corner": a plain turn at the next decision point, nothing else said.
+bool plainNextTurn(const Instruction& in) {
+  return in.anchor == Anchor::kNext && in.turn != TurnDirection::kStraight && in.turn_frame == TurnFrame::kEgocentric &&
+         in.passing_landmark < 0 && in.heading_landmark < 0 && in.start_frame == StartFrame::kNone && !in.follow_path;
+}
+
+// The MDP's counted instruction from `first`'s start that ends as `last` does (its end, turn and naming), or -1:
+// "Go straight on at the next intersection. Turn left at the next corner." → "Turn left at the second intersection."
+int countedTwin(const InstructionMdp& mdp, const Instruction& first, const Instruction& last) {
+  const auto [begin, stop] = mdp.actionsFrom(first.from);
+  for (int a = begin; a < stop; ++a) {
+    const Instruction& in = mdp.actions()[a].instruction;
+    if (in.to == last.to && in.anchor == Anchor::kCounter && in.turn == last.turn && in.turn_frame == last.turn_frame &&
+        in.then_turn == last.then_turn && in.side_pick == last.side_pick && in.ordinal == last.ordinal &&
+        in.name_out == last.name_out && (!in.name_out || in.out_street == last.out_street) &&
+        in.category_out == last.category_out && in.name_along == first.name_along && !in.follow_path &&
+        in.passing_landmark < 0 && in.heading_landmark < 0) {
+      return a;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
 std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions) {
+  auto instruction = [&](std::size_t k) -> const Instruction& { return mdp.actions()[actions[k]].instruction; };
   std::vector<int> out;
   for (std::size_t k = 0; k < actions.size();) {
     std::size_t end = k;
-    while (end < actions.size() && plainStraight(mdp.actions()[actions[end]].instruction)) ++end;
+    while (end < actions.size() && plainStraight(instruction(end))) ++end;
+    // Straight on, then a turn at the next junction: one counted turn where the MDP has it.
+    if (end > k && end < actions.size() && plainNextTurn(instruction(end))) {
+      if (const int a = countedTwin(mdp, instruction(k), instruction(end)); a >= 0) {
+        out.push_back(a);
+        k = end + 1;
+        continue;
+      }
+    }
     // The longest run from k that one counted instruction covers ("Go straight on through three intersections").
     int merged = -1;
     std::size_t merged_end = k;
     for (std::size_t e = end; e >= k + 2 && merged < 0; --e) {
-      const Instruction& first = mdp.actions()[actions[k]].instruction;
-      const int to = mdp.actions()[actions[e - 1]].instruction.to;
+      const Instruction& first = instruction(k);
+      const int to = instruction(e - 1).to;
       const auto [begin, stop] = mdp.actionsFrom(first.from);
       for (int a = begin; a < stop && merged < 0; ++a) {
         const Instruction& in = mdp.actions()[a].instruction;
@@ -173,6 +209,55 @@ std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<i
       out.push_back(actions[k]);
       ++k;
     }
+  }
+  return out;
+}
+
+namespace {
+
+// Whether `a` says what `b` says up to its decision point: the start, lead parts, anchor and the turn there.
+bool sameUpToTheTurn(const Instruction& a, const Instruction& b) {
+  return a.from == b.from && a.anchor == b.anchor && a.counter == b.counter && a.metric_m == b.metric_m &&
+         a.anchor_landmark == b.anchor_landmark && a.anchor_street == b.anchor_street &&
+         (a.anchor != Anchor::kCrossCategory || a.anchor_category == b.anchor_category) && a.turn == b.turn &&
+         a.turn_frame == b.turn_frame && a.side_pick == b.side_pick && a.ordinal == b.ordinal &&
+         a.start_frame == b.start_frame && a.start_cardinal == b.start_cardinal && a.start_landmark == b.start_landmark &&
+         a.start_street == b.start_street && a.name_along == b.name_along && a.follow_path == b.follow_path &&
+         a.passing_landmark == b.passing_landmark && a.heading_landmark == b.heading_landmark;
+}
+
+}  // namespace
+
+std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions) {
+  auto instruction = [&](int a) -> const Instruction& { return mdp.actions()[a].instruction; };
+  std::vector<int> out;
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    if (k + 1 < actions.size()) {
+      const Instruction& first = instruction(actions[k]);
+      const Instruction& second = instruction(actions[k + 1]);
+      const bool plain_second = second.anchor == Anchor::kNext && second.turn_frame == TurnFrame::kEgocentric &&
+                                second.turn != TurnDirection::kStraight && !second.isDoubleTurn() &&
+                                second.side_pick == 0 && second.ordinal == 0 && !second.name_along &&
+                                !second.follow_path && second.passing_landmark < 0 && second.heading_landmark < 0;
+      int merged = -1;
+      if (plain_second && !first.isDoubleTurn() && first.turn != TurnDirection::kStraight) {
+        const auto [begin, stop] = mdp.actionsFrom(first.from);
+        for (int a = begin; a < stop && merged < 0; ++a) {
+          const Instruction& in = instruction(a);
+          if (in.to == second.to && in.anchorPoint() == first.to && in.then_turn == second.turn && sameUpToTheTurn(in, first) &&
+              in.name_out == second.name_out && (!in.name_out || in.out_street == second.out_street) &&
+              in.category_out == second.category_out) {
+            merged = a;
+          }
+        }
+      }
+      if (merged >= 0) {
+        out.push_back(merged);
+        ++k;
+        continue;
+      }
+    }
+    out.push_back(actions[k]);
   }
   return out;
 }
@@ -251,7 +336,9 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   Description d;
   std::mt19937_64 rng(seed);
   d.actions = mode == DescribeMode::kSample ? sampleTrajectory(fm, v, rng) : mostLikelyTrajectory(fm, model.weights);
-  if (mode == DescribeMode::kSample && filter_repeats) d.actions = mergeRepeatedStraights(mdp, std::move(d.actions));
+  if (mode == DescribeMode::kSample && filter_repeats) {
+    d.actions = mergeJogs(mdp, mergeRepeatedStraights(mdp, std::move(d.actions)));
+  }
   if (filter_repeats) {
     d.actions = avoidRepeatedLandmarks(map, mdp, fm, model.weights, std::move(d.actions));
     d.actions = avoidRepeatedStreetNames(map, mdp, std::move(d.actions));
