@@ -338,6 +338,7 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   d.actions = mode == DescribeMode::kSample ? sampleTrajectory(fm, v, rng) : mostLikelyTrajectory(fm, model.weights);
   if (mode == DescribeMode::kSample && filter_repeats) {
     d.actions = mergeJogs(mdp, mergeRepeatedStraights(mdp, std::move(d.actions)));
+    d.actions = mergeStraightRuns(mdp, fm, model.weights, std::move(d.actions));
   }
   if (filter_repeats) {
     d.actions = avoidRepeatedLandmarks(map, mdp, fm, model.weights, std::move(d.actions));

@@ -144,6 +144,17 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
         !says(s, " again") && !says(s, " too") && !says(s, " as well")) {
       flag("straight on at the next junction twice in a row", sentences[k - 1] + " / " + s);
     }
+    // "Keep to X. Go straight on at the next junction. At the junction after that, go straight on again.": two
+    // straight-ons in a row along one street, where one instruction of the MDP says both.
+    if (k > 0 && isStraightOn(mdp, in) && isStraightOn(mdp, ins[k - 1])) {
+      const int a = ins[k - 1].along_street, b = in.along_street;
+      if (a >= 0 && b >= 0 && !map.streets()[a].name.empty() && map.streets()[a].name == map.streets()[b].name) {
+        const auto [begin, end] = mdp.actionsFrom(ins[k - 1].from);
+        bool covered = false;
+        for (int c = begin; c < end && !covered; ++c) covered = coversStraightRun(ins[k - 1], in, mdp.actions()[c].instruction);
+        if (covered) flag("straight-on run along one street said in steps", sentences[k - 1] + " / " + s);
+      }
+    }
     // "turn left and right after that right": a double turn must not read as one turn to each side.
     if (says(s, "left and right") || says(s, "right and left")) flag("a double turn reads 'left and right'", s);
     for (const int m : distancesSaid(s)) {

@@ -154,8 +154,9 @@ TEST(Describe, NoLandmarkOrTemplateRepeatedInConsecutiveSentences) {
     far_sighted.recipient.visible_target_m = 600.0;
     far_sighted.recipient.line_of_sight_m = 120.0;
     const InstructionMdp mdp = InstructionMdp::build(map, route, far_sighted);
+    // 150 samples each: straight-on runs are said in one sentence (mergeStraightRuns), so a sample has fewer.
     for (const DirectionsModel& model : {keen, baseUniform()}) {
-      for (std::uint64_t s = 0; s < 60; ++s) {
+      for (std::uint64_t s = 0; s < 150; ++s) {
         const Description raw = describeRoute(map, mdp, model, DescribeMode::kSample, s, false);
         for (std::size_t k = 1; k < raw.instructions.size(); ++k) {
           raw_repeats += sharedLandmark(raw.instructions[k - 1], raw.instructions[k]) >= 0;

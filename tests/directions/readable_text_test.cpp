@@ -128,17 +128,12 @@ TEST(ReadableText, StraightOnThenATurnBecomesOneCountedTurn) {
   const WalkingMap map = makeStreetGrid({});
   const Route route = planRoute(map, Eigen::Vector2d(5.0, 3.0), Eigen::Vector2d(600.0, 620.0));
   const InstructionMdp mdp = InstructionMdp::build(map, route);
-  int counted_turns_raw = 0, counted_turns = 0;
+  int instructions_raw = 0, instructions = 0;
   for (std::uint64_t s = 0; s < 30; ++s) {
     const Description raw = describeRoute(map, mdp, nextLover(), DescribeMode::kSample, s, false);
     const Description d = describeRoute(map, mdp, nextLover(), DescribeMode::kSample, s);
-    auto countedTurns = [](const Description& x) {
-      int n = 0;
-      for (const Instruction& in : x.instructions) n += in.anchor == Anchor::kCounter && in.turn != TurnDirection::kStraight;
-      return n;
-    };
-    counted_turns_raw += countedTurns(raw);
-    counted_turns += countedTurns(d);
+    instructions_raw += static_cast<int>(raw.instructions.size());
+    instructions += static_cast<int>(d.instructions.size());
     EXPECT_TRUE(followDescription(map, route, d.instructions).ok) << d.text();
     EXPECT_TRUE(followStrictly(map, route, d.instructions).reached) << d.text();
     for (std::size_t k = 1; k < d.instructions.size(); ++k) {
@@ -157,7 +152,9 @@ TEST(ReadableText, StraightOnThenATurnBecomesOneCountedTurn) {
       }
     }
   }
-  EXPECT_GT(counted_turns, counted_turns_raw);
+  // The straight-ons are merged into the turn after them (a counted turn, or one instruction over the run that
+  // names the street where it ends: mergeStraightRuns).
+  EXPECT_LT(instructions, instructions_raw);
 }
 
 TEST(ReadableText, NoTwoSentencesInARowOpenAlike) {

@@ -67,6 +67,24 @@ std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<i
 /// `mdp`.
 std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions);
 
+/// Whether `in` goes straight on at its end (not a double turn, not the goal): one step of a straight-on run.
+bool isStraightOn(const InstructionMdp& mdp, const Instruction& in);
+
+/// Whether `candidate` says in one instruction what the run from `first` to `last` says (same start and end
+/// point, `last`'s turn, double turn, way pick and street into; no count of turns or side streets; a start by a
+/// landmark or street kept): the MDP offers it only where the stranger walks the junctions between unaided
+/// (the same-name / straightest continuation).
+bool coversStraightRun(const Instruction& first, const Instruction& last, const Instruction& candidate);
+
+/// Runs of two or more straight-on instructions ("Go straight across the next intersection. Keep to X. At the
+/// junction after that, go straight on again. Walk past Y, …"), with the instruction after them where one covers
+/// both, replaced by the MDP's one instruction over the stretch (coversStraightRun) — one that names the street
+/// followed, a landmark passed or the end where any does ("Follow X past Y as far as Z"), the most likely under θ
+/// among those; else the longest part of the run that one instruction covers. The result is still a trajectory
+/// of `mdp`.
+std::vector<int> mergeStraightRuns(const InstructionMdp& mdp, const FeatureMdp& fm, std::span<const double> theta,
+                                   std::vector<int> actions);
+
 /// The thesis's other repetition (ch. 2.4.4): two consecutive instructions naming the same landmark (or two
 /// landmarks of the same name) in any role. The later one is replaced by the most likely (under θ, over `fm`) instruction for the same stretch that does not name it,
 /// else the earlier one, else one instruction covering both stretches; the result is still a trajectory of `mdp`.
@@ -87,7 +105,7 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
 /// landmark may carry a street's name, "Place d'Armes" as a square). Used to keep a name out of consecutive sentences.
 std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in);
 
-/// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights and mergeJogs, every description
+/// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, mergeJogs and mergeStraightRuns, every description
 /// through avoidRepeatedLandmarks and avoidRepeatedStreetNames; log_likelihood is that of the final actions). Throws InputError("model", …)
 /// when the model's weights do not fit.
 /// `filter_repeats` = false keeps samples exactly as drawn from the policy (demonstrations with a known reward).

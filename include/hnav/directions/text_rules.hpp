@@ -11,7 +11,8 @@
 /// right on to the footpath."), and a closing sentence that says "destination" once ("Your destination is just
 /// ahead. Your destination is by X." says it twice); and, read as a judge reads them: no two sentences in a row
 /// opening with the same word, no "first way from the left" or "counting from" (the outermost way is said so),
-/// no double turn that reads "left and right" (which can be read as one turn to each side).
+/// no double turn that reads "left and right" (which can be read as one turn to each side), and no run of
+/// straight-ons along one street said one junction at a time where one instruction of the MDP says it.
 
 #include <map>
 #include <string>
