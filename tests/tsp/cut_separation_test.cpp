@@ -439,13 +439,12 @@ TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
   const Reduction reduction(rattledGridProblem(9, 3));  // a 9 × 9 grid that branches (20 nodes)
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
+  // The solver's schedule, with a tighter row limit so that rows leave often.
   BranchCutParams tidy = exactEverywhereParams();
   tidy.deep_comb_limit = 10;
   tidy.deep_comb_min_violation = 0.1;
-  tidy.deep_purge = true;
-  tidy.purge_on_exit = true;
+  tidy.deep_purge = tidy.purge_on_exit = tidy.cut_pool = true;
   tidy.deep_row_limit = 20;
-  tidy.cut_pool = true;
   tidy.pool_min_depth = 1;
   BranchCutParams never = tidy;
   never.pool_min_depth = 1000000;
