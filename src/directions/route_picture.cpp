@@ -36,7 +36,7 @@ struct Drawing {
   std::vector<std::string> panel;  // text lines below the map
 };
 
-std::vector<std::string> wrap(const std::string& text, std::size_t width) {
+std::vector<std::string> wrapPanelText(const std::string& text, std::size_t width) {
   std::vector<std::string> lines;
   std::string line;
   std::size_t p = 0;
@@ -82,7 +82,7 @@ Drawing makeDrawing(const WalkingMap& map, const Route& route, const std::vector
   for (std::size_t k = 0; k < numbered.size(); ++k) {
     const int to = std::clamp(numbered[k].to, 0, static_cast<int>(route.points.size()) - 1);
     d.numbers.emplace_back(route.points[to].position, std::to_string(k + 1));
-    for (const std::string& line : wrap(std::to_string(k + 1) + ". " + numbered[k].text, kWrap)) d.panel.push_back(line);
+    for (const std::string& line : wrapPanelText(std::to_string(k + 1) + ". " + numbered[k].text, kWrap)) d.panel.push_back(line);
   }
   return d;
 }
