@@ -268,6 +268,7 @@ struct SuiteArgs {
   int starts = 10;
   int threads = 1;
   double sigma = 0.0;
+  std::string noise_oracle = "none";
   double resolution = 0.05;
   SketchOptions sketch;
   std::vector<std::string> real_maps, real_graphs;
@@ -287,6 +288,7 @@ int runSuiteCommand(SuiteArgs& a) {
   options.bench.tour_guided = a.flags.tour_guided;
   options.bench.greedy_weights = greedyWeights(a.flags);
   options.bench.node_noise_sigma_m = a.sigma;
+  options.bench.noise_oracle = parseNoiseOracle(a.noise_oracle);
   requireValid(options, "options");
   std::vector<SuiteCase> cases;
   for (int i = 0; i < a.buildings; ++i) {
@@ -305,6 +307,7 @@ int runSuiteCommand(SuiteArgs& a) {
   result["first_building_seed"] = a.common.seed;
   result["starts"] = a.starts;
   result["sigma_m"] = a.sigma;
+  result["noise_oracle"] = a.noise_oracle;
   result["return_to_start"] = !a.flags.no_return;
   if (!a.common.out.empty()) {
     ensureDirectory(a.common.out);
@@ -437,6 +440,12 @@ void registerExploreCommands(CLI::App& app, CommandRegistry& registry) {
       ->check(numberIn(1, 256))->capture_default_str();
   v->add_option("--sigma", suite->sigma, "Extra Gaussian noise (metres) on the sketched node positions per run")
       ->check(numberIn(0.0, 100.0))->capture_default_str();
+  v->add_option("--noise-oracle", suite->noise_oracle,
+                "Diagnosis only: the part of the TSP-guided run given the noise-free sketch under --sigma "
+                "(none, first-tour: start node and first tour; positions: the nodes' places for the frontier "
+                "assignment, edge checks and map metric)")
+      ->check(CLI::IsMember({"none", "first-tour", "positions"}))
+      ->capture_default_str();
   v->add_option("--resolution", suite->resolution, "Metres per cell of the generated buildings")
       ->check(numberIn(0.01, 0.1))->capture_default_str();
   v->add_option("--sketch-sigma", suite->sketch.position_sigma_m, "The person's node placement error, metres")

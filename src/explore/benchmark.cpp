@@ -157,6 +157,7 @@ BenchmarkRun runBenchmarkStart(const OccupancyGrid& truth, const TopoMetricGraph
   run.greedy = simulateExploration(truth, start, greedy, options.simulator);
   TourGuided guided(perturbGraph(graph, options.node_noise_sigma_m, options.seed * 1000003u + static_cast<unsigned>(k)),
                     tour);
+  if (options.noise_oracle != NoiseOracle::kNone) guided.setNoiseOracle(graph, options.noise_oracle);
   run.tsp = simulateExploration(truth, start, guided, options.simulator);
   return run;
 }

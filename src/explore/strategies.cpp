@@ -120,9 +120,11 @@ double TourGuided::effectiveTourDistance(const Frontier& f) {
 
 void TourGuided::begin(const DecisionInput& input) {
   const auto& md = input.map.geometry().metadata();
+  const bool reference_positions = reference_ && oracle_ == NoiseOracle::kNodePositions;
   assigner_ = std::make_unique<FrontierAssigner>(input.map.width(), input.map.height(), md.resolution,
                                                  Eigen::Vector2d(md.origin.x, md.origin.y),
-                                                 options_.assignment_resolution_m, graph_.positions());
+                                                 options_.assignment_resolution_m,
+                                                 reference_positions ? reference_->positions() : graph_.positions());
   drawn_edges_ = graph_.edges();
   drawn_cells_ = assigner_->nodeCells();  // before the first update: the drawn positions' cells
   updateAssignment(input);
@@ -143,6 +145,7 @@ void TourGuided::begin(const DecisionInput& input) {
     band_ = sketchBand(graph_, input.map.geometry(), assigner_->factor(), assigner_->coarseWidth(),
                        assigner_->coarseHeight(), options_.map_metric_band_m);
   }
+  if (reference_ && oracle_ == NoiseOracle::kFirstTour) return planFirstTourOnReference(input);
   std::vector<int> all(static_cast<std::size_t>(graph_.numNodes()));
   for (int v = 0; v < graph_.numNodes(); ++v) all[static_cast<std::size_t>(v)] = v;
   const TopoMetricGraph planning =

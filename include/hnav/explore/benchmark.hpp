@@ -65,6 +65,9 @@ struct BenchmarkOptions {
   TourGuidedOptions tour_guided;
   FrontierCostWeights greedy_weights;
   double node_noise_sigma_m = 0.0; ///< Gaussian noise on node positions (Fig. 3.7); lengths become Euclidean
+  /// Diagnosis only: with node noise, this part of the TSP-guided run works from the noise-free graph
+  /// (noise_oracle.hpp); kNone for every measurement of the strategy itself.
+  NoiseOracle noise_oracle = NoiseOracle::kNone;
 
   /// True for 1..100000 starts, valid simulator, strategy and greedy options and a sigma in [0, 1e6] m;
   /// otherwise false with the reason in *why.

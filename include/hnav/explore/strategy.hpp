@@ -17,6 +17,7 @@
 #include "hnav/core/grid_search.hpp"
 #include "hnav/explore/frontier.hpp"
 #include "hnav/explore/laser.hpp"
+#include "hnav/explore/noise_oracle.hpp"
 #include "hnav/explore/topo_metric_graph.hpp"
 #include "hnav/explore/tour.hpp"
 
@@ -185,6 +186,10 @@ class TourGuided final : public ExplorationStrategy {
   int choose(const DecisionInput& input) override;
   nlohmann::json toJson() const override;
 
+  /// Diagnosis only (noise_oracle.hpp): `reference` is the noise-free sketch of the graph this strategy was given,
+  /// and `oracle` the part of the work done on it. Call before begin(). Throws std::logic_error when the
+  /// reference's node count differs from the graph's.
+  void setNoiseOracle(TopoMetricGraph reference, NoiseOracle oracle);
   /// Re-plans now (ch. 3.3.5 steps 3–6 on the graph as corrected so far), as prepare() does when an edge was
   /// found blocked or the period is due; with map_shortcuts and no period every shortcut is searched first.
   void replan(const DecisionInput& input) { replan(input, false); }
@@ -206,6 +211,7 @@ class TourGuided final : public ExplorationStrategy {
 
  private:
   void updateAssignment(const DecisionInput& input);
+  void planFirstTourOnReference(const DecisionInput& input);
   bool checkBlockedEdges(const DecisionInput& input);
   bool anchorNodesOnMap(const DecisionInput& input);
   TopoMetricGraph planningGraph() const;
@@ -273,6 +279,8 @@ class TourGuided final : public ExplorationStrategy {
   std::optional<GridSearcher> round_searcher_;  // observed free space at the start of the refresh round
   GridMask band_;                     // map_metric_band_m: coarse cells near the sketch (empty when off)
   std::future<PendingReplan> pending_;  // a periodic re-plan being solved on a worker thread (replan_in_background)
+  std::optional<TopoMetricGraph> reference_;  // the noise-free sketch (setNoiseOracle)
+  NoiseOracle oracle_ = NoiseOracle::kNone;
 };
 
 }  // namespace hnav::explore
