@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -41,40 +42,40 @@ struct OracleHall {
 constexpr double kOracleTestSigma = 2.0;
 constexpr std::uint64_t kOracleTestSeed = 7;
 
+// A TourGuided on `graph` after begin() in the hall, with the hall's sketch as the reference of `oracle`.
+std::unique_ptr<TourGuided> begunInHall(const OracleHall& hall, const TopoMetricGraph& graph, NoiseOracle oracle) {
+  auto strategy = std::make_unique<TourGuided>(graph, TourGuidedOptions{});
+  if (oracle != NoiseOracle::kNone) strategy->setNoiseOracle(hall.sketch, oracle);
+  strategy->begin(hall.input());
+  return strategy;
+}
+
 TEST(NoiseOracle, FirstTourIsSolvedOnTheNoiseFreeSketch) {
   const OracleHall hall;
   const TopoMetricGraph noisy = perturbGraph(hall.sketch, kOracleTestSigma, kOracleTestSeed);
-  TourGuided clean(hall.sketch, TourGuidedOptions{});
-  clean.begin(hall.input());
-  TourGuided plain(noisy, TourGuidedOptions{});
-  plain.begin(hall.input());
-  TourGuided oracle(noisy, TourGuidedOptions{});
-  oracle.setNoiseOracle(hall.sketch, NoiseOracle::kFirstTour);
-  oracle.begin(hall.input());
+  const auto clean = begunInHall(hall, hall.sketch, NoiseOracle::kNone);
+  const auto plain = begunInHall(hall, noisy, NoiseOracle::kNone);
+  const auto oracle = begunInHall(hall, noisy, NoiseOracle::kFirstTour);
   // The noise changes the first tour; the oracle gives the noise-free one back, start node included.
-  ASSERT_NE(plain.initialTour().order, clean.initialTour().order);
-  EXPECT_EQ(oracle.initialTour().order, clean.initialTour().order);
-  EXPECT_EQ(oracle.startNode(), clean.startNode());
-  EXPECT_NEAR(oracle.initialTour().length_m, clean.initialTour().length_m, 1e-9);
+  ASSERT_NE(plain->initialTour().order, clean->initialTour().order);
+  EXPECT_EQ(oracle->initialTour().order, clean->initialTour().order);
+  EXPECT_EQ(oracle->startNode(), clean->startNode());
+  EXPECT_NEAR(oracle->initialTour().length_m, clean->initialTour().length_m, 1e-9);
   // The rest of the run keeps the noisy nodes: the frontier assignment places them where the noise put them.
-  EXPECT_EQ(oracle.assigner()->nodeCells(), plain.assigner()->nodeCells());
+  EXPECT_EQ(oracle->assigner()->nodeCells(), plain->assigner()->nodeCells());
 }
 
 TEST(NoiseOracle, PositionsPlaceTheAssignmentsNodesAtTheirNoiseFreeCells) {
   const OracleHall hall;
   const TopoMetricGraph noisy = perturbGraph(hall.sketch, kOracleTestSigma, kOracleTestSeed);
-  TourGuided clean(hall.sketch, TourGuidedOptions{});
-  clean.begin(hall.input());
-  TourGuided plain(noisy, TourGuidedOptions{});
-  plain.begin(hall.input());
-  TourGuided oracle(noisy, TourGuidedOptions{});
-  oracle.setNoiseOracle(hall.sketch, NoiseOracle::kNodePositions);
-  oracle.begin(hall.input());
-  ASSERT_NE(plain.assigner()->nodeCells(), clean.assigner()->nodeCells());
-  EXPECT_EQ(oracle.assigner()->nodeCells(), clean.assigner()->nodeCells());
-  EXPECT_EQ(oracle.startNode(), clean.startNode());
+  const auto clean = begunInHall(hall, hall.sketch, NoiseOracle::kNone);
+  const auto plain = begunInHall(hall, noisy, NoiseOracle::kNone);
+  const auto oracle = begunInHall(hall, noisy, NoiseOracle::kNodePositions);
+  ASSERT_NE(plain->assigner()->nodeCells(), clean->assigner()->nodeCells());
+  EXPECT_EQ(oracle->assigner()->nodeCells(), clean->assigner()->nodeCells());
+  EXPECT_EQ(oracle->startNode(), clean->startNode());
   // The lines keep the noisy lengths: the graph the strategy corrects is the noisy one.
-  EXPECT_EQ(oracle.graph().nodes()[3].position, noisy.nodes()[3].position);
+  EXPECT_EQ(oracle->graph().nodes()[3].position, noisy.nodes()[3].position);
 }
 
 TEST(NoiseOracle, NamesParseAndAMismatchedReferenceIsRefused) {

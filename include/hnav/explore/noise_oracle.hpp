@@ -11,7 +11,7 @@ namespace hnav::explore {
 /// Which part of TourGuided works from the noise-free sketch (TourGuided::setNoiseOracle).
 enum class NoiseOracle {
   kNone,           ///< none: the strategy as it runs on a robot
-  kFirstTour,      ///< the start node and the first tour are solved on the noise-free nodes and lines (re-plans are not)
+  kFirstTour,      ///< the start node and the first tour are solved on the noise-free nodes and lines (re-plans not)
   kNodePositions,  ///< the nodes stand at their noise-free positions for the frontier assignment, and so for the start
                    ///< node, the edge checks and the map metric; the lines keep their noisy lengths, and the visit
                    ///< test keeps the noisy positions
