@@ -50,12 +50,19 @@ std::unique_ptr<TourGuided> begunInHall(const OracleHall& hall, const TopoMetric
   return strategy;
 }
 
+// The hall's strategy on the noise-free sketch, on the noisy one, and on the noisy one with `oracle`.
+struct OracleTrio {
+  std::unique_ptr<TourGuided> clean, plain, oracle;
+};
+OracleTrio trioInHall(const OracleHall& hall, NoiseOracle oracle) {
+  const TopoMetricGraph noisy = perturbGraph(hall.sketch, kOracleTestSigma, kOracleTestSeed);
+  return {begunInHall(hall, hall.sketch, NoiseOracle::kNone), begunInHall(hall, noisy, NoiseOracle::kNone),
+          begunInHall(hall, noisy, oracle)};
+}
+
 TEST(NoiseOracle, FirstTourIsSolvedOnTheNoiseFreeSketch) {
   const OracleHall hall;
-  const TopoMetricGraph noisy = perturbGraph(hall.sketch, kOracleTestSigma, kOracleTestSeed);
-  const auto clean = begunInHall(hall, hall.sketch, NoiseOracle::kNone);
-  const auto plain = begunInHall(hall, noisy, NoiseOracle::kNone);
-  const auto oracle = begunInHall(hall, noisy, NoiseOracle::kFirstTour);
+  const auto [clean, plain, oracle] = trioInHall(hall, NoiseOracle::kFirstTour);
   // The noise changes the first tour; the oracle gives the noise-free one back, start node included.
   ASSERT_NE(plain->initialTour().order, clean->initialTour().order);
   EXPECT_EQ(oracle->initialTour().order, clean->initialTour().order);
@@ -67,15 +74,12 @@ TEST(NoiseOracle, FirstTourIsSolvedOnTheNoiseFreeSketch) {
 
 TEST(NoiseOracle, PositionsPlaceTheAssignmentsNodesAtTheirNoiseFreeCells) {
   const OracleHall hall;
-  const TopoMetricGraph noisy = perturbGraph(hall.sketch, kOracleTestSigma, kOracleTestSeed);
-  const auto clean = begunInHall(hall, hall.sketch, NoiseOracle::kNone);
-  const auto plain = begunInHall(hall, noisy, NoiseOracle::kNone);
-  const auto oracle = begunInHall(hall, noisy, NoiseOracle::kNodePositions);
+  const auto [clean, plain, oracle] = trioInHall(hall, NoiseOracle::kNodePositions);
   ASSERT_NE(plain->assigner()->nodeCells(), clean->assigner()->nodeCells());
   EXPECT_EQ(oracle->assigner()->nodeCells(), clean->assigner()->nodeCells());
   EXPECT_EQ(oracle->startNode(), clean->startNode());
   // The lines keep the noisy lengths: the graph the strategy corrects is the noisy one.
-  EXPECT_EQ(oracle->graph().nodes()[3].position, noisy.nodes()[3].position);
+  EXPECT_EQ(oracle->graph().nodes()[3].position, plain->graph().nodes()[3].position);
 }
 
 TEST(NoiseOracle, NamesParseAndAMismatchedReferenceIsRefused) {
