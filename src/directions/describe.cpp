@@ -222,7 +222,8 @@ bool sameUpToTheTurn(const Instruction& a, const Instruction& b) {
          (a.anchor != Anchor::kCrossCategory || a.anchor_category == b.anchor_category) && a.turn == b.turn &&
          a.turn_frame == b.turn_frame && a.side_pick == b.side_pick && a.ordinal == b.ordinal &&
          a.start_frame == b.start_frame && a.start_cardinal == b.start_cardinal && a.start_landmark == b.start_landmark &&
-         a.start_street == b.start_street && a.name_along == b.name_along && a.follow_path == b.follow_path &&
+         a.start_street == b.start_street && a.start_side == b.start_side &&
+         a.start_cue_street == b.start_cue_street && a.name_along == b.name_along && a.follow_path == b.follow_path &&
          a.passing_landmark == b.passing_landmark && a.heading_landmark == b.heading_landmark;
 }
 
@@ -346,6 +347,8 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   }
   d.log_likelihood = logLikelihood(fm, v, model.weights, d.actions);
   for (const int a : d.actions) d.instructions.push_back(mdp.actions()[a].instruction);
+  // A compass start said by a street or landmark cue where one exists (the action and its features stay).
+  if (filter_repeats) giveStartByCue(map, mdp.route(), d.instructions);
   // Each model phrases with its own template draws (FNV-1a of its name), so two styles that pick the same
   // instructions still read as two authors; and each route with its own (of its start and goal), so that two
   // models whose draws coincide on one short route do not coincide on every route of that shape.

@@ -6,6 +6,7 @@
 
 #include "directions/route_analysis.hpp"
 #include "hnav/core/geometry.hpp"
+#include "hnav/directions/describe.hpp"
 
 namespace hnav::directions {
 namespace {
@@ -241,6 +242,14 @@ bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in,
   double target = 0.0;
   if (in.start_frame == StartFrame::kCardinal) {
     target = (90.0 - 45.0 * in.start_cardinal) * kDeg;
+  } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
+    // "Along S towards X": the shared rule says which way along the start street meets X.
+    const int side = startCrossStreetSide(map, route, in.start_cue_street);
+    if (side == 0) {
+      result.reason = "the street the start heads for gives no direction";
+      return false;
+    }
+    target = side > 0 ? route.points[0].heading_out : normalizeAngle(route.points[0].heading_out + kPi);
   } else {
     if (in.start_frame != StartFrame::kLandmark && in.anchor_landmark < 0) {
       result.reason = "the start gives no direction";
@@ -250,6 +259,13 @@ bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in,
                                                                       : map.landmarks()[in.anchor_landmark].position;
     const Eigen::Vector2d d = p - route.start;
     target = std::atan2(d.y(), d.x());
+    if (in.start_frame == StartFrame::kLandmark) {
+      // Beside: the heading a quarter turn from the landmark; behind: away from it.
+      const double turn = in.start_side == StartSide::kLeft ? -kPi / 2 : in.start_side == StartSide::kRight ? kPi / 2
+                          : in.start_side == StartSide::kBehind                                       ? kPi
+                                                                                                       : 0.0;
+      target = normalizeAngle(target + turn);
+    }
   }
   const double forward = route.points[0].heading_out;
   if (std::abs(angleDifference(target, forward)) >= std::abs(angleDifference(target, normalizeAngle(forward + kPi)))) {

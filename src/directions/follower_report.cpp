@@ -39,6 +39,7 @@ nlohmann::json ModelFollowStats::toJson() const {
           {"landmark_cues_near_percent", nearCuePercent()},
           {"turn_onto_current", turn_onto_current},
           {"fallback_routes", fallback_routes},
+          {"starts", starts},
           {"instructions", instructions},
           {"short_steps", short_steps},
           {"text_rules", text_rules.toJson()},
@@ -113,6 +114,15 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
   s.turn_onto_current += countTurnsOntoCurrentStreet(map, route, d);
   s.text_rules.add(checkTextRules(map, mdp, d, o.recipient.goal_landmark_m));
   if (mdp.summary().fallback_actions > 0) ++s.fallback_routes;
+  if (!d.instructions.empty()) {
+    const Instruction& first = d.instructions.front();
+    static constexpr const char* kSideNames[] = {"landmark ahead", "landmark beside", "landmark beside", "landmark behind"};
+    const char* start = "none";
+    if (first.start_frame == StartFrame::kCardinal) start = "cardinal";
+    if (first.start_frame == StartFrame::kLandmark) start = kSideNames[static_cast<int>(first.start_side)];
+    if (first.start_frame == StartFrame::kStreet) start = first.start_cue_street >= 0 ? "street towards a street" : "street";
+    ++s.starts[start];
+  }
 }
 
 }  // namespace

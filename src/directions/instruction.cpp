@@ -71,6 +71,11 @@ nlohmann::json Instruction::toJson() const {
   if (start_cardinal >= 0) j["start_cardinal"] = cardinalName(start_cardinal);
   if (start_landmark >= 0) j["start_landmark"] = start_landmark;
   if (start_street >= 0) j["start_street"] = start_street;
+  if (start_cue_street >= 0) j["start_cue_street"] = start_cue_street;
+  if (start_frame == StartFrame::kLandmark && start_side != StartSide::kAhead) {
+    static constexpr std::string_view kSides[] = {"ahead", "left", "right", "behind"};
+    j["start_side"] = kSides[static_cast<int>(start_side)];
+  }
   if (passing_landmark >= 0) j["passing_landmark"] = passing_landmark, j["passing_side"] = passing_side;
   if (heading_landmark >= 0) j["heading_landmark"] = heading_landmark;
   if (side_pick != 0) j["side_pick"] = side_pick > 0 ? "sharpest" : "least_sharp";

@@ -140,7 +140,17 @@ class Renderer {
       parts.push_back(on < 0 ? simple("start_cardinal", "{dir}", dir, used)
                              : simple("start_cardinal_street", "{dir}", dir, used, "{S}", map_.streets()[on].name));
     } else if (in.start_frame == StartFrame::kLandmark) {
-      parts.push_back(simple("start_landmark", "{L}", landmarkPhrase(map_.landmarks()[in.start_landmark]), used));
+      const std::string l = landmarkPhrase(map_.landmarks()[in.start_landmark]);
+      if (in.start_side == StartSide::kLeft || in.start_side == StartSide::kRight) {
+        parts.push_back(simple("start_beside", "{L}", l, used, "{side}", in.start_side == StartSide::kLeft ? "left" : "right"));
+      } else {
+        parts.push_back(simple(in.start_side == StartSide::kBehind ? "start_away" : "start_landmark", "{L}", l, used));
+      }
+    } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
+      const std::string x = map_.streets()[in.start_cue_street].name;
+      parts.push_back(in.start_street < 0 ? simple("start_towards_street", "{X}", x, used)
+                                          : simple("start_along_towards", "{S}", map_.streets()[in.start_street].name,
+                                                   used, "{X}", x));
     } else if (in.start_frame == StartFrame::kStreet) {
       parts.push_back(simple("start_street", "{S}", map_.streets()[in.start_street].name, used));
     }

@@ -91,6 +91,7 @@ std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in)
   if (in.name_out) street(in.out_street);
   if (in.name_along) street(in.along_street);
   if (in.start_frame == StartFrame::kStreet) street(in.start_street);
+  if (in.start_frame == StartFrame::kStreet) street(in.start_cue_street);
   if (in.anchor == Anchor::kCrossStreet || in.anchor == Anchor::kDestination) street(in.anchor_street);
   for (const int l : {in.anchor_landmark, in.passing_landmark, in.heading_landmark, in.start_landmark}) {
     if (l >= 0) s.push_back(map.landmarks()[l].name);

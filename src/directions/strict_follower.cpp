@@ -161,6 +161,26 @@ class Stranger : StrangerSight {
   int chooseTurn(const Instruction& in);
   int secondTurn(int first_edge);
   bool finishAtGoal();
+  // Walking from `node`, arrived on `edge` with `walked` metres behind, on along the same street as far as a target
+  // is in sight: whether a way named like `street` meets it.
+  bool meetsStreetInSight(int node, int edge, double walked, int street) const {
+    const int own = streetOf(edge);
+    const std::string& want = map_.streets()[street].name;
+    for (int guard = 0; guard < 64 && walked <= o_.visible_target_m; ++guard) {
+      for (const int b : branches(node, edge)) {
+        if (streetOf(b) >= 0 && map_.streets()[streetOf(b)].name == want) return true;
+      }
+      const int next = natural(node, edge);
+      if (own < 0 || next < 0 || streetOf(next) < 0 || map_.streets()[streetOf(next)].name != map_.streets()[own].name) {
+        return false;
+      }
+      const StreetEdge& ne = map_.edges()[next];
+      node = ne.from == node ? ne.to : ne.from;
+      edge = next;
+      walked += ne.length_m;
+    }
+    return false;
+  }
   bool targetInSight(const Eigen::Vector2d& from, int landmark) const {
     return (map_.landmarks()[landmark].position - from).norm() <= o_.visible_target_m + o_.line_of_sight_m;
   }
@@ -199,6 +219,13 @@ bool Stranger::startDirection(int& edge_end, double& first_m) {
   const Instruction& in = *in_;
   if (in.start_frame == StartFrame::kCardinal) {
     target = (90.0 - 45.0 * in.start_cardinal) * kPerDegree;
+  } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
+    if (in.start_street >= 0 && streetOf(e) != in.start_street) return stop("the start is not on the street named");
+    // "Along S towards X": the way along the street that meets X in sight, the other way not.
+    const bool to_ahead = meetsStreetInSight(se.to, e, se.length_m - s, in.start_cue_street);
+    const bool from_ahead = meetsStreetInSight(se.from, e, s, in.start_cue_street);
+    if (to_ahead == from_ahead) return stop("the street the start heads for is in sight both ways or neither");
+    target = towards_to + (to_ahead ? 0.0 : kHalfTurn);
   } else {
     int l = in.start_frame == StartFrame::kLandmark ? in.start_landmark : -1;
     if (in.start_frame == StartFrame::kStreet) {
@@ -208,6 +235,14 @@ bool Stranger::startDirection(int& edge_end, double& first_m) {
     if (l < 0) return stop("the start gives no direction");
     if (!targetInSight(route_.start, l)) return stop("the start landmark is out of sight");
     target = headingOf(map_.landmarks()[l].position - route_.start);
+    if (in.start_frame == StartFrame::kLandmark && in.start_side != StartSide::kAhead) {
+      // Beside: close, the heading a quarter turn from it; behind: the heading away from it.
+      if (in.start_side != StartSide::kBehind &&
+          (map_.landmarks()[l].position - route_.start).norm() > o_.landmark_cue_m + 0.5) {
+        return stop("the landmark said beside the start is not close by");
+      }
+      target += in.start_side == StartSide::kLeft ? -kHalfTurn / 2 : in.start_side == StartSide::kRight ? kHalfTurn / 2 : kHalfTurn;
+    }
   }
   const bool to_end = std::abs(wrap(target - towards_to)) < std::abs(wrap(target - towards_to - kHalfTurn));
   if (std::abs(std::abs(wrap(target - towards_to)) - kHalfTurn / 2) < 10.0 * kPerDegree) {

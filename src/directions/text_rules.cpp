@@ -104,7 +104,7 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
   const auto& ins = description.instructions;
   std::vector<int> streets;
   for (const Instruction& in : ins) {
-    for (const int s : {in.out_street, in.along_street, in.start_street, in.anchor_street}) {
+    for (const int s : {in.out_street, in.along_street, in.start_street, in.anchor_street, in.start_cue_street}) {
       if (s >= 0) streets.push_back(s);
     }
   }
@@ -228,6 +228,11 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
     }
     if (landmark) flag("cardinal start with a landmark start on offer", sentences.front());
     if (street && !landmark && !street_said) flag("cardinal start with a street start on offer", sentences.front());
+  }
+  // A compass start only where no start a stranger sets off by without one exists (startCue: the start street
+  // towards the next named street ahead, a landmark ahead, beside or behind).
+  if (!ins.empty() && !sentences.empty() && startCue(map, route, ins)) {
+    flag("cardinal start where a street/landmark cue existed", sentences.front());
   }
   return v;
 }

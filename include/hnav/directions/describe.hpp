@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -104,6 +105,37 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
 /// The names instruction `in` says: its streets in any role (the street names of `map`) and its landmarks (a
 /// landmark may carry a street's name, "Place d'Armes" as a square). Used to keep a name out of consecutive sentences.
 std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in);
+
+/// Where a description's start can be given without a compass (giveStartByCue), in this order of preference.
+struct StartCueOptions {
+  /// "Walk along S towards X": the next named street X meeting the start street S lies at most this far ahead
+  /// (walked along S, same-name continuation), and X does not meet S within twice this far behind. Default 150 m
+  /// (RecipientOptions::visible_target_m).
+  double cross_street_max_m = 150.0;
+  /// "Head towards L" / "walk away from L": a landmark at most this far (default 150 m) and this close to the heading
+  /// or straight behind (default 20°).
+  double landmark_max_m = 150.0;
+  double landmark_cone_deg = 20.0;
+  /// "With L on your left": a landmark at most this far from the start (default 25 m, RecipientOptions::landmark_cue_m)
+  /// and between these angles off the heading (defaults 50° and 130°).
+  double beside_max_m = 25.0;
+  double beside_min_deg = 50.0, beside_max_deg = 130.0;
+  double min_saliency = 0.3;        ///< landmarks salient enough for a start cue (default 0.3)
+  double sidewalk_offset_m = 10.0;  ///< a sidewalk is its street within this offset (default 10 m, RouteOptions')
+};
+
+/// The start cue giveStartByCue would give instructions[0] (a copy with the start rewritten), or nullopt where the
+/// start is not a compass direction or no cue exists. A street cue or landmark named by the first two instructions
+/// is not used (no name twice in consecutive sentences).
+std::optional<Instruction> startCue(const WalkingMap& map, const Route& route, const std::vector<Instruction>& instructions,
+                                    const StartCueOptions& options = {});
+/// Replaces a compass start of instructions[0] by startCue's; returns whether it did.
+bool giveStartByCue(const WalkingMap& map, const Route& route, std::vector<Instruction>& instructions,
+                    const StartCueOptions& options = {});
+/// The shared rule that resolves "along the start street towards `street`": +1 when walking the start street in
+/// the route's direction meets `street` within cross_street_max_m and the other way does not within twice that,
+/// −1 the reverse, 0 neither or both.
+int startCrossStreetSide(const WalkingMap& map, const Route& route, int street, const StartCueOptions& options = {});
 
 /// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, mergeJogs and mergeStraightRuns, every description
 /// through avoidRepeatedLandmarks and avoidRepeatedStreetNames; log_likelihood is that of the final actions). Throws InputError("model", …)

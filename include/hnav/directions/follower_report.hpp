@@ -45,6 +45,9 @@ struct ModelFollowStats {
   int landmark_cues_near = 0;             ///< … within landmark_cue_m of their decision point
   int turn_onto_current = 0;              ///< sentences saying "onto/into <the street one is on>"
   int fallback_routes = 0;                ///< routes whose MDP needed an ambiguous fallback action
+  /// How the descriptions give the start: "cardinal", "landmark ahead", "landmark beside", "landmark behind",
+  /// "street towards a street", "street" (towards the landmark walked to) → count
+  std::map<std::string, int> starts;
   std::map<std::string, int> instructions; ///< map → instructions given
   std::map<std::string, int> short_steps;  ///< map → instructions covering less than short_step_m of walk
   TextRuleViolations text_rules;          ///< the text rules broken (checkTextRules), summed over descriptions

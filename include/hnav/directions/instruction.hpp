@@ -50,6 +50,10 @@ enum class TurnFrame : std::uint8_t {
 /// How the initial heading is negotiated (Table 2.1, "reference frame at start"); kNone after the start.
 enum class StartFrame : std::uint8_t { kNone, kCardinal, kLandmark, kStreet };
 
+/// Where the start landmark lies as the walk sets off (start frame kLandmark): "towards L", "with L on your left /
+/// right", "away from L" (giveStartByCue).
+enum class StartSide : std::uint8_t { kAhead, kLeft, kRight, kBehind };
+
 /// The slots of one instruction. Indices refer to the route's decision points, the map's streets and landmarks.
 struct Instruction {
   int from = 0, to = 0;
@@ -67,6 +71,10 @@ struct Instruction {
   StartFrame start_frame = StartFrame::kNone;
   int start_landmark = -1;     ///< start frame kLandmark: "head towards"
   int start_street = -1;       ///< start frame kStreet
+  StartSide start_side = StartSide::kAhead;  ///< start frame kLandmark: where start_landmark lies
+  /// Start frame kStreet: "… towards <street>", the next named street meeting the start street ahead
+  /// (giveStartByCue); −1: none (the landmark walked to gives the direction).
+  int start_cue_street = -1;
   /// Where several branches fit the turn told at `to`: +1 the sharpest of them, −1 the least sharp ("turn right,
   /// taking the sharper of the ways to the right"); 0 when the turn alone picks the branch.
   int side_pick = 0;
