@@ -26,6 +26,9 @@ struct BranchCutParams {
   double tighten_slack = 0.1;                       ///< LP combs with x-slack below this are tightened
   bool cut_pool = false;                            ///< keep purged rows and re-add them when violated
   int pool_enough = 1;                              ///< this many pooled rows skip the blossom separators
+  /// The pool is searched at depths from this on (0: the root too; 1: the root separates as without a pool, and its
+  /// purged rows still go to the pool).
+  int pool_min_depth = 0;
   int pool_capacity_per_node = 20;                  ///< pool size limit, rows per city
   int pool_max_age = 200;                           ///< pooled rows unviolated for this many checks are dropped
   int tail_rounds = 3;                              ///< below the root, cutting stops when the last tail_rounds
@@ -44,6 +47,14 @@ struct BranchCutParams {
   /// Below the root, a node about to branch drops every slack row with a zero dual at once (false: only rows slack
   /// for more than 10 rounds, and only when at least max(20, n / 4) of them have piled up).
   bool deep_purge = false;
+  /// Below the root, a node that ends without branching (pruned or proved after an optimal LP) drops every slack
+  /// row with a zero dual as well, so the rows a closed subtree added do not pass on to the next node's LP
+  /// (false: rows leave only as deep_purge and the age rule say).
+  bool purge_on_exit = false;
+  /// Below the root, the most unpinned comb rows (two or more sets) the LP may hold: when a round's new rows would
+  /// pass it, the LP's slack comb rows with a zero dual leave first, longest slack first (then most slack), until
+  /// they fit or none is left (0 = no limit). Tight rows and subtour rows are never dropped by it.
+  int deep_row_limit = 0;
   /// Strong-branching score: true = product of the two children's bound gains (Concorde's rule), false = the
   /// weaker child's gain first (the product only breaks ties).
   bool strong_product = false;
@@ -69,6 +80,9 @@ struct BranchCutOutcome {
   double lp_seconds = 0.0;          ///< CPU seconds in the node LP solves (strong branching excluded)
   double separation_seconds = 0.0;  ///< CPU seconds in cut separation
   double strong_seconds = 0.0;      ///< CPU seconds in strong branching (its child LPs included)
+  long lp_rows_max = 0;             ///< most cut rows (beyond the n degree rows) in a node LP solved
+  double lp_rows_mean = 0.0;        ///< cut rows per node LP solve, on average
+  long pool_rows = 0;               ///< rows taken back from the cut pool (counted in cuts as well)
 };
 
 /// Proves the given feasible tour optimal or finds a better one (until the deadline).

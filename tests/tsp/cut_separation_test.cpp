@@ -2,7 +2,8 @@
 // was separated from and valid for every tour of small instances (all tours enumerated, the Held–Karp optimum among
 // them); the blossom and comb separators find the violated rows of hand-made fractional points; the Gomory–Hu tree
 // behind them is a cut tree (each fundamental cut is a minimum cut), which Padberg–Rao and Letchford–Reinelt–Theis
-// need to be exact; every separation schedule of the search proves the same optimum.
+// need to be exact; every separation schedule of the search proves the same optimum; the row limit below the root
+// drops only slack combs, and purged rows come back from the pool below the root only.
 
 #include <gtest/gtest.h>
 
@@ -241,19 +242,36 @@ TspProblem euclideanProblem(const std::vector<std::pair<int, int>>& pts, const c
   return TspProblem::fromMatrix(n, std::move(costs), name);
 }
 
+/// A side × side lattice of spacing 10, each point moved by up to ±4 per coordinate (many equal costs).
+TspProblem rattledGridProblem(int side, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> jitter(-4, 4);
+  std::vector<std::pair<int, int>> pts;
+  for (int i = 0; i < side * side; ++i)
+    pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
+  return euclideanProblem(pts, "rattled_grid");
+}
+
+/// Padberg–Rao and path-tooth combs at every depth with strong branching on 5 edges and 10 sets (15 iterations, to
+/// depth 30), as the solver runs symmetric instances; 60 s to finish.
+BranchCutParams exactEverywhereParams() {
+  BranchCutParams p;
+  p.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  p.exact_blossom_max_depth = 1000000;
+  p.strong_candidates = 5;
+  p.strong_sets = 10;
+  p.strong_iterations = 15;
+  p.strong_max_depth = 30;
+  return p;
+}
+
 }  // namespace
 // Every separation schedule proves the same optimum: Padberg–Rao at the root only, the one with
 // Letchford–Reinelt–Theis blossoms, comb tightening, the cut pool and the tailing rule at every depth, and
 // Padberg–Rao at every depth with strong branching, depth or best first, on a rattled
 // 7 × 7 grid with integer costs (many ties, so the search branches), started from the identity tour.
 TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<int> jitter(-4, 4);
-  const int side = 7;
-  const int n = side * side;
-  std::vector<std::pair<int, int>> pts;
-  for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
-  const Reduction reduction(euclideanProblem(pts, "rattled_grid"));
+  const Reduction reduction(rattledGridProblem(7, 7));
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
   BranchCutParams plain;
@@ -269,12 +287,7 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   root_only.gomory_hu_max_depth = root_only.tighten_max_depth = 0;
   // Padberg–Rao at every depth with strong branching, then with the product score, best-first node order and
   // Padberg–Rao only where the fast heuristic fails: the order changes which tours are found first, not the optimum.
-  BranchCutParams exact_everywhere = plain;
-  exact_everywhere.exact_blossom_max_depth = 1000000;
-  exact_everywhere.strong_candidates = 5;
-  exact_everywhere.strong_sets = 10;
-  exact_everywhere.strong_iterations = 15;
-  exact_everywhere.strong_max_depth = 30;
+  const BranchCutParams exact_everywhere = exactEverywhereParams();
   BranchCutParams best_first = exact_everywhere;
   best_first.strong_product = true;
   best_first.best_first = true;
@@ -287,17 +300,30 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   capped.deep_purge = true;
   BranchCutParams cold = capped;
   cold.strong_hot_start = false;
+  // The LP's rows kept small below the root: slack rows leave as any node ends, at most three unpinned combs stay,
+  // and what leaves goes to the pool, from which it returns when violated again (below the root only).
+  BranchCutParams tidy = capped;
+  tidy.purge_on_exit = true;
+  tidy.deep_row_limit = 3;
+  tidy.cut_pool = true;
+  tidy.pool_min_depth = 1;
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, plain);
   ASSERT_TRUE(a.optimal);
   EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the schedules below the root go untested";
   EXPECT_DOUBLE_EQ(a.cost, reduction.graph().tourCost(a.tour));
   EXPECT_LE(a.root_bound, a.cost);
-  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first, capped, cold}) {
+  // With the pool searched below the root only, the root separates as without a pool: the same root bound.
+  const BranchCutOutcome c = branchAndCut(reduction.graph(), start, capped);
+  const BranchCutOutcome t = branchAndCut(reduction.graph(), start, tidy);
+  EXPECT_DOUBLE_EQ(t.root_bound, c.root_bound);
+  EXPECT_EQ(c.pool_rows, 0) << "no pool, no pooled rows";
+  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first, capped, cold, tidy}) {
     const BranchCutOutcome b = branchAndCut(reduction.graph(), start, params);
     ASSERT_TRUE(b.optimal);
     EXPECT_DOUBLE_EQ(b.cost, a.cost);
     EXPECT_DOUBLE_EQ(b.cost, reduction.graph().tourCost(b.tour));
     EXPECT_LE(b.root_bound, b.cost);
+    EXPECT_LE(b.lp_rows_mean, static_cast<double>(b.lp_rows_max));
   }
 }
 
@@ -374,6 +400,63 @@ TEST(CutSeparation, LimitCombRowsKeepsSubtourRowsAndTheMostViolatedCombs) {
   limitCombRows(edges, x.data(), 2.0, 0, rows);  // above every violation: the subtour row alone
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].sets.size(), 1u);
+}
+
+// The row limit below the root drops only unpinned comb rows that are slack with a zero dual, the longest slack
+// first and then the most slack, and only as many as bring the combs (with the incoming ones) down to the limit.
+TEST(CutSeparation, SlackCombRowsToDropTakesTheLongestSlackCombsOnly) {
+  const int n = 6;
+  auto comb = [&](int age, bool pinned) {
+    CutRow row;
+    row.sets.push_back(makeCutSet(n, {0, 1, 2}));
+    for (int t = 0; t < 3; ++t) row.sets.push_back(makeCutSet(n, {t, t + 3}));
+    row.rhs = 10.0;
+    row.age = age;
+    row.branch = pinned;
+    return row;
+  };
+  CutRow subtour;
+  subtour.sets.push_back(makeCutSet(n, {0, 1, 2}));
+  subtour.age = 50;
+  // Rows: 0 subtour (slack, oldest: never a comb), 1 comb tight, 2 comb slack age 5, 3 comb slack age 5 with more
+  // slack, 4 comb slack age 9, 5 comb slack but with a dual, 6 pinned comb slack age 99.
+  const std::vector<CutRow> rows = {subtour, comb(0, false), comb(5, false), comb(5, false),
+                                    comb(9, false), comb(7, false), comb(99, true)};
+  const std::vector<double> activity = {3.0, 10.0, 10.5, 11.0, 10.2, 12.0, 13.0};
+  const std::vector<double> dual = {0.0, 0.3, 0.0, 0.0, 0.0, 0.2, 0.0};
+  // Five unpinned combs; limit 4 with 1 incoming: two leave, the oldest (4) then the slacker of the age-5 pair (3).
+  EXPECT_EQ(slackCombRowsToDrop(rows, activity.data(), dual.data(), 4, 1), (std::vector<std::size_t>{3, 4}));
+  // Within the limit: nothing leaves.
+  EXPECT_TRUE(slackCombRowsToDrop(rows, activity.data(), dual.data(), 6, 1).empty());
+  // Far over it: only the three slack zero-dual combs can leave, the tight one, the dual one and the pinned one stay.
+  EXPECT_EQ(slackCombRowsToDrop(rows, activity.data(), dual.data(), 0, 10), (std::vector<std::size_t>{2, 3, 4}));
+}
+
+// Rows that slack-row purges and the row limit take out below the root go to the pool and come back from it when
+// violated again, but only at depths from pool_min_depth on: searched from depth 1 the pool returns rows, searched
+// from no reachable depth it returns none, and both searches prove the same optimum.
+TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
+  const Reduction reduction(rattledGridProblem(9, 3));  // a 9 × 9 grid that branches (20 nodes)
+  std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
+  std::iota(start.begin(), start.end(), 0);
+  // The solver's schedule, with a tighter row limit so that rows leave often.
+  BranchCutParams tidy = exactEverywhereParams();
+  tidy.deep_comb_limit = 10;
+  tidy.deep_comb_min_violation = 0.1;
+  tidy.deep_purge = tidy.purge_on_exit = tidy.cut_pool = true;
+  tidy.deep_row_limit = 20;
+  tidy.pool_min_depth = 1;
+  BranchCutParams never = tidy;
+  never.pool_min_depth = 1000000;
+  const BranchCutOutcome a = branchAndCut(reduction.graph(), start, tidy);
+  const BranchCutOutcome b = branchAndCut(reduction.graph(), start, never);
+  ASSERT_TRUE(a.optimal);
+  ASSERT_TRUE(b.optimal);
+  EXPECT_GT(a.nodes, 1) << "the instance no longer branches: the pool below the root goes untested";
+  EXPECT_GT(a.pool_rows, 0);
+  EXPECT_EQ(b.pool_rows, 0);
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+  EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound);
 }
 
 }  // namespace hnav::tsp::detail
