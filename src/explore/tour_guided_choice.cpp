@@ -13,7 +13,7 @@
 namespace hnav::explore {
 namespace {
 
-double frontierGain(const Frontier& f, double resolution) { return static_cast<double>(f.cells.size()) * resolution; }
+double choiceFrontierGain(const Frontier& f, double resolution) { return static_cast<double>(f.cells.size()) * resolution; }
 
 }  // namespace
 
@@ -29,7 +29,7 @@ int TourGuided::greedyFallback(const DecisionInput& input, int best) const {
     if (excludedNode(f.node)) continue;
     const double orientation = orientationDifference(input.robot, input.heading_rad, f.centroid);
     const double cost =
-        frontierCost(greedy, f.distance_m, orientation, frontierGain(f, input.map.geometry().resolution()), 0.0);
+        frontierCost(greedy, f.distance_m, orientation, choiceFrontierGain(f, input.map.geometry().resolution()), 0.0);
     if (cost < nearest_cost) nearest_cost = cost, nearest = static_cast<int>(i);
   }
   if (nearest < 0) return best;

@@ -180,7 +180,7 @@ TEST(ReadableText, NoTwoSentencesInARowOpenAlike) {
 }
 
 // North from (0, -150) to (0, 0), right to (10, 0), left up to (10, 150); side arms make both real junctions.
-WalkingMap jog() {
+WalkingMap jogLanes() {
   std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 0.0}, {10.0, 0.0}, {10.0, 150.0}, {-150.0, 0.0},
                                         {150.0, 0.0}};
   return WalkingMap::fromParts(nodes, unnamedLanes({{0, 1}, {1, 2}, {2, 3}, {1, 4}, {2, 5}}), {}, {});
@@ -189,7 +189,7 @@ WalkingMap jog() {
 // Two turns 10 m apart, each its own instruction: the second said as following at once ("Shortly after, …"), not
 // as one more "at the next intersection".
 TEST(ReadableText, ATurnAFewMetresOnFollowsAtOnce) {
-  const WalkingMap map = jog();
+  const WalkingMap map = jogLanes();
   const Route route = planRoute(map, Eigen::Vector2d(0.0, -100.0), Eigen::Vector2d(10.0, 100.0));
   ASSERT_EQ(route.points.size(), 4u);
   int short_said = 0;
@@ -212,7 +212,7 @@ TEST(ReadableText, ATurnAFewMetresOnFollowsAtOnce) {
 
 // The same two turns sampled as two sentences become the MDP's double turn: one sentence, walked by the stranger.
 TEST(ReadableText, TwoTurnsAFewMetresApartBecomeOneDoubleTurn) {
-  const WalkingMap map = jog();
+  const WalkingMap map = jogLanes();
   const Route route = planRoute(map, Eigen::Vector2d(0.0, -100.0), Eigen::Vector2d(10.0, 100.0));
   const InstructionMdp mdp = InstructionMdp::build(map, route);
   auto find = [&](int from, auto fits) {

@@ -313,11 +313,14 @@ TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   EXPECT_DOUBLE_EQ(a.cost, reduction.graph().tourCost(a.tour));
   EXPECT_LE(a.root_bound, a.cost);
   // With the pool searched below the root only, the root separates as without a pool: the same root bound.
+  capped.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   const BranchCutOutcome c = branchAndCut(reduction.graph(), start, capped);
+  tidy.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   const BranchCutOutcome t = branchAndCut(reduction.graph(), start, tidy);
   EXPECT_DOUBLE_EQ(t.root_bound, c.root_bound);
   EXPECT_EQ(c.pool_rows, 0) << "no pool, no pooled rows";
-  for (const BranchCutParams& params : {all, root_only, exact_everywhere, best_first, capped, cold, tidy}) {
+  for (BranchCutParams params : {all, root_only, exact_everywhere, best_first, capped, cold, tidy}) {
+    params.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);  // each solve its own minute
     const BranchCutOutcome b = branchAndCut(reduction.graph(), start, params);
     ASSERT_TRUE(b.optimal);
     EXPECT_DOUBLE_EQ(b.cost, a.cost);

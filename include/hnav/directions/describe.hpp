@@ -115,11 +115,12 @@ struct StartCueOptions {
   /// "Head towards L" / "walk away from L": a landmark at most this far (default 150 m) and this close to the heading
   /// or straight behind (default 20°).
   double landmark_max_m = 150.0;
-  double landmark_cone_deg = 20.0;
+  double landmark_cone_deg = 20.0;  ///< half-width of the cone around the heading (or behind it), default 20°
   /// "With L on your left": a landmark at most this far from the start (default 25 m, RecipientOptions::landmark_cue_m)
   /// and between these angles off the heading (defaults 50° and 130°).
   double beside_max_m = 25.0;
-  double beside_min_deg = 50.0, beside_max_deg = 130.0;
+  double beside_min_deg = 50.0;   ///< the nearest a beside landmark may be to the heading (default 50°)
+  double beside_max_deg = 130.0;  ///< the farthest a beside landmark may be from the heading (default 130°)
   double min_saliency = 0.3;        ///< landmarks salient enough for a start cue (default 0.3)
   double sidewalk_offset_m = 10.0;  ///< a sidewalk is its street within this offset (default 10 m, RouteOptions')
 };
