@@ -120,6 +120,16 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
                 "At each edge check, move a node whose drawn lines the map contradicts up to this many metres to "
                 "where most of them hold (0: off)")
       ->check(numberIn(0.0, 1e3))->capture_default_str();
+  v->add_option("--declared-noise", f.tour_guided.declared_noise_m,
+                "How far off (metres, one sigma) the graph's node positions may be; the *-per-noise rules scale "
+                "with it (bench and bench-suite declare their --noise / --sigma instead)")
+      ->check(numberIn(0.0, 1e3))->capture_default_str();
+  v->add_option("--replan-margin-per-noise", f.tour_guided.replan_margin_per_noise,
+                "Added to --replan-margin per metre of declared node noise (sum at most 0.5)")
+      ->check(numberIn(0.0, 1.0))->capture_default_str();
+  v->add_option("--detour-slack-per-noise", f.tour_guided.detour_slack_per_noise,
+                "Metres added to the blocked-edge slack per metre of declared node noise")
+      ->check(numberIn(0.0, 1e3))->capture_default_str();
   v->add_option("--tsp-time-limit", f.tour_guided.tour.tsp.time_limit_s,
                 "Seconds the exact TSP may take per solve (then the best tour is used)")
       ->check(positiveUpTo(1e6))

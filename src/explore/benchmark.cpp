@@ -151,6 +151,7 @@ BenchmarkRun runBenchmarkStart(const OccupancyGrid& truth, const TopoMetricGraph
                                const BenchmarkOptions& options, const Eigen::Vector2d& start, int k) {
   TourGuidedOptions tour = options.tour_guided;
   tour.tour.return_to_start = options.simulator.return_to_start;
+  if (options.declare_noise) tour.declared_noise_m = options.node_noise_sigma_m;
   BenchmarkRun run;
   run.start = start;
   GreedyFrontier greedy(options.greedy_weights);

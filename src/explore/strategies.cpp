@@ -47,8 +47,19 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          (greedy_fallback_ratio == 0.0 || checkRange(greedy_fallback_ratio, 1.0, 1e6, "greedy_fallback_ratio", why)) &&
          checkRange(greedy_fallback_floor_m, 0.0, 1e6, "greedy_fallback_floor_m", why) &&
          checkRange(anchor_radius_m, 0.0, 1e3, "anchor_radius_m", why) &&
+         checkRange(declared_noise_m, 0.0, 1e3, "declared_noise_m", why) &&
+         checkRange(replan_margin_per_noise, 0.0, 1.0, "replan_margin_per_noise", why) &&
+         checkRange(detour_slack_per_noise, 0.0, 1e3, "detour_slack_per_noise", why) &&
          (map_metric_sketch_factor == 0.0 ||
           checkRange(map_metric_sketch_factor, 1.0, 1e6, "map_metric_sketch_factor", why));
+}
+
+double TourGuidedOptions::effectiveReplanMargin() const {
+  return std::max(replan_margin, std::min(0.5, replan_margin + replan_margin_per_noise * declared_noise_m));
+}
+
+double TourGuidedOptions::effectiveDetourSlack() const {
+  return blocked_detour_slack_m + detour_slack_per_noise * declared_noise_m;
 }
 
 int GreedyFrontier::choose(const DecisionInput& input) {
@@ -161,7 +172,7 @@ void TourGuided::begin(const DecisionInput& input) {
 }
 
 bool TourGuided::anchorNodesOnMap(const DecisionInput& input) {
-  const AnchorRule rule{options_.anchor_radius_m, options_.blocked_detour_factor, options_.blocked_detour_slack_m,
+  const AnchorRule rule{options_.anchor_radius_m, options_.blocked_detour_factor, options_.effectiveDetourSlack(),
                         assigner_->coarseResolution()};
   const std::vector<Cell> cells = assigner_->nodeCells();
   const std::vector<Cell> anchored =
@@ -188,7 +199,7 @@ bool TourGuided::checkBlockedEdges(const DecisionInput& input) {
   const std::vector<GraphEdge> edges = graph_.edges();
   for (const GraphEdge& e : edges) {
     const auto path = searcher.aStar(cells[e.a], cells[e.b]);
-    const double limit = options_.blocked_detour_factor * e.length_m + options_.blocked_detour_slack_m;
+    const double limit = options_.blocked_detour_factor * e.length_m + options_.effectiveDetourSlack();
     if (!path || path->length_cells * res > limit) obstructed_nodes_.insert(obstructed_nodes_.end(), {e.a, e.b});
     if (!path) {
       graph_.removeEdge(e.a, e.b);
@@ -257,9 +268,10 @@ void TourGuided::replan(const DecisionInput& input, bool background) {
                            : sketch;
     PendingReplan out;
     out.tour = replanTourVia(planning, current, target, start, remaining, options.tour);
-    if (options.replan_margin > 0.0) {
+    const double margin = options.effectiveReplanMargin();
+    if (margin > 0.0) {
       ExplorationTour kept = continueTour(planning, current, start, previous, remaining, options.tour);
-      if (out.tour.length_m >= (1.0 - options.replan_margin) * kept.length_m) {
+      if (out.tour.length_m >= (1.0 - margin) * kept.length_m) {
         kept.tsp_seconds = out.tour.tsp_seconds;
         out.tour = std::move(kept);
         out.kept_order = true;

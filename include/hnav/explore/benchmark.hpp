@@ -68,6 +68,9 @@ struct BenchmarkOptions {
   /// Diagnosis only: with node noise, this part of the TSP-guided run works from the noise-free graph
   /// (noise_oracle.hpp); kNone for every measurement of the strategy itself.
   NoiseOracle noise_oracle = NoiseOracle::kNone;
+  /// The TSP-guided strategy is told the extra noise it runs under (tour_guided.declared_noise_m becomes
+  /// node_noise_sigma_m), as a user would say how rough a sketch is; false: declared_noise_m as given.
+  bool declare_noise = true;
 
   /// True for 1..100000 starts, valid simulator, strategy and greedy options and a sigma in [0, 1e6] m;
   /// otherwise false with the reason in *why.

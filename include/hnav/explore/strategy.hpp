@@ -167,6 +167,22 @@ struct TourGuidedOptions {
   /// A node drawn a metre off, in a wall or the next room, goes back where its lines agree; a move counts as a
   /// correction of the graph (re-planned under correction_batch_s). 0: off.
   double anchor_radius_m = 0.0;
+  /// How far off (metres, one standard deviation per coordinate) the user declares the sketch's node positions
+  /// may be; 0: no noise declared. The two *_per_noise fields scale with it, so a rougher sketch makes the
+  /// strategy trust what a node's misplacement alone explains less: with 0 they change nothing.
+  double declared_noise_m = 0.0;
+  /// Added to replan_margin per metre of declared_noise_m (the sum capped at 0.5): at σ = 1 m most edge
+  /// corrections are the nodes' own displacement, and a re-plan on them re-orders a tour that was right, so the
+  /// new tour must beat the current order by more the rougher the sketch.
+  double replan_margin_per_noise = 0.0;
+  /// Added to blocked_detour_slack_m per metre of declared_noise_m: a drawn line whose ends may each be σ off can
+  /// be that much longer on the map without being wrong.
+  double detour_slack_per_noise = 0.0;
+
+  /// replan_margin + replan_margin_per_noise · declared_noise_m, at most 0.5 (or replan_margin when that is more).
+  double effectiveReplanMargin() const;
+  /// blocked_detour_slack_m + detour_slack_per_noise · declared_noise_m.
+  double effectiveDetourSlack() const;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1,
   /// not both map_metric and map_shortcuts); otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
