@@ -76,6 +76,7 @@ LadderCheck checkLadder(const TourGuidedOptions& options) {
 TourGuidedOptions ladderOptions(double declared_m) {
   TourGuidedOptions o;
   o.map_metric = false;  // the sketch's edges, re-planned at once
+  o.replan_margin = 0.0;  // no margin of its own: only the declared noise's
   o.detour_slack_per_noise = 2.0;
   o.replan_margin_per_noise = 0.5;
   o.declared_noise_m = declared_m;

@@ -24,6 +24,8 @@ TourGuidedOptions replanning(bool commit) {
   o.map_shortcuts = true;
   o.replan_period_s = 10.0;
   o.commit_to_target = commit;
+  o.replan_margin = 0.0;  // with a margin the near-equal tours do not flip at all (the default since session 15)
+  o.replan_margin_per_noise = 0.0;
   return o;
 }
 

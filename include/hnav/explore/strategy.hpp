@@ -93,8 +93,8 @@ struct TourGuidedOptions {
   /// After the graph was corrected, the re-planned tour replaces the current order only when it is shorter than
   /// continuing that order on the corrected graph by this fraction of the latter (so a small gain never turns
   /// the robot round); otherwise the current order goes on with the corrected distances. 0: always the new
-  /// tour (ch. 3.3.5 as written).
-  double replan_margin = 0.0;
+  /// tour (ch. 3.3.5 as written). Default 0.05 (tuning set, session 15: +0.4 points at σ = 0, +1.8 at σ = 1 m).
+  double replan_margin = 0.05;
   /// When a re-plan is due, every edge first gets the length of its path on the map as known so far (A* on
   /// the assignment grid, unknown cells free, known walls blocked) instead of the sketch's straight line, so
   /// the new tour is solved on the walks the robot will drive.
@@ -173,8 +173,9 @@ struct TourGuidedOptions {
   double declared_noise_m = 0.0;
   /// Added to replan_margin per metre of declared_noise_m (the sum capped at 0.5): at σ = 1 m most edge
   /// corrections are the nodes' own displacement, and a re-plan on them re-orders a tour that was right, so the
-  /// new tour must beat the current order by more the rougher the sketch.
-  double replan_margin_per_noise = 0.0;
+  /// new tour must beat the current order by more the rougher the sketch. Default 0.05 (so 0.1 at 1 m declared;
+  /// tuning set, session 15: +0.5 points at σ = 1 m over 0.05 flat).
+  double replan_margin_per_noise = 0.05;
   /// Added to blocked_detour_slack_m per metre of declared_noise_m: a drawn line whose ends may each be σ off can
   /// be that much longer on the map without being wrong.
   double detour_slack_per_noise = 0.0;
