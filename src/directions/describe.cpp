@@ -348,7 +348,8 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   d.log_likelihood = logLikelihood(fm, v, model.weights, d.actions);
   for (const int a : d.actions) d.instructions.push_back(mdp.actions()[a].instruction);
   // A compass start said by a street or landmark cue where one exists (the action and its features stay).
-  if (filter_repeats) giveStartByCue(map, mdp.route(), d.instructions);
+  // The cues are those the MDP's recipient can execute (its sight distances, sidewalks).
+  if (filter_repeats) giveStartByCue(map, mdp.route(), d.instructions, mdp.options().recipient);
   // Each model phrases with its own template draws (FNV-1a of its name), so two styles that pick the same
   // instructions still read as two authors; and each route with its own (of its start and goal), so that two
   // models whose draws coincide on one short route do not coincide on every route of that shape.

@@ -237,14 +237,14 @@ struct WalkStart {
 
 // The start of the first instruction: its start frame (or, naming only the street, where the anchor lies) picks
 // one of the two directions. Returns false when that already decides `result`.
-bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in, FollowResult& result,
-               WalkStart& start) {
+bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in, const RecipientOptions& recipient,
+               FollowResult& result, WalkStart& start) {
   double target = 0.0;
   if (in.start_frame == StartFrame::kCardinal) {
     target = (90.0 - 45.0 * in.start_cardinal) * kDeg;
   } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
     // "Along S towards X": the shared rule says which way along the start street meets X.
-    const int side = startCrossStreetSide(map, route, in.start_cue_street);
+    const int side = startCrossStreetSide(map, route, in.start_cue_street, recipient);
     if (side == 0) {
       result.reason = "the street the start heads for gives no direction";
       return false;
@@ -372,7 +372,7 @@ FollowResult followInstruction(const WalkingMap& map, const Route& route, const 
   Walker walker{map, route, in, route.points.back().edge_in, recipient, {}};
   WalkStart start;
   if (in.from == 0) {
-    if (!startWalk(map, route, in, result, start)) return result;
+    if (!startWalk(map, route, in, recipient, result, start)) return result;
   } else {
     start.v = route.points[in.from].node;
     start.e = route.points[in.from].edge_out;

@@ -121,6 +121,7 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
     if (first.start_frame == StartFrame::kCardinal) start = "cardinal";
     if (first.start_frame == StartFrame::kLandmark) start = kSideNames[static_cast<int>(first.start_side)];
     if (first.start_frame == StartFrame::kStreet) start = first.start_cue_street >= 0 ? "street towards a street" : "street";
+    if (first.start_cue != StartCue::kNone) start = startCueName(first.start_cue).data();
     ++s.starts[start];
   }
 }

@@ -40,6 +40,18 @@ std::string_view startFrameName(StartFrame f) {
   return k[static_cast<int>(f)];
 }
 
+std::string_view startCueName(StartCue c) {
+  static constexpr std::string_view k[] = {"",
+                                           "street towards a street",
+                                           "landmark ahead",
+                                           "landmark beside",
+                                           "landmark behind",
+                                           "landmark at the first turn",
+                                           "street towards its end",
+                                           "street towards a street further on"};
+  return k[static_cast<int>(c)];
+}
+
 std::string_view cardinalName(int cardinal) {
   static constexpr std::string_view k[] = {"north", "north-east", "east", "south-east",
                                            "south", "south-west", "west", "north-west"};
@@ -72,6 +84,7 @@ nlohmann::json Instruction::toJson() const {
   if (start_landmark >= 0) j["start_landmark"] = start_landmark;
   if (start_street >= 0) j["start_street"] = start_street;
   if (start_cue_street >= 0) j["start_cue_street"] = start_cue_street;
+  if (start_cue != StartCue::kNone) j["start_cue"] = startCueName(start_cue);
   if (start_frame == StartFrame::kLandmark && start_side != StartSide::kAhead) {
     static constexpr std::string_view kSides[] = {"ahead", "left", "right", "behind"};
     j["start_side"] = kSides[static_cast<int>(start_side)];

@@ -468,6 +468,7 @@ InstructionMdp InstructionMdp::build(const WalkingMap& map, const Route& route, 
   Stopwatch watch;
   InstructionMdp mdp;
   mdp.route_ = route;
+  mdp.options_ = options;
   MdpBuilder(map, mdp.route_, options, mdp).run();
   mdp.summary_.states = mdp.numStates();
   mdp.summary_.actions = mdp.numActions();

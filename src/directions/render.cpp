@@ -148,9 +148,10 @@ class Renderer {
       }
     } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
       const std::string x = map_.streets()[in.start_cue_street].name;
-      parts.push_back(in.start_street < 0 ? simple("start_towards_street", "{X}", x, used)
-                                          : simple("start_along_towards", "{S}", map_.streets()[in.start_street].name,
-                                                   used, "{X}", x));
+      const bool end = in.start_cue == StartCue::kStreetEnd;  // "… towards X, at the end of the street"
+      parts.push_back(in.start_street < 0 ? simple(end ? "start_towards_end" : "start_towards_street", "{X}", x, used)
+                                          : simple(end ? "start_along_to_end" : "start_along_towards", "{S}",
+                                                   map_.streets()[in.start_street].name, used, "{X}", x));
     } else if (in.start_frame == StartFrame::kStreet) {
       parts.push_back(simple("start_street", "{S}", map_.streets()[in.start_street].name, used));
     }

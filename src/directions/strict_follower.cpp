@@ -7,13 +7,11 @@
 #include <cmath>
 #include <unordered_set>
 
-#include "directions/strict_follower_sight.hpp"
+#include "directions/strict_follower_ways.hpp"
 #include "hnav/core/error.hpp"
 
-namespace hnav::directions {
+namespace hnav::directions::strict {
 namespace {
-
-using namespace strict;
 
 // Where the walker stands: at `node`, having arrived on `edge` (the start: node −1 on the start edge).
 struct Stand {
@@ -21,10 +19,10 @@ struct Stand {
   int edge = -1;
 };
 
-class Stranger : StrangerSight {
+class Stranger : StrangerWays {
  public:
   Stranger(const WalkingMap& map, const Route& route, const RecipientOptions& o)
-      : StrangerSight(map, o), route_(route), goal_edge_(route.points.back().edge_in),
+      : StrangerWays(map, o), route_(route), goal_edge_(route.points.back().edge_in),
         route_edges_(route.edges.begin(), route.edges.end()) {
     const EdgeSnap g = snapOntoEdge(map, goal_edge_, route.goal);
     goal_along_ = g.edge == goal_edge_ ? g.along_m : 0.0;
@@ -59,73 +57,6 @@ class Stranger : StrangerSight {
     return false;
   }
 
-  bool isJunction(int node, int arrival) const {
-    if (o_.crossings_not_junctions && acrossStreet(arrival)) {
-      const int on = natural(node, arrival);
-      if (on >= 0 && acrossStreet(on)) return false;  // half-way across a street on a crossing
-    }
-    int seen = 0;
-    for (const int b : branches(node, arrival)) seen += notices(arrival, b) ? 1 : 0;
-    return seen >= 2;
-  }
-  // The branch taken without an instruction: same name, else straightest, else the straight one of the same kind;
-  // −1 when none is clear.
-  int natural(int node, int arrival) const {
-    std::vector<int> options;
-    for (const int b : branches(node, arrival)) {
-      if (notices(arrival, b)) options.push_back(b);
-    }
-    if (options.empty()) options = branches(node, arrival);
-    const int name = streetOf(arrival);
-    int named = -1, named_count = 0, best = -1;
-    double best_bend = 1e9, next_bend = 1e9;
-    for (const int b : options) {
-      const double a = std::abs(bend(node, arrival, b));
-      if (name >= 0 && streetOf(b) == name && a < o_.same_name_max_bend_deg * kPerDegree) named = b;
-      if (name >= 0 && streetOf(b) == name) ++named_count;
-      if (a < best_bend) {
-        next_bend = best_bend, best_bend = a, best = b;
-      } else if (a < next_bend) {
-        next_bend = a;
-      }
-    }
-    if (named_count == 1 && named >= 0) return named;
-    if (best >= 0 && best_bend < o_.straight_max_bend_deg * kPerDegree &&
-        next_bend >= best_bend + o_.straight_margin_deg * kPerDegree) {
-      return best;
-    }
-    // Nearly as straight as each other: keep to the same kind of way, if only one is.
-    int kind = -1, kinds = 0;
-    for (const int b : options) {
-      if (std::abs(bend(node, arrival, b)) >= o_.straight_max_bend_deg * kPerDegree) continue;
-      if (kindOf(b) == kindOf(arrival)) ++kinds, kind = b;
-    }
-    return kinds == 1 ? kind : -1;
-  }
-
-  // Told "follow the path": the natural way on where there is one; else, on a footway, the noticed branch bending
-  // least when it is a footway too, bends less than path_max_bend_deg and every other one path_margin_deg more.
-  int onPath(int node, int arrival) const {
-    const int n = natural(node, arrival);
-    if (n >= 0 || kindOf(arrival) != StreetCategory::kFootway) return n;
-    int best = -1;
-    double best_bend = 1e9, next_bend = 1e9;
-    for (const int b : branches(node, arrival)) {
-      if (!notices(arrival, b)) continue;
-      const double a = std::abs(bend(node, arrival, b));
-      if (a < best_bend) {
-        next_bend = best_bend, best_bend = a, best = b;
-      } else {
-        next_bend = std::min(next_bend, a);
-      }
-    }
-    const bool path = best >= 0 && kindOf(best) == StreetCategory::kFootway;
-    return path && best_bend < o_.path_max_bend_deg * kPerDegree &&
-                   next_bend >= best_bend + o_.path_margin_deg * kPerDegree
-               ? best
-               : -1;
-  }
-
   // Walks from node along edge to the next node where the way forks or ends; false when it enters the goal edge.
   bool advance(int node, int edge, double first_m) {
     int v = node, e = edge;
@@ -156,33 +87,12 @@ class Stranger : StrangerSight {
   }
 
   bool execute();
-  bool startDirection(int& edge_end, double& first_m);
   bool atAnchor(int& side_seen, int& junctions, int& turns);
   int chooseTurn(const Instruction& in);
   int secondTurn(int first_edge);
   bool finishAtGoal();
-  // Walking from `node`, arrived on `edge` with `walked` metres behind, on along the same street as far as a target
-  // is in sight: whether a way named like `street` meets it.
-  bool meetsStreetInSight(int node, int edge, double walked, int street) const {
-    const int own = streetOf(edge);
-    const std::string& want = map_.streets()[street].name;
-    for (int guard = 0; guard < 64 && walked <= o_.visible_target_m; ++guard) {
-      for (const int b : branches(node, edge)) {
-        if (streetOf(b) >= 0 && map_.streets()[streetOf(b)].name == want) return true;
-      }
-      const int next = natural(node, edge);
-      if (own < 0 || next < 0 || streetOf(next) < 0 || map_.streets()[streetOf(next)].name != map_.streets()[own].name) {
-        return false;
-      }
-      const StreetEdge& ne = map_.edges()[next];
-      node = ne.from == node ? ne.to : ne.from;
-      edge = next;
-      walked += ne.length_m;
-    }
-    return false;
-  }
   bool targetInSight(const Eigen::Vector2d& from, int landmark) const {
-    return (map_.landmarks()[landmark].position - from).norm() <= o_.visible_target_m + o_.line_of_sight_m;
+    return StrangerStart(map_, route_, o_).targetInSight(from, landmark);
   }
   bool cues(int node, int arrival, int landmark) const {
     const Eigen::Vector2d d = map_.landmarks()[landmark].position - map_.nodes()[node];
@@ -204,58 +114,6 @@ class Stranger : StrangerSight {
   double walked_ = 0.0;  // metres walked in the current instruction
   int fits_ = 0;         // branches that fitted the last turn told
 };
-
-// The first instruction's direction on the start edge: by a cardinal, a landmark in sight, or — starting "on"
-// a street — the landmark the instruction walks to, if in sight.
-bool Stranger::startDirection(int& edge_end, double& first_m) {
-  const int e = route_.points[0].edge_out;
-  const StreetEdge& se = map_.edges()[e];
-  const EdgeSnap snap = snapOntoEdge(map_, e, route_.start);
-  std::vector<Eigen::Vector2d> line = se.polyline;
-  if (line.size() < 2) line = {map_.nodes()[se.from], map_.nodes()[se.to]};
-  const double s = snap.edge == e ? snap.along_m : 0.0;
-  const double towards_to = headingOf(pointAlong(line, s + 15.0) - pointAlong(line, s));
-  double target = 0.0;
-  const Instruction& in = *in_;
-  if (in.start_frame == StartFrame::kCardinal) {
-    target = (90.0 - 45.0 * in.start_cardinal) * kPerDegree;
-  } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
-    if (in.start_street >= 0 && streetOf(e) != in.start_street) return stop("the start is not on the street named");
-    // "Along S towards X": the way along the street that meets X in sight, the other way not.
-    const bool to_ahead = meetsStreetInSight(se.to, e, se.length_m - s, in.start_cue_street);
-    const bool from_ahead = meetsStreetInSight(se.from, e, s, in.start_cue_street);
-    if (to_ahead == from_ahead) return stop("the street the start heads for is in sight both ways or neither");
-    target = towards_to + (to_ahead ? 0.0 : kHalfTurn);
-  } else {
-    int l = in.start_frame == StartFrame::kLandmark ? in.start_landmark : -1;
-    if (in.start_frame == StartFrame::kStreet) {
-      if (streetOf(e) != in.start_street) return stop("the start is not on the street named");
-      l = in.anchor_landmark;
-    }
-    if (l < 0) return stop("the start gives no direction");
-    if (!targetInSight(route_.start, l)) return stop("the start landmark is out of sight");
-    target = headingOf(map_.landmarks()[l].position - route_.start);
-    if (in.start_frame == StartFrame::kLandmark && in.start_side != StartSide::kAhead) {
-      // Beside: close, the heading a quarter turn from it; behind: the heading away from it.
-      if (in.start_side != StartSide::kBehind &&
-          (map_.landmarks()[l].position - route_.start).norm() > o_.landmark_cue_m + 0.5) {
-        return stop("the landmark said beside the start is not close by");
-      }
-      target += in.start_side == StartSide::kLeft ? -kHalfTurn / 2 : in.start_side == StartSide::kRight ? kHalfTurn / 2 : kHalfTurn;
-    }
-  }
-  const bool to_end = std::abs(wrap(target - towards_to)) < std::abs(wrap(target - towards_to - kHalfTurn));
-  if (std::abs(std::abs(wrap(target - towards_to)) - kHalfTurn / 2) < 10.0 * kPerDegree) {
-    return stop("the start direction is across the street");
-  }
-  edge_end = to_end ? se.from : se.to;  // advance() walks away from this end: towards the other one
-  first_m = to_end ? se.length_m - s : s;
-  if (e == goal_edge_) {
-    const EdgeSnap g = snapOntoEdge(map_, e, route_.goal);
-    goal_ahead_at_start_ = g.edge == e && (to_end ? g.along_m >= s : g.along_m <= s);
-  }
-  return true;
-}
 
 // Decides whether the current stand ends the instruction; counts junctions and side streets on the way.
 bool Stranger::atAnchor(int& side_seen, int& junctions, int& turns) {
@@ -420,7 +278,9 @@ bool Stranger::execute() {
   int from = -1, edge = -1;
   double first_m = -1.0;
   if (k_ == 0) {
-    if (!startDirection(from, first_m)) return false;
+    const StrangerStartWay way = StrangerStart(map_, route_, o_).direction(in);
+    if (!way.failure.empty()) return stop(way.failure);
+    from = way.edge_end, first_m = way.first_m, goal_ahead_at_start_ = way.goal_ahead;
     edge = route_.points[0].edge_out;
   } else {
     from = here_.node, edge = leave_edge_;
@@ -484,6 +344,9 @@ bool Stranger::execute() {
 }
 
 }  // namespace
+}  // namespace hnav::directions::strict
+
+namespace hnav::directions {
 
 nlohmann::json StrictFollowResult::toJson() const {
   return {{"reached", reached},
@@ -500,7 +363,7 @@ StrictFollowResult followStrictly(const WalkingMap& map, const Route& route, std
   if (route.points.size() < 2 || route.points.back().edge_in < 0 || route.points.front().edge_out < 0) {
     throw InputError("route", "a route needs a start and a goal on the map");
   }
-  return Stranger(map, route, options).run(description);
+  return strict::Stranger(map, route, options).run(description);
 }
 
 }  // namespace hnav::directions

@@ -231,7 +231,7 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
   }
   // A compass start only where no start a stranger sets off by without one exists (startCue: the start street
   // towards the next named street ahead, a landmark ahead, beside or behind).
-  if (!ins.empty() && !sentences.empty() && startCue(map, route, ins)) {
+  if (!ins.empty() && !sentences.empty() && startCue(map, route, ins, mdp.options().recipient)) {
     flag("cardinal start where a street/landmark cue existed", sentences.front());
   }
   return v;

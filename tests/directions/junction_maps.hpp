@@ -1,5 +1,6 @@
 #pragma once
-// Helpers of the tests on small hand-built junctions (side_pick_test.cpp, ordinal_way_test.cpp, text_rules_test.cpp).
+// Helpers of the tests on small hand-built junctions (side_pick_test.cpp, ordinal_way_test.cpp, text_rules_test.cpp,
+// the start cue tests).
 
 #include <cmath>
 #include <utility>
@@ -34,6 +35,18 @@ inline Instruction toGoal(int from) {
   in.from = from, in.to = from + 1;
   in.anchor = Anchor::kGoal;
   return in;
+}
+
+/// "Head north. <turn> at the next junction." and the goal right after it: a compass start for the start cue tests.
+inline std::vector<Instruction> northThenTurn(TurnDirection turn) {
+  Instruction first;
+  first.from = 0, first.to = 1;
+  first.anchor = Anchor::kNext;
+  first.turn_frame = TurnFrame::kEgocentric;
+  first.turn = turn;
+  first.start_frame = StartFrame::kCardinal;
+  first.start_cardinal = 0;  // north
+  return {first, toGoal(1)};
 }
 
 }  // namespace hnav::directions::test

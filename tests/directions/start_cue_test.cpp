@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
 #include <vector>
 
 #include "hnav/directions/describe.hpp"
@@ -46,16 +47,7 @@ WalkingMap ringMap(bool ring_behind, bool kiosk) {
 Route ringRoute(const WalkingMap& map) { return planRoute(map, Eigen::Vector2d(0.0, 100.0), Eigen::Vector2d(100.0, 200.0)); }
 
 // "Head north. Turn right at the next junction." and the goal.
-std::vector<Instruction> compassStart() {
-  Instruction first;
-  first.from = 0, first.to = 1;
-  first.anchor = Anchor::kNext;
-  first.turn_frame = TurnFrame::kEgocentric;
-  first.turn = TurnDirection::kRight;
-  first.start_frame = StartFrame::kCardinal;
-  first.start_cardinal = 0;  // north
-  return {first, test::toGoal(1)};
-}
+std::vector<Instruction> compassStart() { return test::northThenTurn(TurnDirection::kRight); }
 
 TEST(StartCue, TheStartStreetTowardsTheNextNamedStreetAheadReplacesTheCompass) {
   const WalkingMap map = ringMap(false, true);
@@ -156,6 +148,39 @@ TEST(StartCue, SampledDescriptionsStartByTheCue) {
         EXPECT_EQ(checkTextRules(map, mdp, d).counts.count("cardinal start where a street/landmark cue existed"), 0u);
         EXPECT_TRUE(followStrictly(map, route, d.instructions).reached) << d.text();
       }
+    }
+  }
+}
+
+// describeRoute's start cues are those of the MDP's recipient (session 15): with a shorter sight or a nearer
+// landmark distance than the defaults, every sampled description is still one that recipient follows — on main the
+// cues used the default distances ("towards Ring Road" 100 m on for a stranger who sees 80 m; "with the kiosk on
+// your left" 10 m away for one who starts by landmarks within 8 m), which that stranger cannot execute.
+TEST(StartCue, DescriptionsStartByCuesTheirRecipientExecutes) {
+  RecipientOptions short_sight;
+  short_sight.visible_target_m = 80.0;
+  RecipientOptions close_only;
+  close_only.landmark_cue_m = 8.0;
+  for (const auto& [behind, r] : {std::pair{false, short_sight}, std::pair{true, close_only}}) {
+    const WalkingMap map = ringMap(behind, true);
+    const Route route = ringRoute(map);
+    InstructionMdpOptions mo;
+    mo.recipient = r;
+    const InstructionMdp mdp = InstructionMdp::build(map, route, mo);
+    int cues = 0;
+    for (const DirectionsModel& model : {DirectionsModel::landmarkTeacher(), DirectionsModel::streetTeacher()}) {
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        const Description d = describeRoute(map, mdp, model, DescribeMode::kSample, seed);
+        ASSERT_FALSE(d.instructions.empty());
+        cues += d.instructions[0].start_frame != StartFrame::kCardinal ? 1 : 0;
+        const StrictFollowResult s = followStrictly(map, route, d.instructions, r);
+        EXPECT_TRUE(s.reached) << d.text() << "\n" << s.toJson().dump();
+        EXPECT_TRUE(followDescription(map, route, d.instructions, r).ok) << d.text();
+        EXPECT_EQ(checkTextRules(map, mdp, d).counts.count("cardinal start where a street/landmark cue existed"), 0u);
+      }
+    }
+    if (!behind) {
+      EXPECT_GT(cues, 0);  // the kiosk beside is still a cue for the short-sighted stranger
     }
   }
 }

@@ -106,37 +106,57 @@ std::vector<int> avoidRepeatedStreetNames(const WalkingMap& map, const Instructi
 /// landmark may carry a street's name, "Place d'Armes" as a square). Used to keep a name out of consecutive sentences.
 std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in);
 
-/// Where a description's start can be given without a compass (giveStartByCue), in this order of preference.
+/// Where a description's start can be given without a compass (giveStartByCue), in this order of preference:
+/// (1) along the start street towards a named street meeting it in sight ahead — within
+/// RecipientOptions::visible_target_m, the nearest first — and not in sight the other way ("Walk along S towards
+/// X"); (2) a landmark ahead; (3) a landmark beside; (4) one behind; (5) a landmark at the route's first turn
+/// ("towards L", where the first instruction turns); (6) towards the street or square where the start street ends,
+/// any distance, when the street is straight enough to see along to it (RecipientOptions::street_sight_offset_m:
+/// "… towards X, at the end of the street"); (7) towards the first named cross street further ahead on such a
+/// straight stretch, where the route follows the start street to it. A compass direction only where none exists.
+/// Every distance of a cue is the recipient's (how far a street or landmark is in sight, how close a landmark beside
+/// must be, where a sidewalk is its street): giveStartByCue takes the RecipientOptions the description is for, so
+/// that the strict follower executes every cue offered.
 struct StartCueOptions {
-  /// "Walk along S towards X": the next named street X meeting the start street S lies at most this far ahead
-  /// (walked along S, same-name continuation), and X does not meet S within twice this far behind. Default 150 m
-  /// (RecipientOptions::visible_target_m).
-  double cross_street_max_m = 150.0;
-  /// "Head towards L" / "walk away from L": a landmark at most this far (default 150 m) and this close to the heading
-  /// or straight behind (default 20°).
-  double landmark_max_m = 150.0;
-  double landmark_cone_deg = 20.0;  ///< half-width of the cone around the heading (or behind it), default 20°
-  /// "With L on your left": a landmark at most this far from the start (default 25 m, RecipientOptions::landmark_cue_m)
-  /// and between these angles off the heading (defaults 50° and 130°).
-  double beside_max_m = 25.0;
-  double beside_min_deg = 50.0;   ///< the nearest a beside landmark may be to the heading (default 50°)
+  /// "Head towards L" / "walk away from L": a landmark within this angle of the heading or of straight behind
+  /// (default 20°) …
+  double landmark_cone_deg = 20.0;
+  /// … and at least this far from the start (default 30 m; behind: a third of it).
+  double landmark_min_m = 30.0;
+  /// "With L on your left": a landmark within RecipientOptions::landmark_cue_m of the start and between these angles
+  /// off the heading (defaults 50° and 130°).
+  double beside_min_deg = 50.0;
   double beside_max_deg = 130.0;  ///< the farthest a beside landmark may be from the heading (default 130°)
-  double min_saliency = 0.3;        ///< landmarks salient enough for a start cue (default 0.3)
-  double sidewalk_offset_m = 10.0;  ///< a sidewalk is its street within this offset (default 10 m, RouteOptions')
+  /// A landmark at the first turn: within RecipientOptions::landmark_cue_m of the first decision point where the
+  /// description turns, and within this angle of the heading seen from the start (default 45°).
+  double turn_landmark_cone_deg = 45.0;
+  double min_saliency = 0.3;  ///< landmarks salient enough for a start cue (default 0.3)
+  /// The generator's margin on the recipient's line of sight along a straight street (default 2 m): a street is
+  /// offered as seen ahead only when it keeps within street_sight_offset_m minus this, and one is taken as seen
+  /// behind (no direction) already within street_sight_offset_m plus this, so that rounding never makes a cue the
+  /// stranger cannot resolve.
+  double sight_margin_m = 2.0;
+
+  bool isValid(std::string* why) const;
+  /// Throws InputError(source, …) when not valid.
+  void requireValid(const std::string& source) const;
 };
 
 /// The start cue giveStartByCue would give instructions[0] (a copy with the start rewritten), or nullopt where the
 /// start is not a compass direction or no cue exists. A street cue or landmark named by the first two instructions
-/// is not used (no name twice in consecutive sentences).
+/// is not used (no name twice in consecutive sentences). Throws InputError for invalid options.
 std::optional<Instruction> startCue(const WalkingMap& map, const Route& route, const std::vector<Instruction>& instructions,
-                                    const StartCueOptions& options = {});
+                                    const RecipientOptions& recipient = {}, const StartCueOptions& options = {});
 /// Replaces a compass start of instructions[0] by startCue's; returns whether it did.
 bool giveStartByCue(const WalkingMap& map, const Route& route, std::vector<Instruction>& instructions,
-                    const StartCueOptions& options = {});
+                    const RecipientOptions& recipient = {}, const StartCueOptions& options = {});
 /// The shared rule that resolves "along the start street towards `street`": +1 when walking the start street in
-/// the route's direction meets `street` within cross_street_max_m and the other way does not within twice that,
-/// −1 the reverse, 0 neither or both.
-int startCrossStreetSide(const WalkingMap& map, const Route& route, int street, const StartCueOptions& options = {});
+/// the route's direction sees `street` (meets it within recipient.visible_target_m, or further on along a stretch
+/// straight enough to see along, street_sight_offset_m) and the other way does not (within twice
+/// visible_target_m, nor along a straight stretch), −1 the reverse, 0 neither or both. `margin_m`: the generator's
+/// StartCueOptions::sight_margin_m (0 for a follower).
+int startCrossStreetSide(const WalkingMap& map, const Route& route, int street, const RecipientOptions& recipient = {},
+                         double margin_m = 0.0);
 
 /// Describes the route of `mdp` with `model` (samples pass through mergeRepeatedStraights, mergeJogs and mergeStraightRuns, every description
 /// through avoidRepeatedLandmarks and avoidRepeatedStreetNames; log_likelihood is that of the final actions). Throws InputError("model", …)

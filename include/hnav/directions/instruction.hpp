@@ -54,6 +54,19 @@ enum class StartFrame : std::uint8_t { kNone, kCardinal, kLandmark, kStreet };
 /// right", "away from L" (giveStartByCue).
 enum class StartSide : std::uint8_t { kAhead, kLeft, kRight, kBehind };
 
+/// Which start cue giveStartByCue put in place of a compass start (StartCueOptions, describe.hpp); kNone: the
+/// start frame is the MDP action's own.
+enum class StartCue : std::uint8_t {
+  kNone,
+  kStreetAhead,     ///< along the start street towards a named street in sight ahead
+  kLandmarkAhead,   ///< towards a landmark ahead
+  kLandmarkBeside,  ///< with a landmark on the left / right
+  kLandmarkBehind,  ///< away from a landmark behind
+  kTurnLandmark,    ///< towards a landmark at the first turn
+  kStreetEnd,       ///< towards the street or square where the start street ends, seen along it
+  kStreetFar        ///< towards a named cross street further ahead, seen along a straight start street
+};
+
 /// The slots of one instruction. Indices refer to the route's decision points, the map's streets and landmarks.
 struct Instruction {
   int from = 0, to = 0;
@@ -75,6 +88,7 @@ struct Instruction {
   /// Start frame kStreet: "… towards <street>", the next named street meeting the start street ahead
   /// (giveStartByCue); −1: none (the landmark walked to gives the direction).
   int start_cue_street = -1;
+  StartCue start_cue = StartCue::kNone;  ///< the cue giveStartByCue gave (start frame kStreet / kLandmark)
   /// Where several branches fit the turn told at `to`: +1 the sharpest of them, −1 the least sharp ("turn right,
   /// taking the sharper of the ways to the right"); 0 when the turn alone picks the branch.
   int side_pick = 0;
@@ -115,6 +129,8 @@ std::string_view anchorName(Anchor a);
 std::string_view turnDirectionName(TurnDirection d);
 std::string_view turnFrameName(TurnFrame f);
 std::string_view startFrameName(StartFrame f);
+/// "street ahead", "landmark at the first turn", … ("" for kNone).
+std::string_view startCueName(StartCue c);
 /// "north", "north-east", … for 0 … 7.
 std::string_view cardinalName(int cardinal);
 /// True for the three left turns.

@@ -115,10 +115,13 @@ class InstructionMdp {
   /// Dense base feature vector of action a (feature::kCount).
   std::vector<double> denseBaseFeatures(int a) const;
   const Route& route() const { return route_; }
+  /// The options it was built with (its recipient is who the descriptions are for: describeRoute's start cues).
+  const InstructionMdpOptions& options() const { return options_; }
   const InstructionMdpSummary& summary() const { return summary_; }
 
  private:
   Route route_;
+  InstructionMdpOptions options_;
   std::vector<MdpAction> actions_;
   std::vector<int> state_begin_;
   std::vector<int> feature_begin_;

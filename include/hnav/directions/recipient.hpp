@@ -24,6 +24,11 @@ struct RecipientOptions {
   /// … with the route along the current street passing within this distance of it (a line of sight along the
   /// street); a target at the end of the current street is in sight at any distance.
   double line_of_sight_m = 25.0;
+  /// A street is straight enough to see along from where one stands to a junction ahead on it when every point of
+  /// it in between lies within this distance of the straight line between the two (about half a street's width
+  /// between the house fronts): a street meeting it there — a cross street, or the street or square where it ends —
+  /// is in sight at any distance (the start cues, describe.hpp). 0: only within visible_target_m.
+  double street_sight_offset_m = 10.0;
   /// Counting ("the third intersection", "the second street on the left") goes up to this number.
   int max_count = 3;
   /// … and a count of two or more only over a walk of at most this many metres from where the instruction starts:
