@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hnav/explore/strategy.hpp"
+#include "ladder_fixture.hpp"
 
 namespace hnav::explore {
 namespace {
@@ -36,10 +37,9 @@ TEST(DeclaredNoise, MarginAndSlackGrowWithTheDeclaredNoiseOnly) {
   EXPECT_NE(why.find("declared_noise_m"), std::string::npos) << why;
 }
 
-// The ladder of replan_oscillation_test: nodes 0 (1, 1.5), 1 (5, 1.5), 2 (9, 1.5) below, 3, 4, 5 at y = 4.5,
-// 3 m rungs 0–3, 1–4, 2–5. A wall along y = 3 from x = 1.5 to the map's edge makes rung 1–4 ≈ 8.6 m on the
-// assignment grid (over the 7 m limit of 2 · 3 m + 1 m) and rung 2–5 ≈ 16.6 m. Returns the lengthened rungs and the re-plans
-// (and how many of them kept the current order) after one check.
+// The ladder (ladder_fixture.hpp). A wall along y = 3 from x = 1.5 to the map's edge makes rung 1–4 ≈ 8.6 m on
+// the assignment grid (over the 7 m limit of 2 · 3 m + 1 m) and rung 2–5 ≈ 16.6 m. Returns the lengthened rungs
+// and the re-plans (and how many of them kept the current order) after one check.
 struct LadderCheck {
   std::vector<std::pair<int, int>> lengthened;
   std::vector<double> lengths_m;  // their corrected lengths
@@ -47,18 +47,12 @@ struct LadderCheck {
 };
 
 LadderCheck checkLadder(const TourGuidedOptions& options) {
-  MapMetadata md;
-  md.resolution = 0.1;
-  const OccupancyGrid truth(120, 60, md, OccupancyGrid::kFree);
+  const OccupancyGrid truth = fixture::ladderTruth();
   LogOddsMap map(truth);
-  TopoMetricGraph g;
-  const Eigen::Vector2d at[6] = {{1, 1.5}, {5, 1.5}, {9, 1.5}, {1, 4.5}, {5, 4.5}, {9, 4.5}};
-  for (int i = 0; i < 6; ++i) g.addNode({i, at[i], NodeLabel::kExplore, ""});
-  for (const auto& [a, b] : {std::pair{0, 1}, {1, 2}, {3, 4}, {4, 5}, {0, 3}, {1, 4}, {2, 5}}) g.addEdge(a, b, -1.0);
-  TourGuided guided(g, options);
+  TourGuided guided(fixture::ladderGraph(), options);
   DecisionInput input{map, {1.0, 1.5}, {10, 15}, 0.0, 0.0, nullptr};
   guided.begin(input);
-  for (int x = 15; x < 120; ++x) map.assignState({x, 30}, OccupancyGrid::kOccupied);
+  fixture::ladderWall(map, 15, 120);
   input.time_s = options.blocked_check_period_s;
   guided.prepare(input);
   LadderCheck out;

@@ -8,6 +8,7 @@
 #include "hnav/explore/simulator.hpp"
 #include "hnav/explore/strategy.hpp"
 #include "hnav/explore/suite.hpp"
+#include "ladder_fixture.hpp"
 
 namespace hnav::explore {
 namespace {
@@ -60,27 +61,19 @@ TEST(ReplanOscillation, FlippingTourIsReportedAsHittingTheTimeLimit) {
 // over the 7 m limit) and then to the map's edge (rung 2–5 ≈ 15.8 m). Each check corrects one rung; without
 // correction_batch_s each re-plans, with it the second waits for the end of the interval.
 std::vector<int> replansOfTwoCorrections(double batch_s, int* lengthened_after_second) {
-  MapMetadata md;
-  md.resolution = 0.1;
-  const OccupancyGrid truth(120, 60, md, OccupancyGrid::kFree);
+  const OccupancyGrid truth = fixture::ladderTruth();
   LogOddsMap map(truth);
-  TopoMetricGraph g;
-  const Eigen::Vector2d at[6] = {{1, 1.5}, {5, 1.5}, {9, 1.5}, {1, 4.5}, {5, 4.5}, {9, 4.5}};
-  for (int i = 0; i < 6; ++i) g.addNode({i, at[i], NodeLabel::kExplore, ""});
-  for (const auto& [a, b] : {std::pair{0, 1}, {1, 2}, {3, 4}, {4, 5}, {0, 3}, {1, 4}, {2, 5}}) g.addEdge(a, b, -1.0);
+  const TopoMetricGraph g = fixture::ladderGraph();
   TourGuidedOptions o;
   o.map_metric = false;  // the sketch's edges, re-planned at once
   o.correction_batch_s = batch_s;
   TourGuided guided(g, o);
   DecisionInput input{map, {1.0, 1.5}, {10, 15}, 0.0, 0.0, nullptr};
   guided.begin(input);
-  const auto wall = [&](int x0, int x1) {
-    for (int x = x0; x < x1; ++x) map.assignState({x, 30}, OccupancyGrid::kOccupied);
-  };
   std::vector<int> replans;
   for (int step = 1; step <= 7; ++step) {  // a check every 5 s
-    if (step == 1) wall(15, 100);
-    if (step == 2) wall(100, 120);
+    if (step == 1) fixture::ladderWall(map, 15, 100);
+    if (step == 2) fixture::ladderWall(map, 100, 120);
     input.time_s = 5.0 * step;
     guided.prepare(input);
     if (step == 2) *lengthened_after_second = static_cast<int>(guided.lengthenedEdges().size());
