@@ -4,15 +4,16 @@
 // Families: uniform (n points in a 10^6 square, as Concorde's `-k`), clustered (n/10 normal clusters, as the DIMACS
 // challenge's portcgen), grid (a 14 × 14 lattice of spacing 10 rattled by up to ±4 per coordinate, like rat195) and
 // drill (two-row chip footprints of pins 100 apart, like the drilling boards pcb442 and d198).
-// Seeds 1–5 are the tuning set; 11–15, 21–25, 31–35, 41–45 and 51–55 report sets, each used once
-// (docs/benchmarks.md):
+// Seeds 1–5 are the tuning set; 11–15, 21–25, 31–35, 41–45, 51–55 and 56–60 report sets, each used once
+// (docs/benchmarks.md). HNAV_TSP_BENCH_LIMIT_S (seconds, default 3600) sets each solve's wall-clock limit:
 //   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(1|2|3|4|5)/'      (tuning)
-//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(51|52|53|54|55)/' (latest report set)
+//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(56|57|58|59|60)/' (latest report set)
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <set>
 #include <string>
@@ -106,14 +107,22 @@ TspProblem familyInstance(const std::string& family, int n, int seed) {
   return euclideanInstance(uniformPoints(n, rng), name);
 }
 
-/// One exact solve (3600 s wall-clock limit: the CPU time is the measure, and other load stretches the wall); counters:
+/// The wall-clock limit of one solve: HNAV_TSP_BENCH_LIMIT_S when set to a positive number, else 3600 s.
+double familyBenchLimitSeconds() {
+  const char* text = std::getenv("HNAV_TSP_BENCH_LIMIT_S");
+  const double value = text != nullptr ? std::atof(text) : 0.0;
+  return value > 0.0 ? value : 3600.0;
+}
+
+/// One exact solve (wall-clock limit familyBenchLimitSeconds(): the CPU time is the measure, and other load
+/// stretches the wall); counters:
 /// root bound, root gap to the best tour in percent (to the optimum when proved), the LK start's gap to the same
 /// tour in percent, nodes, cuts, proved.
 void exactFamily(benchmark::State& state, const std::string& family, int n, int seed) {
   const TspProblem problem = familyInstance(family, n, seed);
   TspSolverOptions options;
   options.method = SolveMethod::kExact;
-  options.time_limit_s = 3600;
+  options.time_limit_s = familyBenchLimitSeconds();
   options.tune_allocator = true;
   TspSummary summary;
   for (auto _ : state) {
@@ -137,13 +146,13 @@ void exactFamily(benchmark::State& state, const std::string& family, int n, int 
   state.counters["proved"] = summary.optimal ? 1 : 0;
 }
 
-/// Registers family/n/seed for the tuning seeds 1–5 and the report seeds 11–15, 21–25, 31–35, 41–45 and 51–55.
+/// Registers family/n/seed for the tuning seeds 1–5 and the report seeds 11–15, 21–25, 31–35, 41–45, 51–55, 56–60.
 const bool kRegistered = [] {
   const std::vector<std::pair<std::string, int>> families = {
       {"uniform", 200}, {"uniform", 300}, {"clustered", 200}, {"grid", 196}, {"drill", 200}};
   for (const auto& [family, n] : families) {
     for (int seed : {1, 2, 3, 4, 5, 11, 12, 13, 14, 15, 21, 22, 23, 24, 25, 31, 32, 33, 34, 35, 41, 42, 43, 44, 45,
-                     51, 52, 53, 54, 55}) {
+                     51, 52, 53, 54, 55, 56, 57, 58, 59, 60}) {
       const std::string name = "exactFamily/" + family + "/" + std::to_string(n) + "/" + std::to_string(seed);
       benchmark::RegisterBenchmark(name.c_str(), [family = family, n = n, seed](benchmark::State& s) {
         exactFamily(s, family, n, seed);

@@ -91,10 +91,12 @@ class CutPool {
   CutPool(int capacity, int max_age) : capacity_(capacity), max_age_(max_age) {}
   /// Adds a row (its LP identity and age reset).
   void add(CutRow row);
-  /// Moves the rows violated by at least kViolation at x (edges: the LP columns) into out, most violated first,
-  /// at most limit; every other row ages by one check.
+  /// Moves the rows violated by more than kViolation at x (edges: the LP columns) into out, most violated first,
+  /// at most limit; of the comb rows (two or more sets) only those violated by at least comb_min_violation, at
+  /// most comb_limit of them (0 = no limit), as limitCombRows would keep them. Violated rows not taken stay in the
+  /// pool unaged; every unviolated row ages by one check.
   void takeViolated(const std::vector<std::pair<int, int>>& edges, const double* x, std::size_t limit,
-                    std::vector<CutRow>& out);
+                    std::vector<CutRow>& out, double comb_min_violation = 0.0, std::size_t comb_limit = 0);
   std::size_t size() const { return rows_.size(); }
 
  private:

@@ -195,6 +195,38 @@ TEST(CutSeparation, PoolReturnsOnlyViolatedRowsAndForgetsOldOnes) {
   EXPECT_EQ(pool.size(), 0u);  // unviolated for more than max_age checks
 }
 
+TEST(CutSeparation, PoolKeepsTheCombsTheRoundsFilterRejects) {
+  // Below the root a round keeps only combs violated by deep_comb_min_violation, at most deep_comb_limit of them;
+  // pooled combs it would reject must stay in the pool (taken and then filtered out they were lost, and the round
+  // branched without separating).
+  const auto [edges, x] = twoTriangles();
+  std::vector<CutRow> blossoms;
+  separateBlossomsExact(8, edges, x.data(), blossoms);
+  ASSERT_FALSE(blossoms.empty());
+  ASSERT_NEAR(blossoms[0].rhs - rowLhs(blossoms[0], edges, x), 1.0, 1e-12);  // violated by 1
+  CutRow subtour;  // a single-set row violated by 1 (rhs raised for the test): never filtered as a comb
+  subtour.sets.push_back(makeCutSet(8, {6, 7}));
+  subtour.rhs = 3.0;
+  CutPool pool(10, 5);
+  pool.add(blossoms[0]);
+  pool.add(blossoms[0]);
+  pool.add(subtour);
+  std::vector<CutRow> out;
+  pool.takeViolated(edges, x.data(), 30, out, 1.5, 10);  // combs violated by less than 1.5: stay
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].sets.size(), 1u);
+  EXPECT_EQ(pool.size(), 2u);
+  out.clear();
+  pool.takeViolated(edges, x.data(), 30, out, 0.1, 1);  // at most one comb: the other stays
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].sets.size(), 4u);
+  EXPECT_EQ(pool.size(), 1u);
+  out.clear();
+  pool.takeViolated(edges, x.data(), 30, out);  // unfiltered (the root): the last one comes back
+  EXPECT_EQ(out.size(), 1u);
+  EXPECT_EQ(pool.size(), 0u);
+}
+
 TEST(CutSeparation, GomoryHuTreeIsACutTreeOnGraphsWithTies) {
   std::mt19937_64 rng(5);
   const int n = 11;
