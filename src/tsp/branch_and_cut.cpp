@@ -131,7 +131,8 @@ bool BranchAndCut::resolveFromSlackBasis() {
   return lp_.isProvenPrimalInfeasible();
 }
 
-std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
+std::vector<CutRow> BranchAndCut::separate(const double* x, int depth, bool exact, bool* ran_exact) {
+  *ran_exact = false;
   std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
   if (!params_.blossoms) return out;
   if (out.empty() && params_.cut_pool && depth >= params_.pool_min_depth) {
@@ -148,10 +149,11 @@ std::vector<CutRow> BranchAndCut::separate(const double* x, int depth) {
   // Below the root the exact separators may wait until the fast heuristic finds nothing (exact_fallback).
   const bool fallback = params_.exact_fallback && depth > 0;
   if (fallback && out.empty()) separateBlossomsHeuristic(n_, col_edge_, x, out);
-  if (out.empty()) {
+  if (out.empty() && exact) {  // exact = false: stopped at this node (exact_stop_fraction)
     if (n_ <= params_.exact_blossom_max_nodes && depth <= params_.exact_blossom_max_depth) {
       separateCombsShrunk(n_, col_edge_, x, out);
       separateBlossomsExact(n_, col_edge_, x, out);
+      *ran_exact = true;
     } else if (params_.gomory_hu_blossoms && depth <= params_.gomory_hu_max_depth) {
       separateBlossomsGomoryHu(n_, col_edge_, x, out);
     }
@@ -205,6 +207,8 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
   }
   double last_bound = -std::numeric_limits<double>::infinity();
   int stalled = 0;
+  // exact_stop_fraction: the LP value of the round whose cuts came from the exact separators (NaN: none pending)
+  double exact_z = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> history;  // LP value per cutting round of this node
   bool retried = false;          // the integral-node check was repeated from a slack basis
   for (int round = 0;; ++round) {
@@ -274,8 +278,16 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     const bool slow = !at_root && params_.tail_fraction > 0.0 && history.size() > w &&
                       z - history[history.size() - 1 - w] < params_.tail_fraction * (ub_ - z);
     const bool tailing = branch_col >= 0 && (slow || stalled >= (at_root ? 20 : 6));
+    if (!at_root && params_.exact_stop_fraction > 0.0 && !std::isnan(exact_z)) {
+      if (z - exact_z < params_.exact_stop_fraction * (ub_ - z)) node.exact_stopped = true;
+      exact_z = std::numeric_limits<double>::quiet_NaN();
+    }
     const Stopwatch separation_watch;
-    std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{} : separate(x, node.depth);
+    bool ran_exact = false;
+    std::vector<CutRow> cuts =
+        tailing ? std::vector<CutRow>{} : separate(x, node.depth, at_root || !node.exact_stopped, &ran_exact);
+    if (ran_exact && !at_root) ++deep_exact_rounds_;
+    if (ran_exact && !cuts.empty()) exact_z = z;
     separation_seconds_ += separation_watch.cpuSeconds();
     if (!at_root && !cuts.empty() && (params_.deep_comb_limit > 0 || params_.deep_comb_min_violation > 0.0))
       limitCombRows(col_edge_, x, params_.deep_comb_min_violation,
@@ -331,7 +343,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       branch = strongBranch(x, branch_col, z);
       strong_seconds_ += strong_watch.cpuSeconds();
     }
-    appendChildren(node, branch, children);
+    appendChildren(node, branch, params_.exact_stop_inherit, children);
     return NodeResult::kBranched;
   }
 }
@@ -353,13 +365,15 @@ int BranchAndCut::mostFractionalColumn(const double* x) const {
   return branch_col;
 }
 
-void BranchAndCut::appendChildren(const SearchNode& node, const Branch& branch, std::vector<SearchNode>& children) {
+void BranchAndCut::appendChildren(const SearchNode& node, const Branch& branch, bool inherit_exact_stop,
+                                  std::vector<SearchNode>& children) {
   for (int value = 0; value <= 1; ++value) {  // the x = 1 (x(δ(S)) ≥ 4) child is processed first
     SearchNode child;
     child.bound = node.bound;
     child.depth = node.depth + 1;
     child.fixes = node.fixes;
     child.set_fixes = node.set_fixes;
+    child.exact_stopped = node.exact_stopped && inherit_exact_stop;
     if (branch.row >= 0) {
       child.set_fixes.emplace_back(branch.row, static_cast<char>(value));
     } else {
@@ -443,6 +457,7 @@ BranchCutOutcome BranchAndCut::run() {
   out.strong_seconds = strong_seconds_;
   out.lp_rows_max = lp_rows_max_;
   out.pool_rows = pool_rows_;
+  out.deep_exact_rounds = deep_exact_rounds_;
   out.lp_rows_mean = lp_solves_ > 0 ? static_cast<double>(lp_rows_sum_) / static_cast<double>(lp_solves_) : 0.0;
   return out;
 }

@@ -31,6 +31,12 @@ struct BranchCutParams {
   int pool_min_depth = 0;
   int pool_capacity_per_node = 20;                  ///< pool size limit, rows per city
   int pool_max_age = 200;                           ///< pooled rows unviolated for this many checks are dropped
+  /// Below the root, a node stops running the exact separators (Padberg–Rao blossoms, path-tooth combs) for the
+  /// rest of its cutting rounds once a round that ran them raised its LP value by less than this fraction of the
+  /// remaining gap (incumbent − LP value); subtour cuts, the pool and the fast heuristic still run (0 = off).
+  double exact_stop_fraction = 0.0;
+  /// ... and the node's children (and their subtrees) start with the exact separators stopped too.
+  bool exact_stop_inherit = false;
   int tail_rounds = 3;                              ///< below the root, cutting stops when the last tail_rounds
   double tail_fraction = 0.0;                       ///< ... rounds raised the bound by less than this of the gap (0 = off)
   int strong_candidates = 0;                        ///< fractional edges tried by strong branching (0 = off)
@@ -83,6 +89,7 @@ struct BranchCutOutcome {
   long lp_rows_max = 0;             ///< most cut rows (beyond the n degree rows) in a node LP solved
   double lp_rows_mean = 0.0;        ///< cut rows per node LP solve, on average
   long pool_rows = 0;               ///< rows taken back from the cut pool (counted in cuts as well)
+  long deep_exact_rounds = 0;       ///< cutting rounds below the root that ran the exact separators
 };
 
 /// Proves the given feasible tour optimal or finds a better one (until the deadline).

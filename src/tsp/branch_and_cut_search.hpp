@@ -70,14 +70,17 @@ class BranchAndCut {
                          std::vector<double>* rc);
   /// True when CLP's infeasibility ray, checked rigorously, proves the node's LP infeasible.
   bool infeasibilityProved();
-  std::vector<CutRow> separate(const double* x, int depth);
+  /// The cuts of one round at x; exact = false leaves out Padberg–Rao and the path-tooth combs. *ran_exact tells
+  /// whether those ran.
+  std::vector<CutRow> separate(const double* x, int depth, bool exact, bool* ran_exact);
   bool expandColumns();
   void fixByReducedCost();
   NodeResult processNode(SearchNode& node, std::vector<SearchNode>& children);
   /// The LP column to branch on when no cut is found: the most fractional edge, or -1 if x is integral.
   int mostFractionalColumn(const double* x) const;
   /// The two children of a node branching on `branch` (the x = 1 / x(δ(S)) ≥ 4 child first when popped).
-  static void appendChildren(const SearchNode& node, const Branch& branch, std::vector<SearchNode>& children);
+  static void appendChildren(const SearchNode& node, const Branch& branch, bool inherit_exact_stop,
+                             std::vector<SearchNode>& children);
   bool acceptTour(const double* x);
   // strong_branching.cpp
   Branch strongBranch(const double* x, int fallback, double z);
@@ -116,6 +119,7 @@ class BranchAndCut {
   long lp_rows_sum_ = 0;             ///< profile: cut rows summed over those solves
   long lp_rows_max_ = 0;             ///< profile: most cut rows of one
   long pool_rows_ = 0;               ///< rows taken back from the pool
+  long deep_exact_rounds_ = 0;       ///< rounds below the root that ran the exact separators
   long eliminated_count_ = 0;
   bool failed_ = false;
 };

@@ -494,4 +494,36 @@ TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
   EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound);
 }
 
+TEST(CutSeparation, ExactStopRuleEndsExactSeparationAtANodeWhenItsRoundGainsTooLittle) {
+  const Reduction reduction(rattledGridProblem(7, 3));  // a 7 × 7 grid that branches (5 nodes)
+  std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
+  std::iota(start.begin(), start.end(), 0);
+  BranchCutParams base = exactEverywhereParams();
+  base.deep_comb_limit = 10;
+  base.deep_comb_min_violation = 0.1;
+  base.deep_purge = base.purge_on_exit = base.cut_pool = true;
+  base.deep_row_limit = 100;
+  base.pool_min_depth = 1;
+  BranchCutParams stop = base;
+  stop.exact_stop_fraction = 1e9;  // no round gains that much: one exact round with cuts per node, then no more
+  const BranchCutOutcome a = branchAndCut(reduction.graph(), start, base);
+  stop.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const BranchCutOutcome b = branchAndCut(reduction.graph(), start, stop);
+  ASSERT_TRUE(a.optimal);
+  ASSERT_TRUE(b.optimal);
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+  EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound);  // the root is never stopped
+  ASSERT_GT(a.nodes, 1);
+  EXPECT_GT(a.deep_exact_rounds, a.nodes - 1) << "without the rule some node runs exact separation twice";
+  EXPECT_LE(b.deep_exact_rounds, b.nodes - 1);
+  BranchCutParams subtree = stop;  // the solver's setting (0.1, inherited): the same optimum and root bound
+  subtree.exact_stop_fraction = 0.1;
+  subtree.exact_stop_inherit = true;
+  subtree.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const BranchCutOutcome c = branchAndCut(reduction.graph(), start, subtree);
+  ASSERT_TRUE(c.optimal);
+  EXPECT_DOUBLE_EQ(c.cost, a.cost);
+  EXPECT_DOUBLE_EQ(c.root_bound, a.root_bound);
+}
+
 }  // namespace hnav::tsp::detail
