@@ -211,9 +211,10 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     // searched below the root before the separators (a violated pooled row spares that round's blossom
     // separation). Strong branching's edge children use CLP's hot start (the default of BranchCutParams). The
     // product rule (`strong_product`) stays off. Below the root, once a round of Padberg–Rao and path-tooth combs
-    // raised a node's LP value by less than 10 % of the remaining gap, that node and its subtree separate without
-    // them (subtour cuts, the pool and the fast heuristic stay) (docs/benchmarks.md, "Strong branching's hot start
-    // and capped rows", "The cut pool below the root" and "Stopping exact separation below the root", issue 20).
+    // raised a node's LP value by less than 10 % of the remaining gap, that node separates without them for the
+    // rest of its rounds (subtour cuts, the pool and the fast heuristic stay; its children start afresh)
+    // (docs/benchmarks.md, "Strong branching's hot start and capped rows", "The cut pool below the root" and
+    // "Stopping exact separation below the root", issue 20).
     bc.exact_blossom_max_depth = 1000000;
     bc.deep_comb_limit = 10;
     bc.deep_comb_min_violation = 0.1;
@@ -223,7 +224,6 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.cut_pool = true;
     bc.pool_min_depth = 1;
     bc.exact_stop_fraction = 0.1;
-    bc.exact_stop_inherit = true;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);

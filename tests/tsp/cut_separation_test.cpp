@@ -516,7 +516,7 @@ TEST(CutSeparation, ExactStopRuleEndsExactSeparationAtANodeWhenItsRoundGainsTooL
   ASSERT_GT(a.nodes, 1);
   EXPECT_GT(a.deep_exact_rounds, a.nodes - 1) << "without the rule some node runs exact separation twice";
   EXPECT_LE(b.deep_exact_rounds, b.nodes - 1);
-  BranchCutParams subtree = stop;  // the solver's setting (0.1, inherited): the same optimum and root bound
+  BranchCutParams subtree = stop;  // 0.1 (the solver's fraction), inherited by subtrees: the same optimum and root
   subtree.exact_stop_fraction = 0.1;
   subtree.exact_stop_inherit = true;
   subtree.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
