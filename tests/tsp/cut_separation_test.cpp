@@ -467,6 +467,20 @@ TEST(CutSeparation, SlackCombRowsToDropTakesTheLongestSlackCombsOnly) {
   EXPECT_EQ(slackCombRowsToDrop(rows, activity.data(), dual.data(), 0, 10), (std::vector<std::size_t>{2, 3, 4}));
 }
 
+namespace {
+/// The solver's schedule for symmetric instances without the exact-separation stop (the pool and row caps below the
+/// root), with the given limit on unpinned comb rows.
+BranchCutParams pooledScheduleParamsForTests(int deep_row_limit) {
+  BranchCutParams p = exactEverywhereParams();
+  p.deep_comb_limit = 10;
+  p.deep_comb_min_violation = 0.1;
+  p.deep_purge = p.purge_on_exit = p.cut_pool = true;
+  p.deep_row_limit = deep_row_limit;
+  p.pool_min_depth = 1;
+  return p;
+}
+}  // namespace
+
 // Rows that slack-row purges and the row limit take out below the root go to the pool and come back from it when
 // violated again, but only at depths from pool_min_depth on: searched from depth 1 the pool returns rows, searched
 // from no reachable depth it returns none, and both searches prove the same optimum.
@@ -475,12 +489,7 @@ TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
   // The solver's schedule, with a tighter row limit so that rows leave often.
-  BranchCutParams tidy = exactEverywhereParams();
-  tidy.deep_comb_limit = 10;
-  tidy.deep_comb_min_violation = 0.1;
-  tidy.deep_purge = tidy.purge_on_exit = tidy.cut_pool = true;
-  tidy.deep_row_limit = 20;
-  tidy.pool_min_depth = 1;
+  BranchCutParams tidy = pooledScheduleParamsForTests(20);
   BranchCutParams never = tidy;
   never.pool_min_depth = 1000000;
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, tidy);
@@ -498,12 +507,7 @@ TEST(CutSeparation, ExactStopRuleEndsExactSeparationAtANodeWhenItsRoundGainsTooL
   const Reduction reduction(rattledGridProblem(7, 3));  // a 7 × 7 grid that branches (5 nodes)
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
-  BranchCutParams base = exactEverywhereParams();
-  base.deep_comb_limit = 10;
-  base.deep_comb_min_violation = 0.1;
-  base.deep_purge = base.purge_on_exit = base.cut_pool = true;
-  base.deep_row_limit = 100;
-  base.pool_min_depth = 1;
+  const BranchCutParams base = pooledScheduleParamsForTests(100);
   BranchCutParams stop = base;
   stop.exact_stop_fraction = 1e9;  // no round gains that much: one exact round with cuts per node, then no more
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, base);
