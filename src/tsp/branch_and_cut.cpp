@@ -27,6 +27,11 @@ double lpScale(const CoreGraph& g) {
 
 }  // namespace
 
+std::pair<double, std::size_t> poolCombFilter(const BranchCutParams& params, int depth) {
+  if (!params.pool_take_filtered || depth <= 0) return {0.0, 0};
+  return {params.deep_comb_min_violation, static_cast<std::size_t>(std::max(0, params.deep_comb_limit))};
+}
+
 BranchAndCut::BranchAndCut(const CoreGraph& g, const std::vector<int>& tour, const BranchCutParams& params)
     : g_(g),
       n_(g.n),
@@ -136,13 +141,13 @@ std::vector<CutRow> BranchAndCut::separate(const double* x, int depth, bool exac
   std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
   if (!params_.blossoms) return out;
   if (out.empty() && params_.cut_pool && depth >= params_.pool_min_depth) {
-    // Pooled rows first: re-adding a known violated row is cheaper than finding a new one. Below the root only
-    // those the round's comb filter (limitCombRows in processNode) will keep are taken, the others stay pooled, so
-    // a round whose pooled rows all fall below deep_comb_min_violation separates instead of branching on nothing.
-    const bool filtered = depth > 0;
-    pool_.takeViolated(col_edge_, x, static_cast<std::size_t>(std::max(30, n_)), out,
-                       filtered ? params_.deep_comb_min_violation : 0.0,
-                       filtered ? static_cast<std::size_t>(std::max(0, params_.deep_comb_limit)) : 0);
+    // Pooled rows first: re-adding a known violated row is cheaper than finding a new one. With pool_take_filtered,
+    // below the root only those the round's comb filter (limitCombRows in processNode) will keep are taken, the
+    // others stay pooled, so a round whose pooled rows all fall below deep_comb_min_violation separates instead of
+    // branching on nothing.
+    const auto [comb_min_violation, comb_limit] = poolCombFilter(params_, depth);
+    pool_.takeViolated(col_edge_, x, static_cast<std::size_t>(std::max(30, n_)), out, comb_min_violation,
+                       comb_limit);
     pool_rows_ += static_cast<long>(out.size());
     if (static_cast<int>(out.size()) >= params_.pool_enough) return out;
   }

@@ -2,6 +2,8 @@
 // Internal: exact branch-and-cut on the subtour-elimination LP of a core graph, solved with COIN-OR CLP.
 
 #include <chrono>
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "hnav/core/progress.hpp"
@@ -31,9 +33,15 @@ struct BranchCutParams {
   int pool_min_depth = 0;
   int pool_capacity_per_node = 20;                  ///< pool size limit, rows per city
   int pool_max_age = 200;                           ///< pooled rows unviolated for this many checks are dropped
+  /// Below the root, the pool hands out only the comb rows the round's comb filter (deep_comb_min_violation,
+  /// deep_comb_limit) keeps, the others stay pooled; false (default): every violated pooled row, and the filter
+  /// then drops the combs it rejects. Off: on the tuning seeds 1–5 it took 129.8 → 144.1 s CPU on 19 instances
+  /// (docs/benchmarks.md, "Stopping exact separation below the root").
+  bool pool_take_filtered = false;
   /// Below the root, a node stops running the exact separators (Padberg–Rao blossoms, path-tooth combs) for the
   /// rest of its cutting rounds once a round that ran them raised its LP value by less than this fraction of the
-  /// remaining gap (incumbent − LP value); subtour cuts, the pool and the fast heuristic still run (0 = off).
+  /// remaining gap (incumbent − LP value); subtour cuts, the pool and the fast heuristic still run (default 0:
+  /// off; 0.1 with pool_take_filtered took the report seeds 56–60 from 166.2 to 194.5 s CPU, docs/benchmarks.md).
   double exact_stop_fraction = 0.0;
   /// ... and the node's children (and their subtrees) start with the exact separators stopped too.
   bool exact_stop_inherit = false;
@@ -69,6 +77,10 @@ struct BranchCutParams {
   bool best_first = false;
   Progress* progress = nullptr;                     ///< reports 1 - gap
 };
+
+/// The comb filter the cut pool applies when it hands out rows at a node of this depth: (least comb violation,
+/// most combs), (deep_comb_min_violation, deep_comb_limit) below the root with pool_take_filtered, else (0, 0): none.
+std::pair<double, std::size_t> poolCombFilter(const BranchCutParams& params, int depth);
 
 /// What the search proved.
 struct BranchCutOutcome {

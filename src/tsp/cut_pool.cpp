@@ -20,24 +20,24 @@ void CutPool::takeViolated(const std::vector<std::pair<int, int>>& edges, const 
   const int ncols = static_cast<int>(edges.size());
   for (int j = 0; j < ncols; ++j)
     if (x[j] > kZeroTol) support.push_back(j);
-  // (−violation, index): most violated first; combs the filter rejects stay in the pool (violated, so not aged).
+  // (lhs − rhs, index): most violated first, ties by index. Combs the filter rejects stay in the pool (violated, so
+  // not aged); with no filter (comb_min_violation 0, comb_limit 0) this takes what it took before the filter.
   std::vector<std::pair<double, std::size_t>> violated;
   long combs_left = comb_limit > 0 ? static_cast<long>(comb_limit) : -1;
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     double lhs = 0.0;
     for (int j : support) lhs += x[j] * coefficient(rows_[r], edges[j].first, edges[j].second);
-    const double violation = rows_[r].rhs - lhs;
-    if (violation > kViolation) {
-      if (rows_[r].sets.size() == 1 || violation >= comb_min_violation) violated.emplace_back(-violation, r);
+    if (lhs < rows_[r].rhs - kViolation) {
+      const bool kept_by_filter = rows_[r].sets.size() == 1 || rows_[r].rhs - lhs >= comb_min_violation;
+      if (kept_by_filter) violated.emplace_back(lhs - rows_[r].rhs, r);
     } else {
       ++rows_[r].age;
     }
   }
-  std::stable_sort(violated.begin(), violated.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(violated.begin(), violated.end());
   std::vector<char> taken(rows_.size(), 0);
   std::size_t count = 0;
-  for (const auto& [negative, r] : violated) {
+  for (const auto& [slack, r] : violated) {
     if (count >= limit) break;
     if (rows_[r].sets.size() > 1) {
       if (combs_left == 0) continue;

@@ -210,9 +210,8 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     // once when it branches or ends, the LP keeping at most 100 unpinned combs; what leaves goes to the cut pool,
     // searched below the root before the separators (a violated pooled row spares that round's blossom
     // separation). Strong branching's edge children use CLP's hot start (the default of BranchCutParams). The
-    // product rule (`strong_product`) stays off. Below the root, once a round of Padberg–Rao and path-tooth combs
-    // raised a node's LP value by less than 10 % of the remaining gap, that node separates without them for the
-    // rest of its rounds (subtour cuts, the pool and the fast heuristic stay; its children start afresh)
+    // product rule (`strong_product`) stays off, and so do the filtered pool take (`pool_take_filtered`) and the
+    // exact-separation stop (`exact_stop_fraction`): on report seeds 56–60 they took 166.2 → 194.5 s CPU
     // (docs/benchmarks.md, "Strong branching's hot start and capped rows", "The cut pool below the root" and
     // "Stopping exact separation below the root", issue 20).
     bc.exact_blossom_max_depth = 1000000;
@@ -223,7 +222,6 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.deep_row_limit = 100;
     bc.cut_pool = true;
     bc.pool_min_depth = 1;
-    bc.exact_stop_fraction = 0.1;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);

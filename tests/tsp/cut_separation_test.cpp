@@ -196,9 +196,9 @@ TEST(CutSeparation, PoolReturnsOnlyViolatedRowsAndForgetsOldOnes) {
 }
 
 TEST(CutSeparation, PoolKeepsTheCombsTheRoundsFilterRejects) {
-  // Below the root a round keeps only combs violated by deep_comb_min_violation, at most deep_comb_limit of them;
-  // pooled combs it would reject must stay in the pool (taken and then filtered out they were lost, and the round
-  // branched without separating).
+  // With pool_take_filtered, below the root the pool hands out only the combs the round keeps (violated by
+  // deep_comb_min_violation, at most deep_comb_limit of them); pooled combs it would reject stay in the pool (taken
+  // and then filtered out they were lost, and the round branched without separating).
   const auto [edges, x] = twoTriangles();
   std::vector<CutRow> blossoms;
   separateBlossomsExact(8, edges, x.data(), blossoms);
@@ -211,19 +211,37 @@ TEST(CutSeparation, PoolKeepsTheCombsTheRoundsFilterRejects) {
   pool.add(blossoms[0]);
   pool.add(blossoms[0]);
   pool.add(subtour);
+  BranchCutParams params;
+  params.pool_take_filtered = true;
+  params.deep_comb_min_violation = 1.5;
+  params.deep_comb_limit = 10;
   std::vector<CutRow> out;
-  pool.takeViolated(edges, x.data(), 30, out, 1.5, 10);  // combs violated by less than 1.5: stay
+  const auto take = [&](int depth) {
+    const auto [min_violation, limit] = poolCombFilter(params, depth);
+    pool.takeViolated(edges, x.data(), 30, out, min_violation, limit);
+  };
+  take(1);  // combs violated by less than 1.5: stay
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].sets.size(), 1u);
   EXPECT_EQ(pool.size(), 2u);
   out.clear();
-  pool.takeViolated(edges, x.data(), 30, out, 0.1, 1);  // at most one comb: the other stays
+  params.deep_comb_min_violation = 0.1;
+  params.deep_comb_limit = 1;
+  take(2);  // at most one comb: the other stays
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].sets.size(), 4u);
   EXPECT_EQ(pool.size(), 1u);
   out.clear();
-  pool.takeViolated(edges, x.data(), 30, out);  // unfiltered (the root): the last one comes back
+  take(0);  // unfiltered at the root: the last one comes back
   EXPECT_EQ(out.size(), 1u);
+  EXPECT_EQ(pool.size(), 0u);
+  // Off (the default), the pool is unfiltered below the root too: both combs come back at once.
+  params.pool_take_filtered = false;
+  pool.add(blossoms[0]);
+  pool.add(blossoms[0]);
+  out.clear();
+  take(1);
+  EXPECT_EQ(out.size(), 2u);
   EXPECT_EQ(pool.size(), 0u);
 }
 
@@ -520,7 +538,7 @@ TEST(CutSeparation, ExactStopRuleEndsExactSeparationAtANodeWhenItsRoundGainsTooL
   ASSERT_GT(a.nodes, 1);
   EXPECT_GT(a.deep_exact_rounds, a.nodes - 1) << "without the rule some node runs exact separation twice";
   EXPECT_LE(b.deep_exact_rounds, b.nodes - 1);
-  BranchCutParams subtree = stop;  // 0.1 (the solver's fraction), inherited by subtrees: the same optimum and root
+  BranchCutParams subtree = stop;  // 0.1 (the tuned fraction), inherited by subtrees: the same optimum and root
   subtree.exact_stop_fraction = 0.1;
   subtree.exact_stop_inherit = true;
   subtree.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
