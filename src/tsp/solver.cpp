@@ -210,8 +210,10 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     // once when it branches or ends, the LP keeping at most 100 unpinned combs; what leaves goes to the cut pool,
     // searched below the root before the separators (a violated pooled row spares that round's blossom
     // separation). Strong branching's edge children use CLP's hot start (the default of BranchCutParams). The
-    // product rule (`strong_product`) stays off (docs/benchmarks.md, "Strong branching's hot start and capped
-    // rows" and "The cut pool below the root", issue 20).
+    // product rule (`strong_product`) stays off, and so do the filtered pool take (`pool_take_filtered`) and the
+    // exact-separation stop (`exact_stop_fraction`): on report seeds 56–60 they took 166.2 → 194.5 s CPU
+    // (docs/benchmarks.md, "Strong branching's hot start and capped rows", "The cut pool below the root" and
+    // "Stopping exact separation below the root", issue 20).
     bc.exact_blossom_max_depth = 1000000;
     bc.deep_comb_limit = 10;
     bc.deep_comb_min_violation = 0.1;

@@ -195,6 +195,56 @@ TEST(CutSeparation, PoolReturnsOnlyViolatedRowsAndForgetsOldOnes) {
   EXPECT_EQ(pool.size(), 0u);  // unviolated for more than max_age checks
 }
 
+TEST(CutSeparation, PoolKeepsTheCombsTheRoundsFilterRejects) {
+  // With pool_take_filtered, below the root the pool hands out only the combs the round keeps (violated by
+  // deep_comb_min_violation, at most deep_comb_limit of them); pooled combs it would reject stay in the pool (taken
+  // and then filtered out they were lost, and the round branched without separating).
+  const auto [edges, x] = twoTriangles();
+  std::vector<CutRow> blossoms;
+  separateBlossomsExact(8, edges, x.data(), blossoms);
+  ASSERT_FALSE(blossoms.empty());
+  ASSERT_NEAR(blossoms[0].rhs - rowLhs(blossoms[0], edges, x), 1.0, 1e-12);  // violated by 1
+  CutRow subtour;  // a single-set row violated by 1 (rhs raised for the test): never filtered as a comb
+  subtour.sets.push_back(makeCutSet(8, {6, 7}));
+  subtour.rhs = 3.0;
+  CutPool pool(10, 5);
+  pool.add(blossoms[0]);
+  pool.add(blossoms[0]);
+  pool.add(subtour);
+  BranchCutParams params;
+  params.pool_take_filtered = true;
+  params.deep_comb_min_violation = 1.5;
+  params.deep_comb_limit = 10;
+  std::vector<CutRow> out;
+  const auto take = [&](int depth) {
+    const auto [min_violation, limit] = poolCombFilter(params, depth);
+    pool.takeViolated(edges, x.data(), 30, out, min_violation, limit);
+  };
+  take(1);  // combs violated by less than 1.5: stay
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].sets.size(), 1u);
+  EXPECT_EQ(pool.size(), 2u);
+  out.clear();
+  params.deep_comb_min_violation = 0.1;
+  params.deep_comb_limit = 1;
+  take(2);  // at most one comb: the other stays
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].sets.size(), 4u);
+  EXPECT_EQ(pool.size(), 1u);
+  out.clear();
+  take(0);  // unfiltered at the root: the last one comes back
+  EXPECT_EQ(out.size(), 1u);
+  EXPECT_EQ(pool.size(), 0u);
+  // Off (the default), the pool is unfiltered below the root too: both combs come back at once.
+  params.pool_take_filtered = false;
+  pool.add(blossoms[0]);
+  pool.add(blossoms[0]);
+  out.clear();
+  take(1);
+  EXPECT_EQ(out.size(), 2u);
+  EXPECT_EQ(pool.size(), 0u);
+}
+
 TEST(CutSeparation, GomoryHuTreeIsACutTreeOnGraphsWithTies) {
   std::mt19937_64 rng(5);
   const int n = 11;
@@ -435,6 +485,20 @@ TEST(CutSeparation, SlackCombRowsToDropTakesTheLongestSlackCombsOnly) {
   EXPECT_EQ(slackCombRowsToDrop(rows, activity.data(), dual.data(), 0, 10), (std::vector<std::size_t>{2, 3, 4}));
 }
 
+namespace {
+/// The solver's schedule for symmetric instances without the exact-separation stop (the pool and row caps below the
+/// root), with the given limit on unpinned comb rows.
+BranchCutParams pooledScheduleParamsForTests(int deep_row_limit) {
+  BranchCutParams p = exactEverywhereParams();
+  p.deep_comb_limit = 10;
+  p.deep_comb_min_violation = 0.1;
+  p.deep_purge = p.purge_on_exit = p.cut_pool = true;
+  p.deep_row_limit = deep_row_limit;
+  p.pool_min_depth = 1;
+  return p;
+}
+}  // namespace
+
 // Rows that slack-row purges and the row limit take out below the root go to the pool and come back from it when
 // violated again, but only at depths from pool_min_depth on: searched from depth 1 the pool returns rows, searched
 // from no reachable depth it returns none, and both searches prove the same optimum.
@@ -443,12 +507,7 @@ TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
   std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
   std::iota(start.begin(), start.end(), 0);
   // The solver's schedule, with a tighter row limit so that rows leave often.
-  BranchCutParams tidy = exactEverywhereParams();
-  tidy.deep_comb_limit = 10;
-  tidy.deep_comb_min_violation = 0.1;
-  tidy.deep_purge = tidy.purge_on_exit = tidy.cut_pool = true;
-  tidy.deep_row_limit = 20;
-  tidy.pool_min_depth = 1;
+  BranchCutParams tidy = pooledScheduleParamsForTests(20);
   BranchCutParams never = tidy;
   never.pool_min_depth = 1000000;
   const BranchCutOutcome a = branchAndCut(reduction.graph(), start, tidy);
@@ -460,6 +519,33 @@ TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
   EXPECT_EQ(b.pool_rows, 0);
   EXPECT_DOUBLE_EQ(a.cost, b.cost);
   EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound);
+}
+
+TEST(CutSeparation, ExactStopRuleEndsExactSeparationAtANodeWhenItsRoundGainsTooLittle) {
+  const Reduction reduction(rattledGridProblem(7, 3));  // a 7 × 7 grid that branches (5 nodes)
+  std::vector<int> start(static_cast<std::size_t>(reduction.graph().n));
+  std::iota(start.begin(), start.end(), 0);
+  const BranchCutParams base = pooledScheduleParamsForTests(100);
+  BranchCutParams stop = base;
+  stop.exact_stop_fraction = 1e9;  // no round gains that much: one exact round with cuts per node, then no more
+  const BranchCutOutcome a = branchAndCut(reduction.graph(), start, base);
+  stop.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const BranchCutOutcome b = branchAndCut(reduction.graph(), start, stop);
+  ASSERT_TRUE(a.optimal);
+  ASSERT_TRUE(b.optimal);
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+  EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound);  // the root is never stopped
+  ASSERT_GT(a.nodes, 1);
+  EXPECT_GT(a.deep_exact_rounds, a.nodes - 1) << "without the rule some node runs exact separation twice";
+  EXPECT_LE(b.deep_exact_rounds, b.nodes - 1);
+  BranchCutParams subtree = stop;  // 0.1 (the tuned fraction), inherited by subtrees: the same optimum and root
+  subtree.exact_stop_fraction = 0.1;
+  subtree.exact_stop_inherit = true;
+  subtree.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const BranchCutOutcome c = branchAndCut(reduction.graph(), start, subtree);
+  ASSERT_TRUE(c.optimal);
+  EXPECT_DOUBLE_EQ(c.cost, a.cost);
+  EXPECT_DOUBLE_EQ(c.root_bound, a.root_bound);
 }
 
 }  // namespace hnav::tsp::detail
