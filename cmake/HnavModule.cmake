@@ -8,7 +8,7 @@ endif()
 if(HNAV_WERROR)
   target_compile_options(hnav_options INTERFACE -Werror)
 endif()
-# A unity build (CMAKE_UNITY_BUILD, used by CI for the sanitizer suite) includes each .cpp into a batch file, so
+# A unity build (CMAKE_UNITY_BUILD, used by CI for the Release and sanitizer suites) includes each .cpp into a batch file, so
 # GCC sees classes defined in a .cpp as defined in a header and warns about their anonymous-namespace members.
 if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(hnav_options INTERFACE -Wno-subobject-linkage)

@@ -138,8 +138,9 @@ bool BenchmarkOptions::isValid(std::string* why) const {
     if (why != nullptr) *why = "greedy_weights: " + inner;
     return false;
   }
+  // With declare_noise the sigma becomes the strategy's declared_noise_m, whose range is the narrower one.
   return checkRange(starts, 1, 100000, "starts", why) &&
-         checkRange(node_noise_sigma_m, 0.0, 1e6, "node_noise_sigma_m", why);
+         checkRange(node_noise_sigma_m, 0.0, declare_noise ? 1e3 : 1e6, "node_noise_sigma_m", why);
 }
 
 std::vector<Eigen::Vector2d> benchmarkStarts(const OccupancyGrid& truth, const TopoMetricGraph& graph,

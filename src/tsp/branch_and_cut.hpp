@@ -38,10 +38,11 @@ struct BranchCutParams {
   /// then drops the combs it rejects. Off: on the tuning seeds 1–5 it took 129.8 → 144.1 s CPU on 19 instances
   /// (docs/benchmarks.md, "Stopping exact separation below the root").
   bool pool_take_filtered = false;
-  /// Below the root, a node stops running the exact separators (Padberg–Rao blossoms, path-tooth combs) for the
-  /// rest of its cutting rounds once a round that ran them raised its LP value by less than this fraction of the
-  /// remaining gap (incumbent − LP value); subtour cuts, the pool and the fast heuristic still run (default 0:
-  /// off; 0.1 with pool_take_filtered took the report seeds 56–60 from 166.2 to 194.5 s CPU, docs/benchmarks.md).
+  /// Below the root, a node stops running the exact separators (Padberg–Rao blossoms, path-tooth combs, and
+  /// the Gomory–Hu blossom fallback with them) for the rest of its cutting rounds once a round that ran them
+  /// raised its LP value by less than this fraction of the remaining gap (incumbent − LP value); subtour cuts,
+  /// the pool and the fast heuristic still run (default 0: off; 0.1 with pool_take_filtered took the report seeds
+  /// 56–60 from 166.2 to 194.5 s CPU, docs/benchmarks.md).
   double exact_stop_fraction = 0.0;
   /// ... and the node's children (and their subtrees) start with the exact separators stopped too.
   bool exact_stop_inherit = false;

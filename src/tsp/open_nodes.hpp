@@ -14,7 +14,8 @@ struct SearchNode {
   int depth = 0;
   std::vector<std::pair<int, char>> fixes;  // (column, value)
   std::vector<std::pair<int, char>> set_fixes;  // (row id of a subtour row, 0: x(δ(S)) = 2, 1: x(δ(S)) ≥ 4)
-  bool exact_stopped = false;  ///< an ancestor stopped the exact separators (BranchCutParams::exact_stop_inherit)
+  /// The exact separators are stopped here: by this node's own rounds or an ancestor's (exact_stop_inherit).
+  bool exact_stopped = false;
 };
 
 /// Open nodes: best bound first, except that the search dives into one child of the node just branched on (its LP

@@ -94,6 +94,12 @@ TEST(ExploreOptions, BenchmarkAndArtificialMaps) {
   expectRejected<BenchmarkOptions>([](auto& o) { o.tour_guided.assignment_period_s = 0; },
                                    "tour_guided: assignment_period_s");
   expectRejected<BenchmarkOptions>([](auto& o) { o.greedy_weights.alpha3 = kInfValue; }, "greedy_weights: alpha3");
+  // A declared sigma becomes the strategy's declared_noise_m (at most 1 km): refused up front, by its own name.
+  expectRejected<BenchmarkOptions>([](auto& o) { o.node_noise_sigma_m = 2000.0; }, "node_noise_sigma_m");
+  BenchmarkOptions undeclared;
+  undeclared.declare_noise = false;
+  undeclared.node_noise_sigma_m = 2000.0;
+  EXPECT_TRUE(undeclared.isValid(nullptr));
 
   const ArtificialMap m = makeArtificialMap(1, 1, 0.15);
   BenchmarkOptions bad;

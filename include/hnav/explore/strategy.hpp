@@ -92,8 +92,10 @@ struct TourGuidedOptions {
   bool defer_overdue = true;
   /// After the graph was corrected, the re-planned tour replaces the current order only when it is shorter than
   /// continuing that order on the corrected graph by this fraction of the latter (so a small gain never turns
-  /// the robot round); otherwise the current order goes on with the corrected distances. 0: always the new
-  /// tour (ch. 3.3.5 as written). Default 0.05 (tuning set, session 15: +0.4 points at σ = 0, +1.8 at σ = 1 m).
+  /// the robot round); otherwise the current order goes on with the corrected distances. 0 (with no declared
+  /// noise, declared_noise_m = 0): always the new tour (ch. 3.3.5 as written); the margin in use is
+  /// effectiveReplanMargin(), which adds replan_margin_per_noise per metre of declared noise. Default 0.05
+  /// (tuning set, session 15: +0.4 points at σ = 0, +1.8 at σ = 1 m).
   double replan_margin = 0.05;
   /// When a re-plan is due, every edge first gets the length of its path on the map as known so far (A* on
   /// the assignment grid, unknown cells free, known walls blocked) instead of the sketch's straight line, so
