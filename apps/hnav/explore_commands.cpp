@@ -120,6 +120,10 @@ void addExploreFlags(CLI::App* v, ExploreFlags& f, bool map_and_graph = true) {
                 "At each edge check, move a node whose drawn lines the map contradicts up to this many metres to "
                 "where most of them hold (0: off)")
       ->check(numberIn(0.0, 1e3))->capture_default_str();
+  v->add_option("--wall-side-radius", f.tour_guided.wall_side_radius_m,
+                "Move a node most of whose drawn lines reach it through a wall seen within this many metres (plus "
+                "the declared noise) to the side they come from (0: off)")
+      ->check(numberIn(0.0, 1e3))->capture_default_str();
   v->add_option("--declared-noise", f.tour_guided.declared_noise_m,
                 "How far off (metres, one sigma) the graph's node positions may be; the *-per-noise rules scale "
                 "with it (bench and bench-suite declare their --noise / --sigma instead)")

@@ -71,6 +71,7 @@ void bindExploreOptions(py::module_& m) {
       .field("map_metric_band_m", &T::map_metric_band_m, "Unknown counts free only this near the sketch, m (0: off)")
       .field("correction_batch_s", &T::correction_batch_s, "Edge corrections within this many s share a re-plan")
       .field("anchor_radius_m", &T::anchor_radius_m, "Move a node its lines contradict up to this far, m (0: off)")
+      .field("wall_side_radius_m", &T::wall_side_radius_m, "Move a node drawn across a seen wall back, m (0: off)")
       .field("greedy_fallback_ratio", &T::greedy_fallback_ratio, "Take greedy's pick beyond this detour ratio (0: off)")
       .field("greedy_fallback_floor_m", &T::greedy_fallback_floor_m, "The fallback measures against at least this, m")
       .finish();

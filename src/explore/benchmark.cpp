@@ -107,6 +107,7 @@ nlohmann::json BenchmarkSummary::toJson() const {
                     {"reversals", r.tsp.strategy_details.value("reversals", 0)},
                     {"revisits", r.tsp.strategy_details.value("revisits", 0)},
                     {"anchor_moves", r.tsp.strategy_details.value("anchor_moves", 0)},
+                    {"wall_side_moves", r.tsp.strategy_details.value("wall_side_moves", 0)},
                     {"corrected_edges", r.tsp.strategy_details.value("blocked_edges", nlohmann::json::array()).size() +
                                             r.tsp.strategy_details.value("lengthened_edges", nlohmann::json::array()).size()}});
   }

@@ -120,4 +120,60 @@ std::vector<Cell> anchorNodes(const GridMask& open, std::span<const Cell> drawn,
   return out;
 }
 
+namespace {
+
+// Where the straight line from `from` towards `to` (cells) first crosses a blocked cell within `reach` cells of
+// `from`, the first unblocked cell past it towards `to`; none when it crosses no wall that close or never leaves it.
+std::optional<Cell> wallSideLanding(const GridMask& blocked, Cell from, Cell to, double reach) {
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  const double length = std::hypot(dx, dy);
+  if (length < 1.0) return std::nullopt;
+  const int steps = static_cast<int>(std::ceil(2.0 * length));  // half-cell steps
+  bool crossed = false;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    const Cell c{static_cast<int>(std::lround(from.x + t * dx)), static_cast<int>(std::lround(from.y + t * dy))};
+    if (!blocked.inBounds(c)) return std::nullopt;
+    if (blocked[c]) {
+      if (t * length > reach) return std::nullopt;  // the first wall on the way is too far from the node
+      crossed = true;
+    } else if (crossed) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<Cell> wallSideCells(const GridMask& blocked, std::span<const Cell> current,
+                                std::span<const GraphEdge> drawn_edges, double radius_m, double cell_m) {
+  const int n = static_cast<int>(current.size());
+  std::vector<Cell> out(current.begin(), current.end());
+  if (!(radius_m > 0.0) || !(cell_m > 0.0)) return out;
+  std::vector<std::vector<int>> others(static_cast<std::size_t>(n));
+  for (const GraphEdge& e : drawn_edges) {
+    if (e.a < 0 || e.b < 0 || e.a >= n || e.b >= n) throw std::logic_error("wallSideCells: edge node");
+    if (e.a == e.b) continue;
+    others[static_cast<std::size_t>(e.a)].push_back(e.b);
+    others[static_cast<std::size_t>(e.b)].push_back(e.a);
+  }
+  const double reach = radius_m / cell_m;
+  for (int v = 0; v < n; ++v) {
+    const std::vector<int>& ends = others[static_cast<std::size_t>(v)];
+    if (ends.size() < 2 || !blocked.inBounds(current[v])) continue;
+    std::vector<Cell> landings;
+    for (const int u : ends) {
+      if (const auto at = wallSideLanding(blocked, current[v], current[u], reach)) landings.push_back(*at);
+    }
+    if (2 * landings.size() <= ends.size()) continue;
+    // The mean of the landings: for lines arriving from both sides along a straight wall, right across it.
+    double x = 0.0, y = 0.0;
+    for (const Cell& c : landings) x += c.x, y += c.y;
+    out[v] = {static_cast<int>(std::lround(x / static_cast<double>(landings.size()))),
+              static_cast<int>(std::lround(y / static_cast<double>(landings.size())))};
+  }
+  return out;
+}
+
 }  // namespace hnav::explore

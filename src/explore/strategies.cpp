@@ -47,6 +47,7 @@ bool TourGuidedOptions::isValid(std::string* why) const {
          (greedy_fallback_ratio == 0.0 || checkRange(greedy_fallback_ratio, 1.0, 1e6, "greedy_fallback_ratio", why)) &&
          checkRange(greedy_fallback_floor_m, 0.0, 1e6, "greedy_fallback_floor_m", why) &&
          checkRange(anchor_radius_m, 0.0, 1e3, "anchor_radius_m", why) &&
+         checkRange(wall_side_radius_m, 0.0, 1e3, "wall_side_radius_m", why) &&
          checkRange(declared_noise_m, 0.0, 1e3, "declared_noise_m", why) &&
          checkRange(replan_margin_per_noise, 0.0, 1.0, "replan_margin_per_noise", why) &&
          checkRange(detour_slack_per_noise, 0.0, 1e3, "detour_slack_per_noise", why) &&
@@ -60,6 +61,10 @@ double TourGuidedOptions::effectiveReplanMargin() const {
 
 double TourGuidedOptions::effectiveDetourSlack() const {
   return blocked_detour_slack_m + detour_slack_per_noise * declared_noise_m;
+}
+
+double TourGuidedOptions::effectiveWallSideRadius() const {
+  return wall_side_radius_m > 0.0 ? wall_side_radius_m + declared_noise_m : 0.0;
 }
 
 int GreedyFrontier::choose(const DecisionInput& input) {
@@ -139,6 +144,8 @@ void TourGuided::begin(const DecisionInput& input) {
   drawn_edges_ = graph_.edges();
   drawn_cells_ = assigner_->nodeCells();  // before the first update: the drawn positions' cells
   updateAssignment(input);
+  wall_snapped_.assign(static_cast<std::size_t>(graph_.numNodes()), false);
+  if (options_.wall_side_radius_m > 0.0) snapNodesToWallSide(input);
   start_node_ = assigner_->nodeOf(input.robot_cell);
   if (start_node_ < 0) {  // the robot's cell is cut off from every node: take the nearest by straight line
     double best = std::numeric_limits<double>::infinity();
@@ -376,6 +383,7 @@ void TourGuided::prepare(const DecisionInput& input) {
     // A moved node is a correction of the person's graph like a lengthened edge: the next re-plan (batched
     // with the edge corrections) solves the tour from where the nodes now are.
     if (options_.anchor_radius_m > 0.0 && anchorNodesOnMap(input)) correction_pending_ = true;
+    if (options_.wall_side_radius_m > 0.0 && snapNodesToWallSide(input)) correction_pending_ = true;
     if (checkBlockedEdges(input)) correction_pending_ = true;
   }
   const bool corrected =
@@ -469,6 +477,7 @@ nlohmann::json TourGuided::toJson() const {
           {"blocked_edges", blocked},
           {"lengthened_edges", corrected},
           {"anchor_moves", anchor_moves_},
+          {"wall_side_moves", wall_side_moves_},
           {"tsp_seconds", tsp_seconds_}};
 }
 

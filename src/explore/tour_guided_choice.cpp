@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "hnav/core/grid_search.hpp"
+#include "hnav/explore/node_anchor.hpp"
 
 namespace hnav::explore {
 namespace {
@@ -74,6 +75,26 @@ void TourGuided::takePassingFrontiers(const DecisionInput& input, std::vector<do
     const double onward = searcher.fieldDistance(assigner_->coarseOf(f.goal)) * res;
     if (passing_.travelled_m + f.distance_m + onward <= passing_.direct_m + options_.passing_detour_m) d[i] = aim_d;
   }
+}
+
+bool TourGuided::snapNodesToWallSide(const DecisionInput& input) {
+  GridMask blocked = assigner_->coarseTraversable(input.map);
+  for (auto& cell : blocked.data()) cell = cell ? 0 : 1;
+  const std::vector<Cell> cells = assigner_->nodeCells();
+  const std::vector<Cell> sides = wallSideCells(blocked, drawn_cells_, drawn_edges_,
+                                                options_.effectiveWallSideRadius(), assigner_->coarseResolution());
+  bool moved = false;
+  for (int v = 0; v < graph_.numNodes(); ++v) {
+    if (wall_snapped_[v] || sides[v] == drawn_cells_[v]) continue;
+    const Eigen::Vector2d at = assigner_->coarseCentre(sides[v]);
+    assigner_->moveNode(v, at);
+    graph_.setPosition(v, at);
+    wall_snapped_[v] = true;
+    ++wall_side_moves_;
+    moved = true;
+  }
+  if (moved) updateAssignment(input);
+  return moved;
 }
 
 int TourGuided::nextTarget(int current) const {

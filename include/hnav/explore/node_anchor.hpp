@@ -32,4 +32,16 @@ struct AnchorRule {
 std::vector<Cell> anchorNodes(const GridMask& open, std::span<const Cell> drawn, std::span<const Cell> current,
                               std::span<const GraphEdge> drawn_edges, const AnchorRule& rule);
 
+/// The wall-side rule (TourGuidedOptions::wall_side_radius_m): a node whose drawn lines mostly reach it through a
+/// wall already seen close to it was drawn across that wall (a hall's door node drawn into the room, a room's node
+/// into the next room). `blocked` marks the cells seen occupied (1). For each node with at least two lines, each
+/// line is followed straight from the node towards its other end (cells of `current`); it crosses a seen wall
+/// near the node when a blocked cell lies within radius_m of the node on it, and the line then comes from the
+/// first cell past that wall that is not blocked. When more than half of the node's lines cross a wall near it,
+/// the node moves to the mean of those cells (lines along a straight wall from both sides: right across it).
+/// Nodes whose lines mostly arrive unobstructed stay. Returns every node's cell (unmoved ones as given).
+/// Throws std::logic_error when an edge names an unknown node.
+std::vector<Cell> wallSideCells(const GridMask& blocked, std::span<const Cell> current,
+                                std::span<const GraphEdge> drawn_edges, double radius_m, double cell_m);
+
 }  // namespace hnav::explore

@@ -169,6 +169,12 @@ struct TourGuidedOptions {
   /// A node drawn a metre off, in a wall or the next room, goes back where its lines agree; a move counts as a
   /// correction of the graph (re-planned under correction_batch_s). 0: off.
   double anchor_radius_m = 0.0;
+  /// The wall-side rule (explore/node_anchor.hpp wallSideCells): a node with two or more drawn lines, more than
+  /// half of which reach it through a wall seen within this many metres of it (plus declared_noise_m), was drawn
+  /// across that wall, e.g. a hall's door node a metre into the room; it moves to the free side its lines come
+  /// from, once, at the first tour (walls of the first scan) or at an edge check (a move is a graph correction,
+  /// re-planned under correction_batch_s). 0: off.
+  double wall_side_radius_m = 0.0;
   /// How far off (metres, one standard deviation per coordinate) the user declares the sketch's node positions
   /// may be; 0: no noise declared. The two *_per_noise fields scale with it, so a rougher sketch makes the
   /// strategy trust what a node's misplacement alone explains less: with 0 they change nothing.
@@ -186,6 +192,8 @@ struct TourGuidedOptions {
   double effectiveReplanMargin() const;
   /// blocked_detour_slack_m + detour_slack_per_noise · declared_noise_m.
   double effectiveDetourSlack() const;
+  /// wall_side_radius_m + declared_noise_m when the rule is on, else 0.
+  double effectiveWallSideRadius() const;
 
   /// True when every field is in range (weights and tour valid, periods and resolution > 0, detour factor ≥ 1,
   /// not both map_metric and map_shortcuts); otherwise false with the reason in *why. TourGuided's constructor throws InputError when false.
@@ -224,6 +232,8 @@ class TourGuided final : public ExplorationStrategy {
   const std::vector<std::pair<int, int>>& lengthenedEdges() const noexcept { return corrected_; }
   /// Node moves made by anchor_radius_m so far.
   int anchorMoves() const noexcept { return anchor_moves_; }
+  /// Node moves made by wall_side_radius_m so far.
+  int wallSideMoves() const noexcept { return wall_side_moves_; }
   /// Total TSP time (initial solve and re-plans), seconds.
   double tspSeconds() const noexcept { return tsp_seconds_; }
   int startNode() const noexcept { return start_node_; }
@@ -233,6 +243,7 @@ class TourGuided final : public ExplorationStrategy {
   void planFirstTourOnReference(const DecisionInput& input);
   bool checkBlockedEdges(const DecisionInput& input);
   bool anchorNodesOnMap(const DecisionInput& input);
+  bool snapNodesToWallSide(const DecisionInput& input);
   TopoMetricGraph planningGraph() const;
   GridSearcher observedFreeSearcher(const LogOddsMap& map) const;
   GridMask metricMask(const LogOddsMap& map) const;
@@ -273,6 +284,8 @@ class TourGuided final : public ExplorationStrategy {
   std::vector<GraphEdge> drawn_edges_;  // the person's lines as given (anchor_radius_m)
   std::vector<Cell> drawn_cells_;       // coarse cell of each node's drawn position (anchor_radius_m)
   int anchor_moves_ = 0;                // node moves made by anchor_radius_m
+  std::vector<bool> wall_snapped_;      // per node: moved by wall_side_radius_m (each node moves once)
+  int wall_side_moves_ = 0;
   struct PassingLeg {
     int aim_node = -1;       // the node of the frontier the tour picked (passing_detour_m)
     double direct_m = 0.0;   // way from where the robot stood when it first picked that node, metres
