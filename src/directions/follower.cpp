@@ -243,12 +243,13 @@ bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in,
   if (in.start_frame == StartFrame::kCardinal) {
     target = (90.0 - 45.0 * in.start_cardinal) * kDeg;
   } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
-    // "Along S towards X": the shared rule says which way along the start street meets X.
-    const int side = startCrossStreetSide(map, route, in.start_cue_street, recipient);
+    // "Along S towards X" ("away from X"): the shared rule says which way along the start street meets X.
+    int side = startCrossStreetSide(map, route, in.start_cue_street, recipient);
     if (side == 0) {
       result.reason = "the street the start heads for gives no direction";
       return false;
     }
+    if (in.start_side == StartSide::kBehind) side = -side;
     target = side > 0 ? route.points[0].heading_out : normalizeAngle(route.points[0].heading_out + kPi);
   } else {
     if (in.start_frame != StartFrame::kLandmark && in.anchor_landmark < 0) {
@@ -260,10 +261,12 @@ bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in,
     const Eigen::Vector2d d = p - route.start;
     target = std::atan2(d.y(), d.x());
     if (in.start_frame == StartFrame::kLandmark) {
-      // Beside: the heading a quarter turn from the landmark; behind: away from it.
-      const double turn = in.start_side == StartSide::kLeft ? -kPi / 2 : in.start_side == StartSide::kRight ? kPi / 2
-                          : in.start_side == StartSide::kBehind                                       ? kPi
-                                                                                                       : 0.0;
+      // Beside: the heading a quarter turn from the landmark; ahead to one side: an eighth; behind: away from it.
+      double turn = 0.0;
+      if (in.start_side == StartSide::kLeft || in.start_side == StartSide::kRight) turn = kPi / 2;
+      if (in.start_side == StartSide::kAheadLeft || in.start_side == StartSide::kAheadRight) turn = kPi / 4;
+      if (in.start_side == StartSide::kLeft || in.start_side == StartSide::kAheadLeft) turn = -turn;
+      if (in.start_side == StartSide::kBehind) turn = kPi;
       target = normalizeAngle(target + turn);
     }
   }

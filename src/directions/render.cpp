@@ -143,15 +143,19 @@ class Renderer {
       const std::string l = landmarkPhrase(map_.landmarks()[in.start_landmark]);
       if (in.start_side == StartSide::kLeft || in.start_side == StartSide::kRight) {
         parts.push_back(simple("start_beside", "{L}", l, used, "{side}", in.start_side == StartSide::kLeft ? "left" : "right"));
+      } else if (in.start_side == StartSide::kAheadLeft || in.start_side == StartSide::kAheadRight) {
+        parts.push_back(simple("start_ahead_side", "{L}", l, used, "{side}", in.start_side == StartSide::kAheadLeft ? "left" : "right"));
       } else {
         parts.push_back(simple(in.start_side == StartSide::kBehind ? "start_away" : "start_landmark", "{L}", l, used));
       }
     } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
       const std::string x = map_.streets()[in.start_cue_street].name;
       const bool end = in.start_cue == StartCue::kStreetEnd;  // "… towards X, at the end of the street"
-      parts.push_back(in.start_street < 0 ? simple(end ? "start_towards_end" : "start_towards_street", "{X}", x, used)
-                                          : simple(end ? "start_along_to_end" : "start_along_towards", "{S}",
-                                                   map_.streets()[in.start_street].name, used, "{X}", x));
+      const bool away = in.start_side == StartSide::kBehind;   // "… away from X"
+      const char* lone = away ? "start_away_street" : end ? "start_towards_end" : "start_towards_street";
+      const char* along = away ? "start_along_away" : end ? "start_along_to_end" : "start_along_towards";
+      parts.push_back(in.start_street < 0 ? simple(lone, "{X}", x, used)
+                                          : simple(along, "{S}", map_.streets()[in.start_street].name, used, "{X}", x));
     } else if (in.start_frame == StartFrame::kStreet) {
       parts.push_back(simple("start_street", "{S}", map_.streets()[in.start_street].name, used));
     }

@@ -1,7 +1,8 @@
 // Starts a stranger can set off by without a compass (describe.hpp, giveStartByCue, StartCueOptions): along the
 // start street towards a named street in sight ahead, a landmark ahead, beside or behind, a landmark at the first
-// turn, the street where the start street ends or a cross street further along it, seen along a straight street;
-// a compass direction only where none exists. Every distance is the recipient's (RecipientOptions).
+// turn, the street where the start street ends or a cross street further along it, seen along a straight street,
+// a street in sight behind (walk away from it), a landmark ahead to one side; a compass direction only where none
+// exists. Every distance is the recipient's (RecipientOptions).
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,7 @@ bool StartCueOptions::isValid(std::string* why) const {
     return false;
   }
   if (!checkRange(turn_landmark_cone_deg, 0.0, 80.0, "turn_landmark_cone_deg", why)) return false;
+  if (!checkRange(ahead_side_max_deg, 0.0, 75.0, "ahead_side_max_deg", why)) return false;
   if (!checkRange(min_saliency, 0.0, 1.0, "min_saliency", why)) return false;
   return checkRange(sight_margin_m, 0.0, 100.0, "sight_margin_m", why);
 }
@@ -321,6 +323,43 @@ std::optional<Instruction> startCue(const WalkingMap& map, const Route& route, c
     for (const int x : s.streets) {
       if (usable(x)) return streetCue(x, StartCue::kStreetFar);
     }
+  }
+  // (8) Away from a named street in sight the other way along the start way (the stranger's sure walk that way
+  // meets it, the route's way does not, even seen generously), the nearest first.
+  if (on_edge) {
+    const CueWalks back = cueWalks(map, route, r, c, o.sight_margin_m, true);
+    for (const CueStop& s : back.ahead) {
+      for (const int x : s.streets) {
+        if (cueNameSaid(said, cueStreetName(map, x)) || startCrossStreetSide(map, route, x, r, o.sight_margin_m) != -1) {
+          continue;
+        }
+        Instruction away = streetCue(x, StartCue::kStreetBehind);
+        away.start_side = StartSide::kBehind;
+        return away;
+      }
+    }
+  }
+  // (9) A landmark in sight ahead to one side (within its own visibility_m too): the most salient.
+  int side_landmark = -1;
+  double side_off = 0.0;
+  for (int l = 0; l < static_cast<int>(lms.size()); ++l) {
+    if (lms[l].saliency < o.min_saliency || cueNameSaid(said, lms[l].name)) continue;
+    const Eigen::Vector2d v = lms[l].position - route.start;
+    const double d = v.norm(), off = angleDifference(h, std::atan2(v.y(), v.x()));
+    // Off to one side it is seen only within its own visibility (a shop is not spotted 150 m off at 50°).
+    if (d < o.landmark_min_m || d > std::min(r.visible_target_m, lms[l].visibility_m) ||
+        std::abs(off) <= o.landmark_cone_deg * kCueRadPerDeg ||
+        std::abs(off) > o.ahead_side_max_deg * kCueRadPerDeg) {
+      continue;
+    }
+    if (side_landmark < 0 || lms[l].saliency > lms[side_landmark].saliency) side_landmark = l, side_off = off;
+  }
+  if (side_landmark >= 0) {
+    cue.start_frame = StartFrame::kLandmark;
+    cue.start_cue = StartCue::kLandmarkAheadSide;
+    cue.start_landmark = side_landmark;
+    cue.start_side = side_off > 0.0 ? StartSide::kAheadLeft : StartSide::kAheadRight;
+    return cue;
   }
   return std::nullopt;
 }

@@ -93,11 +93,12 @@ StrangerStartWay StrangerStart::direction(const Instruction& in) const {
     target = (90.0 - 45.0 * in.start_cardinal) * kPerDegree;
   } else if (in.start_frame == StartFrame::kStreet && in.start_cue_street >= 0) {
     if (in.start_street >= 0 && streetOf(e) != in.start_street) return {.failure = "the start is not on the street named"};
-    // "Along S towards X": the way along the street that sees X, the other way not.
+    // "Along S towards X": the way along the street that sees X, the other way not; "away from X": the other.
     const bool to_ahead = seesStreetAlong(se.to, e, se.length_m - s, in.start_cue_street);
     const bool from_ahead = seesStreetAlong(se.from, e, s, in.start_cue_street);
     if (to_ahead == from_ahead) return {.failure = "the street the start heads for is in sight both ways or neither"};
-    target = towards_to + (to_ahead ? 0.0 : kHalfTurn);
+    const bool away = in.start_side == StartSide::kBehind;
+    target = towards_to + (to_ahead != away ? 0.0 : kHalfTurn);
   } else {
     int l = in.start_frame == StartFrame::kLandmark ? in.start_landmark : -1;
     if (in.start_frame == StartFrame::kStreet) {
@@ -108,12 +109,19 @@ StrangerStartWay StrangerStart::direction(const Instruction& in) const {
     if (!targetInSight(route_.start, l)) return {.failure = "the start landmark is out of sight"};
     target = headingOf(map_.landmarks()[l].position - route_.start);
     if (in.start_frame == StartFrame::kLandmark && in.start_side != StartSide::kAhead) {
-      // Beside: close, the heading a quarter turn from it; behind: the heading away from it.
-      if (in.start_side != StartSide::kBehind &&
-          (map_.landmarks()[l].position - route_.start).norm() > o_.landmark_cue_m + 0.5) {
+      // Beside: close, the heading a quarter turn from it; ahead to one side: an eighth turn from it (in sight at
+      // any distance); behind: the heading away from it.
+      const bool beside = in.start_side == StartSide::kLeft || in.start_side == StartSide::kRight;
+      if (beside && (map_.landmarks()[l].position - route_.start).norm() > o_.landmark_cue_m + 0.5) {
         return {.failure = "the landmark said beside the start is not close by"};
       }
-      target += in.start_side == StartSide::kLeft ? -kHalfTurn / 2 : in.start_side == StartSide::kRight ? kHalfTurn / 2 : kHalfTurn;
+      switch (in.start_side) {
+        case StartSide::kLeft: target -= kHalfTurn / 2; break;
+        case StartSide::kRight: target += kHalfTurn / 2; break;
+        case StartSide::kAheadLeft: target -= kHalfTurn / 4; break;
+        case StartSide::kAheadRight: target += kHalfTurn / 4; break;
+        default: target += kHalfTurn; break;
+      }
     }
   }
   const bool to_end = std::abs(wrap(target - towards_to)) < std::abs(wrap(target - towards_to - kHalfTurn));

@@ -138,9 +138,15 @@ TEST(StartCueSight, ALandmarkAtTheFirstTurnGivesTheDirection) {
   EXPECT_EQ(cue->start_landmark, 0);
   ins[0] = *cue;
   expectBothFollow(map, route, ins);
-  // With no turn near it (the route goes straight on to Mill Lane), the church is no start cue.
+  // With no turn near it (the route goes straight on to Mill Lane), the church cues no turn: it is only the
+  // landmark ahead to one side (session 16), and both followers set off by it.
   const Route north = planRoute(map, Eigen::Vector2d(0.0, 90.0), Eigen::Vector2d(0.0, 280.0));
-  EXPECT_FALSE(startCue(map, north, northAlong()).has_value());
+  std::vector<Instruction> on = northAlong();
+  const std::optional<Instruction> side = startCue(map, north, on);
+  ASSERT_TRUE(side.has_value());
+  EXPECT_EQ(side->start_cue, StartCue::kLandmarkAheadSide) << side->toJson().dump();
+  on[0] = *side;
+  expectBothFollow(map, north, on);
 }
 
 TEST(StartCueSight, BadStartCueOptionsAreRefusedWithTheirName) {

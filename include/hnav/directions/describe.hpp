@@ -113,7 +113,11 @@ std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in)
 /// ("towards L", where the first instruction turns); (6) towards the street or square where the start street ends,
 /// any distance, when the street is straight enough to see along to it (RecipientOptions::street_sight_offset_m:
 /// "… towards X, at the end of the street"); (7) towards the first named cross street further ahead on such a
-/// straight stretch, where the route follows the start street to it. A compass direction only where none exists.
+/// straight stretch, where the route follows the start street to it; (8) away from a named street in sight the
+/// other way along the start way and not the way the route goes ("Walk away from X first", for park
+/// paths and footways that meet no named street ahead); (9) a landmark in sight ahead but to one side, between
+/// landmark_cone_deg and ahead_side_max_deg off the heading ("Set off with L ahead on your left"). A compass
+/// direction only where none exists.
 /// Every distance of a cue is the recipient's (how far a street or landmark is in sight, how close a landmark beside
 /// must be, where a sidewalk is its street): giveStartByCue takes the RecipientOptions the description is for, so
 /// that the strict follower executes every cue offered.
@@ -127,6 +131,11 @@ struct StartCueOptions {
   /// off the heading (defaults 50° and 130°).
   double beside_min_deg = 50.0;
   double beside_max_deg = 130.0;  ///< the farthest a beside landmark may be from the heading (default 130°)
+  /// "With L ahead on your left": a landmark landmark_min_m … RecipientOptions::visible_target_m (and its own
+  /// Landmark::visibility_m) from the start,
+  /// more than landmark_cone_deg and at most this far off the heading (default 60°; the stranger heads 45° to the
+  /// side of it, so it is never told a direction near the perpendicular, where the two ways are hard to tell).
+  double ahead_side_max_deg = 60.0;
   /// A landmark at the first turn: within RecipientOptions::landmark_cue_m of the first decision point where the
   /// description turns, and within this angle of the heading seen from the start (default 45°).
   double turn_landmark_cone_deg = 45.0;

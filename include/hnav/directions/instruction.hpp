@@ -51,8 +51,9 @@ enum class TurnFrame : std::uint8_t {
 enum class StartFrame : std::uint8_t { kNone, kCardinal, kLandmark, kStreet };
 
 /// Where the start landmark lies as the walk sets off (start frame kLandmark): "towards L", "with L on your left /
-/// right", "away from L" (giveStartByCue).
-enum class StartSide : std::uint8_t { kAhead, kLeft, kRight, kBehind };
+/// right", "away from L", "with L ahead on your left / right" (half-way between ahead and beside; giveStartByCue).
+/// With start frame kStreet and a cue street, kBehind says "away from X" (the street seen behind), else kAhead.
+enum class StartSide : std::uint8_t { kAhead, kLeft, kRight, kBehind, kAheadLeft, kAheadRight };
 
 /// Which start cue giveStartByCue put in place of a compass start (StartCueOptions, describe.hpp); kNone: the
 /// start frame is the MDP action's own.
@@ -64,7 +65,9 @@ enum class StartCue : std::uint8_t {
   kLandmarkBehind,  ///< away from a landmark behind
   kTurnLandmark,    ///< towards a landmark at the first turn
   kStreetEnd,       ///< towards the street or square where the start street ends, seen along it
-  kStreetFar        ///< towards a named cross street further ahead, seen along a straight start street
+  kStreetFar,       ///< towards a named cross street further ahead, seen along a straight start street
+  kStreetBehind,    ///< away from a named street in sight behind along the start way
+  kLandmarkAheadSide  ///< with a landmark ahead on the left / right
 };
 
 /// The slots of one instruction. Indices refer to the route's decision points, the map's streets and landmarks.
@@ -85,8 +88,9 @@ struct Instruction {
   int start_landmark = -1;     ///< start frame kLandmark: "head towards"
   int start_street = -1;       ///< start frame kStreet
   StartSide start_side = StartSide::kAhead;  ///< start frame kLandmark: where start_landmark lies
-  /// Start frame kStreet: "… towards <street>", the next named street meeting the start street ahead
-  /// (giveStartByCue); −1: none (the landmark walked to gives the direction).
+  /// Start frame kStreet: "… towards <street>", the next named street meeting the start street ahead, or with
+  /// start_side kBehind "… away from <street>", one met behind (giveStartByCue); −1: none (the landmark walked to
+  /// gives the direction).
   int start_cue_street = -1;
   StartCue start_cue = StartCue::kNone;  ///< the cue giveStartByCue gave (start frame kStreet / kLandmark)
   /// Where several branches fit the turn told at `to`: +1 the sharpest of them, −1 the least sharp ("turn right,
