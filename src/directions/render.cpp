@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "directions/render_fold.hpp"
 #include "directions/render_templates.hpp"
 #include "directions/route_analysis.hpp"
 #include "hnav/directions/describe.hpp"
@@ -437,6 +438,7 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
     description.sentences.push_back(std::move(best_text));
     description.templates.push_back(std::move(best_used));
   }
+  foldLoneStraights(description, goal);
 }
 
 }  // namespace hnav::directions
