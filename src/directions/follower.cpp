@@ -261,11 +261,16 @@ bool startWalk(const WalkingMap& map, const Route& route, const Instruction& in,
     const Eigen::Vector2d d = p - route.start;
     target = std::atan2(d.y(), d.x());
     if (in.start_frame == StartFrame::kLandmark) {
-      // Beside: the heading a quarter turn from the landmark; ahead to one side: an eighth; behind: away from it.
+      // Beside: the heading a quarter turn from the landmark; ahead / behind to one side: an eighth / three
+      // eighths; behind: away from it.
       double turn = 0.0;
       if (in.start_side == StartSide::kLeft || in.start_side == StartSide::kRight) turn = kPi / 2;
       if (in.start_side == StartSide::kAheadLeft || in.start_side == StartSide::kAheadRight) turn = kPi / 4;
-      if (in.start_side == StartSide::kLeft || in.start_side == StartSide::kAheadLeft) turn = -turn;
+      if (in.start_side == StartSide::kBehindLeft || in.start_side == StartSide::kBehindRight) turn = 3 * kPi / 4;
+      if (in.start_side == StartSide::kLeft || in.start_side == StartSide::kAheadLeft ||
+          in.start_side == StartSide::kBehindLeft) {
+        turn = -turn;
+      }
       if (in.start_side == StartSide::kBehind) turn = kPi;
       target = normalizeAngle(target + turn);
     }

@@ -117,7 +117,8 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
   if (!d.instructions.empty()) {
     const Instruction& first = d.instructions.front();
     static constexpr const char* kSideNames[] = {"landmark ahead", "landmark beside", "landmark beside", "landmark behind",
-                                                "landmark ahead to one side", "landmark ahead to one side"};
+                                                "landmark ahead to one side", "landmark ahead to one side",
+                                                "landmark behind to one side", "landmark behind to one side"};
     const char* start = "none";
     if (first.start_frame == StartFrame::kCardinal) start = "cardinal";
     if (first.start_frame == StartFrame::kLandmark) start = kSideNames[static_cast<int>(first.start_side)];

@@ -50,7 +50,8 @@ std::string_view startCueName(StartCue c) {
                                            "street towards its end",
                                            "street towards a street further on",
                                            "street away from a street behind",
-                                           "landmark ahead to one side"};
+                                           "landmark ahead to one side",
+                                           "landmark behind to one side"};
   return k[static_cast<int>(c)];
 }
 
@@ -88,7 +89,8 @@ nlohmann::json Instruction::toJson() const {
   if (start_cue_street >= 0) j["start_cue_street"] = start_cue_street;
   if (start_cue != StartCue::kNone) j["start_cue"] = startCueName(start_cue);
   if (start_frame != StartFrame::kCardinal && start_side != StartSide::kAhead) {
-    static constexpr std::string_view kSides[] = {"ahead", "left", "right", "behind", "ahead left", "ahead right"};
+    static constexpr std::string_view kSides[] = {"ahead", "left", "right", "behind", "ahead left", "ahead right",
+                                                  "behind left", "behind right"};
     j["start_side"] = kSides[static_cast<int>(start_side)];
   }
   if (passing_landmark >= 0) j["passing_landmark"] = passing_landmark, j["passing_side"] = passing_side;

@@ -146,6 +146,8 @@ class Renderer {
         parts.push_back(simple("start_beside", "{L}", l, used, "{side}", in.start_side == StartSide::kLeft ? "left" : "right"));
       } else if (in.start_side == StartSide::kAheadLeft || in.start_side == StartSide::kAheadRight) {
         parts.push_back(simple("start_ahead_side", "{L}", l, used, "{side}", in.start_side == StartSide::kAheadLeft ? "left" : "right"));
+      } else if (in.start_side == StartSide::kBehindLeft || in.start_side == StartSide::kBehindRight) {
+        parts.push_back(simple("start_behind_side", "{L}", l, used, "{side}", in.start_side == StartSide::kBehindLeft ? "left" : "right"));
       } else {
         parts.push_back(simple(in.start_side == StartSide::kBehind ? "start_away" : "start_landmark", "{L}", l, used));
       }

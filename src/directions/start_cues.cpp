@@ -1,8 +1,8 @@
 // Starts a stranger can set off by without a compass (describe.hpp, giveStartByCue, StartCueOptions): along the
 // start street towards a named street in sight ahead, a landmark ahead, beside or behind, a landmark at the first
 // turn, the street where the start street ends or a cross street further along it, seen along a straight street,
-// a street in sight behind (walk away from it), a landmark ahead to one side; a compass direction only where none
-// exists. Every distance is the recipient's (RecipientOptions).
+// a street in sight behind (walk away from it), a landmark ahead or behind to one side; a compass direction only
+// where none exists. Every distance is the recipient's (RecipientOptions).
 
 #include <algorithm>
 #include <cmath>
@@ -339,26 +339,30 @@ std::optional<Instruction> startCue(const WalkingMap& map, const Route& route, c
       }
     }
   }
-  // (9) A landmark in sight ahead to one side (within its own visibility_m too): the most salient.
-  int side_landmark = -1;
-  double side_off = 0.0;
+  // (9) A landmark in sight ahead to one side (within its own visibility_m too), else (10) behind to one side (as
+  // far off straight behind): the most salient.
+  int side_landmark[2] = {-1, -1};
+  double side_off[2] = {0.0, 0.0};
   for (int l = 0; l < static_cast<int>(lms.size()); ++l) {
     if (lms[l].saliency < o.min_saliency || cueNameSaid(said, lms[l].name)) continue;
     const Eigen::Vector2d v = lms[l].position - route.start;
     const double d = v.norm(), off = angleDifference(h, std::atan2(v.y(), v.x()));
     // Off to one side it is seen only within its own visibility (a shop is not spotted 150 m off at 50°).
-    if (d < o.landmark_min_m || d > std::min(r.visible_target_m, lms[l].visibility_m) ||
-        std::abs(off) <= o.landmark_cone_deg * kCueRadPerDeg ||
-        std::abs(off) > o.ahead_side_max_deg * kCueRadPerDeg) {
-      continue;
-    }
-    if (side_landmark < 0 || lms[l].saliency > lms[side_landmark].saliency) side_landmark = l, side_off = off;
+    if (d < o.landmark_min_m || d > std::min(r.visible_target_m, lms[l].visibility_m)) continue;
+    const bool behind = std::abs(off) > std::numbers::pi / 2;
+    const double from_axis = behind ? std::numbers::pi - std::abs(off) : std::abs(off);
+    if (from_axis <= o.landmark_cone_deg * kCueRadPerDeg || from_axis > o.ahead_side_max_deg * kCueRadPerDeg) continue;
+    const int k = behind ? 1 : 0;
+    if (side_landmark[k] < 0 || lms[l].saliency > lms[side_landmark[k]].saliency) side_landmark[k] = l, side_off[k] = off;
   }
-  if (side_landmark >= 0) {
+  for (int k = 0; k < 2; ++k) {
+    if (side_landmark[k] < 0) continue;
+    const bool left = side_off[k] > 0.0;
     cue.start_frame = StartFrame::kLandmark;
-    cue.start_cue = StartCue::kLandmarkAheadSide;
-    cue.start_landmark = side_landmark;
-    cue.start_side = side_off > 0.0 ? StartSide::kAheadLeft : StartSide::kAheadRight;
+    cue.start_cue = k == 0 ? StartCue::kLandmarkAheadSide : StartCue::kLandmarkBehindSide;
+    cue.start_landmark = side_landmark[k];
+    cue.start_side = k == 0 ? (left ? StartSide::kAheadLeft : StartSide::kAheadRight)
+                            : (left ? StartSide::kBehindLeft : StartSide::kBehindRight);
     return cue;
   }
   return std::nullopt;

@@ -109,8 +109,8 @@ StrangerStartWay StrangerStart::direction(const Instruction& in) const {
     if (!targetInSight(route_.start, l)) return {.failure = "the start landmark is out of sight"};
     target = headingOf(map_.landmarks()[l].position - route_.start);
     if (in.start_frame == StartFrame::kLandmark && in.start_side != StartSide::kAhead) {
-      // Beside: close, the heading a quarter turn from it; ahead to one side: an eighth turn from it (in sight at
-      // any distance); behind: the heading away from it.
+      // Beside: close, the heading a quarter turn from it; ahead or behind to one side: an eighth or three eighths
+      // of a turn from it (in sight at any distance); behind: the heading away from it.
       const bool beside = in.start_side == StartSide::kLeft || in.start_side == StartSide::kRight;
       if (beside && (map_.landmarks()[l].position - route_.start).norm() > o_.landmark_cue_m + 0.5) {
         return {.failure = "the landmark said beside the start is not close by"};
@@ -120,6 +120,8 @@ StrangerStartWay StrangerStart::direction(const Instruction& in) const {
         case StartSide::kRight: target += kHalfTurn / 2; break;
         case StartSide::kAheadLeft: target -= kHalfTurn / 4; break;
         case StartSide::kAheadRight: target += kHalfTurn / 4; break;
+        case StartSide::kBehindLeft: target -= 3 * kHalfTurn / 4; break;
+        case StartSide::kBehindRight: target += 3 * kHalfTurn / 4; break;
         default: target += kHalfTurn; break;
       }
     }

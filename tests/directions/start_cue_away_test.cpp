@@ -1,6 +1,6 @@
 // Start cues for ways that meet no named street ahead (issue 16, session 16): away from a named street seen behind
-// along the start way, and a landmark in sight ahead to one side — each executed by both followers, neither offered
-// where the stranger could not resolve it, and told the wrong way both followers miss the goal.
+// along the start way, and a landmark in sight ahead or behind to one side — each executed by both followers, none
+// offered where the stranger could not resolve it, and told the wrong way both followers miss the goal.
 
 #include <gtest/gtest.h>
 
@@ -116,6 +116,25 @@ TEST(StartCueAway, ALandmarkAheadToOneSideGivesTheDirection) {
   left[0].start_side = StartSide::kAheadLeft;
   EXPECT_FALSE(strictReaches(map, route, left));
   EXPECT_FALSE(sharedReaches(map, route, left));
+}
+
+TEST(StartCueAway, ALandmarkBehindToOneSideGivesTheDirection) {
+  // From (0, 40) the fountain at (50, −10) is 71 m off, 135° to the right of the heading north.
+  const WalkingMap map = parkPath(false, false, {fountainAt({50.0, -10.0})});
+  const Route route = parkRoute(map);
+  std::vector<Instruction> ins = test::northThenTurn(TurnDirection::kRight);
+  ASSERT_TRUE(giveStartByCue(map, route, ins));
+  EXPECT_EQ(ins[0].start_cue, StartCue::kLandmarkBehindSide) << ins[0].toJson().dump();
+  EXPECT_EQ(ins[0].start_side, StartSide::kBehindRight);
+  EXPECT_TRUE(strictReaches(map, route, ins));
+  EXPECT_TRUE(sharedReaches(map, route, ins));
+  const std::string s = firstSentence(map, route, ins);
+  EXPECT_NE(s.find("Neptune Fountain behind you"), std::string::npos) << s;
+  // Told it is ahead on the right instead, both followers set off south, the wrong way.
+  std::vector<Instruction> ahead = ins;
+  ahead[0].start_side = StartSide::kAheadRight;
+  EXPECT_FALSE(strictReaches(map, route, ahead));
+  EXPECT_FALSE(sharedReaches(map, route, ahead));
 }
 
 TEST(StartCueAway, ALandmarkNearThePerpendicularOrOutOfItsOwnSightIsNoCue) {

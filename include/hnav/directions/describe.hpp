@@ -116,8 +116,8 @@ std::vector<std::string> namesSaid(const WalkingMap& map, const Instruction& in)
 /// straight stretch, where the route follows the start street to it; (8) away from a named street in sight the
 /// other way along the start way and not the way the route goes ("Walk away from X first", for park
 /// paths and footways that meet no named street ahead); (9) a landmark in sight ahead but to one side, between
-/// landmark_cone_deg and ahead_side_max_deg off the heading ("Set off with L ahead on your left"). A compass
-/// direction only where none exists.
+/// landmark_cone_deg and ahead_side_max_deg off the heading ("Set off with L ahead on your left"); (10) one as far
+/// off straight behind ("Set off with L behind you on your right"). A compass direction only where none exists.
 /// Every distance of a cue is the recipient's (how far a street or landmark is in sight, how close a landmark beside
 /// must be, where a sidewalk is its street): giveStartByCue takes the RecipientOptions the description is for, so
 /// that the strict follower executes every cue offered.
@@ -134,7 +134,8 @@ struct StartCueOptions {
   /// "With L ahead on your left": a landmark landmark_min_m … RecipientOptions::visible_target_m (and its own
   /// Landmark::visibility_m) from the start,
   /// more than landmark_cone_deg and at most this far off the heading (default 60°; the stranger heads 45° to the
-  /// side of it, so it is never told a direction near the perpendicular, where the two ways are hard to tell).
+  /// side of it, so it is never told a direction near the perpendicular, where the two ways are hard to tell); the
+  /// same angles off straight behind for "with L behind you on your left".
   double ahead_side_max_deg = 60.0;
   /// A landmark at the first turn: within RecipientOptions::landmark_cue_m of the first decision point where the
   /// description turns, and within this angle of the heading seen from the start (default 45°).

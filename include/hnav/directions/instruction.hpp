@@ -51,9 +51,10 @@ enum class TurnFrame : std::uint8_t {
 enum class StartFrame : std::uint8_t { kNone, kCardinal, kLandmark, kStreet };
 
 /// Where the start landmark lies as the walk sets off (start frame kLandmark): "towards L", "with L on your left /
-/// right", "away from L", "with L ahead on your left / right" (half-way between ahead and beside; giveStartByCue).
+/// right", "away from L", "with L ahead on your left / right" (half-way between ahead and beside), "with L behind
+/// you on your left / right" (half-way between beside and behind; giveStartByCue).
 /// With start frame kStreet and a cue street, kBehind says "away from X" (the street seen behind), else kAhead.
-enum class StartSide : std::uint8_t { kAhead, kLeft, kRight, kBehind, kAheadLeft, kAheadRight };
+enum class StartSide : std::uint8_t { kAhead, kLeft, kRight, kBehind, kAheadLeft, kAheadRight, kBehindLeft, kBehindRight };
 
 /// Which start cue giveStartByCue put in place of a compass start (StartCueOptions, describe.hpp); kNone: the
 /// start frame is the MDP action's own.
@@ -67,7 +68,8 @@ enum class StartCue : std::uint8_t {
   kStreetEnd,       ///< towards the street or square where the start street ends, seen along it
   kStreetFar,       ///< towards a named cross street further ahead, seen along a straight start street
   kStreetBehind,    ///< away from a named street in sight behind along the start way
-  kLandmarkAheadSide  ///< with a landmark ahead on the left / right
+  kLandmarkAheadSide,  ///< with a landmark ahead on the left / right
+  kLandmarkBehindSide  ///< with a landmark behind on the left / right
 };
 
 /// The slots of one instruction. Indices refer to the route's decision points, the map's streets and landmarks.
