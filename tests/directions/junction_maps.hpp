@@ -1,8 +1,9 @@
 #pragma once
 // Helpers of the tests on small hand-built junctions (side_pick_test.cpp, ordinal_way_test.cpp, text_rules_test.cpp,
-// the start cue tests).
+// the start cue tests, the straight-on run and fold tests).
 
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,27 @@ inline StreetEdge edge(int from, int to, int street, std::vector<Eigen::Vector2d
   e.category = StreetCategory::kResidential;
   e.polyline = std::move(polyline);
   return e;
+}
+
+/// Main Street runs north from (0, −150) to (0, 450) through four junctions at y = 0, 100, 200, 300, each with a
+/// named side street 150 m east and west ("First Street" … "Fourth Street"); `landmarks`: the map's.
+inline WalkingMap mainStreetWithSideStreets(std::vector<Landmark> landmarks = {}) {
+  std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 450.0}};
+  std::vector<StreetEdge> edges;
+  std::vector<Street> streets = {{"Main Street", 600.0, StreetCategory::kResidential, 0.6}};
+  static const char* const kSideNames[] = {"First", "Second", "Third", "Fourth"};
+  int previous = 0;
+  for (int j = 0; j < 4; ++j) {
+    const double y = 100.0 * j;
+    const int centre = static_cast<int>(nodes.size());
+    nodes.insert(nodes.end(), {{0.0, y}, {-150.0, y}, {150.0, y}});
+    streets.push_back({std::string(kSideNames[j]) + " Street", 300.0, StreetCategory::kResidential, 0.4});
+    const int side = static_cast<int>(streets.size()) - 1;
+    edges.insert(edges.end(), {edge(previous, centre, 0), edge(centre, centre + 1, side), edge(centre, centre + 2, side)});
+    previous = centre;
+  }
+  edges.push_back(edge(previous, 1, 0));
+  return WalkingMap::fromParts(nodes, edges, streets, std::move(landmarks));
 }
 
 /// The closing instruction from decision point `from` to the goal right after it.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hnav/directions/describe.hpp"
@@ -98,43 +99,38 @@ TEST(StartCueAway, AStreetSeenBothWaysIsNoCue) {
   EXPECT_FALSE(sharedReaches(map, route, ins));
 }
 
-TEST(StartCueAway, ALandmarkAheadToOneSideGivesTheDirection) {
-  // From (0, 40) the fountain at (50, 90) is 71 m off, 45° to the right of the heading north.
-  const WalkingMap map = parkPath(false, false, {fountainAt({50.0, 90.0})});
+// The fountain at `at` (start at (0, 40), heading north) gives the start cue `cue` with `side`, said with `phrase`;
+// both followers set off by it, and told `wrong` instead neither gets there.
+void expectSideCue(Eigen::Vector2d at, StartCue cue, StartSide side, const std::string& phrase, StartSide wrong) {
+  const WalkingMap map = parkPath(false, false, {fountainAt(at)});
   const Route route = parkRoute(map);
   std::vector<Instruction> ins = test::northThenTurn(TurnDirection::kRight);
   ASSERT_TRUE(giveStartByCue(map, route, ins));
-  EXPECT_EQ(ins[0].start_cue, StartCue::kLandmarkAheadSide) << ins[0].toJson().dump();
-  EXPECT_EQ(ins[0].start_side, StartSide::kAheadRight);
+  EXPECT_EQ(ins[0].start_cue, cue) << ins[0].toJson().dump();
+  EXPECT_EQ(ins[0].start_side, side);
   EXPECT_TRUE(strictReaches(map, route, ins));
   EXPECT_TRUE(sharedReaches(map, route, ins));
   const std::string s = firstSentence(map, route, ins);
-  EXPECT_NE(s.find("Neptune Fountain ahead"), std::string::npos) << s;
+  EXPECT_NE(s.find(phrase), std::string::npos) << s;
   EXPECT_NE(s.find("right"), std::string::npos) << s;
-  // Told it is on the left, the stranger turns 90° off the path: neither follower gets there.
-  std::vector<Instruction> left = ins;
-  left[0].start_side = StartSide::kAheadLeft;
-  EXPECT_FALSE(strictReaches(map, route, left));
-  EXPECT_FALSE(sharedReaches(map, route, left));
+  std::vector<Instruction> told = ins;
+  told[0].start_side = wrong;
+  EXPECT_FALSE(strictReaches(map, route, told));
+  EXPECT_FALSE(sharedReaches(map, route, told));
+}
+
+TEST(StartCueAway, ALandmarkAheadToOneSideGivesTheDirection) {
+  // The fountain at (50, 90) is 71 m off, 45° to the right of the heading; told it is on the left, the stranger
+  // turns 90° off the path.
+  expectSideCue({50.0, 90.0}, StartCue::kLandmarkAheadSide, StartSide::kAheadRight, "Neptune Fountain ahead",
+                StartSide::kAheadLeft);
 }
 
 TEST(StartCueAway, ALandmarkBehindToOneSideGivesTheDirection) {
-  // From (0, 40) the fountain at (50, −10) is 71 m off, 135° to the right of the heading north.
-  const WalkingMap map = parkPath(false, false, {fountainAt({50.0, -10.0})});
-  const Route route = parkRoute(map);
-  std::vector<Instruction> ins = test::northThenTurn(TurnDirection::kRight);
-  ASSERT_TRUE(giveStartByCue(map, route, ins));
-  EXPECT_EQ(ins[0].start_cue, StartCue::kLandmarkBehindSide) << ins[0].toJson().dump();
-  EXPECT_EQ(ins[0].start_side, StartSide::kBehindRight);
-  EXPECT_TRUE(strictReaches(map, route, ins));
-  EXPECT_TRUE(sharedReaches(map, route, ins));
-  const std::string s = firstSentence(map, route, ins);
-  EXPECT_NE(s.find("Neptune Fountain behind you"), std::string::npos) << s;
-  // Told it is ahead on the right instead, both followers set off south, the wrong way.
-  std::vector<Instruction> ahead = ins;
-  ahead[0].start_side = StartSide::kAheadRight;
-  EXPECT_FALSE(strictReaches(map, route, ahead));
-  EXPECT_FALSE(sharedReaches(map, route, ahead));
+  // The fountain at (50, −10) is 71 m off, 135° to the right of the heading; told it is ahead on the right, the
+  // stranger sets off south, the wrong way.
+  expectSideCue({50.0, -10.0}, StartCue::kLandmarkBehindSide, StartSide::kBehindRight, "Neptune Fountain behind you",
+                StartSide::kAheadRight);
 }
 
 TEST(StartCueAway, ALandmarkNearThePerpendicularOrOutOfItsOwnSightIsNoCue) {

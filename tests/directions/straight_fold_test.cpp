@@ -15,26 +15,8 @@
 namespace hnav::directions {
 namespace {
 
-// Main Street runs north from (0, −150) to (0, 450) through junctions at y = 0, 100, 200, 300, each with a side
-// street east and west.
-WalkingMap foldStreets() {
-  std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 450.0}};
-  std::vector<StreetEdge> edges;
-  std::vector<Street> streets = {{"Main Street", 600.0, StreetCategory::kResidential, 0.6}};
-  int previous = 0;
-  for (int j = 0; j < 4; ++j) {
-    const double y = 100.0 * j;
-    const int centre = static_cast<int>(nodes.size());
-    nodes.insert(nodes.end(), {{0.0, y}, {-150.0, y}, {150.0, y}});
-    streets.push_back({"Side Street " + std::to_string(j + 1), 300.0, StreetCategory::kResidential, 0.4});
-    const int side = static_cast<int>(streets.size()) - 1;
-    edges.insert(edges.end(), {test::edge(previous, centre, 0), test::edge(centre, centre + 1, side),
-                               test::edge(centre, centre + 2, side)});
-    previous = centre;
-  }
-  edges.push_back(test::edge(previous, 1, 0));
-  return WalkingMap::fromParts(nodes, edges, streets, {});
-}
+// Main Street with four side streets (junction_maps.hpp).
+WalkingMap foldStreets() { return test::mainStreetWithSideStreets(); }
 
 Instruction foldStep(int from, TurnDirection turn) {
   Instruction in;
@@ -45,7 +27,7 @@ Instruction foldStep(int from, TurnDirection turn) {
   return in;
 }
 
-// East along Side Street 1, left into Main Street, straight on at y = 100, right at y = 200, to the goal.
+// East along First Street, left into Main Street, straight on at y = 100, right at y = 200, to the goal.
 std::vector<Instruction> foldRoute() {
   std::vector<Instruction> ins = {foldStep(0, TurnDirection::kLeft), foldStep(1, TurnDirection::kStraight),
                                   foldStep(2, TurnDirection::kRight), test::toGoal(3)};

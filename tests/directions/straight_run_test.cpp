@@ -21,32 +21,13 @@ namespace {
 // named side street east and west; a café stands beside it at (12, 150). The route turns right at y = 300 into
 // Fourth Street.
 WalkingMap mainStreet() {
-  std::vector<Eigen::Vector2d> nodes = {{0.0, -150.0}, {0.0, 450.0}};
-  std::vector<StreetEdge> edges;
-  std::vector<Street> streets = {{"Main Street", 600.0, StreetCategory::kResidential, 0.6}};
-  int previous = 0;
-  for (int j = 0; j < 4; ++j) {
-    const double y = 100.0 * j;
-    const int centre = static_cast<int>(nodes.size());
-    nodes.push_back({0.0, y});
-    nodes.push_back({-150.0, y});
-    nodes.push_back({150.0, y});
-    streets.push_back({std::string(j == 0 ? "First" : j == 1 ? "Second" : j == 2 ? "Third" : "Fourth") + " Street",
-                       300.0, StreetCategory::kResidential, 0.4});
-    const int side = static_cast<int>(streets.size()) - 1;
-    edges.push_back(test::edge(previous, centre, 0));
-    edges.push_back(test::edge(centre, centre + 1, side));
-    edges.push_back(test::edge(centre, centre + 2, side));
-    previous = centre;
-  }
-  edges.push_back(test::edge(previous, 1, 0));
   Landmark cafe;
   cafe.name = "Café Rosa";
   cafe.category = "amenity=cafe";
   cafe.position = {12.0, 150.0};
   cafe.saliency = 0.6;
   cafe.visibility_m = 40.0 + 160.0 * cafe.saliency;
-  return WalkingMap::fromParts(nodes, edges, streets, {cafe});
+  return test::mainStreetWithSideStreets({cafe});
 }
 
 Route mainStreetRoute(const WalkingMap& map) {
