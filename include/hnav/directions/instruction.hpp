@@ -89,7 +89,7 @@ struct Instruction {
   StartFrame start_frame = StartFrame::kNone;
   int start_landmark = -1;     ///< start frame kLandmark: "head towards"
   int start_street = -1;       ///< start frame kStreet
-  StartSide start_side = StartSide::kAhead;  ///< start frame kLandmark: where start_landmark lies
+  StartSide start_side = StartSide::kAhead;  ///< kLandmark: where start_landmark lies; kStreet: kBehind "away from"
   /// Start frame kStreet: "… towards <street>", the next named street meeting the start street ahead, or with
   /// start_side kBehind "… away from <street>", one met behind (giveStartByCue); −1: none (the landmark walked to
   /// gives the direction).
