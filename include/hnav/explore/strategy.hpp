@@ -173,7 +173,8 @@ struct TourGuidedOptions {
   /// half of which reach it through a wall seen within this many metres of it (plus declared_noise_m), was drawn
   /// across that wall, e.g. a hall's door node a metre into the room; it moves to the free side its lines come
   /// from, once, at the first tour (walls of the first scan) or at an edge check (a move is a graph correction,
-  /// re-planned under correction_batch_s). 0: off.
+  /// re-planned under correction_batch_s). 0: off, the default (tuning set, session 16: 1 m is level at σ = 0 and
+  /// loses 0.3 points at σ = 1 m, its moves re-plan the wings).
   double wall_side_radius_m = 0.0;
   /// How far off (metres, one standard deviation per coordinate) the user declares the sketch's node positions
   /// may be; 0: no noise declared. The two *_per_noise fields scale with it, so a rougher sketch makes the
