@@ -244,6 +244,8 @@ class Renderer {
       turn += " " + onto;
     } else if (in.category_out) {
       std::string onto = kTemplates[pick("onto_category", used)].text;
+      // One goes onto a path, not into it ("turn left into the footpath").
+      if (in.out_category == StreetCategory::kFootway && onto.starts_with("into ")) onto.replace(0, 4, "onto");
       replaceAll(onto, "{C}", std::string(streetCategoryPhrase(in.out_category)));
       turn += " " + onto;
     }
@@ -304,7 +306,8 @@ class Renderer {
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();
       core += in.name_out && in.out_street >= 0 ? n.into_word + map_.streets()[in.out_street].name + "."
-                                                : ", into the " + std::string(streetCategoryPhrase(in.out_category)) + ".";
+                : (in.out_category == StreetCategory::kFootway ? ", onto the " : ", into the ") +
+                      std::string(streetCategoryPhrase(in.out_category)) + ".";
     }
     if (straight_said && !to_goal && (in.name_out || in.category_out) &&
         (key == "next_straight" || key == "counter_straight" || key.ends_with("_straight"))) {

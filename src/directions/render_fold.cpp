@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <string>
 #include <string_view>
 
 namespace hnav::directions {
@@ -30,6 +31,16 @@ bool foldOneSentence(const std::string& s) {
 // Whether a sentence says "then" already (its opening word aside).
 bool foldSaysThen(std::string_view s) { return s.find(" then") != std::string_view::npos; }
 
+// Whether both sentences say one street category ("Cross the footpath and keep going, then at the footpath, keep
+// right." reads as one footpath, where they are two).
+bool foldSameCategory(const std::string& a, const std::string& b) {
+  for (int c = 0; c < kNumStreetCategories; ++c) {
+    const std::string phrase = "the " + std::string(streetCategoryPhrase(static_cast<StreetCategory>(c)));
+    if (a.find(phrase) != std::string::npos && b.find(phrase) != std::string::npos) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void foldLoneStraights(Description& d, int goal, std::size_t max_chars) {
@@ -45,6 +56,11 @@ void foldLoneStraights(Description& d, int goal, std::size_t max_chars) {
     if (text[k].size() + text[k + 1].size() + 6 > max_chars) continue;
     // Not two distances in one sentence ("walk 50 m, then after 50 m …"), nor a second "then".
     if (in.anchor == Anchor::kMetric && ins[k + 1].anchor == Anchor::kMetric) continue;
+    if (foldSameCategory(text[k], text[k + 1])) continue;
+    // Nor a count after it: "Go straight ahead past two intersections, then at the second intersection, turn
+    // right." reads as counting the two just passed.
+    const Anchor then = ins[k + 1].anchor;
+    if (then == Anchor::kCounter || then == Anchor::kSideCounter || then == Anchor::kTimes) continue;
     if (foldSaysThen(text[k]) || foldSaysThen(std::string_view(text[k + 1]).substr(std::min<std::size_t>(4, text[k + 1].size())))) continue;
     std::string next = text[k + 1];
     std::string_view first = foldFirstWord(next);

@@ -173,11 +173,13 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
     // One count per sentence: not the junctions (or turns) and the ways at the last one.
     const bool counted = in.anchor == Anchor::kCounter || in.anchor == Anchor::kSideCounter || in.anchor == Anchor::kTimes;
     if (counted && in.ordinal != 0) flag("a count and a way count in one sentence", s);
+    // A paragraph ending in ", then" goes on in the next one (a straight-on folded into its turn): one sentence.
+    const std::string joined = s.ends_with(", then") && k + 1 < sentences.size() ? s + " " + sentences[k + 1] : s;
     for (int c = 0; c < kNumStreetCategories; ++c) {
       const std::string phrase(streetCategoryPhrase(static_cast<StreetCategory>(c)));
-      const std::size_t first = s.find(phrase);
-      if (first != std::string::npos && s.find(phrase, first + phrase.size()) != std::string::npos) {
-        flag("street category said twice in one sentence", s);
+      const std::size_t first = joined.find(phrase);
+      if (first != std::string::npos && joined.find(phrase, first + phrase.size()) != std::string::npos) {
+        flag("street category said twice in one sentence", joined);
         break;
       }
     }

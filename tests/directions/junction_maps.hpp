@@ -1,6 +1,6 @@
 #pragma once
 // Helpers of the tests on small hand-built junctions (side_pick_test.cpp, ordinal_way_test.cpp, text_rules_test.cpp,
-// the start cue tests, the straight-on run and fold tests).
+// the start cue tests, the straight-on run, fold and category phrase tests).
 
 #include <cmath>
 #include <string>
@@ -49,6 +49,16 @@ inline WalkingMap mainStreetWithSideStreets(std::vector<Landmark> landmarks = {}
   }
   edges.push_back(edge(previous, 1, 0));
   return WalkingMap::fromParts(nodes, edges, streets, std::move(landmarks));
+}
+
+/// A turn (or straight-on) at the next junction, from decision point `from` to the one after it.
+inline Instruction atNextJunction(int from, TurnDirection turn) {
+  Instruction in;
+  in.from = from, in.to = from + 1;
+  in.anchor = Anchor::kNext;
+  in.turn_frame = TurnFrame::kEgocentric;
+  in.turn = turn;
+  return in;
 }
 
 /// The closing instruction from decision point `from` to the goal right after it.

@@ -15,22 +15,15 @@
 namespace hnav::directions {
 namespace {
 
+using test::atNextJunction;
+
 // Main Street with four side streets (junction_maps.hpp).
 WalkingMap foldStreets() { return test::mainStreetWithSideStreets(); }
 
-Instruction foldStep(int from, TurnDirection turn) {
-  Instruction in;
-  in.from = from, in.to = from + 1;
-  in.anchor = Anchor::kNext;
-  in.turn_frame = TurnFrame::kEgocentric;
-  in.turn = turn;
-  return in;
-}
-
 // East along First Street, left into Main Street, straight on at y = 100, right at y = 200, to the goal.
 std::vector<Instruction> foldRoute() {
-  std::vector<Instruction> ins = {foldStep(0, TurnDirection::kLeft), foldStep(1, TurnDirection::kStraight),
-                                  foldStep(2, TurnDirection::kRight), test::toGoal(3)};
+  std::vector<Instruction> ins = {atNextJunction(0, TurnDirection::kLeft), atNextJunction(1, TurnDirection::kStraight),
+                                  atNextJunction(2, TurnDirection::kRight), test::toGoal(3)};
   ins[0].start_frame = StartFrame::kCardinal;
   ins[0].start_cardinal = 2;  // east
   return ins;
@@ -79,8 +72,8 @@ TEST(StraightFold, TwoDistancesOrARunOfStraightOnsAreNotFolded) {
   ASSERT_EQ(north.points.size(), 5u);
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     Description d;
-    d.instructions = {foldStep(0, TurnDirection::kStraight), foldStep(1, TurnDirection::kStraight),
-                      foldStep(2, TurnDirection::kRight), test::toGoal(3)};
+    d.instructions = {atNextJunction(0, TurnDirection::kStraight), atNextJunction(1, TurnDirection::kStraight),
+                      atNextJunction(2, TurnDirection::kRight), test::toGoal(3)};
     d.instructions[0].start_frame = StartFrame::kCardinal;
     d.instructions[0].start_cardinal = 0;
     renderDescription(map, north, d, seed);
