@@ -46,7 +46,15 @@ std::string ordinal(int n) {
   return n >= 0 && n < 10 ? k[n] : std::to_string(n) + "th";
 }
 
-std::string distanceText(double m) { return std::to_string(static_cast<int>(std::lround(m))) + " m"; }
+// A distance as people say it: metres below 1 km, from there on kilometres to one decimal ("1 km", "1.2 km").
+std::string distanceText(double m) {
+  const long metres = std::lround(m);
+  if (metres < 1000) return std::to_string(metres) + " m";
+  const long tenths = std::lround(static_cast<double>(metres) / 100.0);
+  std::string km = std::to_string(tenths / 10);
+  if (tenths % 10 != 0) km += "." + std::to_string(tenths % 10);
+  return km + " km";
+}
 
 std::string capitalize(std::string s) {
   if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
@@ -165,7 +173,11 @@ class Renderer {
     if (in.heading_landmark >= 0) {
       parts.push_back(simple("heading", "{L}", landmarkPhrase(map_.landmarks()[in.heading_landmark]), used));
     }
-    if (in.name_along && in.along_street >= 0) parts.push_back(simple("along", "{S}", map_.streets()[in.along_street].name, used));
+    if (in.name_along && in.along_street >= 0) {
+      // "Stay on X" only where the text has put the walker on X; else "Follow X".
+      const std::string& x = map_.streets()[in.along_street].name;
+      parts.push_back(simple(x == on_named_ ? "along" : "along_new", "{S}", x, used));
+    }
     if (in.follow_path) parts.push_back(capitalize(kTemplates[pick("path", used)].text));
     if (in.passing_landmark >= 0) {
       parts.push_back(simple("passing", "{L}", landmarkPhrase(map_.landmarks()[in.passing_landmark]), used, "{side}",
@@ -211,6 +223,16 @@ class Renderer {
                         ((in.name_along && sameName(in.along_street, in.out_street)) || previous_names_out ||
                          start_names_out);
     return n;
+  }
+
+  // A double turn's phrase without its "at once" words ("keep right, and just after that left" → "keep right and
+  // then left"), for a sentence whose opening says it follows at once already.
+  static void dropSecondAtOnce(std::string& turn) {
+    for (const char* at_once : {" and then immediately ", ", then straight away ", ", and just after that ",
+                                ", and straight after that "}) {
+      replaceAll(turn, at_once, " and then ");
+    }
+    replaceAll(turn, " straight away", "");
   }
 
   // The turn phrase with the street or category turned into ("turn left into Oak Street", "bear right and then
@@ -291,7 +313,7 @@ class Renderer {
     std::vector<std::string> parts = leadParts(in, next, used);
     const Naming n = naming(in, previous, to_goal);
     const bool straight = in.turn == TurnDirection::kStraight && in.ordinal == 0;
-    const std::string turn = to_goal ? std::string() : turnPhrase(in, n, used);
+    std::string turn = to_goal ? std::string() : turnPhrase(in, n, used);
     // A cardinal frame is said even where the route goes on straight ("At the church, head south.").
     const bool straight_said = straight && in.turn_frame != TurnFrame::kCardinal;
     const bool after_previous = previous != nullptr && parts.empty();
@@ -299,6 +321,8 @@ class Renderer {
                                 previous->turn == TurnDirection::kStraight && previous->ordinal == 0 &&
                                 previous->turn_frame == TurnFrame::kEgocentric;
     const std::string key = anchorKey(in, n, to_goal, straight, straight_said, after_previous, after_straight);
+    // "Just after that, keep right, and just after that left.": one "at once" per sentence; the opening says it.
+    if (key == "next_short" && in.isDoubleTurn()) dropSecondAtOnce(turn);
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
     std::string core = capitalize(fill(pick(key, used, n.anchor_names_out, in.isDoubleTurn()),
                                        in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
@@ -351,6 +375,28 @@ class Renderer {
   // Templates opening with `word` (lower case; empty: none) are left out where their pool has others.
   void avoidOpening(std::string word) { avoid_opening_ = std::move(word); }
 
+  // After the sentence of `in` (`next`: the instruction after it, or null): the name of the street the text has
+  // put the walker on by then ("Start on X", "Follow X", "… onto X", "At X, turn left" into X), kept while the
+  // route goes on along a street of that name, else none.
+  void afterInstruction(const Instruction& in, const Instruction* next) {
+    std::string name = on_named_;
+    if (in.start_frame == StartFrame::kStreet && in.start_street >= 0) name = map_.streets()[in.start_street].name;
+    if (in.start_frame == StartFrame::kCardinal) {
+      const int on = startStreetToName(in, next);
+      if (on >= 0) name = map_.streets()[on].name;
+    }
+    if (in.name_along && in.along_street >= 0) name = map_.streets()[in.along_street].name;
+    const int after = route_.points[in.to].street_out;
+    if (in.name_out && in.out_street >= 0) {
+      name = map_.streets()[in.out_street].name;
+    } else if (in.anchor == Anchor::kCrossStreet && sameName(in.anchor_street, in.out_street)) {
+      name = map_.streets()[in.out_street].name;
+    } else if (after < 0 || map_.streets()[after].name != name) {
+      name.clear();
+    }
+    on_named_ = name;
+  }
+
  private:
   // The named street the route starts on, for a cardinal start to name, or -1: none, or this or the next
   // instruction names a street of that name anyway (no name twice in a sentence or in consecutive ones).
@@ -399,6 +445,7 @@ class Renderer {
   std::map<std::string, std::vector<int>> by_key_;
   std::map<std::string, int> last_;
   std::string avoid_opening_;
+  std::string on_named_;  // the street the text has put the walker on (afterInstruction), or empty
 };
 
 }  // namespace
@@ -438,6 +485,7 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
       }
     }
     renderer.setLastPicks(best_picks);
+    renderer.afterInstruction(in, k + 1 < ins.size() ? &ins[k + 1] : nullptr);
     const std::vector<std::string> openings = sentenceOpenings(best_text);
     previous_opening = openings.empty() ? std::string() : openings.back();
     description.sentences.push_back(std::move(best_text));

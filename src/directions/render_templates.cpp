@@ -205,6 +205,8 @@ constexpr SentenceTemplate kSentenceTemplates[] = {
   // Turning onto the street the sentence's anchor names already ("When you reach Oak Street, turn left onto it.").
   {"onto_it", "onto it"}, {"onto_it", "into it"},
   {"stay_on_it", "to stay on it"}, {"stay_on_it", "staying on it"},
+  // Following a street the text has not put the walker on yet: named as new, not "Stay on X" / "Keep to X".
+  {"along_new", "Follow {S}."}, {"along_new", "Walk along {S}."}, {"along_new", "Go along {S}."},
 };
 // clang-format on
 

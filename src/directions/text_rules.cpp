@@ -11,8 +11,9 @@
 namespace hnav::directions {
 namespace {
 
-// Every "<number> m" said in a sentence, in metres.
-std::vector<int> distancesSaid(const std::string& s) {
+// Every "<number> m" and "<number>[.<digit>] km" said in a sentence, in metres; `metres_from_1km` counts the
+// distances of 1,000 m or more said in metres ("about 1200 m": people say "about 1.2 km").
+std::vector<int> distancesSaid(const std::string& s, int* metres_from_1km = nullptr) {
   std::vector<int> out;
   for (std::size_t k = 0; k < s.size(); ++k) {
     if (!std::isdigit(static_cast<unsigned char>(s[k])) || (k > 0 && std::isalnum(static_cast<unsigned char>(s[k - 1])))) {
@@ -21,8 +22,17 @@ std::vector<int> distancesSaid(const std::string& s) {
     std::size_t e = k;
     int value = 0;
     while (e < s.size() && std::isdigit(static_cast<unsigned char>(s[e]))) value = value * 10 + (s[e++] - '0');
-    if (s.compare(e, 2, " m") == 0 && (e + 2 == s.size() || !std::isalpha(static_cast<unsigned char>(s[e + 2])))) {
+    int tenths = -1;  // "1.2 km": the digit after the point
+    if (e + 1 < s.size() && s[e] == '.' && std::isdigit(static_cast<unsigned char>(s[e + 1]))) {
+      tenths = s[e + 1] - '0';
+      if (s.compare(e + 2, 3, " km") == 0) e += 2;
+    }
+    auto unitEnds = [&](std::size_t u) { return u == s.size() || !std::isalpha(static_cast<unsigned char>(s[u])); };
+    if (s.compare(e, 2, " m") == 0 && unitEnds(e + 2)) {
       out.push_back(value);
+      if (metres_from_1km != nullptr && value >= 1000) ++*metres_from_1km;
+    } else if (s.compare(e, 3, " km") == 0 && unitEnds(e + 3)) {
+      out.push_back(value * 1000 + std::max(tenths, 0) * 100);
     }
     k = e;
   }
@@ -157,9 +167,11 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
     }
     // "turn left and right after that right": a double turn must not read as one turn to each side.
     if (says(s, "left and right") || says(s, "right and left")) flag("a double turn reads 'left and right'", s);
-    for (const int m : distancesSaid(s)) {
+    int in_metres = 0;
+    for (const int m : distancesSaid(s, &in_metres)) {
       if (m < 300 ? m % 50 != 0 || m == 0 : m % 100 != 0) flag("distance not rounded", s);
     }
+    if (in_metres > 0) flag("1,000 m or more said in metres", s);
     const double stretch = route.points[in.to].along_m - route.points[in.from].along_m;
     if ((says(s, "a little") || says(s, "a bit further") || says(s, "just ahead")) && stretch >= 100.0) {
       flag("'a little' for 100 m or more", s);

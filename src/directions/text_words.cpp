@@ -178,6 +178,10 @@ std::vector<Token> tokenize(std::string_view text, const std::vector<std::pair<s
     current.end = i;
   }
   flush();
+  for (std::size_t k = 0; k + 1 < out.size(); ++k) {
+    out[k].decimal_point = out[k].number && out[k + 1].number && out[k + 1].begin == out[k].end + 1 &&
+                           text[out[k].end] == '.';
+  }
   for (Token& t : out) {
     t.segment = -1;
     for (std::size_t c = 0; c < clauses.size(); ++c) {

@@ -19,6 +19,7 @@ struct Token {
   std::size_t begin = 0, end = 0;  ///< bytes in the text
   int segment = 0;                 ///< clause index
   bool number = false;             ///< all digits
+  bool decimal_point = false;      ///< digits followed by "." and more digits ("1.2 km": the token "1")
 };
 
 /// Lowercase ASCII folding of UTF-8 (Latin-1 and common Latin Extended letters; other bytes become spaces).
