@@ -261,7 +261,10 @@ class Renderer {
     if (n.anchor_names_out || n.along_names_out) {
       turn += " " + std::string(kTemplates[pick(n.anchor_names_out ? "onto_it" : "stay_on_it", used)].text);
     } else if (in.name_out && in.out_street >= 0) {
-      std::string onto = kTemplates[pick(n.stays ? "stay_on_street" : "onto_street", used)].text;
+      // Staying on a street the text has not put the walker on: "to follow X", not "to stay on X".
+      const bool named_on = map_.streets()[in.out_street].name == on_named_;
+      std::string onto =
+          kTemplates[pick(n.stays ? (named_on ? "stay_on_street" : "follow_street") : "onto_street", used)].text;
       replaceAll(onto, "{S}", map_.streets()[in.out_street].name);
       turn += " " + onto;
     } else if (in.category_out) {

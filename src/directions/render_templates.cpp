@@ -207,6 +207,7 @@ constexpr SentenceTemplate kSentenceTemplates[] = {
   {"stay_on_it", "to stay on it"}, {"stay_on_it", "staying on it"},
   // Following a street the text has not put the walker on yet: named as new, not "Stay on X" / "Keep to X".
   {"along_new", "Follow {S}."}, {"along_new", "Walk along {S}."}, {"along_new", "Go along {S}."},
+  {"follow_street", "to follow {S}"}, {"follow_street", "following {S}"},
 };
 // clang-format on
 

@@ -109,6 +109,29 @@ TEST(SpokenAlong, AStreetNotYetWalkedOnIsNamedAsNew) {
   EXPECT_GT(stays_after_onto, 0);  // the walker is on it: "Stay on Main Street." is one of the phrasings
 }
 
+// Bend Road runs east to J (the origin) and bends north there; Side Street goes on east. A left turn at J stays on
+// Bend Road, which the text has not named yet: "turn left to follow Bend Road", not "… to stay on Bend Road".
+TEST(SpokenAlong, ATurnStayingOnAStreetNotYetNamedFollowsIt) {
+  const std::vector<Eigen::Vector2d> nodes = {{-100.0, 0.0}, {0.0, 0.0}, {0.0, 100.0}, {100.0, 0.0}};
+  const std::vector<StreetEdge> edges = {test::edge(0, 1, 0), test::edge(1, 2, 0), test::edge(1, 3, 1)};
+  const std::vector<Street> streets = {{"Bend Road", 200.0, StreetCategory::kResidential, 0.5},
+                                       {"Side Street", 100.0, StreetCategory::kResidential, 0.5}};
+  const WalkingMap map = WalkingMap::fromParts(nodes, edges, streets, {});
+  const Route route = planRoute(map, Eigen::Vector2d(-100.0, 0.0), Eigen::Vector2d(0.0, 100.0));
+  ASSERT_EQ(route.points.size(), 3u);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Instruction turn = test::atNextJunction(0, TurnDirection::kLeft);
+    turn.start_frame = StartFrame::kCardinal, turn.start_cardinal = 2;
+    turn.name_out = true, turn.out_street = 0;
+    Description d;
+    d.instructions = {turn, test::toGoal(1)};
+    renderDescription(map, route, d, seed);
+    const std::string& s = d.sentences[0];
+    ASSERT_NE(s.find("Bend Road"), std::string::npos) << s;
+    for (const char* p : {"stay on Bend", "keep to Bend", "staying on Bend"}) EXPECT_EQ(s.find(p), std::string::npos) << s;
+  }
+}
+
 // North to J1 (the origin), right to J2 10 m east, left to J3 10 m north, right and east to the goal; each junction
 // has one more branch. Said as "turn right" and then, a few metres on, the double turn at J2 and J3.
 TEST(SpokenAtOnce, OneAtOncePhrasePerSentence) {
