@@ -4,10 +4,10 @@
 // Families: uniform (n points in a 10^6 square, as Concorde's `-k`), clustered (n/10 normal clusters, as the DIMACS
 // challenge's portcgen), grid (a 14 × 14 lattice of spacing 10 rattled by up to ±4 per coordinate, like rat195) and
 // drill (two-row chip footprints of pins 100 apart, like the drilling boards pcb442 and d198).
-// Seeds 1–5 are the tuning set; 11–15, 21–25, 31–35, 41–45, 51–55 and 56–60 report sets, each used once
+// Seeds 1–5 are the tuning set; 11–15, 21–25, 31–35, 41–45, 51–55, 56–60 and 61–65 report sets, each used once
 // (docs/benchmarks.md). HNAV_TSP_BENCH_LIMIT_S (seconds, default 3600) sets each solve's wall-clock limit:
 //   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(1|2|3|4|5)/'      (tuning)
-//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(56|57|58|59|60)/' (latest report set)
+//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(61|62|63|64|65)/' (latest report set)
 
 #include <benchmark/benchmark.h>
 
@@ -146,13 +146,14 @@ void exactFamily(benchmark::State& state, const std::string& family, int n, int 
   state.counters["proved"] = summary.optimal ? 1 : 0;
 }
 
-/// Registers family/n/seed for the tuning seeds 1–5 and the report seeds 11–15, 21–25, 31–35, 41–45, 51–55, 56–60.
+/// Registers family/n/seed for the tuning seeds 1–5 and the report seeds 11–15, 21–25, 31–35, 41–45, 51–55, 56–60,
+/// 61–65.
 const bool kRegistered = [] {
   const std::vector<std::pair<std::string, int>> families = {
       {"uniform", 200}, {"uniform", 300}, {"clustered", 200}, {"grid", 196}, {"drill", 200}};
   for (const auto& [family, n] : families) {
     for (int seed : {1, 2, 3, 4, 5, 11, 12, 13, 14, 15, 21, 22, 23, 24, 25, 31, 32, 33, 34, 35, 41, 42, 43, 44, 45,
-                     51, 52, 53, 54, 55, 56, 57, 58, 59, 60}) {
+                     51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65}) {
       const std::string name = "exactFamily/" + family + "/" + std::to_string(n) + "/" + std::to_string(seed);
       benchmark::RegisterBenchmark(name.c_str(), [family = family, n = n, seed](benchmark::State& s) {
         exactFamily(s, family, n, seed);
