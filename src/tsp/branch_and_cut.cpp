@@ -32,6 +32,10 @@ std::pair<double, std::size_t> poolCombFilter(const BranchCutParams& params, int
   return {params.deep_comb_min_violation, static_cast<std::size_t>(std::max(0, params.deep_comb_limit))};
 }
 
+double poolWeakThreshold(const BranchCutParams& params, int depth) {
+  return depth > 0 ? std::max(0.0, params.pool_weak_violation) : 0.0;
+}
+
 BranchAndCut::BranchAndCut(const CoreGraph& g, const std::vector<int>& tour, const BranchCutParams& params)
     : g_(g),
       n_(g.n),
@@ -136,8 +140,10 @@ bool BranchAndCut::resolveFromSlackBasis() {
   return lp_.isProvenPrimalInfeasible();
 }
 
-std::vector<CutRow> BranchAndCut::separate(const double* x, int depth, bool exact, bool* ran_exact) {
+std::vector<CutRow> BranchAndCut::separate(const double* x, int depth, bool exact, bool* ran_exact,
+                                           bool* weak_pool) {
   *ran_exact = false;
+  *weak_pool = false;
   std::vector<CutRow> out = separateSubtourCuts(n_, col_edge_, x);
   if (!params_.blossoms) return out;
   if (out.empty() && params_.cut_pool && depth >= params_.pool_min_depth) {
@@ -145,9 +151,12 @@ std::vector<CutRow> BranchAndCut::separate(const double* x, int depth, bool exac
     // below the root only those the round's comb filter (limitCombRows in processNode) will keep are taken, the
     // others stay pooled, so a round whose pooled rows all fall below deep_comb_min_violation separates instead of
     // branching on nothing.
+    // pool_weak_violation: a pool whose violated rows are all weak combs ends the round (the caller branches).
     const auto [comb_min_violation, comb_limit] = poolCombFilter(params_, depth);
-    pool_.takeViolated(col_edge_, x, static_cast<std::size_t>(std::max(30, n_)), out, comb_min_violation,
-                       comb_limit);
+    const double weak_below = poolWeakThreshold(params_, depth);
+    *weak_pool = pool_.takeViolated(col_edge_, x, static_cast<std::size_t>(std::max(30, n_)), out,
+                                    comb_min_violation, comb_limit, weak_below);
+    if (*weak_pool) return out;
     pool_rows_ += static_cast<long>(out.size());
     if (static_cast<int>(out.size()) >= params_.pool_enough) return out;
   }
@@ -289,8 +298,11 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     }
     const Stopwatch separation_watch;
     bool ran_exact = false;
-    std::vector<CutRow> cuts =
-        tailing ? std::vector<CutRow>{} : separate(x, node.depth, at_root || !node.exact_stopped, &ran_exact);
+    bool weak_pool = false;
+    std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{}
+                                       : separate(x, node.depth, at_root || !node.exact_stopped, &ran_exact,
+                                                  &weak_pool);
+    if (weak_pool && branch_col >= 0) ++weak_pool_branches_;
     if (ran_exact && !at_root) ++deep_exact_rounds_;
     if (ran_exact && !cuts.empty()) exact_z = z;
     separation_seconds_ += separation_watch.cpuSeconds();
@@ -463,6 +475,7 @@ BranchCutOutcome BranchAndCut::run() {
   out.lp_rows_max = lp_rows_max_;
   out.pool_rows = pool_rows_;
   out.deep_exact_rounds = deep_exact_rounds_;
+  out.weak_pool_branches = weak_pool_branches_;
   out.lp_rows_mean = lp_solves_ > 0 ? static_cast<double>(lp_rows_sum_) / static_cast<double>(lp_solves_) : 0.0;
   return out;
 }

@@ -38,6 +38,13 @@ struct BranchCutParams {
   /// then drops the combs it rejects. Off: on the tuning seeds 1–5 it took 129.8 → 144.1 s CPU on 19 instances
   /// (docs/benchmarks.md, "Stopping exact separation below the root").
   bool pool_take_filtered = false;
+  /// Cheap branching below the root (a tailing-off test that costs one pass over the pool): in a round whose subtour
+  /// separation finds nothing, when the cut pool holds violated rows and every one is a comb violated by less than
+  /// this, the node branches at once, without the blossom separators, and those rows leave the pool (so that the
+  /// children, whose LPs are close to this one, separate instead of branching on the same rows); 0 = off (default).
+  /// Main's pool up to session 15 did this unintentionally with 0.1 (= deep_comb_min_violation: the filter dropped
+  /// every pooled row); docs/benchmarks.md, "Cheap branching on a weak pool".
+  double pool_weak_violation = 0.0;
   /// Below the root, a node stops running the exact separators (Padberg–Rao blossoms, path-tooth combs, and
   /// the Gomory–Hu blossom fallback with them) for the rest of its cutting rounds once a round that ran them
   /// raised its LP value by less than this fraction of the remaining gap (incumbent − LP value); subtour cuts,
@@ -83,6 +90,9 @@ struct BranchCutParams {
 /// most combs), (deep_comb_min_violation, deep_comb_limit) below the root with pool_take_filtered, else (0, 0): none.
 std::pair<double, std::size_t> poolCombFilter(const BranchCutParams& params, int depth);
 
+/// The weak-pool threshold a node of this depth uses: pool_weak_violation below the root, 0 (off) at the root.
+double poolWeakThreshold(const BranchCutParams& params, int depth);
+
 /// What the search proved.
 struct BranchCutOutcome {
   std::vector<int> tour;     ///< best core tour (the given one if nothing better was found)
@@ -103,6 +113,7 @@ struct BranchCutOutcome {
   double lp_rows_mean = 0.0;        ///< cut rows per node LP solve, on average
   long pool_rows = 0;               ///< rows taken back from the cut pool (counted in cuts as well)
   long deep_exact_rounds = 0;       ///< cutting rounds below the root that ran the exact separators
+  long weak_pool_branches = 0;      ///< nodes that branched on a weak pool (pool_weak_violation)
 };
 
 /// Proves the given feasible tour optimal or finds a better one (until the deadline).

@@ -71,8 +71,8 @@ class BranchAndCut {
   /// True when CLP's infeasibility ray, checked rigorously, proves the node's LP infeasible.
   bool infeasibilityProved();
   /// The cuts of one round at x; exact = false leaves out Padberg–Rao and the path-tooth combs. *ran_exact tells
-  /// whether those ran.
-  std::vector<CutRow> separate(const double* x, int depth, bool exact, bool* ran_exact);
+  /// whether those ran, *weak_pool whether the round stopped on a weak pool (pool_weak_violation; no cuts then).
+  std::vector<CutRow> separate(const double* x, int depth, bool exact, bool* ran_exact, bool* weak_pool);
   bool expandColumns();
   void fixByReducedCost();
   NodeResult processNode(SearchNode& node, std::vector<SearchNode>& children);
@@ -120,6 +120,7 @@ class BranchAndCut {
   long lp_rows_max_ = 0;             ///< profile: most cut rows of one
   long pool_rows_ = 0;               ///< rows taken back from the pool
   long deep_exact_rounds_ = 0;       ///< rounds below the root that ran the exact separators
+  long weak_pool_branches_ = 0;      ///< nodes that branched on a weak pool
   long eliminated_count_ = 0;
   bool failed_ = false;
 };

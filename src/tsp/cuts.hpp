@@ -95,8 +95,12 @@ class CutPool {
   /// at most limit; of the comb rows (two or more sets) only those violated by at least comb_min_violation, at
   /// most comb_limit of them (0 = no limit), as limitCombRows would keep them. Violated rows not taken stay in the
   /// pool unaged; every unviolated row ages by one check.
-  void takeViolated(const std::vector<std::pair<int, int>>& edges, const double* x, std::size_t limit,
-                    std::vector<CutRow>& out, double comb_min_violation = 0.0, std::size_t comb_limit = 0);
+  /// weak_below > 0 (pool_weak_violation): when rows are violated but every one of them is a comb violated by less
+  /// than weak_below, none is taken, all of them leave the pool and the call returns true (the round is tailing
+  /// off: branch); otherwise it returns false.
+  bool takeViolated(const std::vector<std::pair<int, int>>& edges, const double* x, std::size_t limit,
+                    std::vector<CutRow>& out, double comb_min_violation = 0.0, std::size_t comb_limit = 0,
+                    double weak_below = 0.0);
   std::size_t size() const { return rows_.size(); }
 
  private:
