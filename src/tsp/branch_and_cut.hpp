@@ -41,9 +41,10 @@ struct BranchCutParams {
   /// Cheap branching below the root (a tailing-off test that costs one pass over the pool): in a round whose subtour
   /// separation finds nothing, when the cut pool holds violated rows and every one is a comb violated by less than
   /// this, the node branches at once, without the blossom separators, and those rows leave the pool (so that the
-  /// children, whose LPs are close to this one, separate instead of branching on the same rows); 0 = off (default).
-  /// Main's pool up to session 15 did this unintentionally with 0.1 (= deep_comb_min_violation: the filter dropped
-  /// every pooled row); docs/benchmarks.md, "Cheap branching on a weak pool".
+  /// children, whose LPs are close to this one, separate instead of branching on the same rows); 0 = off (default;
+  /// the solver's schedule for symmetric instances sets 0.2). The pool did this unintentionally with 0.1 before
+  /// (= deep_comb_min_violation: the round's filter dropped every pooled row); docs/benchmarks.md, "Cheap branching
+  /// on a weak pool".
   double pool_weak_violation = 0.0;
   /// Below the root, a node stops running the exact separators (Padberg–Rao blossoms, path-tooth combs, and
   /// the Gomory–Hu blossom fallback with them) for the rest of its cutting rounds once a round that ran them

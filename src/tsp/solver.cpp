@@ -213,7 +213,10 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     // product rule (`strong_product`) stays off, and so do the filtered pool take (`pool_take_filtered`) and the
     // exact-separation stop (`exact_stop_fraction`): on report seeds 56–60 they took 166.2 → 194.5 s CPU
     // (docs/benchmarks.md, "Strong branching's hot start and capped rows", "The cut pool below the root" and
-    // "Stopping exact separation below the root", issue 20).
+    // "Stopping exact separation below the root", issue 20). Below the root a node whose violated pooled rows are
+    // all combs violated by less than 0.2 branches at once and drops them from the pool (`pool_weak_violation`;
+    // main's pool did this by accident with 0.1): tuning seeds 1–5 210.8 → 181.0 s CPU ("Cheap branching on a
+    // weak pool").
     bc.exact_blossom_max_depth = 1000000;
     bc.deep_comb_limit = 10;
     bc.deep_comb_min_violation = 0.1;
@@ -222,6 +225,7 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.deep_row_limit = 100;
     bc.cut_pool = true;
     bc.pool_min_depth = 1;
+    bc.pool_weak_violation = 0.2;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);
