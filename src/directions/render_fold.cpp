@@ -63,11 +63,7 @@ void foldLoneStraights(Description& d, int goal, std::size_t max_chars) {
     if (then == Anchor::kCounter || then == Anchor::kSideCounter || then == Anchor::kTimes) continue;
     if (foldSaysThen(text[k]) || foldSaysThen(std::string_view(text[k + 1]).substr(std::min<std::size_t>(4, text[k + 1].size())))) continue;
     std::string next = text[k + 1];
-    std::string_view first = foldFirstWord(next);
-    if (first == "Then") {
-      next.erase(0, next.size() > 5 && next[4] == ',' ? 6 : 5);  // "then" is said by the fold
-      first = foldFirstWord(next);
-    }
+    const std::string_view first = foldFirstWord(next);  // "Then …" is not among the openings: never folded
     if (std::find(kFoldOpenings.begin(), kFoldOpenings.end(), first) == kFoldOpenings.end()) continue;
     next[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(next[0])));
     text[k].back() = ',';

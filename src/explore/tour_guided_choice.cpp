@@ -80,7 +80,7 @@ void TourGuided::takePassingFrontiers(const DecisionInput& input, std::vector<do
 bool TourGuided::snapNodesToWallSide(const DecisionInput& input) {
   GridMask blocked = assigner_->coarseTraversable(input.map);
   for (auto& cell : blocked.data()) cell = cell ? 0 : 1;
-  const std::vector<Cell> cells = assigner_->nodeCells();
+  // The lines are followed from the drawn positions (the sketch), not from anchor moves: each node moves at most once.
   const std::vector<Cell> sides = wallSideCells(blocked, drawn_cells_, drawn_edges_,
                                                 options_.effectiveWallSideRadius(), assigner_->coarseResolution());
   bool moved = false;
