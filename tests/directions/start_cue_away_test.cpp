@@ -100,8 +100,9 @@ TEST(StartCueAway, AStreetSeenBothWaysIsNoCue) {
 }
 
 // The fountain at `at` (start at (0, 40), heading north) gives the start cue `cue` with `side`, said with `phrase`;
-// both followers set off by it, and told `wrong` instead neither gets there.
-void expectSideCue(Eigen::Vector2d at, StartCue cue, StartSide side, const std::string& phrase, StartSide wrong) {
+// both followers set off by it, and told `wrong` instead neither gets there. The sentence names `side_word`.
+void expectSideCue(Eigen::Vector2d at, StartCue cue, StartSide side, const std::string& phrase, StartSide wrong,
+                   const std::string& side_word = "right") {
   const WalkingMap map = parkPath(false, false, {fountainAt(at)});
   const Route route = parkRoute(map);
   std::vector<Instruction> ins = test::northThenTurn(TurnDirection::kRight);
@@ -112,7 +113,7 @@ void expectSideCue(Eigen::Vector2d at, StartCue cue, StartSide side, const std::
   EXPECT_TRUE(sharedReaches(map, route, ins));
   const std::string s = firstSentence(map, route, ins);
   EXPECT_NE(s.find(phrase), std::string::npos) << s;
-  EXPECT_NE(s.find("right"), std::string::npos) << s;
+  EXPECT_NE(s.find(side_word), std::string::npos) << s;
   std::vector<Instruction> told = ins;
   told[0].start_side = wrong;
   EXPECT_FALSE(strictReaches(map, route, told));
@@ -131,6 +132,14 @@ TEST(StartCueAway, ALandmarkBehindToOneSideGivesTheDirection) {
   // stranger sets off south, the wrong way.
   expectSideCue({50.0, -10.0}, StartCue::kLandmarkBehindSide, StartSide::kBehindRight, "Neptune Fountain behind you",
                 StartSide::kAheadRight);
+}
+
+TEST(StartCueAway, ALandmarkToTheLeftIsSaidOnTheLeftAndMissedWhenToldTheRight) {
+  // The mirror images of the two tests above: 45° and 135° to the left of the heading.
+  expectSideCue({-50.0, 90.0}, StartCue::kLandmarkAheadSide, StartSide::kAheadLeft, "Neptune Fountain ahead",
+                StartSide::kAheadRight, "left");
+  expectSideCue({-50.0, -10.0}, StartCue::kLandmarkBehindSide, StartSide::kBehindLeft, "Neptune Fountain behind you",
+                StartSide::kBehindRight, "left");
 }
 
 TEST(StartCueAway, ALandmarkNearThePerpendicularOrOutOfItsOwnSightIsNoCue) {
