@@ -302,7 +302,6 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
     std::vector<CutRow> cuts = tailing ? std::vector<CutRow>{}
                                        : separate(x, node.depth, at_root || !node.exact_stopped, &ran_exact,
                                                   &weak_pool);
-    if (weak_pool && branch_col >= 0) ++weak_pool_branches_;
     if (ran_exact && !at_root) ++deep_exact_rounds_;
     if (ran_exact && !cuts.empty()) exact_z = z;
     separation_seconds_ += separation_watch.cpuSeconds();
@@ -354,6 +353,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       const int purged_col = mostFractionalColumn(x);
       if (purged_col >= 0) branch_col = purged_col;
     }
+    if (weak_pool) ++weak_pool_branches_;  // counted here: a failed re-solve above starts the round over
     Branch branch{branch_col, -1};
     if (node.depth <= params_.strong_max_depth) {
       const Stopwatch strong_watch;
