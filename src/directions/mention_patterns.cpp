@@ -50,10 +50,12 @@ bool MentionPatterns::findDistance(std::size_t i) {
   if (tokens_[i].number || numberWord(w(i)) > 0) {
     value = numberAt(i);
     if (isAny(w(i + 1), {"hundred"})) value *= 100, ++unit;
-    if (tokens_[i].decimal_point && sameSegment(i, i + 1) && w(i + 1).size() <= 3) {  // "1.2 km"
-      value += std::stoi(w(i + 1)) / std::pow(10.0, static_cast<double>(w(i + 1).size()));
+    if (tokens_[i].decimal_point && sameSegment(i, i + 1)) {  // "1.2 km" (digits after the sixth ignored)
+      const std::string digits = w(i + 1).substr(0, 6);
+      value += std::stoi(digits) / std::pow(10.0, static_cast<double>(digits.size()));
       ++unit;
-    } else if (tokens_[i].number && sameSegment(i, i + 1) && tokens_[i + 1].number) {  // "100-200 m"
+    } else if (tokens_[i].number && sameSegment(i, i + 1) && tokens_[i + 1].number && w(i + 1).size() <= 5) {
+      // "100-200 m"
       value = 0.5 * (value + std::stoi(w(i + 1))), tolerance = 0.4, ++unit;
     }
   } else if (w(i) == "a" && isAny(w(i + 1), {"hundred"})) {

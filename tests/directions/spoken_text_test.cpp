@@ -56,7 +56,10 @@ TEST(SpokenDistance, OneKilometreAndMoreIsSaidInKilometres) {
   for (const auto& [text, metres] : std::vector<std::pair<std::string, double>>{
            {"Keep going for about 1.2 km, then turn right.", 1200.0},
            {"Keep going for about 1 km, then turn right.", 1000.0},
-           {"Keep going for 100-200 m, then turn right.", 150.0}}) {
+           {"Keep going for 100-200 m, then turn right.", 150.0},
+           // more digits after the point are a finer decimal, never the range "1–2345 km"
+           {"Keep going for about 1.25 km, then turn right.", 1250.0},
+           {"Keep going for about 1.2345 km, then turn right.", 1234.5}}) {
     int found = 0;
     for (const Mention& m : analyseText(map, mdp, text).mentions) {
       if (m.kind != MentionKind::kDistance) continue;
@@ -65,6 +68,8 @@ TEST(SpokenDistance, OneKilometreAndMoreIsSaidInKilometres) {
     }
     EXPECT_EQ(found, 1) << text;
   }
+  // A second number too long for an int is no range (it used to reach std::stoi and throw).
+  EXPECT_NO_THROW(analyseText(map, mdp, "Keep going for 100-1234567890123 m, then turn right."));
 }
 
 // East along First Street, left into Main Street (not named), then "follow Main Street" to the right turn at
