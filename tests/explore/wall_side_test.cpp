@@ -47,6 +47,22 @@ TEST(WallSide, NothingMovesWithoutASeenWallWithinTheRadius) {
   EXPECT_EQ(wallSideCells(hallAndRoom(true), s.cells, s.edges, 0.0, kWallSideCellM), s.cells);
 }
 
+TEST(WallSide, AWallThatGoesOnPastTheRadiusMovesNothing) {
+  // The wall below the room is 11 cells thick (y 20–30, no door) and the hall nodes lie beyond it: both lines
+  // enter it 0.7 m from node 0 but the wall goes on past the radius (2 m), so neither line lands.
+  GridMask blocked(120, 60, 0);
+  for (int y = 20; y <= 30; ++y) {
+    for (int x = 0; x < 120; ++x) blocked(x, y) = 1;
+  }
+  const std::vector<Cell> cells{{70, 33}, {40, 10}, {100, 10}, {70, 45}};
+  const std::vector<GraphEdge> edges{{0, 1, 5.7}, {0, 2, 5.7}, {0, 3, 1.8}};
+  EXPECT_EQ(wallSideCells(blocked, cells, edges, 2.0, kWallSideCellM), cells);
+  // With a thin wall (y = 30 only) the same lines land just past it and the node moves across.
+  GridMask thin(120, 60, 0);
+  for (int x = 0; x < 120; ++x) thin(x, 30) = 1;
+  EXPECT_NE(wallSideCells(thin, cells, edges, 2.0, kWallSideCellM)[0], cells[0]);
+}
+
 TEST(WallSide, RadiusIsAnOptionThatAddsTheDeclaredNoise) {
   TourGuidedOptions options;
   std::string why;
