@@ -82,6 +82,28 @@ TEST(Passing, GreedyFallbackBoundsHowMuchFartherTheTourMayLead) {
   EXPECT_NE(why.find("greedy_fallback_ratio"), std::string::npos);
 }
 
+// The fallback is on by default at 3 × (floor 2 m): from node 0 the tour's pick, node 1's frontier, is taken at
+// 5 m (≤ 3 · 2 m) but greedy's, node 3's at 1.5 m, once the tour's lies 7 m away. With the fallback off the tour's
+// order holds at any distance.
+TEST(Passing, GreedyFallbackIsOnByDefault) {
+  const auto first = [](double tour_pick_m, bool off) {
+    const LogOddsMap map = fixture::unknownMap();
+    TourGuidedOptions options = fixture::openTourNoReplan();
+    if (off) options.greedy_fallback_ratio = 0.0;
+    TourGuided strategy(uGraph(), options);
+    DecisionInput input{map, {1.0, 1.0}, {10, 10}, 0.0, 0.0, nullptr};
+    strategy.begin(input);
+    const std::vector<Frontier> frontiers = {frontierAt(1, tour_pick_m, {5, 1}), frontierAt(3, 1.5, {1, 2.5})};
+    input.frontiers = &frontiers;
+    return strategy.choose(input);
+  };
+  EXPECT_EQ(TourGuidedOptions{}.greedy_fallback_ratio, 3.0);
+  EXPECT_EQ(TourGuidedOptions{}.greedy_fallback_floor_m, 2.0);
+  EXPECT_EQ(first(5.0, false), 0);
+  EXPECT_EQ(first(7.0, false), 1);
+  EXPECT_EQ(first(7.0, true), 0);
+}
+
 TEST(Passing, DetourIsAnOptionInRange) {
   TourGuidedOptions options;
   std::string why;

@@ -68,7 +68,7 @@ def test_options_change_the_run(building, runs):
     assert hnav.explore.run(plan, graph, start, tour_options=tour_options).success
     defaults = hnav.explore.TourOptions().to_dict()  # the library's defaults, not copies of them
     assert defaults["map_metric_band_m"] == 3.0 and defaults["correction_batch_s"] == 60.0
-    assert defaults["greedy_fallback_ratio"] == 0.0 and defaults["release_blocked_target"] is True
+    assert defaults["greedy_fallback_ratio"] == 3.0 and defaults["release_blocked_target"] is True
     assert defaults["declared_noise_m"] == 0.0 and defaults["replan_margin_per_noise"] == 0.05
     assert defaults["wall_side_radius_m"] == 0.0
     with pytest.raises(hnav.InputError):

@@ -157,8 +157,10 @@ struct TourGuidedOptions {
   double correction_batch_s = 60.0;
   /// A safeguard against the tour leading far astray: when the frontier the tour picks is more than this many
   /// times farther (path distance) than greedy's pick, greedy's pick is taken instead, so no single choice can
-  /// cost much more than greedy's would. 0: off; else ≥ 1.
-  double greedy_fallback_ratio = 0.0;
+  /// cost much more than greedy's would (a room's frontier left for a later node while the robot stands in it, a
+  /// 30 m leg round a ring past nearer work). 0: off; else ≥ 1. Default 3 (tuning set, session 17, 6 starts:
+  /// +0.6 points at σ = 0 and +1.5 at σ = 1 m, buildings below −3 % 3 → 2 and 4 → 2).
+  double greedy_fallback_ratio = 3.0;
   /// greedy_fallback_ratio measures against at least this distance (metres), so that a frontier at the robot's
   /// feet does not make every other choice a detour.
   double greedy_fallback_floor_m = 2.0;
