@@ -4,10 +4,10 @@
 // Families: uniform (n points in a 10^6 square, as Concorde's `-k`), clustered (n/10 normal clusters, as the DIMACS
 // challenge's portcgen), grid (a 14 × 14 lattice of spacing 10 rattled by up to ±4 per coordinate, like rat195) and
 // drill (two-row chip footprints of pins 100 apart, like the drilling boards pcb442 and d198).
-// Seeds 1–5 are the tuning set; 11–15, 21–25, 31–35, 41–45, 51–55, 56–60 and 61–65 report sets, each used once
+// Seeds 1–5 are the tuning set; 11–15, 21–25, 31–35, 41–45, 51–55, 56–60, 61–65 and 66–70 report sets, each used once
 // (docs/benchmarks.md). HNAV_TSP_BENCH_LIMIT_S (seconds, default 3600) sets each solve's wall-clock limit:
 //   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(1|2|3|4|5)/'      (tuning)
-//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(61|62|63|64|65)/' (latest report set)
+//   build/release/bin/bench_tsp --benchmark_filter='exactFamily/.*/(66|67|68|69|70)/' (latest report set)
 
 #include <benchmark/benchmark.h>
 
@@ -117,7 +117,8 @@ double familyBenchLimitSeconds() {
 /// One exact solve (wall-clock limit familyBenchLimitSeconds(): the CPU time is the measure, and other load
 /// stretches the wall); counters:
 /// root bound, root gap to the best tour in percent (to the optimum when proved), the LK start's gap to the same
-/// tour in percent, nodes, cuts, proved.
+/// tour in percent, the root LK run's gain in percent of it, nodes, cuts, proved, and the CPU profile (root, LP,
+/// separation, strong branching).
 void exactFamily(benchmark::State& state, const std::string& family, int n, int seed) {
   const TspProblem problem = familyInstance(family, n, seed);
   TspSolverOptions options;
@@ -144,16 +145,19 @@ void exactFamily(benchmark::State& state, const std::string& family, int n, int 
   state.counters["rows_max"] = static_cast<double>(summary.lp_rows_max);
   state.counters["rows_mean"] = summary.lp_rows_mean;
   state.counters["proved"] = summary.optimal ? 1 : 0;
+  state.counters["root_s"] = summary.root_seconds;
+  state.counters["node_fixed"] = static_cast<double>(summary.node_fixed);
+  state.counters["root_lk_gain_pct"] = summary.length > 0.0 ? 100.0 * summary.root_lk_gain / summary.length : 0.0;
 }
 
 /// Registers family/n/seed for the tuning seeds 1–5 and the report seeds 11–15, 21–25, 31–35, 41–45, 51–55, 56–60,
-/// 61–65.
+/// 61–65, 66–70.
 const bool kRegistered = [] {
   const std::vector<std::pair<std::string, int>> families = {
       {"uniform", 200}, {"uniform", 300}, {"clustered", 200}, {"grid", 196}, {"drill", 200}};
   for (const auto& [family, n] : families) {
     for (int seed : {1, 2, 3, 4, 5, 11, 12, 13, 14, 15, 21, 22, 23, 24, 25, 31, 32, 33, 34, 35, 41, 42, 43, 44, 45,
-                     51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65}) {
+                     51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70}) {
       const std::string name = "exactFamily/" + family + "/" + std::to_string(n) + "/" + std::to_string(seed);
       benchmark::RegisterBenchmark(name.c_str(), [family = family, n = n, seed](benchmark::State& s) {
         exactFamily(s, family, n, seed);

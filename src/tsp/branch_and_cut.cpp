@@ -323,7 +323,9 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       // Fixing adds reduced costs to the bound of the same duals, so both come from this last root LP.
       root_bound_ = dualBound(nullptr, &root_rc_);
       have_root_ = true;
+      root_seconds_ = run_watch_.cpuSeconds();
       fixByReducedCost();
+      if (params_.root_lk_kicks > 0 && branch_col >= 0) improveTourFromRoot();  // an integral root is a tour
       report(effective(node.bound));
     }
     if (branch_col < 0) {
@@ -353,6 +355,7 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
       const int purged_col = mostFractionalColumn(x);
       if (purged_col >= 0) branch_col = purged_col;
     }
+    if (!at_root && params_.node_fixing) fixAtNode(node);  // for both children
     if (weak_pool) ++weak_pool_branches_;  // counted here: a failed re-solve above starts the round over
     Branch branch{branch_col, -1};
     if (node.depth <= params_.strong_max_depth) {
@@ -407,6 +410,7 @@ void BranchAndCut::report(double lower) {
 }
 
 BranchCutOutcome BranchAndCut::run() {
+  run_watch_.restart();
   // Sparse start: forced edges, k nearest per node, the starting tour.
   std::vector<std::pair<int, int>> edges = g_.forced;
   const int k = n_ <= 40 ? n_ : params_.initial_neighbours;
@@ -476,6 +480,9 @@ BranchCutOutcome BranchAndCut::run() {
   out.pool_rows = pool_rows_;
   out.deep_exact_rounds = deep_exact_rounds_;
   out.weak_pool_branches = weak_pool_branches_;
+  out.root_seconds = have_root_ ? root_seconds_ : run_watch_.cpuSeconds();
+  out.node_fixed = node_fixed_;
+  out.root_lk_gain = root_lk_gain_ / scale_;
   out.lp_rows_mean = lp_solves_ > 0 ? static_cast<double>(lp_rows_sum_) / static_cast<double>(lp_solves_) : 0.0;
   return out;
 }

@@ -84,6 +84,16 @@ struct BranchCutParams {
   /// Node order: true = the open node of least bound next (best first), false = depth first (each LP re-solves
   /// from its parent's basis).
   bool best_first = false;
+  /// Below the root, reduced-cost fixing at every node that branches: an LP column free in the node whose rigorous
+  /// reduced cost r (the duals and error margin of the node's bound B, safe_bound.cpp) shows that B + |r| cannot
+  /// beat the incumbent is fixed (to 0 when r > 0, to 1 when r < 0) in both children and their subtrees (default
+  /// false: only the root's reduced costs fix edges, for good).
+  bool node_fixing = false;
+  /// After the root's cutting, Lin–Kernighan from the incumbent with this many kicks per city (0 = off, default),
+  /// its candidate lists the root_lk_neighbours edges of least root reduced cost at each city (the LP's support
+  /// first): a better tour becomes the incumbent and re-runs the root's reduced-cost fixing.
+  int root_lk_kicks = 0;
+  int root_lk_neighbours = 10;                      ///< candidate list length of that run (default 10)
   Progress* progress = nullptr;                     ///< reports 1 - gap
 };
 
@@ -93,6 +103,11 @@ std::pair<double, std::size_t> poolCombFilter(const BranchCutParams& params, int
 
 /// The weak-pool threshold a node of this depth uses: pool_weak_violation below the root, 0 (off) at the root.
 double poolWeakThreshold(const BranchCutParams& params, int depth);
+
+/// Lin–Kernighan candidate lists from reduced costs (root_lk_kicks): per node u, the k allowed neighbours v with
+/// eliminated[u·n + v] = 0 of least rc[min(u, v)·n + max(u, v)] (ties: cheaper, then lower index), sorted by cost.
+std::vector<std::vector<int>> reducedCostCandidates(const CoreGraph& graph, const std::vector<double>& rc,
+                                                    const std::vector<char>& eliminated, int k);
 
 /// What the search proved.
 struct BranchCutOutcome {
@@ -115,6 +130,9 @@ struct BranchCutOutcome {
   long pool_rows = 0;               ///< rows taken back from the cut pool (counted in cuts as well)
   long deep_exact_rounds = 0;       ///< cutting rounds below the root that ran the exact separators
   long weak_pool_branches = 0;      ///< nodes that branched on a weak pool (pool_weak_violation)
+  double root_seconds = 0.0;        ///< CPU seconds from the start of the search until the root's cutting ended
+  long node_fixed = 0;              ///< columns fixed in a subtree by node_fixing
+  double root_lk_gain = 0.0;        ///< how much the root_lk_kicks run shortened the incumbent (problem units)
 };
 
 /// Proves the given feasible tour optimal or finds a better one (until the deadline).

@@ -64,10 +64,17 @@ class BranchAndCut {
   // safe_bound.cpp
   /// Rigorous lower bound B(y) of the node from the current LP duals (LP units); the negative reduced costs of
   /// edges outside the LP into *negatives, all reduced costs into *rc (root fixing), when given.
-  double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc);
+  /// With col_rc, (reduced cost, its rounding-error bound) per LP column (node fixing).
+  double dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc,
+                   std::vector<std::pair<double, double>>* col_rc = nullptr);
   /// B(y) for row multipliers y with the costs times cost_weight (1, or 0 for an infeasibility certificate).
   double lagrangianBound(const double* y, double cost_weight, std::vector<std::pair<double, std::size_t>>* negatives,
-                         std::vector<double>* rc);
+                         std::vector<double>* rc, std::vector<std::pair<double, double>>* col_rc = nullptr);
+  /// node_fixing, as the node branches: fixes, for its subtree (node.fixes, which its children inherit; the LP's
+  /// bounds stay as they are for strong branching), every column free at the LP's bounds whose reduced cost at the
+  /// current duals shows that forcing it the other way lifts the rigorous bound B of those duals to where the node
+  /// would be pruned; returns how many.
+  int fixAtNode(SearchNode& node);
   /// True when CLP's infeasibility ray, checked rigorously, proves the node's LP infeasible.
   bool infeasibilityProved();
   /// The cuts of one round at x; exact = false leaves out Padberg–Rao and the path-tooth combs. *ran_exact tells
@@ -82,6 +89,10 @@ class BranchAndCut {
   static void appendChildren(const SearchNode& node, const Branch& branch, bool inherit_exact_stop,
                              std::vector<SearchNode>& children);
   bool acceptTour(const double* x);
+  // root_tour.cpp
+  /// root_lk_kicks: Lin–Kernighan from the incumbent on the root's reduced-cost candidate lists; a better tour
+  /// becomes the incumbent (and re-fixes by the root's reduced costs).
+  void improveTourFromRoot();
   // strong_branching.cpp
   Branch strongBranch(const double* x, int fallback, double z);
   std::vector<int> branchSetRows(const double* x);
@@ -121,6 +132,10 @@ class BranchAndCut {
   long pool_rows_ = 0;               ///< rows taken back from the pool
   long deep_exact_rounds_ = 0;       ///< rounds below the root that ran the exact separators
   long weak_pool_branches_ = 0;      ///< nodes that branched on a weak pool
+  long node_fixed_ = 0;              ///< columns fixed by node_fixing
+  double root_seconds_ = 0.0;        ///< CPU seconds until the root's cutting ended
+  Stopwatch run_watch_;              ///< started by run()
+  double root_lk_gain_ = 0.0;        ///< incumbent shortened by improveTourFromRoot (LP units)
   long eliminated_count_ = 0;
   bool failed_ = false;
 };

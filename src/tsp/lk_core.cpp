@@ -36,7 +36,7 @@ class LkEngine {
                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                     std::chrono::duration<double>(params.time_limit_s));
     for (int i = 0; i < n_; ++i) pos_[tour_[i]] = i;
-    neigh_ = nearestNeighbours(g, params.neighbours);
+    neigh_ = params.candidates != nullptr ? *params.candidates : nearestNeighbours(g, params.neighbours);
     cost_ = g.tourCost(tour_);
     in_queue_.assign(n_, 0);
     // Asymmetric problems (2n-node form: every other edge forced) move cities as in/out pairs: longer segments.

@@ -16,6 +16,9 @@ struct LkParams {
   long max_kicks = -1;          ///< segment double-bridge kicks after the first local optimum; -1 = 10 n
   double time_limit_s = 1.0;    ///< wall-clock limit of the whole search
   std::uint64_t seed = 1;       ///< seed of the kicks
+  /// Candidate lists to use instead of the `neighbours` nearest: per node, allowed neighbours sorted by cost
+  /// (nullptr = the nearest; the exact search passes the root LP's lowest reduced-cost edges).
+  const std::vector<std::vector<int>>* candidates = nullptr;
 };
 
 /// The best tour found.

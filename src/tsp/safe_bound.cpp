@@ -2,6 +2,7 @@
 //  - dualBound: a lower bound on every tour of a node, recomputed from the LP duals over every edge of the complete
 //    graph and made rigorous by an explicit a-priori bound on its floating-point rounding error;
 //  - fixByReducedCost: edges fixed to 0 or 1 for good, with the same error margin on each reduced cost;
+//  - fixAtNode: columns fixed the same way for a node's subtree, from that node's duals (node_fixing);
 //  - acceptTour: the check of every integral LP solution before it becomes the incumbent;
 //  - infeasibilityProved: the check of CLP's certificate before an infeasible node is closed.
 //
@@ -56,8 +57,9 @@ double safelyBelow(double x, double error) {
 
 }  // namespace
 
-double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc) {
-  return lagrangianBound(lp_.dualRowSolution(), 1.0, negatives, rc);
+double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc,
+                               std::vector<std::pair<double, double>>* col_rc) {
+  return lagrangianBound(lp_.dualRowSolution(), 1.0, negatives, rc, col_rc);
 }
 
 bool BranchAndCut::infeasibilityProved() {
@@ -74,7 +76,9 @@ bool BranchAndCut::infeasibilityProved() {
 }
 
 double BranchAndCut::lagrangianBound(const double* y, double cost_weight,
-                                     std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc) {
+                                     std::vector<std::pair<double, std::size_t>>* negatives, std::vector<double>* rc,
+                                     std::vector<std::pair<double, double>>* col_rc) {
+  if (col_rc != nullptr) col_rc->assign(col_edge_.size(), {0.0, 0.0});
   const double* lo = lp_.columnLower();
   const double* up = lp_.columnUpper();
   std::vector<double> pi(n_, 0.0);
@@ -152,6 +156,7 @@ double BranchAndCut::lagrangianBound(const double* y, double cost_weight,
       }
       if (col < 0 && r < -1e-9 && negatives != nullptr) negatives->emplace_back(r, idx(u, v));
       if (rc != nullptr) (*rc)[idx(u, v)] = r;
+      if (col_rc != nullptr && col >= 0) (*col_rc)[col] = {r, edge_gamma * (c + magnitude[u] + magnitude[v])};
     }
   }
   for (const auto& [s, yr] : active) {
@@ -184,6 +189,30 @@ void BranchAndCut::fixByReducedCost() {
       }
     }
   }
+}
+
+int BranchAndCut::fixAtNode(SearchNode& node) {
+  std::vector<std::pair<double, double>> col_rc;
+  const double bound = dualBound(nullptr, nullptr, &col_rc);
+  // bound is the rigorous B(y) of the duals col_rc came from, with every free column's term min(r lo, r up) at the
+  // node's bounds 0 and 1: forcing such a column to 1 (r > 0) or to 0 (r < 0) changes only its term, raising B(y)
+  // by |exact r| ≥ |r| − error for every tour of the node with that column so. Every tour of the subtree satisfies
+  // the node's rows and bounds, so the fixing holds in the whole subtree, and a better incumbent later only makes
+  // it more so.
+  const double* lo = lp_.columnLower();
+  const double* up = lp_.columnUpper();
+  int fixed = 0;
+  for (std::size_t j = 0; j < col_rc.size(); ++j) {
+    if (lo[j] != 0.0 || up[j] != 1.0) continue;
+    const auto [r, error] = col_rc[j];
+    if (r == 0.0) continue;
+    if (!prunable(safelyBelow(bound + std::abs(r), error))) continue;
+    const char value = r > 0.0 ? 0 : 1;
+    node.fixes.emplace_back(static_cast<int>(j), value);
+    ++fixed;
+  }
+  node_fixed_ += fixed;
+  return fixed;
 }
 
 bool BranchAndCut::acceptTour(const double* x) {

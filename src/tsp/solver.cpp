@@ -79,6 +79,9 @@ nlohmann::json TspSummary::toJson() const {
   j["lp_seconds"] = lp_seconds;
   j["separation_seconds"] = separation_seconds;
   j["strong_seconds"] = strong_seconds;
+  j["root_seconds"] = root_seconds;
+  j["node_fixed"] = node_fixed;
+  j["root_lk_gain"] = root_lk_gain;
   j["lp_rows_max"] = lp_rows_max;
   j["lp_rows_mean"] = lp_rows_mean;
   j["method"] = method;
@@ -226,6 +229,12 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.cut_pool = true;
     bc.pool_min_depth = 1;
     bc.pool_weak_violation = 0.2;
+    // Once the root is cut, LK from the incumbent with 3 n kicks on the root's least reduced-cost edges
+    // (`root_lk_kicks`): the start's 2 n kicks end 0.1–0.9 % above the optimum, more than the root gap on most
+    // instances, and a depth-first search prunes little until its incumbent is near the optimum. Tuning seeds 1–5
+    // + pr76, ch130, a280: 88.5 → 81.1 and 90.1 → 82.0 s CPU in two runs (docs/benchmarks.md, "A second upper
+    // bound after the root"). Node reduced-cost fixing (`node_fixing`) stays off: fewer nodes, no less CPU.
+    bc.root_lk_kicks = 3;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
   s.tour = reduction.fromCore(outcome.tour);
@@ -235,6 +244,9 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
   s.lp_seconds = outcome.lp_seconds;
   s.separation_seconds = outcome.separation_seconds;
   s.strong_seconds = outcome.strong_seconds;
+  s.root_seconds = outcome.root_seconds;
+  s.node_fixed = outcome.node_fixed;
+  s.root_lk_gain = outcome.root_lk_gain;
   s.lp_rows_max = outcome.lp_rows_max;
   s.lp_rows_mean = outcome.lp_rows_mean;
   s.optimal = outcome.optimal;

@@ -86,6 +86,9 @@ struct TspSummary {
   double lp_seconds = 0.0;          ///< exact method: CPU seconds of the node LP solves (profile)
   double separation_seconds = 0.0;  ///< exact method: CPU seconds of cut separation (profile)
   double strong_seconds = 0.0;      ///< exact method: CPU seconds of strong branching, its LPs included (profile)
+  double root_seconds = 0.0;        ///< exact method: CPU seconds of the search until the root's cutting ended (profile)
+  long node_fixed = 0;              ///< exact method: columns fixed in subtrees by node reduced-cost fixing (profile)
+  double root_lk_gain = 0.0;        ///< exact method: incumbent shortened by the LK run after the root (profile)
   long lp_rows_max = 0;             ///< exact method: most cut rows in one node LP (profile)
   double lp_rows_mean = 0.0;        ///< exact method: cut rows per node LP solve, on average (profile)
   std::string method;               ///< method actually run: "exact" or "heuristic"

@@ -1,0 +1,133 @@
+// Two rules of the exact search that lean on the incumbent: the Lin–Kernighan run after the root
+// (BranchCutParams::root_lk_kicks, src/tsp/root_tour.cpp), whose candidate lists are the edges of least root reduced
+// cost and whose better tour becomes the incumbent without changing what the search proves; and reduced-cost fixing
+// at the nodes that branch (node_fixing, safe_bound.cpp), which fixes columns in the subtrees and proves the same
+// optimum.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "hnav/tsp/problem.hpp"
+#include "tsp/branch_and_cut.hpp"
+#include "tsp/core_graph.hpp"
+
+namespace hnav::tsp::detail {
+namespace {
+
+/// n uniform random cities in a 1000 square, EUC_2D costs (nint of the distance).
+TspProblem rootTourTestProblem(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  std::vector<std::pair<double, double>> pts(static_cast<std::size_t>(n));
+  for (auto& p : pts) p = {u(rng), u(rng)};
+  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j)
+        costs[static_cast<std::size_t>(i) * n + j] =
+            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
+  return TspProblem::fromMatrix(n, std::move(costs), "root_tour_test");
+}
+
+TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
+  const Reduction reduction(rootTourTestProblem(12, 3));
+  const CoreGraph& g = reduction.graph();
+  const int n = g.n;
+  // Reduced costs that disagree with the costs: rc(u, v) = ((u + v) mod 5) − 2, eliminated edges (0, v ≥ 9).
+  std::vector<double> rc(static_cast<std::size_t>(n) * n, 0.0);
+  std::vector<char> eliminated(static_cast<std::size_t>(n) * n, 0);
+  for (int u = 0; u < n; ++u)
+    for (int v = u + 1; v < n; ++v) rc[static_cast<std::size_t>(u) * n + v] = ((u + v) % 5) - 2.0;
+  for (int v = 9; v < n; ++v) eliminated[v] = eliminated[static_cast<std::size_t>(v) * n] = 1;
+  const int k = 4;
+  const auto lists = reducedCostCandidates(g, rc, eliminated, k);
+  ASSERT_EQ(static_cast<int>(lists.size()), n);
+  for (int u = 0; u < n; ++u) {
+    ASSERT_EQ(static_cast<int>(lists[u].size()), k) << u;
+    double worst_in = -1e9;
+    for (int v : lists[u]) {
+      EXPECT_NE(v, u);
+      EXPECT_EQ(eliminated[static_cast<std::size_t>(u) * n + v], 0) << u << "-" << v;
+      worst_in = std::max(worst_in, rc[static_cast<std::size_t>(std::min(u, v)) * n + std::max(u, v)]);
+    }
+    for (std::size_t i = 1; i < lists[u].size(); ++i)
+      EXPECT_LE(g.c(u, lists[u][i - 1]), g.c(u, lists[u][i])) << "list of " << u << " not sorted by cost";
+    // No edge left out has a smaller reduced cost than one taken.
+    for (int v = 0; v < n; ++v) {
+      if (v == u || eliminated[static_cast<std::size_t>(u) * n + v] != 0) continue;
+      if (std::find(lists[u].begin(), lists[u].end(), v) != lists[u].end()) continue;
+      EXPECT_GE(rc[static_cast<std::size_t>(std::min(u, v)) * n + std::max(u, v)], worst_in) << u << "-" << v;
+    }
+  }
+}
+
+/// A side × side lattice of spacing 10, each point moved by up to ±4 per coordinate: many equal costs, so its root
+/// LP is fractional and the search branches.
+TspProblem rootTourGridProblem(int side, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> jitter(-4, 4);
+  const int n = side * side;
+  std::vector<std::pair<double, double>> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
+  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j)
+        costs[static_cast<std::size_t>(i) * n + j] =
+            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
+  return TspProblem::fromMatrix(n, std::move(costs), "root_tour_grid");
+}
+
+TEST(RootTour, ABetterTourAfterTheRootBecomesTheIncumbentAndTheProofStands) {
+  const Reduction reduction(rootTourGridProblem(7, 7));
+  const CoreGraph& g = reduction.graph();
+  std::vector<int> start(static_cast<std::size_t>(g.n));
+  std::iota(start.begin(), start.end(), 0);  // a poor tour: the root LK has something to find
+  BranchCutParams off;
+  off.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  off.exact_blossom_max_depth = 1000000;
+  BranchCutParams on = off;
+  on.root_lk_kicks = 2;
+  const BranchCutOutcome a = branchAndCut(g, start, off);
+  const BranchCutOutcome b = branchAndCut(g, start, on);
+  ASSERT_TRUE(a.optimal);
+  ASSERT_TRUE(b.optimal);
+  ASSERT_GT(a.nodes, 1) << "the root LP is integral: the run after it goes untested";
+  EXPECT_EQ(a.root_lk_gain, 0.0) << "off, no run";
+  EXPECT_GT(b.root_lk_gain, 0.0) << "the identity tour survived the root LK";
+  EXPECT_LE(b.root_lk_gain, g.tourCost(start) - b.cost);
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+  EXPECT_DOUBLE_EQ(b.cost, g.tourCost(b.tour));
+  EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound) << "the run comes after the root's cutting";
+}
+
+TEST(RootTour, NodeFixingFixesColumnsBelowTheRootAndProvesTheSameOptimum) {
+  const Reduction reduction(rootTourGridProblem(7, 7));
+  const CoreGraph& g = reduction.graph();
+  std::vector<int> start(static_cast<std::size_t>(g.n));
+  std::iota(start.begin(), start.end(), 0);
+  BranchCutParams off;
+  off.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  off.exact_blossom_max_depth = 1000000;
+  off.root_lk_kicks = 2;  // a good incumbent early, so that reduced costs reach the gap
+  BranchCutParams on = off;
+  on.node_fixing = true;
+  const BranchCutOutcome a = branchAndCut(g, start, off);
+  const BranchCutOutcome b = branchAndCut(g, start, on);
+  ASSERT_TRUE(a.optimal);
+  ASSERT_TRUE(b.optimal);
+  ASSERT_GT(a.nodes, 1);
+  EXPECT_EQ(a.node_fixed, 0) << "off, nothing fixed at the nodes";
+  EXPECT_GT(b.node_fixed, 0) << "no column was ever fixed below the root";
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+  EXPECT_DOUBLE_EQ(b.cost, g.tourCost(b.tour));
+  EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound) << "node fixing acts below the root only";
+}
+
+}  // namespace
+}  // namespace hnav::tsp::detail
