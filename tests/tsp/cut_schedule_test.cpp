@@ -20,6 +20,8 @@
 namespace hnav::tsp::detail {
 namespace {
 
+using cut_test_support::euclideanProblem;
+using cut_test_support::rattledGridProblem;
 using cut_test_support::rowLhs;
 using cut_test_support::twoTriangles;
 
@@ -129,28 +131,6 @@ TEST(CutSeparation, WeakPoolEndsTheRoundAndDropsItsWeakCombs) {
   pool.add(blossom);
   EXPECT_FALSE(pool.takeViolated(edges, x.data(), 30, out, 0.0, 0, 0.5));  // violated by 1 ≥ 0.5: a strong comb
   EXPECT_EQ(out.size(), 1u);
-}
-
-/// TSPLIB EUC_2D costs (nint of the distance) between integer points.
-TspProblem euclideanProblem(const std::vector<std::pair<int, int>>& pts, const char* name) {
-  const int n = static_cast<int>(pts.size());
-  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (i != j)
-        costs[static_cast<std::size_t>(i) * n + j] =
-            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
-  return TspProblem::fromMatrix(n, std::move(costs), name);
-}
-
-/// A side × side lattice of spacing 10, each point moved by up to ±4 per coordinate (many equal costs).
-TspProblem rattledGridProblem(int side, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> jitter(-4, 4);
-  std::vector<std::pair<int, int>> pts;
-  for (int i = 0; i < side * side; ++i)
-    pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
-  return euclideanProblem(pts, "rattled_grid");
 }
 
 /// Padberg–Rao and path-tooth combs at every depth with strong branching on 5 edges and 10 sets (15 iterations, to

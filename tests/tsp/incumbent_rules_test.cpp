@@ -12,6 +12,7 @@
 #include <numeric>
 #include <random>
 
+#include "cut_test_support.hpp"
 #include "hnav/tsp/problem.hpp"
 #include "tsp/branch_and_cut.hpp"
 #include "tsp/core_graph.hpp"
@@ -19,19 +20,13 @@
 namespace hnav::tsp::detail {
 namespace {
 
-/// n uniform random cities in a 1000 square, EUC_2D costs (nint of the distance).
+/// n uniform random cities on the integer points of a 1000 square, EUC_2D costs.
 TspProblem rootTourTestProblem(int n, unsigned seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1000.0);
-  std::vector<std::pair<double, double>> pts(static_cast<std::size_t>(n));
+  std::uniform_int_distribution<int> u(0, 1000);
+  std::vector<std::pair<int, int>> pts(static_cast<std::size_t>(n));
   for (auto& p : pts) p = {u(rng), u(rng)};
-  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (i != j)
-        costs[static_cast<std::size_t>(i) * n + j] =
-            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
-  return TspProblem::fromMatrix(n, std::move(costs), "root_tour_test");
+  return cut_test_support::euclideanProblem(pts, "root_tour_test");
 }
 
 TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
@@ -66,25 +61,8 @@ TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
   }
 }
 
-/// A side × side lattice of spacing 10, each point moved by up to ±4 per coordinate: many equal costs, so its root
-/// LP is fractional and the search branches.
-TspProblem rootTourGridProblem(int side, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> jitter(-4, 4);
-  const int n = side * side;
-  std::vector<std::pair<double, double>> pts;
-  for (int i = 0; i < n; ++i) pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
-  std::vector<double> costs(static_cast<std::size_t>(n) * n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (i != j)
-        costs[static_cast<std::size_t>(i) * n + j] =
-            std::floor(std::hypot(pts[i].first - pts[j].first, pts[i].second - pts[j].second) + 0.5);
-  return TspProblem::fromMatrix(n, std::move(costs), "root_tour_grid");
-}
-
 TEST(RootTour, ABetterTourAfterTheRootBecomesTheIncumbentAndTheProofStands) {
-  const Reduction reduction(rootTourGridProblem(7, 7));
+  const Reduction reduction(cut_test_support::rattledGridProblem(7, 7));
   const CoreGraph& g = reduction.graph();
   std::vector<int> start(static_cast<std::size_t>(g.n));
   std::iota(start.begin(), start.end(), 0);  // a poor tour: the root LK has something to find
@@ -107,7 +85,7 @@ TEST(RootTour, ABetterTourAfterTheRootBecomesTheIncumbentAndTheProofStands) {
 }
 
 TEST(RootTour, NodeFixingFixesColumnsBelowTheRootAndProvesTheSameOptimum) {
-  const Reduction reduction(rootTourGridProblem(7, 7));
+  const Reduction reduction(cut_test_support::rattledGridProblem(7, 7));
   const CoreGraph& g = reduction.graph();
   std::vector<int> start(static_cast<std::size_t>(g.n));
   std::iota(start.begin(), start.end(), 0);
