@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "directions/render_fold.hpp"
+#include "directions/render_goal.hpp"
 #include "directions/render_templates.hpp"
 #include "directions/route_analysis.hpp"
 #include "hnav/directions/describe.hpp"
@@ -44,16 +45,6 @@ std::string ordinal(int n) {
   static const char* const k[] = {"zeroth", "first", "second", "third", "fourth", "fifth", "sixth",
                                   "seventh", "eighth", "ninth"};
   return n >= 0 && n < 10 ? k[n] : std::to_string(n) + "th";
-}
-
-// A distance as people say it: metres below 1 km, from there on kilometres to one decimal ("1 km", "1.2 km").
-std::string distanceText(double m) {
-  const long metres = std::lround(m);
-  if (metres < 1000) return std::to_string(metres) + " m";
-  const long tenths = std::lround(static_cast<double>(metres) / 100.0);
-  std::string km = std::to_string(tenths / 10);
-  if (tenths % 10 != 0) km += "." + std::to_string(tenths % 10);
-  return km + " km";
 }
 
 std::string capitalize(std::string s) {
@@ -123,7 +114,7 @@ class Renderer {
     replaceAll(s, "{side}", left ? "left" : "right");
     replaceAll(s, "{nth}", ordinal(in.counter));
     replaceAll(s, "{n}", in.counter == 2 ? "two" : in.counter == 3 ? "three" : std::to_string(in.counter));
-    replaceAll(s, "{d}", distanceText(in.metric_m));
+    replaceAll(s, "{d}", spokenDistance(in.metric_m));
     if (in.anchor_street >= 0) replaceAll(s, "{S}", map_.streets()[in.anchor_street].name);
     if (in.anchor == Anchor::kCrossCategory) replaceAll(s, "{C}", std::string(streetCategoryPhrase(in.anchor_category)));
     if (in.anchor_landmark >= 0) replaceAll(s, "{L}", landmarkPhrase(map_.landmarks()[in.anchor_landmark]));
@@ -301,7 +292,7 @@ class Renderer {
                : sameName(in.anchor_street, in.out_street)   ? "straight_along_street"
                                                              : "cross_street_straight";
       case Anchor::kCrossCategory: return straight_said ? "cross_category_straight" : "cross_category";
-      case Anchor::kGoal: return goalKey(in);
+      case Anchor::kGoal: return goalClosingPool(map_, route_, in);
       case Anchor::kTimes: return in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times";
       case Anchor::kDestination:
         return in.anchor_street >= 0 ? "destination_street" : to_goal ? "destination_goal" : "destination";
@@ -328,7 +319,7 @@ class Renderer {
     if (key == "next_short" && in.isDoubleTurn()) dropSecondAtOnce(turn);
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
     std::string core = capitalize(fill(pick(key, used, n.anchor_names_out, in.isDoubleTurn()),
-                                       in.anchor == Anchor::kGoal ? goalSlots(in) : in, turn));
+                                       in.anchor == Anchor::kGoal ? goalClosingSlots(map_, route_, in) : in, turn));
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();
@@ -353,23 +344,8 @@ class Renderer {
   // The closing sentence for a goal no landmark marks yet: the landmark or named building within the recipient's
   // goal distance, if any ("Your destination is by the town hall.").
   std::string goalName(const Instruction& last, const Instruction* before, std::vector<int>& used) {
-    if (last.anchor_landmark >= 0 && (last.anchor == Anchor::kLandmark || last.anchor == Anchor::kDestination)) return "";
-    const double radius = RecipientOptions{}.goal_landmark_m;
-    // Not a name this or the previous sentence says already, as a landmark or a street ("Carry on along Place
-    // d'Armes. The destination is right by Place d'Armes."): the nearest other landmark places the goal, else the
-    // sentence's own side and distance do.
-    std::vector<std::string> said = namesSaid(map_, last);
-    if (before != nullptr) {
-      const std::vector<std::string> b = namesSaid(map_, *before);
-      said.insert(said.end(), b.begin(), b.end());
-    }
-    int best = -1;
-    for (int l = 0; l < static_cast<int>(map_.landmarks().size()); ++l) {
-      const double d = (map_.landmarks()[l].position - route_.goal).norm();
-      if (d > radius || std::find(said.begin(), said.end(), map_.landmarks()[l].name) != said.end()) continue;
-      if (best < 0 || d < (map_.landmarks()[best].position - route_.goal).norm()) best = l;
-    }
-    return best < 0 ? "" : simple("goal_named", "{L}", landmarkPhrase(map_.landmarks()[best]), used);
+    const int l = goalNamingLandmark(map_, route_, last, before, RecipientOptions{}.goal_landmark_m);
+    return l < 0 ? "" : simple("goal_named", "{L}", landmarkPhrase(map_.landmarks()[l]), used);
   }
 
   // The template each pool used last (a paragraph drawn again starts from the same).
@@ -418,30 +394,6 @@ class Renderer {
   double stretchTo(const Instruction& in, int point) const {
     return route_.points[point].along_m - route_.points[in.from].along_m;
   }
-  // Remaining metres from the instruction's start to the goal.
-  double toGoal(const Instruction& in) const { return route_.length_m - route_.points[in.from].along_m; }
-  // +1 when the requested goal lies left of the street at the end, −1 right, 0 on it (snapped less than 3 m).
-  int goalSide() const {
-    if (route_.goal_snap_m < 3.0) return 0;
-    const Eigen::Vector2d to = map_.projection().toLocal(route_.to);
-    const double h = route_.points.back().heading_in;
-    const Eigen::Vector2d ahead(std::cos(h), std::sin(h)), off = to - route_.goal;
-    return ahead.x() * off.y() - ahead.y() * off.x() > 0.0 ? 1 : -1;
-  }
-  // Goal sentences place the goal by side and distance; "a little" and "just ahead" only under 100 m.
-  std::string goalKey(const Instruction& in) const {
-    const bool near = toGoal(in) < 100.0;
-    if (goalSide() == 0) return near ? "goal_ahead_near" : "goal_ahead";
-    return near ? "goal_near" : "goal";
-  }
-  // The goal's distance and side as the slots the templates fill ({d}, {side}).
-  Instruction goalSlots(const Instruction& in) const {
-    Instruction g = in;
-    g.metric_m = roundedDistance(toGoal(in));
-    g.turn = goalSide() > 0 ? TurnDirection::kLeft : TurnDirection::kRight;
-    return g;
-  }
-
   const WalkingMap& map_;
   const Route& route_;
   std::mt19937_64 rng_;
