@@ -141,6 +141,14 @@ double support(const Mention& m, const Slot& s, const Instruction& in) {
     case MentionKind::kDistance: {
       // Graded: the said distance itself fits best, one tolerance off half as well, two not at all.
       const double rel = std::abs(s.metres - m.metres) / m.metres;
+      // How much further the goal is: the length of the closing instruction (Anchor::kGoal), said; a distance
+      // anchor fits it no better than any stretch's length does.
+      // Said rounded (to 50 m below 300 m, 100 m above), so off by up to half a step besides the speaker's slack.
+      if (m.to_goal && s.kind == SlotKind::kLength && in.anchor == Anchor::kGoal) {
+        const double slack = (m.metres < 300.0 ? 25.0 : 50.0) + m.tolerance * m.metres;
+        return std::max(0.0, 1.25 * (1.0 - std::abs(s.metres - m.metres) / (2.0 * slack)));
+      }
+      if (m.to_goal && s.kind == SlotKind::kMetric) return std::max(0.0, 0.6 * (1.0 - rel / (2.0 * m.tolerance + 0.2)));
       if (s.kind == SlotKind::kMetric) return std::max(0.0, 1.25 * (1.0 - rel / (2.0 * m.tolerance)));
       if (s.kind == SlotKind::kLength) return std::max(0.0, 0.6 * (1.0 - rel / (2.0 * m.tolerance + 0.2)));
       return 0.0;

@@ -112,7 +112,7 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
     if (dist <= o.recipient.landmark_cue_m) ++s.landmark_cues_near;
   }
   s.turn_onto_current += countTurnsOntoCurrentStreet(map, route, d);
-  s.text_rules.add(checkTextRules(map, mdp, d, o.recipient.goal_landmark_m));
+  s.text_rules.add(checkTextRules(map, mdp, d, o.recipient.goal_landmark_m, o.recipient.goal_distance_m));
   if (mdp.summary().fallback_actions > 0) ++s.fallback_routes;
   if (!d.instructions.empty()) {
     const Instruction& first = d.instructions.front();

@@ -83,7 +83,12 @@ bool MentionPatterns::findDistance(std::size_t i) {
     return false;
   }
   if (!(value > 0.0)) return false;
-  push(distance(i, unit, value, tolerance), i, unit);
+  Mention m = distance(i, unit, value, tolerance);
+  // "50 m further on", "50 m from there": how much further (text_mentions.cpp keeps it for a goal sentence only).
+  const std::size_t after = unit + 1;
+  m.to_goal = sameSegment(unit, after) &&
+              (isAny(w(after), {"further", "farther"}) || (w(after) == "from" && w(after + 1) == "there" && sameSegment(after, after + 1)));
+  push(m, i, unit);
   return true;
 }
 

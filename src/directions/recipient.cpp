@@ -13,6 +13,7 @@ bool RecipientOptions::isValid(std::string* why) const {
   if (!checkRange(line_of_sight_m, 0.0, 1000.0, "line_of_sight_m", why, true)) return false;
   if (!checkRange(street_sight_offset_m, 0.0, 100.0, "street_sight_offset_m", why)) return false;
   if (!checkRange(goal_landmark_m, 0.0, 1000.0, "goal_landmark_m", why, true)) return false;
+  if (!checkRange(goal_distance_m, 0.0, 1000.0, "goal_distance_m", why)) return false;
   if (!checkRange(same_name_max_bend_deg, 0.0, 180.0, "same_name_max_bend_deg", why, true)) return false;
   if (!checkRange(straight_max_bend_deg, 0.0, 180.0, "straight_max_bend_deg", why, true)) return false;
   if (!checkRange(straight_margin_deg, 0.0, 180.0, "straight_margin_deg", why)) return false;

@@ -284,7 +284,9 @@ class Renderer {
       case Anchor::kCounter: return straight && in.turn_frame == TurnFrame::kEgocentric ? "counter_straight" : "counter";
       case Anchor::kSideCounter: return in.counter == 1 ? "side_counter_first" : "side_counter";
       case Anchor::kLandmark: return to_goal ? "goal_landmark" : straight_said ? "landmark_straight" : "landmark";
-      case Anchor::kMetric: return to_goal ? "goal_metric" : straight_said ? "metric_straight" : "metric";
+      case Anchor::kMetric:
+        if (to_goal) return goalSideOfStreet(map_, route_) != 0 ? "goal_metric_side" : "goal_metric";
+        return straight_said ? "metric_straight" : "metric";
       case Anchor::kCrossStreet:
         // Straight on along the street the anchor names: into it, not across it (said or not as "onto").
         return !straight_said                                ? "cross_street"
@@ -292,7 +294,7 @@ class Renderer {
                : sameName(in.anchor_street, in.out_street)   ? "straight_along_street"
                                                              : "cross_street_straight";
       case Anchor::kCrossCategory: return straight_said ? "cross_category_straight" : "cross_category";
-      case Anchor::kGoal: return goalClosingPool(map_, route_, in);
+      case Anchor::kGoal: return goalClosingPool(map_, route_, in, RecipientOptions{}.goal_distance_m);
       case Anchor::kTimes: return in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times";
       case Anchor::kDestination:
         return in.anchor_street >= 0 ? "destination_street" : to_goal ? "destination_goal" : "destination";
@@ -319,7 +321,7 @@ class Renderer {
     if (key == "next_short" && in.isDoubleTurn()) dropSecondAtOnce(turn);
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
     std::string core = capitalize(fill(pick(key, used, n.anchor_names_out, in.isDoubleTurn()),
-                                       in.anchor == Anchor::kGoal ? goalClosingSlots(map_, route_, in) : in, turn));
+                                       to_goal && (in.anchor == Anchor::kGoal || key == "goal_metric_side") ? goalClosingSlots(map_, route_, in) : in, turn));
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();

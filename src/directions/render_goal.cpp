@@ -30,8 +30,8 @@ int goalSideOfStreet(const WalkingMap& map, const Route& route) {
 
 double metresToGoal(const Route& route, const Instruction& in) { return route.length_m - route.points[in.from].along_m; }
 
-std::string goalClosingPool(const WalkingMap& map, const Route& route, const Instruction& in) {
-  const bool near = metresToGoal(route, in) < 100.0;
+std::string goalClosingPool(const WalkingMap& map, const Route& route, const Instruction& in, double distance_from_m) {
+  const bool near = metresToGoal(route, in) < std::min(distance_from_m, 100.0);
   if (goalSideOfStreet(map, route) == 0) return near ? "goal_ahead_near" : "goal_ahead";
   return near ? "goal_near" : "goal";
 }

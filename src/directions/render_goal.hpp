@@ -20,9 +20,10 @@ int goalSideOfStreet(const WalkingMap& map, const Route& route);
 /// Metres from where instruction `in` starts to the goal.
 double metresToGoal(const Route& route, const Instruction& in);
 
-/// The template pool of the closing sentence of `in` (Anchor::kGoal): with the side where the goal has one,
-/// "a little" / "just ahead" only under 100 m.
-std::string goalClosingPool(const WalkingMap& map, const Route& route, const Instruction& in);
+/// The template pool of the closing sentence of `in` (Anchor::kGoal): with the side where the goal has one, and
+/// the distance from where `in` starts once that is `distance_from_m` or more (RecipientOptions::goal_distance_m;
+/// "a little" / "just ahead" below, and never from 100 m on).
+std::string goalClosingPool(const WalkingMap& map, const Route& route, const Instruction& in, double distance_from_m);
 
 /// `in` with the slots the closing templates fill: the goal's rounded distance ({d}) and side ({side}).
 Instruction goalClosingSlots(const WalkingMap& map, const Route& route, const Instruction& in);

@@ -74,12 +74,27 @@ class MentionFinder : public text::MentionPatterns {
     std::erase_if(out_.mentions, [&](const Mention& m) {
       return (m.kind == MentionKind::kSide || m.kind == MentionKind::kTurn) && goal_clauses.count(m.segment) > 0;
     });
+    // "… further on" places the goal only in a sentence that speaks of it.
+    for (Mention& m : out_.mentions) {
+      if (m.kind == MentionKind::kDistance && m.to_goal) m.to_goal = sentenceHasGoal(m.segment, goal_clauses);
+    }
     std::stable_sort(out_.mentions.begin(), out_.mentions.end(),
                      [](const Mention& a, const Mention& b) { return a.begin < b.begin; });
     return std::move(out_);
   }
 
  private:
+  // Whether the sentence holding clause `segment` has a clause in `goal_clauses`.
+  bool sentenceHasGoal(int segment, const std::set<int>& goal_clauses) const {
+    int first = segment, last = segment;
+    while (first > 0 && !out_.segments[first].sentence_start) --first;
+    while (last + 1 < static_cast<int>(out_.segments.size()) && !out_.segments[last + 1].sentence_start) ++last;
+    for (int k = first; k <= last; ++k) {
+      if (goal_clauses.count(k) > 0) return true;
+    }
+    return false;
+  }
+
   void collectEntities(const InstructionMdp& mdp) {
     std::set<int> streets, landmarks;
     for (const MdpAction& a : mdp.actions()) {
@@ -302,6 +317,7 @@ nlohmann::json Mention::toJson() const {
   if (kind == MentionKind::kTurn && degree != 0) j["degree"] = degree == 1 ? "slight" : "sharp";
   if (kind == MentionKind::kCounter || kind == MentionKind::kTimes) j["count"] = count;
   if (kind == MentionKind::kDistance) j["metres"] = metres, j["tolerance"] = tolerance;
+  if (kind == MentionKind::kDistance && to_goal) j["to_goal"] = true;
   if (kind == MentionKind::kCardinal) j["cardinal"] = cardinalName(cardinal);
   if (kind == MentionKind::kCategory) j["category"] = streetCategoryName(category);
   return j;

@@ -3,6 +3,8 @@
 
 #include "hnav/directions/text_rules.hpp"
 
+#include "directions/render_goal.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -103,7 +105,7 @@ void TextRuleViolations::add(const TextRuleViolations& other) {
 nlohmann::json TextRuleViolations::toJson() const { return {{"counts", counts}, {"examples", examples}}; }
 
 TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& mdp, const Description& description,
-                                  double goal_landmark_m) {
+                                  double goal_landmark_m, double goal_distance_m) {
   TextRuleViolations v;
   auto flag = [&](const char* rule, const std::string& sentence) {
     ++v.counts[rule];
@@ -219,6 +221,22 @@ TextRuleViolations checkTextRules(const WalkingMap& map, const InstructionMdp& m
       if ((l.position - route.goal).norm() <= goal_landmark_m && says(last, l.name.c_str())) placed = true;
     }
     if (!placed) flag("closing sentence neither names nor places the goal", last);
+    // Not only "just ahead": a goal goal_distance_m or more on is placed by its distance, and a goal off the street
+    // by its side, unless a landmark names it (the closing's own anchor, or one within goal_landmark_m).
+    if (!ins.empty() && ins.back().to + 1 == static_cast<int>(route.points.size())) {
+      const Instruction& close = ins.back();
+      bool named = close.anchor_landmark >= 0 && (close.anchor == Anchor::kLandmark || close.anchor == Anchor::kDestination);
+      for (const Landmark& l : map.landmarks()) {
+        if ((l.position - route.goal).norm() <= goal_landmark_m && says(last, l.name.c_str())) named = true;
+      }
+      const double stretch = route.points[close.to].along_m - route.points[close.from].along_m;
+      if (!named && stretch >= goal_distance_m && distancesSaid(last).empty()) {
+        flag("closing says no distance to a goal that far on", last);
+      }
+      if (!named && goalSideOfStreet(map, route) != 0 && !says(last, " left") && !says(last, " right")) {
+        flag("closing says no side of a goal off the street", last);
+      }
+    }
     const std::size_t first = last.find("destination");
     if (first != std::string::npos && last.find("destination", first + 1) != std::string::npos) {
       flag("the destination said twice at the close", last);

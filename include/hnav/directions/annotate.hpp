@@ -57,6 +57,9 @@ struct Mention {
   int count = 0;                       ///< kCounter / kTimes: n
   int count_kind = 0;                  ///< kCounter: 0 unspecified, 1 intersections, 2 streets on a side
   double metres = 0.0, tolerance = 0.0;///< kDistance: said value and relative tolerance
+  /// kDistance: how much further on the goal is, said in a sentence about the goal ("Your destination is about
+  /// 50 m further on.", "… 50 m from there"): the goal's distance from where the closing starts, no distance anchor.
+  bool to_goal = false;
   int cardinal = -1;                   ///< kCardinal: 0 … 7 = N … NW
   StreetCategory category = StreetCategory::kFootway;  ///< kCategory
   nlohmann::json toJson() const;

@@ -37,6 +37,9 @@ struct RecipientOptions {
   /// The goal is named by a landmark or named building within this distance; else it is placed by side and
   /// distance.
   double goal_landmark_m = 30.0;
+  /// … and by its distance from where the closing instruction starts once that is at least this many metres
+  /// ("Your destination is about 50 m further on."); nearer, "just ahead".
+  double goal_distance_m = 40.0;
   /// Where nothing is said, the recipient keeps to the branch with the same street name if it bends less than
   /// this …
   double same_name_max_bend_deg = 70.0;
