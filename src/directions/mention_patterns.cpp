@@ -211,11 +211,11 @@ bool MentionPatterns::findCategory(std::size_t i) {
     category = 0;
   } else if (a == "living" && b == "street") {
     category = 1, last = i + 1;
-  } else if ((a == "service" && b == "road") || isAny(a, {"alley", "alleyway"})) {
+  } else if ((a == "service" && b == "road") || isAny(a, {"alley", "alleyway", "lane"})) {
     category = 2, last = a == "service" ? i + 1 : i;
-  } else if (isAny(a, {"residential", "small", "little"}) && isAny(b, {"street", "road"})) {
+  } else if ((isAny(a, {"residential", "small", "little"}) && isAny(b, {"street", "road"})) || (a == "side" && b == "street")) {
     category = 3, last = i + 1;
-  } else if (a == "side" && b == "road") {
+  } else if ((a == "side" || a == "through") && b == "road") {
     category = 4, last = i + 1;
   } else if (isAny(a, {"main", "big", "busy", "large", "wide"}) && isAny(b, {"road", "street"})) {
     category = 5, last = i + 1;

@@ -20,8 +20,10 @@ std::string_view streetCategoryName(StreetCategory category) {
 }
 
 std::string_view streetCategoryPhrase(StreetCategory category) {
-  static constexpr std::string_view kPhrases[] = {"footpath",  "living street", "service road", "residential street",
-                                                  "side road", "main road",     "major road"};
+  // Words a stranger uses, not OSM's ("the residential street", "the service road" read as jargon); one word each,
+  // so that no two categories read alike.
+  static constexpr std::string_view kPhrases[] = {"footpath",     "living street", "lane",      "side street",
+                                                  "through road", "main road",     "major road"};
   return kPhrases[static_cast<int>(category)];
 }
 

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "hnav/directions/annotate.hpp"
 #include "hnav/directions/describe.hpp"
 #include "hnav/directions/instruction_mdp.hpp"
 #include "hnav/directions/strict_follower.hpp"
@@ -18,6 +20,35 @@ namespace hnav::directions {
 namespace {
 
 using test::atNextJunction;
+
+// The category words are a stranger's, not OSM's ("the residential street", "the service road"), no two alike, and
+// the grounder reads each back as its category (so that template recovery holds), in a turn and at an anchor.
+TEST(CategoryPhrase, PlainWordsTheGrounderReadsBack) {
+  const WalkingMap main_street = test::mainStreetWithSideStreets();
+  std::vector<Street> streets = main_street.streets();
+  streets[0].name = "Long Street";  // "the main road" is no mention of Main Street here
+  const WalkingMap map = WalkingMap::fromParts(main_street.nodes(), main_street.edges(), streets, {});
+  const Route route = planRoute(map, Eigen::Vector2d(-100.0, 0.0), Eigen::Vector2d(100.0, 100.0));
+  const InstructionMdp mdp = InstructionMdp::build(map, route);
+  std::vector<std::string> phrases;
+  for (int c = 0; c < kNumStreetCategories; ++c) {
+    const std::string phrase(streetCategoryPhrase(static_cast<StreetCategory>(c)));
+    for (const char* osm : {"residential", "service", "tertiary", "secondary", "primary"}) {
+      EXPECT_EQ(phrase.find(osm), std::string::npos) << phrase;
+    }
+    EXPECT_EQ(std::count(phrases.begin(), phrases.end(), phrase), 0) << phrase;
+    phrases.push_back(phrase);
+    for (const std::string& text : {"Turn left onto the " + phrase + ".", "At the " + phrase + ", turn right."}) {
+      int found = 0;
+      for (const Mention& m : analyseText(map, mdp, text).mentions) {
+        if (m.kind != MentionKind::kCategory) continue;
+        ++found;
+        EXPECT_EQ(static_cast<int>(m.category), c) << text;
+      }
+      EXPECT_EQ(found, 1) << text;
+    }
+  }
+}
 
 // East along First Street, left into Main Street, a turn at y = 100 onto a footpath (a category, not a name).
 TEST(CategoryPhrase, OneGoesOntoAFootpathNotIntoIt) {

@@ -48,7 +48,7 @@ inline constexpr double kBesideShare = 0.6;
 
 /// Short identifier of a category ("footway", "residential" …).
 std::string_view streetCategoryName(StreetCategory category);
-/// The words used in directions ("footpath", "residential street", "main road" …).
+/// The words used in directions ("footpath", "side street", "lane", "main road" …).
 std::string_view streetCategoryPhrase(StreetCategory category);
 
 /// A WGS84 position in degrees.
