@@ -361,7 +361,7 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
     const auto bits = std::bit_cast<std::uint64_t>(x);
     for (int b = 0; b < 64; b += 8) mix((bits >> b) & 0xffU);
   }
-  renderDescription(map, route, d, seed ^ 0x9e3779b97f4a7c15ULL ^ hash);
+  renderDescription(map, route, d, seed ^ 0x9e3779b97f4a7c15ULL ^ hash, mdp.options().recipient);
   return d;
 }
 

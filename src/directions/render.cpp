@@ -58,7 +58,8 @@ void replaceAll(std::string& s, const std::string& from, const std::string& to) 
 
 class Renderer {
  public:
-  Renderer(const WalkingMap& map, const Route& route, std::uint64_t seed) : map_(map), route_(route), rng_(seed) {
+  Renderer(const WalkingMap& map, const Route& route, std::uint64_t seed, const RecipientOptions& recipient)
+      : map_(map), route_(route), recipient_(recipient), rng_(seed) {
     for (int t = 0; t < static_cast<int>(kTemplates.size()); ++t) by_key_[kTemplates[t].key].push_back(t);
   }
 
@@ -294,7 +295,7 @@ class Renderer {
                : sameName(in.anchor_street, in.out_street)   ? "straight_along_street"
                                                              : "cross_street_straight";
       case Anchor::kCrossCategory: return straight_said ? "cross_category_straight" : "cross_category";
-      case Anchor::kGoal: return goalClosingPool(map_, route_, in, RecipientOptions{}.goal_distance_m);
+      case Anchor::kGoal: return goalClosingPool(map_, route_, in, recipient_.goal_distance_m);
       case Anchor::kTimes: return in.counter == 2 && std::uniform_int_distribution<int>(0, 2)(rng_) == 0 ? "times_two" : "times";
       case Anchor::kDestination:
         return in.anchor_street >= 0 ? "destination_street" : to_goal ? "destination_goal" : "destination";
@@ -346,7 +347,7 @@ class Renderer {
   // The closing sentence for a goal no landmark marks yet: the landmark or named building within the recipient's
   // goal distance, if any ("Your destination is by the town hall.").
   std::string goalName(const Instruction& last, const Instruction* before, std::vector<int>& used) {
-    const int l = goalNamingLandmark(map_, route_, last, before, RecipientOptions{}.goal_landmark_m);
+    const int l = goalNamingLandmark(map_, route_, last, before, recipient_.goal_landmark_m);
     return l < 0 ? "" : simple("goal_named", "{L}", landmarkPhrase(map_.landmarks()[l]), used);
   }
 
@@ -398,6 +399,7 @@ class Renderer {
   }
   const WalkingMap& map_;
   const Route& route_;
+  const RecipientOptions& recipient_;  // its goal distances place and name the goal
   std::mt19937_64 rng_;
   std::map<std::string, std::vector<int>> by_key_;
   std::map<std::string, int> last_;
@@ -409,8 +411,9 @@ class Renderer {
 
 int templateCount() { return static_cast<int>(kTemplates.size()); }
 
-void renderDescription(const WalkingMap& map, const Route& route, Description& description, std::uint64_t seed) {
-  Renderer renderer(map, route, seed);
+void renderDescription(const WalkingMap& map, const Route& route, Description& description, std::uint64_t seed,
+                       const RecipientOptions& recipient) {
+  Renderer renderer(map, route, seed, recipient);
   description.sentences.clear();
   description.templates.clear();
   const int goal = static_cast<int>(route.points.size()) - 1;

@@ -59,6 +59,13 @@ TEST(GoalClosing, PlacesTheGoalByItsDistanceFromFortyMetresOn) {
   Description d = far.render(Anchor::kGoal, 1);
   d.sentences.back() = "Your destination is just ahead.";
   EXPECT_EQ(checkTextRules(far.map, mdp, d).counts[kNoDistance], 1);
+  // The recipient's goal_distance_m decides: from 100 m on only, the 60 m closing is "just ahead".
+  RecipientOptions later;
+  later.goal_distance_m = 100.0;
+  Description l = far.render(Anchor::kGoal, 1);
+  renderDescription(far.map, far.route, l, 1, later);
+  EXPECT_FALSE(saysDistance(l.sentences.back())) << l.sentences.back();
+  EXPECT_EQ(checkTextRules(far.map, mdp, l, later.goal_landmark_m, later.goal_distance_m).counts.count(kNoDistance), 0u);
   const InstructionMdp near_mdp = InstructionMdp::build(near.map, near.route);
   Description n = near.render(Anchor::kGoal, 1);
   n.sentences.back() = "Your destination is just ahead.";

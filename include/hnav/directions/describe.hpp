@@ -176,8 +176,10 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
                           DescribeMode mode, std::uint64_t seed = 1, bool filter_repeats = true);
 
 /// Renders instructions to text (seeded choice among template variants, no template reused by consecutive
-/// paragraphs). Fills description.sentences and .templates.
-void renderDescription(const WalkingMap& map, const Route& route, Description& description, std::uint64_t seed);
+/// paragraphs). Fills description.sentences and .templates. The closing names and places the goal by `recipient`'s
+/// goal_landmark_m and goal_distance_m (describeRoute passes the MDP's).
+void renderDescription(const WalkingMap& map, const Route& route, Description& description, std::uint64_t seed,
+                       const RecipientOptions& recipient = {});
 
 /// How a sentence names a landmark: with what it is where its name does not say so and a stranger could not
 /// tell ("the Büffeljagd sculpture", "the Spar supermarket", "the Albrecht von Roon memorial"); the bare name
