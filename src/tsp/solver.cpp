@@ -230,10 +230,11 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     bc.pool_min_depth = 1;
     bc.pool_weak_violation = 0.2;
     // Once the root is cut, LK from the incumbent with 3 n kicks on the root's least reduced-cost edges
-    // (`root_lk_kicks`): the start's 2 n kicks end 0.1–0.9 % above the optimum, more than the root gap on most
-    // instances, and a depth-first search prunes little until its incumbent is near the optimum. Tuning seeds 1–5
-    // + pr76, ch130, a280: 88.5 → 81.1 and 90.1 → 82.0 s CPU in two runs (docs/benchmarks.md, "A second upper
-    // bound after the root"). Node reduced-cost fixing (`node_fixing`) stays off: fewer nodes, no less CPU.
+    // (`root_lk_kicks`): the start's 2 n kicks end up to 1 % above the optimum, above the root gap on 14 of the 25
+    // generated tuning instances, and a depth-first search prunes little until its incumbent is near the optimum.
+    // Tuning seeds 1–5 + pr76, ch130, a280: 88.5 → 81.1 and 90.1 → 82.0 s CPU in two runs; report seeds 66–70
+    // 133.8 → 133.0 s, over target 3 → 2 of 25 (docs/benchmarks.md, "A second upper bound after the root").
+    // Node reduced-cost fixing (`node_fixing`) stays off: fewer nodes, no less CPU.
     bc.root_lk_kicks = 3;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);
