@@ -27,6 +27,7 @@ TourGuidedOptions replanning(bool commit) {
   o.commit_to_target = commit;
   o.replan_margin = 0.0;  // with a margin the near-equal tours do not flip at all (the default since session 15)
   o.replan_margin_per_noise = 0.0;
+  o.greedy_fallback_ratio = 0.0;  // the greedy fallback (default since session 17) also ends the flipping
   return o;
 }
 
