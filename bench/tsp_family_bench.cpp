@@ -151,13 +151,14 @@ void exactFamily(benchmark::State& state, const std::string& family, int n, int 
 }
 
 /// Registers family/n/seed for the tuning seeds 1–5 and the report seeds 11–15, 21–25, 31–35, 41–45, 51–55, 56–60,
-/// 61–65, 66–70.
+/// 61–65, 66–70, 71–75.
 const bool kRegistered = [] {
   const std::vector<std::pair<std::string, int>> families = {
       {"uniform", 200}, {"uniform", 300}, {"clustered", 200}, {"grid", 196}, {"drill", 200}};
   for (const auto& [family, n] : families) {
     for (int seed : {1, 2, 3, 4, 5, 11, 12, 13, 14, 15, 21, 22, 23, 24, 25, 31, 32, 33, 34, 35, 41, 42, 43, 44, 45,
-                     51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70}) {
+                     51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70,
+                     71, 72, 73, 74, 75}) {
       const std::string name = "exactFamily/" + family + "/" + std::to_string(n) + "/" + std::to_string(seed);
       benchmark::RegisterBenchmark(name.c_str(), [family = family, n = n, seed](benchmark::State& s) {
         exactFamily(s, family, n, seed);

@@ -232,6 +232,20 @@ BranchAndCut::NodeResult BranchAndCut::processNode(SearchNode& node, std::vector
         failed_ = true;
         return NodeResult::kFailed;
       }
+      // Farkas pricing: closed on CLP's ray checked over every edge, or the edges the ray prices negative are added;
+      // the expansion (25 nearest edges per city, then every edge for good) only when the ray says nothing.
+      std::vector<std::pair<int, int>> ray_edges;
+      if (params_.farkas_pricing && infeasibilityProved(&ray_edges)) {
+        node.bound = std::numeric_limits<double>::infinity();
+        ++ray_closed_;
+        return NodeResult::kPruned;
+      }
+      if (!ray_edges.empty()) {
+        ++ray_priced_;
+        addColumns(ray_edges);
+        if (!applyBounds(node)) return NodeResult::kPruned;
+        continue;
+      }
       if (expandColumns()) {
         if (!applyBounds(node)) return NodeResult::kPruned;
         continue;
@@ -482,6 +496,9 @@ BranchCutOutcome BranchAndCut::run() {
   out.weak_pool_branches = weak_pool_branches_;
   out.root_seconds = have_root_ ? root_seconds_ : run_watch_.cpuSeconds();
   out.node_fixed = node_fixed_;
+  out.node_fixed_ones = node_fixed_ones_;
+  out.ray_closed = ray_closed_;
+  out.ray_priced = ray_priced_;
   out.root_lk_gain = root_lk_gain_ / scale_;
   out.lp_rows_mean = lp_solves_ > 0 ? static_cast<double>(lp_rows_sum_) / static_cast<double>(lp_solves_) : 0.0;
   return out;

@@ -89,6 +89,14 @@ struct BranchCutParams {
   /// beat the incumbent is fixed (to 0 when r > 0, to 1 when r < 0) in both children and their subtrees (default
   /// false: only the root's reduced costs fix edges, for good).
   bool node_fixing = false;
+  /// node_fixing fixes columns to 1 as well (r < 0; default true); false fixes only to 0 (r > 0): screened on the
+  /// tuning set, not adopted (uniform/300/4 1.44 × main's CPU; docs/benchmarks.md, "Why node fixing saved no CPU").
+  bool node_fix_ones = true;
+  /// A node LP that CLP finds infeasible is first checked against CLP's ray over every edge (closed when it proves
+  /// the node) and otherwise gets the edges outside the LP that the ray prices negative (Farkas pricing); false:
+  /// the LP grows by the 25 nearest edges per city, then by every edge for the rest of the search, before the ray
+  /// is checked (default true).
+  bool farkas_pricing = true;
   /// After the root's cutting, Lin–Kernighan from the incumbent with this many kicks per city (0 = off, default),
   /// its candidate lists the root_lk_neighbours edges of least root reduced cost at each city (the LP's support
   /// first): a better tour becomes the incumbent and re-runs the root's reduced-cost fixing.
@@ -132,6 +140,9 @@ struct BranchCutOutcome {
   long weak_pool_branches = 0;      ///< nodes that branched on a weak pool (pool_weak_violation)
   double root_seconds = 0.0;        ///< CPU seconds from the start of the search until the root's cutting ended
   long node_fixed = 0;              ///< columns fixed in a subtree by node_fixing
+  long node_fixed_ones = 0;         ///< of node_fixed, the columns fixed to 1
+  long ray_closed = 0;              ///< infeasible node LPs closed by their ray before any edge was added
+  long ray_priced = 0;              ///< infeasible node LPs that got the edges their ray priced (farkas_pricing)
   double root_lk_gain = 0.0;        ///< how much the root_lk_kicks run shortened the incumbent (problem units)
 };
 

@@ -75,8 +75,10 @@ class BranchAndCut {
   /// current duals shows that forcing it the other way lifts the rigorous bound B of those duals to where the node
   /// would be pruned; returns how many.
   int fixAtNode(SearchNode& node);
-  /// True when CLP's infeasibility ray, checked rigorously, proves the node's LP infeasible.
-  bool infeasibilityProved();
+  /// True when CLP's infeasibility ray, checked rigorously, proves the node's LP infeasible. Otherwise, with
+  /// ray_edges, the edges outside the LP (at most max(50, n), most negative first) whose ray reduced costs keep the
+  /// ray from proving the node, when the ray proves the LP's own columns infeasible (none: cleared or untouched).
+  bool infeasibilityProved(std::vector<std::pair<int, int>>* ray_edges = nullptr);
   /// The cuts of one round at x; exact = false leaves out Padberg–Rao and the path-tooth combs. *ran_exact tells
   /// whether those ran, *weak_pool whether the round stopped on a weak pool (pool_weak_violation; no cuts then).
   std::vector<CutRow> separate(const double* x, int depth, bool exact, bool* ran_exact, bool* weak_pool);
@@ -132,6 +134,9 @@ class BranchAndCut {
   long pool_rows_ = 0;               ///< rows taken back from the pool
   long deep_exact_rounds_ = 0;       ///< rounds below the root that ran the exact separators
   long weak_pool_branches_ = 0;      ///< nodes that branched on a weak pool
+  long ray_closed_ = 0;              ///< see BranchCutOutcome::ray_closed
+  long ray_priced_ = 0;              ///< see BranchCutOutcome::ray_priced
+  long node_fixed_ones_ = 0;         ///< of node_fixed_, the columns fixed to 1
   long node_fixed_ = 0;              ///< columns fixed by node_fixing
   double root_seconds_ = 0.0;        ///< CPU seconds until the root's cutting ended
   Stopwatch run_watch_;              ///< started by run()

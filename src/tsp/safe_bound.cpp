@@ -4,7 +4,8 @@
 //  - fixByReducedCost: edges fixed to 0 or 1 for good, with the same error margin on each reduced cost;
 //  - fixAtNode: columns fixed the same way for a node's subtree, from that node's duals (node_fixing);
 //  - acceptTour: the check of every integral LP solution before it becomes the incumbent;
-//  - infeasibilityProved: the check of CLP's certificate before an infeasible node is closed.
+//  - infeasibilityProved: the check of CLP's certificate before an infeasible node is closed (and the edges outside
+//    the LP that keep it from proving the node, which the search then adds: Farkas pricing).
 //
 // The bound (Lagrangian duality): for any duals y_v of the degree rows and y_r of the cut rows (y_r ≥ 0 on rows
 // that only have a lower bound), every tour x of the node costs at least
@@ -62,7 +63,7 @@ double BranchAndCut::dualBound(std::vector<std::pair<double, std::size_t>>* nega
   return lagrangianBound(lp_.dualRowSolution(), 1.0, negatives, rc, col_rc);
 }
 
-bool BranchAndCut::infeasibilityProved() {
+bool BranchAndCut::infeasibilityProved(std::vector<std::pair<int, int>>* ray_edges) {
   // A Farkas certificate: row multipliers y with B(y) > 0 for zero costs prove that no x within the node's bounds
   // satisfies the rows (B(t y) = t B(y) grows without bound). CLP's ray is checked in both signs, rigorously.
   double* ray = lp_.infeasibilityRay();
@@ -70,9 +71,28 @@ bool BranchAndCut::infeasibilityProved() {
   const int rows = lp_.getNumRows();
   std::vector<double> y(ray, ray + rows);
   delete[] ray;
-  if (lagrangianBound(y.data(), 0.0, nullptr, nullptr) > 0.0) return true;
-  for (double& v : y) v = -v;
-  return lagrangianBound(y.data(), 0.0, nullptr, nullptr) > 0.0;
+  // ray_edges: CLP proves only the LP's columns infeasible; the edges outside the LP whose terms (ray reduced cost
+  // r < 0, at their bound 1) keep B(y) from being positive are what the node needs (Farkas pricing). They are
+  // taken from the sign whose B(y) with those terms left out is positive (the sign that certifies the LP).
+  double best_lp_part = 0.0;
+  for (int sign = 0; sign < 2; ++sign) {
+    if (sign == 1) {
+      for (double& v : y) v = -v;
+    }
+    std::vector<std::pair<double, std::size_t>> negatives;
+    const double b = lagrangianBound(y.data(), 0.0, ray_edges != nullptr ? &negatives : nullptr, nullptr);
+    if (b > 0.0) return true;
+    double outside = 0.0;
+    for (const auto& [r, e] : negatives) outside += r;
+    if (ray_edges == nullptr || negatives.empty() || b - outside <= best_lp_part) continue;
+    best_lp_part = b - outside;
+    std::sort(negatives.begin(), negatives.end());
+    const std::size_t take = std::min<std::size_t>(negatives.size(), static_cast<std::size_t>(std::max(50, n_)));
+    ray_edges->clear();
+    for (std::size_t i = 0; i < take; ++i)
+      ray_edges->emplace_back(static_cast<int>(negatives[i].second / n_), static_cast<int>(negatives[i].second % n_));
+  }
+  return false;
 }
 
 double BranchAndCut::lagrangianBound(const double* y, double cost_weight,
@@ -208,8 +228,10 @@ int BranchAndCut::fixAtNode(SearchNode& node) {
     if (r == 0.0) continue;
     if (!prunable(safelyBelow(bound + std::abs(r), error))) continue;
     const char value = r > 0.0 ? 0 : 1;
+    if (value == 1 && !params_.node_fix_ones) continue;
     node.fixes.emplace_back(static_cast<int>(j), value);
     ++fixed;
+    node_fixed_ones_ += value;
   }
   node_fixed_ += fixed;
   return fixed;

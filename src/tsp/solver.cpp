@@ -234,7 +234,10 @@ TspSummary TspSolver::solve(const TspProblem& problem, const TspSolverOptions& o
     // generated tuning instances, and a depth-first search prunes little until its incumbent is near the optimum.
     // Tuning seeds 1–5 + pr76, ch130, a280: 88.5 → 81.1 and 90.1 → 82.0 s CPU in two runs; report seeds 66–70
     // 133.8 → 133.0 s, over target 3 → 2 of 25 (docs/benchmarks.md, "A second upper bound after the root").
-    // Node reduced-cost fixing (`node_fixing`) stays off: fewer nodes, no less CPU.
+    // Node reduced-cost fixing (`node_fixing`) stays off: its slow LPs came from infeasible children growing the LP
+    // to every edge, which Farkas pricing (`farkas_pricing`, on for every search) now prevents, but on the tuning set
+    // it still took drill/200/4 from 2.9 to 4.3 s (trees larger, 93 → 125 nodes), and fixing to 0 only
+    // (`node_fix_ones` false) uniform/300/4 from 21.6 to 31.1 s (docs/benchmarks.md, "Why node fixing saved no CPU").
     bc.root_lk_kicks = 3;
   }
   const detail::BranchCutOutcome outcome = detail::branchAndCut(graph, heuristic.tour, bc);

@@ -1,8 +1,8 @@
-// Two rules of the exact search that lean on the incumbent: the Lin–Kernighan run after the root
+// Rules of the exact search that lean on the incumbent: the Lin–Kernighan run after the root
 // (BranchCutParams::root_lk_kicks, src/tsp/root_tour.cpp), whose candidate lists are the edges of least root reduced
 // cost and whose better tour becomes the incumbent without changing what the search proves; and reduced-cost fixing
 // at the nodes that branch (node_fixing, safe_bound.cpp), which fixes columns in the subtrees and proves the same
-// optimum.
+// optimum; and the Farkas pricing of node LPs found infeasible (farkas_pricing), which node fixing makes common.
 
 #include <gtest/gtest.h>
 
@@ -27,6 +27,30 @@ TspProblem rootTourTestProblem(int n, unsigned seed) {
   std::vector<std::pair<int, int>> pts(static_cast<std::size_t>(n));
   for (auto& p : pts) p = {u(rng), u(rng)};
   return cut_test_support::euclideanProblem(pts, "root_tour_test");
+}
+
+/// The search settings these tests start from: a minute, Padberg–Rao at every depth, the root LK with 2 n kicks.
+BranchCutParams incumbentTestParams() {
+  BranchCutParams p;
+  p.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  p.exact_blossom_max_depth = 1000000;
+  p.root_lk_kicks = 2;
+  return p;
+}
+
+/// The identity tour of g, a poor start.
+std::vector<int> identityTour(const CoreGraph& g) {
+  std::vector<int> start(static_cast<std::size_t>(g.n));
+  std::iota(start.begin(), start.end(), 0);
+  return start;
+}
+
+/// Both searches from the same start, the first with p, the second with q; true when both proved their optimum.
+bool solveBothTo(const CoreGraph& g, const std::vector<int>& start, const BranchCutParams& p, const BranchCutParams& q,
+                 BranchCutOutcome& a, BranchCutOutcome& b) {
+  a = branchAndCut(g, start, p);
+  b = branchAndCut(g, start, q);
+  return a.optimal && b.optimal;
 }
 
 TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
@@ -64,13 +88,10 @@ TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
 TEST(RootTour, ABetterTourAfterTheRootBecomesTheIncumbentAndTheProofStands) {
   const Reduction reduction(cut_test_support::rattledGridProblem(7, 7));
   const CoreGraph& g = reduction.graph();
-  std::vector<int> start(static_cast<std::size_t>(g.n));
-  std::iota(start.begin(), start.end(), 0);  // a poor tour: the root LK has something to find
-  BranchCutParams off;
-  off.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  off.exact_blossom_max_depth = 1000000;
-  BranchCutParams on = off;
-  on.root_lk_kicks = 2;
+  const std::vector<int> start = identityTour(g);  // a poor tour: the root LK has something to find
+  const BranchCutParams on = incumbentTestParams();
+  BranchCutParams off = on;
+  off.root_lk_kicks = 0;
   const BranchCutOutcome a = branchAndCut(g, start, off);
   const BranchCutOutcome b = branchAndCut(g, start, on);
   ASSERT_TRUE(a.optimal);
@@ -87,24 +108,48 @@ TEST(RootTour, ABetterTourAfterTheRootBecomesTheIncumbentAndTheProofStands) {
 TEST(RootTour, NodeFixingFixesColumnsBelowTheRootAndProvesTheSameOptimum) {
   const Reduction reduction(cut_test_support::rattledGridProblem(7, 7));
   const CoreGraph& g = reduction.graph();
-  std::vector<int> start(static_cast<std::size_t>(g.n));
-  std::iota(start.begin(), start.end(), 0);
-  BranchCutParams off;
-  off.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  off.exact_blossom_max_depth = 1000000;
-  off.root_lk_kicks = 2;  // a good incumbent early, so that reduced costs reach the gap
+  const std::vector<int> start = identityTour(g);
+  const BranchCutParams off = incumbentTestParams();  // the root LK: a good incumbent early
   BranchCutParams on = off;
   on.node_fixing = true;
-  const BranchCutOutcome a = branchAndCut(g, start, off);
-  const BranchCutOutcome b = branchAndCut(g, start, on);
-  ASSERT_TRUE(a.optimal);
-  ASSERT_TRUE(b.optimal);
+  BranchCutOutcome a, b;
+  ASSERT_TRUE(solveBothTo(g, start, off, on, a, b));
   ASSERT_GT(a.nodes, 1);
   EXPECT_EQ(a.node_fixed, 0) << "off, nothing fixed at the nodes";
   EXPECT_GT(b.node_fixed, 0) << "no column was ever fixed below the root";
   EXPECT_DOUBLE_EQ(a.cost, b.cost);
   EXPECT_DOUBLE_EQ(b.cost, g.tourCost(b.tour));
   EXPECT_DOUBLE_EQ(a.root_bound, b.root_bound) << "node fixing acts below the root only";
+  EXPECT_GT(b.node_fixed_ones, 0) << "node_fix_ones (default true): nothing fixed to 1";
+  BranchCutParams zeros = on;
+  zeros.node_fix_ones = false;
+  const BranchCutOutcome c = branchAndCut(g, start, zeros);
+  ASSERT_TRUE(c.optimal);
+  EXPECT_GT(c.node_fixed, 0);
+  EXPECT_EQ(c.node_fixed_ones, 0) << "node_fix_ones false fixes to 0 only";
+  EXPECT_DOUBLE_EQ(a.cost, c.cost);
+}
+
+TEST(RootTour, AnInfeasibleNodeIsClosedByItsRayWithoutAddingEveryEdge) {
+  // 60 cities, a sparse start (3 nearest edges per city) and node fixing: a child LP becomes infeasible in the LP's
+  // columns. Farkas pricing closes it on CLP's ray, checked over every edge; without it the LP first grows by the
+  // 25 nearest edges per city and then by every edge, for the rest of the search.
+  const Reduction reduction(rootTourTestProblem(60, 3));
+  const CoreGraph& g = reduction.graph();
+  const std::vector<int> start = identityTour(g);
+  BranchCutParams on = incumbentTestParams();
+  on.node_fixing = true;
+  on.initial_neighbours = 3;
+  BranchCutParams off = on;
+  off.farkas_pricing = false;
+  BranchCutOutcome a, b;
+  ASSERT_TRUE(solveBothTo(g, start, on, off, a, b));
+  EXPECT_GT(a.ray_closed + a.ray_priced, 0) << "no infeasible node met: the rule goes untested";
+  EXPECT_EQ(b.ray_closed + b.ray_priced, 0) << "off, no ray pricing";
+  EXPECT_LT(2 * a.columns, b.columns) << "the LP grew as without the ray";
+  EXPECT_DOUBLE_EQ(a.cost, b.cost);
+  EXPECT_DOUBLE_EQ(a.cost, g.tourCost(a.tour));
+  EXPECT_DOUBLE_EQ(a.lower_bound, b.lower_bound);
 }
 
 }  // namespace
