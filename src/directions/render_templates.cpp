@@ -64,13 +64,13 @@ constexpr SentenceTemplate kSentenceTemplates[] = {
   {"passing", "You go by {L}, on your {side}."},
   // The next intersection.
   {"next", "{Turn} at the next intersection."}, {"next", "At the next corner, {turn}."},
-  {"next", "{Turn} at the next junction."}, {"next", "Then {turn}."}, {"next", "{Turn} at the next crossing."},
+  {"next", "{Turn} at the next junction."}, {"next", "Then {turn}."}, {"next", "{Turn} when you reach the next junction."},
   {"next", "When you get to the next intersection, {turn}."}, {"next", "At the next junction, {turn}."},
   {"next", "Walk to the next intersection and {turn}."}, {"next", "{Turn} at the next corner."},
   // The next junction a few metres on: said as what follows at once, not as one more "next intersection".
   {"next_short", "Shortly after, {turn}."}, {"next_short", "Just after that, {turn}."},
   {"next_short", "A few steps on, {turn}."}, {"next_short", "Soon after, {turn}."}, {"next_short", "Then {turn}."},
-  {"next_straight", "Go straight on at the next intersection."}, {"next_straight", "Keep straight on over the next crossing."},
+  {"next_straight", "Go straight on at the next intersection."}, {"next_straight", "Keep straight on over the next junction."},
   {"next_straight", "Carry straight on at the next junction."}, {"next_straight", "Continue straight ahead."},
   {"next_straight", "Go straight across the next intersection."}, {"next_straight", "Keep going straight ahead."},
   {"next_straight_again", "At the junction after that, go straight on again."},
@@ -79,12 +79,12 @@ constexpr SentenceTemplate kSentenceTemplates[] = {
   {"next_straight_again", "Carry straight on at the one after, too."},
   // Counting intersections.
   {"counter", "{Turn} at the {nth} intersection."}, {"counter", "At the {nth} junction, {turn}."},
-  {"counter", "Go straight on until the {nth} intersection, then {turn}."}, {"counter", "{Turn} at the {nth} crossing."},
+  {"counter", "Go straight on until the {nth} intersection, then {turn}."}, {"counter", "{Turn} at the {nth} junction."},
   {"counter", "Count {n} intersections and {turn} at the last one."}, {"counter", "At the {nth} intersection, {turn}."},
   {"counter", "Walk on to the {nth} junction and {turn} there."},
-  {"counter", "When you get to the {nth} junction, {turn}."}, {"counter", "Walk on to the {nth} crossing and {turn}."},
+  {"counter", "When you get to the {nth} junction, {turn}."}, {"counter", "Walk on to the {nth} intersection and {turn}."},
   {"counter_straight", "Go straight on through {n} intersections."}, {"counter_straight", "Keep straight on across {n} junctions."},
-  {"counter_straight", "Cross {n} intersections, going straight on."}, {"counter_straight", "Continue straight ahead over {n} crossings."},
+  {"counter_straight", "Cross {n} intersections, going straight on."}, {"counter_straight", "Continue straight ahead over {n} junctions."},
   {"counter_straight", "Carry straight on through the next {n} junctions."}, {"counter_straight", "Go straight ahead past {n} intersections."},
   // Counting side streets.
   {"side_counter", "Take the {nth} street on the {side}."}, {"side_counter", "Turn {side} into the {nth} street."},
@@ -109,7 +109,7 @@ constexpr SentenceTemplate kSentenceTemplates[] = {
   {"metric_straight", "Carry on straight for {d}."}, {"metric_straight", "Go on for some {d}, straight ahead."},
   // Crossing streets and categories.
   {"cross_street", "{Turn} at {S}."}, {"cross_street", "When you reach {S}, {turn}."},
-  {"cross_street", "Go on until {S} and {turn} there."}, {"cross_street", "At the crossing with {S}, {turn}."},
+  {"cross_street", "Go on until {S} and {turn} there."}, {"cross_street", "At the junction with {S}, {turn}."},
   {"cross_street", "{Turn} when you get to {S}."}, {"cross_street", "Walk on as far as {S}, then {turn}."},
   {"cross_street", "Carry on as far as {S} and {turn}."},
   {"cross_street_straight", "Go straight across {S}."}, {"cross_street_straight", "Keep straight on when you reach {S}."},
