@@ -236,20 +236,28 @@ std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions) 
     if (k + 1 < actions.size()) {
       const Instruction& first = instruction(actions[k]);
       const Instruction& second = instruction(actions[k + 1]);
-      const bool plain_second = second.anchor == Anchor::kNext && second.turn_frame == TurnFrame::kEgocentric &&
-                                second.turn != TurnDirection::kStraight && !second.isDoubleTurn() &&
-                                second.side_pick == 0 && second.ordinal == 0 && !second.name_along &&
-                                !second.follow_path && second.passing_landmark < 0 && second.heading_landmark < 0;
+      // The second turn, whatever anchor its sentence found it by (the next junction, a landmark, street or
+      // category there, "the next right", a few metres), is the MDP's double turn's to say when it is a plain
+      // egocentric turn with nothing else to tell (no branch pick, street to follow, path, landmark passed).
+      const bool jog_second = second.turn_frame == TurnFrame::kEgocentric && second.turn != TurnDirection::kStraight &&
+                              !second.isDoubleTurn() && second.side_pick == 0 && second.ordinal == 0 &&
+                              !second.name_along && !second.follow_path && second.passing_landmark < 0 &&
+                              second.heading_landmark < 0;
       int merged = -1;
-      if (plain_second && !first.isDoubleTurn() && first.turn != TurnDirection::kStraight) {
+      int merged_cost = 3;
+      if (jog_second && !first.isDoubleTurn() && first.turn != TurnDirection::kStraight) {
         const auto [begin, stop] = mdp.actionsFrom(first.from);
-        for (int a = begin; a < stop && merged < 0; ++a) {
+        for (int a = begin; a < stop && merged_cost > 0; ++a) {
           const Instruction& in = instruction(a);
-          if (in.to == second.to && in.anchorPoint() == first.to && in.then_turn == second.turn && sameUpToTheTurn(in, first) &&
-              in.name_out == second.name_out && (!in.name_out || in.out_street == second.out_street) &&
-              in.category_out == second.category_out) {
-            merged = a;
+          if (in.to != second.to || in.anchorPoint() != first.to || in.then_turn != second.turn ||
+              !sameUpToTheTurn(in, first)) {
+            continue;
           }
+          // Best the one naming the street the second sentence named (or none where it named none); else one that
+          // names it where the sentence did not, else one without the name ("onto the footpath" goes unsaid).
+          const bool same_name = in.name_out == second.name_out && (!in.name_out || in.out_street == second.out_street);
+          const int cost = same_name && in.category_out == second.category_out ? 0 : same_name ? 1 : in.name_out ? 1 : 2;
+          if (cost < merged_cost) merged = a, merged_cost = cost;
         }
       }
       if (merged >= 0) {

@@ -146,6 +146,47 @@ TEST(DoubleTurn, ASecondTurnThatNeedsTheStreetNameIsNamed) {
   EXPECT_FALSE(followStrictly(map, route, unnamed).reached);
 }
 
+// The two turns sampled as two sentences, the second found by its cross street or a category rather than as "the
+// next junction" ("Turn right at the next junction. At Lane, turn left."): still the MDP's double turn, one sentence,
+// and the one naming Lane where the second sentence named it.
+TEST(DoubleTurn, ASecondTurnByAnyAnchorIsMergedIntoTheDoubleTurn) {
+  const WalkingMap map = jog(10.0);
+  const Route route = jogRoute(map, 10.0);
+  const InstructionMdp mdp = InstructionMdp::build(map, route);
+  auto find = [&](int from, auto fits) {
+    const auto [begin, end] = mdp.actionsFrom(from);
+    for (int a = begin; a < end; ++a) {
+      if (fits(mdp.actions()[a].instruction)) return a;
+    }
+    return -1;
+  };
+  const int right = find(0, [](const Instruction& in) {
+    return in.to == 1 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kRight && !in.isDoubleTurn() &&
+           in.start_frame == StartFrame::kCardinal && !in.name_along && !in.name_out && in.passing_landmark < 0;
+  });
+  const int goal = find(2, [](const Instruction& in) { return in.to == 3 && in.anchor == Anchor::kGoal; });
+  ASSERT_GE(right, 0);
+  ASSERT_GE(goal, 0);
+  int merged_pairs = 0;
+  for (const bool named : {false, true}) {
+    const int left = find(1, [&](const Instruction& in) {
+      return in.to == 2 && in.anchor != Anchor::kNext && in.turn == TurnDirection::kLeft && !in.isDoubleTurn() &&
+             in.turn_frame == TurnFrame::kEgocentric && in.name_out == named && !in.name_along && in.side_pick == 0 &&
+             in.ordinal == 0 && in.passing_landmark < 0 && in.heading_landmark < 0;
+    });
+    ASSERT_GE(left, 0) << named;
+    const std::vector<int> merged = mergeJogs(mdp, {right, left, goal});
+    ASSERT_EQ(merged.size(), 2u) << mdp.actions()[left].instruction.toJson().dump();
+    const Instruction& both = mdp.actions()[merged[0]].instruction;
+    EXPECT_TRUE(both.isDoubleTurn());
+    EXPECT_EQ(both.then_turn, TurnDirection::kLeft);
+    EXPECT_EQ(both.name_out, named);
+    EXPECT_TRUE(followStrictly(map, route, std::vector<Instruction>{both, mdp.actions()[goal].instruction}).reached);
+    ++merged_pairs;
+  }
+  EXPECT_EQ(merged_pairs, 2);
+}
+
 TEST(DoubleTurn, OptionIsValidated) {
   RecipientOptions o;
   EXPECT_TRUE(o.isValid(nullptr));

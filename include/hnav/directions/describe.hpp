@@ -62,10 +62,12 @@ struct Description {
 /// ("Turn left at the second intersection."); the result is still a trajectory of `mdp`.
 std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions);
 
-/// A turn and a plain turn at the very next junction, two sentences ("Turn right at the next corner. Shortly
-/// after, turn left."), replaced by the MDP's double turn that says the same in one ("… turn right and then
-/// immediately left") where it has one (RecipientOptions::double_turn_max_m); the result is still a trajectory of
-/// `mdp`.
+/// A turn and a turn at the very next junction, two sentences ("Turn right at the next corner. Shortly after, turn
+/// left onto the footpath.", the second by any anchor: the next junction, a landmark, street or category there, a
+/// few metres), replaced by the MDP's double turn that says the same in one ("… turn right and then immediately
+/// left") where it has one (RecipientOptions::double_turn_max_m) and the second turn says nothing else (no branch
+/// pick, street to follow, path, landmark passed); the double turn naming the street the second named is preferred.
+/// The result is still a trajectory of `mdp`.
 std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions);
 
 /// Whether `in` goes straight on at its end (not a double turn, not the goal): one step of a straight-on run.
