@@ -452,6 +452,7 @@ void renderDescription(const WalkingMap& map, const Route& route, Description& d
     description.templates.push_back(std::move(best_used));
   }
   foldLoneStraights(description, goal);
+  foldShortTurns(description, route, recipient.double_turn_max_m);
 }
 
 }  // namespace hnav::directions

@@ -41,6 +41,18 @@ bool foldSameCategory(const std::string& a, const std::string& b) {
   return false;
 }
 
+// "At once" phrases: one per sentence ("Just after that, turn left, then shortly after, right." says it twice).
+int foldAtOncePhrases(const std::string& s) {
+  std::string low;
+  for (const char c : s) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  int n = 0;
+  for (const char* p : {"shortly after", "just after that", "immediately", "straight away", "straight after",
+                        "a few steps on", "soon after"}) {
+    for (std::size_t at = low.find(p); at != std::string::npos; at = low.find(p, at + 1)) ++n;
+  }
+  return n;
+}
+
 }  // namespace
 
 void foldLoneStraights(Description& d, int goal, std::size_t max_chars) {
@@ -70,6 +82,41 @@ void foldLoneStraights(Description& d, int goal, std::size_t max_chars) {
     text[k] += " then";
     text[k + 1] = next;
     ++k;  // the turn sentence is taken; it cannot fold into the one after it
+  }
+}
+
+void foldShortTurns(Description& d, const Route& route, double max_gap_m, std::size_t max_chars) {
+  auto& ins = d.instructions;
+  auto& text = d.sentences;
+  const int goal = static_cast<int>(route.points.size()) - 1;
+  const std::size_t n = std::min(ins.size(), text.size());
+  auto turns = [&](std::size_t k) { return ins[k].turn != TurnDirection::kStraight && ins[k].to != goal; };
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const Instruction& second = ins[k + 1];
+    if (!turns(k) || !turns(k + 1)) continue;
+    if (route.points[second.to].along_m - route.points[second.from].along_m > max_gap_m) continue;
+    if (!foldOneSentence(text[k]) || !foldOneSentence(text[k + 1])) continue;
+    if (std::islower(static_cast<unsigned char>(text[k][0])) != 0) continue;  // the second half of a fold already
+    if (text[k].size() + text[k + 1].size() + 6 > max_chars) continue;
+    if (ins[k].anchor == Anchor::kMetric && second.anchor == Anchor::kMetric) continue;
+    if (foldSameCategory(text[k], text[k + 1])) continue;
+    if (second.anchor == Anchor::kCounter || second.anchor == Anchor::kSideCounter || second.anchor == Anchor::kTimes) {
+      continue;
+    }
+    if (foldSaysThen(text[k]) || foldSaysThen(std::string_view(text[k + 1]).substr(std::min<std::size_t>(4, text[k + 1].size())))) continue;
+    if (foldAtOncePhrases(text[k]) + foldAtOncePhrases(text[k + 1]) > 1) continue;
+    if (foldFirstWord(text[k]) == "Then") continue;  // "Then keep right, then left." says "then" twice
+    std::string next = text[k + 1];
+    if (foldFirstWord(next) == "Then" && next.size() > 5 && next[4] == ' ') {
+      next.erase(0, 5);  // "Then keep left." (a turn phrase) goes on as "…, then keep left."
+    } else if (std::find(kFoldOpenings.begin(), kFoldOpenings.end(), foldFirstWord(next)) == kFoldOpenings.end()) {
+      continue;
+    }
+    next[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(next[0])));
+    text[k].back() = ',';
+    text[k] += " then";
+    text[k + 1] = next;
+    ++k;
   }
 }
 
