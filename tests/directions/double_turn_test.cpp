@@ -153,23 +153,16 @@ TEST(DoubleTurn, ASecondTurnByAnyAnchorIsMergedIntoTheDoubleTurn) {
   const WalkingMap map = jog(10.0);
   const Route route = jogRoute(map, 10.0);
   const InstructionMdp mdp = InstructionMdp::build(map, route);
-  auto find = [&](int from, auto fits) {
-    const auto [begin, end] = mdp.actionsFrom(from);
-    for (int a = begin; a < end; ++a) {
-      if (fits(mdp.actions()[a].instruction)) return a;
-    }
-    return -1;
-  };
-  const int right = find(0, [](const Instruction& in) {
+  const int right = test::findAction(mdp, 0, [](const Instruction& in) {
     return in.to == 1 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kRight && !in.isDoubleTurn() &&
            in.start_frame == StartFrame::kCardinal && !in.name_along && !in.name_out && in.passing_landmark < 0;
   });
-  const int goal = find(2, [](const Instruction& in) { return in.to == 3 && in.anchor == Anchor::kGoal; });
+  const int goal = test::findAction(mdp, 2, [](const Instruction& in) { return in.to == 3 && in.anchor == Anchor::kGoal; });
   ASSERT_GE(right, 0);
   ASSERT_GE(goal, 0);
   int merged_pairs = 0;
   for (const bool named : {false, true}) {
-    const int left = find(1, [&](const Instruction& in) {
+    const int left = test::findAction(mdp, 1, [&](const Instruction& in) {
       return in.to == 2 && in.anchor != Anchor::kNext && in.turn == TurnDirection::kLeft && !in.isDoubleTurn() &&
              in.turn_frame == TurnFrame::kEgocentric && in.name_out == named && !in.name_along && in.side_pick == 0 &&
              in.ordinal == 0 && in.passing_landmark < 0 && in.heading_landmark < 0;

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "hnav/directions/instruction.hpp"
+#include "hnav/directions/instruction_mdp.hpp"
 #include "hnav/directions/walking_map.hpp"
 
 namespace hnav::directions::test {
@@ -49,6 +50,16 @@ inline WalkingMap mainStreetWithSideStreets(std::vector<Landmark> landmarks = {}
   }
   edges.push_back(edge(previous, 1, 0));
   return WalkingMap::fromParts(nodes, edges, streets, std::move(landmarks));
+}
+
+/// The first action of `mdp` from decision point `from` whose instruction satisfies `fits`; −1 when none does.
+template <class Fits>
+int findAction(const InstructionMdp& mdp, int from, Fits fits) {
+  const auto [begin, end] = mdp.actionsFrom(from);
+  for (int a = begin; a < end; ++a) {
+    if (fits(mdp.actions()[a].instruction)) return a;
+  }
+  return -1;
 }
 
 /// A turn (or straight-on) at the next junction, from decision point `from` to the one after it.

@@ -215,21 +215,14 @@ TEST(ReadableText, TwoTurnsAFewMetresApartBecomeOneDoubleTurn) {
   const WalkingMap map = jogLanes();
   const Route route = planRoute(map, Eigen::Vector2d(0.0, -100.0), Eigen::Vector2d(10.0, 100.0));
   const InstructionMdp mdp = InstructionMdp::build(map, route);
-  auto find = [&](int from, auto fits) {
-    const auto [begin, end] = mdp.actionsFrom(from);
-    for (int a = begin; a < end; ++a) {
-      if (fits(mdp.actions()[a].instruction)) return a;
-    }
-    return -1;
-  };
-  const int right = find(0, [](const Instruction& in) {
+  const int right = test::findAction(mdp, 0, [](const Instruction& in) {
     return in.to == 1 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kRight && !in.isDoubleTurn() &&
            in.start_frame == StartFrame::kCardinal && !in.name_along && in.passing_landmark < 0;
   });
-  const int left = find(1, [](const Instruction& in) {
+  const int left = test::findAction(mdp, 1, [](const Instruction& in) {
     return in.to == 2 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kLeft && in.slots() == 1;
   });
-  const int goal = find(2, [](const Instruction& in) { return in.to == 3 && in.anchor == Anchor::kGoal; });
+  const int goal = test::findAction(mdp, 2, [](const Instruction& in) { return in.to == 3 && in.anchor == Anchor::kGoal; });
   ASSERT_GE(right, 0);
   ASSERT_GE(left, 0);
   ASSERT_GE(goal, 0);

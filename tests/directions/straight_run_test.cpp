@@ -34,16 +34,6 @@ Route mainStreetRoute(const WalkingMap& map) {
   return planRoute(map, Eigen::Vector2d(0.0, -100.0), Eigen::Vector2d(100.0, 300.0));
 }
 
-// The first action from `from` that `fits`, or -1.
-template <typename Fits>
-int firstActionFitting(const InstructionMdp& mdp, int from, Fits fits) {
-  const auto [begin, end] = mdp.actionsFrom(from);
-  for (int a = begin; a < end; ++a) {
-    if (fits(mdp.actions()[a].instruction)) return a;
-  }
-  return -1;
-}
-
 // The stepwise description: straight on at each of the first three junctions (the second naming the street
 // followed, the third passing the café), then right at the fourth, then the goal.
 std::vector<int> stepwise(const InstructionMdp& mdp) {
@@ -54,17 +44,17 @@ std::vector<int> stepwise(const InstructionMdp& mdp) {
              in.heading_landmark < 0;
     };
   };
-  std::vector<int> actions = {firstActionFitting(mdp, 0, [](const Instruction& in) {
+  std::vector<int> actions = {test::findAction(mdp, 0, [](const Instruction& in) {
     return in.to == 1 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kStraight &&
            in.start_frame == StartFrame::kCardinal && in.passing_landmark < 0;
   })};
-  actions.push_back(firstActionFitting(mdp, 1, straightNext(true, false)));
-  actions.push_back(firstActionFitting(mdp, 2, straightNext(false, true)));
-  actions.push_back(firstActionFitting(mdp, 3, [](const Instruction& in) {
+  actions.push_back(test::findAction(mdp, 1, straightNext(true, false)));
+  actions.push_back(test::findAction(mdp, 2, straightNext(false, true)));
+  actions.push_back(test::findAction(mdp, 3, [](const Instruction& in) {
     return in.to == 4 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kRight && !in.name_along &&
            in.passing_landmark < 0 && in.heading_landmark < 0;
   }));
-  actions.push_back(firstActionFitting(mdp, 4, [](const Instruction& in) { return in.to == 5 && in.anchor == Anchor::kGoal; }));
+  actions.push_back(test::findAction(mdp, 4, [](const Instruction& in) { return in.to == 5 && in.anchor == Anchor::kGoal; }));
   return actions;
 }
 
