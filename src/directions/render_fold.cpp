@@ -41,6 +41,15 @@ bool foldSameCategory(const std::string& a, const std::string& b) {
   return false;
 }
 
+// Whether two words are one, regardless of case.
+bool foldSameWord(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
+  }
+  return true;
+}
+
 // "At once" phrases: one per sentence ("Just after that, turn left, then shortly after, right." says it twice).
 int foldAtOncePhrases(const std::string& s) {
   std::string low;
@@ -109,6 +118,11 @@ void foldShortTurns(Description& d, const Route& route, double max_gap_m, std::s
     std::string next = text[k + 1];
     if (foldFirstWord(next) == "Then" && next.size() > 5 && next[4] == ' ') {
       next.erase(0, 5);  // "Then keep left." (a turn phrase) goes on as "…, then keep left."
+      // Not where its first word is the opening before or after it ("Turn right …, then turn left.").
+      if (foldSameWord(foldFirstWord(next), foldFirstWord(text[k])) ||
+          (k + 2 < text.size() && foldSameWord(foldFirstWord(next), foldFirstWord(text[k + 2])))) {
+        continue;
+      }
     } else if (std::find(kFoldOpenings.begin(), kFoldOpenings.end(), foldFirstWord(next)) == kFoldOpenings.end()) {
       continue;
     }
