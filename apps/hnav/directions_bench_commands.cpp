@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "command.hpp"
 #include "directions_commands.hpp"
@@ -23,11 +24,12 @@ using namespace hnav::directions;
 void printFollowerReport(const FollowerReport& report) {
   std::printf("%d routes (mean %.0f m) on %zu maps, strict follower (%.0f s)\n", report.routes, report.mean_route_m,
               report.maps.size(), report.seconds);
-  std::printf("%-24s %9s %14s %12s %10s %11s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks",
-              "text rules");
+  std::printf("%-24s %9s %14s %12s %10s %11s %16s\n", "model", "reached", "cues <= 25 m", "onto same", "fallbacks",
+              "text rules", "landmark turns");
   for (const ModelFollowStats& s : report.models) {
-    std::printf("%-24s %8.1f%% %13.1f%% %12d %10d %11d\n", s.model.c_str(), s.reachedPercent(), s.nearCuePercent(),
-                s.turn_onto_current, s.fallback_routes, s.text_rules.total());
+    const std::string turns = std::to_string(s.landmark_use.named_offered) + "/" + std::to_string(s.landmark_use.offered);
+    std::printf("%-24s %8.1f%% %13.1f%% %12d %10d %11d %16s\n", s.model.c_str(), s.reachedPercent(),
+                s.nearCuePercent(), s.turn_onto_current, s.fallback_routes, s.text_rules.total(), turns.c_str());
     for (const auto& [why, n] : s.failures) std::printf("    %4d x %s\n", n, why.c_str());
     for (const auto& [rule, n] : s.text_rules.counts) {
       std::printf("    %4d x text: %s (\"%s\")\n", n, rule.c_str(), s.text_rules.examples.at(rule).c_str());
@@ -35,6 +37,7 @@ void printFollowerReport(const FollowerReport& report) {
   }
   std::printf("identical texts: %d of %d model pairs (the same instructions: %d)\n", report.duplicate_pairs,
               report.compared_pairs, report.same_instruction_pairs);
+  std::printf("(landmark turns: turns where the text names a landmark / turns where the MDP offers one)\n");
 }
 
 struct BenchArgs {

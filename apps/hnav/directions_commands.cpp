@@ -213,6 +213,12 @@ int runEval(const EvalArgs& a) {
   if (fitted) printStats("turn-by-turn (fitted)", &*fitted, fitted->expected);
   printStats("uniform (theta = 0)", &report.uniform, report.uniform.expected);
   std::printf("(reached: the strict follower on one sampled description per route)\n");
+  auto use = [](const LandmarkUse& u) { return std::to_string(u.named_offered) + "/" + std::to_string(u.offered); };
+  std::printf("landmarks named at the turns where the MDP offers one: corpus descriptions (as grounded) %s, "
+              "learned (sampled) %s, turn-by-turn (fixed) %s%s%s\n",
+              use(report.human_landmark_use).c_str(), use(report.learned.landmark_use).c_str(),
+              use(report.turn_by_turn.landmark_use).c_str(), fitted ? ", turn-by-turn (fitted) " : "",
+              fitted ? use(fitted->landmark_use).c_str() : "");
   // Table 2.3: street-name weights by context where the model has them (all context features with --json).
   const nlohmann::json& groups = report.weights_table;
   bool any23 = false;

@@ -11,7 +11,20 @@ namespace hnav::directions {
 nlohmann::json CorpusModelEvaluation::toJson() const {
   return {{"model", model}, {"mean_nll", mean_nll}, {"base_feature_difference", base_feature_difference},
           {"expected", expected.toJson()},
-          {"strict_follower", {{"routes", followed_routes}, {"reached", followed_reached}}}};
+          {"strict_follower", {{"routes", followed_routes}, {"reached", followed_reached}}},
+          {"landmark_use", landmark_use.toJson()}};
+}
+
+LandmarkUse corpusLandmarkUse(const GroundedCorpus& corpus) {
+  LandmarkUse out;
+  for (const Demonstration& d : corpus.demonstrations) {
+    if (d.mdp >= static_cast<int>(corpus.mdp_maps.size()) || !corpus.mdp_maps[d.mdp]) continue;  // map not held
+    const InstructionMdp& mdp = corpus.mdps[d.mdp];
+    std::vector<Instruction> told;
+    for (const int a : d.actions) told.push_back(mdp.actions()[a].instruction);
+    out.add(landmarkUse(*corpus.mdp_maps[d.mdp], mdp, told));
+  }
+  return out;
 }
 
 DirectionsModel uniformModel() {
@@ -57,6 +70,7 @@ CorpusModelEvaluation evaluateModel(const GroundedCorpus& corpus, const Directio
     const Description told = describeRoute(map, mdp, model, DescribeMode::kSample, 1);
     ++out.followed_routes;
     if (followStrictly(map, mdp.route(), told.instructions).reached) ++out.followed_reached;
+    out.landmark_use.add(landmarkUse(map, mdp, told.instructions));
   }
   const double n = static_cast<double>(corpus.demonstrations.size());
   out.mean_nll /= n;

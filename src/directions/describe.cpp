@@ -236,13 +236,15 @@ std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions) 
     if (k + 1 < actions.size()) {
       const Instruction& first = instruction(actions[k]);
       const Instruction& second = instruction(actions[k + 1]);
-      // The second turn, whatever anchor its sentence found it by (the next junction, a landmark, street or
-      // category there, "the next right", a few metres), is the MDP's double turn's to say when it is a plain
-      // egocentric turn with nothing else to tell (no branch pick, street to follow, path, landmark passed).
+      // The second turn, whatever anchor its sentence found it by (the next junction, a street or category
+      // there, "the next right", a few metres), is the MDP's double turn's to say when it is a plain egocentric
+      // turn with nothing else to tell (no branch pick, street to follow, path, landmark passed). Not a turn at a
+      // landmark: the double turn has no anchor at its second turn, so merging would drop the landmark a person
+      // names at a zigzag ("… then walk up to the bar and turn left there").
       const bool jog_second = second.turn_frame == TurnFrame::kEgocentric && second.turn != TurnDirection::kStraight &&
                               !second.isDoubleTurn() && second.side_pick == 0 && second.ordinal == 0 &&
                               !second.name_along && !second.follow_path && second.passing_landmark < 0 &&
-                              second.heading_landmark < 0;
+                              second.heading_landmark < 0 && second.anchor_landmark < 0;
       int merged = -1;
       int merged_cost = 3;
       if (jog_second && !first.isDoubleTurn() && first.turn != TurnDirection::kStraight) {

@@ -39,6 +39,8 @@ nlohmann::json ModelFollowStats::toJson() const {
           {"landmark_cues_near_percent", nearCuePercent()},
           {"turn_onto_current", turn_onto_current},
           {"fallback_routes", fallback_routes},
+          {"landmark_use", landmark_use.toJson()},
+          {"landmark_use_sampled", landmark_use_sampled.toJson()},
           {"starts", starts},
           {"instructions", instructions},
           {"short_steps", short_steps},
@@ -114,6 +116,7 @@ void account(const WalkingMap& map, const std::string& map_name, int route_id, c
   s.turn_onto_current += countTurnsOntoCurrentStreet(map, route, d);
   s.text_rules.add(checkTextRules(map, mdp, d, o.recipient.goal_landmark_m, o.recipient.goal_distance_m));
   if (mdp.summary().fallback_actions > 0) ++s.fallback_routes;
+  s.landmark_use.add(landmarkUse(map, mdp, d.instructions));
   if (!d.instructions.empty()) {
     const Instruction& first = d.instructions.front();
     static constexpr const char* kSideNames[] = {"landmark ahead", "landmark beside", "landmark beside", "landmark behind",
@@ -162,6 +165,10 @@ FollowerReport runFollowerReport(const std::vector<std::pair<std::string, const 
       for (std::size_t m = 0; m < models.size(); ++m) {
         const Description d = describeRoute(*map, mdp, models[m], DescribeMode::kSample, options.describe_seed);
         account(*map, name, static_cast<int>(r), mdp, d, options, report.models[m]);
+        // The same draw (the sample comes first) before the repairs: where a repair drops an offered landmark.
+        const Description sampled =
+            describeRoute(*map, mdp, models[m], DescribeMode::kSample, options.describe_seed, false);
+        report.models[m].landmark_use_sampled.add(landmarkUse(*map, mdp, sampled.instructions));
         if (static_cast<int>(r) < options.texts) {
           report.models[m].texts.push_back({{"map", name}, {"route", r}, {"length_m", routes[r].length_m},
                                             {"text", d.text()}});

@@ -67,6 +67,7 @@ nlohmann::json CorpusEvaluationReport::toJson() const {
     table.push_back({{"feature", f.feature}, {"weight", f.weight}, {"expected_minus_empirical", f.expected_minus_empirical}});
   }
   return {{"descriptions", descriptions}, {"routes", routes}, {"split", split}, {"human", human.toJson()},
+          {"human_landmark_use", human_landmark_use.toJson()},
           {"learned", learned.toJson()}, {"turn_by_turn", turn_by_turn.toJson()}, {"uniform", uniform.toJson()},
           {"weights_table", weights_table}, {"features", table}};
 }
@@ -78,6 +79,7 @@ CorpusEvaluationReport evaluateOnCorpus(const GroundedCorpus& corpus, const Dire
   out.turn_by_turn = evaluateModel(corpus, DirectionsModel::turnByTurnBaseline());
   out.uniform = evaluateModel(corpus, uniformModel());
   out.human = styleStatistics(corpus.mdps, corpus.demonstrations);
+  out.human_landmark_use = corpusLandmarkUse(corpus);
   out.descriptions = corpus.demonstrations.size();
   out.routes = corpus.mdps.size();
   out.split = split;

@@ -13,6 +13,7 @@
 #include "hnav/directions/benchmark.hpp"
 #include "hnav/directions/corpus.hpp"
 #include "hnav/directions/describe.hpp"
+#include "hnav/directions/follower_report.hpp"
 
 namespace hnav::directions {
 
@@ -26,12 +27,18 @@ struct CorpusModelEvaluation {
   /// sampled per route (seed 1), walked by the stranger; routes walked and routes where it reached the goal.
   int followed_routes = 0;
   int followed_reached = 0;
+  LandmarkUse landmark_use;  ///< landmarks named at the turns of those sampled descriptions (landmarkUse)
   nlohmann::json toJson() const;
 };
 
 /// NLL, base-feature expectations, expected statistics and strict-follower reach of `model` on the demonstrations
 /// (and their routes) of `corpus`.
 CorpusModelEvaluation evaluateModel(const GroundedCorpus& corpus, const DirectionsModel& model);
+
+/// The landmark use (landmarkUse) of the corpus's own descriptions as grounded: a turn counts as named where the
+/// instruction the grounder found there is anchored by a landmark. Demonstrations whose map the corpus does not
+/// hold are left out.
+LandmarkUse corpusLandmarkUse(const GroundedCorpus& corpus);
 
 /// The uniform model: θ = 0 over the base features (every valid description equally likely).
 DirectionsModel uniformModel();

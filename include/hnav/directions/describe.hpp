@@ -63,10 +63,11 @@ struct Description {
 std::vector<int> mergeRepeatedStraights(const InstructionMdp& mdp, std::vector<int> actions);
 
 /// A turn and a turn at the very next junction, two sentences ("Turn right at the next corner. Shortly after, turn
-/// left onto the footpath.", the second by any anchor: the next junction, a landmark, street or category there, a
-/// few metres), replaced by the MDP's double turn that says the same in one ("… turn right and then immediately
-/// left") where it has one (RecipientOptions::double_turn_max_m) and the second turn says nothing else (no branch
-/// pick, street to follow, path, landmark passed); the double turn naming the street the second named is preferred.
+/// left onto the footpath.", the second by any anchor but a landmark: the next junction, a street or category
+/// there, a few metres), replaced by the MDP's double turn that says the same in one ("… turn right and then
+/// immediately left") where it has one (RecipientOptions::double_turn_max_m) and the second turn says nothing else
+/// (no branch pick, street to follow, path, landmark passed or turned at: the double turn cannot say it); the double
+/// turn naming the street the second named is preferred.
 /// The result is still a trajectory of `mdp`.
 std::vector<int> mergeJogs(const InstructionMdp& mdp, std::vector<int> actions);
 

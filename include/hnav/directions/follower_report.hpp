@@ -35,6 +35,27 @@ struct FollowerReportOptions {
   bool isValid(std::string* why) const;
 };
 
+/// Landmark use at the turns of routes (issue 16: "landmark style names a landmark wherever a person would"). A
+/// turn is a decision point between start and goal where the route does not simply continue (an instruction must
+/// tell it); it is cued where a landmark visible there cues the stranger (landmarkCues: within
+/// RecipientOptions::landmark_cue_m, on or before it); offered where the MDP has a valid action whose anchor
+/// (kLandmark, or kDestination by a landmark) is that landmark at that turn; named where the description's
+/// instruction anchored there names one.
+struct LandmarkUse {
+  int turns = 0;
+  int cued = 0;           ///< turns a landmark cues
+  int offered = 0;        ///< turns with a valid landmark-anchored action
+  int named = 0;          ///< turns where the description names a landmark as the anchor
+  int named_offered = 0;  ///< … of the offered turns (equal to named: only valid actions are said)
+  void add(const LandmarkUse& other);
+  /// named_offered / offered in percent (100 when nothing was offered).
+  double namedPercent() const { return offered > 0 ? 100.0 * named_offered / offered : 100.0; }
+  nlohmann::json toJson() const;
+};
+
+/// The landmark use of `instructions` (a description of mdp's route) at the route's turns.
+LandmarkUse landmarkUse(const WalkingMap& map, const InstructionMdp& mdp, const std::vector<Instruction>& instructions);
+
 /// One model's figures.
 struct ModelFollowStats {
   std::string model;
@@ -45,6 +66,10 @@ struct ModelFollowStats {
   int landmark_cues_near = 0;             ///< … within landmark_cue_m of their decision point
   int turn_onto_current = 0;              ///< sentences saying "onto/into <the street one is on>"
   int fallback_routes = 0;                ///< routes whose MDP needed an ambiguous fallback action
+  LandmarkUse landmark_use;               ///< landmarks named at the turns where one is on offer
+  /// … the same for the sampled instructions before describeRoute's repairs (mergeJogs, avoidRepeatedLandmarks, …):
+  /// where the two differ, a repair dropped an offered landmark
+  LandmarkUse landmark_use_sampled;
   /// How the descriptions give the start: "cardinal", "landmark ahead", "landmark beside", "landmark behind",
   /// "street towards a street", "street" (towards the landmark walked to) → count
   std::map<std::string, int> starts;

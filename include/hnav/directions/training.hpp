@@ -65,6 +65,7 @@ struct CorpusEvaluationReport {
   std::size_t descriptions = 0, routes = 0;
   std::string split;                       ///< the corpus subset evaluated on ("" = all)
   StyleStatistics human;                   ///< statistics of the corpus's own descriptions
+  LandmarkUse human_landmark_use;          ///< corpusLandmarkUse: landmarks named at their turns, as grounded
   CorpusModelEvaluation learned, turn_by_turn, uniform;
   nlohmann::json weights_table;            ///< weightsTable(model), Table 2.3's form
   std::vector<FeatureFit> features;        ///< one per model feature, in the model's order
