@@ -19,17 +19,7 @@ namespace {
 
 // Main Street runs east to junction A (the origin); Cross Street runs north–south through A and on to junction B,
 // `gap_m` south of A, where Lane runs east–west. The route: east on Main Street, right at A, left at B into Lane.
-WalkingMap jog(double gap_m) {
-  std::vector<Eigen::Vector2d> nodes = {{-150.0, 0.0}, {0.0, 0.0},        {150.0, 0.0},      {0.0, 100.0},
-                                        {0.0, -gap_m}, {0.0, -gap_m - 150.0}, {150.0, -gap_m}, {-150.0, -gap_m}};
-  std::vector<StreetEdge> edges = {test::edge(0, 1, 0), test::edge(1, 2, 0), test::edge(1, 3, 1),
-                                   test::edge(1, 4, 1), test::edge(4, 5, 1), test::edge(4, 6, 2),
-                                   test::edge(4, 7, 2)};
-  std::vector<Street> streets = {{"Main Street", 300.0, StreetCategory::kResidential, 0.5},
-                                 {"Cross Street", 250.0, StreetCategory::kResidential, 0.5},
-                                 {"Lane", 300.0, StreetCategory::kResidential, 0.5}};
-  return WalkingMap::fromParts(nodes, edges, streets, {});
-}
+WalkingMap jog(double gap_m) { return test::jogMap(gap_m); }
 
 Route jogRoute(const WalkingMap& map, double gap_m) {
   return planRoute(map, Eigen::Vector2d(-100.0, 0.0), Eigen::Vector2d(100.0, -gap_m));

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers of the tests on small hand-built junctions (side_pick_test.cpp, ordinal_way_test.cpp, text_rules_test.cpp,
-// the start cue tests, the straight-on run, fold and category phrase tests).
+// the start cue tests, the straight-on run, fold, category phrase, double turn and landmark use tests).
 
 #include <cmath>
 #include <string>
@@ -49,6 +49,20 @@ inline WalkingMap mainStreetWithSideStreets(std::vector<Landmark> landmarks = {}
     previous = centre;
   }
   edges.push_back(edge(previous, 1, 0));
+  return WalkingMap::fromParts(nodes, edges, streets, std::move(landmarks));
+}
+
+/// A jog: Main Street runs east to junction A (the origin); Cross Street runs north–south through A and on to
+/// junction B, `gap_m` south of A, where Lane runs east–west (double_turn_test.cpp, landmark_use_test.cpp);
+/// `landmarks`: the map's.
+inline WalkingMap jogMap(double gap_m, std::vector<Landmark> landmarks = {}) {
+  std::vector<Eigen::Vector2d> nodes = {{-150.0, 0.0}, {0.0, 0.0},        {150.0, 0.0},      {0.0, 100.0},
+                                        {0.0, -gap_m}, {0.0, -gap_m - 150.0}, {150.0, -gap_m}, {-150.0, -gap_m}};
+  std::vector<StreetEdge> edges = {edge(0, 1, 0), edge(1, 2, 0), edge(1, 3, 1), edge(1, 4, 1),
+                                   edge(4, 5, 1), edge(4, 6, 2), edge(4, 7, 2)};
+  std::vector<Street> streets = {{"Main Street", 300.0, StreetCategory::kResidential, 0.5},
+                                 {"Cross Street", 250.0, StreetCategory::kResidential, 0.5},
+                                 {"Lane", 300.0, StreetCategory::kResidential, 0.5}};
   return WalkingMap::fromParts(nodes, edges, streets, std::move(landmarks));
 }
 

@@ -3,6 +3,8 @@
 // there), and landmarkUse counts the turns where a landmark is on offer and named.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -19,21 +21,13 @@ namespace {
 // runs east–west; the Corner Bar stands on the south-west corner of A, 5 m from B. The route: east on Main
 // Street, right at A, left at B into Lane.
 WalkingMap jogWithBar() {
-  std::vector<Eigen::Vector2d> nodes = {{-150.0, 0.0}, {0.0, 0.0},     {150.0, 0.0},   {0.0, 100.0},
-                                        {0.0, -10.0},  {0.0, -160.0}, {150.0, -10.0}, {-150.0, -10.0}};
-  std::vector<StreetEdge> edges = {test::edge(0, 1, 0), test::edge(1, 2, 0), test::edge(1, 3, 1),
-                                   test::edge(1, 4, 1), test::edge(4, 5, 1), test::edge(4, 6, 2),
-                                   test::edge(4, 7, 2)};
-  std::vector<Street> streets = {{"Main Street", 300.0, StreetCategory::kResidential, 0.5},
-                                 {"Cross Street", 250.0, StreetCategory::kResidential, 0.5},
-                                 {"Lane", 300.0, StreetCategory::kResidential, 0.5}};
   std::vector<Landmark> landmarks(1);
   landmarks[0].name = "Corner Bar";
   landmarks[0].category = "amenity=bar";
   landmarks[0].position = Eigen::Vector2d(-5.0, -8.0);
   landmarks[0].saliency = 0.6;
   landmarks[0].visibility_m = 40.0 + 160.0 * 0.6;
-  return WalkingMap::fromParts(nodes, edges, streets, landmarks);
+  return test::jogMap(10.0, std::move(landmarks));
 }
 
 struct BarJog {
