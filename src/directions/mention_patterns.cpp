@@ -211,7 +211,9 @@ bool MentionPatterns::findCategory(std::size_t i) {
     category = 0;
   } else if (a == "living" && b == "street") {
     category = 1, last = i + 1;
-  } else if ((a == "service" && b == "road") || isAny(a, {"alley", "alleyway", "lane"})) {
+  } else if ((a == "service" && b == "road") || isAny(a, {"alley", "alleyway"}) ||
+             // "the lane" / "a lane" as the renderer says it; not "Park Lane", "cycle lane", "bus lane".
+             (a == "lane" && i > 0 && isAny(w(i - 1), {"the", "a"}) && sameSegment(i - 1, i))) {
     category = 2, last = a == "service" ? i + 1 : i;
   } else if ((isAny(a, {"residential", "small", "little"}) && isAny(b, {"street", "road"})) || (a == "side" && b == "street")) {
     category = 3, last = i + 1;

@@ -321,8 +321,12 @@ class Renderer {
     // "Just after that, keep right, and just after that left.": one "at once" per sentence; the opening says it.
     if (key == "next_short" && in.isDoubleTurn()) dropSecondAtOnce(turn);
     // Straight on through n intersections: the route goes straight at all n, the n-th included.
-    std::string core = capitalize(fill(pick(key, used, n.anchor_names_out, in.isDoubleTurn()),
-                                       to_goal && (in.anchor == Anchor::kGoal || key == "goal_metric_side") ? goalClosingSlots(map_, route_, in) : in, turn));
+    Instruction slots = in;
+    if (to_goal && (in.anchor == Anchor::kGoal || key == "goal_metric_side")) {
+      slots = goalClosingSlots(map_, route_, in);
+      if (key == "goal_metric_side") slots.metric_m = in.metric_m;  // the metric action's own distance, its side
+    }
+    std::string core = capitalize(fill(pick(key, used, n.anchor_names_out, in.isDoubleTurn()), slots, turn));
     // Side-street counts name no turn phrase: the street turned into follows ("…, into Oak Street.").
     if (in.anchor == Anchor::kSideCounter && (in.name_out || in.category_out)) {
       core.pop_back();

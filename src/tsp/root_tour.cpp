@@ -20,7 +20,7 @@ std::vector<std::vector<int>> reducedCostCandidates(const CoreGraph& graph, cons
   for (int u = 0; u < n; ++u) {
     cand.clear();
     for (int v = 0; v < n; ++v)
-      if (v != u && graph.allowed(u, v) && eliminated[at(u, v)] == 0) cand.push_back(v);
+      if (v != u && graph.allowed(u, v) && eliminated[at(std::min(u, v), std::max(u, v))] == 0) cand.push_back(v);
     const auto cheaper = [&](int a, int b) {
       return graph.c(u, a) < graph.c(u, b) || (graph.c(u, a) == graph.c(u, b) && a < b);
     };

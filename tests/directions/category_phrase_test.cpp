@@ -48,6 +48,10 @@ TEST(CategoryPhrase, PlainWordsTheGrounderReadsBack) {
       EXPECT_EQ(found, 1) << text;
     }
   }
+  // "lane" is a category only as the renderer says it ("the lane"), not in a name or a cycle / bus lane.
+  for (const std::string text : {"Walk down Park Lane.", "Keep to the cycle lane.", "Cross the bus lane."}) {
+    for (const Mention& m : analyseText(map, mdp, text).mentions) EXPECT_NE(m.kind, MentionKind::kCategory) << text;
+  }
 }
 
 // East along First Street, left into Main Street, a turn at y = 100 onto a footpath (a category, not a name).

@@ -113,11 +113,14 @@ TEST(GoalClosing, TheGrounderReadsTheDistanceFurtherOnAsTheGoals) {
            {"Walk about 50 m further: your destination is on your right.", true},
            {"Some 200 m further on, turn left.", false},
            {"Your destination is about 50 m ahead.", false}}) {
+    int distances = 0;
     for (const Mention& m : analyseText(far.map, mdp, text).mentions) {
       if (m.kind == MentionKind::kDistance) {
         EXPECT_EQ(m.to_goal, to_goal) << text;
+        ++distances;
       }
     }
+    EXPECT_EQ(distances, 1) << text;
   }
 }
 
@@ -128,7 +131,9 @@ TEST(GoalClosing, RejectsABadGoalDistance) {
   EXPECT_FALSE(o.isValid(&why));
   EXPECT_NE(why.find("goal_distance_m"), std::string::npos);
   o.goal_distance_m = std::nan("");
+  why.clear();
   EXPECT_FALSE(o.isValid(&why));
+  EXPECT_NE(why.find("goal_distance_m"), std::string::npos);
 }
 
 }  // namespace

@@ -62,7 +62,9 @@ TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
   std::vector<char> eliminated(static_cast<std::size_t>(n) * n, 0);
   for (int u = 0; u < n; ++u)
     for (int v = u + 1; v < n; ++v) rc[static_cast<std::size_t>(u) * n + v] = ((u + v) % 5) - 2.0;
-  for (int v = 9; v < n; ++v) eliminated[v] = eliminated[static_cast<std::size_t>(v) * n] = 1;
+  // Marked in the upper triangle only, as the solver marks them (u < v).
+  for (int v = 9; v < n; ++v) eliminated[v] = 1;
+  const auto gone = [&](int u, int v) { return eliminated[static_cast<std::size_t>(std::min(u, v)) * n + std::max(u, v)]; };
   const int k = 4;
   const auto lists = reducedCostCandidates(g, rc, eliminated, k);
   ASSERT_EQ(static_cast<int>(lists.size()), n);
@@ -71,14 +73,14 @@ TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
     double worst_in = -1e9;
     for (int v : lists[u]) {
       EXPECT_NE(v, u);
-      EXPECT_EQ(eliminated[static_cast<std::size_t>(u) * n + v], 0) << u << "-" << v;
+      EXPECT_EQ(gone(u, v), 0) << u << "-" << v;
       worst_in = std::max(worst_in, rc[static_cast<std::size_t>(std::min(u, v)) * n + std::max(u, v)]);
     }
     for (std::size_t i = 1; i < lists[u].size(); ++i)
       EXPECT_LE(g.c(u, lists[u][i - 1]), g.c(u, lists[u][i])) << "list of " << u << " not sorted by cost";
     // No edge left out has a smaller reduced cost than one taken.
     for (int v = 0; v < n; ++v) {
-      if (v == u || eliminated[static_cast<std::size_t>(u) * n + v] != 0) continue;
+      if (v == u || gone(u, v) != 0) continue;
       if (std::find(lists[u].begin(), lists[u].end(), v) != lists[u].end()) continue;
       EXPECT_GE(rc[static_cast<std::size_t>(std::min(u, v)) * n + std::max(u, v)], worst_in) << u << "-" << v;
     }

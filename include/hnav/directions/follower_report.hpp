@@ -42,7 +42,7 @@ struct FollowerReportOptions {
 /// (kLandmark, or kDestination by a landmark) is that landmark at that turn; named where the description's
 /// instruction anchored there names one.
 struct LandmarkUse {
-  int turns = 0;
+  int turns = 0;          ///< decision points where the route does not simply continue
   int cued = 0;           ///< turns a landmark cues
   int offered = 0;        ///< turns with a valid landmark-anchored action
   int named = 0;          ///< turns where the description names a landmark as the anchor
