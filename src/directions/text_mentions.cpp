@@ -74,9 +74,10 @@ class MentionFinder : public text::MentionPatterns {
     std::erase_if(out_.mentions, [&](const Mention& m) {
       return (m.kind == MentionKind::kSide || m.kind == MentionKind::kTurn) && goal_clauses.count(m.segment) > 0;
     });
-    // "… further on" places the goal only in a sentence that speaks of it.
+    // "… further on" places the goal only in a clause that speaks of it or the clause next to it, in one sentence
+    // ("Walk 200 m further, then turn left; your destination is on your right." keeps the 200 m for the turn).
     for (Mention& m : out_.mentions) {
-      if (m.kind == MentionKind::kDistance && m.to_goal) m.to_goal = sentenceHasGoal(m.segment, goal_clauses);
+      if (m.kind == MentionKind::kDistance && m.to_goal) m.to_goal = clauseNearGoal(m.segment, goal_clauses);
     }
     std::stable_sort(out_.mentions.begin(), out_.mentions.end(),
                      [](const Mention& a, const Mention& b) { return a.begin < b.begin; });
@@ -84,11 +85,11 @@ class MentionFinder : public text::MentionPatterns {
   }
 
  private:
-  // Whether the sentence holding clause `segment` has a clause in `goal_clauses`.
-  bool sentenceHasGoal(int segment, const std::set<int>& goal_clauses) const {
+  // Whether clause `segment` or a clause next to it in the same sentence is in `goal_clauses`.
+  bool clauseNearGoal(int segment, const std::set<int>& goal_clauses) const {
     int first = segment, last = segment;
-    while (first > 0 && !out_.segments[first].sentence_start) --first;
-    while (last + 1 < static_cast<int>(out_.segments.size()) && !out_.segments[last + 1].sentence_start) ++last;
+    if (first > 0 && !out_.segments[first].sentence_start) --first;
+    if (last + 1 < static_cast<int>(out_.segments.size()) && !out_.segments[last + 1].sentence_start) ++last;
     for (int k = first; k <= last; ++k) {
       if (goal_clauses.count(k) > 0) return true;
     }

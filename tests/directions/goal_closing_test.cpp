@@ -112,6 +112,7 @@ TEST(GoalClosing, TheGrounderReadsTheDistanceFurtherOnAsTheGoals) {
            {"Your destination is about 50 m further on.", true},
            {"Walk about 50 m further: your destination is on your right.", true},
            {"Some 200 m further on, turn left.", false},
+           {"Walk 200 m further, then turn left, and your destination is on your right.", false},
            {"Your destination is about 50 m ahead.", false}}) {
     int distances = 0;
     for (const Mention& m : analyseText(far.map, mdp, text).mentions) {
