@@ -19,17 +19,7 @@ namespace {
 
 // Main Street runs east to junction A (the origin); Cross Street runs north–south through A and on to junction B,
 // `gap_m` south of A, where Lane runs east–west. The route: east on Main Street, right at A, left at B into Lane.
-WalkingMap jog(double gap_m) {
-  std::vector<Eigen::Vector2d> nodes = {{-150.0, 0.0}, {0.0, 0.0},        {150.0, 0.0},      {0.0, 100.0},
-                                        {0.0, -gap_m}, {0.0, -gap_m - 150.0}, {150.0, -gap_m}, {-150.0, -gap_m}};
-  std::vector<StreetEdge> edges = {test::edge(0, 1, 0), test::edge(1, 2, 0), test::edge(1, 3, 1),
-                                   test::edge(1, 4, 1), test::edge(4, 5, 1), test::edge(4, 6, 2),
-                                   test::edge(4, 7, 2)};
-  std::vector<Street> streets = {{"Main Street", 300.0, StreetCategory::kResidential, 0.5},
-                                 {"Cross Street", 250.0, StreetCategory::kResidential, 0.5},
-                                 {"Lane", 300.0, StreetCategory::kResidential, 0.5}};
-  return WalkingMap::fromParts(nodes, edges, streets, {});
-}
+WalkingMap jog(double gap_m) { return test::jogMap(gap_m); }
 
 Route jogRoute(const WalkingMap& map, double gap_m) {
   return planRoute(map, Eigen::Vector2d(-100.0, 0.0), Eigen::Vector2d(100.0, -gap_m));
@@ -144,6 +134,40 @@ TEST(DoubleTurn, ASecondTurnThatNeedsTheStreetNameIsNamed) {
   // Without the name the stranger cannot tell Lane from Mill Road.
   std::vector<Instruction> unnamed = toldJog();
   EXPECT_FALSE(followStrictly(map, route, unnamed).reached);
+}
+
+// The two turns sampled as two sentences, the second found by its cross street or a category rather than as "the
+// next junction" ("Turn right at the next junction. At Lane, turn left."): still the MDP's double turn, one sentence,
+// and the one naming Lane where the second sentence named it.
+TEST(DoubleTurn, ASecondTurnByAnyAnchorIsMergedIntoTheDoubleTurn) {
+  const WalkingMap map = jog(10.0);
+  const Route route = jogRoute(map, 10.0);
+  const InstructionMdp mdp = InstructionMdp::build(map, route);
+  const int right = test::findAction(mdp, 0, [](const Instruction& in) {
+    return in.to == 1 && in.anchor == Anchor::kNext && in.turn == TurnDirection::kRight && !in.isDoubleTurn() &&
+           in.start_frame == StartFrame::kCardinal && !in.name_along && !in.name_out && in.passing_landmark < 0;
+  });
+  const int goal = test::findAction(mdp, 2, [](const Instruction& in) { return in.to == 3 && in.anchor == Anchor::kGoal; });
+  ASSERT_GE(right, 0);
+  ASSERT_GE(goal, 0);
+  int merged_pairs = 0;
+  for (const bool named : {false, true}) {
+    const int left = test::findAction(mdp, 1, [&](const Instruction& in) {
+      return in.to == 2 && in.anchor != Anchor::kNext && in.turn == TurnDirection::kLeft && !in.isDoubleTurn() &&
+             in.turn_frame == TurnFrame::kEgocentric && in.name_out == named && !in.name_along && in.side_pick == 0 &&
+             in.ordinal == 0 && in.passing_landmark < 0 && in.heading_landmark < 0;
+    });
+    ASSERT_GE(left, 0) << named;
+    const std::vector<int> merged = mergeJogs(mdp, {right, left, goal});
+    ASSERT_EQ(merged.size(), 2u) << mdp.actions()[left].instruction.toJson().dump();
+    const Instruction& both = mdp.actions()[merged[0]].instruction;
+    EXPECT_TRUE(both.isDoubleTurn());
+    EXPECT_EQ(both.then_turn, TurnDirection::kLeft);
+    EXPECT_EQ(both.name_out, named);
+    EXPECT_TRUE(followStrictly(map, route, std::vector<Instruction>{both, mdp.actions()[goal].instruction}).reached);
+    ++merged_pairs;
+  }
+  EXPECT_EQ(merged_pairs, 2);
 }
 
 TEST(DoubleTurn, OptionIsValidated) {
