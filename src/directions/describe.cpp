@@ -347,6 +347,7 @@ Description describeRoute(const WalkingMap& map, const InstructionMdp& mdp, cons
   Description d;
   std::mt19937_64 rng(seed);
   d.actions = mode == DescribeMode::kSample ? sampleTrajectory(fm, v, rng) : mostLikelyTrajectory(fm, model.weights);
+  d.drawn_actions = d.actions;
   if (mode == DescribeMode::kSample && filter_repeats) {
     d.actions = mergeJogs(mdp, mergeRepeatedStraights(mdp, std::move(d.actions)));
     d.actions = mergeStraightRuns(mdp, fm, model.weights, std::move(d.actions));

@@ -165,10 +165,10 @@ FollowerReport runFollowerReport(const std::vector<std::pair<std::string, const 
       for (std::size_t m = 0; m < models.size(); ++m) {
         const Description d = describeRoute(*map, mdp, models[m], DescribeMode::kSample, options.describe_seed);
         account(*map, name, static_cast<int>(r), mdp, d, options, report.models[m]);
-        // The same draw (the sample comes first) before the repairs: where a repair drops an offered landmark.
-        const Description sampled =
-            describeRoute(*map, mdp, models[m], DescribeMode::kSample, options.describe_seed, false);
-        report.models[m].landmark_use_sampled.add(landmarkUse(*map, mdp, sampled.instructions));
+        // The same draw before the repairs: where a repair drops an offered landmark.
+        std::vector<Instruction> drawn;
+        for (const int a : d.drawn_actions) drawn.push_back(mdp.actions()[a].instruction);
+        report.models[m].landmark_use_sampled.add(landmarkUse(*map, mdp, drawn));
         if (static_cast<int>(r) < options.texts) {
           report.models[m].texts.push_back({{"map", name}, {"route", r}, {"length_m", routes[r].length_m},
                                             {"text", d.text()}});

@@ -47,6 +47,7 @@ enum class DescribeMode { kSample, kMostLikely };
 /// A rendered description.
 struct Description {
   std::vector<int> actions;                ///< action ids in the route's MDP
+  std::vector<int> drawn_actions;          ///< the trajectory as drawn, before describeRoute's repairs
   std::vector<Instruction> instructions;
   std::vector<std::string> sentences;      ///< one paragraph per instruction
   std::vector<std::vector<int>> templates; ///< template ids used by each paragraph
