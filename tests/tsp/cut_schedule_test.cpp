@@ -146,13 +146,6 @@ BranchCutParams exactEverywhereParams() {
   return p;
 }
 
-/// The tour 0, 1, …, n − 1 of the core graph: the searches here start from it.
-std::vector<int> identityStartTour(const CoreGraph& graph) {
-  std::vector<int> tour(static_cast<std::size_t>(graph.n));
-  std::iota(tour.begin(), tour.end(), 0);
-  return tour;
-}
-
 /// The solver's schedule for symmetric instances without the exact-separation stop (the pool and row caps below the
 /// root), with the given limit on unpinned comb rows.
 BranchCutParams pooledScheduleParamsForTests(int deep_row_limit) {
@@ -173,7 +166,7 @@ BranchCutParams pooledScheduleParamsForTests(int deep_row_limit) {
 // 7 × 7 grid with integer costs (many ties, so the search branches), started from the identity tour.
 TEST(CutSeparation, EverySeparationScheduleProvesTheSameOptimum) {
   const Reduction reduction(rattledGridProblem(7, 7));
-  const std::vector<int> start = identityStartTour(reduction.graph());
+  const std::vector<int> start = cut_test_support::identityTour(reduction.graph());
   BranchCutParams plain;
   plain.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   plain.exact_blossom_max_depth = 0;
@@ -240,7 +233,7 @@ TEST(CutSeparation, StrongBranchingHotStartChoosesAsColdOnEdges) {
   std::vector<std::pair<int, int>> pts;
   for (int i = 0; i < n; ++i) pts.emplace_back(coordinate(rng), coordinate(rng));
   const Reduction reduction(euclideanProblem(pts, "uniform60"));
-  const std::vector<int> start = identityStartTour(reduction.graph());
+  const std::vector<int> start = cut_test_support::identityTour(reduction.graph());
   BranchCutParams hot;
   hot.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   hot.strong_candidates = 5;
@@ -263,7 +256,7 @@ TEST(CutSeparation, StrongBranchingHotStartChoosesAsColdOnEdges) {
 // from no reachable depth it returns none, and both searches prove the same optimum.
 TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
   const Reduction reduction(rattledGridProblem(9, 3));  // a 9 × 9 grid that branches (20 nodes)
-  const std::vector<int> start = identityStartTour(reduction.graph());
+  const std::vector<int> start = cut_test_support::identityTour(reduction.graph());
   // The solver's schedule, with a tighter row limit so that rows leave often.
   BranchCutParams tidy = pooledScheduleParamsForTests(20);
   BranchCutParams never = tidy;
@@ -281,7 +274,7 @@ TEST(CutSeparation, PurgedRowsComeBackFromThePoolBelowTheRootOnly) {
 
 TEST(CutSeparation, ExactStopRuleEndsExactSeparationAtANodeWhenItsRoundGainsTooLittle) {
   const Reduction reduction(rattledGridProblem(7, 3));  // a 7 × 7 grid that branches (5 nodes)
-  const std::vector<int> start = identityStartTour(reduction.graph());
+  const std::vector<int> start = cut_test_support::identityTour(reduction.graph());
   const BranchCutParams base = pooledScheduleParamsForTests(100);
   BranchCutParams stop = base;
   stop.exact_stop_fraction = 1e9;  // no round gains that much: one exact round with cuts per node, then no more
@@ -317,7 +310,7 @@ TEST(CutSeparation, WeakPoolBranchingActsBelowTheRootOnly) {
   EXPECT_EQ(poolWeakThreshold(params, 1), 0.1);
   EXPECT_EQ(poolWeakThreshold(params, 7), 0.1);
   const Reduction reduction(rattledGridProblem(7, 3));  // a 7 × 7 grid that branches (5 nodes)
-  const std::vector<int> start = identityStartTour(reduction.graph());
+  const std::vector<int> start = cut_test_support::identityTour(reduction.graph());
   BranchCutParams base = pooledScheduleParamsForTests(3);
   base.pool_min_depth = 0;  // the pool is searched at the root too: the rule must still leave the root alone
   base.pool_take_filtered = true;

@@ -4,11 +4,13 @@
 // instances (rattled grids).
 
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <utility>
 #include <vector>
 
 #include "hnav/tsp/problem.hpp"
+#include "tsp/core_graph.hpp"
 #include "tsp/cuts.hpp"
 
 namespace hnav::tsp::detail::cut_test_support {
@@ -49,6 +51,13 @@ inline TspProblem rattledGridProblem(int side, unsigned seed) {
   for (int i = 0; i < side * side; ++i)
     pts.emplace_back(10 * (i % side) + jitter(rng), 10 * (i / side) + jitter(rng));
   return euclideanProblem(pts, "rattled_grid");
+}
+
+/// The tour 0, 1, …, n − 1 of the core graph, a poor start the searches of these tests begin from.
+inline std::vector<int> identityTour(const CoreGraph& graph) {
+  std::vector<int> tour(static_cast<std::size_t>(graph.n));
+  std::iota(tour.begin(), tour.end(), 0);
+  return tour;
 }
 
 }  // namespace hnav::tsp::detail::cut_test_support

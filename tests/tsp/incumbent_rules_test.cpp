@@ -38,13 +38,6 @@ BranchCutParams incumbentTestParams() {
   return p;
 }
 
-/// The identity tour of g, a poor start.
-std::vector<int> identityTour(const CoreGraph& g) {
-  std::vector<int> start(static_cast<std::size_t>(g.n));
-  std::iota(start.begin(), start.end(), 0);
-  return start;
-}
-
 /// Both searches from the same start, the first with p, the second with q; true when both proved their optimum.
 bool solveBothTo(const CoreGraph& g, const std::vector<int>& start, const BranchCutParams& p, const BranchCutParams& q,
                  BranchCutOutcome& a, BranchCutOutcome& b) {
@@ -90,7 +83,7 @@ TEST(RootTour, CandidatesAreTheLeastReducedCostEdgesSortedByCost) {
 TEST(RootTour, ABetterTourAfterTheRootBecomesTheIncumbentAndTheProofStands) {
   const Reduction reduction(cut_test_support::rattledGridProblem(7, 7));
   const CoreGraph& g = reduction.graph();
-  const std::vector<int> start = identityTour(g);  // a poor tour: the root LK has something to find
+  const std::vector<int> start = cut_test_support::identityTour(g);  // a poor tour: the root LK has something to find
   const BranchCutParams on = incumbentTestParams();
   BranchCutParams off = on;
   off.root_lk_kicks = 0;
@@ -110,7 +103,7 @@ TEST(RootTour, ABetterTourAfterTheRootBecomesTheIncumbentAndTheProofStands) {
 TEST(RootTour, NodeFixingFixesColumnsBelowTheRootAndProvesTheSameOptimum) {
   const Reduction reduction(cut_test_support::rattledGridProblem(7, 7));
   const CoreGraph& g = reduction.graph();
-  const std::vector<int> start = identityTour(g);
+  const std::vector<int> start = cut_test_support::identityTour(g);
   const BranchCutParams off = incumbentTestParams();  // the root LK: a good incumbent early
   BranchCutParams on = off;
   on.node_fixing = true;
@@ -138,7 +131,7 @@ TEST(RootTour, AnInfeasibleNodeIsClosedByItsRayWithoutAddingEveryEdge) {
   // 25 nearest edges per city and then by every edge, for the rest of the search.
   const Reduction reduction(rootTourTestProblem(60, 3));
   const CoreGraph& g = reduction.graph();
-  const std::vector<int> start = identityTour(g);
+  const std::vector<int> start = cut_test_support::identityTour(g);
   BranchCutParams on = incumbentTestParams();
   on.node_fixing = true;
   on.initial_neighbours = 3;
