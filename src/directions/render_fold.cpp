@@ -8,6 +8,7 @@
 #include <cctype>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace hnav::directions {
 namespace {
@@ -62,6 +63,28 @@ int foldAtOncePhrases(const std::string& s) {
   return n;
 }
 
+// Whether paragraphs ta (of a) and tb (of b), one sentence each, may be joined by ", then" at all: short enough,
+// not two distances ("walk 50 m, then after 50 m …"), not one category for two ways, no count after the join
+// ("Go straight ahead past two intersections, then at the second intersection, turn right." reads as counting
+// the two just passed), no "then" said already.
+bool foldJoinable(const Instruction& a, const Instruction& b, const std::string& ta, const std::string& tb,
+                  std::size_t max_chars) {
+  if (!foldOneSentence(ta) || !foldOneSentence(tb)) return false;
+  if (ta.size() + tb.size() + 6 > max_chars) return false;
+  if (a.anchor == Anchor::kMetric && b.anchor == Anchor::kMetric) return false;
+  if (foldSameCategory(ta, tb)) return false;
+  if (b.anchor == Anchor::kCounter || b.anchor == Anchor::kSideCounter || b.anchor == Anchor::kTimes) return false;
+  return !foldSaysThen(ta) && !foldSaysThen(std::string_view(tb).substr(std::min<std::size_t>(4, tb.size())));
+}
+
+// Joins `next` (the second paragraph's words) to `first` by ", then" into one sentence, `second` keeping the rest.
+void foldJoin(std::string& first, std::string& second, std::string next) {
+  next[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(next[0])));
+  first.back() = ',';
+  first += " then";
+  second = std::move(next);
+}
+
 }  // namespace
 
 void foldLoneStraights(Description& d, int goal, std::size_t max_chars) {
@@ -73,23 +96,10 @@ void foldLoneStraights(Description& d, int goal, std::size_t max_chars) {
     const Instruction& in = ins[k];
     if (in.turn != TurnDirection::kStraight || in.to == goal || in.isDoubleTurn() || !turns(k + 1)) continue;
     if (ins[k - 1].turn == TurnDirection::kStraight) continue;  // a run, not a lone straight-on
-    if (!foldOneSentence(text[k]) || !foldOneSentence(text[k + 1])) continue;
-    if (text[k].size() + text[k + 1].size() + 6 > max_chars) continue;
-    // Not two distances in one sentence ("walk 50 m, then after 50 m …"), nor a second "then".
-    if (in.anchor == Anchor::kMetric && ins[k + 1].anchor == Anchor::kMetric) continue;
-    if (foldSameCategory(text[k], text[k + 1])) continue;
-    // Nor a count after it: "Go straight ahead past two intersections, then at the second intersection, turn
-    // right." reads as counting the two just passed.
-    const Anchor then = ins[k + 1].anchor;
-    if (then == Anchor::kCounter || then == Anchor::kSideCounter || then == Anchor::kTimes) continue;
-    if (foldSaysThen(text[k]) || foldSaysThen(std::string_view(text[k + 1]).substr(std::min<std::size_t>(4, text[k + 1].size())))) continue;
-    std::string next = text[k + 1];
-    const std::string_view first = foldFirstWord(next);  // "Then …" is not among the openings: never folded
+    if (!foldJoinable(in, ins[k + 1], text[k], text[k + 1], max_chars)) continue;
+    const std::string_view first = foldFirstWord(text[k + 1]);  // "Then …" is not among the openings: never folded
     if (std::find(kFoldOpenings.begin(), kFoldOpenings.end(), first) == kFoldOpenings.end()) continue;
-    next[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(next[0])));
-    text[k].back() = ',';
-    text[k] += " then";
-    text[k + 1] = next;
+    foldJoin(text[k], text[k + 1], text[k + 1]);
     ++k;  // the turn sentence is taken; it cannot fold into the one after it
   }
 }
@@ -104,15 +114,8 @@ void foldShortTurns(Description& d, const Route& route, double max_gap_m, std::s
     const Instruction& second = ins[k + 1];
     if (!turns(k) || !turns(k + 1)) continue;
     if (route.points[second.to].along_m - route.points[second.from].along_m > max_gap_m) continue;
-    if (!foldOneSentence(text[k]) || !foldOneSentence(text[k + 1])) continue;
+    if (!foldJoinable(ins[k], second, text[k], text[k + 1], max_chars)) continue;
     if (std::islower(static_cast<unsigned char>(text[k][0])) != 0) continue;  // the second half of a fold already
-    if (text[k].size() + text[k + 1].size() + 6 > max_chars) continue;
-    if (ins[k].anchor == Anchor::kMetric && second.anchor == Anchor::kMetric) continue;
-    if (foldSameCategory(text[k], text[k + 1])) continue;
-    if (second.anchor == Anchor::kCounter || second.anchor == Anchor::kSideCounter || second.anchor == Anchor::kTimes) {
-      continue;
-    }
-    if (foldSaysThen(text[k]) || foldSaysThen(std::string_view(text[k + 1]).substr(std::min<std::size_t>(4, text[k + 1].size())))) continue;
     if (foldAtOncePhrases(text[k]) + foldAtOncePhrases(text[k + 1]) > 1) continue;
     if (foldFirstWord(text[k]) == "Then") continue;  // "Then keep right, then left." says "then" twice
     std::string next = text[k + 1];
@@ -126,10 +129,7 @@ void foldShortTurns(Description& d, const Route& route, double max_gap_m, std::s
     } else if (std::find(kFoldOpenings.begin(), kFoldOpenings.end(), foldFirstWord(next)) == kFoldOpenings.end()) {
       continue;
     }
-    next[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(next[0])));
-    text[k].back() = ',';
-    text[k] += " then";
-    text[k + 1] = next;
+    foldJoin(text[k], text[k + 1], std::move(next));
     ++k;
   }
 }
